@@ -1,0 +1,8 @@
+# whipple_add_benchmark(<name> <libraries...>): one Google Benchmark program from <name>.cpp.
+function(whipple_add_benchmark name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN} benchmark::benchmark_main whipple_options)
+  target_compile_definitions(${name} PRIVATE WHIPPLE_DATA_DIR="${WHIPPLE_DATA_DIR}")
+endfunction()
+
+# Each area adds its benchmark programs below, one line each.
