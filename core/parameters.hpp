@@ -40,6 +40,9 @@ struct BicycleParameters {
   double mF{};    ///< front wheel mass [kg]
   double IFxx{};  ///< front wheel moment of inertia about a diameter (= IFzz) [kg m^2]
   double IFyy{};  ///< front wheel moment of inertia about its axle [kg m^2]
+
+  /// Exact equality, field by field (round trips through files must be exact).
+  bool operator==(const BicycleParameters&) const = default;
 };
 
 }  // namespace whipple
