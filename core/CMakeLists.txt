@@ -2,6 +2,15 @@
 # built-in bicycles). Depends on nothing of ours.
 add_library(whipple_core
   builtin_bicycles.cpp
+  load_bicycle.cpp
+  nearest_name.cpp
+  number_text.cpp
+  parameter_collector.cpp
+  parameter_error.cpp
+  parameter_file.cpp
+  parameters_json.cpp
+  parameters_text.cpp
+  validate_parameters.cpp
 )
 add_library(whipple::core ALIAS whipple_core)
 target_include_directories(whipple_core PUBLIC ${PROJECT_SOURCE_DIR})

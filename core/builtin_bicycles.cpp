@@ -1,15 +1,20 @@
 #include "core/builtin_bicycles.hpp"
 
 #include <numbers>
+#include <utility>
+
+#include "core/validate_parameters.hpp"
 
 namespace whipple {
 
 namespace {
 
-// Table 1 defines its values as exact, so every field's standard uncertainty is 0.
+// Table 1 defines its values as exact, so every field's standard uncertainty is 0. Built-in
+// sets pass through validate like any other.
 ParameterSet exact(std::string name, const BicycleParameters& values) {
   ParameterSet set{std::move(name), values, {}};
   set.uncertainties.fill(0.0);
+  validate(set, set.name);
   return set;
 }
 

@@ -1,0 +1,24 @@
+#include "core/load_bicycle.hpp"
+
+#include <filesystem>
+#include <string>
+
+#include "core/builtin_bicycles.hpp"
+#include "core/parameter_error.hpp"
+#include "core/parameters_json.hpp"
+#include "core/parameters_text.hpp"
+
+namespace whipple {
+
+ParameterSet load_bicycle(std::string_view spec) {
+  if (spec == "benchmark") return benchmark_bicycle();
+  if (spec == "simplified") return simplified_benchmark_bicycle();
+  const std::filesystem::path path{std::string(spec)};
+  if (path.extension() == ".json") return read_parameters_json_file(path);
+  if (path.extension() == ".txt") return read_parameters_text_file(path);
+  throw ParameterError(std::string(spec), "", ParameterRule::unknown_bicycle,
+                       "expected 'benchmark', 'simplified', or the path of a .json or .txt "
+                       "parameter file");
+}
+
+}  // namespace whipple

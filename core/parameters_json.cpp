@@ -1,0 +1,148 @@
+#include "core/parameters_json.hpp"
+
+#include <algorithm>
+#include <functional>
+#include <istream>
+#include <optional>
+#include <ostream>
+#include <set>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/number_text.hpp"
+#include "core/parameter_collector.hpp"
+#include "core/parameter_error.hpp"
+#include "core/parameter_file.hpp"
+
+namespace whipple {
+
+namespace {
+
+using nlohmann::json;
+
+// nlohmann::json keeps only the last of repeated keys, so note the first repeated key of
+// any object while parsing (a stack of the keys seen in each open object or array).
+class RepeatedKeyWatch {
+ public:
+  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start:
+      case json::parse_event_t::array_start: open_.emplace_back(); break;
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end: open_.pop_back(); break;
+      case json::parse_event_t::key:
+        if (!open_.back().insert(parsed.get<std::string>()).second && !repeated_)
+          repeated_ = parsed.get<std::string>();
+        break;
+      case json::parse_event_t::value: break;
+    }
+    return true;
+  }
+  const std::optional<std::string>& repeated() const { return repeated_; }
+
+ private:
+  std::vector<std::set<std::string>> open_;
+  std::optional<std::string> repeated_;
+};
+
+std::string_view type_of(const json& value) { return value.type_name(); }
+
+double number(const json& value, const std::string& source, const std::string& field,
+              std::string_view what) {
+  if (!value.is_number())
+    throw ParameterError(source, field, ParameterRule::wrong_type,
+                         std::string(what) + " must be a number, not " +
+                             std::string(type_of(value)));
+  return value.get<double>();
+}
+
+// The keys of `object` must be among `allowed`.
+void check_keys(const json& object, const std::vector<std::string_view>& allowed,
+                const std::string& source, std::string_view where) {
+  for (const auto& [key, value] : object.items())
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+      throw ParameterError(source, std::string(where) + key, ParameterRule::unknown_field,
+                           ParameterCollector::suggestion(key, allowed));
+}
+
+void add_parameter(ParameterCollector& collector, const std::string& key, const json& entry,
+                   const std::string& source) {
+  if (!entry.is_object()) {
+    collector.add(key, number(entry, source, key, "value"), std::nullopt, std::nullopt);
+    return;
+  }
+  check_keys(entry, {"value", "uncertainty"}, source, key + ".");
+  if (!entry.contains("value"))
+    throw ParameterError(source, key + ".value", ParameterRule::missing_field);
+  std::optional<double> sigma;
+  if (entry.contains("uncertainty")) sigma = number(entry["uncertainty"], source, key, "uncertainty");
+  collector.add(key, number(entry["value"], source, key, "value"), sigma, std::nullopt);
+}
+
+}  // namespace
+
+ParameterSet read_parameters_json(std::istream& in, std::string_view source,
+                                  std::string default_name) {
+  const std::string where(source);
+  RepeatedKeyWatch watch;
+  json document;
+  try {
+    document = json::parse(in, std::ref(watch));
+  } catch (const json::parse_error& error) {
+    throw ParameterError(where, "", ParameterRule::malformed_json, error.what());
+  }
+  if (in.bad()) throw ParameterError(where, "", ParameterRule::unreadable_file, "read error");
+  if (watch.repeated())
+    throw ParameterError(where, *watch.repeated(), ParameterRule::repeated_field);
+  if (!document.is_object())
+    throw ParameterError(where, "", ParameterRule::wrong_type,
+                         "the document must be an object, not " + std::string(type_of(document)));
+  check_keys(document, {"name", "parameters"}, where, "");
+
+  std::string name = std::move(default_name);
+  if (document.contains("name")) {
+    if (!document["name"].is_string())
+      throw ParameterError(where, "name", ParameterRule::wrong_type,
+                           "must be a string, not " + std::string(type_of(document["name"])));
+    name = document["name"].get<std::string>();
+  }
+  if (!document.contains("parameters"))
+    throw ParameterError(where, "parameters", ParameterRule::missing_field);
+  const json& parameters = document["parameters"];
+  if (!parameters.is_object())
+    throw ParameterError(where, "parameters", ParameterRule::wrong_type,
+                         "must be an object, not " + std::string(type_of(parameters)));
+
+  ParameterCollector collector(where);
+  for (const auto& [key, entry] : parameters.items()) add_parameter(collector, key, entry, where);
+  return collector.finish(std::move(name));
+}
+
+ParameterSet read_parameters_json_file(const std::filesystem::path& path) {
+  std::ifstream in = open_for_reading(path);
+  return read_parameters_json(in, path.string(), path.stem().string());
+}
+
+void write_parameters_json(std::ostream& out, const ParameterSet& set) {
+  // Numbers are written by hand: nlohmann::json prints the shortest round-trip form, and
+  // the project's files carry 17 significant digits. json only escapes the name.
+  out << "{\n  \"name\": " << json(set.name).dump() << ",\n  \"parameters\": {";
+  const char* separator = "\n";
+  for (const ParameterField& field : kParameterFields) {
+    out << separator << "    \"" << field.name << "\": ";
+    const std::string value = format_exact(set.values.*field.member);
+    if (const std::optional<double> sigma = set.uncertainty(field.member))
+      out << "{\"value\": " << value << ", \"uncertainty\": " << format_exact(*sigma) << "}";
+    else
+      out << value;
+    separator = ",\n";
+  }
+  out << "\n  }\n}\n";
+}
+
+void write_parameters_json_file(const std::filesystem::path& path, const ParameterSet& set) {
+  write_file(path, [&](std::ostream& out) { write_parameters_json(out, set); });
+}
+
+}  // namespace whipple
