@@ -24,12 +24,17 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+find_package(SUNDIALS 6.4 REQUIRED COMPONENTS ida nvecserial sunmatrixdense sunlinsoldense)
+find_package(Ceres 2.1 REQUIRED)
+# Debian's Ceres export names the static libceres.a; link the shared one (dependencies.md).
+set_target_properties(Ceres::ceres PROPERTIES IMPORTED_LOCATION_RELEASE /usr/lib/x86_64-linux-gnu/libceres.so)
 
 # The data folder the programs read their reference values and bicycles from.
 set(WHIPPLE_DATA_DIR "${PROJECT_SOURCE_DIR}/data")
 
 add_subdirectory(core)
 add_subdirectory(linear)
+add_subdirectory(nonlinear)
 add_subdirectory(app)
 
 if(WHIPPLE_BUILD_TESTS)

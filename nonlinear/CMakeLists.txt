@@ -1,0 +1,15 @@
+# whipple::nonlinear: the nonlinear Whipple bicycle (sections 3-4 of the paper): templated
+# kinematics, contact constraints and Newton-Euler dynamics (double and ceres::Jet), the
+# pitch solve, the equations of motion at a state, and (integrator engineer) the IDA DAE.
+# Depends on whipple::core only, never on whipple::linear.
+add_library(whipple_nonlinear
+  model.cpp
+  # --- integrator engineer: add dae / ida / initial_conditions / simulation / trajectory
+  # --- sources below this line, one per line.
+)
+add_library(whipple::nonlinear ALIAS whipple_nonlinear)
+target_link_libraries(whipple_nonlinear
+  PUBLIC whipple::core Eigen3::Eigen Ceres::ceres
+         SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
+  PRIVATE whipple_options)
+target_compile_features(whipple_nonlinear PUBLIC cxx_std_20)

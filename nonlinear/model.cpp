@@ -1,0 +1,79 @@
+#include "nonlinear/model.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <string_view>
+
+#include "nonlinear/model_errors.hpp"
+
+namespace whipple {
+namespace {
+
+[[noreturn]] void reject(std::string_view field, double value, std::string_view rule) {
+  std::ostringstream message;
+  message.precision(17);
+  message << "the nonlinear model needs " << rule << ": " << field << " = " << value;
+  throw NonlinearModelError(message.str());
+}
+
+void check_parameters(const BicycleParameters& p) {
+  const std::pair<std::string_view, double> finite[] = {
+      {"w", p.w},       {"c", p.c},       {"lambda", p.lambda}, {"g", p.g},
+      {"rR", p.rR},     {"mR", p.mR},     {"IRxx", p.IRxx},     {"IRyy", p.IRyy},
+      {"xB", p.xB},     {"zB", p.zB},     {"mB", p.mB},         {"IBxx", p.IBxx},
+      {"IByy", p.IByy}, {"IBzz", p.IBzz}, {"IBxz", p.IBxz},     {"xH", p.xH},
+      {"zH", p.zH},     {"mH", p.mH},     {"IHxx", p.IHxx},     {"IHyy", p.IHyy},
+      {"IHzz", p.IHzz}, {"IHxz", p.IHxz}, {"rF", p.rF},         {"mF", p.mF},
+      {"IFxx", p.IFxx}, {"IFyy", p.IFyy}};
+  for (const auto& [field, value] : finite) {
+    if (!std::isfinite(value)) reject(field, value, "finite parameters");
+  }
+  // Knife-edge wheels: the contact point is the rim point lowest in the ground normal, which
+  // a wheel of zero radius does not define (section 3(a)).
+  if (!(p.rR > 0.0)) reject("rR", p.rR, "wheels of positive radius");
+  if (!(p.rF > 0.0)) reject("rF", p.rF, "wheels of positive radius");
+  const std::pair<std::string_view, double> nonnegative[] = {
+      {"mR", p.mR},     {"mB", p.mB},     {"mH", p.mH},     {"mF", p.mF},
+      {"IRxx", p.IRxx}, {"IRyy", p.IRyy}, {"IFxx", p.IFxx}, {"IFyy", p.IFyy},
+      {"IBxx", p.IBxx}, {"IByy", p.IByy}, {"IBzz", p.IBzz}, {"IHxx", p.IHxx},
+      {"IHyy", p.IHyy}, {"IHzz", p.IHzz}};
+  for (const auto& [field, value] : nonnegative) {
+    if (value < 0.0) reject(field, value, "non-negative masses and inertias");
+  }
+  const double mT = p.mR + p.mB + p.mH + p.mF;
+  if (!(mT > 0.0)) reject("mR + mB + mH + mF", mT, "a positive total mass");
+}
+
+// Inertia tensor with the xz coupling of (3.1); lateral symmetry makes xy = yz = 0.
+Eigen::Matrix3d frame_inertia(double Ixx, double Iyy, double Izz, double Ixz) {
+  Eigen::Matrix3d I;
+  I << Ixx, 0.0, Ixz, 0.0, Iyy, 0.0, Ixz, 0.0, Izz;
+  return I;
+}
+
+}  // namespace
+
+WhippleModel::WhippleModel(const BicycleParameters& p) : parameters_(p) {
+  check_parameters(p);
+  ModelGeometry& G = geometry_;
+  G.rR = p.rR;
+  G.rF = p.rF;
+  G.g = p.g;
+  G.mT = p.mR + p.mB + p.mH + p.mF;  // (A 1)
+  // Wheels: axisymmetric, diag(Ixx, Iyy, Ixx) about the hub (section 3(a), Table 1).
+  G.R = {p.mR, frame_inertia(p.IRxx, p.IRyy, p.IRxx, 0.0)};
+  G.B = {p.mB, frame_inertia(p.IBxx, p.IByy, p.IBzz, p.IBxz)};
+  G.H = {p.mH, frame_inertia(p.IHxx, p.IHyy, p.IHzz, p.IHxz)};
+  G.F = {p.mF, frame_inertia(p.IFxx, p.IFyy, p.IFxx, 0.0)};
+  // Reference configuration (Figure 1): P at the origin, rear hub (0, 0, -rR), front hub
+  // (w, 0, -rF), steer axis through the ground point (w + c, 0, 0) with tilt lambda.
+  G.p_RoBo_B = {p.xB, 0.0, p.zB + p.rR};
+  G.p_RoS_B = {p.w + p.c, 0.0, p.rR};
+  G.p_SHo_H = {p.xH - p.w - p.c, 0.0, p.zH};
+  G.p_SFo_H = {-p.c, 0.0, -p.rF};
+  G.e_B = {std::sin(p.lambda), 0.0, std::cos(p.lambda)};
+  G.e_eT_B = G.e_B * G.e_B.transpose();
+  G.e_cross_B << 0.0, -G.e_B.z(), G.e_B.y(), G.e_B.z(), 0.0, -G.e_B.x(), -G.e_B.y(), G.e_B.x(), 0.0;
+}
+
+}  // namespace whipple
