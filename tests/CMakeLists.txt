@@ -11,3 +11,7 @@ function(whipple_add_test name)
 endfunction()
 
 # Each area adds its test programs below, one line each.
+whipple_add_test(test_parameters_validation whipple::core)
+whipple_add_test(test_parameters_text whipple::core)
+whipple_add_test(test_parameters_json whipple::core)
+whipple_add_test(test_parameters_load whipple::core)
