@@ -1,0 +1,11 @@
+# The `whipple` command: a thin front end over the libraries. CLI11 is included by main.cpp
+# alone (it is the slowest header to compile); each subcommand's work is in its own file.
+add_executable(whipple
+  main.cpp
+  json_output.cpp
+  speed_list.cpp
+  text_format.cpp
+  linear_commands.cpp
+)
+target_link_libraries(whipple PRIVATE whipple::linear nlohmann_json::nlohmann_json CLI11::CLI11 whipple_options)
+target_compile_definitions(whipple PRIVATE WHIPPLE_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,158 @@
+#include "app/linear_commands.hpp"
+
+#include <sstream>
+
+#include "app/json_output.hpp"
+#include "app/text_format.hpp"
+#include "core/load_bicycle.hpp"
+#include "core/parameters_json.hpp"
+#include "core/parameters_text.hpp"
+#include "linear/critical_speeds.hpp"
+#include "linear/eigen_analysis.hpp"
+#include "linear/linear_model.hpp"
+
+namespace whipple::app {
+namespace {
+
+Json matrix_json(const Eigen::Matrix2d& m) {
+  return Json::array({Json::array({m(0, 0), m(0, 1)}), Json::array({m(1, 0), m(1, 1)})});
+}
+
+Json optional_json(const std::optional<double>& x) { return x ? Json(*x) : Json(nullptr); }
+
+std::string optional_text(const std::optional<double>& x) { return x ? text_number(*x) : "absent"; }
+
+Json eigenvalues_json(const EigenAnalysis& analysis) {
+  Json list = Json::array();
+  for (const Eigenpair& pair : analysis.pairs) {
+    list.push_back({{"re", pair.value.real()}, {"im", pair.value.imag()}, {"mode", std::string(to_string(pair.mode))}});
+  }
+  return list;
+}
+
+std::string eigen_json(const ParameterSet& bicycle, const std::vector<EigenAnalysis>& sweep) {
+  Json speeds = Json::array();
+  Json eigenvalues = Json::array();
+  for (const EigenAnalysis& analysis : sweep) {
+    speeds.push_back(analysis.v);
+    eigenvalues.push_back(eigenvalues_json(analysis));
+  }
+  return to_json_text({{"bicycle", bicycle.name}, {"speeds", speeds}, {"eigenvalues", eigenvalues}});
+}
+
+std::string eigen_csv(const std::vector<EigenAnalysis>& sweep) {
+  std::string out = "v [m/s]";
+  for (int k = 1; k <= 4; ++k) {
+    const std::string n = std::to_string(k);
+    out += ",re" + n + " [1/s],im" + n + " [1/s],mode" + n;
+  }
+  out += "\n";
+  for (const EigenAnalysis& analysis : sweep) {
+    out += csv_number(analysis.v);
+    for (const Eigenpair& pair : analysis.pairs) {
+      // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on long operator+ chains.
+      for (const std::string& cell : {csv_number(pair.value.real()), csv_number(pair.value.imag()),
+                                      std::string(to_string(pair.mode))}) {
+        out += ',';
+        out += cell;
+      }
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string eigen_text(const ParameterSet& bicycle, const std::vector<EigenAnalysis>& sweep) {
+  std::string out = "bicycle: " + bicycle.name + "\neigenvalues [1/s] of (6.5), slots tracked across speeds\n";
+  char line[160];
+  std::snprintf(line, sizeof line, "%10s", "v [m/s]");
+  out += line;
+  for (int k = 1; k <= 4; ++k) {
+    std::snprintf(line, sizeof line, "   %-44s", ("lambda" + std::to_string(k)).c_str());
+    out += line;
+  }
+  out += "\n";
+  for (const EigenAnalysis& analysis : sweep) {
+    std::snprintf(line, sizeof line, "%10s", text_number(analysis.v).c_str());
+    out += line;
+    for (const Eigenpair& pair : analysis.pairs) {
+      std::snprintf(line, sizeof line, "   %18.14f %+18.14fi %-9s", pair.value.real(), pair.value.imag(),
+                    std::string(to_string(pair.mode)).c_str());
+      out += line;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string params_command(const ParamsOptions& options) {
+  const ParameterSet bicycle = load_bicycle(options.bicycle);
+  std::ostringstream out;
+  if (options.format == OutputFormat::json) {
+    write_parameters_json(out, bicycle);
+  } else {
+    write_parameters_text(out, bicycle);
+  }
+  return out.str();
+}
+
+std::string matrices_command(const MatricesOptions& options) {
+  const ParameterSet bicycle = load_bicycle(options.bicycle);
+  const LinearModel model = linear_model(bicycle.values);
+  if (options.format == OutputFormat::json) {
+    return to_json_text({{"bicycle", bicycle.name},
+                         {"M", matrix_json(model.M)},
+                         {"C1", matrix_json(model.C1)},
+                         {"K0", matrix_json(model.K0)},
+                         {"K2", matrix_json(model.K2)}});
+  }
+  return "bicycle: " + bicycle.name + "\nM q'' + v C1 q' + [g K0 + v^2 K2] q = f   (5.3), q = (phi, delta)\n" +
+         text_matrix("M [kg m^2]", model.M) + text_matrix("C1 [kg m]", model.C1) +
+         text_matrix("K0 [kg m]", model.K0) + text_matrix("K2 [kg]", model.K2);
+}
+
+std::string eigen_command(const EigenOptions& options) {
+  const ParameterSet bicycle = load_bicycle(options.bicycle);
+  const LinearModel model = linear_model(bicycle.values);
+  const std::vector<EigenAnalysis> sweep = eigen_sweep(model, options.speeds, bicycle.values.g);
+  switch (options.format) {
+    case OutputFormat::json: return eigen_json(bicycle, sweep);
+    case OutputFormat::csv: return eigen_csv(sweep);
+    case OutputFormat::text: break;
+  }
+  return eigen_text(bicycle, sweep);
+}
+
+std::string speeds_command(const SpeedsOptions& options) {
+  const ParameterSet bicycle = load_bicycle(options.bicycle);
+  const CriticalSpeeds speeds = critical_speeds(linear_model(bicycle.values), bicycle.values.g);
+  const auto range = speeds.self_stable_range();
+  if (options.format == OutputFormat::json) {
+    Json stable = range ? Json::array({range->first, range->second}) : Json(nullptr);
+    return to_json_text({{"bicycle", bicycle.name},
+                         {"v_d", optional_json(speeds.v_d)},
+                         {"v_w", optional_json(speeds.v_w)},
+                         {"v_c", optional_json(speeds.v_c)},
+                         {"self_stable_range", stable}});
+  }
+  std::string out = "bicycle: " + bicycle.name + "\n";
+  out += "v_d = " + optional_text(speeds.v_d) + " m/s   (two real roots merge into the weave)\n";
+  out += "v_w = " + optional_text(speeds.v_w) + " m/s   (the weave turns stable: Hopf)\n";
+  out += "v_c = " + optional_text(speeds.v_c) + " m/s   (the capsize root crosses 0)\n";
+  out += "self-stable range: ";
+  if (range) {
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string.
+    out += '(';
+    out += text_number(range->first);
+    out += ", ";
+    out += text_number(range->second);
+    out += ") m/s\n";
+  } else {
+    out += "absent\n";
+  }
+  return out;
+}
+
+}  // namespace whipple::app

@@ -1,0 +1,120 @@
+// The `whipple` command: parses the command line (CLI11 lives in this file alone), runs one
+// subcommand and prints its output whole. Bad input, from the command line or from a file,
+// exits with status 2 and one line on stderr; stdout then stays empty.
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <string>
+
+#include "app/linear_commands.hpp"
+#include "app/speed_list.hpp"
+#include "app/usage_error.hpp"
+#include "core/parameter_error.hpp"
+
+namespace {
+
+using namespace whipple::app;
+
+/// Rejects what CLI11 would accept as a double but the physics cannot use: inf, nan.
+const CLI::Validator kFinite(
+    [](std::string& text) {
+      try {
+        parse_number(text, "value");
+      } catch (const UsageError&) {
+        return "'" + text + "' is not a finite number";
+      }
+      return std::string();
+    },
+    "FINITE");
+
+void add_bicycle_option(CLI::App* command, std::string& bicycle) {
+  command->add_option("--bicycle", bicycle,
+                      "'benchmark' (Table 1), 'simplified' (supplementary section 5), or a .json or .txt parameter file")
+      ->default_val("benchmark");
+}
+
+void add_format_flags(CLI::App* command, OutputFormat& format, bool with_csv) {
+  auto* json = command->add_flag_callback("--json", [&format] { format = OutputFormat::json; }, "print JSON");
+  if (with_csv) {
+    auto* csv = command->add_flag_callback("--csv", [&format] { format = OutputFormat::csv; }, "print CSV, one row per speed");
+    json->excludes(csv);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"whipple: the Whipple bicycle model of Meijaard, Papadopoulos, Ruina and Schwab (2007)"};
+  app.set_version_flag("--version", WHIPPLE_VERSION);
+  app.require_subcommand(1);
+  std::function<std::string()> run;  // the chosen subcommand's work
+
+  ParamsOptions params;
+  {
+    auto* command = app.add_subcommand("params", "the validated parameters of a bicycle (text format or JSON)");
+    add_bicycle_option(command, params.bicycle);
+    add_format_flags(command, params.format, false);
+    command->callback([&] { run = [&] { return params_command(params); }; });
+  }
+
+  MatricesOptions matrices;
+  {
+    auto* command = app.add_subcommand("matrices", "M, C1, K0, K2 of the linearized equations (5.3), from Appendix A");
+    add_bicycle_option(command, matrices.bicycle);
+    add_format_flags(command, matrices.format, false);
+    command->callback([&] { run = [&] { return matrices_command(matrices); }; });
+  }
+
+  EigenOptions eigen;
+  {
+    auto* command = app.add_subcommand("eigen", "eigenvalues and their modes at one speed or over a range of speeds");
+    add_bicycle_option(command, eigen.bicycle);
+    std::string range;
+    auto* speed = command->add_option_function<double>(
+        "--speed", [&](double v) { eigen.speeds = {v}; }, "forward speed v [m/s]")->check(kFinite);
+    auto* speeds = command->add_option_function<std::string>(
+        "--speeds", [&](const std::string& text) { eigen.speeds = parse_speed_range(text); }, "START:STOP:STEP [m/s]");
+    speed->excludes(speeds);
+    add_format_flags(command, eigen.format, true);
+    command->callback([&] {
+      if (eigen.speeds.empty()) throw CLI::ValidationError("eigen", "give --speed V or --speeds START:STOP:STEP");
+      run = [&] { return eigen_command(eigen); };
+    });
+  }
+
+  SpeedsOptions speeds;
+  {
+    auto* command = app.add_subcommand("speeds", "the critical speeds v_d, v_w, v_c and the self-stable range");
+    add_bicycle_option(command, speeds.bicycle);
+    add_format_flags(command, speeds.format, false);
+    command->callback([&] { run = [&] { return speeds_command(speeds); }; });
+  }
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    if (error.get_exit_code() == 0) return app.exit(error);  // --help, --version
+    std::cerr << "whipple: " << error.what() << " (see whipple --help)\n";
+    return 2;
+  } catch (const UsageError& error) {
+    std::cerr << "whipple: " << error.what() << "\n";
+    return 2;
+  }
+
+  try {
+    const std::string output = run();
+    std::cout << output << std::flush;
+    return 0;
+  } catch (const whipple::ParameterError& error) {
+    std::cerr << "whipple: " << error.what() << "\n";
+    return 2;
+  } catch (const UsageError& error) {
+    std::cerr << "whipple: " << error.what() << "\n";
+    return 2;
+  } catch (const std::exception& error) {
+    std::cerr << "whipple: internal error: " << error.what() << "\n";
+    return 1;
+  }
+}
