@@ -6,6 +6,9 @@ add_library(whipple_nonlinear
   model.cpp
   # --- integrator engineer: add dae / ida / initial_conditions / simulation / trajectory
   # --- sources below this line, one per line.
+  ida_handles.cpp
+  ida_integrator.cpp
+  trajectory.cpp
 )
 add_library(whipple::nonlinear ALIAS whipple_nonlinear)
 target_link_libraries(whipple_nonlinear

@@ -1,0 +1,42 @@
+// The guard every SUNDIALS callback runs its C++ body in: no exception ever crosses into C.
+// SUNDIALS' convention: 0 ok, > 0 recoverable (IDA retries with a smaller step), < 0 stop.
+#pragma once
+
+#include <exception>
+#include <stdexcept>
+#include <utility>
+
+namespace whipple {
+
+/// Thrown inside a callback to ask IDA for a retry with a smaller step (e.g. a state where
+/// the model cannot be evaluated, reached by a too-long step).
+class RecoverableCallbackError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Holds the first exception a callback caught, for the caller of IDASolve to rethrow.
+struct CallbackErrorSlot {
+  std::exception_ptr error;  ///< first unrecoverable exception caught, or null
+  /// Rethrows the stored exception (once), if any.
+  void rethrow_if_set() {
+    if (error) std::rethrow_exception(std::exchange(error, nullptr));
+  }
+};
+
+/// Runs `body` (returning void) and maps its outcome to a SUNDIALS return code:
+/// 0 on success, 1 on RecoverableCallbackError, -1 on any other exception (stored in `slot`).
+template <class Body>
+int guarded_callback(CallbackErrorSlot& slot, Body&& body) noexcept {
+  try {
+    body();
+    return 0;
+  } catch (const RecoverableCallbackError&) {
+    return 1;
+  } catch (...) {
+    if (!slot.error) slot.error = std::current_exception();
+    return -1;
+  }
+}
+
+}  // namespace whipple

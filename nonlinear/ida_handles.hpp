@@ -1,0 +1,92 @@
+// RAII owners of the SUNDIALS objects the integrator uses (SUNDIALS 6.4): the context, serial
+// N_Vectors, the dense matrix, the dense linear solver and the IDA memory. Each owner frees
+// its object exactly once; the context is declared first wherever these are members, so it
+// is destroyed last (every other object was created with it).
+#pragma once
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include <ida/ida.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sundials/sundials_types.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+namespace whipple {
+
+/// A SUNDIALS call failed (a setup call returned a negative flag or an allocation returned
+/// NULL). The message names the call and IDA's flag name.
+class SundialsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// IDA's name of a return flag, e.g. "IDA_CONV_FAIL".
+std::string ida_flag_name(int flag);
+
+/// @throws SundialsError if `flag` < 0 (SUNDIALS' convention for failure).
+void check_sundials(int flag, const char* call);
+
+/// Owner of a SUNContext (created with SUNContext_Create(NULL, ...): no MPI communicator).
+class SunContext {
+ public:
+  /// @throws SundialsError if the context cannot be created.
+  SunContext();
+  ~SunContext();
+  SunContext(const SunContext&) = delete;
+  SunContext& operator=(const SunContext&) = delete;
+  SUNContext get() const { return context_; }
+
+ private:
+  SUNContext context_ = nullptr;
+};
+
+/// Owner of a serial N_Vector of fixed length.
+class SerialVector {
+ public:
+  /// @throws SundialsError if the vector cannot be allocated.
+  SerialVector(sunindextype length, const SunContext& context);
+  N_Vector get() const { return vector_.get(); }
+  /// Contiguous storage of the entries (serial vectors own one array).
+  sunrealtype* data() const { return N_VGetArrayPointer(vector_.get()); }
+  sunindextype size() const { return N_VGetLength(vector_.get()); }
+
+ private:
+  struct Deleter { void operator()(N_Vector v) const { N_VDestroy(v); } };
+  std::unique_ptr<std::remove_pointer_t<N_Vector>, Deleter> vector_;
+};
+
+/// Owner of a dense SUNMatrix and the dense direct SUNLinearSolver that factors it.
+class DenseLinearSystem {
+ public:
+  /// @throws SundialsError if either object cannot be created.
+  DenseLinearSystem(const SerialVector& template_vector, const SunContext& context);
+  SUNMatrix matrix() const { return matrix_.get(); }
+  SUNLinearSolver solver() const { return solver_.get(); }
+
+ private:
+  struct MatrixDeleter { void operator()(SUNMatrix m) const { SUNMatDestroy(m); } };
+  struct SolverDeleter { void operator()(SUNLinearSolver s) const { SUNLinSolFree(s); } };
+  // Declaration order: the solver is destroyed before the matrix it refers to.
+  std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter> matrix_;
+  std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, SolverDeleter> solver_;
+};
+
+/// Owner of an IDA integrator memory block (IDACreate / IDAFree).
+class IdaMemory {
+ public:
+  /// @throws SundialsError if IDACreate fails.
+  explicit IdaMemory(const SunContext& context);
+  ~IdaMemory();
+  IdaMemory(const IdaMemory&) = delete;
+  IdaMemory& operator=(const IdaMemory&) = delete;
+  void* get() const { return memory_; }
+
+ private:
+  void* memory_ = nullptr;
+};
+
+}  // namespace whipple

@@ -1,0 +1,124 @@
+#include "nonlinear/ida_integrator.hpp"
+
+#include <algorithm>
+#include <cassert>
+
+namespace whipple {
+
+namespace {
+std::string exception_text(const std::exception_ptr& error) {
+  try {
+    std::rethrow_exception(error);
+  } catch (const std::exception& e) {
+    return e.what();
+  } catch (...) {
+    return "unknown exception";
+  }
+}
+}  // namespace
+
+IdaIntegrator::IdaIntegrator(ResidualFunction residual, double t0, const std::vector<double>& y0,
+                             const std::vector<double>& yp0, const std::vector<bool>& differential,
+                             const IdaSettings& settings)
+    : residual_(std::move(residual)),
+      t_(t0),
+      y_(static_cast<sunindextype>(y0.size()), context_),
+      yp_(y_.size(), context_),
+      id_(y_.size(), context_),
+      atol_(y_.size(), context_),
+      linear_system_(y_, context_),
+      ida_(context_) {
+  const auto n = static_cast<std::size_t>(y_.size());
+  assert(yp0.size() == n && differential.size() == n && settings.atol.size() == n);
+  std::copy(y0.begin(), y0.end(), y_.data());
+  std::copy(yp0.begin(), yp0.end(), yp_.data());
+  std::copy(settings.atol.begin(), settings.atol.end(), atol_.data());
+  for (std::size_t i = 0; i < n; ++i) id_.data()[i] = differential[i] ? 1.0 : 0.0;
+
+  void* mem = ida_.get();
+  check_sundials(IDASetErrHandlerFn(mem, &IdaIntegrator::error_callback, this), "IDASetErrHandlerFn");
+  check_sundials(IDAInit(mem, &IdaIntegrator::residual_callback, t0, y_.get(), yp_.get()), "IDAInit");
+  check_sundials(IDASetUserData(mem, this), "IDASetUserData");
+  check_sundials(IDASVtolerances(mem, settings.rtol, atol_.get()), "IDASVtolerances");
+  // IDASetId must precede IDACalcIC, and IDASetSuppressAlg needs it (dependencies.md).
+  check_sundials(IDASetId(mem, id_.get()), "IDASetId");
+  const bool has_algebraic = std::find(differential.begin(), differential.end(), false) != differential.end();
+  check_sundials(IDASetSuppressAlg(mem, has_algebraic ? SUNTRUE : SUNFALSE), "IDASetSuppressAlg");
+  check_sundials(IDASetLinearSolver(mem, linear_system_.solver(), linear_system_.matrix()),
+                 "IDASetLinearSolver");
+  check_sundials(IDASetNonlinConvCoef(mem, settings.nonlinear_convergence), "IDASetNonlinConvCoef");
+  check_sundials(IDASetMaxNumSteps(mem, settings.max_steps), "IDASetMaxNumSteps");
+}
+
+void IdaIntegrator::set_roots(int count, RootFunction roots) {
+  roots_ = std::move(roots);
+  root_count_ = count;
+  check_sundials(IDARootInit(ida_.get(), count, &IdaIntegrator::root_callback), "IDARootInit");
+  // A root function that starts at zero (e.g. a normal force that is 0) is not an event.
+  check_sundials(IDASetNoInactiveRootWarn(ida_.get()), "IDASetNoInactiveRootWarn");
+}
+
+void IdaIntegrator::correct_initial_conditions(double t_first_output) {
+  const int flag = IDACalcIC(ida_.get(), IDA_YA_YDP_INIT, t_first_output);
+  if (callback_error_.error) callback_error_.rethrow_if_set();
+  if (flag < 0) throw SundialsError("IDACalcIC failed: " + ida_flag_name(flag) + ": " + last_ida_message_);
+  check_sundials(IDAGetConsistentIC(ida_.get(), y_.get(), yp_.get()), "IDAGetConsistentIC");
+}
+
+AdvanceOutcome IdaIntegrator::advance(double t_out) {
+  check_sundials(IDASetStopTime(ida_.get(), t_out), "IDASetStopTime");
+  sunrealtype t_reached = t_;
+  const int flag = IDASolve(ida_.get(), t_out, &t_reached, y_.get(), yp_.get(), IDA_NORMAL);
+  t_ = t_reached;
+  if (callback_error_.error) {
+    failure_message_ = "the residual or root function threw at t = " + std::to_string(t_) + ": " +
+                       exception_text(callback_error_.error);
+    callback_error_.error = nullptr;
+    return AdvanceOutcome::failed;
+  }
+  if (flag == IDA_ROOT_RETURN) return AdvanceOutcome::root;
+  if (flag < 0) {
+    failure_message_ = ida_flag_name(flag) + ": " + last_ida_message_;
+    return AdvanceOutcome::failed;
+  }
+  return AdvanceOutcome::reached;  // IDA_SUCCESS or IDA_TSTOP_RETURN
+}
+
+std::vector<int> IdaIntegrator::roots_found() const {
+  std::vector<int> found(static_cast<std::size_t>(root_count_), 0);
+  if (root_count_ > 0) check_sundials(IDAGetRootInfo(ida_.get(), found.data()), "IDAGetRootInfo");
+  return found;
+}
+
+long IdaIntegrator::steps() const {
+  long count = 0;
+  check_sundials(IDAGetNumSteps(ida_.get(), &count), "IDAGetNumSteps");
+  return count;
+}
+
+int IdaIntegrator::residual_callback(sunrealtype t, N_Vector y, N_Vector yp, N_Vector r, void* self) {
+  auto& integrator = *static_cast<IdaIntegrator*>(self);
+  return guarded_callback(integrator.callback_error_, [&] {
+    integrator.residual_(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), N_VGetArrayPointer(r));
+  });
+}
+
+int IdaIntegrator::root_callback(sunrealtype t, N_Vector y, N_Vector yp, sunrealtype* g, void* self) {
+  auto& integrator = *static_cast<IdaIntegrator*>(self);
+  return guarded_callback(integrator.callback_error_, [&] {
+    integrator.roots_(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), g);
+  });
+}
+
+void IdaIntegrator::error_callback(int code, const char* module, const char* function,
+                                   char* message, void* self) {
+  // Keeps IDA's message for the caller instead of printing it (warnings, code > 0, too).
+  auto& integrator = *static_cast<IdaIntegrator*>(self);
+  (void)code;
+  try {
+    integrator.last_ida_message_ = std::string(function) + " (" + module + "): " + message;
+  } catch (...) {  // bad_alloc: keep the previous message rather than cross into C
+  }
+}
+
+}  // namespace whipple

@@ -1,0 +1,87 @@
+// A DAE integrator F(t, y, y') = 0 on SUNDIALS IDA (variable-order BDF, dense direct linear
+// solver), with RAII ownership of every SUNDIALS object and C++ callbacks that never let an
+// exception cross into C (see nonlinear/ida_callback.hpp).
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "nonlinear/ida_callback.hpp"
+#include "nonlinear/ida_handles.hpp"
+
+namespace whipple {
+
+/// Tolerances and Newton settings of one IDA run.
+struct IdaSettings {
+  double rtol = 1e-10;               ///< relative tolerance (all components)
+  std::vector<double> atol;          ///< absolute tolerance per component (size = system size)
+  double nonlinear_convergence = 0.33;  ///< IDASetNonlinConvCoef (IDA's default 0.33)
+  long max_steps = 100000;           ///< IDASetMaxNumSteps per call to advance()
+};
+
+/// How a call to IdaIntegrator::advance ended.
+enum class AdvanceOutcome {
+  reached,  ///< arrived at the requested time
+  root,     ///< stopped at a root of the root function (roots_found() says which)
+  failed,   ///< IDA gave up (failure_message() has IDA's message)
+};
+
+class IdaIntegrator {
+ public:
+  /// r = F(t, y, y'); throw RecoverableCallbackError to ask for a smaller step.
+  using ResidualFunction =
+      std::function<void(double t, const double* y, const double* yp, double* r)>;
+  /// g(t, y, y'): IDA locates the times where a component changes sign.
+  using RootFunction =
+      std::function<void(double t, const double* y, const double* yp, double* g)>;
+
+  /// Sets up IDA at (t0, y0, yp0); `differential[i]` false marks y_i algebraic: it gets
+  /// IDASetId 0 and IDASetSuppressAlg excludes it from the local error test (as the
+  /// stabilized index-2 form needs). @throws SundialsError if a setup call fails.
+  IdaIntegrator(ResidualFunction residual, double t0, const std::vector<double>& y0,
+                const std::vector<double>& yp0, const std::vector<bool>& differential,
+                const IdaSettings& settings);
+
+  /// Root functions, `count` components, located exactly by IDA (IDARootInit).
+  /// @throws SundialsError.
+  void set_roots(int count, RootFunction roots);
+
+  /// IDACalcIC(IDA_YA_YDP_INIT): given the differential components of y, computes the
+  /// algebraic ones and y'. @throws SundialsError (with the callback's exception, if any).
+  void correct_initial_conditions(double t_first_output);
+
+  /// Integrates to `t_out` exactly (IDASetStopTime: the last step ends at t_out, so y there
+  /// is a converged corrector solution, not an interpolant), or to an earlier root.
+  AdvanceOutcome advance(double t_out);
+
+  double t() const { return t_; }                ///< time of y() and yp()
+  const double* y() const { return y_.data(); }  ///< solution at t()
+  const double* yp() const { return yp_.data(); }  ///< its derivative at t()
+  /// Per root component: +1 / -1 if it crossed upward / downward at the last root stop, 0 if not.
+  std::vector<int> roots_found() const;
+  long steps() const;  ///< internal steps taken so far
+  /// IDA's message and flag name (or the callback's exception) of the last failure.
+  const std::string& failure_message() const { return failure_message_; }
+
+ private:
+  static int residual_callback(sunrealtype t, N_Vector y, N_Vector yp, N_Vector r, void* self);
+  static int root_callback(sunrealtype t, N_Vector y, N_Vector yp, sunrealtype* g, void* self);
+  static void error_callback(int code, const char* module, const char* function, char* message,
+                             void* self);
+
+  ResidualFunction residual_;
+  RootFunction roots_;
+  int root_count_ = 0;
+  CallbackErrorSlot callback_error_;
+  std::string last_ida_message_;
+  std::string failure_message_;
+  double t_;
+  // Declaration order matters: the context first, so that it is destroyed last.
+  SunContext context_;
+  SerialVector y_, yp_, id_, atol_;
+  DenseLinearSystem linear_system_;
+  IdaMemory ida_;
+};
+
+}  // namespace whipple

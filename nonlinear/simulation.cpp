@@ -1,0 +1,175 @@
+#include "nonlinear/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <limits>
+#include <sstream>
+
+#include "nonlinear/dae_residual.hpp"
+#include "nonlinear/ida_integrator.hpp"
+#include "nonlinear/model_errors.hpp"
+
+namespace whipple {
+
+const char* to_string(SimulationStatus status) {
+  switch (status) {
+    case SimulationStatus::completed: return "completed";
+    case SimulationStatus::fell: return "fell";
+    case SimulationStatus::failed: return "failed";
+  }
+  return "unknown";
+}
+
+namespace {
+
+/// Copies of the parts of IDA's y or y' (see nonlinear/dae_layout.hpp).
+Vector8<double> part8(const double* y, int first) { return Eigen::Map<const Vector8<double>>(y + first); }
+ConstraintVector<double> multipliers(const double* y) {
+  return Eigen::Map<const ConstraintVector<double>>(y + dae::kLambda);
+}
+
+double evaluate(const InputFunction& input, double t, const Vector8<double>& q,
+                const Vector8<double>& u) {
+  return input ? input(t, q, u) : 0.0;
+}
+
+/// Root functions: 0, 1: the fall limit on either side; 2, 3: rear and front normal force.
+enum Root : int { kLeanRight, kLeanLeft, kRearNormal, kFrontNormal, kRootCount };
+
+std::string format_time(double t) {
+  std::ostringstream text;
+  text.precision(17);
+  text << t;
+  return text.str();
+}
+
+std::string fall_message(const std::vector<int>& found, double fall_limit, double t) {
+  const std::string at = " at t = " + format_time(t) + " s";
+  if (found[kLeanRight] != 0 || found[kLeanLeft] != 0)
+    return "|phi| passed the fall limit " + format_time(fall_limit) + " rad" + at;
+  if (found[kRearNormal] != 0) return "the rear wheel's normal force turned negative" + at;
+  return "the front wheel's normal force turned negative" + at;
+}
+
+/// IDA's settings for the GGL form.
+///
+/// Why the constraints hold at machine precision at every output time: each output time is
+/// an IDA stop time, so the state there is a converged corrector solution, not an
+/// interpolant. The constraint rows r_l = G u and r_m = Phi are linear in (u, mu) at fixed q
+/// and weakly nonlinear in q, so each modified-Newton iteration cuts their residual by the
+/// iteration's contraction factor. IDA's default test (weighted correction below 0.33 of the
+/// tolerance) stops with the residuals near rtol times the size of the terms (1e-10 m);
+/// asking for a correction below 1e-14 / rtol of the tolerance makes IDA iterate until they
+/// sit at 1e-14 relative, i.e. rounding level (measured in tests/test_nonlinear_sim.cpp). The
+/// coefficient stays above 50 eps / rtol, the floor that rounding in the residual puts under
+/// the weighted corrections, and the extra iterations cost a residual each, no new Jacobian.
+IdaSettings ida_settings(const SimulationOptions& options, const WhippleModel& model) {
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  IdaSettings settings;
+  settings.rtol = options.rtol;
+  settings.atol.assign(dae::kSize, options.atol);
+  // The multipliers lambda are forces of the order of the weight m_T g: scale atol so that
+  // their Newton corrections are weighed like those of the motion.
+  const double weight = model.geometry().mT * model.geometry().g;
+  for (int i = dae::kLambda; i < dae::kMu; ++i) settings.atol[i] = options.atol * std::max(weight, 1.0);
+  // mu is 0 on exact solutions and its Newton corrections are rounding noise amplified by 1/h;
+  // weighing them with atol would let that noise fail the convergence test. mu's convergence
+  // is already measured through q, which it moves (r_q = q' - u - Phi_q^T mu).
+  settings.atol[dae::kMu] = 1.0;
+  settings.nonlinear_convergence = std::min(0.33, std::max(1e-14 / options.rtol, 50.0 * eps / options.rtol));
+  return settings;
+}
+
+}  // namespace
+
+SimulationResult simulate(const SimulationOptions& options) {
+  options.validate();
+  const std::clock_t cpu_start = std::clock();
+  const WhippleModel model(options.bicycle);
+  const ConsistentState start = consistent_state(model, options.initial);
+
+  auto inputs = [&](double t, const Vector8<double>& q, const Vector8<double>& u) {
+    GeneralizedInputs<double> tau;
+    tau.T_phi = evaluate(options.T_phi, t, q, u);
+    tau.T_delta = evaluate(options.T_delta, t, q, u);
+    tau.T_thetaR = evaluate(options.T_thetaR, t, q, u);
+    return tau;
+  };
+  DaeForm form = DaeForm::index1_for_initialization;  // for IDACalcIC, then index 2
+  auto residual = [&](double t, const double* y, const double* yp, double* r) {
+    const Eigen::Map<const dae::Vector<double>> y_map(y), yp_map(yp);
+    Eigen::Map<dae::Vector<double>> r_map(r);
+    r_map = dae_residual<double>(model, y_map, yp_map, inputs(t, part8(y, dae::kQ), part8(y, dae::kU)), form);
+  };
+
+  std::vector<double> y0(dae::kSize, 0.0), yp0(dae::kSize, 0.0);
+  std::copy(start.q.begin(), start.q.end(), y0.begin() + dae::kQ);
+  std::copy(start.u.begin(), start.u.end(), y0.begin() + dae::kU);
+  std::copy(start.u.begin(), start.u.end(), yp0.begin() + dae::kQ);  // q' = u (mu = 0)
+  std::vector<bool> differential(dae::kSize, true);
+  std::fill(differential.begin() + dae::kLambda, differential.end(), false);
+
+  IdaIntegrator ida(residual, 0.0, y0, yp0, differential, ida_settings(options, model));
+  // IDACalcIC computes lambda, mu (= 0) and y' = (u, u') at the given consistent (q, u).
+  ida.correct_initial_conditions(std::min(options.output_step, options.duration));
+  form = DaeForm::stabilized_index2;
+
+  auto sample = [&](double t, const double* y, const double* yp) {
+    return make_sample(model, t, part8(y, dae::kQ), part8(y, dae::kU), part8(yp, dae::kU),
+                       multipliers(y));
+  };
+  ida.set_roots(kRootCount, [&](double t, const double* y, const double* yp, double* g) {
+    const double phi = y[dae::kQ + kPhi];
+    g[kLeanRight] = options.fall_limit - phi;
+    g[kLeanLeft] = options.fall_limit + phi;
+    (void)t;
+    const ContactForces<double> forces = contact_forces(
+        model, part8(y, dae::kQ), part8(y, dae::kU), part8(yp, dae::kU), multipliers(y));
+    g[kRearNormal] = forces.rear.normal;
+    g[kFrontNormal] = forces.front.normal;
+  });
+
+  SimulationResult result;
+  SimulationSummary& summary = result.summary;
+  Trajectory& trajectory = result.trajectory;
+  trajectory.push_back(sample(0.0, ida.y(), ida.yp()));
+  // Output times k * output_step; the last is the duration itself.
+  const auto intervals = static_cast<long>(std::ceil(options.duration / options.output_step * (1.0 - 1e-12)));
+  for (long k = 1; k <= intervals; ++k) {
+    const double t_out = std::min(static_cast<double>(k) * options.output_step, options.duration);
+    const AdvanceOutcome outcome = ida.advance(t_out);
+    if (outcome == AdvanceOutcome::failed) {
+      summary.status = SimulationStatus::failed;
+      summary.message = ida.failure_message();
+      break;
+    }
+    trajectory.push_back(sample(ida.t(), ida.y(), ida.yp()));
+    if (outcome == AdvanceOutcome::root) {
+      summary.status = SimulationStatus::fell;
+      summary.message = fall_message(ida.roots_found(), options.fall_limit, ida.t());
+      break;
+    }
+  }
+  if (summary.status == SimulationStatus::completed)
+    summary.message = "reached the duration " + format_time(options.duration) + " s";
+
+  summary.t_end = trajectory.back().t;
+  summary.steps = ida.steps();
+  summary.initial = trajectory.front();
+  summary.final = trajectory.back();
+  summary.energy.initial = summary.initial.total;
+  summary.energy.final = summary.final.total;
+  for (const TrajectorySample& s : trajectory) {
+    summary.energy.max_relative_drift =
+        std::max(summary.energy.max_relative_drift,
+                 std::abs(s.total - summary.energy.initial) / std::abs(summary.energy.initial));
+    summary.max_holonomic_residual = std::max(summary.max_holonomic_residual, s.holonomic_residual);
+    summary.max_nonholonomic_residual =
+        std::max({summary.max_nonholonomic_residual, s.nonholonomic_residual, s.vertical_velocity_residual});
+  }
+  summary.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  return result;
+}
+
+}  // namespace whipple

@@ -1,0 +1,54 @@
+// A simulation run of the nonlinear Whipple bicycle: IDA on the stabilized index-2 DAE
+// (nonlinear/dae_residual.hpp) from consistent initial conditions, sampled at fixed output
+// times, ended by the duration, a fall (root-located exactly) or an integrator failure.
+#pragma once
+
+#include <string>
+
+#include "nonlinear/simulation_options.hpp"
+#include "nonlinear/trajectory.hpp"
+
+namespace whipple {
+
+enum class SimulationStatus {
+  completed,  ///< reached the duration
+  fell,       ///< |phi| passed the fall limit, or a wheel's normal force turned negative
+  failed,     ///< IDA stopped (message has IDA's message)
+};
+
+/// "completed", "fell", "failed".
+const char* to_string(SimulationStatus status);
+
+/// Energy over the run (with zero inputs the model is conservative).
+struct EnergySummary {
+  double initial{};             ///< total energy at t = 0 [J]
+  double final{};               ///< total energy at the last sample [J]
+  double max_relative_drift{};  ///< max over the samples of |E - E(0)| / |E(0)|
+};
+
+struct SimulationSummary {
+  SimulationStatus status = SimulationStatus::completed;  ///< how the run ended
+  std::string message;   ///< what ended it (IDA's message on failure)
+  double t_end{};        ///< time of the last sample [s]
+  long steps{};          ///< IDA's internal steps
+  TrajectorySample initial;  ///< the consistent initial state
+  TrajectorySample final;    ///< the last sample
+  EnergySummary energy;      ///< energy conservation
+  double max_holonomic_residual{};     ///< max |Phi| over the samples [m]
+  double max_nonholonomic_residual{};  ///< max contact-velocity residual over the samples [m/s]
+  double cpu_seconds{};      ///< processor time of the run [s]
+};
+
+struct SimulationResult {
+  SimulationSummary summary;  ///< status and figures of merit
+  Trajectory trajectory;      ///< samples at 0, output_step, 2 output_step, ..., t_end
+};
+
+/// Runs the simulation. Outputs at k * output_step and at the duration; a fall adds the
+/// sample at the exact event time and ends the run.
+/// @throws SimulationOptionsError, InitialConditionError (bad options),
+///   NonlinearModelError (a bicycle the model cannot represent),
+///   NoConfigurationError (an initial lean or steer with no configuration).
+SimulationResult simulate(const SimulationOptions& options);
+
+}  // namespace whipple

@@ -1,0 +1,37 @@
+// One sample of a simulated run at an output time, and the trajectory of all samples.
+#pragma once
+
+#include <vector>
+
+#include "nonlinear/coordinates.hpp"
+#include "nonlinear/dynamics.hpp"
+#include "nonlinear/model.hpp"
+
+namespace whipple {
+
+/// Everything the outputs report at one time (issue 3, "Outputs at every output time").
+struct TrajectorySample {
+  double t{};                 ///< time [s]
+  Vector8<double> q;          ///< the eight coordinates [m, rad], ordered by Coordinate
+  Vector8<double> u;          ///< their rates [m/s, rad/s]
+  double v{};                 ///< forward speed -rR dtheta_R/dt [m/s]
+  double phi_ddot{};          ///< lean acceleration [rad/s^2]
+  double delta_ddot{};        ///< steer acceleration [rad/s^2]
+  ContactForces<double> contact;  ///< ground forces on the wheels, heading frames [N]
+  double kinetic{};           ///< kinetic energy [J]
+  double potential{};         ///< potential energy -sum m_i g z_i [J]
+  double total{};             ///< kinetic + potential [J]
+  double holonomic_residual{};     ///< |Phi(q)|: front contact height [m]
+  double nonholonomic_residual{};  ///< max of the four horizontal contact velocities |G u| [m/s]
+  double vertical_velocity_residual{};  ///< |Phi_q u|: front contact vertical velocity [m/s]
+};
+
+using Trajectory = std::vector<TrajectorySample>;
+
+/// The sample at time t of the state (q, u) with accelerations u' and contact multipliers
+/// lambda (front z, rear x, rear y, front x, front y; N components, on the wheels).
+TrajectorySample make_sample(const WhippleModel& model, double t, const Vector8<double>& q,
+                             const Vector8<double>& u, const Vector8<double>& u_dot,
+                             const Eigen::Matrix<double, 5, 1>& lambda);
+
+}  // namespace whipple
