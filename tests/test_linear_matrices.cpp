@@ -1,0 +1,58 @@
+// M, C1, K0, K2 of (5.3) from Appendix A (linear/appendix_a.cpp) against the paper's
+// printed values: (6.1)-(6.4) for the benchmark bicycle and the matrices of supplementary
+// Appendix 5 for the simplified benchmark.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/builtin_bicycles.hpp"
+#include "linear/linear_model.hpp"
+#include "matrix_compare.hpp"
+#include "reference_data.hpp"
+
+namespace whipple {
+namespace {
+
+using test::kPrintedTolerance;
+
+// Every printed entry of the four matrices of `file` against those computed for `bicycle`.
+void expect_printed_matrices(const ParameterSet& bicycle, const std::string& file) {
+  const test::ReferenceMatrices printed = test::reference_matrices(file);
+  const LinearModel model = linear_model(bicycle.values);
+  SCOPED_TRACE(printed.source);
+  EXPECT_TRUE(test::matrices_near(printed.model.M, model.M, kPrintedTolerance)) << "M";
+  EXPECT_TRUE(test::matrices_near(printed.model.C1, model.C1, kPrintedTolerance)) << "C1";
+  EXPECT_TRUE(test::matrices_near(printed.model.K0, model.K0, kPrintedTolerance)) << "K0";
+  EXPECT_TRUE(test::matrices_near(printed.model.K2, model.K2, kPrintedTolerance)) << "K2";
+  test::DigitsReport digits(file);
+  digits.add(printed.model.M, model.M);
+  digits.add(printed.model.C1, model.C1);
+  digits.add(printed.model.K0, model.K0);
+  digits.add(printed.model.K2, model.K2);
+  digits.report();
+}
+
+TEST(linearMatrices, BenchmarkReproducesEquations6_1To6_4) {
+  expect_printed_matrices(benchmark_bicycle(), "benchmark_matrices.json");
+}
+
+TEST(linearMatrices, SimplifiedBenchmarkReproducesSupplementaryAppendix5) {
+  expect_printed_matrices(simplified_benchmark_bicycle(), "simplified_matrices.json");
+}
+
+TEST(linearMatrices, StructuralZerosAreExact) {
+  // (A 24)-(A 27): the first columns of K2 and C1's (1,1) entry are identically 0 (no
+  // lean-rate or lean-angle terms at speed), and M, K0 are symmetric by construction.
+  for (const ParameterSet& bicycle : test::test_bicycles().loaded) {
+    SCOPED_TRACE(bicycle.name);
+    const LinearModel model = linear_model(bicycle.values);
+    EXPECT_EQ(model.K2(0, 0), 0.0);
+    EXPECT_EQ(model.K2(1, 0), 0.0);
+    EXPECT_EQ(model.C1(0, 0), 0.0);
+    EXPECT_EQ(model.M(0, 1), model.M(1, 0));
+    EXPECT_EQ(model.K0(0, 1), model.K0(1, 0));
+  }
+}
+
+}  // namespace
+}  // namespace whipple
