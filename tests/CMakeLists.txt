@@ -24,3 +24,5 @@ target_link_libraries(whipple_test_reference PUBLIC whipple::linear PRIVATE nloh
 target_compile_definitions(whipple_test_reference PRIVATE WHIPPLE_DATA_DIR="${WHIPPLE_DATA_DIR}")
 target_include_directories(whipple_test_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 whipple_add_test(test_linear_matrices whipple::linear whipple_test_reference)
+whipple_add_test(test_linear_eigenvalues whipple::linear whipple_test_reference)
+whipple_add_test(test_linear_critical_speeds whipple::linear whipple_test_reference)

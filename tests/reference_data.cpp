@@ -135,4 +135,10 @@ const TestBicycles& test_bicycles() {
   return bicycles;
 }
 
+const ParameterSet& test_bicycle(std::string_view name) {
+  for (const ParameterSet& bicycle : test_bicycles().loaded)
+    if (bicycle.name == name) return bicycle;
+  throw std::runtime_error(std::string(name) + ": no such test bicycle");
+}
+
 }  // namespace whipple::test

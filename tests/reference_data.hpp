@@ -76,5 +76,7 @@ struct TestBicycles {
   std::vector<std::string> refused;
 };
 const TestBicycles& test_bicycles();
+/// The loaded test bicycle named `name`. @throws std::runtime_error if there is none.
+const ParameterSet& test_bicycle(std::string_view name);
 
 }  // namespace whipple::test

@@ -1,0 +1,167 @@
+// Eigenvalues of (6.5) with their slots and modes (linear/eigen_analysis.hpp) against the
+// paper's tables: Table 2(b)(c) for the benchmark, Tables 3 and 4 for the simplified
+// benchmark; and the time-reversal symmetry (v, lambda) -> (-v, -lambda) of section 6(b).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <string>
+
+#include "core/builtin_bicycles.hpp"
+#include "linear/eigen_analysis.hpp"
+#include "matrix_compare.hpp"
+#include "reference_data.hpp"
+
+namespace whipple {
+namespace {
+
+using test::kPrintedTolerance;
+using test::scaled_error;
+
+// The documented slots at v >= 0 (EigenAnalysis): 0, 1 the weave pair (Im > 0 first) or,
+// below v_d, the falling members of the capsize and castering pendulum pairs; 2 capsize;
+// 3 castering.
+constexpr int kWeave = 0, kFallingCapsize = 0, kFallingCastering = 1, kCapsize = 2,
+              kCastering = 3;
+
+void expect_real_root(const EigenAnalysis& e, int slot, Mode mode, double printed,
+                      test::DigitsReport& digits) {
+  const Eigenpair& pair = e.pairs[slot];
+  SCOPED_TRACE("slot " + std::to_string(slot));
+  EXPECT_EQ(pair.mode, mode) << to_string(pair.mode);
+  EXPECT_EQ(pair.value.imag(), 0.0);  // roots() returns real roots with Im exactly 0
+  EXPECT_LE(scaled_error(printed, pair.value.real()), kPrintedTolerance)
+      << "printed " << printed << ", computed " << pair.value.real();
+  digits.add(printed, pair.value.real());
+}
+
+// Runs check(row, eigen-analysis at row.v, digits) on every row of `table`, then reports
+// the fewest digits.
+template <class Row, class Check>
+void check_rows(const ParameterSet& bicycle, const test::ReferenceTable<Row>& table,
+                const std::string& file, Check&& check) {
+  SCOPED_TRACE(table.source);
+  const LinearModel model = linear_model(bicycle.values);
+  test::DigitsReport digits(file);
+  for (const Row& row : table.rows) {
+    SCOPED_TRACE("v = " + std::to_string(row.v));
+    check(row, eigen_analysis(model, row.v, bicycle.values.g), digits);
+  }
+  digits.report();
+}
+
+// Table 2(b) or Table 3: the weave pair at each printed speed; "–" means no weave.
+void expect_weave_table(const ParameterSet& bicycle, const std::string& file) {
+  const auto check = [](const test::WeaveRow& row, const EigenAnalysis& e,
+                        test::DigitsReport& digits) {
+    const auto weave = std::count_if(e.pairs.begin(), e.pairs.end(),
+                                     [](const Eigenpair& p) { return p.mode == Mode::weave; });
+    if (!row.weave) {
+      EXPECT_EQ(weave, 0);
+      return;
+    }
+    ASSERT_EQ(weave, 2);
+    const std::complex<double> upper = e.pairs[kWeave].value;
+    EXPECT_EQ(e.pairs[kWeave].mode, Mode::weave);
+    EXPECT_EQ(e.pairs[kWeave + 1].value, std::conj(upper));  // exact conjugate pair
+    EXPECT_LE(scaled_error(row.weave->real(), upper.real()), kPrintedTolerance)
+        << "Re: printed " << row.weave->real() << ", computed " << upper.real();
+    EXPECT_LE(scaled_error(row.weave->imag(), upper.imag()), kPrintedTolerance)
+        << "Im: printed " << row.weave->imag() << ", computed " << upper.imag();
+    digits.add(row.weave->real(), upper.real());
+    digits.add(row.weave->imag(), upper.imag());
+  };
+  check_rows(bicycle, test::reference_weave_table(file), file, check);
+}
+
+// Table 2(c) or Table 4: capsize and castering at each printed speed. A "± x" cell is a
+// pendulum pair: its stable member in the capsize (castering) slot, the falling one in
+// the slot that later joins the weave.
+void expect_real_table(const ParameterSet& bicycle, const std::string& file) {
+  const auto check = [](const test::RealRow& row, const EigenAnalysis& e,
+                        test::DigitsReport& digits) {
+    if (row.capsize.plus_minus) {
+      expect_real_root(e, kCapsize, Mode::capsize, -row.capsize.value, digits);
+      expect_real_root(e, kFallingCapsize, Mode::capsize, row.capsize.value, digits);
+    } else {
+      expect_real_root(e, kCapsize, Mode::capsize, row.capsize.value, digits);
+    }
+    if (row.castering.plus_minus) {
+      expect_real_root(e, kCastering, Mode::castering, -row.castering.value, digits);
+      expect_real_root(e, kFallingCastering, Mode::castering, row.castering.value, digits);
+    } else {
+      expect_real_root(e, kCastering, Mode::castering, row.castering.value, digits);
+    }
+  };
+  check_rows(bicycle, test::reference_real_table(file), file, check);
+}
+
+TEST(linearEigenvalues, BenchmarkWeaveTable2b) {
+  expect_weave_table(benchmark_bicycle(), "benchmark_table2b.json");
+}
+
+TEST(linearEigenvalues, BenchmarkCapsizeCasteringTable2c) {
+  expect_real_table(benchmark_bicycle(), "benchmark_table2c.json");
+}
+
+TEST(linearEigenvalues, SimplifiedWeaveTable3) {
+  expect_weave_table(simplified_benchmark_bicycle(), "simplified_table3.json");
+}
+
+TEST(linearEigenvalues, SimplifiedCapsizeCasteringTable4) {
+  expect_real_table(simplified_benchmark_bicycle(), "simplified_table4.json");
+}
+
+TEST(linearEigenvalues, BenchmarkPendulumPairsTable2a) {
+  const test::ReferenceCriticalValues printed =
+      test::reference_critical_values("benchmark_table2a.json");
+  SCOPED_TRACE(printed.source);
+  const ParameterSet bicycle = benchmark_bicycle();
+  const EigenAnalysis e = eigen_analysis(linear_model(bicycle.values), 0.0, bicycle.values.g);
+  test::DigitsReport digits("benchmark_table2a.json lambda_s1, lambda_s2");
+  expect_real_root(e, kFallingCapsize, Mode::capsize, printed.lambda_s1, digits);
+  expect_real_root(e, kCapsize, Mode::capsize, -printed.lambda_s1, digits);
+  expect_real_root(e, kFallingCastering, Mode::castering, printed.lambda_s2, digits);
+  expect_real_root(e, kCastering, Mode::castering, -printed.lambda_s2, digits);
+  digits.report();
+}
+
+// Section 6(b): if (v, lambda) solves (6.5), so does (-v, -lambda). eigen_analysis at -v
+// mirrors the slots (slot k at -v holds minus slot k+2 mod 4 at v, with the same mode).
+// The two sides come from different (similar) state matrices, A(-v) = -S A(v) S with
+// S = diag(1, 1, -1, -1), so they agree only to rounding: the Schur iteration and the
+// Newton polish leave each root within a few ulp of the eigenvalue scale max|lambda|.
+// 64 eps covers that with margin (measured: see the printed digits). Speeds on a 0.05 m/s
+// grid stay at least 0.015 m/s from v_d, where the double root would amplify the rounding
+// to sqrt(eps).
+TEST(linearEigenvalues, NegativeSpeedGivesNegatedEigenvalues) {
+  constexpr double kTolerance = 64.0 * std::numeric_limits<double>::epsilon();
+  for (const ParameterSet& bicycle : test::test_bicycles().loaded) {
+    SCOPED_TRACE(bicycle.name);
+    const LinearModel model = linear_model(bicycle.values);
+    double worst = 0.0;
+    for (int i = 1; i <= 200; ++i) {
+      const double v = 0.05 * i;
+      const EigenAnalysis forward = eigen_analysis(model, v, bicycle.values.g);
+      const EigenAnalysis backward = eigen_analysis(model, -v, bicycle.values.g);
+      double scale = 0.0;
+      for (const Eigenpair& p : forward.pairs) scale = std::max(scale, std::abs(p.value));
+      for (int k = 0; k < 4; ++k) {
+        const Eigenpair& f = forward.pairs[k];
+        const Eigenpair& b = backward.pairs[(k + 2) % 4];
+        const double error = std::abs(b.value + f.value) / scale;
+        worst = std::max(worst, error);
+        EXPECT_LE(error, kTolerance) << "v = " << v << ", slot " << k << ": " << f.value
+                                     << " at v, " << b.value << " at -v";
+        EXPECT_EQ(b.mode, f.mode) << "v = " << v << ", slot " << k;
+      }
+    }
+    std::cout << "symmetry " << bicycle.name << ": worst |lambda(-v) + lambda(v)| / max|lambda| = "
+              << worst / std::numeric_limits<double>::epsilon() << " eps\n";
+  }
+}
+
+}  // namespace
+}  // namespace whipple
