@@ -6,8 +6,12 @@ add_library(whipple_nonlinear
   model.cpp
   # --- integrator engineer: add dae / ida / initial_conditions / simulation / trajectory
   # --- sources below this line, one per line.
+  constraint_projection.cpp
   ida_handles.cpp
   ida_integrator.cpp
+  initial_conditions.cpp
+  simulation.cpp
+  simulation_options.cpp
   trajectory.cpp
 )
 add_library(whipple::nonlinear ALIAS whipple_nonlinear)

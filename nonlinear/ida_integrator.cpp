@@ -46,7 +46,6 @@ IdaIntegrator::IdaIntegrator(ResidualFunction residual, double t0, const std::ve
   check_sundials(IDASetSuppressAlg(mem, has_algebraic ? SUNTRUE : SUNFALSE), "IDASetSuppressAlg");
   check_sundials(IDASetLinearSolver(mem, linear_system_.solver(), linear_system_.matrix()),
                  "IDASetLinearSolver");
-  check_sundials(IDASetNonlinConvCoef(mem, settings.nonlinear_convergence), "IDASetNonlinConvCoef");
   check_sundials(IDASetMaxNumSteps(mem, settings.max_steps), "IDASetMaxNumSteps");
 }
 
@@ -65,8 +64,11 @@ void IdaIntegrator::correct_initial_conditions(double t_first_output) {
   check_sundials(IDAGetConsistentIC(ida_.get(), y_.get(), yp_.get()), "IDAGetConsistentIC");
 }
 
+void IdaIntegrator::set_stop_time(double t_stop) {
+  check_sundials(IDASetStopTime(ida_.get(), t_stop), "IDASetStopTime");
+}
+
 AdvanceOutcome IdaIntegrator::advance(double t_out) {
-  check_sundials(IDASetStopTime(ida_.get(), t_out), "IDASetStopTime");
   sunrealtype t_reached = t_;
   const int flag = IDASolve(ida_.get(), t_out, &t_reached, y_.get(), yp_.get(), IDA_NORMAL);
   t_ = t_reached;

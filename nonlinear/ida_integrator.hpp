@@ -16,7 +16,6 @@ namespace whipple {
 struct IdaSettings {
   double rtol = 1e-10;               ///< relative tolerance (all components)
   std::vector<double> atol;          ///< absolute tolerance per component (size = system size)
-  double nonlinear_convergence = 0.33;  ///< IDASetNonlinConvCoef (IDA's default 0.33)
   long max_steps = 100000;           ///< IDASetMaxNumSteps per call to advance()
 };
 
@@ -51,8 +50,12 @@ class IdaIntegrator {
   /// algebraic ones and y'. @throws SundialsError (with the callback's exception, if any).
   void correct_initial_conditions(double t_first_output);
 
-  /// Integrates to `t_out` exactly (IDASetStopTime: the last step ends at t_out, so y there
-  /// is a converged corrector solution, not an interpolant), or to an earlier root.
+  /// IDA never steps past `t_stop` (IDASetStopTime): for the end of a run, past which the
+  /// residual need not be defined. @throws SundialsError.
+  void set_stop_time(double t_stop);
+
+  /// Integrates to `t_out` or to an earlier root; y(), yp() are then IDA's interpolant there
+  /// (IDA_NORMAL: IDA's steps are not cut at every output time, which would double them).
   AdvanceOutcome advance(double t_out);
 
   double t() const { return t_; }                ///< time of y() and yp()

@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "nonlinear/constraint_projection.hpp"
 #include "nonlinear/dae_residual.hpp"
 #include "nonlinear/ida_integrator.hpp"
 #include "nonlinear/model_errors.hpp"
@@ -52,20 +53,10 @@ std::string fall_message(const std::vector<int>& found, double fall_limit, doubl
   return "the front wheel's normal force turned negative" + at;
 }
 
-/// IDA's settings for the GGL form.
-///
-/// Why the constraints hold at machine precision at every output time: each output time is
-/// an IDA stop time, so the state there is a converged corrector solution, not an
-/// interpolant. The constraint rows r_l = G u and r_m = Phi are linear in (u, mu) at fixed q
-/// and weakly nonlinear in q, so each modified-Newton iteration cuts their residual by the
-/// iteration's contraction factor. IDA's default test (weighted correction below 0.33 of the
-/// tolerance) stops with the residuals near rtol times the size of the terms (1e-10 m);
-/// asking for a correction below 1e-14 / rtol of the tolerance makes IDA iterate until they
-/// sit at 1e-14 relative, i.e. rounding level (measured in tests/test_nonlinear_sim.cpp). The
-/// coefficient stays above 50 eps / rtol, the floor that rounding in the residual puts under
-/// the weighted corrections, and the extra iterations cost a residual each, no new Jacobian.
+/// IDA's tolerances for the GGL form. The error test covers q and u only (the multipliers
+/// are algebraic and excluded by IDASetSuppressAlg); atol of the multipliers enters only
+/// IDA's Newton convergence test, which weighs every component.
 IdaSettings ida_settings(const SimulationOptions& options, const WhippleModel& model) {
-  constexpr double eps = std::numeric_limits<double>::epsilon();
   IdaSettings settings;
   settings.rtol = options.rtol;
   settings.atol.assign(dae::kSize, options.atol);
@@ -73,11 +64,6 @@ IdaSettings ida_settings(const SimulationOptions& options, const WhippleModel& m
   // their Newton corrections are weighed like those of the motion.
   const double weight = model.geometry().mT * model.geometry().g;
   for (int i = dae::kLambda; i < dae::kMu; ++i) settings.atol[i] = options.atol * std::max(weight, 1.0);
-  // mu is 0 on exact solutions and its Newton corrections are rounding noise amplified by 1/h;
-  // weighing them with atol would let that noise fail the convergence test. mu's convergence
-  // is already measured through q, which it moves (r_q = q' - u - Phi_q^T mu).
-  settings.atol[dae::kMu] = 1.0;
-  settings.nonlinear_convergence = std::min(0.33, std::max(1e-14 / options.rtol, 50.0 * eps / options.rtol));
   return settings;
 }
 
@@ -114,9 +100,13 @@ SimulationResult simulate(const SimulationOptions& options) {
   // IDACalcIC computes lambda, mu (= 0) and y' = (u, u') at the given consistent (q, u).
   ida.correct_initial_conditions(std::min(options.output_step, options.duration));
   form = DaeForm::stabilized_index2;
+  ida.set_stop_time(options.duration);
 
+  // Each output is projected onto the constraints (constraint_projection.hpp).
   auto sample = [&](double t, const double* y, const double* yp) {
-    return make_sample(model, t, part8(y, dae::kQ), part8(y, dae::kU), part8(yp, dae::kU),
+    Vector8<double> q = part8(y, dae::kQ), u = part8(y, dae::kU);
+    project_onto_constraints(model, q, u);
+    return make_sample(model, t, q, u, part8(yp, dae::kU),
                        multipliers(y));
   };
   ida.set_roots(kRootCount, [&](double t, const double* y, const double* yp, double* g) {

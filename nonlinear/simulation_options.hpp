@@ -30,14 +30,14 @@ struct SimulationOptions {
   double duration = 5.0;     ///< length of the run [s] (section 8: 5 s)
   double output_step = 0.01; ///< time between trajectory samples [s]
   double fall_limit = 1.2;   ///< the run ends "fell" when |phi| exceeds this [rad]
-  /// IDA's relative tolerance. 1e-10 keeps the section 8 run's energy within 1e-9 relative
-  /// (BDF global error is a few rtol on this smooth, lightly damped motion) at about 20 ms.
+  /// IDA's relative tolerance: governs the coordinates and rates of order 1 and larger.
   double rtol = 1e-10;
-  /// IDA's absolute tolerance for coordinates [m, rad] and rates [m/s, rad/s]: the
-  /// variables of order 1 or larger are then governed by rtol, those near 0 (lean and
-  /// steer of a dying oscillation) by this. The multipliers use atol scaled by the weight
-  /// of the bicycle (see simulation.cpp).
-  double atol = 1e-10;
+  /// IDA's absolute tolerance for coordinates [m, rad] and rates [m/s, rad/s]: governs
+  /// those near 0 (lean, steer and their rates in a dying oscillation). These defaults keep
+  /// the section 8 run's energy within 1e-9 relative with a margin of three (measured:
+  /// 2.7e-10; atol 1e-10 gives 8e-10) at about 1300 steps (tests/test_simulation_section8).
+  /// The multipliers use atol scaled by the weight of the bicycle (see simulation.cpp).
+  double atol = 1e-12;
   InputFunction T_phi;     ///< lean torque [N m] (generalized force on phi), zero if empty
   InputFunction T_delta;   ///< steer torque between H and B [N m], zero if empty
   InputFunction T_thetaR;  ///< rear drive torque between R and B [N m], zero if empty

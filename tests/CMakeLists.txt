@@ -27,3 +27,4 @@ target_include_directories(whipple_test_reference PUBLIC ${CMAKE_CURRENT_SOURCE_
 whipple_add_test(test_linear_matrices whipple::linear whipple_test_reference)
 whipple_add_test(test_linear_eigenvalues whipple::linear whipple_test_reference)
 whipple_add_test(test_linear_critical_speeds whipple::linear whipple_test_reference)
+whipple_add_test(test_simulation_section8 whipple::nonlinear whipple::linear nlohmann_json::nlohmann_json)

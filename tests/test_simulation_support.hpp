@@ -1,0 +1,127 @@
+// Shared by the simulation tests: the paper's section 8 run read from
+// data/reference/benchmark_section8.json, its options, and the lean oscillation's period
+// and weave frequency measured on a trajectory.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+#include <nlohmann/json.hpp>
+
+#include "nonlinear/simulation.hpp"
+
+namespace whipple::test {
+
+/// Section 8 and Figure 4 of the paper, as printed.
+struct Section8Reference {
+  std::string source;
+  InitialConditions initial;
+  double duration{};           ///< [s]
+  double speed_up{};           ///< "about 0.022 m/s"
+  double period{};             ///< "approximately T_0 = 1.60 s"
+  double linearized_period{};  ///< "the 1.622 s from the linearized stability analysis"
+};
+
+inline Section8Reference section8_reference() {
+  const std::string path = std::string(WHIPPLE_DATA_DIR) + "/reference/benchmark_section8.json";
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  const nlohmann::json json = nlohmann::json::parse(in);
+  Section8Reference r;
+  r.source = json.at("source").get<std::string>();
+  const nlohmann::json& i = json.at("initial");
+  r.initial.phi = i.at("phi");
+  r.initial.delta = i.at("delta");
+  r.initial.theta_R = i.at("theta_R");
+  r.initial.phi_dot = i.at("phi_dot");
+  r.initial.delta_dot = i.at("delta_dot");
+  r.initial.v = i.at("v");
+  r.duration = json.at("duration");
+  r.speed_up = json.at("speed_up");
+  r.period = json.at("period");
+  r.linearized_period = json.at("linearized_period");
+  return r;
+}
+
+/// The section 8 run at the default tolerances (the benchmark bicycle is the default).
+inline SimulationOptions section8_options() {
+  const Section8Reference reference = section8_reference();
+  SimulationOptions options;
+  options.initial = reference.initial;
+  options.duration = reference.duration;
+  return options;
+}
+
+/// Times where the lean rate phi_dot crosses zero upwards, each located on the cubic Hermite
+/// interpolant of (phi_dot, phi_ddot) between two samples (error O(h^4), far below the
+/// periods' printed digits). The lean rate is what Figure 4 plots, and being a derivative it
+/// carries the slow capsize mode less than phi does.
+inline std::vector<double> lean_rate_upcrossings(const Trajectory& trajectory) {
+  std::vector<double> times;
+  for (std::size_t k = 1; k < trajectory.size(); ++k) {
+    const TrajectorySample& a = trajectory[k - 1];
+    const TrajectorySample& b = trajectory[k];
+    const double p0 = a.u[kPhi], p1 = b.u[kPhi];
+    if (!(p0 < 0.0 && p1 >= 0.0)) continue;
+    const double h = b.t - a.t, m0 = a.phi_ddot * h, m1 = b.phi_ddot * h;
+    const auto hermite = [&](double s) {
+      const double s2 = s * s, s3 = s2 * s;
+      return (2 * s3 - 3 * s2 + 1) * p0 + (s3 - 2 * s2 + s) * m0 + (-2 * s3 + 3 * s2) * p1 +
+             (s3 - s2) * m1;
+    };
+    double lo = 0.0, hi = 1.0;  // bisection to rounding: the bracket holds the sign change
+    for (int i = 0; i < 60; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (hermite(mid) < 0.0 ? lo : hi) = mid;
+    }
+    times.push_back(a.t + 0.5 * (lo + hi) * h);
+  }
+  return times;
+}
+
+/// Mean period of the lean oscillation as read off Figure 4: the span of the lean rate's
+/// up-crossings over their count - 1. @throws std::runtime_error with fewer than two.
+inline double lean_rate_period(const Trajectory& trajectory) {
+  const std::vector<double> times = lean_rate_upcrossings(trajectory);
+  if (times.size() < 2) throw std::runtime_error("fewer than two lean-rate up-crossings");
+  return (times.back() - times.front()) / static_cast<double>(times.size() - 1);
+}
+
+/// The damped weave frequency Im(lambda) [rad/s] fitted to the lean and steer samples by
+/// Prony's method: near upright the motion is a sum of the four modes exp(lambda t), so the
+/// samples x_k (every `stride`-th, spacing h) obey x_{k+4} = sum_j a_j x_{k+j} with
+/// z^4 - sum_j a_j z^j having the roots exp(lambda h). Zero crossings would mix the slow
+/// capsize mode into the period; this separates it.
+inline double prony_weave_frequency(const Trajectory& trajectory, std::size_t stride) {
+  std::vector<const TrajectorySample*> x;
+  for (std::size_t k = 0; k < trajectory.size(); k += stride) x.push_back(&trajectory[k]);
+  if (x.size() < 8) throw std::runtime_error("too few samples for Prony's method");
+  const auto rows = static_cast<Eigen::Index>(2 * (x.size() - 4));
+  Eigen::MatrixXd A(rows, 4);
+  Eigen::VectorXd b(rows);
+  Eigen::Index r = 0;
+  for (const int coordinate : {kPhi, kDelta}) {
+    for (std::size_t k = 0; k + 4 < x.size(); ++k, ++r) {
+      for (int j = 0; j < 4; ++j) A(r, j) = x[k + j]->q[coordinate];
+      b(r) = x[k + 4]->q[coordinate];
+    }
+  }
+  const Eigen::Vector4d a = A.colPivHouseholderQr().solve(b);
+  Eigen::Matrix4d companion = Eigen::Matrix4d::Zero();  // z^4 = a3 z^3 + a2 z^2 + a1 z + a0
+  companion.row(0) << a(3), a(2), a(1), a(0);
+  companion.bottomLeftCorner<3, 3>().setIdentity();
+  const double h = x[1]->t - x[0]->t;
+  double omega = 0.0;
+  for (const std::complex<double>& z : Eigen::EigenSolver<Eigen::Matrix4d>(companion).eigenvalues()) {
+    omega = std::max(omega, std::arg(z) / h);
+  }
+  return omega;
+}
+
+}  // namespace whipple::test
