@@ -57,8 +57,9 @@ template <class DerivedE, class DerivedA>
   return ::testing::AssertionSuccess();
 }
 
-/// The fewest digits of agreement over many comparisons (NaN if any was NaN), reported once: as a test property
-/// (in the XML report) and as one line on stdout ("digits <label>: <min> over <n> values").
+/// The fewest digits of agreement over many comparisons (NaN if any was NaN), reported
+/// once: as a test property (in the XML report) and as one line on stdout
+/// ("digits <label>: <min> over <n> values").
 class DigitsReport {
  public:
   explicit DigitsReport(std::string label) : label_(std::move(label)) {}

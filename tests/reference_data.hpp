@@ -2,6 +2,9 @@
 // (see data/reference/README.md for the layout), and the bicycles the tests run on.
 #pragma once
 
+#include <gtest/gtest.h>
+
+#include <cctype>
 #include <complex>
 #include <optional>
 #include <string>
@@ -78,5 +81,13 @@ struct TestBicycles {
 const TestBicycles& test_bicycles();
 /// The loaded test bicycle named `name`. @throws std::runtime_error if there is none.
 const ParameterSet& test_bicycle(std::string_view name);
+
+/// Test-parameter names from bicycle names (gtest allows only letters, digits and '_').
+inline std::string bicycle_name(const ::testing::TestParamInfo<ParameterSet>& info) {
+  std::string name = info.param.name;
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return name;
+}
 
 }  // namespace whipple::test

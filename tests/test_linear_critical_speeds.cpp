@@ -150,12 +150,8 @@ TEST(linearCriticalSpeeds, TwoMassSkateHasNoCapsizeSpeed) {
       EXPECT_LT(p.value.real(), 0.0) << "v = " << v << ": " << p.value;
 }
 
-std::string bicycle_name(const ::testing::TestParamInfo<ParameterSet>& info) {
-  return info.param.name;
-}
-
 INSTANTIATE_TEST_SUITE_P(, linearCriticalSpeedsEveryBicycle,
-                         ::testing::ValuesIn(test::test_bicycles().loaded), bicycle_name);
+                         ::testing::ValuesIn(test::test_bicycles().loaded), test::bicycle_name);
 
 }  // namespace
 }  // namespace whipple
