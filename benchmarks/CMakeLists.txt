@@ -6,3 +6,4 @@ function(whipple_add_benchmark name)
 endfunction()
 
 # Each area adds its benchmark programs below, one line each.
+whipple_add_benchmark(bench_linear whipple::linear)
