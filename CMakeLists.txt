@@ -35,6 +35,7 @@ set(WHIPPLE_DATA_DIR "${PROJECT_SOURCE_DIR}/data")
 add_subdirectory(core)
 add_subdirectory(linear)
 add_subdirectory(nonlinear)
+add_subdirectory(validation)
 add_subdirectory(app)
 
 if(WHIPPLE_BUILD_TESTS)

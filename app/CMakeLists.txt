@@ -6,6 +6,8 @@ add_executable(whipple
   speed_list.cpp
   text_format.cpp
   linear_commands.cpp
+  validate_command.cpp
 )
 target_link_libraries(whipple PRIVATE whipple::linear nlohmann_json::nlohmann_json CLI11::CLI11 whipple_options)
+target_link_libraries(whipple PRIVATE whipple::validation)
 target_compile_definitions(whipple PRIVATE WHIPPLE_VERSION="${PROJECT_VERSION}")

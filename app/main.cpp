@@ -11,7 +11,9 @@
 #include "app/linear_commands.hpp"
 #include "app/speed_list.hpp"
 #include "app/usage_error.hpp"
+#include "app/validate_command.hpp"
 #include "core/parameter_error.hpp"
+#include "validation/atomic_file.hpp"
 
 namespace {
 
@@ -50,6 +52,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", WHIPPLE_VERSION);
   app.require_subcommand(1);
   std::function<std::string()> run;  // the chosen subcommand's work
+  int exit_status = 0;                // validate: 1 when a check fails
 
   ParamsOptions params;
   {
@@ -92,6 +95,20 @@ int main(int argc, char** argv) {
     command->callback([&] { run = [&] { return speeds_command(speeds); }; });
   }
 
+  ValidateCommandOptions validate;
+  {
+    auto* command = app.add_subcommand("validate", "the paper reproduced: every check, report.md, report.json and the figures");
+    command->add_option("--output", validate.output, "the folder for the report files and figures")
+        ->default_val("validation-output");
+    command->callback([&] {
+      run = [&] {
+        ValidateResult result = validate_command(validate);
+        exit_status = result.status;
+        return result.output;
+      };
+    });
+  }
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -106,11 +123,14 @@ int main(int argc, char** argv) {
   try {
     const std::string output = run();
     std::cout << output << std::flush;
-    return 0;
+    return exit_status;
   } catch (const whipple::ParameterError& error) {
     std::cerr << "whipple: " << error.what() << "\n";
     return 2;
   } catch (const UsageError& error) {
+    std::cerr << "whipple: " << error.what() << "\n";
+    return 2;
+  } catch (const whipple::validation::OutputError& error) {
     std::cerr << "whipple: " << error.what() << "\n";
     return 2;
   } catch (const std::exception& error) {

@@ -1,0 +1,121 @@
+// `whipple validate` as a researcher runs it: every check passes (exit status 0), report.json
+// holds every section the paper calls for, and each figure is a real, non-empty PNG and SVG.
+// The command runs once for the whole suite (about 5 s, most of it matplotlib).
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+class ValidateCommand : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() / ("whipple_validate_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    std::string command = WHIPPLE_EXECUTABLE;
+    command += " validate --output ";
+    command += (dir_ / "out").string();
+    command += " >";
+    command += (dir_ / "stdout").string();
+    command += " 2>";
+    command += (dir_ / "stderr").string();
+    const int raw = std::system(command.c_str());
+    status_ = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+
+  static nlohmann::json report() { return nlohmann::json::parse(read_file(dir_ / "out" / "report.json")); }
+
+  static inline fs::path dir_;
+  static inline int status_ = -1;
+};
+
+TEST_F(ValidateCommand, EveryCheckPassesAndTheExitStatusSaysSo) {
+  const nlohmann::json json = report();
+  for (const auto& section : json.at("sections")) {
+    for (const auto& check : section.at("checks")) {
+      EXPECT_TRUE(check.at("pass").get<bool>())
+          << section.at("name") << ": " << check.at("quantity") << " agrees to " << check.at("digits")
+          << " digits, needs " << check.at("threshold");
+    }
+  }
+  EXPECT_TRUE(json.at("pass").get<bool>());
+  EXPECT_EQ(status_, 0) << read_file(dir_ / "stderr");
+}
+
+TEST_F(ValidateCommand, ReportJsonHoldsEverySection) {
+  // The sections issue 5 asks for, by the start of their names.
+  const std::array<std::string, 8> required{"(6.1)-(6.4)", "Supplementary section 5", "Table 2 (a)", "Table 2 (b)",
+                                            "Table 2 (c)", "Table 3", "Table 4", "Symmetry of (6.5)"};
+  const nlohmann::json json = report();
+  for (const std::string& name : required) {
+    bool found = false;
+    for (const auto& section : json.at("sections")) {
+      const std::string actual = section.at("name");
+      if (actual.starts_with(name)) {
+        found = true;
+        EXPECT_FALSE(section.at("checks").empty()) << actual;
+      }
+    }
+    EXPECT_TRUE(found) << "no section " << name;
+  }
+  for (const char* key : {"whipple_version", "commit", "sections", "figures"}) EXPECT_TRUE(json.contains(key)) << key;
+  for (const auto& section : json.at("sections")) {
+    for (const auto& check : section.at("checks")) {
+      for (const char* key : {"quantity", "paper", "whipple", "digits", "threshold", "pass"}) {
+        EXPECT_TRUE(check.contains(key)) << section.at("name") << ": " << key;
+      }
+    }
+  }
+}
+
+TEST_F(ValidateCommand, EveryFigureIsANonEmptyPngAndSvg) {
+  const nlohmann::json json = report();
+  ASSERT_GE(json.at("figures").size(), 4u);  // Figure 3 for both bicycles, PNG and SVG
+  static const std::string kPngSignature("\x89PNG\r\n\x1a\n", 8);
+  for (const auto& figure : json.at("figures")) {
+    const std::string name = figure;
+    const std::string bytes = read_file(dir_ / "out" / name);
+    ASSERT_GT(bytes.size(), 1000u) << name;
+    if (name.ends_with(".png")) {
+      EXPECT_EQ(bytes.substr(0, 8), kPngSignature) << name;
+    } else {
+      ASSERT_TRUE(name.ends_with(".svg")) << name;
+      EXPECT_TRUE(bytes.starts_with("<?xml")) << name;
+      EXPECT_NE(bytes.find("<svg"), std::string::npos) << name;
+      EXPECT_NE(bytes.find("</svg>"), std::string::npos) << name;
+    }
+  }
+}
+
+TEST_F(ValidateCommand, WritesTheReportsWholeAndReportsProgress) {
+  const std::string markdown = read_file(dir_ / "out" / "report.md");
+  EXPECT_NE(markdown.find("## Summary"), std::string::npos);
+  EXPECT_NE(markdown.find("git commit: "), std::string::npos);
+  for (const auto& entry : fs::directory_iterator(dir_ / "out")) {
+    EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
+  }
+  EXPECT_NE(read_file(dir_ / "stderr").find("whipple validate ["), std::string::npos);
+  EXPECT_NE(read_file(dir_ / "stdout").find("checks in"), std::string::npos);
+}
+
+}  // namespace

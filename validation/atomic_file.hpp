@@ -1,0 +1,21 @@
+// Output files are never left half-written: each is written whole to a temporary file in
+// the same directory and renamed over its final name (rename is atomic on POSIX).
+#pragma once
+
+#include <filesystem>
+#include <stdexcept>
+#include <string_view>
+
+namespace whipple::validation {
+
+/// A file that could not be written.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Writes `text` to `path` through a temporary file and a rename.
+/// @throws OutputError naming the path when writing or renaming fails.
+void write_file_atomically(const std::filesystem::path& path, std::string_view text);
+
+}  // namespace whipple::validation

@@ -1,0 +1,35 @@
+// The report's figures: whipple writes the data behind each figure as CSV, then one run of
+// validation/plot_figures.py (matplotlib, through /usr/bin/python3) draws them all as PNG
+// and SVG.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace whipple::validation {
+
+/// A table of numbers with a header, written as CSV with 17 significant digits.
+struct CsvTable {
+  std::vector<std::string> header;          ///< column names with units, e.g. "v [m/s]"
+  std::vector<std::vector<double>> rows;    ///< each as long as the header
+};
+
+/// Writes `table` to `path` (atomically). @throws OutputError.
+void write_csv(const std::filesystem::path& path, const CsvTable& table);
+
+/// One figure for plot_figures.py: its kind selects the drawing function there.
+struct FigureSpec {
+  std::string kind;               ///< "eigenvalues", "figure4", "lean", "energy"
+  std::string stem;               ///< output names stem.png and stem.svg
+  std::string title;
+  std::vector<std::string> csv;   ///< the data files it reads, relative to the output dir
+};
+
+/// Runs plot_figures.py once on `figures` in `directory`; returns the figure files written
+/// (stem.png, stem.svg for each), relative to `directory`.
+/// @throws OutputError when python fails or a figure file is missing.
+std::vector<std::string> draw_figures(const std::filesystem::path& directory,
+                                      const std::vector<FigureSpec>& figures);
+
+}  // namespace whipple::validation

@@ -1,0 +1,19 @@
+// Figure 3 of the paper redrawn from whipple's eigen-analysis: the eigenvalues against the
+// forward speed, 0 <= v <= 10 m/s, with v_d, v_w, v_c and the self-stable range.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "core/parameters.hpp"
+#include "validation/figures.hpp"
+
+namespace whipple::validation {
+
+/// Writes stem.csv (v, Re and Im of the four tracked roots, their modes) and
+/// stem_speeds.csv (v_d, v_w, v_c; NaN where absent) to `directory`; returns the figure.
+/// @throws OutputError.
+FigureSpec eigenvalue_figure(const std::filesystem::path& directory, const std::string& stem,
+                             const std::string& title, const BicycleParameters& bicycle);
+
+}  // namespace whipple::validation

@@ -1,0 +1,71 @@
+// The paper's printed values the validation compares with, as read from data/reference/
+// (each file names its equation or table; nothing here is typed in).
+#pragma once
+
+#include <complex>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace whipple::validation {
+
+/// A reference file that is missing or does not have the expected layout.
+class ReferenceDataError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// M, C1, K0, K2 of (5.3) as printed: (6.1)-(6.4), or supplementary section 5.
+struct PaperMatrices {
+  std::string source;  ///< the equation or section the file names
+  Eigen::Matrix2d M, C1, K0, K2;
+};
+
+/// Table 2 (a): the characteristic speeds and eigenvalues of the benchmark bicycle.
+struct PaperCharacteristicValues {
+  std::string source;
+  double lambda_s1{};  ///< v = 0: lambda = +-lambda_s1 [1/s]
+  double lambda_s2{};  ///< v = 0: lambda = +-lambda_s2 [1/s]
+  double v_d{};        ///< speed of the double root [m/s]
+  double lambda_d{};   ///< the double root [1/s]
+  double v_w{};        ///< weave speed [m/s]
+  double lambda_w_re{};  ///< Re of the weave root at v_w (printed 0) [1/s]
+  double lambda_w_im{};  ///< Im of the weave root at v_w [1/s]
+  double v_c{};        ///< capsize speed [m/s]
+  double lambda_c{};   ///< the capsize root at v_c (printed 0) [1/s]
+};
+
+/// One speed of an eigenvalue table: Table 2 (b)(c), or Tables 3 and 4.
+struct PaperEigenvalueRow {
+  double v{};                                  ///< forward speed [m/s]
+  std::optional<std::complex<double>> weave;   ///< Re, Im of the weave root; none at v = 0
+  double capsize{};                            ///< the capsize root [1/s]
+  double castering{};                          ///< the castering root [1/s]
+  bool plus_minus{};  ///< printed as +-|root| (Table 4, v = 0): both signs are roots
+};
+
+/// The eigenvalues of one bicycle at v = 0, 1, ..., 10 m/s.
+struct PaperEigenvalueTable {
+  std::string weave_source;  ///< e.g. "Table 2 (b)"
+  std::string real_source;   ///< e.g. "Table 2 (c)"
+  std::vector<PaperEigenvalueRow> rows;
+};
+
+/// Everything the linear sections compare with.
+struct PaperValues {
+  PaperMatrices benchmark_matrices;           ///< (6.1)-(6.4)
+  PaperMatrices simplified_matrices;          ///< supplementary section 5
+  PaperCharacteristicValues characteristic;   ///< Table 2 (a)
+  PaperEigenvalueTable benchmark_eigenvalues;   ///< Table 2 (b), (c)
+  PaperEigenvalueTable simplified_eigenvalues;  ///< Tables 3 and 4
+};
+
+/// Reads the reference files of `directory` (data/reference).
+/// @throws ReferenceDataError naming the file and the field that is missing or malformed.
+PaperValues read_paper_values(const std::filesystem::path& directory);
+
+}  // namespace whipple::validation
