@@ -4,9 +4,10 @@
 //
 // In double: march from theta_B = 0 (the upright reference configuration) in the downhill
 // direction of |Phi| until Phi changes sign, then Newton safeguarded by bisection inside that
-// bracket, so the root found is the one nearest the reference configuration. For a Jet
-// scalar: converge on the values in double, then take Newton steps in T, so the derivatives
-// are those of the implicit function (dtheta_B = -Phi_x dx / Phi_theta), exact.
+// bracket (the uphill direction only if the downhill march meets no root), so the root
+// found is the one the reference configuration deforms into. For a Jet scalar: solve the
+// values in double, then one Newton step in T gives the derivatives of the implicit
+// function (dtheta_B = -Phi_x dx / Phi_theta), exact.
 #pragma once
 
 #include <cmath>
@@ -132,17 +133,16 @@ inline double solve_pitch(const WhippleModel& model, double phi, double delta) {
                              ": the front wheel cannot touch the ground at any steer");
 }
 
-/// theta_B for any scalar T (double or ceres::Jet): the double root, then two Newton steps in
-/// T so that a Jet carries the exact derivatives of the implicit function theta_B(phi, delta).
+/// theta_B for any scalar T (double or ceres::Jet): the double root, then one Newton step in
+/// T on the residual's derivative part only, theta_B = theta_0 - (Phi - value(Phi)) / Phi_theta,
+/// so that the value stays exactly the double root and a Jet carries the derivatives of the
+/// implicit function theta_B(phi, delta), -Phi_x dx / Phi_theta (exact at the root).
 /// @throws NoConfigurationError as the double overload.
 template <class T>
 T solve_pitch(const WhippleModel& model, const T& phi, const T& delta) {
-  T theta_B(solve_pitch(model, value_of(phi), value_of(delta)));
-  for (int step = 0; step < 2; ++step) {
-    const auto r = detail::pitch_residual(model, phi, theta_B, delta);
-    theta_B -= r->first / r->second;  // r exists: the double solve found this root
-  }
-  return theta_B;
+  const T theta_0(solve_pitch(model, value_of(phi), value_of(delta)));
+  const auto r = detail::pitch_residual(model, phi, theta_0, delta);  // exists: solved above
+  return theta_0 - (r->first - T(value_of(r->first))) / r->second;
 }
 
 }  // namespace whipple

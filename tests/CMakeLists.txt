@@ -19,6 +19,8 @@ whipple_add_test(test_cli whipple::linear nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli PRIVATE WHIPPLE_EXECUTABLE="$<TARGET_FILE:whipple>")
 add_dependencies(test_cli whipple)
 whipple_add_test(test_nonlinear_eom_linear whipple::nonlinear whipple::linear)
+whipple_add_test(test_nonlinear_pitch whipple::nonlinear)
+whipple_add_test(test_nonlinear_eom whipple::nonlinear whipple::linear)
 # The linear model's tests: the paper's printed values from data/reference (reference_data).
 add_library(whipple_test_reference STATIC reference_data.cpp)
 target_link_libraries(whipple_test_reference PUBLIC whipple::linear PRIVATE nlohmann_json::nlohmann_json whipple_options)
