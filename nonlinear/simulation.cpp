@@ -60,10 +60,14 @@ IdaSettings ida_settings(const SimulationOptions& options, const WhippleModel& m
   IdaSettings settings;
   settings.rtol = options.rtol;
   settings.atol.assign(dae::kSize, options.atol);
-  // The multipliers lambda are forces of the order of the weight m_T g: scale atol so that
-  // their Newton corrections are weighed like those of the motion.
+  // The contact forces lambda are index-2 variables: the iteration matrix of an index-2 DAE
+  // has a condition of order 1/h^2, so at the small steps of the start their Newton
+  // corrections are rounding noise far above atol, the convergence test fails on that
+  // noise and IDA cuts h until it gives up (measured: lean 0.05 rad at rtol 1e-10, atol
+  // 1e-12). They are weighed with 1e-3 of the weight m_T g instead; their convergence is
+  // still measured through u, which they drive (r_u = M u' - f - G^T lambda).
   const double weight = model.geometry().mT * model.geometry().g;
-  for (int i = dae::kLambda; i < dae::kMu; ++i) settings.atol[i] = options.atol * std::max(weight, 1.0);
+  for (int i = dae::kLambda; i < dae::kMu; ++i) settings.atol[i] = 1e-3 * std::max(weight, 1.0);
   return settings;
 }
 
