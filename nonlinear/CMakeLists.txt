@@ -20,3 +20,5 @@ target_link_libraries(whipple_nonlinear
          SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
   PRIVATE whipple_options)
 target_compile_features(whipple_nonlinear PUBLIC cxx_std_20)
+# --- linearization engineer (issue 4): numerical linearization and the fit of (5.3).
+target_sources(whipple_nonlinear PRIVATE linearization.cpp linearization_fit.cpp)

@@ -7,6 +7,7 @@ add_library(whipple_validation
   figures.cpp
   linear_checks.cpp
   linear_figures.cpp
+  linearization_check.cpp
   paper_values.cpp
   report.cpp
   report_cells.cpp
@@ -18,6 +19,7 @@ add_library(whipple::validation ALIAS whipple_validation)
 target_link_libraries(whipple_validation
   PUBLIC whipple::linear
   PRIVATE nlohmann_json::nlohmann_json whipple_options)
+target_link_libraries(whipple_validation PUBLIC whipple::nonlinear)  # linearization_check
 
 # The commit at configure time, the fallback when git cannot be run at run time.
 execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse HEAD
