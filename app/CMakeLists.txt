@@ -7,7 +7,9 @@ add_executable(whipple
   text_format.cpp
   linear_commands.cpp
   validate_command.cpp
+  simulate_command.cpp
 )
 target_link_libraries(whipple PRIVATE whipple::linear nlohmann_json::nlohmann_json CLI11::CLI11 whipple_options)
 target_link_libraries(whipple PRIVATE whipple::validation)
+target_link_libraries(whipple PRIVATE whipple::nonlinear)
 target_compile_definitions(whipple PRIVATE WHIPPLE_VERSION="${PROJECT_VERSION}")

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "app/linear_commands.hpp"
+#include "app/simulate_command.hpp"
 #include "app/speed_list.hpp"
 #include "app/usage_error.hpp"
 #include "app/validate_command.hpp"
@@ -93,6 +94,28 @@ int main(int argc, char** argv) {
     add_bicycle_option(command, speeds.bicycle);
     add_format_flags(command, speeds.format, false);
     command->callback([&] { run = [&] { return speeds_command(speeds); }; });
+  }
+
+  SimulateOptions simulate;
+  {
+    auto* command = app.add_subcommand("simulate", "a run of the nonlinear bicycle integrated by IDA (defaults: the paper's section 8 run)");
+    add_bicycle_option(command, simulate.bicycle);
+    const std::pair<const char*, double*> numbers[] = {
+        {"--speed", &simulate.speed}, {"--lean", &simulate.lean}, {"--steer", &simulate.steer},
+        {"--lean-rate", &simulate.lean_rate}, {"--steer-rate", &simulate.steer_rate}, {"--yaw", &simulate.yaw},
+        {"--duration", &simulate.duration}, {"--output-step", &simulate.output_step},
+        {"--fall-limit", &simulate.fall_limit}};
+    const char* units[] = {"forward speed v [m/s]", "initial lean phi [rad]", "initial steer delta [rad]",
+                           "initial lean rate [rad/s]", "initial steer rate [rad/s]", "initial yaw psi [rad]",
+                           "length of the run [s]", "time between output samples [s]", "|phi| that ends the run as fallen [rad]"};
+    for (std::size_t i = 0; i < std::size(numbers); ++i) {
+      command->add_option(numbers[i].first, *numbers[i].second, units[i])->check(kFinite)->capture_default_str();
+    }
+    command->add_option_function<double>("--rtol", [&](double x) { simulate.rtol = x; }, "IDA's relative tolerance (default 1e-10)")->check(kFinite);
+    command->add_option_function<double>("--atol", [&](double x) { simulate.atol = x; }, "IDA's absolute tolerance (default 1e-12)")->check(kFinite);
+    command->add_option("--csv", simulate.csv, "write every output sample to FILE (CSV, header with units)");
+    add_format_flags(command, simulate.format, false);
+    command->callback([&] { run = [&] { return simulate_command(simulate); }; });
   }
 
   ValidateCommandOptions validate;

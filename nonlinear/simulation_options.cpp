@@ -2,22 +2,30 @@
 
 #include <cmath>
 #include <numbers>
+#include <sstream>
 #include <string>
 
 namespace whipple {
 
 namespace {
 
+std::string number_text(double value) {
+  std::ostringstream text;
+  text.precision(17);
+  text << value;
+  return text.str();
+}
+
 void require_finite(double value, const char* field) {
   if (!std::isfinite(value))
     throw SimulationOptionsError(std::string("simulation option ") + field + " = " +
-                                 std::to_string(value) + " is not a finite number");
+                                 number_text(value) + " is not a finite number");
 }
 
 void require(bool rule_holds, const char* field, double value, const char* rule) {
   if (!rule_holds)
     throw SimulationOptionsError(std::string("simulation option ") + field + " = " +
-                                 std::to_string(value) + ": " + rule);
+                                 number_text(value) + ": " + rule);
 }
 
 }  // namespace
@@ -40,6 +48,9 @@ void SimulationOptions::validate() const {
   // Below 1e-14 the requested accuracy is under the rounding of the residual itself.
   require(rtol >= 1e-14 && rtol <= 0.1, "rtol", rtol, "must lie in [1e-14, 0.1]");
   require(atol > 0.0, "atol", atol, "must be positive");
+  // A run that starts beyond the fall limit has fallen before it begins.
+  require(std::abs(initial.phi) < fall_limit, "initial lean phi", initial.phi,
+          "must lie inside the fall limit (-fall_limit, fall_limit)");
 }
 
 }  // namespace whipple

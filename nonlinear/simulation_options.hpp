@@ -45,7 +45,7 @@ struct SimulationOptions {
   /// @throws InitialConditionError for a non-finite initial condition.
   /// @throws SimulationOptionsError naming the field: a non-finite number; duration <= 0;
   ///   output_step <= 0 or more than 1e7 samples; fall_limit outside (0, pi/2); rtol outside
-  ///   [1e-14, 0.1]; atol <= 0.
+  ///   [1e-14, 0.1]; atol <= 0; an initial |phi| not below fall_limit.
   void validate() const;
 };
 

@@ -1,0 +1,39 @@
+// `whipple simulate`: a run of the nonlinear Whipple bicycle integrated by IDA (issue 3), its
+// summary on stdout (text or JSON) and, with --csv FILE, every output sample in FILE.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "app/linear_commands.hpp"  // OutputFormat
+
+namespace whipple::app {
+
+/// The command's options; the defaults are the paper's section 8 run.
+struct SimulateOptions {
+  std::string bicycle{"benchmark"};  ///< built-in name or parameter file path
+  double speed = 4.6;                ///< v = -rR dtheta_R/dt [m/s]
+  double lean = 0.0;                 ///< phi(0) [rad]
+  double steer = 0.0;                ///< delta(0) [rad]
+  double lean_rate = 0.5;            ///< phi_dot(0) [rad/s]
+  double steer_rate = 0.0;           ///< delta_dot(0) [rad/s]
+  double yaw = 0.0;                  ///< psi(0) [rad]
+  double duration = 5.0;             ///< [s]
+  std::optional<double> rtol;        ///< IDA's relative tolerance (library default if unset)
+  std::optional<double> atol;        ///< IDA's absolute tolerance (library default if unset)
+  double output_step = 0.01;         ///< time between samples [s]
+  double fall_limit = 1.2;           ///< |phi| that ends the run as "fell" [rad]
+  std::string csv;                   ///< file for the samples; none if empty
+  OutputFormat format{OutputFormat::text};  ///< text or json summary
+};
+
+/// Runs the simulation; writes the CSV (whole, through a temporary file and a rename) and
+/// returns the summary. A run that fell or failed still returns its summary and writes the
+/// samples up to its end.
+/// @throws ParameterError for a bicycle that cannot be loaded; UsageError (naming the option)
+///   for an option the simulation refuses, a bicycle the nonlinear model cannot represent or
+///   an initial state with no configuration; validation::OutputError if the CSV cannot be
+///   written.
+std::string simulate_command(const SimulateOptions& options);
+
+}  // namespace whipple::app
