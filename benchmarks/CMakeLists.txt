@@ -7,3 +7,4 @@ endfunction()
 
 # Each area adds its benchmark programs below, one line each.
 whipple_add_benchmark(bench_linear whipple::linear)
+whipple_add_benchmark(bench_simulation whipple::nonlinear)
