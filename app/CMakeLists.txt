@@ -8,6 +8,7 @@ add_executable(whipple
   linear_commands.cpp
   validate_command.cpp
   simulate_command.cpp
+  eom_command.cpp
 )
 target_link_libraries(whipple PRIVATE whipple::linear nlohmann_json::nlohmann_json CLI11::CLI11 whipple_options)
 target_link_libraries(whipple PRIVATE whipple::validation)

@@ -8,12 +8,14 @@
 #include <iostream>
 #include <string>
 
+#include "app/eom_command.hpp"
 #include "app/linear_commands.hpp"
 #include "app/simulate_command.hpp"
 #include "app/speed_list.hpp"
 #include "app/usage_error.hpp"
 #include "app/validate_command.hpp"
 #include "core/parameter_error.hpp"
+#include "nonlinear/model_errors.hpp"
 #include "validation/atomic_file.hpp"
 
 namespace {
@@ -132,6 +134,18 @@ int main(int argc, char** argv) {
     });
   }
 
+  EomOptions eom;
+  {
+    auto* command = app.add_subcommand("eom", "the nonlinear equations of motion at one state: pitch, rates, accelerations, contact forces");
+    add_bicycle_option(command, eom.bicycle);
+    command->add_option("--coordinates", eom.coordinates, "x_P,y_P,psi,phi,delta,theta_R,theta_F [m, m, rad, rad, rad, rad, rad]")
+        ->required();
+    command->add_option("--speeds", eom.speeds, "phi_dot,delta_dot,theta_R_dot [rad/s] (forward: theta_R_dot = -v / rR)")
+        ->required();
+    add_format_flags(command, eom.format, false);
+    command->callback([&] { run = [&] { return eom_command(eom); }; });
+  }
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -151,6 +165,12 @@ int main(int argc, char** argv) {
     std::cerr << "whipple: " << error.what() << "\n";
     return 2;
   } catch (const UsageError& error) {
+    std::cerr << "whipple: " << error.what() << "\n";
+    return 2;
+  } catch (const whipple::NonlinearModelError& error) {
+    std::cerr << "whipple: " << error.what() << "\n";
+    return 2;
+  } catch (const whipple::NoConfigurationError& error) {
     std::cerr << "whipple: " << error.what() << "\n";
     return 2;
   } catch (const whipple::validation::OutputError& error) {

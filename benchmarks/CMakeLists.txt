@@ -8,3 +8,4 @@ endfunction()
 # Each area adds its benchmark programs below, one line each.
 whipple_add_benchmark(bench_linear whipple::linear)
 whipple_add_benchmark(bench_simulation whipple::nonlinear)
+whipple_add_benchmark(bench_nonlinear_eom whipple::nonlinear)

@@ -5,15 +5,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 
+#include "cli_runner.hpp"
 #include "core/builtin_bicycles.hpp"
 #include "core/load_bicycle.hpp"
 #include "core/parameters_json.hpp"
@@ -24,56 +19,9 @@
 namespace {
 
 namespace fs = std::filesystem;
-
-struct CommandRun {
-  int status;
-  std::string out;
-  std::string err;
-};
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-class CommandTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("whipple_cli_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  CommandRun whipple(const std::string& arguments) const {
-    const std::string command = std::string(WHIPPLE_EXECUTABLE) + " " + arguments + " >" + (dir_ / "out").string() +
-                                " 2>" + (dir_ / "err").string();
-    const int raw = std::system(command.c_str());
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_file(dir_ / "out"), read_file(dir_ / "err")};
-  }
-
-  fs::path write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name) << text;
-    return dir_ / name;
-  }
-
-  void expect_bad_input(const std::string& arguments) const {
-    const CommandRun run = whipple(arguments);
-    EXPECT_EQ(run.status, 2) << arguments;
-    EXPECT_TRUE(run.out.empty()) << arguments << "\nstdout: " << run.out;
-    ASSERT_FALSE(run.err.empty()) << arguments;
-    EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << arguments << "\nstderr is not one line: " << run.err;
-  }
-
-  fs::path dir_;
-};
-
-nlohmann::json parse(const CommandRun& run) {
-  EXPECT_EQ(run.status, 0) << run.err;
-  return nlohmann::json::parse(run.out);
-}
+using whipple::test::CommandRun;
+using whipple::test::CommandTest;
+using whipple::test::parse;
 
 TEST_F(CommandTest, MatricesJsonCarriesEveryDigitOfTheLibrary) {
   const auto json = parse(whipple("matrices --json"));

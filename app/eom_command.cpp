@@ -1,0 +1,126 @@
+#include "app/eom_command.hpp"
+
+#include <array>
+#include <cstdio>
+#include <string_view>
+#include <utility>
+
+#include "app/json_output.hpp"
+#include "app/speed_list.hpp"
+#include "app/text_format.hpp"
+#include "app/usage_error.hpp"
+#include "core/load_bicycle.hpp"
+#include "nonlinear/coordinates.hpp"
+#include "nonlinear/eom.hpp"
+#include "nonlinear/model.hpp"
+#include "nonlinear/model_errors.hpp"
+
+namespace whipple::app {
+namespace {
+
+constexpr std::array<std::string_view, 7> kCoordinateNamesInOrder = {
+    "x_P", "y_P", "psi", "phi", "delta", "theta_R", "theta_F"};
+constexpr std::array<std::string_view, 3> kSpeedNamesInOrder = {"phi_dot", "delta_dot",
+                                                               "theta_R_dot"};
+
+/// "a,b,c" with exactly names.size() finite numbers; an error names the option and the value.
+template <std::size_t N>
+Eigen::Matrix<double, static_cast<int>(N), 1> parse_values(std::string_view text, std::string_view option,
+                                                           const std::array<std::string_view, N>& names) {
+  Eigen::Matrix<double, static_cast<int>(N), 1> values;
+  std::size_t count = 0;
+  for (std::size_t start = 0; start <= text.size(); ++count) {
+    std::size_t end = text.find(',', start);
+    if (end == std::string_view::npos) end = text.size();
+    if (count < N) {
+      std::string what(option);
+      what += ' ';
+      what += names[count];
+      values[static_cast<int>(count)] = parse_number(text.substr(start, end - start), what);
+    }
+    start = end + 1;
+  }
+  if (count != N) {
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string.
+    std::string message(option);
+    message += ": expected ";
+    message += std::to_string(N);
+    message += " comma-separated values (";
+    for (std::size_t i = 0; i < N; ++i) {
+      if (i > 0) message += ',';
+      message += names[i];
+    }
+    message += "), got ";
+    message += std::to_string(count);
+    throw UsageError(message);
+  }
+  return values;
+}
+
+Json vector_json(const Vector8<double>& x) {
+  Json object = Json::object();
+  for (int i = 0; i < kCoordinateCount; ++i) object[std::string(kCoordinateNames[i])] = x[i];
+  return object;
+}
+
+Json force_json(const WheelContactForce<double>& F) {
+  return {{"longitudinal", F.longitudinal}, {"lateral", F.lateral}, {"normal", F.normal}};
+}
+
+std::string eom_text(const std::string& bicycle, const EquationsOfMotion<double>& eom) {
+  std::string out = "bicycle: ";
+  out += bicycle;
+  out += "\ntheta_B = ";
+  out += text_number(eom.theta_B);
+  out += " rad\n";
+  char line[160];
+  std::snprintf(line, sizeof line, "%-9s %24s %24s\n", "", "rate", "acceleration");
+  out += line;
+  for (int i = 0; i < kCoordinateCount; ++i) {
+    std::snprintf(line, sizeof line, "%-9s %24s %24s\n", std::string(kCoordinateNames[i]).c_str(),
+                  text_number(eom.u[i]).c_str(), text_number(eom.u_dot[i]).c_str());
+    out += line;
+  }
+  out += "contact forces [N], in each wheel's heading frame:\n";
+  std::snprintf(line, sizeof line, "%-9s %24s %24s %24s\n", "", "longitudinal", "lateral", "normal");
+  out += line;
+  for (const auto& [name, F] : {std::pair{"rear", eom.contact_forces.rear}, std::pair{"front", eom.contact_forces.front}}) {
+    std::snprintf(line, sizeof line, "%-9s %24s %24s %24s\n", name, text_number(F.longitudinal).c_str(),
+                  text_number(F.lateral).c_str(), text_number(F.normal).c_str());
+    out += line;
+  }
+  out += "units: rates m/s (x_P, y_P) and rad/s, accelerations m/s^2 and rad/s^2\n";
+  return out;
+}
+
+}  // namespace
+
+std::string eom_command(const EomOptions& options) {
+  const EomCoordinates<double> coordinates =
+      parse_values(options.coordinates, "--coordinates", kCoordinateNamesInOrder);
+  const EomSpeeds<double> speeds = parse_values(options.speeds, "--speeds", kSpeedNamesInOrder);
+  const ParameterSet bicycle = load_bicycle(options.bicycle);
+  const auto model = [&] {
+    try {
+      return WhippleModel(bicycle.values);
+    } catch (const NonlinearModelError& error) {
+      throw NonlinearModelError(bicycle.name + ": " + error.what());
+    }
+  }();
+  const EquationsOfMotion<double> eom = [&] {
+    try {
+      return equations_of_motion(model, coordinates, speeds);
+    } catch (const NoConfigurationError& error) {
+      throw NoConfigurationError(std::string("--coordinates: ") + error.what());
+    }
+  }();
+  if (options.format != OutputFormat::json) return eom_text(bicycle.name, eom);
+  return to_json_text({{"theta_B", eom.theta_B},
+                       {"rates", vector_json(eom.u)},
+                       {"accelerations", vector_json(eom.u_dot)},
+                       {"contact_forces",
+                        {{"rear", force_json(eom.contact_forces.rear)},
+                         {"front", force_json(eom.contact_forces.front)}}}});
+}
+
+}  // namespace whipple::app

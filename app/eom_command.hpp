@@ -1,0 +1,24 @@
+// `whipple eom`: the nonlinear equations of motion at one state (issue 3), exact to round-off
+// (no integration): the solved pitch, all eight rates and accelerations, the contact forces.
+#pragma once
+
+#include <string>
+
+#include "app/linear_commands.hpp"  // OutputFormat
+
+namespace whipple::app {
+
+struct EomOptions {
+  std::string bicycle{"benchmark"};  ///< built-in name or parameter file path
+  std::string coordinates;           ///< "x_P,y_P,psi,phi,delta,theta_R,theta_F" [m, m, rad...]
+  std::string speeds;                ///< "phi_dot,delta_dot,theta_R_dot" [rad/s]
+  OutputFormat format{OutputFormat::text};
+};
+
+/// @throws ParameterError for a bicycle that cannot be loaded; UsageError for a list of the
+///   wrong length or a non-finite value; NonlinearModelError for a bicycle the nonlinear model
+///   cannot represent (zero wheel radius); NoConfigurationError where the front wheel cannot
+///   touch the ground. Each message names its source (the bicycle, or the option).
+std::string eom_command(const EomOptions& options);
+
+}  // namespace whipple::app

@@ -1,0 +1,73 @@
+// Speed of the nonlinear model's evaluations (nonlinear/): the DAE residual IDA calls at every
+// Newton iteration, the Newton-Euler terms it is built from, and the equations of motion at
+// one state (the `whipple eom` command, and with Jets the linearization's work). Issue 3's
+// aim: one residual within 2 microseconds. The state is the section 8 run's start
+// (benchmark bicycle, v = 4.6 m/s, phi_dot = 0.5 rad/s), leaned and steered a little so that
+// no term vanishes.
+#include <benchmark/benchmark.h>
+
+#include <ceres/jet.h>
+
+#include "core/builtin_bicycles.hpp"
+#include "nonlinear/dae_residual.hpp"
+#include "nonlinear/dynamics.hpp"
+#include "nonlinear/eom.hpp"
+
+namespace whipple {
+namespace {
+
+const WhippleModel kModel(benchmark_bicycle().values);
+
+EomCoordinates<double> coordinates() {
+  EomCoordinates<double> c = EomCoordinates<double>::Zero();
+  c[kEomPhi] = 0.05;
+  c[kEomDelta] = 0.02;
+  return c;
+}
+
+EomSpeeds<double> speeds() { return {0.5, 0.1, -4.6 / kModel.geometry().rR}; }
+
+const EquationsOfMotion<double> kEom = equations_of_motion(kModel, coordinates(), speeds());
+
+// The stabilized index-2 residual F(y, y') at a consistent state, as IDA evaluates it.
+void BM_DaeResidual(benchmark::State& state) {
+  dae::Vector<double> y, yp;
+  y << kEom.q, kEom.u, kEom.lambda, 0.0;
+  yp << kEom.u, kEom.u_dot, ConstraintVector<double>::Zero(), 0.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(dae_residual(kModel, y, yp, GeneralizedInputs<double>{}));
+  }
+}
+BENCHMARK(BM_DaeResidual);
+
+// M, f, G and Phi alone (dynamics.hpp): the tree kinematics and the four bodies' sums.
+void BM_DynamicsTerms(benchmark::State& state) {
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(dynamics_terms(kModel, kEom.q, kEom.u, GeneralizedInputs<double>{}));
+  }
+}
+BENCHMARK(BM_DynamicsTerms);
+
+// The equations of motion at one state: the pitch solve, the dependent rates, the 13 x 13
+// Newton-Euler solve and the contact forces (what `whipple eom` computes).
+void BM_EquationsOfMotion(benchmark::State& state) {
+  const EomCoordinates<double> c = coordinates();
+  const EomSpeeds<double> s = speeds();
+  for (auto _ : state) benchmark::DoNotOptimize(equations_of_motion(kModel, c, s));
+}
+BENCHMARK(BM_EquationsOfMotion);
+
+// The same with exact first derivatives by all 10 inputs (ceres::Jet), as the linearization
+// uses it.
+void BM_EquationsOfMotionJet10(benchmark::State& state) {
+  using Jet = ceres::Jet<double, 10>;
+  EomCoordinates<Jet> c;
+  EomSpeeds<Jet> s;
+  for (int k = 0; k < 7; ++k) c[k] = Jet(coordinates()[k], k);
+  for (int k = 0; k < 3; ++k) s[k] = Jet(speeds()[k], 7 + k);
+  for (auto _ : state) benchmark::DoNotOptimize(equations_of_motion(kModel, c, s));
+}
+BENCHMARK(BM_EquationsOfMotionJet10);
+
+}  // namespace
+}  // namespace whipple

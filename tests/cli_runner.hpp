@@ -1,0 +1,72 @@
+// Shared by the command-line tests: runs the `whipple` executable (WHIPPLE_EXECUTABLE) in a
+// per-test temporary folder and captures its exit status, stdout and stderr.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace whipple::test {
+
+namespace fs = std::filesystem;
+
+struct CommandRun {
+  int status;
+  std::string out;
+  std::string err;
+};
+
+inline std::string read_file(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+class CommandTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / ("whipple_cli_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  CommandRun whipple(const std::string& arguments) const {
+    const std::string command = std::string(WHIPPLE_EXECUTABLE) + " " + arguments + " >" + (dir_ / "out").string() +
+                                " 2>" + (dir_ / "err").string();
+    const int raw = std::system(command.c_str());
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_file(dir_ / "out"), read_file(dir_ / "err")};
+  }
+
+  fs::path write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir_ / name) << text;
+    return dir_ / name;
+  }
+
+  void expect_bad_input(const std::string& arguments) const {
+    const CommandRun run = whipple(arguments);
+    EXPECT_EQ(run.status, 2) << arguments;
+    EXPECT_TRUE(run.out.empty()) << arguments << "\nstdout: " << run.out;
+    ASSERT_FALSE(run.err.empty()) << arguments;
+    EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << arguments << "\nstderr is not one line: " << run.err;
+  }
+
+  fs::path dir_;
+};
+
+inline nlohmann::json parse(const CommandRun& run) {
+  EXPECT_EQ(run.status, 0) << run.err;
+  return nlohmann::json::parse(run.out);
+}
+
+}  // namespace whipple::test
