@@ -7,6 +7,7 @@
 #include <cctype>
 #include <complex>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -91,3 +92,8 @@ inline std::string bicycle_name(const ::testing::TestParamInfo<ParameterSet>& in
 }
 
 }  // namespace whipple::test
+
+namespace whipple {
+/// gtest prints a test parameter with this (found by ADL): the bicycle's name, not its bytes.
+inline void PrintTo(const ParameterSet& set, std::ostream* out) { *out << set.name; }
+}  // namespace whipple
