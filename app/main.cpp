@@ -10,6 +10,7 @@
 
 #include "app/eom_command.hpp"
 #include "app/linear_commands.hpp"
+#include "app/linearize_command.hpp"
 #include "app/simulate_command.hpp"
 #include "app/speed_list.hpp"
 #include "app/usage_error.hpp"
@@ -144,6 +145,20 @@ int main(int argc, char** argv) {
         ->required();
     add_format_flags(command, eom.format, false);
     command->callback([&] { run = [&] { return eom_command(eom); }; });
+  }
+
+  LinearizeOptions linearize;
+  {
+    auto* command = app.add_subcommand("linearize", "the nonlinear model linearized numerically (fd, ad) and checked against Appendix A");
+    add_bicycle_option(command, linearize.bicycle);
+    command->add_option_function<std::string>(
+        "--speeds", [&](const std::string& text) { linearize.speeds = parse_speed_list(text); },
+        "V1,V2,... [m/s] (default 0,1,...,10; one at least nonzero)");
+    command->add_option_function<std::string>(
+        "--method", [&](const std::string& text) { linearize.method = parse_linearize_method(text); },
+        "fd (central differences), ad (automatic differentiation) or both (default)");
+    add_format_flags(command, linearize.format, false);
+    command->callback([&] { run = [&] { return linearize_command(linearize); }; });
   }
 
   try {

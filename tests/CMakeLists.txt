@@ -45,3 +45,6 @@ whipple_add_test(test_simulation_symmetry whipple::nonlinear nlohmann_json::nloh
 # Issue 4: the numerical linearization of the nonlinear model against Appendix A.
 whipple_add_test(test_linearization_benchmark whipple::validation whipple_test_reference)
 whipple_add_test(test_linearization_bicycles whipple::validation whipple_test_reference)
+whipple_add_test(test_linearization_cli whipple::validation nlohmann_json::nlohmann_json)
+target_compile_definitions(test_linearization_cli PRIVATE WHIPPLE_EXECUTABLE="$<TARGET_FILE:whipple>")
+add_dependencies(test_linearization_cli whipple)

@@ -1,0 +1,123 @@
+#include "app/linearize_command.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <utility>
+
+#include "app/json_output.hpp"
+#include "app/text_format.hpp"
+#include "app/usage_error.hpp"
+#include "core/load_bicycle.hpp"
+#include "nonlinear/model_errors.hpp"
+#include "validation/linearization_check.hpp"
+
+namespace whipple::app {
+namespace {
+
+Json matrix_json(const Eigen::MatrixXd& m) {
+  Json rows = Json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    Json row = Json::array();
+    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+Json matrices_json(const Eigen::Matrix2d& M, const Eigen::Matrix2d& C1, const Eigen::Matrix2d& K0,
+                   const Eigen::Matrix2d& K2) {
+  return {{"M", matrix_json(M)}, {"C1", matrix_json(C1)}, {"K0", matrix_json(K0)}, {"K2", matrix_json(K2)}};
+}
+
+Json method_json(const validation::LinearizationCheck& check) {
+  const NumericalLinearization& n = check.numerical;
+  Json json = matrices_json(n.fit.M, n.fit.C1, n.fit.K0, n.fit.K2);
+  Json A = Json::array(), B = Json::array();
+  for (const LateralStateSpace& s : n.state_spaces) {
+    A.push_back(matrix_json(s.A));
+    B.push_back(matrix_json(s.B));
+  }
+  json["A"] = std::move(A);
+  json["B"] = std::move(B);
+  const validation::LinearizationDigits& d = check.digits;
+  json["digits"] = {{"M", d.M}, {"C1", d.C1}, {"K0", d.K0}, {"K2", d.K2}, {"eigenvalues", d.eigenvalues}};
+  json["fit_residual"] = n.fit.relative_residual;
+  json["max_coupling_to_ignorable"] = n.max_coupling_to_ignorable;
+  return json;
+}
+
+std::string method_text(const char* title, const validation::LinearizationCheck& check) {
+  const NumericalLinearization& n = check.numerical;
+  const validation::LinearizationDigits& d = check.digits;
+  std::string out = title;
+  out += "\n";
+  out += text_matrix("M [kg m^2]", n.fit.M) + text_matrix("C1 [kg m]", n.fit.C1) +
+         text_matrix("K0 [kg m]", n.fit.K0) + text_matrix("K2 [kg]", n.fit.K2);
+  out += "digits agreeing with Appendix A (least over the entries; eigenvalues over the speeds):\n";
+  for (const auto& [name, digits] : {std::pair{"M", d.M}, std::pair{"C1", d.C1}, std::pair{"K0", d.K0},
+                                     std::pair{"K2", d.K2}, std::pair{"eigenvalues", d.eigenvalues}}) {
+    char line[64];
+    std::snprintf(line, sizeof line, "  %-12s %4.1f\n", name, digits);
+    out += line;
+  }
+  out += "fit residual (relative): ";
+  out += text_number(n.fit.relative_residual);
+  out += "\nlargest coupling to the ignorable coordinates and v: ";
+  out += text_number(n.max_coupling_to_ignorable);
+  out += "\n";
+  return out;
+}
+
+/// check_linearization, with the bicycle named in the message of a model it cannot build.
+validation::LinearizationCheck checked(const ParameterSet& bicycle, const std::vector<double>& speeds,
+                                       DifferentiationMethod method) {
+  try {
+    return validation::check_linearization(bicycle.values, speeds, method);
+  } catch (const NonlinearModelError& error) {
+    std::string message = bicycle.name;
+    message += ": ";
+    message += error.what();
+    throw UsageError(message);
+  }
+}
+
+}  // namespace
+
+LinearizeMethod parse_linearize_method(const std::string& text) {
+  if (text == "fd") return LinearizeMethod::fd;
+  if (text == "ad") return LinearizeMethod::ad;
+  if (text == "both") return LinearizeMethod::both;
+  throw UsageError("--method: '" + text + "' is not one of fd, ad, both");
+}
+
+std::string linearize_command(const LinearizeOptions& options) {
+  const ParameterSet bicycle = load_bicycle(options.bicycle);
+  if (std::none_of(options.speeds.begin(), options.speeds.end(), [](double v) { return v != 0.0; })) {
+    throw UsageError("--speeds: give at least one nonzero speed (C1 and K2 multiply v and v^2)");
+  }
+  std::vector<std::pair<const char*, DifferentiationMethod>> methods;
+  if (options.method != LinearizeMethod::fd) methods.emplace_back("ad", DifferentiationMethod::automatic);
+  if (options.method != LinearizeMethod::ad) methods.emplace_back("fd", DifferentiationMethod::finite_differences);
+
+  Json methods_json = Json::object();
+  const LinearModel analytic = linear_model(bicycle.values);
+  std::string text = "bicycle: " + bicycle.name +
+                     "\nnumerical linearization of the nonlinear model about upright straight running, (5.3) "
+                     "fitted over the speeds and two values of g\n" +
+                     text_matrix("Appendix A: M [kg m^2]", analytic.M) + text_matrix("Appendix A: C1 [kg m]", analytic.C1) +
+                     text_matrix("Appendix A: K0 [kg m]", analytic.K0) + text_matrix("Appendix A: K2 [kg]", analytic.K2);
+  for (const auto& [key, method] : methods) {
+    const validation::LinearizationCheck check = checked(bicycle, options.speeds, method);
+    methods_json[key] = method_json(check);
+    text += method_text(method == DifferentiationMethod::automatic ? "automatic differentiation (ceres::Jet):"
+                                                                    : "central differences with Richardson extrapolation:",
+                        check);
+  }
+  if (options.format != OutputFormat::json) return text;
+  return to_json_text({{"bicycle", bicycle.name},
+                       {"speeds", options.speeds},
+                       {"analytic", matrices_json(analytic.M, analytic.C1, analytic.K0, analytic.K2)},
+                       {"methods", methods_json}});
+}
+
+}  // namespace whipple::app
