@@ -1,15 +1,14 @@
-// Speed of the nonlinear model's evaluations (nonlinear/): the DAE residual IDA calls at every
-// Newton iteration, the Newton-Euler terms it is built from, and the equations of motion at
-// one state (the `whipple eom` command, and with Jets the linearization's work). Issue 3's
-// aim: one residual within 2 microseconds. The state is the section 8 run's start
-// (benchmark bicycle, v = 4.6 m/s, phi_dot = 0.5 rad/s), leaned and steered a little so that
-// no term vanishes.
+// Speed of the nonlinear model's evaluations (nonlinear/): the Newton-Euler terms every DAE
+// residual is built from (the residual itself is timed in bench_simulation), and the
+// equations of motion at one state (the `whipple eom` command, and with Jets the
+// linearization's work). Issue 3's aim: a residual within 2 microseconds. The state is near
+// the section 8 run's start (benchmark bicycle, v = 4.6 m/s, phi_dot = 0.5 rad/s), leaned and
+// steered a little so that no term vanishes.
 #include <benchmark/benchmark.h>
 
 #include <ceres/jet.h>
 
 #include "core/builtin_bicycles.hpp"
-#include "nonlinear/dae_residual.hpp"
 #include "nonlinear/dynamics.hpp"
 #include "nonlinear/eom.hpp"
 
@@ -28,17 +27,6 @@ EomCoordinates<double> coordinates() {
 EomSpeeds<double> speeds() { return {0.5, 0.1, -4.6 / kModel.geometry().rR}; }
 
 const EquationsOfMotion<double> kEom = equations_of_motion(kModel, coordinates(), speeds());
-
-// The stabilized index-2 residual F(y, y') at a consistent state, as IDA evaluates it.
-void BM_DaeResidual(benchmark::State& state) {
-  dae::Vector<double> y, yp;
-  y << kEom.q, kEom.u, kEom.lambda, 0.0;
-  yp << kEom.u, kEom.u_dot, ConstraintVector<double>::Zero(), 0.0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(dae_residual(kModel, y, yp, GeneralizedInputs<double>{}));
-  }
-}
-BENCHMARK(BM_DaeResidual);
 
 // M, f, G and Phi alone (dynamics.hpp): the tree kinematics and the four bodies' sums.
 void BM_DynamicsTerms(benchmark::State& state) {
