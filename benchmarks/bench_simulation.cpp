@@ -1,8 +1,9 @@
 // Speed of the simulator (issue 3): the paper's section 8 run (5 s) at the default
-// tolerances, and one evaluation of the DAE residual IDA calls.
+// tolerances, one evaluation of the DAE residual IDA calls and one of its exact Jacobian.
 #include <benchmark/benchmark.h>
 
 #include "core/builtin_bicycles.hpp"
+#include "nonlinear/dae_jacobian.hpp"
 #include "nonlinear/dae_residual.hpp"
 #include "nonlinear/initial_conditions.hpp"
 #include "nonlinear/simulation.hpp"
@@ -23,18 +24,42 @@ void BM_Section8Run(benchmark::State& state) {
 }
 BENCHMARK(BM_Section8Run)->Unit(benchmark::kMillisecond);
 
-void BM_DaeResidual(benchmark::State& state) {
-  const WhippleModel model(benchmark_bicycle().values);
-  const ConsistentState start = consistent_state(model, {.phi = 0.1, .delta = 0.05, .phi_dot = 0.5, .v = 4.6});
+/// A leaned, steering state of the section 8 bicycle as IDA's y and y' (multipliers 0).
+struct DaeState {
+  WhippleModel model{benchmark_bicycle().values};
   dae::Vector<double> y = dae::Vector<double>::Zero(), yp = dae::Vector<double>::Zero();
-  y.segment<8>(dae::kQ) = start.q;
-  y.segment<8>(dae::kU) = start.u;
-  yp.segment<8>(dae::kQ) = start.u;
+  DaeState() {
+    const ConsistentState start = consistent_state(model, {.phi = 0.1, .delta = 0.05, .phi_dot = 0.5, .v = 4.6});
+    y.segment<8>(dae::kQ) = start.q;
+    y.segment<8>(dae::kU) = start.u;
+    yp.segment<8>(dae::kQ) = start.u;
+  }
+};
+
+void BM_DaeResidual(benchmark::State& state) {
+  DaeState s;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(y);
-    benchmark::DoNotOptimize(dae_residual<double>(model, y, yp, GeneralizedInputs<double>{}));
+    benchmark::DoNotOptimize(s.y);
+    benchmark::DoNotOptimize(dae_residual<double>(s.model, s.y, s.yp, GeneralizedInputs<double>{}));
   }
 }
 BENCHMARK(BM_DaeResidual);
+
+void BM_DaeJacobian(benchmark::State& state) {
+  DaeState s;
+  Eigen::Matrix<double, dae::kSize, dae::kSize> J;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(s.y);
+    central_difference_jacobian(
+        [&](double, const double* y, const double* yp, double* r) {
+          Eigen::Map<dae::Vector<double>> r_map(r);
+          r_map = dae_residual<double>(s.model, Eigen::Map<const dae::Vector<double>>(y),
+                                       Eigen::Map<const dae::Vector<double>>(yp), {});
+        },
+        dae::kSize, 0.0, 100.0, s.y.data(), s.yp.data(), J.data());
+    benchmark::DoNotOptimize(J);
+  }
+}
+BENCHMARK(BM_DaeJacobian);
 
 }  // namespace

@@ -49,6 +49,11 @@ IdaIntegrator::IdaIntegrator(ResidualFunction residual, double t0, const std::ve
   check_sundials(IDASetMaxNumSteps(mem, settings.max_steps), "IDASetMaxNumSteps");
 }
 
+void IdaIntegrator::set_jacobian(JacobianFunction jacobian) {
+  jacobian_ = std::move(jacobian);
+  check_sundials(IDASetJacFn(ida_.get(), &IdaIntegrator::jacobian_callback), "IDASetJacFn");
+}
+
 void IdaIntegrator::set_roots(int count, RootFunction roots) {
   roots_ = std::move(roots);
   root_count_ = count;
@@ -102,6 +107,15 @@ int IdaIntegrator::residual_callback(sunrealtype t, N_Vector y, N_Vector yp, N_V
   auto& integrator = *static_cast<IdaIntegrator*>(self);
   return guarded_callback(integrator.callback_error_, [&] {
     integrator.residual_(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), N_VGetArrayPointer(r));
+  });
+}
+
+int IdaIntegrator::jacobian_callback(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_Vector,
+                                     SUNMatrix J, void* self, N_Vector, N_Vector, N_Vector) {
+  auto& integrator = *static_cast<IdaIntegrator*>(self);
+  return guarded_callback(integrator.callback_error_, [&] {
+    // Dense SUNMatrix storage is column-major with leading dimension = rows (= n here).
+    integrator.jacobian_(t, cj, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), SUNDenseMatrix_Data(J));
   });
 }
 

@@ -31,6 +31,9 @@ class IdaIntegrator {
   /// r = F(t, y, y'); throw RecoverableCallbackError to ask for a smaller step.
   using ResidualFunction =
       std::function<void(double t, const double* y, const double* yp, double* r)>;
+  /// J = dF/dy + cj dF/dy' at (t, y, y'), written column-major (n x n).
+  using JacobianFunction =
+      std::function<void(double t, double cj, const double* y, const double* yp, double* J)>;
   /// g(t, y, y'): IDA locates the times where a component changes sign.
   using RootFunction =
       std::function<void(double t, const double* y, const double* yp, double* g)>;
@@ -41,6 +44,10 @@ class IdaIntegrator {
   IdaIntegrator(ResidualFunction residual, double t0, const std::vector<double>& y0,
                 const std::vector<double>& yp0, const std::vector<bool>& differential,
                 const IdaSettings& settings);
+
+  /// Replaces IDA's difference-quotient Jacobian by `jacobian` (IDASetJacFn).
+  /// @throws SundialsError.
+  void set_jacobian(JacobianFunction jacobian);
 
   /// Root functions, `count` components, located exactly by IDA (IDARootInit).
   /// @throws SundialsError.
@@ -69,11 +76,14 @@ class IdaIntegrator {
 
  private:
   static int residual_callback(sunrealtype t, N_Vector y, N_Vector yp, N_Vector r, void* self);
+  static int jacobian_callback(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_Vector r,
+                               SUNMatrix J, void* self, N_Vector, N_Vector, N_Vector);
   static int root_callback(sunrealtype t, N_Vector y, N_Vector yp, sunrealtype* g, void* self);
   static void error_callback(int code, const char* module, const char* function, char* message,
                              void* self);
 
   ResidualFunction residual_;
+  JacobianFunction jacobian_;
   RootFunction roots_;
   int root_count_ = 0;
   CallbackErrorSlot callback_error_;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "nonlinear/constraint_projection.hpp"
+#include "nonlinear/dae_jacobian.hpp"
 #include "nonlinear/dae_residual.hpp"
 #include "nonlinear/ida_integrator.hpp"
 #include "nonlinear/model_errors.hpp"
@@ -101,6 +102,9 @@ SimulationResult simulate(const SimulationOptions& options) {
   std::fill(differential.begin() + dae::kLambda, differential.end(), false);
 
   IdaIntegrator ida(residual, 0.0, y0, yp0, differential, ida_settings(options, model));
+  ida.set_jacobian([&](double t, double cj, const double* y, const double* yp, double* J) {
+    central_difference_jacobian(residual, dae::kSize, t, cj, y, yp, J);
+  });
   // IDACalcIC computes lambda, mu (= 0) and y' = (u, u') at the given consistent (q, u).
   ida.correct_initial_conditions(std::min(options.output_step, options.duration));
   form = DaeForm::stabilized_index2;

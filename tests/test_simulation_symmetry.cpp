@@ -1,7 +1,10 @@
-// Exact properties of the simulated motion: upright straight running stays upright.
+// Exact properties of the simulated motion: upright straight running stays upright, and the
+// mirror image of a run is a run.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "test_simulation_support.hpp"
 
@@ -27,6 +30,38 @@ TEST(SimulationSymmetry, UprightStraightRunningStaysExactlyUpright) {
     }
     EXPECT_EQ(run.trajectory.back().t, 10.0);
   }
+}
+
+TEST(SimulationSymmetry, MirroredInitialConditionsGiveTheMirroredRun) {
+  SimulationOptions right = test::section8_options();
+  right.initial.delta_dot = 0.3;  // a steer rate too, so that both lateral inputs are mirrored
+  SimulationOptions left = right;
+  left.initial.phi_dot = -right.initial.phi_dot;
+  left.initial.delta_dot = -right.initial.delta_dot;
+  const SimulationResult a = simulate(right), b = simulate(left);
+  ASSERT_EQ(a.summary.status, SimulationStatus::completed) << a.summary.message;
+  ASSERT_EQ(b.summary.status, SimulationStatus::completed) << b.summary.message;
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  // Mirroring in the x-z plane negates y_P, psi, phi, delta and keeps x_P, theta_B and the
+  // wheel angles (section 3: the bodies are laterally symmetric).
+  constexpr int kNegated[] = {kYP, kPsi, kPhi, kDelta};
+  constexpr int kKept[] = {kXP, kThetaB, kThetaR, kThetaF};
+  double worst = 0.0;
+  for (std::size_t k = 0; k < a.trajectory.size(); ++k) {
+    const TrajectorySample& r = a.trajectory[k];
+    const TrajectorySample& l = b.trajectory[k];
+    for (const int i : kNegated) {
+      worst = std::max({worst, std::abs(r.q[i] + l.q[i]), std::abs(r.u[i] + l.u[i])});
+    }
+    for (const int i : kKept) {
+      worst = std::max({worst, std::abs(r.q[i] - l.q[i]), std::abs(r.u[i] - l.u[i])});
+    }
+    worst = std::max(worst, std::abs(r.v - l.v));
+  }
+  // Issue 3: "to 1e-10" [m, rad, m/s, rad/s]. Measured: exactly 0, since the residual and
+  // its central-difference Jacobian (dae_jacobian.hpp) are mirror-symmetric to the bit.
+  EXPECT_LT(worst, 1e-10);
+  std::printf("mirror symmetry: largest difference %.3e\n", worst);
 }
 
 }  // namespace
