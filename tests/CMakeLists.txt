@@ -48,3 +48,4 @@ whipple_add_test(test_linearization_bicycles whipple::validation whipple_test_re
 whipple_add_test(test_linearization_cli whipple::validation nlohmann_json::nlohmann_json)
 target_compile_definitions(test_linearization_cli PRIVATE WHIPPLE_EXECUTABLE="$<TARGET_FILE:whipple>")
 add_dependencies(test_linearization_cli whipple)
+whipple_add_test(test_linearization_state whipple::nonlinear whipple::linear)
