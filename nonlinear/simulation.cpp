@@ -114,8 +114,7 @@ SimulationResult simulate(const SimulationOptions& options) {
   auto sample = [&](double t, const double* y, const double* yp) {
     Vector8<double> q = part8(y, dae::kQ), u = part8(y, dae::kU);
     project_onto_constraints(model, q, u);
-    return make_sample(model, t, q, u, part8(yp, dae::kU),
-                       multipliers(y));
+    return make_sample(model, t, q, u, inputs(t, q, u), part8(yp, dae::kU), multipliers(y));
   };
   ida.set_roots(kRootCount, [&](double t, const double* y, const double* yp, double* g) {
     const double phi = y[dae::kQ + kPhi];

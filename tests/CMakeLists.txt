@@ -49,3 +49,4 @@ whipple_add_test(test_linearization_cli whipple::validation nlohmann_json::nlohm
 target_compile_definitions(test_linearization_cli PRIVATE WHIPPLE_EXECUTABLE="$<TARGET_FILE:whipple>")
 add_dependencies(test_linearization_cli whipple)
 whipple_add_test(test_linearization_state whipple::nonlinear whipple::linear)
+whipple_add_test(test_simulation_linear whipple::nonlinear whipple::linear nlohmann_json::nlohmann_json)
