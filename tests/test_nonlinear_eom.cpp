@@ -76,8 +76,9 @@ StateJets along_the_motion(const EquationsOfMotion<double>& eom) {
 
 TEST(NonlinearEom, UprightStaticNormalForcesAreThoseOfAppendixAAtAnySpeed) {
   // The forces solve a 13 x 13 system whose entries are of size m_T g and m_T: round-off
-  // ~1e-15 of m_T g, times the system's condition (~100); 1e-12 bounds that.
-  constexpr double kRelative = 1e-12;
+  // ~1e-16 of m_T g, times the system's condition (~100); 1e-14 bounds that (measured: at
+  // most 1.5e-16 of m_T g, 15.8 digits).
+  constexpr double kRelative = 1e-14;
   for (const ParameterSet& bicycle : test::nonlinear_bicycles()) {
     const BicycleParameters& p = bicycle.values;
     const WhippleModel model(p);

@@ -74,8 +74,8 @@ double relative_difference(const Eigen::Matrix<double, 2, 6>& J,
 TEST(NonlinearEomLinear, CentralDifferencesReproduceTheStateSpaceFormOfTheLinearModel) {
   // Step h = eps^(1/3): the central difference's truncation error h^2 |f'''| / 6 and its
   // round-off eps |f| / h are then both of order eps^(2/3) = 4e-11 relative to |A|
-  // (measured: at most 4e-11). 1e-9 leaves a factor 25 for the larger third derivatives
-  // of some bicycles at 10 m/s.
+  // (measured: at most 1e-10, i.e. 10 digits). 1e-9 leaves a factor 10 for bicycles with
+  // larger third derivatives.
   const double h = std::cbrt(std::numeric_limits<double>::epsilon());
   constexpr double kTolerance = 1e-9;
   for (const ParameterSet& bicycle : test::nonlinear_bicycles()) {
@@ -92,7 +92,8 @@ TEST(NonlinearEomLinear, CentralDifferencesReproduceTheStateSpaceFormOfTheLinear
 TEST(NonlinearEomLinear, ExactJetDerivativesReproduceTheStateSpaceFormOfTheLinearModel) {
   // The Jet derivatives are exact; both sides are then sums of O(100) terms of size up to
   // |A| each computed to round-off (1e-16 relative), two solves of conditioned systems
-  // (condition number ~100 for the 13x13 Newton-Euler system): 1e-12 bounds that.
+  // (condition number ~100 for the 13x13 Newton-Euler system): 1e-12 bounds that
+  // (measured: at most 5e-15, i.e. 14.3 digits).
   constexpr double kTolerance = 1e-12;
   for (const ParameterSet& bicycle : test::nonlinear_bicycles()) {
     const WhippleModel model(bicycle.values);
