@@ -50,3 +50,4 @@ target_compile_definitions(test_linearization_cli PRIVATE WHIPPLE_EXECUTABLE="$<
 add_dependencies(test_linearization_cli whipple)
 whipple_add_test(test_linearization_state whipple::nonlinear whipple::linear)
 whipple_add_test(test_simulation_linear whipple::nonlinear whipple::linear nlohmann_json::nlohmann_json)
+whipple_add_test(test_simulation_input whipple::nonlinear nlohmann_json::nlohmann_json)
