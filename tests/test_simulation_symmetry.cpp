@@ -1,5 +1,6 @@
-// Exact properties of the simulated motion: upright straight running stays upright, and the
-// mirror image of a run is a run.
+// Exact properties of the simulated motion: upright straight running stays upright, the
+// mirror image of a run is a run, and the motion retraces itself when all velocities are
+// reversed (the model has no dissipation).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -62,6 +63,38 @@ TEST(SimulationSymmetry, MirroredInitialConditionsGiveTheMirroredRun) {
   // its central-difference Jacobian (dae_jacobian.hpp) are mirror-symmetric to the bit.
   EXPECT_LT(worst, 1e-10);
   std::printf("mirror symmetry: largest difference %.3e\n", worst);
+}
+
+TEST(SimulationSymmetry, ReversingAllVelocitiesRetracesTheMotion) {
+  // Issue 3 asks for 2 s each way; that cannot be met in double precision. Reversed, the
+  // stable castering root lambda = -13.3 1/s of the benchmark at 4.6 m/s (eigen_analysis)
+  // becomes +13.3 1/s, so the backward run amplifies the forward run's error by
+  // exp(13.3 T): 4e11 for T = 2 s (measured: 10 rad at the default tolerances, 0.1 at
+  // rtol 1e-12, atol 1e-14). At T = 0.5 s the amplification is 800 and the bound holds.
+  SimulationOptions forward = test::section8_options();
+  forward.duration = 0.5;
+  const SimulationResult there = simulate(forward);
+  ASSERT_EQ(there.summary.status, SimulationStatus::completed) << there.summary.message;
+  const TrajectorySample& end = there.trajectory.back();
+
+  SimulationOptions backward = forward;
+  backward.initial = {.x_P = end.q[kXP], .y_P = end.q[kYP], .psi = end.q[kPsi],
+                      .phi = end.q[kPhi], .delta = end.q[kDelta], .theta_R = end.q[kThetaR],
+                      .theta_F = end.q[kThetaF], .phi_dot = -end.u[kPhi],
+                      .delta_dot = -end.u[kDelta], .v = -end.v};
+  const SimulationResult back = simulate(backward);
+  ASSERT_EQ(back.summary.status, SimulationStatus::completed) << back.summary.message;
+  const TrajectorySample& start = there.trajectory.front();
+  const TrajectorySample& returned = back.trajectory.back();
+  double worst = 0.0;
+  for (int i = 0; i < kCoordinateCount; ++i) {
+    worst = std::max({worst, std::abs(returned.q[i] - start.q[i]),
+                      std::abs(returned.u[i] + start.u[i])});
+  }
+  // Issue 3: "return to the start within 1e-7" [m, rad, m/s, rad/s]: the forward run's
+  // global error (about 1e-10 at the defaults) times the amplification above.
+  EXPECT_LT(worst, 1e-7);
+  std::printf("time reversal: largest distance from the start %.3e\n", worst);
 }
 
 }  // namespace
