@@ -93,9 +93,10 @@ TEST(NonlinearPitch, IsZeroUprightForEveryBicycle) {
 
 TEST(NonlinearPitch, MatchesAnIndependentBisectionForLeanedSteeredStates) {
   // Both solves end at round-off of the height (~1e-16 m for heights of ~1 m); with the
-  // height's slope in pitch at least 0.1 m/rad at these states that is ~1e-15 rad. 1e-13
-  // allows for the two formulations' different rounding of sines and products.
-  constexpr double kTolerance = 1e-13;  // [rad]
+  // height's slope in pitch at least 0.1 m/rad at these states that is ~1e-15 rad; 1e-14
+  // allows for the two formulations' different rounding of sines and products (measured:
+  // at most 3.3e-16 rad).
+  constexpr double kTolerance = 1e-14;  // [rad]
   for (const ParameterSet& bicycle : test::nonlinear_bicycles()) {
     const WhippleModel model(bicycle.values);
     for (const double phi : {-0.9, -0.4, 0.1, 0.6, 1.0}) {
