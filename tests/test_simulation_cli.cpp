@@ -1,0 +1,88 @@
+// `whipple simulate` as other programs use it: the JSON summary with the keys and
+// every digit of the library's run, the CSV with a unit in each header and one row per
+// output time, and bad input refused with exit status 2, one line, no output, no file.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_runner.hpp"
+#include "nonlinear/simulation.hpp"
+
+namespace whipple {
+namespace {
+
+using test::CommandRun;
+using test::CommandTest;
+namespace fs = std::filesystem;
+
+TEST_F(CommandTest, SimulateJsonSummaryIsTheLibrarysSection8Run) {
+  const nlohmann::json json = test::parse(whipple("simulate --json"));
+  const SimulationResult run = simulate(SimulationOptions{});  // the same defaults
+  EXPECT_EQ(json.at("status"), "completed");
+  EXPECT_EQ(json.at("steps"), run.summary.steps);
+  // 17 significant digits: the printed numbers are the library's doubles exactly.
+  EXPECT_EQ(json.at("t_end").get<double>(), run.summary.t_end);
+  for (int i = 0; i < kCoordinateCount; ++i) {
+    EXPECT_EQ(json.at("final").at(std::string(kCoordinateNames[i])).get<double>(), run.summary.final.q[i]);
+  }
+  for (const char* key : {"phi_dot", "delta_dot", "v"}) EXPECT_TRUE(json.at("initial").contains(key)) << key;
+  EXPECT_EQ(json.at("final").at("v").get<double>(), run.summary.final.v);
+  EXPECT_EQ(json.at("energy").at("max_relative_drift").get<double>(), run.summary.energy.max_relative_drift);
+  for (const char* key : {"message", "max_holonomic_residual", "max_nonholonomic_residual", "cpu_seconds"}) {
+    EXPECT_TRUE(json.contains(key)) << key;
+  }
+  EXPECT_TRUE(json.at("final").at("contact_forces").at("front").contains("normal"));
+}
+
+TEST_F(CommandTest, SimulateCsvHasUnitsAndOneRowPerOutputTime) {
+  const fs::path csv = dir_ / "run.csv";
+  const CommandRun run = whipple("simulate --duration 1 --output-step 0.1 --csv " + csv.string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::istringstream lines(test::read_file(csv));
+  std::string header, line;
+  std::getline(lines, header);
+  std::vector<std::string> rows;
+  while (std::getline(lines, line)) rows.push_back(line);
+  EXPECT_EQ(rows.size(), 11u);  // t = 0, 0.1, ..., 1
+  std::istringstream columns(header);
+  std::string column;
+  int count = 0;
+  while (std::getline(columns, column, ',')) {
+    ++count;
+    EXPECT_NE(column.find(" ["), std::string::npos) << "no unit: " << column;
+  }
+  EXPECT_EQ(count, 32);  // t, 8 coordinates, 8 rates, v, 2 accelerations, 6 forces, 3 energies, 3 residuals
+  EXPECT_EQ(header.substr(0, 5), "t [s]");
+  EXPECT_EQ(rows.back().substr(0, 2), "1,");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator{}), 3)  // out, err, run.csv
+      << "a temporary file was left behind";
+}
+
+TEST_F(CommandTest, SimulateRefusesBadInput) {
+  for (const char* arguments :
+       {"simulate --duration -1", "simulate --rtol 0", "simulate --rtol -1e-9", "simulate --atol 0",
+        "simulate --output-step 0", "simulate --speed nan", "simulate --lean 1.3",
+        "simulate --lean 1.5 --steer 1 --fall-limit 1.56", "simulate --fall-limit 2"}) {
+    expect_bad_input(arguments);
+  }
+}
+
+TEST_F(CommandTest, SimulateRefusesAZeroWheelRadiusAndWritesNoCsv) {
+  const nlohmann::json params = test::parse(whipple("params --json"));
+  nlohmann::json zero = params;
+  // A rim of zero radius without spin inertia is a valid parameter set (the linear model
+  // takes it) that the nonlinear model cannot represent.
+  zero.at("parameters").at("rR").at("value") = 0.0;
+  zero.at("parameters").at("IRyy").at("value") = 0.0;
+  const fs::path bicycle = write("zero_radius.json", zero.dump());
+  const fs::path csv = dir_ / "run.csv";
+  expect_bad_input("simulate --bicycle " + bicycle.string() + " --csv " + csv.string());
+  EXPECT_FALSE(fs::exists(csv));
+}
+
+}  // namespace
+}  // namespace whipple
