@@ -37,6 +37,7 @@ whipple_add_test(test_linear_modes whipple::linear whipple_test_reference)
 whipple_add_test(test_linear_state_space whipple::linear whipple_test_reference)
 # whipple validate: the report model, and the command run whole (every check must pass).
 whipple_add_test(test_validate_report whipple::validation nlohmann_json::nlohmann_json)
+whipple_add_test(test_validate_oscillation whipple::validation)
 whipple_add_test(test_validate nlohmann_json::nlohmann_json)
 target_compile_definitions(test_validate PRIVATE WHIPPLE_EXECUTABLE="$<TARGET_FILE:whipple>")
 add_dependencies(test_validate whipple)

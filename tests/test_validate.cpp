@@ -64,8 +64,21 @@ TEST_F(ValidateCommand, EveryCheckPassesAndTheExitStatusSaysSo) {
 
 TEST_F(ValidateCommand, ReportJsonHoldsEverySection) {
   // The sections issue 5 asks for, by the start of their names.
-  const std::array<std::string, 8> required{"(6.1)-(6.4)", "Supplementary section 5", "Table 2 (a)", "Table 2 (b)",
-                                            "Table 2 (c)", "Table 3", "Table 4", "Symmetry of (6.5)"};
+  const std::array<std::string, 15> required{"(6.1)-(6.4)",
+                                             "Supplementary section 5",
+                                             "Table 2 (a)",
+                                             "Table 2 (b)",
+                                             "Table 2 (c)",
+                                             "Table 3",
+                                             "Table 4",
+                                             "Symmetry of (6.5)",
+                                             "Numerical linearization by finite differences, benchmark",
+                                             "Numerical linearization by finite differences, simplified benchmark",
+                                             "Numerical linearization by automatic differentiation, benchmark",
+                                             "Numerical linearization by automatic differentiation, simplified benchmark",
+                                             "Section 8",
+                                             "Upright normal forces",
+                                             "Mirror symmetry"};
   const nlohmann::json json = report();
   for (const std::string& name : required) {
     bool found = false;
@@ -90,7 +103,8 @@ TEST_F(ValidateCommand, ReportJsonHoldsEverySection) {
 
 TEST_F(ValidateCommand, EveryFigureIsANonEmptyPngAndSvg) {
   const nlohmann::json json = report();
-  ASSERT_GE(json.at("figures").size(), 4u);  // Figure 3 for both bicycles, PNG and SVG
+  // Figure 3 for both bicycles, Figure 4, the lean and the energy error: each PNG and SVG.
+  ASSERT_EQ(json.at("figures").size(), 10u);
   static const std::string kPngSignature("\x89PNG\r\n\x1a\n", 8);
   for (const auto& figure : json.at("figures")) {
     const std::string name = figure;

@@ -25,22 +25,22 @@ using namespace whipple::validation;
 // of ten, compared to 1e-9 digits (the rounding of log10 of a double near 1).
 constexpr double kLogTolerance = 1e-9;
 
-TEST(AgreementDigits, RelativeForMagnitudesOfOneOrMore) {
+TEST(ValidationDigits, RelativeForMagnitudesOfOneOrMore) {
   EXPECT_NEAR(agreement_digits(100.0, 100.0 * (1 + 1e-10)), 10.0, 1e-5);
   EXPECT_NEAR(agreement_digits(-2.0, -2.0 - 2e-6), 6.0, 1e-6);
 }
 
-TEST(AgreementDigits, AbsoluteNearZero) {
+TEST(ValidationDigits, AbsoluteNearZero) {
   EXPECT_NEAR(agreement_digits(0.0, 1e-12), 12.0, kLogTolerance);
   EXPECT_NEAR(agreement_digits(0.004, 0.004 + 1e-8), 8.0, 1e-6);
 }
 
-TEST(AgreementDigits, ExactIsCappedAndNanIsZero) {
+TEST(ValidationDigits, ExactIsCappedAndNanIsZero) {
   EXPECT_EQ(agreement_digits(80.81722, 80.81722), kExactDigits);
   EXPECT_EQ(agreement_digits(1.0, std::nan("")), 0.0);
 }
 
-TEST(Checks, PassWhenTheDigitsReachTheThreshold) {
+TEST(ValidationChecks, PassWhenTheDigitsReachTheThreshold) {
   EXPECT_TRUE(paper_check("x", 1.0, 1.0 + 1e-14, 13.0).pass);
   EXPECT_FALSE(paper_check("x", 1.0, 1.0 + 1e-12, 13.0).pass);
   const Check residual = bound_check("r", 1e-9, 1e-8);
@@ -51,7 +51,7 @@ TEST(Checks, PassWhenTheDigitsReachTheThreshold) {
   EXPECT_FALSE(reference_check("x", 1.0, std::nan(""), 1.0).pass);
 }
 
-TEST(Report, FailsWhenOneCheckFails) {
+TEST(ValidationReport, FailsWhenOneCheckFails) {
   Report report;
   report.sections.push_back({"a", "", {paper_check("x", 1.0, 1.0, 13.0)}});
   EXPECT_TRUE(report.pass());
@@ -60,7 +60,7 @@ TEST(Report, FailsWhenOneCheckFails) {
   EXPECT_EQ(report.sections[1].min_digits(), report.sections[1].checks[0].digits);
 }
 
-TEST(ReportJson, PaperIsNullWhereThePaperPrintsNoValue) {
+TEST(ValidationReportJson, PaperIsNullWhereThePaperPrintsNoValue) {
   Report report;
   report.sections.push_back({"s", "", {bound_check("residual", 1e-12, 1e-8), paper_check("x", 2.5, 2.5, 13.0)}});
   const nlohmann::json json = nlohmann::json::parse(report_json(report));
@@ -70,7 +70,7 @@ TEST(ReportJson, PaperIsNullWhereThePaperPrintsNoValue) {
   EXPECT_EQ(checks.at(1).at("whipple").get<double>(), 2.5);  // round trip
 }
 
-TEST(AtomicFile, WritesWholeAndLeavesNoTemporary) {
+TEST(ValidationAtomicFile, WritesWholeAndLeavesNoTemporary) {
   const auto dir = std::filesystem::temp_directory_path() / ("whipple_atomic_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   write_file_atomically(dir / "a.txt", "first");

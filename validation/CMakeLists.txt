@@ -7,7 +7,12 @@ add_library(whipple_validation
   figures.cpp
   linear_checks.cpp
   linear_figures.cpp
+  linear_response.cpp
   linearization_check.cpp
+  linearization_checks.cpp
+  nonlinear_checks.cpp
+  nonlinear_figures.cpp
+  oscillation.cpp
   paper_values.cpp
   report.cpp
   report_cells.cpp

@@ -120,6 +120,22 @@ PaperEigenvalueTable eigenvalue_table(const ReferenceFile& weave, const Referenc
   return table;
 }
 
+PaperSection8 section8(const ReferenceFile& file) {
+  const Json& initial = file.at(file.json, "initial");
+  const auto start = [&](const char* field) { return file.number(file.at(initial, field), concat({"initial.", field})); };
+  return {.source = file.text("source"),
+          .phi = start("phi"),
+          .delta = start("delta"),
+          .theta_R = start("theta_R"),
+          .phi_dot = start("phi_dot"),
+          .delta_dot = start("delta_dot"),
+          .v = start("v"),
+          .duration = file.number("duration"),
+          .speed_up = file.number("speed_up"),
+          .period = file.number("period"),
+          .linearized_period = file.number("linearized_period")};
+}
+
 }  // namespace
 
 PaperValues read_paper_values(const std::filesystem::path& directory) {
@@ -127,7 +143,8 @@ PaperValues read_paper_values(const std::filesystem::path& directory) {
           matrices(read_file(directory, "simplified_matrices.json")),
           characteristic(read_file(directory, "benchmark_table2a.json")),
           eigenvalue_table(read_file(directory, "benchmark_table2b.json"), read_file(directory, "benchmark_table2c.json")),
-          eigenvalue_table(read_file(directory, "simplified_table3.json"), read_file(directory, "simplified_table4.json"))};
+          eigenvalue_table(read_file(directory, "simplified_table3.json"), read_file(directory, "simplified_table4.json")),
+          section8(read_file(directory, "benchmark_section8.json"))};
 }
 
 }  // namespace whipple::validation

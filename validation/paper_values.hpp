@@ -55,13 +55,26 @@ struct PaperEigenvalueTable {
   std::vector<PaperEigenvalueRow> rows;
 };
 
-/// Everything the linear sections compare with.
+/// Section 8 and the caption of Figure 4: the nonlinear energy run, as printed.
+struct PaperSection8 {
+  std::string source;
+  double phi{}, delta{}, theta_R{};  ///< initial coordinates [rad]
+  double phi_dot{}, delta_dot{};     ///< initial lean and steer rates [rad/s]
+  double v{};                        ///< initial forward speed [m/s]
+  double duration{};                 ///< [s]
+  double speed_up{};                 ///< "about 0.022 m/s"
+  double period{};                   ///< "approximately T_0 = 1.60 s"
+  double linearized_period{};        ///< "the 1.622 s from the linearized stability analysis"
+};
+
+/// Everything the sections compare with.
 struct PaperValues {
   PaperMatrices benchmark_matrices;           ///< (6.1)-(6.4)
   PaperMatrices simplified_matrices;          ///< supplementary section 5
   PaperCharacteristicValues characteristic;   ///< Table 2 (a)
   PaperEigenvalueTable benchmark_eigenvalues;   ///< Table 2 (b), (c)
   PaperEigenvalueTable simplified_eigenvalues;  ///< Tables 3 and 4
+  PaperSection8 section8;                       ///< section 8, Figure 4
 };
 
 /// Reads the reference files of `directory` (data/reference).

@@ -94,7 +94,7 @@ def figure4(fig, folder, csv, title):
     bottom.plot(t, data[:, 3], color="tab:green", label="forward speed $v = -\\dot\\theta_R r_R$")
     bottom.set_ylabel("v [m/s]")
     bottom.set_xlabel("time t [s]")
-    bottom.legend(loc="lower right")
+    bottom.legend(loc="upper right")
     bottom.ticklabel_format(axis="y", useOffset=False)
 
 
@@ -118,7 +118,7 @@ def energy(ax, folder, csv, title):
     ax.set_xlabel("time t [s]")
     ax.set_ylabel("relative energy error [-]")
     ax.set_title(title)
-    ax.legend(loc="upper right")
+    ax.legend(loc="lower right")
 
 
 def save(fig, folder, stem):

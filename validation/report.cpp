@@ -24,6 +24,8 @@ double agreement_digits(double reference, double value) {
   return residual_digits(std::abs(value - reference) / std::max(std::abs(reference), 1.0));
 }
 
+double printed_threshold(double value, double unit) { return agreement_digits(value, value + unit); }
+
 Check paper_check(std::string quantity, double paper, double whipple, double threshold) {
   return make_check(std::move(quantity), paper, whipple, agreement_digits(paper, whipple), threshold);
 }

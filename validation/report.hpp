@@ -17,6 +17,11 @@ inline constexpr double kExactDigits = 16.0;
 /// -log10(|value - reference| / max(|reference|, 1)), at most kExactDigits.
 double agreement_digits(double reference, double value);
 
+/// The digits a value printed to `unit` (0.01 for "1.60") carries: agreement_digits of an
+/// error of one `unit` (for a value the paper qualifies with "about"), or pass unit / 2 for
+/// a value rounded to its last digit.
+double printed_threshold(double value, double unit);
+
 /// One compared quantity.
 struct Check {
   std::string quantity;          ///< what is compared, with its unit and source

@@ -98,11 +98,11 @@ std::string report_text(const Report& report) {
   char line[512];
   for (const Section& s : report.sections) {
     out += concat({"\n", s.name, "\n"});
-    std::snprintf(line, sizeof line, "  %-58s %22s %22s %10s %10s  %s\n", "quantity", "paper", "whipple", "digits",
+    std::snprintf(line, sizeof line, "  %-80s %22s %22s %10s %10s  %s\n", "quantity", "paper", "whipple", "digits",
                   "threshold", "result");
     out += line;
     for (const Check& c : s.checks) {
-      std::snprintf(line, sizeof line, "  %-58s %22s %22s %10s %10s  %s\n", c.quantity.c_str(),
+      std::snprintf(line, sizeof line, "  %-80s %22s %22s %10s %10s  %s\n", c.quantity.c_str(),
                     value_cell(c.paper).c_str(), value_cell(c.whipple).c_str(), digits_cell(c.digits).c_str(),
                     digits_cell(c.threshold).c_str(), pass_cell(c.pass).c_str());
       out += line;

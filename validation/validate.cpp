@@ -1,5 +1,6 @@
 #include "validation/validate.hpp"
 
+#include <cstdio>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -12,6 +13,9 @@
 #include "validation/figures.hpp"
 #include "validation/linear_checks.hpp"
 #include "validation/linear_figures.hpp"
+#include "validation/linearization_checks.hpp"
+#include "validation/nonlinear_checks.hpp"
+#include "validation/nonlinear_figures.hpp"
 #include "validation/paper_values.hpp"
 #include "validation/report_json.hpp"
 #include "validation/report_markdown.hpp"
@@ -21,6 +25,12 @@ namespace {
 
 void append(std::vector<Section>& to, std::vector<Section> sections) {
   for (Section& s : sections) to.push_back(std::move(s));
+}
+
+std::string number_text(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", x);
+  return text;
 }
 
 std::string parameters_text(const ParameterSet& bicycle) {
@@ -50,9 +60,22 @@ Report validate(const ValidateOptions& options) {
   progress(concat({"reading the paper's values from ", options.reference_dir.string()}));
   const PaperValues paper = read_paper_values(options.reference_dir);
   progress("linear model: (6.1)-(6.4), simplified matrices, Table 2 (a)(b)(c), Tables 3 and 4, symmetry");
+  report.notes.push_back(
+      "Values the paper prints to 14 decimals: threshold 13 digits. The paper's rounding is 5e-15 and it says results "
+      "'may differ from the fifteenth digit on' through floating-point arithmetic (supplementary section 5); one more "
+      "digit is left for whipple's own rounding.");
   append(report.sections, matrix_sections(paper));
   append(report.sections, eigenvalue_sections(paper));
   report.sections.push_back(symmetry_section());
+
+  progress("numerical linearization of the nonlinear model (finite differences, automatic differentiation)");
+  append(report.sections, linearization_sections(paper));
+  progress("nonlinear runs (IDA): section 8, phi_dot(0) ten times smaller, mirrored, upright");
+  const NonlinearRuns runs = run_nonlinear(paper.section8);
+  append(report.sections, nonlinear_sections(paper.section8, runs));
+  report.notes.push_back(concat({"Nonlinear runs at the simulator's defaults: IDA rtol ", number_text(SimulationOptions{}.rtol),
+                                 ", atol ", number_text(SimulationOptions{}.atol), ", output every ",
+                                 number_text(SimulationOptions{}.output_step), " s."}));
 
   progress("Figure 3 data: eigenvalues for 0 <= v <= 10 m/s, both bicycles");
   std::vector<FigureSpec> figures{
@@ -60,6 +83,8 @@ Report validate(const ValidateOptions& options) {
                         benchmark.values),
       eigenvalue_figure(options.output_dir, "figure3_simplified",
                         "Figure 3 for the simplified benchmark (supplementary section 5)", simplified.values)};
+
+  for (FigureSpec& f : section8_figures(options.output_dir, runs.section8, paper.section8.v)) figures.push_back(std::move(f));
 
   progress("drawing the figures (matplotlib)");
   report.figures = draw_figures(options.output_dir, figures);
