@@ -18,6 +18,7 @@
 #include "core/parameter_error.hpp"
 #include "nonlinear/model_errors.hpp"
 #include "validation/atomic_file.hpp"
+#include "validation/paper_values.hpp"
 
 namespace {
 
@@ -126,6 +127,8 @@ int main(int argc, char** argv) {
     auto* command = app.add_subcommand("validate", "the paper reproduced: every check, report.md, report.json and the figures");
     command->add_option("--output", validate.output, "the folder for the report files and figures")
         ->default_val("validation-output");
+    command->add_option("--reference", validate.reference, "the folder of the paper's values")
+        ->default_val(validate.reference);
     command->callback([&] {
       run = [&] {
         ValidateResult result = validate_command(validate);
@@ -189,6 +192,9 @@ int main(int argc, char** argv) {
     std::cerr << "whipple: " << error.what() << "\n";
     return 2;
   } catch (const whipple::validation::OutputError& error) {
+    std::cerr << "whipple: " << error.what() << "\n";
+    return 2;
+  } catch (const whipple::validation::ReferenceDataError& error) {
     std::cerr << "whipple: " << error.what() << "\n";
     return 2;
   } catch (const std::exception& error) {

@@ -10,6 +10,7 @@ namespace whipple::app {
 ValidateResult validate_command(const ValidateCommandOptions& options) {
   validation::ValidateOptions run;
   run.output_dir = options.output;
+  run.reference_dir = options.reference;
   int step = 0;
   run.progress = [&step](const std::string& line) { std::cerr << "whipple validate [" << ++step << "] " << line << std::endl; };
   const validation::Report report = validation::validate(run);

@@ -7,6 +7,7 @@ namespace whipple::app {
 
 struct ValidateCommandOptions {
   std::string output{"validation-output"};  ///< the folder the report files go to
+  std::string reference{WHIPPLE_REFERENCE_DIR};  ///< the folder of the paper's values (data/reference)
 };
 
 struct ValidateResult {

@@ -133,3 +133,67 @@ TEST_F(ValidateCommand, WritesTheReportsWholeAndReportsProgress) {
 }
 
 }  // namespace
+
+namespace {
+
+/// Runs `whipple validate` with `arguments`; the exit status.
+int run_validate(const std::string& arguments, const fs::path& dir) {
+  std::string command = WHIPPLE_EXECUTABLE;
+  command += " validate ";
+  command += arguments;
+  command += " >";
+  command += (dir / "stdout").string();
+  command += " 2>";
+  command += (dir / "stderr").string();
+  const int raw = std::system(command.c_str());
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+/// A copy of data/reference in which one printed value is changed in its last digit.
+class TamperedReference : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("whipple_validate_tampered_" + std::to_string(::getpid()));
+    fs::create_directories(dir_ / "reference");
+    for (const auto& entry : fs::directory_iterator(fs::path(WHIPPLE_DATA_DIR) / "reference")) {
+      fs::copy_file(entry.path(), dir_ / "reference" / entry.path().filename());
+    }
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path dir_;
+};
+
+TEST_F(TamperedReference, OneWrongPrintedValueFailsItsCheckAndTheExitStatus) {
+  const fs::path file = dir_ / "reference" / "benchmark_matrices.json";
+  nlohmann::json json = nlohmann::json::parse(read_file(file));
+  json["M"][0][0] = json["M"][0][0].get<double>() + 1e-5;  // 80.81722 -> 80.81723
+  std::ofstream(file) << json.dump();
+  const int status = run_validate("--reference " + (dir_ / "reference").string() + " --output " + (dir_ / "out").string(), dir_);
+  EXPECT_EQ(status, 1) << read_file(dir_ / "stderr");
+  const nlohmann::json report = nlohmann::json::parse(read_file(dir_ / "out" / "report.json"));
+  EXPECT_FALSE(report.at("pass").get<bool>());
+  int failed = 0;
+  for (const auto& section : report.at("sections")) {
+    for (const auto& check : section.at("checks")) {
+      if (!check.at("pass").get<bool>()) {
+        ++failed;
+        EXPECT_EQ(check.at("quantity"), "M[phi,phi] [kg m^2]");
+      }
+    }
+  }
+  EXPECT_EQ(failed, 1);
+  EXPECT_NE(read_file(dir_ / "stdout").find("FAIL"), std::string::npos);
+}
+
+TEST_F(TamperedReference, AMissingReferenceFileExitsTwoNamingIt) {
+  fs::remove(dir_ / "reference" / "benchmark_table2a.json");
+  const int status = run_validate("--reference " + (dir_ / "reference").string() + " --output " + (dir_ / "out").string(), dir_);
+  EXPECT_EQ(status, 2);
+  EXPECT_TRUE(read_file(dir_ / "stdout").empty());
+  const std::string err = read_file(dir_ / "stderr");
+  EXPECT_NE(err.find("benchmark_table2a.json"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "report.json"));
+}
+
+}  // namespace

@@ -11,13 +11,13 @@ namespace {
 
 using Json = nlohmann::json;
 
-/// One reference file, with the name its errors carry.
+/// One reference file, with the path its errors carry.
 struct ReferenceFile {
   std::string name;
   Json json;
 
   [[noreturn]] void fail(const std::string& field, const std::string& rule) const {
-    throw ReferenceDataError(concat({"data/reference/", name, ": '", field, "' ", rule}));
+    throw ReferenceDataError(concat({name, ": '", field, "' ", rule}));
   }
 
   const Json& at(const Json& object, const std::string& field) const {
@@ -64,8 +64,8 @@ struct ReferenceFile {
 ReferenceFile read_file(const std::filesystem::path& directory, const std::string& name) {
   std::ifstream in(directory / name);
   if (!in) throw ReferenceDataError(concat({"cannot read the reference file ", (directory / name).string()}));
-  ReferenceFile file{name, Json::parse(in, nullptr, false)};
-  if (file.json.is_discarded()) throw ReferenceDataError(concat({"data/reference/", name, ": not valid JSON"}));
+  ReferenceFile file{(directory / name).string(), Json::parse(in, nullptr, false)};
+  if (file.json.is_discarded()) throw ReferenceDataError(concat({file.name, ": not valid JSON"}));
   return file;
 }
 

@@ -78,7 +78,7 @@ struct PaperValues {
 };
 
 /// Reads the reference files of `directory` (data/reference).
-/// @throws ReferenceDataError naming the file and the field that is missing or malformed.
+/// @throws ReferenceDataError naming the file's path and the field that is missing or malformed.
 PaperValues read_paper_values(const std::filesystem::path& directory);
 
 }  // namespace whipple::validation
