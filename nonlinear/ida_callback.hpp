@@ -4,7 +4,6 @@
 
 #include <exception>
 #include <stdexcept>
-#include <utility>
 
 namespace whipple {
 
@@ -15,13 +14,9 @@ class RecoverableCallbackError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Holds the first exception a callback caught, for the caller of IDASolve to rethrow.
+/// Holds the first exception a callback caught, for the caller of IDA to report.
 struct CallbackErrorSlot {
   std::exception_ptr error;  ///< first unrecoverable exception caught, or null
-  /// Rethrows the stored exception (once), if any.
-  void rethrow_if_set() {
-    if (error) std::rethrow_exception(std::exchange(error, nullptr));
-  }
 };
 
 /// Runs `body` (returning void) and maps its outcome to a SUNDIALS return code:

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <utility>
 
 namespace whipple {
 
@@ -64,7 +65,10 @@ void IdaIntegrator::set_roots(int count, RootFunction roots) {
 
 void IdaIntegrator::correct_initial_conditions(double t_first_output) {
   const int flag = IDACalcIC(ida_.get(), IDA_YA_YDP_INIT, t_first_output);
-  if (callback_error_.error) callback_error_.rethrow_if_set();
+  if (callback_error_.error) {
+    const std::string what = exception_text(std::exchange(callback_error_.error, nullptr));
+    throw SundialsError("IDACalcIC failed: the residual threw: " + what);
+  }
   if (flag < 0) throw SundialsError("IDACalcIC failed: " + ida_flag_name(flag) + ": " + last_ida_message_);
   check_sundials(IDAGetConsistentIC(ida_.get(), y_.get(), yp_.get()), "IDAGetConsistentIC");
 }

@@ -54,7 +54,8 @@ class IdaIntegrator {
   void set_roots(int count, RootFunction roots);
 
   /// IDACalcIC(IDA_YA_YDP_INIT): given the differential components of y, computes the
-  /// algebraic ones and y'. @throws SundialsError (with the callback's exception, if any).
+  /// algebraic ones and y'. @throws SundialsError with IDA's message, or with that of the
+  /// exception a callback threw.
   void correct_initial_conditions(double t_first_output);
 
   /// IDA never steps past `t_stop` (IDASetStopTime): for the end of a run, past which the

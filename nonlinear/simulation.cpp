@@ -105,35 +105,51 @@ SimulationResult simulate(const SimulationOptions& options) {
   ida.set_jacobian([&](double t, double cj, const double* y, const double* yp, double* J) {
     central_difference_jacobian(residual, dae::kSize, t, cj, y, yp, J);
   });
-  // IDACalcIC computes lambda, mu (= 0) and y' = (u, u') at the given consistent (q, u).
-  ida.correct_initial_conditions(std::min(options.output_step, options.duration));
-  form = DaeForm::stabilized_index2;
-  ida.set_stop_time(options.duration);
-
-  // Each output is projected onto the constraints (constraint_projection.hpp).
-  auto sample = [&](double t, const double* y, const double* yp) {
+  SimulationResult result;
+  SimulationSummary& summary = result.summary;
+  Trajectory& trajectory = result.trajectory;
+  // Appends the output at t, projected onto the constraints (constraint_projection.hpp). An
+  // input that throws here fails the run as it does inside IDA; the sample is then left out.
+  auto add_sample = [&](double t, const double* y, const double* yp) {
     Vector8<double> q = part8(y, dae::kQ), u = part8(y, dae::kU);
     project_onto_constraints(model, q, u);
-    return make_sample(model, t, q, u, inputs(t, q, u), part8(yp, dae::kU), multipliers(y));
+    GeneralizedInputs<double> tau;
+    try {
+      tau = inputs(t, q, u);
+    } catch (const std::exception& error) {
+      if (summary.status == SimulationStatus::completed) {  // keep the first failure's message
+        summary.status = SimulationStatus::failed;
+        summary.message = "an input threw at t = " + format_time(t) + " s: " + error.what();
+      }
+      return;
+    }
+    trajectory.push_back(make_sample(model, t, q, u, tau, part8(yp, dae::kU), multipliers(y)));
   };
-  ida.set_roots(kRootCount, [&](double t, const double* y, const double* yp, double* g) {
+
+  // IDACalcIC computes lambda, mu (= 0) and y' = (u, u') at the given consistent (q, u).
+  // If it fails the run has failed at t = 0; the initial sample needs only (q, u).
+  try {
+    ida.correct_initial_conditions(std::min(options.output_step, options.duration));
+  } catch (const SundialsError& error) {
+    summary.status = SimulationStatus::failed;
+    summary.message = error.what();
+  }
+  form = DaeForm::stabilized_index2;
+  ida.set_stop_time(options.duration);
+  ida.set_roots(kRootCount, [&](double, const double* y, const double* yp, double* g) {
     const double phi = y[dae::kQ + kPhi];
     g[kLeanRight] = options.fall_limit - phi;
     g[kLeanLeft] = options.fall_limit + phi;
-    (void)t;
     const ContactForces<double> forces = contact_forces(
         model, part8(y, dae::kQ), part8(y, dae::kU), part8(yp, dae::kU), multipliers(y));
     g[kRearNormal] = forces.rear.normal;
     g[kFrontNormal] = forces.front.normal;
   });
 
-  SimulationResult result;
-  SimulationSummary& summary = result.summary;
-  Trajectory& trajectory = result.trajectory;
-  trajectory.push_back(sample(0.0, ida.y(), ida.yp()));
+  add_sample(0.0, ida.y(), ida.yp());
   // Output times k * output_step; the last is the duration itself.
   const auto intervals = static_cast<long>(std::ceil(options.duration / options.output_step * (1.0 - 1e-12)));
-  for (long k = 1; k <= intervals; ++k) {
+  for (long k = 1; k <= intervals && summary.status == SimulationStatus::completed; ++k) {
     const double t_out = std::min(static_cast<double>(k) * options.output_step, options.duration);
     const AdvanceOutcome outcome = ida.advance(t_out);
     if (outcome == AdvanceOutcome::failed) {
@@ -141,8 +157,8 @@ SimulationResult simulate(const SimulationOptions& options) {
       summary.message = ida.failure_message();
       break;
     }
-    trajectory.push_back(sample(ida.t(), ida.y(), ida.yp()));
-    if (outcome == AdvanceOutcome::root) {
+    add_sample(ida.t(), ida.y(), ida.yp());
+    if (outcome == AdvanceOutcome::root && summary.status == SimulationStatus::completed) {
       summary.status = SimulationStatus::fell;
       summary.message = fall_message(ida.roots_found(), options.fall_limit, ida.t());
       break;
@@ -151,8 +167,9 @@ SimulationResult simulate(const SimulationOptions& options) {
   if (summary.status == SimulationStatus::completed)
     summary.message = "reached the duration " + format_time(options.duration) + " s";
 
-  summary.t_end = trajectory.back().t;
   summary.steps = ida.steps();
+  if (trajectory.empty()) return result;  // an input threw at t = 0
+  summary.t_end = trajectory.back().t;
   summary.initial = trajectory.front();
   summary.final = trajectory.back();
   summary.energy.initial = summary.initial.total;

@@ -45,7 +45,9 @@ struct SimulationResult {
 };
 
 /// Runs the simulation. Outputs at k * output_step and at the duration; a fall adds the
-/// sample at the exact event time and ends the run.
+/// sample at the exact event time and ends the run. An exception from an input function
+/// ends the run "failed" with its message (the trajectory then holds the samples before it,
+/// none if it threw at t = 0, and the summary's initial and final samples are then zero).
 /// @throws SimulationOptionsError, InitialConditionError (bad options),
 ///   NonlinearModelError (a bicycle the model cannot represent),
 ///   NoConfigurationError (an initial lean or steer with no configuration).

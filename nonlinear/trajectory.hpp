@@ -12,8 +12,8 @@ namespace whipple {
 /// Everything the outputs report at one time (issue 3, "Outputs at every output time").
 struct TrajectorySample {
   double t{};                 ///< time [s]
-  Vector8<double> q;          ///< the eight coordinates [m, rad], ordered by Coordinate
-  Vector8<double> u;          ///< their rates [m/s, rad/s]
+  Vector8<double> q = Vector8<double>::Zero();  ///< the eight coordinates [m, rad], by Coordinate
+  Vector8<double> u = Vector8<double>::Zero();  ///< their rates [m/s, rad/s]
   double v{};                 ///< forward speed -rR dtheta_R/dt [m/s]
   double phi_ddot{};          ///< lean acceleration [rad/s^2]
   double delta_ddot{};        ///< steer acceleration [rad/s^2]

@@ -105,5 +105,16 @@ TEST(SimulationEnd, AnInputThatThrowsFailsTheRunWithoutCrossingIda) {
   EXPECT_GE(run.trajectory.back().t, 0.49);  // the samples up to the failure are kept
 }
 
+TEST(SimulationEnd, AnInputThatThrowsAtTheStartFailsTheRun) {
+  SimulationOptions options;
+  options.T_delta = [](double, const Vector8<double>&, const Vector8<double>&) -> double {
+    throw std::runtime_error("no steer torque");
+  };
+  const SimulationResult run = simulate(options);  // neither IDACalcIC nor the sample throws out
+  EXPECT_EQ(run.summary.status, SimulationStatus::failed);
+  EXPECT_THAT(run.summary.message, HasSubstr("no steer torque"));
+  EXPECT_TRUE(run.trajectory.empty());
+}
+
 }  // namespace
 }  // namespace whipple
