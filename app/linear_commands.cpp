@@ -20,7 +20,8 @@ Json matrix_json(const Eigen::Matrix2d& m) {
 
 Json optional_json(const std::optional<double>& x) { return x ? Json(*x) : Json(nullptr); }
 
-std::string optional_text(const std::optional<double>& x) { return x ? text_number(*x) : "absent"; }
+// "0.684 m/s", or "absent" (no unit) where the bicycle has no such speed.
+std::string speed_text(const std::optional<double>& x) { return x ? text_number(*x) + " m/s" : "absent"; }
 
 Json eigenvalues_json(const EigenAnalysis& analysis) {
   Json list = Json::array();
@@ -138,9 +139,9 @@ std::string speeds_command(const SpeedsOptions& options) {
                          {"self_stable_range", stable}});
   }
   std::string out = "bicycle: " + bicycle.name + "\n";
-  out += "v_d = " + optional_text(speeds.v_d) + " m/s   (two real roots merge into the weave)\n";
-  out += "v_w = " + optional_text(speeds.v_w) + " m/s   (the weave turns stable: Hopf)\n";
-  out += "v_c = " + optional_text(speeds.v_c) + " m/s   (the capsize root crosses 0)\n";
+  out += "v_d = " + speed_text(speeds.v_d) + "   (two real roots merge into the weave)\n";
+  out += "v_w = " + speed_text(speeds.v_w) + "   (the weave turns stable: Hopf)\n";
+  out += "v_c = " + speed_text(speeds.v_c) + "   (the capsize root crosses 0)\n";
   out += "self-stable range: ";
   if (range) {
     // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string.
