@@ -56,6 +56,8 @@ std::string summary_json(const std::string& bicycle, const SimulationSummary& s)
                                    {"max_relative_drift", s.energy.max_relative_drift}}},
                        {"max_holonomic_residual", s.max_holonomic_residual},
                        {"max_nonholonomic_residual", s.max_nonholonomic_residual},
+                       {"max_integrator_holonomic_residual", s.max_integrator_holonomic_residual},
+                       {"max_integrator_nonholonomic_residual", s.max_integrator_nonholonomic_residual},
                        {"cpu_seconds", s.cpu_seconds}});
 }
 

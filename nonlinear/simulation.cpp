@@ -112,6 +112,11 @@ SimulationResult simulate(const SimulationOptions& options) {
   // input that throws here fails the run as it does inside IDA; the sample is then left out.
   auto add_sample = [&](double t, const double* y, const double* yp) {
     Vector8<double> q = part8(y, dae::kQ), u = part8(y, dae::kU);
+    const DynamicsTerms<double> unprojected = dynamics_terms(model, q, u, GeneralizedInputs<double>{});
+    summary.max_integrator_holonomic_residual =
+        std::max(summary.max_integrator_holonomic_residual, std::abs(unprojected.Phi));
+    summary.max_integrator_nonholonomic_residual = std::max(
+        summary.max_integrator_nonholonomic_residual, (unprojected.G * u).cwiseAbs().maxCoeff());
     project_onto_constraints(model, q, u);
     GeneralizedInputs<double> tau;
     try {

@@ -36,6 +36,10 @@ struct SimulationSummary {
   EnergySummary energy;      ///< energy conservation
   double max_holonomic_residual{};     ///< max |Phi| over the samples [m]
   double max_nonholonomic_residual{};  ///< max contact-velocity residual over the samples [m/s]
+  /// The same two maxima for IDA's own states at the output times, before the projection
+  /// that the samples get (constraint_projection.hpp): what the integrator itself holds.
+  double max_integrator_holonomic_residual{};     ///< [m]
+  double max_integrator_nonholonomic_residual{};  ///< [m/s]
   double cpu_seconds{};      ///< processor time of the run [s]
 };
 
