@@ -82,6 +82,13 @@ Section section8_section(const PaperSection8& paper, const NonlinearRuns& runs) 
   section.checks.push_back(bound_check("largest relative energy error |E - E(0)| / |E(0)|", s.energy.max_relative_drift, kEnergyLimit));
   section.checks.push_back(bound_check("largest holonomic residual |Phi| [m]", s.max_holonomic_residual, kConstraintLimit));
   section.checks.push_back(bound_check("largest nonholonomic residual |G u| [m/s]", s.max_nonholonomic_residual, kConstraintLimit));
+  // The rows above are the reported samples, projected onto the constraints; IDA's own
+  // interpolated states hold Phi to its Newton tolerance on q and G u to its local error
+  // (the runs use the default tolerances).
+  section.checks.push_back(bound_check("IDA's own states, before projection: largest |Phi| [m]",
+                                       s.max_integrator_holonomic_residual, kConstraintLimit));
+  section.checks.push_back(bound_check("IDA's own states, before projection: largest |G u| [m/s] (limit rtol v)",
+                                       s.max_integrator_nonholonomic_residual, SimulationOptions{}.rtol * s.initial.v));
   const SimulationSummary& small = runs.small.summary;
   section.checks.push_back(bound_check("small-amplitude run: largest relative energy error", small.energy.max_relative_drift, kEnergyLimit));
   return section;
