@@ -24,7 +24,7 @@ void BM_Section8Run(benchmark::State& state) {
 }
 BENCHMARK(BM_Section8Run)->Unit(benchmark::kMillisecond);
 
-/// A leaned, steering state of the section 8 bicycle as IDA's y and y' (multipliers 0).
+/// A leaned, steering state of the section 8 bicycle as IDA's y and y'.
 struct DaeState {
   WhippleModel model{benchmark_bicycle().values};
   dae::Vector<double> y = dae::Vector<double>::Zero(), yp = dae::Vector<double>::Zero();
@@ -33,14 +33,16 @@ struct DaeState {
     y.segment<8>(dae::kQ) = start.q;
     y.segment<8>(dae::kU) = start.u;
     yp.segment<8>(dae::kQ) = start.u;
+    partition = best_partition(dynamics_terms(model, start.q, start.u, {}).G);
   }
+  SpeedPartition partition;
 };
 
 void BM_DaeResidual(benchmark::State& state) {
   DaeState s;
   for (auto _ : state) {
     benchmark::DoNotOptimize(s.y);
-    benchmark::DoNotOptimize(dae_residual<double>(s.model, s.y, s.yp, GeneralizedInputs<double>{}));
+    benchmark::DoNotOptimize(dae_residual<double>(s.model, s.y, s.yp, GeneralizedInputs<double>{}, s.partition));
   }
 }
 BENCHMARK(BM_DaeResidual);
@@ -54,7 +56,7 @@ void BM_DaeJacobian(benchmark::State& state) {
         [&](double, const double* y, const double* yp, double* r) {
           Eigen::Map<dae::Vector<double>> r_map(r);
           r_map = dae_residual<double>(s.model, Eigen::Map<const dae::Vector<double>>(y),
-                                       Eigen::Map<const dae::Vector<double>>(yp), {});
+                                       Eigen::Map<const dae::Vector<double>>(yp), {}, s.partition);
         },
         dae::kSize, 0.0, 100.0, s.y.data(), s.yp.data(), J.data());
     benchmark::DoNotOptimize(J);

@@ -12,6 +12,7 @@ add_library(whipple_nonlinear
   initial_conditions.cpp
   simulation.cpp
   simulation_options.cpp
+  speed_partition.cpp
   trajectory.cpp
 )
 add_library(whipple::nonlinear ALIAS whipple_nonlinear)

@@ -1,58 +1,81 @@
 // The residual F(y, y') = 0 that IDA integrates, built on the model's Newton-Euler terms
 // M u' = f + G^T lambda (nonlinear/dynamics.hpp). Templated on the scalar (double, ceres::Jet).
 //
-// Stabilized index-2 form of Gear, Gupta and Leimkuhler (1985): the velocity-level
-// constraints G u = 0 (holonomic one differentiated, nonholonomic ones as they are) are
-// imposed together with the position-level holonomic constraint Phi = 0, whose multiplier
-// mu enters the kinematic equation. On exact solutions mu = 0, so q' = u; numerically mu
-// absorbs the drift that integrating G u = 0 alone would leave in Phi. This is the form of
-// SUNDIALS' examples/ida/serial/idaSlCrank_dns.c.
+// A semi-explicit index-1 DAE in the full coordinates q and rates u
+// (docs/nonlinear-model.md), with the rates split into independent ones u_I and dependent
+// ones u_D (speed_partition.hpp):
+//   r_q,i = q_i' - u_i        for the seven coordinates other than theta_B (differential),
+//   r_q,thetaB = Phi(q)       the holonomic constraint (algebraic in theta_B),
+//   r_c = G u                 the five velocity constraints (algebraic in u_D),
+//   r_d = N^T (M a - f)       the Newton-Euler equations along the allowed motions
+//                             (differential in u_I), with N = [I; -G_D^-1 G_I] (G N = 0) and
+//   a = N u_I' + a_0          the accelerations that keep G u' + G_dot u = 0, a_0 = (0; -G_D^-1 G_dot u).
+// N's columns are the motions the constraints allow, on which the contact forces G^T lambda
+// do no work, so they drop out (Kane's equations with u_I as the generalized speeds). The
+// dependent accelerations enter through a, never as u_D', so theta_B and u_D are algebraic in
+// the strict sense and stay out of IDA's error test. The contact forces follow from the
+// index-1 solve of constrained_accelerations.hpp.
 #pragma once
+
+#include <Eigen/LU>
 
 #include "nonlinear/dae_layout.hpp"
 #include "nonlinear/dynamics.hpp"
+#include "nonlinear/speed_partition.hpp"
 
 namespace whipple {
 
-/// Which equations hold the constraint rows.
-enum class DaeForm {
-  /// r_l = G u, r_m = Phi: the form IDA integrates (algebraic variables lambda, mu).
-  stabilized_index2,
-  /// r_l = G u' + (d/dt G) u, r_m = Phi_q q': the constraints differentiated once more, for
-  /// IDACalcIC only. In the index-2 form the constraint rows depend on neither y' nor the
-  /// multipliers, so the matrix IDACalcIC(IDA_YA_YDP_INIT) factors would be singular; here
-  /// it is [[I 0 0 -Phi_q^T] [0 M -G^T 0] [0 G 0 0] [Phi_q 0 0 0]], regular when G has full
-  /// rank. On a state with Phi = 0 and G u = 0 both forms have the same solution.
-  index1_for_initialization,
+/// The motions the velocity constraints allow at a state, for a rate split.
+template <class T>
+struct AllowedMotions {
+  Eigen::Matrix<T, kCoordinateCount, 3> N;  ///< column k: independent rate k at 1, the others 0; G N = 0
+  Vector8<T> a_0;  ///< accelerations at u_I' = 0 that satisfy G u' + G_dot u = 0: (0; -G_D^-1 G_dot u)
 };
 
-/// F(y, y') for the given form and generalized inputs tau (evaluated by the caller at (t, q, u)).
+template <class T>
+AllowedMotions<T> allowed_motions(const ConstraintJacobian<T>& G, const ConstraintVector<T>& bias,
+                                  const SpeedPartition& partition) {
+  Eigen::Matrix<T, 5, 5> G_D;
+  Eigen::Matrix<T, 5, 4> rhs;  // [G_I, G_dot u]
+  for (int j = 0; j < 5; ++j) G_D.col(j) = G.col(partition.dependent[j]);
+  for (int j = 0; j < 3; ++j) rhs.col(j) = G.col(partition.independent[j]);
+  rhs.col(3) = bias;
+  const Eigen::Matrix<T, 5, 4> solved = -G_D.partialPivLu().solve(rhs);
+  AllowedMotions<T> motions;
+  motions.N.setZero();
+  motions.a_0.setZero();
+  for (int j = 0; j < 3; ++j) motions.N(partition.independent[j], j) = T(1.0);
+  for (int i = 0; i < 5; ++i) {
+    motions.N.row(partition.dependent[i]) = solved.row(i).template head<3>();
+    motions.a_0[partition.dependent[i]] = solved(i, 3);
+  }
+  return motions;
+}
+
+/// F(y, y') with generalized inputs tau (evaluated by the caller at (t, q, u)).
 template <class T>
 dae::Vector<T> dae_residual(const WhippleModel& model, const dae::Vector<T>& y,
                             const dae::Vector<T>& yp, const GeneralizedInputs<T>& tau,
-                            DaeForm form = DaeForm::stabilized_index2) {
+                            const SpeedPartition& partition) {
   using namespace dae;
   const Vector8<T> q = y.template segment<8>(kQ);
   const Vector8<T> u = y.template segment<8>(kU);
-  const Eigen::Matrix<T, 5, 1> lambda = y.template segment<5>(kLambda);
-  const T mu = y(kMu);
   const Vector8<T> q_dot = yp.template segment<8>(kQ);
   const Vector8<T> u_dot = yp.template segment<8>(kU);
 
   const TreeState<T> state = tree_state(model, q, u);
   const DynamicsTerms<T> terms = dynamics_terms(model, state, tau);
-  const auto Phi_q = terms.G.row(0).transpose();  // holonomic row of G (design note)
+  const AllowedMotions<T> motions = allowed_motions(
+      terms.G, constraint_bias(model, state.pose, state.motion, state.front), partition);
+  Eigen::Matrix<T, 3, 1> u_dot_independent;
+  for (int j = 0; j < 3; ++j) u_dot_independent[j] = u_dot[partition.independent[j]];
+  const Vector8<T> a = motions.N * u_dot_independent + motions.a_0;
 
   dae::Vector<T> r;
-  r.template segment<8>(kQ) = q_dot - u - Phi_q * mu;                           // r_q
-  r.template segment<8>(kU) = terms.M * u_dot - terms.f - terms.G.transpose() * lambda;  // r_u
-  if (form == DaeForm::stabilized_index2) {
-    r.template segment<5>(kLambda) = terms.G * u;  // r_l: contact velocities
-    r(kMu) = terms.Phi;                            // r_m: front contact height
-  } else {
-    r.template segment<5>(kLambda) = terms.G * u_dot + constraint_bias(model, state.pose, state.motion, state.front);
-    r(kMu) = Phi_q.dot(q_dot);
-  }
+  r.template segment<8>(kQ) = q_dot - u;
+  r(kQ + kThetaB) = terms.Phi;                                  // front contact height [m]
+  r.template segment<5>(kU) = terms.G * u;                      // contact velocities [m/s]
+  r.template segment<3>(kU + 5) = motions.N.transpose() * (terms.M * a - terms.f);  // [N m]
   return r;
 }
 

@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 
+#include "nonlinear/constrained_accelerations.hpp"
 #include "nonlinear/contact.hpp"
 #include "nonlinear/coordinates.hpp"
 #include "nonlinear/dynamics.hpp"
@@ -85,23 +86,18 @@ EquationsOfMotion<T> equations_of_motion(const WhippleModel& model,
   }
   for (int j = 0; j < 5; ++j) eom.u[kDependent[j]] = (*u_dependent)[j];
 
-  // Accelerations and multipliers from the Newton-Euler equations and G u' = -G_dot u.
+  // Accelerations and multipliers from the Newton-Euler equations and G u' = -G_dot u. The
+  // matrix is regular where G has full row rank (checked above) and M is positive definite
+  // on the constraints' null space, i.e. every allowed motion has kinetic energy.
   const TreeState<T> state = tree_state(model, eom.q, eom.u);
-  const DynamicsTerms<T> d = dynamics_terms(model, state, tau);
-  Eigen::Matrix<T, 13, 13> A;
-  A << d.M, d.G.transpose(), d.G, Eigen::Matrix<T, 5, 5>::Zero();
-  Eigen::Matrix<T, 13, 1> b;
-  b << d.f, -constraint_bias(model, state.pose, state.motion, state.front);
-  // A is regular where G has full row rank (checked above) and M is positive definite on
-  // the constraints' null space, i.e. every allowed motion has kinetic energy.
-  const auto x = detail::solve_dense<13>(A, b);
-  if (!x) {
+  const auto solved = constrained_accelerations(model, state, dynamics_terms(model, state, tau));
+  if (!solved) {
     throw NonlinearModelError(
         "the nonlinear model needs every motion that the constraints allow to carry kinetic "
         "energy: the mass matrix is singular on them for this bicycle");
   }
-  eom.u_dot = x->template head<8>();
-  eom.lambda = -x->template tail<5>();
+  eom.u_dot = solved->u_dot;
+  eom.lambda = solved->lambda;
   eom.contact_forces = contact_forces(model, state, eom.u_dot, eom.lambda);
   return eom;
 }

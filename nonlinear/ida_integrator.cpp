@@ -1,8 +1,10 @@
 #include "nonlinear/ida_integrator.hpp"
 
 #include <algorithm>
-#include <cassert>
+#include <stdexcept>
 #include <utility>
+
+#include "nonlinear/number_text.hpp"
 
 namespace whipple {
 
@@ -19,8 +21,7 @@ std::string exception_text(const std::exception_ptr& error) {
 }  // namespace
 
 IdaIntegrator::IdaIntegrator(ResidualFunction residual, double t0, const std::vector<double>& y0,
-                             const std::vector<double>& yp0, const std::vector<bool>& differential,
-                             const IdaSettings& settings)
+                             const std::vector<double>& yp0, const IdaSettings& settings)
     : residual_(std::move(residual)),
       t_(t0),
       y_(static_cast<sunindextype>(y0.size()), context_),
@@ -30,24 +31,30 @@ IdaIntegrator::IdaIntegrator(ResidualFunction residual, double t0, const std::ve
       linear_system_(y_, context_),
       ida_(context_) {
   const auto n = static_cast<std::size_t>(y_.size());
-  assert(yp0.size() == n && differential.size() == n && settings.atol.size() == n);
+  if (yp0.size() != n || settings.atol.size() != n)
+    throw std::invalid_argument("IdaIntegrator: y0, yp0 and atol must have the same size");
   std::copy(y0.begin(), y0.end(), y_.data());
   std::copy(yp0.begin(), yp0.end(), yp_.data());
   std::copy(settings.atol.begin(), settings.atol.end(), atol_.data());
-  for (std::size_t i = 0; i < n; ++i) id_.data()[i] = differential[i] ? 1.0 : 0.0;
 
   void* mem = ida_.get();
   check_sundials(IDASetErrHandlerFn(mem, &IdaIntegrator::error_callback, this), "IDASetErrHandlerFn");
   check_sundials(IDAInit(mem, &IdaIntegrator::residual_callback, t0, y_.get(), yp_.get()), "IDAInit");
   check_sundials(IDASetUserData(mem, this), "IDASetUserData");
   check_sundials(IDASVtolerances(mem, settings.rtol, atol_.get()), "IDASVtolerances");
-  // IDASetId must precede IDACalcIC, and IDASetSuppressAlg needs it (dependencies.md).
-  check_sundials(IDASetId(mem, id_.get()), "IDASetId");
-  const bool has_algebraic = std::find(differential.begin(), differential.end(), false) != differential.end();
-  check_sundials(IDASetSuppressAlg(mem, has_algebraic ? SUNTRUE : SUNFALSE), "IDASetSuppressAlg");
   check_sundials(IDASetLinearSolver(mem, linear_system_.solver(), linear_system_.matrix()),
                  "IDASetLinearSolver");
   check_sundials(IDASetMaxNumSteps(mem, settings.max_steps), "IDASetMaxNumSteps");
+  check_sundials(IDASetNonlinConvCoef(mem, settings.newton_convergence_coefficient),
+                 "IDASetNonlinConvCoef");
+}
+
+void IdaIntegrator::set_algebraic(const std::vector<bool>& algebraic) {
+  if (algebraic.size() != static_cast<std::size_t>(id_.size()))
+    throw std::invalid_argument("IdaIntegrator::set_algebraic: one flag per component");
+  for (std::size_t i = 0; i < algebraic.size(); ++i) id_.data()[i] = algebraic[i] ? 0.0 : 1.0;
+  check_sundials(IDASetId(ida_.get(), id_.get()), "IDASetId");
+  check_sundials(IDASetSuppressAlg(ida_.get(), SUNTRUE), "IDASetSuppressAlg");
 }
 
 void IdaIntegrator::set_jacobian(JacobianFunction jacobian) {
@@ -63,16 +70,6 @@ void IdaIntegrator::set_roots(int count, RootFunction roots) {
   check_sundials(IDASetNoInactiveRootWarn(ida_.get()), "IDASetNoInactiveRootWarn");
 }
 
-void IdaIntegrator::correct_initial_conditions(double t_first_output) {
-  const int flag = IDACalcIC(ida_.get(), IDA_YA_YDP_INIT, t_first_output);
-  if (callback_error_.error) {
-    const std::string what = exception_text(std::exchange(callback_error_.error, nullptr));
-    throw SundialsError("IDACalcIC failed: the residual threw: " + what);
-  }
-  if (flag < 0) throw SundialsError("IDACalcIC failed: " + ida_flag_name(flag) + ": " + last_ida_message_);
-  check_sundials(IDAGetConsistentIC(ida_.get(), y_.get(), yp_.get()), "IDAGetConsistentIC");
-}
-
 void IdaIntegrator::set_stop_time(double t_stop) {
   check_sundials(IDASetStopTime(ida_.get(), t_stop), "IDASetStopTime");
 }
@@ -82,7 +79,7 @@ AdvanceOutcome IdaIntegrator::advance(double t_out) {
   const int flag = IDASolve(ida_.get(), t_out, &t_reached, y_.get(), yp_.get(), IDA_NORMAL);
   t_ = t_reached;
   if (callback_error_.error) {
-    failure_message_ = "the residual or root function threw at t = " + std::to_string(t_) + ": " +
+    failure_message_ = "the residual or root function threw at t = " + number_text(t_) + ": " +
                        exception_text(callback_error_.error);
     callback_error_.error = nullptr;
     return AdvanceOutcome::failed;
@@ -99,6 +96,13 @@ std::vector<int> IdaIntegrator::roots_found() const {
   std::vector<int> found(static_cast<std::size_t>(root_count_), 0);
   if (root_count_ > 0) check_sundials(IDAGetRootInfo(ida_.get(), found.data()), "IDAGetRootInfo");
   return found;
+}
+
+const double* IdaIntegrator::step_y() const {
+  if (steps() == 0) return y_.data();  // IDA has no current vector before its first step
+  N_Vector current = nullptr;
+  check_sundials(IDAGetCurrentY(ida_.get(), &current), "IDAGetCurrentY");
+  return N_VGetArrayPointer(current);
 }
 
 long IdaIntegrator::steps() const {

@@ -17,6 +17,12 @@ struct IdaSettings {
   double rtol = 1e-10;               ///< relative tolerance (all components)
   std::vector<double> atol;          ///< absolute tolerance per component (size = system size)
   long max_steps = 100000;           ///< IDASetMaxNumSteps per call to advance()
+  /// IDASetNonlinConvCoef: the Newton iteration stops when its estimated error is below this
+  /// fraction of the tolerances. IDA's default 0.33 leaves the algebraic unknowns, which the
+  /// error test does not see, at a third of their tolerance; 0.1 holds the section 8 run's
+  /// own constraints to 9e-14 m and 7e-11 m/s (0.33: 1.2e-12 m, 8.7e-10 m/s) at no
+  /// measurable cost (1207 steps against 1229).
+  double newton_convergence_coefficient = 0.1;
 };
 
 /// How a call to IdaIntegrator::advance ended.
@@ -38,12 +44,16 @@ class IdaIntegrator {
   using RootFunction =
       std::function<void(double t, const double* y, const double* yp, double* g)>;
 
-  /// Sets up IDA at (t0, y0, yp0); `differential[i]` false marks y_i algebraic: it gets
-  /// IDASetId 0 and IDASetSuppressAlg excludes it from the local error test (as the
-  /// stabilized index-2 form needs). @throws SundialsError if a setup call fails.
+  /// Sets up IDA at a consistent (t0, y0, yp0); every component enters the local error test
+  /// until set_algebraic() says otherwise. @throws SundialsError if a setup call fails,
+  /// std::invalid_argument if the sizes of y0, yp0 and atol differ.
   IdaIntegrator(ResidualFunction residual, double t0, const std::vector<double>& y0,
-                const std::vector<double>& yp0, const std::vector<bool>& differential,
-                const IdaSettings& settings);
+                const std::vector<double>& yp0, const IdaSettings& settings);
+
+  /// Marks the components with `algebraic[i]` true as algebraic (IDASetId 0) and leaves them
+  /// out of the local error test (IDASetSuppressAlg); may be called again between calls to
+  /// advance() as the split changes. @throws SundialsError, std::invalid_argument (size).
+  void set_algebraic(const std::vector<bool>& algebraic);
 
   /// Replaces IDA's difference-quotient Jacobian by `jacobian` (IDASetJacFn).
   /// @throws SundialsError.
@@ -52,11 +62,6 @@ class IdaIntegrator {
   /// Root functions, `count` components, located exactly by IDA (IDARootInit).
   /// @throws SundialsError.
   void set_roots(int count, RootFunction roots);
-
-  /// IDACalcIC(IDA_YA_YDP_INIT): given the differential components of y, computes the
-  /// algebraic ones and y'. @throws SundialsError with IDA's message, or with that of the
-  /// exception a callback threw.
-  void correct_initial_conditions(double t_first_output);
 
   /// IDA never steps past `t_stop` (IDASetStopTime): for the end of a run, past which the
   /// residual need not be defined. @throws SundialsError.
@@ -69,6 +74,10 @@ class IdaIntegrator {
   double t() const { return t_; }                ///< time of y() and yp()
   const double* y() const { return y_.data(); }  ///< solution at t()
   const double* yp() const { return yp_.data(); }  ///< its derivative at t()
+  /// IDA's own solution at its last internal step (IDAGetCurrentY), where its Newton
+  /// iteration converged (y0 before the first step); y() at an output time is the
+  /// interpolant between steps.
+  const double* step_y() const;
   /// Per root component: +1 / -1 if it crossed upward / downward at the last root stop, 0 if not.
   std::vector<int> roots_found() const;
   long steps() const;  ///< internal steps taken so far

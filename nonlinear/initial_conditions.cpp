@@ -6,6 +6,7 @@
 #include <Eigen/LU>
 
 #include "nonlinear/dynamics.hpp"
+#include "nonlinear/number_text.hpp"
 #include "nonlinear/pitch.hpp"
 
 namespace whipple {
@@ -18,7 +19,7 @@ void validate_initial_conditions(const InitialConditions& i) {
   for (const auto& [value, field] : fields) {
     if (!std::isfinite(value))
       throw InitialConditionError(std::string("initial condition ") + field + " = " +
-                                  std::to_string(value) + " is not a finite number");
+                                  number_text(value) + " is not a finite number");
   }
 }
 
@@ -50,7 +51,7 @@ ConsistentState consistent_state(const WhippleModel& model, const InitialConditi
   // the contacts, where lean, steer and rear-wheel rates stop being independent.
   if (!lu.isInvertible())
     throw InitialConditionError(
-        "initial condition delta = " + std::to_string(initial.delta) +
+        "initial condition delta = " + number_text(initial.delta) +
         ": at this steer angle lean rate, steer rate and speed do not determine the other "
         "rates (front wheel crosswise to the line between the contacts)");
   const Eigen::Matrix<double, 5, 1> u_dependent = lu.solve(-G * u);

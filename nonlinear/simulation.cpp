@@ -4,13 +4,14 @@
 #include <cmath>
 #include <ctime>
 #include <limits>
-#include <sstream>
 
+#include "nonlinear/constrained_accelerations.hpp"
 #include "nonlinear/constraint_projection.hpp"
 #include "nonlinear/dae_jacobian.hpp"
 #include "nonlinear/dae_residual.hpp"
 #include "nonlinear/ida_integrator.hpp"
 #include "nonlinear/model_errors.hpp"
+#include "nonlinear/number_text.hpp"
 
 namespace whipple {
 
@@ -25,11 +26,7 @@ const char* to_string(SimulationStatus status) {
 
 namespace {
 
-/// Copies of the parts of IDA's y or y' (see nonlinear/dae_layout.hpp).
 Vector8<double> part8(const double* y, int first) { return Eigen::Map<const Vector8<double>>(y + first); }
-ConstraintVector<double> multipliers(const double* y) {
-  return Eigen::Map<const ConstraintVector<double>>(y + dae::kLambda);
-}
 
 double evaluate(const InputFunction& input, double t, const Vector8<double>& q,
                 const Vector8<double>& u) {
@@ -39,37 +36,35 @@ double evaluate(const InputFunction& input, double t, const Vector8<double>& q,
 /// Root functions: 0, 1: the fall limit on either side; 2, 3: rear and front normal force.
 enum Root : int { kLeanRight, kLeanLeft, kRearNormal, kFrontNormal, kRootCount };
 
-std::string format_time(double t) {
-  std::ostringstream text;
-  text.precision(17);
-  text << t;
-  return text.str();
-}
-
 std::string fall_message(const std::vector<int>& found, double fall_limit, double t) {
-  const std::string at = " at t = " + format_time(t) + " s";
+  const std::string at = " at t = " + number_text(t) + " s";
   if (found[kLeanRight] != 0 || found[kLeanLeft] != 0)
-    return "|phi| passed the fall limit " + format_time(fall_limit) + " rad" + at;
+    return "|phi| passed the fall limit " + number_text(fall_limit) + " rad" + at;
   if (found[kRearNormal] != 0) return "the rear wheel's normal force turned negative" + at;
   return "the front wheel's normal force turned negative" + at;
 }
 
-/// IDA's tolerances for the GGL form. The error test covers q and u only (the multipliers
-/// are algebraic and excluded by IDASetSuppressAlg); atol of the multipliers enters only
-/// IDA's Newton convergence test, which weighs every component.
-IdaSettings ida_settings(const SimulationOptions& options, const WhippleModel& model) {
-  IdaSettings settings;
-  settings.rtol = options.rtol;
-  settings.atol.assign(dae::kSize, options.atol);
-  // The contact forces lambda are index-2 variables: the iteration matrix of an index-2 DAE
-  // has a condition of order 1/h^2, so at the small steps of the start their Newton
-  // corrections are rounding noise far above atol, the convergence test fails on that
-  // noise and IDA cuts h until it gives up (measured: lean 0.05 rad at rtol 1e-10, atol
-  // 1e-12). They are weighed with 1e-3 of the weight m_T g instead; their convergence is
-  // still measured through u, which they drive (r_u = M u' - f - G^T lambda).
-  const double weight = model.geometry().mT * model.geometry().g;
-  for (int i = dae::kLambda; i < dae::kMu; ++i) settings.atol[i] = 1e-3 * std::max(weight, 1.0);
-  return settings;
+/// The accelerations and contact forces of a state, from the index-1 solve.
+/// @throws NoConfigurationError where that solve is singular.
+struct StateForces {
+  Vector8<double> u_dot;
+  ContactForces<double> contact;
+};
+StateForces state_forces(const WhippleModel& model, const Vector8<double>& q,
+                         const Vector8<double>& u, const GeneralizedInputs<double>& tau) {
+  const TreeState<double> state = tree_state(model, q, u);
+  const auto solved = constrained_accelerations(model, state, dynamics_terms(model, state, tau));
+  if (!solved) throw NoConfigurationError("the contact constraints are degenerate (G rank deficient)");
+  return {solved->u_dot, contact_forces(model, state, solved->u_dot, solved->lambda)};
+}
+
+/// The DAE's algebraic unknowns: theta_B and the dependent rates. The local error test covers
+/// the others, the independent state of the motion (docs/nonlinear-model.md, "Error test").
+std::vector<bool> algebraic_components(const SpeedPartition& partition) {
+  std::vector<bool> algebraic(dae::kSize, false);
+  algebraic[dae::kQ + kThetaB] = true;
+  for (int i : partition.dependent) algebraic[dae::kU + i] = true;
+  return algebraic;
 }
 
 }  // namespace
@@ -87,71 +82,81 @@ SimulationResult simulate(const SimulationOptions& options) {
     tau.T_thetaR = evaluate(options.T_thetaR, t, q, u);
     return tau;
   };
-  DaeForm form = DaeForm::index1_for_initialization;  // for IDACalcIC, then index 2
+  // The rate split of the residual, re-picked at every output (speed_partition.hpp).
+  SpeedPartition partition = best_partition(dynamics_terms(model, start.q, start.u, {}).G);
   auto residual = [&](double t, const double* y, const double* yp, double* r) {
     const Eigen::Map<const dae::Vector<double>> y_map(y), yp_map(yp);
     Eigen::Map<dae::Vector<double>> r_map(r);
-    r_map = dae_residual<double>(model, y_map, yp_map, inputs(t, part8(y, dae::kQ), part8(y, dae::kU)), form);
+    r_map = dae_residual<double>(model, y_map, yp_map, inputs(t, part8(y, dae::kQ), part8(y, dae::kU)),
+                                 partition);
   };
 
-  std::vector<double> y0(dae::kSize, 0.0), yp0(dae::kSize, 0.0);
-  std::copy(start.q.begin(), start.q.end(), y0.begin() + dae::kQ);
-  std::copy(start.u.begin(), start.u.end(), y0.begin() + dae::kU);
-  std::copy(start.u.begin(), start.u.end(), yp0.begin() + dae::kQ);  // q' = u (mu = 0)
-  std::vector<bool> differential(dae::kSize, true);
-  std::fill(differential.begin() + dae::kLambda, differential.end(), false);
-
-  IdaIntegrator ida(residual, 0.0, y0, yp0, differential, ida_settings(options, model));
-  ida.set_jacobian([&](double t, double cj, const double* y, const double* yp, double* J) {
-    central_difference_jacobian(residual, dae::kSize, t, cj, y, yp, J);
-  });
   SimulationResult result;
   SimulationSummary& summary = result.summary;
   Trajectory& trajectory = result.trajectory;
-  // Appends the output at t, projected onto the constraints (constraint_projection.hpp). An
-  // input that throws here fails the run as it does inside IDA; the sample is then left out.
-  auto add_sample = [&](double t, const double* y, const double* yp) {
-    Vector8<double> q = part8(y, dae::kQ), u = part8(y, dae::kU);
-    const DynamicsTerms<double> unprojected = dynamics_terms(model, q, u, GeneralizedInputs<double>{});
-    summary.max_integrator_holonomic_residual =
-        std::max(summary.max_integrator_holonomic_residual, std::abs(unprojected.Phi));
-    summary.max_integrator_nonholonomic_residual = std::max(
-        summary.max_integrator_nonholonomic_residual, (unprojected.G * u).cwiseAbs().maxCoeff());
-    project_onto_constraints(model, q, u);
-    GeneralizedInputs<double> tau;
-    try {
-      tau = inputs(t, q, u);
-    } catch (const std::exception& error) {
-      if (summary.status == SimulationStatus::completed) {  // keep the first failure's message
-        summary.status = SimulationStatus::failed;
-        summary.message = "an input threw at t = " + format_time(t) + " s: " + error.what();
-      }
-      return;
-    }
-    trajectory.push_back(make_sample(model, t, q, u, tau, part8(yp, dae::kU), multipliers(y)));
-  };
-
-  // IDACalcIC computes lambda, mu (= 0) and y' = (u, u') at the given consistent (q, u).
-  // If it fails the run has failed at t = 0; the initial sample needs only (q, u).
+  // y' at t = 0: q' = u and u' from the index-1 solve, consistent with the residual exactly
+  // (docs/nonlinear-model.md, "Initial conditions"). An input that throws here fails the run.
+  std::vector<double> y0(dae::kSize), yp0(dae::kSize);
+  std::copy(start.q.begin(), start.q.end(), y0.begin() + dae::kQ);
+  std::copy(start.u.begin(), start.u.end(), y0.begin() + dae::kU);
+  std::copy(start.u.begin(), start.u.end(), yp0.begin() + dae::kQ);
   try {
-    ida.correct_initial_conditions(std::min(options.output_step, options.duration));
-  } catch (const SundialsError& error) {
+    const Vector8<double> u_dot0 = state_forces(model, start.q, start.u, inputs(0.0, start.q, start.u)).u_dot;
+    std::copy(u_dot0.begin(), u_dot0.end(), yp0.begin() + dae::kU);
+  } catch (const std::exception& error) {
     summary.status = SimulationStatus::failed;
-    summary.message = error.what();
+    summary.message = std::string("an input threw at t = 0 s: ") + error.what();
+    summary.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+    return result;
   }
-  form = DaeForm::stabilized_index2;
+
+  IdaSettings settings;
+  settings.rtol = options.rtol;
+  settings.atol.assign(dae::kSize, options.atol);
+  IdaIntegrator ida(residual, 0.0, y0, yp0, settings);
+  ida.set_jacobian([&](double t, double cj, const double* y, const double* yp, double* J) {
+    central_difference_jacobian(residual, dae::kSize, t, cj, y, yp, J);
+  });
+  ida.set_algebraic(algebraic_components(partition));
   ida.set_stop_time(options.duration);
-  ida.set_roots(kRootCount, [&](double, const double* y, const double* yp, double* g) {
-    const double phi = y[dae::kQ + kPhi];
+  // Events from the forces of IDA's state itself (the index-1 solve), not from a noisy
+  // multiplier: the lean limit on either side and each wheel's normal force.
+  ida.set_roots(kRootCount, [&](double t, const double* y, const double*, double* g) {
+    const Vector8<double> q = part8(y, dae::kQ), u = part8(y, dae::kU);
+    const double phi = q[kPhi];
     g[kLeanRight] = options.fall_limit - phi;
     g[kLeanLeft] = options.fall_limit + phi;
-    const ContactForces<double> forces = contact_forces(
-        model, part8(y, dae::kQ), part8(y, dae::kU), part8(yp, dae::kU), multipliers(y));
+    const ContactForces<double> forces = state_forces(model, q, u, inputs(t, q, u)).contact;
     g[kRearNormal] = forces.rear.normal;
     g[kFrontNormal] = forces.front.normal;
   });
 
-  add_sample(0.0, ida.y(), ida.yp());
+  // Appends the output at t, projected onto the constraints (constraint_projection.hpp). An
+  // input that throws here fails the run as it does inside IDA; the sample is then left out.
+  auto add_sample = [&](double t, const double* y) {
+    // IDA's constraint residuals at its last step, where they are those of its Newton
+    // iteration (the interpolant at t is not error-controlled in the algebraic components).
+    const Vector8<double> q_step = part8(ida.step_y(), dae::kQ), u_step = part8(ida.step_y(), dae::kU);
+    const DynamicsTerms<double> step = dynamics_terms(model, q_step, u_step, GeneralizedInputs<double>{});
+    summary.max_integrator_holonomic_residual =
+        std::max(summary.max_integrator_holonomic_residual, std::abs(step.Phi));
+    summary.max_integrator_nonholonomic_residual =
+        std::max(summary.max_integrator_nonholonomic_residual, (step.G * u_step).cwiseAbs().maxCoeff());
+    Vector8<double> q = part8(y, dae::kQ), u = part8(y, dae::kU);
+    const ConstraintJacobian<double> G = dynamics_terms(model, q, u, GeneralizedInputs<double>{}).G;
+    if (update_partition(G, partition)) ida.set_algebraic(algebraic_components(partition));
+    project_onto_constraints(model, q, u);
+    try {
+      trajectory.push_back(make_sample(model, t, q, u, inputs(t, q, u)));
+    } catch (const std::exception& error) {
+      if (summary.status == SimulationStatus::completed) {  // keep the first failure's message
+        summary.status = SimulationStatus::failed;
+        summary.message = "at t = " + number_text(t) + " s: " + error.what();
+      }
+    }
+  };
+
+  add_sample(0.0, ida.y());
   // Output times k * output_step; the last is the duration itself.
   const auto intervals = static_cast<long>(std::ceil(options.duration / options.output_step * (1.0 - 1e-12)));
   for (long k = 1; k <= intervals && summary.status == SimulationStatus::completed; ++k) {
@@ -162,7 +167,7 @@ SimulationResult simulate(const SimulationOptions& options) {
       summary.message = ida.failure_message();
       break;
     }
-    add_sample(ida.t(), ida.y(), ida.yp());
+    add_sample(ida.t(), ida.y());
     if (outcome == AdvanceOutcome::root && summary.status == SimulationStatus::completed) {
       summary.status = SimulationStatus::fell;
       summary.message = fall_message(ida.roots_found(), options.fall_limit, ida.t());
@@ -170,10 +175,11 @@ SimulationResult simulate(const SimulationOptions& options) {
     }
   }
   if (summary.status == SimulationStatus::completed)
-    summary.message = "reached the duration " + format_time(options.duration) + " s";
+    summary.message = "reached the duration " + number_text(options.duration) + " s";
 
   summary.steps = ida.steps();
-  if (trajectory.empty()) return result;  // an input threw at t = 0
+  summary.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  if (trajectory.empty()) return result;
   summary.t_end = trajectory.back().t;
   summary.initial = trajectory.front();
   summary.final = trajectory.back();
@@ -187,7 +193,6 @@ SimulationResult simulate(const SimulationOptions& options) {
     summary.max_nonholonomic_residual =
         std::max({summary.max_nonholonomic_residual, s.nonholonomic_residual, s.vertical_velocity_residual});
   }
-  summary.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   return result;
 }
 

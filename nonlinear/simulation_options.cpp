@@ -2,19 +2,13 @@
 
 #include <cmath>
 #include <numbers>
-#include <sstream>
 #include <string>
+
+#include "nonlinear/number_text.hpp"
 
 namespace whipple {
 
 namespace {
-
-std::string number_text(double value) {
-  std::ostringstream text;
-  text.precision(17);
-  text << value;
-  return text.str();
-}
 
 void require_finite(double value, const char* field) {
   if (!std::isfinite(value))

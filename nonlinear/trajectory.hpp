@@ -29,6 +29,15 @@ struct TrajectorySample {
 using Trajectory = std::vector<TrajectorySample>;
 
 /// The sample at time t of the state (q, u) (on the constraints) with inputs tau. The
+/// accelerations and contact forces are those of the state itself, from the index-1 solve
+/// of constrained_accelerations.hpp, exact to rounding.
+/// @throws NoConfigurationError where that solve is singular (G rank deficient).
+TrajectorySample make_sample(const WhippleModel& model, double t, const Vector8<double>& q,
+                             const Vector8<double>& u, const GeneralizedInputs<double>& tau);
+
+using Trajectory = std::vector<TrajectorySample>;
+
+/// The sample at time t of the state (q, u) (on the constraints) with inputs tau. The
 /// accelerations and contact forces are those of the state itself: from the Newton-Euler
 /// equations with the acceleration-level constraints (the index-1 system of eom.hpp), exact
 /// to rounding, rather than IDA's interpolated u' and lambda, whose accuracy is that of
