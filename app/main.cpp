@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", WHIPPLE_VERSION);
   app.require_subcommand(1);
   std::function<std::string()> run;  // the chosen subcommand's work
-  int exit_status = 0;                // validate: 1 when a check fails
+  int exit_status = 0;                // validate: 1 when a check fails; simulate: 3 when it failed
 
   ParamsOptions params;
   {
@@ -117,9 +117,19 @@ int main(int argc, char** argv) {
     }
     command->add_option_function<double>("--rtol", [&](double x) { simulate.rtol = x; }, "IDA's relative tolerance (default 1e-10)")->check(kFinite);
     command->add_option_function<double>("--atol", [&](double x) { simulate.atol = x; }, "IDA's absolute tolerance (default 1e-12)")->check(kFinite);
+    command->add_option_function<long>("--max-steps", [&](long n) { simulate.max_steps = n; },
+                                       "IDA steps the run may take before it ends failed (default 1000000)");
     command->add_option("--csv", simulate.csv, "write every output sample to FILE (CSV, header with units)");
     add_format_flags(command, simulate.format, false);
-    command->callback([&] { run = [&] { return simulate_command(simulate); }; });
+    command->footer("Exit status: 0 when the run completed or fell (physical outcomes), 2 for refused "
+                    "input, 3 when the integrator failed (the summary is printed and the CSV written).");
+    command->callback([&] {
+      run = [&] {
+        SimulateResult result = simulate_command(simulate);
+        exit_status = result.status;
+        return result.output;
+      };
+    });
   }
 
   ValidateCommandOptions validate;

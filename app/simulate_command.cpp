@@ -166,12 +166,13 @@ SimulationOptions simulation_options(const SimulateOptions& options, const Bicyc
   simulation.fall_limit = options.fall_limit;
   if (options.rtol) simulation.rtol = *options.rtol;
   if (options.atol) simulation.atol = *options.atol;
+  if (options.max_steps) simulation.max_steps = *options.max_steps;
   return simulation;
 }
 
 }  // namespace
 
-std::string simulate_command(const SimulateOptions& options) {
+SimulateResult simulate_command(const SimulateOptions& options) {
   const ParameterSet bicycle = load_bicycle(options.bicycle);
   const SimulationResult result = [&] {
     // The library's typed errors name the field and the rule; here they become usage errors
@@ -189,8 +190,9 @@ std::string simulate_command(const SimulateOptions& options) {
     }
   }();
   if (!options.csv.empty()) validation::write_file_atomically(options.csv, trajectory_csv(result.trajectory));
-  return options.format == OutputFormat::json ? summary_json(bicycle.name, result.summary)
-                                              : summary_text(bicycle.name, result.summary);
+  return {options.format == OutputFormat::json ? summary_json(bicycle.name, result.summary)
+                                               : summary_text(bicycle.name, result.summary),
+          result.summary.status == SimulationStatus::failed ? kSimulationFailedStatus : 0};
 }
 
 }  // namespace whipple::app

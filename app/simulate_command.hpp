@@ -23,8 +23,20 @@ struct SimulateOptions {
   std::optional<double> atol;        ///< IDA's absolute tolerance (library default if unset)
   double output_step = 0.01;         ///< time between samples [s]
   double fall_limit = 1.2;           ///< |phi| that ends the run as "fell" [rad]
+  std::optional<long> max_steps;     ///< IDA steps the run may take (library default if unset)
   std::string csv;                   ///< file for the samples; none if empty
   OutputFormat format{OutputFormat::text};  ///< text or json summary
+};
+
+/// Exit status of a run that ended "failed" (the integrator gave up): its summary is still
+/// printed and its samples written. "completed" and "fell" are physical outcomes (status 0);
+/// refused input is status 2.
+inline constexpr int kSimulationFailedStatus = 3;
+
+/// The summary to print and the exit status (0, or kSimulationFailedStatus).
+struct SimulateResult {
+  std::string output;
+  int status = 0;
 };
 
 /// Runs the simulation; writes the CSV (whole, through a temporary file and a rename) and
@@ -34,6 +46,6 @@ struct SimulateOptions {
 ///   for an option the simulation refuses, a bicycle the nonlinear model cannot represent or
 ///   an initial state with no configuration; validation::OutputError if the CSV cannot be
 ///   written.
-std::string simulate_command(const SimulateOptions& options);
+SimulateResult simulate_command(const SimulateOptions& options);
 
 }  // namespace whipple::app

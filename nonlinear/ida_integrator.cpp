@@ -70,6 +70,10 @@ void IdaIntegrator::set_roots(int count, RootFunction roots) {
   check_sundials(IDASetNoInactiveRootWarn(ida_.get()), "IDASetNoInactiveRootWarn");
 }
 
+void IdaIntegrator::set_max_steps(long max_steps) {
+  check_sundials(IDASetMaxNumSteps(ida_.get(), max_steps), "IDASetMaxNumSteps");
+}
+
 void IdaIntegrator::set_stop_time(double t_stop) {
   check_sundials(IDASetStopTime(ida_.get(), t_stop), "IDASetStopTime");
 }

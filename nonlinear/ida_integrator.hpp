@@ -16,7 +16,7 @@ namespace whipple {
 struct IdaSettings {
   double rtol = 1e-10;               ///< relative tolerance (all components)
   std::vector<double> atol;          ///< absolute tolerance per component (size = system size)
-  long max_steps = 100000;           ///< IDASetMaxNumSteps per call to advance()
+  long max_steps = 100000;           ///< IDASetMaxNumSteps: steps per call to advance()
   /// IDASetNonlinConvCoef: the Newton iteration stops when its estimated error is below this
   /// fraction of the tolerances. IDA's default 0.33 leaves the algebraic unknowns, which the
   /// error test does not see, at a third of their tolerance; 0.1 holds the section 8 run's
@@ -62,6 +62,10 @@ class IdaIntegrator {
   /// Root functions, `count` components, located exactly by IDA (IDARootInit).
   /// @throws SundialsError.
   void set_roots(int count, RootFunction roots);
+
+  /// The most steps the next calls to advance() may take, each (IDASetMaxNumSteps).
+  /// @throws SundialsError.
+  void set_max_steps(long max_steps);
 
   /// IDA never steps past `t_stop` (IDASetStopTime): for the end of a run, past which the
   /// residual need not be defined. @throws SundialsError.

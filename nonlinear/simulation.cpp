@@ -58,6 +58,20 @@ StateForces state_forces(const WhippleModel& model, const Vector8<double>& q,
   return {solved->u_dot, contact_forces(model, state, solved->u_dot, solved->lambda)};
 }
 
+/// A start with a normal force below zero cannot roll: the wheel would leave the ground at
+/// once (for example the front wheel near crosswise, where the speed asks for an enormous yaw
+/// rate). @throws InitialConditionError naming the wheel and the force.
+void refuse_lift_off_at_start(const ContactForces<double>& contact) {
+  const std::pair<double, const char*> wheels[] = {{contact.rear.normal, "rear"},
+                                                   {contact.front.normal, "front"}};
+  for (const auto& [normal, wheel] : wheels) {
+    if (normal < 0.0)
+      throw InitialConditionError(std::string("initial state: the ") + wheel +
+                                  " wheel's normal force would be " + number_text(normal) +
+                                  " N: the wheel leaves the ground at once, so the start cannot roll");
+  }
+}
+
 /// The DAE's algebraic unknowns: theta_B and the dependent rates. The local error test covers
 /// the others, the independent state of the motion (docs/nonlinear-model.md, "Error test").
 std::vector<bool> algebraic_components(const SpeedPartition& partition) {
@@ -100,15 +114,18 @@ SimulationResult simulate(const SimulationOptions& options) {
   std::copy(start.q.begin(), start.q.end(), y0.begin() + dae::kQ);
   std::copy(start.u.begin(), start.u.end(), y0.begin() + dae::kU);
   std::copy(start.u.begin(), start.u.end(), yp0.begin() + dae::kQ);
+  GeneralizedInputs<double> tau0;
   try {
-    const Vector8<double> u_dot0 = state_forces(model, start.q, start.u, inputs(0.0, start.q, start.u)).u_dot;
-    std::copy(u_dot0.begin(), u_dot0.end(), yp0.begin() + dae::kU);
+    tau0 = inputs(0.0, start.q, start.u);
   } catch (const std::exception& error) {
     summary.status = SimulationStatus::failed;
     summary.message = std::string("an input threw at t = 0 s: ") + error.what();
     summary.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     return result;
   }
+  const StateForces forces0 = state_forces(model, start.q, start.u, tau0);
+  refuse_lift_off_at_start(forces0.contact);
+  std::copy(forces0.u_dot.begin(), forces0.u_dot.end(), yp0.begin() + dae::kU);
 
   IdaSettings settings;
   settings.rtol = options.rtol;
@@ -161,6 +178,7 @@ SimulationResult simulate(const SimulationOptions& options) {
   const auto intervals = static_cast<long>(std::ceil(options.duration / options.output_step * (1.0 - 1e-12)));
   for (long k = 1; k <= intervals && summary.status == SimulationStatus::completed; ++k) {
     const double t_out = std::min(static_cast<double>(k) * options.output_step, options.duration);
+    ida.set_max_steps(options.max_steps - ida.steps());  // the run's budget, not each interval's
     const AdvanceOutcome outcome = ida.advance(t_out);
     if (outcome == AdvanceOutcome::failed) {
       summary.status = SimulationStatus::failed;

@@ -55,6 +55,8 @@ struct SimulationResult {
 /// @throws SimulationOptionsError, InitialConditionError (bad options),
 ///   NonlinearModelError (a bicycle the model cannot represent),
 ///   NoConfigurationError (an initial lean or steer with no configuration).
+/// @throws InitialConditionError also for a start where a wheel's normal force is negative
+///   (it would leave the ground at once).
 SimulationResult simulate(const SimulationOptions& options);
 
 }  // namespace whipple

@@ -42,6 +42,7 @@ void SimulationOptions::validate() const {
   // Below 1e-14 the requested accuracy is under the rounding of the residual itself.
   require(rtol >= 1e-14 && rtol <= 0.1, "rtol", rtol, "must lie in [1e-14, 0.1]");
   require(atol > 0.0, "atol", atol, "must be positive");
+  require(max_steps >= 1, "max_steps", static_cast<double>(max_steps), "must be at least 1");
   // A run that starts beyond the fall limit has fallen before it begins.
   require(std::abs(initial.phi) < fall_limit, "initial lean phi", initial.phi,
           "must lie inside the fall limit (-fall_limit, fall_limit)");

@@ -38,6 +38,10 @@ struct SimulationOptions {
   /// 1.4e-10; atol 1e-10 gives about 8e-10) in about 1500 steps (test_simulation_section8).
   /// The multipliers use atol scaled by the weight of the bicycle (see simulation.cpp).
   double atol = 1e-12;
+  /// The most IDA steps the whole run may take; past it the run ends "failed" (a bound on
+  /// the cost of any one run in a study). The measured worst of 600 random starts over the
+  /// admissible range is under 3,300 steps for 3 s at any tolerance (test_simulation_robustness).
+  long max_steps = 1000000;
   InputFunction T_phi;     ///< lean torque [N m] (generalized force on phi), zero if empty
   InputFunction T_delta;   ///< steer torque between H and B [N m], zero if empty
   InputFunction T_thetaR;  ///< rear drive torque between R and B [N m], zero if empty
@@ -45,7 +49,7 @@ struct SimulationOptions {
   /// @throws InitialConditionError for a non-finite initial condition.
   /// @throws SimulationOptionsError naming the field: a non-finite number; duration <= 0;
   ///   output_step <= 0 or more than 1e7 samples; fall_limit outside (0, pi/2); rtol outside
-  ///   [1e-14, 0.1]; atol <= 0; an initial |phi| not below fall_limit.
+  ///   [1e-14, 0.1]; atol <= 0; max_steps < 1; an initial |phi| not below fall_limit.
   void validate() const;
 };
 

@@ -55,3 +55,5 @@ whipple_add_test(test_simulation_input whipple::nonlinear nlohmann_json::nlohman
 whipple_add_test(test_simulation_cli whipple::nonlinear nlohmann_json::nlohmann_json)
 target_compile_definitions(test_simulation_cli PRIVATE WHIPPLE_EXECUTABLE="$<TARGET_FILE:whipple>")
 add_dependencies(test_simulation_cli whipple)
+whipple_add_test(test_simulation_robustness whipple::nonlinear)
+whipple_add_test(test_simulation_convergence whipple::nonlinear nlohmann_json::nlohmann_json)

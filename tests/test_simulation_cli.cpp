@@ -1,6 +1,7 @@
 // `whipple simulate` as other programs use it: the JSON summary with the keys and
 // every digit of the library's run, the CSV with a unit in each header and one row per
-// output time, and bad input refused with exit status 2, one line, no output, no file.
+// output time, bad input refused with exit status 2, one line, no output, no file, and the
+// exit status 0 for "completed" and "fell", 3 for "failed".
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -66,9 +67,31 @@ TEST_F(CommandTest, SimulateRefusesBadInput) {
   for (const char* arguments :
        {"simulate --duration -1", "simulate --rtol 0", "simulate --rtol -1e-9", "simulate --atol 0",
         "simulate --output-step 0", "simulate --speed nan", "simulate --lean 1.3",
-        "simulate --lean 1.5 --steer 1 --fall-limit 1.56", "simulate --fall-limit 2"}) {
+        "simulate --lean 1.5 --steer 1 --fall-limit 1.56", "simulate --fall-limit 2",
+        "simulate --max-steps 0",
+        // The front wheel crosswise: at 4.6 m/s the rear normal force would be -1.5e8 N.
+        "simulate --steer 1.6"}) {
     expect_bad_input(arguments);
   }
+}
+
+TEST_F(CommandTest, SimulateExitStatusIsZeroForPhysicalOutcomesAndThreeForAFailure) {
+  const CommandRun completed = whipple("simulate --duration 0.5 --json");
+  EXPECT_EQ(completed.status, 0) << completed.err;
+  EXPECT_EQ(test::parse(completed).at("status"), "completed");
+  // Falls over at 1 m/s from a lean of 0.5 rad: a physical outcome, status 0.
+  const CommandRun fell = whipple("simulate --speed 1 --lean 0.5 --lean-rate 0 --json");
+  EXPECT_EQ(fell.status, 0) << fell.err;
+  EXPECT_EQ(test::parse(fell).at("status"), "fell");
+  // The step budget runs out: "failed", status 3, the summary and the CSV still written.
+  const fs::path csv = dir_ / "run.csv";
+  const CommandRun failed = whipple("simulate --max-steps 50 --json --csv " + csv.string());
+  EXPECT_EQ(failed.status, 3) << failed.err;
+  const nlohmann::json summary = nlohmann::json::parse(failed.out);
+  EXPECT_EQ(summary.at("status"), "failed");
+  EXPECT_NE(summary.at("message").get<std::string>().find("IDA_TOO_MUCH_WORK"), std::string::npos);
+  EXPECT_EQ(summary.at("steps"), 50);
+  EXPECT_TRUE(fs::exists(csv));
 }
 
 TEST_F(CommandTest, SimulateRefusesAZeroWheelRadiusAndWritesNoCsv) {
