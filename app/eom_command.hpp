@@ -1,4 +1,4 @@
-// `whipple eom`: the nonlinear equations of motion at one state (issue 3), exact to round-off
+// `whipple eom`: the nonlinear equations of motion at one state, exact to round-off
 // (no integration): the solved pitch, all eight rates and accelerations, the contact forces.
 #pragma once
 

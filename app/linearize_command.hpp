@@ -1,5 +1,5 @@
 // `whipple linearize`: the numerical linearization of the nonlinear model about upright
-// straight running (issue 4), M, C1, K0, K2 recovered from it, and their agreement with
+// straight running, M, C1, K0, K2 recovered from it, and their agreement with
 // Appendix A in digits.
 #pragma once
 

@@ -1,4 +1,4 @@
-// `whipple simulate`: a run of the nonlinear Whipple bicycle integrated by IDA (issue 3), its
+// `whipple simulate`: a run of the nonlinear Whipple bicycle integrated by IDA, its
 // summary on stdout (text or JSON) and, with --csv FILE, every output sample in FILE.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Speed of the simulator (issue 3): the paper's section 8 run (5 s) at the default
+// Speed of the simulator: the paper's section 8 run (5 s) at the default
 // tolerances, one evaluation of the DAE residual IDA calls and one of its exact Jacobian.
 #include <benchmark/benchmark.h>
 

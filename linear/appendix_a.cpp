@@ -65,7 +65,7 @@ AppendixA appendix_a(const BicycleParameters& p) {
   a.SA = a.mA * a.uA + a.mu * a.mT * a.xT;                                    // (A 19)
 
   // (A 20): M_phidelta uses I_Txz; the I_Txx printed there is a slip of the text
-  // (see /work/shared/paper/README.md); the values (6.1) follow from I_Txz.
+  // (see the README of the paper's text); the values (6.1) follow from I_Txz.
   const double M_pp = a.ITxx;                                                 // (A 20)
   const double M_pd = a.IAlx + a.mu * a.ITxz;                                 // (A 20)
   const double M_dd = a.IAll + 2.0 * a.mu * a.IAlz + a.mu * a.mu * a.ITzz;    // (A 20)

@@ -1,11 +1,9 @@
 # whipple::nonlinear: the nonlinear Whipple bicycle (sections 3-4 of the paper): templated
 # kinematics, contact constraints and Newton-Euler dynamics (double and ceres::Jet), the
-# pitch solve, the equations of motion at a state, and (integrator engineer) the IDA DAE.
+# pitch solve, the equations of motion at a state, the index-1 DAE and its IDA integration.
 # Depends on whipple::core only, never on whipple::linear.
 add_library(whipple_nonlinear
   model.cpp
-  # --- integrator engineer: add dae / ida / initial_conditions / simulation / trajectory
-  # --- sources below this line, one per line.
   constraint_projection.cpp
   ida_handles.cpp
   ida_integrator.cpp
@@ -21,5 +19,5 @@ target_link_libraries(whipple_nonlinear
          SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
   PRIVATE whipple_options)
 target_compile_features(whipple_nonlinear PUBLIC cxx_std_20)
-# --- linearization engineer (issue 4): numerical linearization and the fit of (5.3).
+# The numerical linearization and the fit of (5.3).
 target_sources(whipple_nonlinear PRIVATE linearization.cpp linearization_fit.cpp)

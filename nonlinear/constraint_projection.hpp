@@ -1,5 +1,5 @@
 // Projection of a state onto the constraint manifold Phi(q) = 0, G(q) u = 0 (contact.hpp).
-// The GGL form that IDA integrates (dae_residual.hpp) holds the constraints only to its
+// The DAE that IDA integrates (dae_residual.hpp) holds the constraints only to its
 // Newton tolerance (about rtol times the size of the terms), and an output time between two
 // steps is an interpolant; the outputs are therefore projected, by the minimum-norm
 // (Euclidean) corrections, so that every reported state satisfies the constraints to

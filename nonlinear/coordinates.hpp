@@ -1,6 +1,6 @@
 // The configuration coordinates q and their rates u = dq/dt of the nonlinear Whipple
 // bicycle (section 3(b), Figure 2), in this fixed order. All eight rates are kept as
-// unknowns: no fixed choice of independent speeds (issue 3).
+// unknowns: no fixed choice of independent speeds (docs/nonlinear-model.md).
 #pragma once
 
 #include <array>

@@ -1,4 +1,4 @@
-// The equations of motion at one state (issue 3, `whipple eom`): from the seven free
+// The equations of motion at one state (`whipple eom`): from the seven free
 // coordinates and the three independent speeds, the pitch theta_B (holonomic constraint),
 // the five dependent rates (G u = 0), and the accelerations and contact-force multipliers of
 // the Newton-Euler equations with the acceleration-level constraints (dynamics.hpp),

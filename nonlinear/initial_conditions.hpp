@@ -1,4 +1,4 @@
-// Consistent initial conditions of the DAE from the user's free inputs (issue 3): the
+// Consistent initial conditions of the DAE from the user's free inputs: the
 // seven coordinates other than the pitch, and the lean rate, steer rate and forward speed.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Numerical linearization of the nonlinear Whipple bicycle (issue 4): the Jacobian of the
+// Numerical linearization of the nonlinear Whipple bicycle: the Jacobian of the
 // accelerations that the constrained Newton-Euler equations give at a state (eom.hpp, with
 // the pitch and the dependent rates solved from the constraints), by central finite
 // differences with Richardson extrapolation or by forward-mode automatic differentiation

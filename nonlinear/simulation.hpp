@@ -1,4 +1,4 @@
-// A simulation run of the nonlinear Whipple bicycle: IDA on the stabilized index-2 DAE
+// A simulation run of the nonlinear Whipple bicycle: IDA on the index-1 DAE
 // (nonlinear/dae_residual.hpp) from consistent initial conditions, sampled at fixed output
 // times, ended by the duration, a fall (root-located exactly) or an integrator failure.
 #pragma once
@@ -36,8 +36,9 @@ struct SimulationSummary {
   EnergySummary energy;      ///< energy conservation
   double max_holonomic_residual{};     ///< max |Phi| over the samples [m]
   double max_nonholonomic_residual{};  ///< max contact-velocity residual over the samples [m/s]
-  /// The same two maxima for IDA's own states at the output times, before the projection
-  /// that the samples get (constraint_projection.hpp): what the integrator itself holds.
+  /// The same two maxima for IDA's own states at its last step before each output time,
+  /// which the samples' projection (constraint_projection.hpp) does not touch: what the
+  /// integrator itself holds.
   double max_integrator_holonomic_residual{};     ///< [m]
   double max_integrator_nonholonomic_residual{};  ///< [m/s]
   double cpu_seconds{};      ///< processor time of the run [s]

@@ -34,9 +34,8 @@ struct SimulationOptions {
   double rtol = 1e-10;
   /// IDA's absolute tolerance for coordinates [m, rad] and rates [m/s, rad/s]: governs
   /// those near 0 (lean, steer and their rates in a dying oscillation). These defaults keep
-  /// the section 8 run's energy within 1e-9 relative with a margin of seven (measured:
-  /// 1.4e-10; atol 1e-10 gives about 8e-10) in about 1500 steps (test_simulation_section8).
-  /// The multipliers use atol scaled by the weight of the bicycle (see simulation.cpp).
+  /// the section 8 run's energy within 1e-9 relative (measured: 2.7e-10) in about 1200
+  /// steps (test_simulation_section8); docs/nonlinear-model.md says which unknowns they weigh.
   double atol = 1e-12;
   /// The most IDA steps the whole run may take; past it the run ends "failed" (a bound on
   /// the cost of any one run in a study). The measured worst of 600 random starts over the

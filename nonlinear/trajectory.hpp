@@ -9,7 +9,7 @@
 
 namespace whipple {
 
-/// Everything the outputs report at one time (issue 3, "Outputs at every output time").
+/// Everything the outputs report at one time.
 struct TrajectorySample {
   double t{};                 ///< time [s]
   Vector8<double> q = Vector8<double>::Zero();  ///< the eight coordinates [m, rad], by Coordinate

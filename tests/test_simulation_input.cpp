@@ -110,7 +110,7 @@ TEST(SimulationEnd, AnInputThatThrowsAtTheStartFailsTheRun) {
   options.T_delta = [](double, const Vector8<double>&, const Vector8<double>&) -> double {
     throw std::runtime_error("no steer torque");
   };
-  const SimulationResult run = simulate(options);  // neither IDACalcIC nor the sample throws out
+  const SimulationResult run = simulate(options);  // neither the start nor the sample throws out
   EXPECT_EQ(run.summary.status, SimulationStatus::failed);
   EXPECT_THAT(run.summary.message, HasSubstr("no steer torque"));
   EXPECT_TRUE(run.trajectory.empty());

@@ -1,6 +1,5 @@
 # whipple::validation: the paper reproduced. The checks of whipple against the paper's
 # printed values (data/reference), the figures, and the report files of `whipple validate`.
-# --- numerical-linearization engineer: linearization_check.cpp is listed below.
 add_library(whipple_validation
   atomic_file.cpp
   build_info.cpp

@@ -58,7 +58,7 @@ Section section8_section(const PaperSection8& paper, const NonlinearRuns& runs) 
   Section section{
       "Section 8: the energy run (nonlinear, IDA), benchmark",
       concat({"The paper's values: ", paper.source,
-              ". whipple's: the stabilized index-2 DAE integrated by IDA (nonlinear/simulation.hpp) from the "
+              ". whipple's: the index-1 DAE of docs/nonlinear-model.md integrated by IDA (nonlinear/simulation.hpp) from the "
               "printed initial state; run status: ",
               to_string(s.status),
               ". Printed values qualified 'about' or 'approximately' must agree to one unit of their last "
@@ -83,11 +83,11 @@ Section section8_section(const PaperSection8& paper, const NonlinearRuns& runs) 
   section.checks.push_back(bound_check("largest holonomic residual |Phi| [m]", s.max_holonomic_residual, kConstraintLimit));
   section.checks.push_back(bound_check("largest nonholonomic residual |G u| [m/s]", s.max_nonholonomic_residual, kConstraintLimit));
   // The rows above are the reported samples, projected onto the constraints; IDA's own
-  // interpolated states hold Phi to its Newton tolerance on q and G u to its local error
-  // (the runs use the default tolerances).
-  section.checks.push_back(bound_check("IDA's own states, before projection: largest |Phi| [m]",
+  // states at its steps hold Phi and G u to its Newton tolerance, a tenth of rtol |y| + atol
+  // (docs/nonlinear-model.md; the runs use the default tolerances).
+  section.checks.push_back(bound_check("IDA's own states at its steps: largest |Phi| [m]",
                                        s.max_integrator_holonomic_residual, kConstraintLimit));
-  section.checks.push_back(bound_check("IDA's own states, before projection: largest |G u| [m/s] (limit rtol v)",
+  section.checks.push_back(bound_check("IDA's own states at its steps: largest |G u| [m/s] (limit rtol v)",
                                        s.max_integrator_nonholonomic_residual, SimulationOptions{}.rtol * s.initial.v));
   const SimulationSummary& small = runs.small.summary;
   section.checks.push_back(bound_check("small-amplitude run: largest relative energy error", small.energy.max_relative_drift, kEnergyLimit));
