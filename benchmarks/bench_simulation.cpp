@@ -1,11 +1,16 @@
-// Speed of the simulator: the paper's section 8 run (5 s) at the default
-// tolerances, one evaluation of the DAE residual IDA calls and one of its exact Jacobian.
+// Speed of the simulator: the paper's section 8 run (5 s) at the default tolerances, one
+// evaluation of the DAE residual IDA calls and one of its Jacobian, and the spread of cost
+// over 500 random starts.
 #include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <vector>
 
 #include "core/builtin_bicycles.hpp"
 #include "nonlinear/dae_jacobian.hpp"
 #include "nonlinear/dae_residual.hpp"
 #include "nonlinear/initial_conditions.hpp"
+#include "nonlinear/random_starts.hpp"
 #include "nonlinear/simulation.hpp"
 
 namespace {
@@ -63,5 +68,39 @@ void BM_DaeJacobian(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_DaeJacobian);
+
+/// The robustness test's 500 random starts (tests/test_simulation_robustness.cpp: same seed),
+/// 3 s each at the default tolerances, run once: median and largest CPU time per run, their
+/// ratio, and IDA steps per simulated second (median over the runs); refused starts are skipped.
+void BM_RandomStartGrid(benchmark::State& state) {
+  std::vector<double> cpu, steps_per_second;
+  for (auto _ : state) {
+    cpu.clear();
+    steps_per_second.clear();
+    for (const InitialConditions& initial : random_starts(20261215, 500)) {
+      SimulationOptions options;
+      options.initial = initial;
+      options.duration = 3.0;
+      SimulationResult result;
+      try {
+        result = simulate(options);
+      } catch (const InitialConditionError&) {  // a start that cannot roll is refused, not run
+        continue;
+      }
+      cpu.push_back(result.summary.cpu_seconds);
+      steps_per_second.push_back(static_cast<double>(result.summary.steps) / std::max(result.summary.t_end, 1e-3));
+    }
+  }
+  const auto median = [](std::vector<double> x) {
+    std::nth_element(x.begin(), x.begin() + x.size() / 2, x.end());
+    return x[x.size() / 2];
+  };
+  const double largest = *std::max_element(cpu.begin(), cpu.end());
+  state.counters["median_ms"] = 1e3 * median(cpu);
+  state.counters["max_ms"] = 1e3 * largest;
+  state.counters["max_over_median"] = largest / median(cpu);
+  state.counters["steps_per_s"] = median(steps_per_second);
+}
+BENCHMARK(BM_RandomStartGrid)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace

@@ -44,16 +44,17 @@ std::string fall_message(const std::vector<int>& found, double fall_limit, doubl
   return "the front wheel's normal force turned negative" + at;
 }
 
-/// The accelerations and contact forces of a state, from the index-1 solve.
-/// @throws NoConfigurationError where that solve is singular.
+/// The accelerations and contact forces of a state by Kane's equations for the residual's
+/// rate split (constrained_accelerations.hpp). @throws NoConfigurationError where singular.
 struct StateForces {
   Vector8<double> u_dot;
   ContactForces<double> contact;
 };
 StateForces state_forces(const WhippleModel& model, const Vector8<double>& q,
-                         const Vector8<double>& u, const GeneralizedInputs<double>& tau) {
+                         const Vector8<double>& u, const GeneralizedInputs<double>& tau,
+                         const SpeedPartition& partition) {
   const TreeState<double> state = tree_state(model, q, u);
-  const auto solved = constrained_accelerations(model, state, dynamics_terms(model, state, tau));
+  const auto solved = constrained_accelerations(model, state, dynamics_terms(model, state, tau), partition);
   if (!solved) throw NoConfigurationError("the contact constraints are degenerate (G rank deficient)");
   return {solved->u_dot, contact_forces(model, state, solved->u_dot, solved->lambda)};
 }
@@ -123,7 +124,7 @@ SimulationResult simulate(const SimulationOptions& options) {
     summary.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     return result;
   }
-  const StateForces forces0 = state_forces(model, start.q, start.u, tau0);
+  const StateForces forces0 = state_forces(model, start.q, start.u, tau0, partition);
   refuse_lift_off_at_start(forces0.contact);
   std::copy(forces0.u_dot.begin(), forces0.u_dot.end(), yp0.begin() + dae::kU);
 
@@ -143,7 +144,7 @@ SimulationResult simulate(const SimulationOptions& options) {
     const double phi = q[kPhi];
     g[kLeanRight] = options.fall_limit - phi;
     g[kLeanLeft] = options.fall_limit + phi;
-    const ContactForces<double> forces = state_forces(model, q, u, inputs(t, q, u)).contact;
+    const ContactForces<double> forces = state_forces(model, q, u, inputs(t, q, u), partition).contact;
     g[kRearNormal] = forces.rear.normal;
     g[kFrontNormal] = forces.front.normal;
   });

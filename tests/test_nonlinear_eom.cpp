@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "linear/appendix_a.hpp"
+#include "nonlinear/constrained_accelerations.hpp"
 #include "nonlinear/dynamics.hpp"
 #include "nonlinear/eom.hpp"
 #include "nonlinear/model_errors.hpp"
@@ -130,6 +131,32 @@ TEST(NonlinearEom, ConstraintsHoldAtTheReturnedState) {
             << where << " row " << row;
       }
       EXPECT_LT(std::abs(moving.Phi.v[0]), 1e-14 * velocity_scale) << where;
+    }
+  }
+}
+
+TEST(NonlinearEom, KanesEquationsForAnyRateSplitAgreeWithTheFullSolve) {
+  // Two algorithms for the same accelerations and contact forces: the 13 x 13 index-1 solve
+  // and Kane's equations for the best split (what the simulation's events use) and for the
+  // fixed split (phi, delta, theta_R) of the equations of motion.
+  for (const ParameterSet& bicycle : test::nonlinear_bicycles()) {
+    const WhippleModel model(bicycle.values);
+    for (const GeneralState& state : kStates) {
+      const EquationsOfMotion<double> eom = eom_at(model, state);
+      const TreeState<double> tree = tree_state(model, eom.q, eom.u);
+      const DynamicsTerms<double> terms = dynamics_terms(model, tree, inputs());
+      const SpeedPartition fixed{{kPhi, kDelta, kThetaR}, {kXP, kYP, kPsi, kThetaB, kThetaF}};
+      for (const SpeedPartition& split : {best_partition(terms.G), fixed}) {
+        const auto kane = constrained_accelerations(model, tree, terms, split);
+        ASSERT_TRUE(kane.has_value()) << bicycle.name;
+        const std::string where = bicycle.name + " at phi = " + std::to_string(state.phi) +
+                                  ", delta = " + std::to_string(state.delta);
+        // Both are backward stable solves of systems with condition numbers up to about
+        // 1e4 here: rounding of 1e-16 amplified, 1e-11 of the largest entry (measured
+        // 9.3e-15 at worst).
+        EXPECT_LT((kane->u_dot - eom.u_dot).cwiseAbs().maxCoeff(), 1e-11 * eom.u_dot.cwiseAbs().maxCoeff()) << where;
+        EXPECT_LT((kane->lambda - eom.lambda).cwiseAbs().maxCoeff(), 1e-11 * eom.lambda.cwiseAbs().maxCoeff()) << where;
+      }
     }
   }
 }

@@ -8,13 +8,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "nonlinear/initial_conditions.hpp"
 #include "nonlinear/model_errors.hpp"
+#include "nonlinear/random_starts.hpp"
 #include "nonlinear/simulation.hpp"
 
 namespace whipple {
@@ -37,14 +37,10 @@ struct GridOutcome {
 
 /// Runs `count` random starts (seed `seed`) at (rtol, atol) and checks each run.
 GridOutcome run_grid(unsigned seed, int count, double rtol, double atol, double max_energy_drift) {
-  std::mt19937_64 random(seed);
-  std::uniform_real_distribution<double> speed(0.5, 10.0), lean(-0.6, 0.6), steer(-0.8, 0.8),
-      lean_rate(-2.0, 2.0), steer_rate(-3.0, 3.0);
   GridOutcome outcome;
-  for (int k = 0; k < count; ++k) {
+  for (const InitialConditions& initial : random_starts(seed, count)) {  
     SimulationOptions options;
-    options.initial = {.phi = lean(random), .delta = steer(random), .phi_dot = lean_rate(random),
-                       .delta_dot = steer_rate(random), .v = speed(random)};
+    options.initial = initial;
     options.duration = 3.0;
     options.rtol = rtol;
     options.atol = atol;
