@@ -165,7 +165,7 @@ SimulationResult simulate(const SimulationOptions& options) {
     if (update_partition(G, partition)) ida.set_algebraic(algebraic_components(partition));
     project_onto_constraints(model, q, u);
     try {
-      trajectory.push_back(make_sample(model, t, q, u, inputs(t, q, u)));
+      trajectory.push_back(make_sample(model, t, q, u, inputs(t, q, u), partition));
     } catch (const std::exception& error) {
       if (summary.status == SimulationStatus::completed) {  // keep the first failure's message
         summary.status = SimulationStatus::failed;

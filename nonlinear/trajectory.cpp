@@ -9,13 +9,14 @@
 namespace whipple {
 
 TrajectorySample make_sample(const WhippleModel& model, double t, const Vector8<double>& q,
-                             const Vector8<double>& u, const GeneralizedInputs<double>& tau) {
+                             const Vector8<double>& u, const GeneralizedInputs<double>& tau,
+                             const SpeedPartition& partition) {
   const TreeState<double> state = tree_state(model, q, u);
   const DynamicsTerms<double> terms = dynamics_terms(model, state, tau);
   const Energy<double> e = energy(model, state, u);
   const ConstraintVector<double> contact_velocity = terms.G * u;
 
-  const auto solved = constrained_accelerations(model, state, terms);
+  const auto solved = constrained_accelerations(model, state, terms, partition);
   if (!solved) {
     throw NoConfigurationError("at t = " + number_text(t) +
                                " s the contact constraints are degenerate (the front axle is "

@@ -6,6 +6,7 @@
 #include "nonlinear/coordinates.hpp"
 #include "nonlinear/dynamics.hpp"
 #include "nonlinear/model.hpp"
+#include "nonlinear/speed_partition.hpp"
 
 namespace whipple {
 
@@ -29,11 +30,12 @@ struct TrajectorySample {
 using Trajectory = std::vector<TrajectorySample>;
 
 /// The sample at time t of the state (q, u) (on the constraints) with inputs tau. The
-/// accelerations and contact forces are those of the state itself, from the index-1 solve
-/// of constrained_accelerations.hpp, exact to rounding.
-/// @throws NoConfigurationError where that solve is singular (G rank deficient).
+/// accelerations and contact forces are those of the state itself, by Kane's equations for
+/// the rate split `partition` (constrained_accelerations.hpp), exact to rounding.
+/// @throws NoConfigurationError where that solve is singular.
 TrajectorySample make_sample(const WhippleModel& model, double t, const Vector8<double>& q,
-                             const Vector8<double>& u, const GeneralizedInputs<double>& tau);
+                             const Vector8<double>& u, const GeneralizedInputs<double>& tau,
+                             const SpeedPartition& partition);
 
 using Trajectory = std::vector<TrajectorySample>;
 
