@@ -20,8 +20,8 @@ struct IdaSettings {
   /// IDASetNonlinConvCoef: the Newton iteration stops when its estimated error is below this
   /// fraction of the tolerances. IDA's default 0.33 leaves the algebraic unknowns, which the
   /// error test does not see, at a third of their tolerance; 0.1 holds the section 8 run's
-  /// own constraints to 9e-14 m and 7e-11 m/s (0.33: 1.2e-12 m, 8.7e-10 m/s) at no
-  /// measurable cost (1207 steps against 1229).
+  /// own constraints to 2e-13 m and 1.5e-10 m/s (0.33: 1.2e-12 m, 8.7e-10 m/s) at no
+  /// measurable cost (1243 steps against 1229).
   double newton_convergence_coefficient = 0.1;
 };
 
