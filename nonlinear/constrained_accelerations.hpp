@@ -2,8 +2,8 @@
 // Newton-Euler equations with the acceleration-level constraints (dynamics.hpp):
 //   [M  G^T] [ u'     ]   [ f        ]
 //   [G  0  ] [-lambda ] = [ -G_dot u ].
-// The one index-1 solve that the equations of motion (eom.hpp), the trajectory samples and
-// the simulation's lift-off events share (docs/nonlinear-model.md, "Contact forces").
+// Solved whole for the equations of motion (eom.hpp), and by Kane's equations for a rate split
+// for the simulation's samples and lift-off events (docs/nonlinear-model.md, "Contact forces").
 #pragma once
 
 #include <optional>

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <ctime>
-#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "nonlinear/constrained_accelerations.hpp"
 #include "nonlinear/constraint_projection.hpp"
@@ -74,7 +76,7 @@ void refuse_lift_off_at_start(const ContactForces<double>& contact) {
 }
 
 /// The DAE's algebraic unknowns: theta_B and the dependent rates. The local error test covers
-/// the others, the independent state of the motion (docs/nonlinear-model.md, "Error test").
+/// the others, the independent state of the motion (docs/nonlinear-model.md, error test).
 std::vector<bool> algebraic_components(const SpeedPartition& partition) {
   std::vector<bool> algebraic(dae::kSize, false);
   algebraic[dae::kQ + kThetaB] = true;
