@@ -1,5 +1,5 @@
 // Speed of the numerical linearization of the nonlinear model (nonlinear/linearization.hpp)
-// for the benchmark bicycle. Issue 4's aims: one linearization (A and B) at one speed within
+// for the benchmark bicycle. The aims: one linearization (A and B) at one speed within
 // 100 microseconds by automatic differentiation and within 1 ms by finite differences.
 #include <benchmark/benchmark.h>
 

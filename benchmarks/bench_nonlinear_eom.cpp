@@ -1,7 +1,7 @@
 // Speed of the nonlinear model's evaluations (nonlinear/): the Newton-Euler terms every DAE
 // residual is built from (the residual itself is timed in bench_simulation), and the
 // equations of motion at one state (the `whipple eom` command, and with Jets the
-// linearization's work). Issue 3's aim: a residual within 2 microseconds. The state is near
+// linearization's work). The aim: a residual within 2 microseconds. The state is near
 // the section 8 run's start (benchmark bicycle, v = 4.6 m/s, phi_dot = 0.5 rad/s), leaned and
 // steered a little so that no term vanishes.
 #include <benchmark/benchmark.h>

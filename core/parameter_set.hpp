@@ -1,5 +1,5 @@
 // A named bicycle: its parameter values and, where the source gives them, their standard
-// uncertainties (measured bicycles give one per field; a later issue propagates them).
+// uncertainties (measured bicycles give one per field; nothing propagates them yet).
 #pragma once
 
 #include <array>

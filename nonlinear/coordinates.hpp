@@ -28,7 +28,7 @@ enum Coordinate : int {
 /// Number of coordinates (and of rates).
 inline constexpr int kCoordinateCount = 8;
 
-/// The coordinates' names as in the issue and the JSON/CSV outputs, indexed by Coordinate.
+/// The coordinates' names as in the JSON/CSV outputs, indexed by Coordinate.
 inline constexpr std::array<std::string_view, kCoordinateCount> kCoordinateNames = {
     "x_P", "y_P", "psi", "phi", "theta_B", "delta", "theta_R", "theta_F"};
 

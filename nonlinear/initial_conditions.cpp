@@ -47,8 +47,8 @@ ConsistentState consistent_state(const WhippleModel& model, const InitialConditi
   Eigen::Matrix<double, 5, 5> G_dependent;
   for (int j = 0; j < 5; ++j) G_dependent.col(j) = G.col(kDependent[j]);
   const Eigen::FullPivLU<Eigen::Matrix<double, 5, 5>> lu(G_dependent);
-  // Singular exactly where the issue warns: the front wheel crosswise to the line between
-  // the contacts, where lean, steer and rear-wheel rates stop being independent.
+  // Singular where the front wheel is crosswise to the line between the contacts: there lean,
+  // steer and rear-wheel rates stop being independent.
   if (!lu.isInvertible())
     throw InitialConditionError(
         "initial condition delta = " + number_text(initial.delta) +

@@ -1,4 +1,4 @@
-// Shared by the linearization tests (issue 4): the issue's thresholds and the check of one
+// Shared by the linearization tests: the required thresholds and the check of one
 // numerical linearization against Appendix A.
 #pragma once
 
@@ -11,13 +11,13 @@
 
 namespace whipple::test {
 
-/// The issue's thresholds: exact derivatives (AD) leave only round-off, so 12 digits; central
+/// The required thresholds: exact derivatives (AD) leave only round-off, so 12 digits; central
 /// differences with Richardson extrapolation have an error of about eps^(4/5) (see
 /// linearization.cpp), amplified by the recovery of M, C, K and by the fit, so 8.
 inline double required_digits(DifferentiationMethod method) {
   return method == DifferentiationMethod::automatic ? 12.0 : 8.0;
 }
-/// The issue's bounds on the fit residual (relative) and on the coupling (dimensionless).
+/// The required bounds on the fit residual (relative) and on the coupling (dimensionless).
 constexpr double kFitResidualLimit = 1e-10;
 constexpr double kCouplingLimit = 1e-10;
 

@@ -18,7 +18,7 @@
 
 namespace whipple::test {
 
-/// The error of `actual` in the scale of the rule: relative to |expected| where
+/// The error of `actual` in the scale of the digits rule: relative to |expected| where
 /// |expected| >= 1, absolute below.
 inline double scaled_error(double expected, double actual) {
   return std::abs(actual - expected) / std::max(1.0, std::abs(expected));

@@ -17,7 +17,7 @@
 
 namespace whipple::test {
 
-/// The threshold for every printed value: 13 significant digits, absolute 1e-13
+/// The required threshold for every printed value: 13 significant digits, absolute 1e-13
 /// where the value is below 1 in magnitude (matrices_near's scaled error). Why not tighter:
 /// the paper prints about 15 significant digits (rounding up to 5e-15) and says its results
 /// "may differ from the fifteenth digit on" with the order of the arithmetic; 1e-13 leaves

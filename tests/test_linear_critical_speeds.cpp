@@ -22,7 +22,7 @@
 namespace whipple {
 namespace {
 
-using test::kPrintedTolerance;  // 13 digits, the threshold: reason in reference_data.hpp
+using test::kPrintedTolerance;  // 13 digits, the required threshold: reason in reference_data.hpp
 using test::scaled_error;
 
 constexpr int kWeave = 0, kCapsize = 2;  // slots at v >= 0 (EigenAnalysis)

@@ -17,7 +17,7 @@
 namespace whipple {
 namespace {
 
-using test::kPrintedTolerance;  // 13 digits, the threshold: reason in reference_data.hpp
+using test::kPrintedTolerance;  // 13 digits, the required threshold: reason in reference_data.hpp
 using test::scaled_error;
 
 // The documented slots at v >= 0 (EigenAnalysis): 0, 1 the weave pair (Im > 0 first) or,

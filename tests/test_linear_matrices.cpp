@@ -13,7 +13,7 @@
 namespace whipple {
 namespace {
 
-using test::kPrintedTolerance;  // 13 digits, the threshold: reason in reference_data.hpp
+using test::kPrintedTolerance;  // 13 digits, the required threshold: reason in reference_data.hpp
 
 // Every printed entry of the four matrices of `file` against those computed for `bicycle`.
 void expect_printed_matrices(const ParameterSet& bicycle, const std::string& file) {

@@ -1,4 +1,4 @@
-// Issue 4 on the two bicycles the paper prints values for: the numerical linearization of
+// On the two bicycles the paper prints values for: the numerical linearization of
 // the nonlinear model (nonlinear/linearization*.hpp) against Appendix A (whipple::linear)
 // and against the paper's printed matrices and eigenvalue tables (data/reference).
 #include <gtest/gtest.h>
@@ -72,7 +72,7 @@ class LinearizationOfPaperBicycle : public ::testing::TestWithParam<PaperBicycle
     const auto expect_near_printed = [&](const Eigen::Matrix2d& numerical, const Eigen::Matrix2d& value,
                                          const char* name) {
       for (int k = 0; k < 4; ++k) {
-        // The issue's digits: relative, absolute where the entry is 0.
+        // The digits rule: relative, absolute where the entry is 0.
         const double scale = value.data()[k] == 0.0 ? 1.0 : std::abs(value.data()[k]);
         const double tolerance = std::pow(10.0, -digits) * scale + kPrintedRounding;
         EXPECT_NEAR(numerical.data()[k], value.data()[k], tolerance) << name << " entry " << k << ", " << printed.source;

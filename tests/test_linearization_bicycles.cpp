@@ -1,4 +1,4 @@
-// Issue 4 for any bicycle: the numerical linearization of the nonlinear model agrees with
+// For any bicycle: the numerical linearization of the nonlinear model agrees with
 // Appendix A for random perturbations of the benchmark and for every measured bicycle that
 // loads, and a single wrong sign in one of the two models is detected.
 #include <gtest/gtest.h>
@@ -20,7 +20,7 @@
 namespace whipple {
 namespace {
 
-constexpr int kRandomBicycles = 24;         // the issue asks for at least 20
+constexpr int kRandomBicycles = 24;         // at least 20 are required
 constexpr double kPerturbation = 0.3;       // each parameter within +-30 % of the benchmark's
 constexpr unsigned kSeed = 20071955;        // fixed: the same bicycles on every run
 

@@ -1,4 +1,4 @@
-// `whipple linearize` as other programs use it: the JSON layout, every number the
+// `whipple linearize` as other programs use it: the documented JSON layout, every number the
 // library computes carried with 17 significant digits (so equal after parsing), and for bad
 // input exit status 2, one line on stderr and nothing on stdout.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// `whipple simulate` as other programs use it: the JSON summary with the keys and
+// `whipple simulate` as other programs use it: the JSON summary with the documented keys and
 // every digit of the library's run, the CSV with a unit in each header and one row per
 // output time, bad input refused with exit status 2, one line, no output, no file, and the
 // exit status 0 for "completed" and "fell", 3 for "failed".

@@ -18,7 +18,7 @@ namespace {
 
 TEST(SimulationLinear, SmallRollRateFollowsTheLinearResponse) {
   SimulationOptions options = test::section8_options();
-  options.initial.phi_dot = 1e-5;  // issue 3: "for phi_dot(0) = 1e-5"
+  options.initial.phi_dot = 1e-5;  // required: "for phi_dot(0) = 1e-5"
   const SimulationResult run = simulate(options);
   ASSERT_EQ(run.summary.status, SimulationStatus::completed) << run.summary.message;
 
@@ -33,7 +33,7 @@ TEST(SimulationLinear, SmallRollRateFollowsTheLinearResponse) {
     error_phi = std::max(error_phi, std::abs(s.q[kPhi] - x[0]));
     error_delta = std::max(error_delta, std::abs(s.q[kDelta] - x[1]));
   }
-  // Issue 3: "to a relative 1e-4", relative to each response's largest value over the run.
+  // Required: "to a relative 1e-4", relative to each response's largest value over the run.
   // The nonlinear terms are of the relative size of the amplitude itself (1e-5 rad/s over
   // the weave's 3.9 rad/s: about 3e-6 rad), far below; the rest is IDA's error.
   EXPECT_LT(error_phi, 1e-4 * amplitude_phi);
@@ -47,7 +47,7 @@ TEST(SimulationLinear, UprightStaticNormalForcesAreThoseOfAppendixA) {
   const double mT = p.mR + p.mB + p.mH + p.mF;                  // (A 1)
   const double xT = (p.xB * p.mB + p.xH * p.mH + p.w * p.mF) / mT;  // (A 2)
   const double front = mT * p.g * xT / p.w;
-  for (const double v : {0.0, 2.0, 4.6, 8.0}) {  // issue 3: "at any speed"
+  for (const double v : {0.0, 2.0, 4.6, 8.0}) {  // required: "at any speed"
     SimulationOptions options;
     options.initial = {.v = v};
     options.duration = 1.0;

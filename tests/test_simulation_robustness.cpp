@@ -63,7 +63,7 @@ GridOutcome run_grid(unsigned seed, int count, double rtol, double atol, double 
     if (s.status == SimulationStatus::completed) ++outcome.completed;
     EXPECT_NE(s.status, SimulationStatus::failed) << start << ": " << s.message;
     // The outputs are projected onto the constraints (constraint_projection.hpp): rounding
-    // of terms of order 1 m and 10 m/s, far below the 1e-12.
+    // of terms of order 1 m and 10 m/s, far below the required 1e-12.
     EXPECT_LT(s.max_holonomic_residual, 1e-12) << start;
     EXPECT_LT(s.max_nonholonomic_residual, 1e-12) << start;
     if (s.status == SimulationStatus::completed) {
@@ -82,7 +82,7 @@ GridOutcome run_grid(unsigned seed, int count, double rtol, double atol, double 
 
 TEST(SimulationRobustness, FiveHundredRandomStartsAtTheDefaultTolerances) {
   const SimulationOptions defaults;
-  // Energy: the bound at the default tolerances.
+  // Energy: the required bound at the default tolerances.
   const GridOutcome outcome = run_grid(20261215, 500, defaults.rtol, defaults.atol, 1e-8);
   EXPECT_EQ(outcome.failed, 0);
   // Refusals are starts that cannot roll (a wheel's normal force negative at t = 0); they

@@ -33,10 +33,10 @@ TEST(SimulationSection8, EnergyIsConservedAndTheConstraintsHoldAtEveryOutputTime
     contact_velocity =
         std::max({contact_velocity, s.nonholonomic_residual, s.vertical_velocity_residual});
   }
-  // Issue 3: "the total energy stays within 1e-9 of its initial value, relative, at the
+  // Required: "the total energy stays within 1e-9 of its initial value, relative, at the
   // default tolerances" (the model has no dissipation and no inputs here).
   EXPECT_LT(drift, 1e-9);
-  // Issue 3: "the holonomic residual stays below 1e-12 m and the contact-velocity residuals
+  // Required: "the holonomic residual stays below 1e-12 m and the contact-velocity residuals
   // below 1e-12 m/s at every output time".
   EXPECT_LT(holonomic, 1e-12);
   EXPECT_LT(contact_velocity, 1e-12);
@@ -80,7 +80,7 @@ TEST(SimulationSection8, LeanPeriodIsThePapers) {
 TEST(SimulationSection8, SmallAmplitudePeriodIsTheLinearWeavePeriod) {
   const test::Section8Reference reference = test::section8_reference();
   SimulationOptions options = test::section8_options();
-  options.initial.phi_dot /= 10.0;  // issue 3: "the initial roll rate ten times smaller"
+  options.initial.phi_dot /= 10.0;  // required: "the initial roll rate ten times smaller"
   const SimulationResult run = simulate(options);
   ASSERT_EQ(run.summary.status, SimulationStatus::completed) << run.summary.message;
   // Prony's method (support header) on every 5th sample, 0.05 s apart: the wider spacing
@@ -97,7 +97,7 @@ TEST(SimulationSection8, SmallAmplitudePeriodIsTheLinearWeavePeriod) {
   const double linear_period = 2.0 * std::numbers::pi / weave->value.imag();
   // The linear period is the paper's 1.622 s to its printed digits.
   EXPECT_NEAR(linear_period, reference.linearized_period, 5e-4);
-  // Issue 3: "matches 2 pi / Im(lambda_weave(4.6)) to 4 digits": half a unit of the fourth
+  // Required: "matches 2 pi / Im(lambda_weave(4.6)) to 4 digits": half a unit of the fourth
   // significant digit. The finite-amplitude shift is quadratic in the amplitude: 1.622 - 1.60
   // at phi_dot = 0.5 becomes about 2e-4 s here.
   EXPECT_NEAR(period, linear_period, 5e-4);

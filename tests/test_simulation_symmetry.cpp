@@ -16,7 +16,7 @@ TEST(SimulationSymmetry, UprightStraightRunningStaysExactlyUpright) {
   for (const double v : {0.5, 2.0, 4.6, 8.0, -3.0}) {  // below, inside, above the stable range; backwards
     SimulationOptions options;
     options.initial = {.v = v};
-    options.duration = 10.0;  // issue 3: "for 10 s"
+    options.duration = 10.0;  // required: "for 10 s"
     const SimulationResult run = simulate(options);
     ASSERT_EQ(run.summary.status, SimulationStatus::completed) << "v = " << v << ": " << run.summary.message;
     for (const TrajectorySample& s : run.trajectory) {
@@ -26,7 +26,7 @@ TEST(SimulationSymmetry, UprightStraightRunningStaysExactlyUpright) {
       ASSERT_EQ(s.q[kDelta], 0.0) << "v = " << v << ", t = " << s.t;
       ASSERT_EQ(s.u[kPhi], 0.0) << "v = " << v << ", t = " << s.t;
       ASSERT_EQ(s.u[kDelta], 0.0) << "v = " << v << ", t = " << s.t;
-      // Issue 3: "v constant to 1e-12" (IDA integrates the constant rates to rounding).
+      // Required: "v constant to 1e-12" (IDA integrates the constant rates to rounding).
       ASSERT_NEAR(s.v, v, 1e-12) << "t = " << s.t;
     }
     EXPECT_EQ(run.trajectory.back().t, 10.0);
@@ -59,14 +59,14 @@ TEST(SimulationSymmetry, MirroredInitialConditionsGiveTheMirroredRun) {
     }
     worst = std::max(worst, std::abs(r.v - l.v));
   }
-  // Issue 3: "to 1e-10" [m, rad, m/s, rad/s]. Measured: exactly 0, since the residual and
+  // Required: "to 1e-10" [m, rad, m/s, rad/s]. Measured: exactly 0, since the residual and
   // its central-difference Jacobian (dae_jacobian.hpp) are mirror-symmetric to the bit.
   EXPECT_LT(worst, 1e-10);
   std::printf("mirror symmetry: largest difference %.3e\n", worst);
 }
 
 TEST(SimulationSymmetry, ReversingAllVelocitiesRetracesTheMotion) {
-  // Issue 3 asks for 2 s each way; that cannot be met in double precision. Reversed, the
+  // The requirement is 2 s each way; that cannot be met in double precision. Reversed, the
   // stable castering root lambda = -13.3 1/s of the benchmark at 4.6 m/s (eigen_analysis)
   // becomes +13.3 1/s, so the backward run amplifies the forward run's error by
   // exp(13.3 T): 4e11 for T = 2 s (measured: 10 rad at the default tolerances, 0.1 at
@@ -91,7 +91,7 @@ TEST(SimulationSymmetry, ReversingAllVelocitiesRetracesTheMotion) {
     worst = std::max({worst, std::abs(returned.q[i] - start.q[i]),
                       std::abs(returned.u[i] + start.u[i])});
   }
-  // Issue 3: "return to the start within 1e-7" [m, rad, m/s, rad/s]: the forward run's
+  // Required: "return to the start within 1e-7" [m, rad, m/s, rad/s]: the forward run's
   // global error (about 1e-10 at the defaults) times the amplification above.
   EXPECT_LT(worst, 1e-7);
   std::printf("time reversal: largest distance from the start %.3e\n", worst);

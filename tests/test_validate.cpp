@@ -63,7 +63,7 @@ TEST_F(ValidateCommand, EveryCheckPassesAndTheExitStatusSaysSo) {
 }
 
 TEST_F(ValidateCommand, ReportJsonHoldsEverySection) {
-  // The sections issue 5 asks for, by the start of their names.
+  // The sections the report must have, by the start of their names.
   const std::array<std::string, 15> required{"(6.1)-(6.4)",
                                              "Supplementary section 5",
                                              "Table 2 (a)",

@@ -1,4 +1,4 @@
-// The cross-check of issue 4: the numerical linearization of the nonlinear model
+// The cross-check: the numerical linearization of the nonlinear model
 // (nonlinear/linearization_fit.hpp) against the analytic matrices of Appendix A
 // (whipple::linear), entry by entry and eigenvalue by eigenvalue, in digits:
 //   digits = -log10(|numerical - analytic| / |analytic|), or -log10(|numerical|) where the

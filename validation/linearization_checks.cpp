@@ -71,9 +71,9 @@ Section linearization_section(const std::string& bicycle_name, const BicyclePara
               "each matrix's least-agreeing entry against Appendix A, then the eigenvalues of the numerical A "
               "against ",
               table.weave_source, " and ", table.real_source, " (the least-agreeing part of the four roots). Threshold ",
-              automatic ? "12 digits: exact derivatives leave only round-off (issue 4)."
+              automatic ? "12 digits: exact derivatives leave only round-off."
                         : "8 digits: central differences with Richardson extrapolation err by about eps^(4/5), "
-                          "amplified by the recovery of M, C, K and the fit (issue 4)."}),
+                          "amplified by the recovery of M, C, K and the fit."}),
       {}};
   const std::array<std::pair<const char*, std::pair<const Eigen::Matrix2d*, const Eigen::Matrix2d*>>, 4> matrices{
       {{"M", {&check.analytic.M, &check.numerical.fit.M}},
