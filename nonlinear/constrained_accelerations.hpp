@@ -12,9 +12,9 @@
 
 #include <Eigen/Cholesky>
 
-#include "nonlinear/dae_residual.hpp"
 #include "nonlinear/dynamics.hpp"
 #include "nonlinear/eom_linear_solve.hpp"
+#include "nonlinear/speed_partition.hpp"
 
 namespace whipple {
 

@@ -17,40 +17,11 @@
 // index-1 solve of constrained_accelerations.hpp.
 #pragma once
 
-#include <Eigen/LU>
-
 #include "nonlinear/dae_layout.hpp"
 #include "nonlinear/dynamics.hpp"
 #include "nonlinear/speed_partition.hpp"
 
 namespace whipple {
-
-/// The motions the velocity constraints allow at a state, for a rate split.
-template <class T>
-struct AllowedMotions {
-  Eigen::Matrix<T, kCoordinateCount, 3> N;  ///< column k: independent rate k at 1, the others 0; G N = 0
-  Vector8<T> a_0;  ///< accelerations at u_I' = 0 that satisfy G u' + G_dot u = 0: (0; -G_D^-1 G_dot u)
-};
-
-template <class T>
-AllowedMotions<T> allowed_motions(const ConstraintJacobian<T>& G, const ConstraintVector<T>& bias,
-                                  const SpeedPartition& partition) {
-  Eigen::Matrix<T, 5, 5> G_D;
-  Eigen::Matrix<T, 5, 4> rhs;  // [G_I, G_dot u]
-  for (int j = 0; j < 5; ++j) G_D.col(j) = G.col(partition.dependent[j]);
-  for (int j = 0; j < 3; ++j) rhs.col(j) = G.col(partition.independent[j]);
-  rhs.col(3) = bias;
-  const Eigen::Matrix<T, 5, 4> solved = -G_D.partialPivLu().solve(rhs);
-  AllowedMotions<T> motions;
-  motions.N.setZero();
-  motions.a_0.setZero();
-  for (int j = 0; j < 3; ++j) motions.N(partition.independent[j], j) = T(1.0);
-  for (int i = 0; i < 5; ++i) {
-    motions.N.row(partition.dependent[i]) = solved.row(i).template head<3>();
-    motions.a_0[partition.dependent[i]] = solved(i, 3);
-  }
-  return motions;
-}
 
 /// F(y, y') with generalized inputs tau (evaluated by the caller at (t, q, u)).
 template <class T>

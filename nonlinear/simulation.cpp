@@ -111,7 +111,7 @@ SimulationResult simulate(const SimulationOptions& options) {
   SimulationResult result;
   SimulationSummary& summary = result.summary;
   Trajectory& trajectory = result.trajectory;
-  // y' at t = 0: q' = u and u' from the index-1 solve, consistent with the residual exactly
+  // y' at t = 0: q' = u and u' by Kane's equations for the split, consistent with the residual
   // (docs/nonlinear-model.md, "Initial conditions"). An input that throws here fails the run.
   std::vector<double> y0(dae::kSize), yp0(dae::kSize);
   std::copy(start.q.begin(), start.q.end(), y0.begin() + dae::kQ);
@@ -139,7 +139,7 @@ SimulationResult simulate(const SimulationOptions& options) {
   });
   ida.set_algebraic(algebraic_components(partition));
   ida.set_stop_time(options.duration);
-  // Events from the forces of IDA's state itself (the index-1 solve), not from a noisy
+  // Events from the forces of IDA's state itself (constrained_accelerations.hpp), not from a noisy
   // multiplier: the lean limit on either side and each wheel's normal force.
   ida.set_roots(kRootCount, [&](double t, const double* y, const double*, double* g) {
     const Vector8<double> q = part8(y, dae::kQ), u = part8(y, dae::kU);
@@ -156,15 +156,16 @@ SimulationResult simulate(const SimulationOptions& options) {
   auto add_sample = [&](double t, const double* y) {
     // IDA's constraint residuals at its last step, where they are those of its Newton
     // iteration (the interpolant at t is not error-controlled in the algebraic components).
-    const Vector8<double> q_step = part8(ida.step_y(), dae::kQ), u_step = part8(ida.step_y(), dae::kU);
+    // The rate split is re-picked from the same state's G.
+    const double* y_step = ida.step_y();
+    const Vector8<double> q_step = part8(y_step, dae::kQ), u_step = part8(y_step, dae::kU);
     const DynamicsTerms<double> step = dynamics_terms(model, q_step, u_step, GeneralizedInputs<double>{});
     summary.max_integrator_holonomic_residual =
         std::max(summary.max_integrator_holonomic_residual, std::abs(step.Phi));
     summary.max_integrator_nonholonomic_residual =
         std::max(summary.max_integrator_nonholonomic_residual, (step.G * u_step).cwiseAbs().maxCoeff());
+    if (update_partition(step.G, partition)) ida.set_algebraic(algebraic_components(partition));
     Vector8<double> q = part8(y, dae::kQ), u = part8(y, dae::kU);
-    const ConstraintJacobian<double> G = dynamics_terms(model, q, u, GeneralizedInputs<double>{}).G;
-    if (update_partition(G, partition)) ida.set_algebraic(algebraic_components(partition));
     project_onto_constraints(model, q, u);
     try {
       trajectory.push_back(make_sample(model, t, q, u, inputs(t, q, u), partition));

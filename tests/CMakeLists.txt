@@ -43,7 +43,7 @@ target_compile_definitions(test_validate PRIVATE WHIPPLE_EXECUTABLE="$<TARGET_FI
 add_dependencies(test_validate whipple)
 whipple_add_test(test_linear_bicycles whipple::linear whipple_test_reference)
 whipple_add_test(test_simulation_symmetry whipple::nonlinear nlohmann_json::nlohmann_json)
-# Issue 4: the numerical linearization of the nonlinear model against Appendix A.
+# The numerical linearization of the nonlinear model against Appendix A.
 whipple_add_test(test_linearization_benchmark whipple::validation whipple_test_reference)
 whipple_add_test(test_linearization_bicycles whipple::validation whipple_test_reference)
 whipple_add_test(test_linearization_cli whipple::validation nlohmann_json::nlohmann_json)

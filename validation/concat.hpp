@@ -1,5 +1,5 @@
 // String building without `"literal" + std::string` chains, on which GCC 12 at -O3 raises
-// false -Wrestrict / -Warray-bounds errors (team protocol).
+// false -Wrestrict / -Warray-bounds errors (GCC bug 105329).
 #pragma once
 
 #include <initializer_list>
