@@ -15,7 +15,9 @@ option(WHIPPLE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 # Warnings and sanitizers apply to our targets only, through this interface target.
 add_library(whipple_options INTERFACE)
-target_compile_options(whipple_options INTERFACE -Wall -Wextra $<$<BOOL:${WHIPPLE_WERROR}>:-Werror>)
+target_compile_options(whipple_options INTERFACE -Wall -Wextra $<$<BOOL:${WHIPPLE_WERROR}>:-Werror>
+  # __FILE__ relative to the source root: no path of this machine inside a built file.
+  -fmacro-prefix-map=${PROJECT_SOURCE_DIR}/=)
 if(WHIPPLE_SANITIZE)
   target_compile_options(whipple_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(whipple_options INTERFACE -fsanitize=address,undefined)
@@ -26,17 +28,39 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS ida nvecserial sunmatrixdense sunlinsoldense)
 find_package(Ceres 2.1 REQUIRED)
-# Debian's Ceres export names the static libceres.a; link the shared one (dependencies.md).
-set_target_properties(Ceres::ceres PROPERTIES IMPORTED_LOCATION_RELEASE /usr/lib/x86_64-linux-gnu/libceres.so)
 
-# The data folder the programs read their reference values and bicycles from.
-set(WHIPPLE_DATA_DIR "${PROJECT_SOURCE_DIR}/data")
+include(GNUInstallDirs)
+include(cmake/WhippleLibrary.cmake)
 
+# The installed data (bicycles, the paper's values) and plot script, <prefix>/share/whipple.
+# The build tree mirrors it (links to the sources), so that programs find it the same way
+# built or installed: ../share/whipple from the folder of the program (common/installation.hpp).
+set(WHIPPLE_SHARE_DESTINATION ${CMAKE_INSTALL_DATADIR}/whipple)
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/whipple)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/data ${PROJECT_BINARY_DIR}/share/whipple/data SYMBOLIC)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/validation/plot_figures.py
+     ${PROJECT_BINARY_DIR}/share/whipple/plot_figures.py SYMBOLIC)
+install(DIRECTORY data/ DESTINATION ${WHIPPLE_SHARE_DESTINATION}/data)
+install(PROGRAMS validation/plot_figures.py DESTINATION ${WHIPPLE_SHARE_DESTINATION})
+
+add_subdirectory(common)
 add_subdirectory(core)
 add_subdirectory(linear)
 add_subdirectory(nonlinear)
 add_subdirectory(validation)
 add_subdirectory(app)
+
+# The CMake package: find_package(whipple) gives whipple::common, ::core, ::linear,
+# ::nonlinear and ::validation, with their dependencies found by find_dependency.
+include(CMakePackageConfigHelpers)
+set(WHIPPLE_CMAKE_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/whipple)
+install(EXPORT whipple_targets NAMESPACE whipple:: FILE whipple-targets.cmake DESTINATION ${WHIPPLE_CMAKE_DESTINATION})
+configure_package_config_file(cmake/whipple-config.cmake.in ${PROJECT_BINARY_DIR}/whipple-config.cmake
+                              INSTALL_DESTINATION ${WHIPPLE_CMAKE_DESTINATION})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/whipple-config-version.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/whipple-config.cmake ${PROJECT_BINARY_DIR}/whipple-config-version.cmake
+        DESTINATION ${WHIPPLE_CMAKE_DESTINATION})
+install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 if(WHIPPLE_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)

@@ -11,7 +11,6 @@ add_executable(whipple
   simulate_command.cpp
   eom_command.cpp
 )
-target_link_libraries(whipple PRIVATE whipple::linear nlohmann_json::nlohmann_json CLI11::CLI11 whipple_options)
-target_link_libraries(whipple PRIVATE whipple::validation)
-target_link_libraries(whipple PRIVATE whipple::nonlinear)
-target_compile_definitions(whipple PRIVATE WHIPPLE_VERSION="${PROJECT_VERSION}")
+target_include_directories(whipple PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(whipple PRIVATE whipple::validation nlohmann_json::nlohmann_json CLI11::CLI11 whipple_options)
+install(TARGETS whipple RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -9,11 +9,11 @@
 #include "app/speed_list.hpp"
 #include "app/text_format.hpp"
 #include "app/usage_error.hpp"
-#include "core/load_bicycle.hpp"
-#include "nonlinear/coordinates.hpp"
-#include "nonlinear/eom.hpp"
-#include "nonlinear/model.hpp"
-#include "nonlinear/model_errors.hpp"
+#include "whipple/core/load_bicycle.hpp"
+#include "whipple/nonlinear/coordinates.hpp"
+#include "whipple/nonlinear/eom.hpp"
+#include "whipple/nonlinear/model.hpp"
+#include "whipple/nonlinear/model_errors.hpp"
 
 namespace whipple::app {
 namespace {

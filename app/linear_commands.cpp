@@ -4,12 +4,12 @@
 
 #include "app/json_output.hpp"
 #include "app/text_format.hpp"
-#include "core/load_bicycle.hpp"
-#include "core/parameters_json.hpp"
-#include "core/parameters_text.hpp"
-#include "linear/critical_speeds.hpp"
-#include "linear/eigen_analysis.hpp"
-#include "linear/linear_model.hpp"
+#include "whipple/core/load_bicycle.hpp"
+#include "whipple/core/parameters_json.hpp"
+#include "whipple/core/parameters_text.hpp"
+#include "whipple/linear/critical_speeds.hpp"
+#include "whipple/linear/eigen_analysis.hpp"
+#include "whipple/linear/linear_model.hpp"
 
 namespace whipple::app {
 namespace {

@@ -7,9 +7,9 @@
 #include "app/json_output.hpp"
 #include "app/text_format.hpp"
 #include "app/usage_error.hpp"
-#include "core/load_bicycle.hpp"
-#include "nonlinear/model_errors.hpp"
-#include "validation/linearization_check.hpp"
+#include "whipple/core/load_bicycle.hpp"
+#include "whipple/nonlinear/model_errors.hpp"
+#include "whipple/validation/linearization_check.hpp"
 
 namespace whipple::app {
 namespace {

@@ -15,10 +15,8 @@
 #include "app/speed_list.hpp"
 #include "app/usage_error.hpp"
 #include "app/validate_command.hpp"
-#include "core/parameter_error.hpp"
-#include "nonlinear/model_errors.hpp"
-#include "validation/atomic_file.hpp"
-#include "validation/paper_values.hpp"
+#include "whipple/common/error.hpp"
+#include "whipple/common/version.hpp"
 
 namespace {
 
@@ -137,8 +135,10 @@ int main(int argc, char** argv) {
     auto* command = app.add_subcommand("validate", "the paper reproduced: every check, report.md, report.json and the figures");
     command->add_option("--output", validate.output, "the folder for the report files and figures")
         ->default_val("validation-output");
-    command->add_option("--reference", validate.reference, "the folder of the paper's values")
-        ->default_val(validate.reference);
+    command->add_option("--reference", validate.reference,
+                        "the folder of the paper's values (default: data/reference of the installed data)");
+    command->add_option("--python", validate.python,
+                        "the Python that draws the figures (default: $WHIPPLE_PYTHON, else the first python3 on PATH with matplotlib)");
     command->callback([&] {
       run = [&] {
         ValidateResult result = validate_command(validate);
@@ -180,7 +180,7 @@ int main(int argc, char** argv) {
     if (error.get_exit_code() == 0) return app.exit(error);  // --help, --version
     std::cerr << "whipple: " << error.what() << " (see whipple --help)\n";
     return 2;
-  } catch (const UsageError& error) {
+  } catch (const whipple::Error& error) {
     std::cerr << "whipple: " << error.what() << "\n";
     return 2;
   }
@@ -189,24 +189,9 @@ int main(int argc, char** argv) {
     const std::string output = run();
     std::cout << output << std::flush;
     return exit_status;
-  } catch (const whipple::ParameterError& error) {
+  } catch (const whipple::Error& error) {
     std::cerr << "whipple: " << error.what() << "\n";
-    return 2;
-  } catch (const UsageError& error) {
-    std::cerr << "whipple: " << error.what() << "\n";
-    return 2;
-  } catch (const whipple::NonlinearModelError& error) {
-    std::cerr << "whipple: " << error.what() << "\n";
-    return 2;
-  } catch (const whipple::NoConfigurationError& error) {
-    std::cerr << "whipple: " << error.what() << "\n";
-    return 2;
-  } catch (const whipple::validation::OutputError& error) {
-    std::cerr << "whipple: " << error.what() << "\n";
-    return 2;
-  } catch (const whipple::validation::ReferenceDataError& error) {
-    std::cerr << "whipple: " << error.what() << "\n";
-    return 2;
+    return error.kind() == whipple::ErrorKind::input ? 2 : 1;
   } catch (const std::exception& error) {
     std::cerr << "whipple: internal error: " << error.what() << "\n";
     return 1;

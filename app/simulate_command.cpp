@@ -6,10 +6,10 @@
 #include "app/json_output.hpp"
 #include "app/text_format.hpp"
 #include "app/usage_error.hpp"
-#include "core/load_bicycle.hpp"
-#include "nonlinear/model_errors.hpp"
-#include "nonlinear/simulation.hpp"
-#include "validation/atomic_file.hpp"
+#include "whipple/common/atomic_file.hpp"
+#include "whipple/core/load_bicycle.hpp"
+#include "whipple/nonlinear/model_errors.hpp"
+#include "whipple/nonlinear/simulation.hpp"
 
 namespace whipple::app {
 namespace {
@@ -189,7 +189,7 @@ SimulateResult simulate_command(const SimulateOptions& options) {
       throw UsageError(bicycle.name + ": " + error.what());
     }
   }();
-  if (!options.csv.empty()) validation::write_file_atomically(options.csv, trajectory_csv(result.trajectory));
+  if (!options.csv.empty()) write_file_atomically(options.csv, trajectory_csv(result.trajectory));
   return {options.format == OutputFormat::json ? summary_json(bicycle.name, result.summary)
                                                : summary_text(bicycle.name, result.summary),
           result.summary.status == SimulationStatus::failed ? kSimulationFailedStatus : 0};

@@ -44,7 +44,7 @@ struct SimulateResult {
 /// samples up to its end.
 /// @throws ParameterError for a bicycle that cannot be loaded; UsageError (naming the option)
 ///   for an option the simulation refuses, a bicycle the nonlinear model cannot represent or
-///   an initial state with no configuration; validation::OutputError if the CSV cannot be
+///   an initial state with no configuration; OutputError if the CSV cannot be
 ///   written.
 SimulateResult simulate_command(const SimulateOptions& options);
 

@@ -1,12 +1,12 @@
 #pragma once
 
-#include <stdexcept>
+#include "whipple/common/error.hpp"
 
 namespace whipple::app {
 
 /// A command-line value that parses but breaks a rule (a speed range with a zero step, ...).
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct UsageError : InputError {
+  using InputError::InputError;
 };
 
 }  // namespace whipple::app

@@ -2,8 +2,8 @@
 
 #include <iostream>
 
-#include "validation/report_markdown.hpp"
-#include "validation/validate.hpp"
+#include "whipple/validation/report_markdown.hpp"
+#include "whipple/validation/validate.hpp"
 
 namespace whipple::app {
 
@@ -11,6 +11,7 @@ ValidateResult validate_command(const ValidateCommandOptions& options) {
   validation::ValidateOptions run;
   run.output_dir = options.output;
   run.reference_dir = options.reference;
+  run.python = options.python;
   int step = 0;
   run.progress = [&step](const std::string& line) { std::cerr << "whipple validate [" << ++step << "] " << line << std::endl; };
   const validation::Report report = validation::validate(run);

@@ -7,7 +7,8 @@ namespace whipple::app {
 
 struct ValidateCommandOptions {
   std::string output{"validation-output"};  ///< the folder the report files go to
-  std::string reference{WHIPPLE_REFERENCE_DIR};  ///< the folder of the paper's values (data/reference)
+  std::string reference;  ///< the folder of the paper's values; empty: the installed data/reference
+  std::string python;     ///< the Python for the figures; empty: found at run time
 };
 
 struct ValidateResult {
@@ -16,7 +17,7 @@ struct ValidateResult {
 };
 
 /// Runs the validation with a progress line per step on stderr and writes the report files.
-/// @throws validation::ReferenceDataError, validation::OutputError.
+/// @throws validation::ReferenceDataError, OutputError.
 ValidateResult validate_command(const ValidateCommandOptions& options);
 
 }  // namespace whipple::app

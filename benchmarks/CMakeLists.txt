@@ -2,7 +2,7 @@
 function(whipple_add_benchmark name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${ARGN} benchmark::benchmark_main whipple_options)
-  target_compile_definitions(${name} PRIVATE WHIPPLE_DATA_DIR="${WHIPPLE_DATA_DIR}")
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
 endfunction()
 
 # Each area adds its benchmark programs below, one line each.

@@ -5,10 +5,10 @@
 
 #include <vector>
 
-#include "core/builtin_bicycles.hpp"
-#include "linear/critical_speeds.hpp"
-#include "linear/eigen_analysis.hpp"
-#include "linear/linear_model.hpp"
+#include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/linear/critical_speeds.hpp"
+#include "whipple/linear/eigen_analysis.hpp"
+#include "whipple/linear/linear_model.hpp"
 
 namespace whipple {
 namespace {

@@ -5,9 +5,9 @@
 
 #include <vector>
 
-#include "core/builtin_bicycles.hpp"
-#include "nonlinear/linearization.hpp"
-#include "nonlinear/linearization_fit.hpp"
+#include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/nonlinear/linearization.hpp"
+#include "whipple/nonlinear/linearization_fit.hpp"
 
 namespace whipple {
 namespace {

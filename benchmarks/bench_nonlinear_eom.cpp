@@ -8,9 +8,9 @@
 
 #include <ceres/jet.h>
 
-#include "core/builtin_bicycles.hpp"
-#include "nonlinear/dynamics.hpp"
-#include "nonlinear/eom.hpp"
+#include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/nonlinear/dynamics.hpp"
+#include "whipple/nonlinear/eom.hpp"
 
 namespace whipple {
 namespace {

@@ -6,12 +6,12 @@
 #include <algorithm>
 #include <vector>
 
-#include "core/builtin_bicycles.hpp"
 #include "nonlinear/dae_jacobian.hpp"
 #include "nonlinear/dae_residual.hpp"
-#include "nonlinear/initial_conditions.hpp"
-#include "nonlinear/random_starts.hpp"
-#include "nonlinear/simulation.hpp"
+#include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/nonlinear/initial_conditions.hpp"
+#include "whipple/nonlinear/random_starts.hpp"
+#include "whipple/nonlinear/simulation.hpp"
 
 namespace {
 

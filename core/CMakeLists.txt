@@ -1,10 +1,9 @@
 # whipple::core: bicycle parameters (struct, field table, validation, readers and writers,
-# built-in bicycles). Depends on nothing of ours.
-add_library(whipple_core
+# built-in bicycles). Depends on whipple::common.
+whipple_add_library(core
   builtin_bicycles.cpp
   load_bicycle.cpp
   nearest_name.cpp
-  number_text.cpp
   parameter_collector.cpp
   parameter_error.cpp
   parameter_file.cpp
@@ -12,9 +11,6 @@ add_library(whipple_core
   parameters_text.cpp
   validate_parameters.cpp
 )
-add_library(whipple::core ALIAS whipple_core)
-target_include_directories(whipple_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(whipple_core
-  PUBLIC Eigen3::Eigen
-  PRIVATE nlohmann_json::nlohmann_json whipple_options)
-target_compile_features(whipple_core PUBLIC cxx_std_20)
+  PUBLIC whipple::common Eigen3::Eigen
+  PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)

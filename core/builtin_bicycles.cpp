@@ -1,9 +1,9 @@
-#include "core/builtin_bicycles.hpp"
+#include "whipple/core/builtin_bicycles.hpp"
 
 #include <numbers>
 #include <utility>
 
-#include "core/validate_parameters.hpp"
+#include "whipple/core/validate_parameters.hpp"
 
 namespace whipple {
 

@@ -1,12 +1,12 @@
-#include "core/load_bicycle.hpp"
+#include "whipple/core/load_bicycle.hpp"
 
 #include <filesystem>
 #include <string>
 
-#include "core/builtin_bicycles.hpp"
-#include "core/parameter_error.hpp"
-#include "core/parameters_json.hpp"
-#include "core/parameters_text.hpp"
+#include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/core/parameter_error.hpp"
+#include "whipple/core/parameters_json.hpp"
+#include "whipple/core/parameters_text.hpp"
 
 namespace whipple {
 

@@ -5,9 +5,9 @@
 #include <utility>
 
 #include "core/nearest_name.hpp"
-#include "core/number_text.hpp"
-#include "core/parameter_error.hpp"
-#include "core/validate_parameters.hpp"
+#include "whipple/common/number_text.hpp"
+#include "whipple/core/parameter_error.hpp"
+#include "whipple/core/validate_parameters.hpp"
 
 namespace whipple {
 

@@ -11,8 +11,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/parameter_fields.hpp"
-#include "core/parameter_set.hpp"
+#include "whipple/core/parameter_fields.hpp"
+#include "whipple/core/parameter_set.hpp"
 
 namespace whipple {
 

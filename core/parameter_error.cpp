@@ -1,4 +1,4 @@
-#include "core/parameter_error.hpp"
+#include "whipple/core/parameter_error.hpp"
 
 #include <utility>
 
@@ -58,7 +58,7 @@ std::string compose(const std::string& source, const std::string& field, Paramet
 
 ParameterError::ParameterError(std::string source, std::string field, ParameterRule rule,
                                std::string detail, std::optional<std::size_t> line)
-    : std::runtime_error(compose(source, field, rule, detail, line)),
+    : InputError(compose(source, field, rule, detail, line)),
       source_(std::move(source)),
       field_(std::move(field)),
       rule_(rule),

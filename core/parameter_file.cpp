@@ -5,7 +5,7 @@
 #include <string>
 #include <system_error>
 
-#include "core/parameter_error.hpp"
+#include "whipple/core/parameter_error.hpp"
 
 namespace whipple {
 

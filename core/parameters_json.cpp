@@ -1,4 +1,4 @@
-#include "core/parameters_json.hpp"
+#include "whipple/core/parameters_json.hpp"
 
 #include <algorithm>
 #include <functional>
@@ -10,10 +10,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/number_text.hpp"
 #include "core/parameter_collector.hpp"
-#include "core/parameter_error.hpp"
 #include "core/parameter_file.hpp"
+#include "whipple/common/number_text.hpp"
+#include "whipple/core/parameter_error.hpp"
 
 namespace whipple {
 

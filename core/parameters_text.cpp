@@ -1,14 +1,14 @@
-#include "core/parameters_text.hpp"
+#include "whipple/core/parameters_text.hpp"
 
 #include <fstream>
 #include <istream>
 #include <optional>
 #include <ostream>
 
-#include "core/number_text.hpp"
 #include "core/parameter_collector.hpp"
-#include "core/parameter_error.hpp"
 #include "core/parameter_file.hpp"
+#include "whipple/common/number_text.hpp"
+#include "whipple/core/parameter_error.hpp"
 
 namespace whipple {
 

@@ -1,4 +1,4 @@
-#include "core/validate_parameters.hpp"
+#include "whipple/core/validate_parameters.hpp"
 
 #include <algorithm>
 #include <array>
@@ -8,9 +8,9 @@
 #include <numbers>
 #include <string>
 
-#include "core/number_text.hpp"
-#include "core/parameter_error.hpp"
-#include "core/parameter_fields.hpp"
+#include "whipple/common/number_text.hpp"
+#include "whipple/core/parameter_error.hpp"
+#include "whipple/core/parameter_fields.hpp"
 
 namespace whipple {
 

@@ -1,9 +1,9 @@
-#include "linear/appendix_a.hpp"
+#include "whipple/linear/appendix_a.hpp"
 
 #include <cmath>
 #include <string>
 
-#include "core/parameter_error.hpp"
+#include "whipple/core/parameter_error.hpp"
 
 namespace whipple {
 namespace {

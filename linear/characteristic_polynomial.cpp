@@ -1,4 +1,4 @@
-#include "linear/characteristic_polynomial.hpp"
+#include "whipple/linear/characteristic_polynomial.hpp"
 
 #include <Eigen/LU>  // determinant()
 

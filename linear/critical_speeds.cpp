@@ -1,13 +1,13 @@
-#include "linear/critical_speeds.hpp"
+#include "whipple/linear/critical_speeds.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 
-#include "linear/brent.hpp"
-#include "linear/characteristic_polynomial.hpp"
-#include "linear/eigen_analysis.hpp"
+#include "whipple/linear/brent.hpp"
+#include "whipple/linear/characteristic_polynomial.hpp"
+#include "whipple/linear/eigen_analysis.hpp"
 
 namespace whipple {
 namespace {

@@ -1,4 +1,4 @@
-#include "linear/eigen_analysis.hpp"
+#include "whipple/linear/eigen_analysis.hpp"
 
 #include <algorithm>
 #include <cassert>

@@ -1,8 +1,8 @@
-#include "linear/linear_model.hpp"
+#include "whipple/linear/linear_model.hpp"
 
 #include <Eigen/LU>  // inverse()
 
-#include "linear/appendix_a.hpp"
+#include "whipple/linear/appendix_a.hpp"
 
 namespace whipple {
 

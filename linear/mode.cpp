@@ -1,4 +1,4 @@
-#include "linear/mode.hpp"
+#include "whipple/linear/mode.hpp"
 
 namespace whipple {
 

@@ -1,10 +1,10 @@
-#include "nonlinear/constraint_projection.hpp"
+#include "whipple/nonlinear/constraint_projection.hpp"
 
 #include <cmath>
 
 #include <Eigen/Cholesky>
 
-#include "nonlinear/contact.hpp"
+#include "whipple/nonlinear/contact.hpp"
 
 namespace whipple {
 

@@ -18,8 +18,8 @@
 #pragma once
 
 #include "nonlinear/dae_layout.hpp"
-#include "nonlinear/dynamics.hpp"
-#include "nonlinear/speed_partition.hpp"
+#include "whipple/nonlinear/dynamics.hpp"
+#include "whipple/nonlinear/speed_partition.hpp"
 
 namespace whipple {
 

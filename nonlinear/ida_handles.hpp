@@ -5,7 +5,6 @@
 #pragma once
 
 #include <memory>
-#include <stdexcept>
 #include <string>
 
 #include <ida/ida.h>
@@ -15,13 +14,15 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include "whipple/common/error.hpp"
+
 namespace whipple {
 
 /// A SUNDIALS call failed (a setup call returned a negative flag or an allocation returned
 /// NULL). The message names the call and IDA's flag name.
-class SundialsError : public std::runtime_error {
+class SundialsError : public ComputationError {
  public:
-  using std::runtime_error::runtime_error;
+  using ComputationError::ComputationError;
 };
 
 /// IDA's name of a return flag, e.g. "IDA_CONV_FAIL".

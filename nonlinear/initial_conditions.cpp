@@ -1,13 +1,13 @@
-#include "nonlinear/initial_conditions.hpp"
+#include "whipple/nonlinear/initial_conditions.hpp"
 
 #include <cmath>
 #include <string>
 
 #include <Eigen/LU>
 
-#include "nonlinear/dynamics.hpp"
 #include "nonlinear/number_text.hpp"
-#include "nonlinear/pitch.hpp"
+#include "whipple/nonlinear/dynamics.hpp"
+#include "whipple/nonlinear/pitch.hpp"
 
 namespace whipple {
 

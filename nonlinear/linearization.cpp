@@ -1,4 +1,4 @@
-#include "nonlinear/linearization.hpp"
+#include "whipple/nonlinear/linearization.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include "nonlinear/linearization_fit.hpp"
+#include "whipple/nonlinear/linearization_fit.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <Eigen/QR>
 #include <ceres/ceres.h>
 
-#include "nonlinear/model.hpp"
+#include "whipple/nonlinear/model.hpp"
 
 namespace whipple {
 namespace {

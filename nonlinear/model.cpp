@@ -1,10 +1,10 @@
-#include "nonlinear/model.hpp"
+#include "whipple/nonlinear/model.hpp"
 
 #include <cmath>
 #include <sstream>
 #include <string_view>
 
-#include "nonlinear/model_errors.hpp"
+#include "whipple/nonlinear/model_errors.hpp"
 
 namespace whipple {
 namespace {

@@ -1,4 +1,4 @@
-#include "nonlinear/simulation.hpp"
+#include "whipple/nonlinear/simulation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,13 +7,13 @@
 #include <utility>
 #include <vector>
 
-#include "nonlinear/constrained_accelerations.hpp"
-#include "nonlinear/constraint_projection.hpp"
 #include "nonlinear/dae_jacobian.hpp"
 #include "nonlinear/dae_residual.hpp"
 #include "nonlinear/ida_integrator.hpp"
-#include "nonlinear/model_errors.hpp"
 #include "nonlinear/number_text.hpp"
+#include "whipple/nonlinear/constrained_accelerations.hpp"
+#include "whipple/nonlinear/constraint_projection.hpp"
+#include "whipple/nonlinear/model_errors.hpp"
 
 namespace whipple {
 

@@ -1,4 +1,4 @@
-#include "nonlinear/simulation_options.hpp"
+#include "whipple/nonlinear/simulation_options.hpp"
 
 #include <cmath>
 #include <numbers>

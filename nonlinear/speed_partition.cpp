@@ -1,4 +1,4 @@
-#include "nonlinear/speed_partition.hpp"
+#include "whipple/nonlinear/speed_partition.hpp"
 
 #include <algorithm>
 #include <limits>

@@ -1,10 +1,10 @@
-#include "nonlinear/trajectory.hpp"
+#include "whipple/nonlinear/trajectory.hpp"
 
 #include <cmath>
 
-#include "nonlinear/constrained_accelerations.hpp"
-#include "nonlinear/model_errors.hpp"
 #include "nonlinear/number_text.hpp"
+#include "whipple/nonlinear/constrained_accelerations.hpp"
+#include "whipple/nonlinear/model_errors.hpp"
 
 namespace whipple {
 

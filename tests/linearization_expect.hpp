@@ -7,7 +7,7 @@
 #include <iostream>
 #include <string_view>
 
-#include "validation/linearization_check.hpp"
+#include "whipple/validation/linearization_check.hpp"
 
 namespace whipple::test {
 

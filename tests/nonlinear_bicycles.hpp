@@ -7,11 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "core/builtin_bicycles.hpp"
-#include "core/load_bicycle.hpp"
-#include "core/parameter_error.hpp"
-#include "core/parameter_set.hpp"
-#include "nonlinear/eom.hpp"
+#include "whipple/common/installation.hpp"
+#include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/core/load_bicycle.hpp"
+#include "whipple/core/parameter_error.hpp"
+#include "whipple/core/parameter_set.hpp"
+#include "whipple/nonlinear/eom.hpp"
 
 namespace whipple::test {
 
@@ -22,7 +23,7 @@ inline std::vector<ParameterSet> nonlinear_bicycles() {
   std::vector<ParameterSet> bicycles = {benchmark_bicycle(), simplified_benchmark_bicycle()};
   std::vector<std::filesystem::path> files;
   for (const auto& entry :
-       std::filesystem::directory_iterator(std::filesystem::path(WHIPPLE_DATA_DIR) / "bicycles")) {
+       std::filesystem::directory_iterator(whipple::data_directory() / "bicycles")) {
     const std::filesystem::path& path = entry.path();
     if (path.extension() == ".txt" && path.stem().string().rfind("LICENSE", 0) != 0) {
       files.push_back(path);

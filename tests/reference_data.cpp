@@ -7,16 +7,17 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/builtin_bicycles.hpp"
-#include "core/load_bicycle.hpp"
-#include "core/parameter_error.hpp"
+#include "whipple/common/installation.hpp"
+#include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/core/load_bicycle.hpp"
+#include "whipple/core/parameter_error.hpp"
 
 namespace whipple::test {
 namespace {
 
 using nlohmann::json;
 
-const std::filesystem::path kData(WHIPPLE_DATA_DIR);
+const std::filesystem::path kData(whipple::data_directory());
 
 struct ReferenceFile {
   std::string name;

@@ -12,8 +12,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/parameter_set.hpp"
-#include "linear/linear_model.hpp"
+#include "whipple/core/parameter_set.hpp"
+#include "whipple/linear/linear_model.hpp"
 
 namespace whipple::test {
 

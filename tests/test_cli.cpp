@@ -9,12 +9,13 @@
 #include <string>
 
 #include "cli_runner.hpp"
-#include "core/builtin_bicycles.hpp"
-#include "core/load_bicycle.hpp"
-#include "core/parameters_json.hpp"
-#include "linear/critical_speeds.hpp"
-#include "linear/eigen_analysis.hpp"
-#include "linear/linear_model.hpp"
+#include "whipple/common/installation.hpp"
+#include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/core/load_bicycle.hpp"
+#include "whipple/core/parameters_json.hpp"
+#include "whipple/linear/critical_speeds.hpp"
+#include "whipple/linear/eigen_analysis.hpp"
+#include "whipple/linear/linear_model.hpp"
 
 namespace {
 
@@ -78,7 +79,7 @@ TEST_F(CommandTest, SpeedsJsonGivesTheCriticalSpeedsAndNullWhereAbsent) {
   EXPECT_EQ(json["v_w"].get<double>(), *speeds.v_w);
   EXPECT_EQ(json["v_c"].get<double>(), *speeds.v_c);
 
-  const fs::path skate = fs::path(WHIPPLE_DATA_DIR) / "bicycles" / "TmsBenchmark.txt";
+  const fs::path skate = whipple::data_directory() / "bicycles" / "TmsBenchmark.txt";
   const auto skate_json = parse(whipple("speeds --json --bicycle " + skate.string()));
   const whipple::ParameterSet tms = whipple::load_bicycle(skate.string());
   const auto tms_speeds = whipple::critical_speeds(whipple::linear_model(tms.values), tms.values.g);

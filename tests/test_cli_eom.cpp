@@ -9,17 +9,18 @@
 #include <vector>
 
 #include "cli_runner.hpp"
-#include "core/builtin_bicycles.hpp"
-#include "core/load_bicycle.hpp"
-#include "nonlinear/coordinates.hpp"
-#include "nonlinear/eom.hpp"
+#include "whipple/common/installation.hpp"
+#include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/core/load_bicycle.hpp"
+#include "whipple/nonlinear/coordinates.hpp"
+#include "whipple/nonlinear/eom.hpp"
 
 namespace {
 
 using whipple::test::CommandRun;
 using whipple::test::CommandTest;
 
-const std::string kSkate = std::string(WHIPPLE_DATA_DIR) + "/bicycles/TmsBenchmark.txt";
+const std::string kSkate = whipple::data_directory().string() + "/bicycles/TmsBenchmark.txt";
 
 std::vector<std::string> keys_of(const nlohmann::ordered_json& json) {
   std::vector<std::string> keys;

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "linear/appendix_a.hpp"
-#include "linear/eigen_analysis.hpp"
 #include "reference_data.hpp"
+#include "whipple/linear/appendix_a.hpp"
+#include "whipple/linear/eigen_analysis.hpp"
 
 namespace whipple {
 namespace {

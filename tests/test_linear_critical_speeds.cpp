@@ -13,11 +13,11 @@
 #include <sstream>
 #include <string>
 
-#include "core/builtin_bicycles.hpp"
-#include "linear/critical_speeds.hpp"
-#include "linear/eigen_analysis.hpp"
 #include "matrix_compare.hpp"
 #include "reference_data.hpp"
+#include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/linear/critical_speeds.hpp"
+#include "whipple/linear/eigen_analysis.hpp"
 
 namespace whipple {
 namespace {

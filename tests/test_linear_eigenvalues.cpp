@@ -9,10 +9,10 @@
 #include <limits>
 #include <string>
 
-#include "core/builtin_bicycles.hpp"
-#include "linear/eigen_analysis.hpp"
 #include "matrix_compare.hpp"
 #include "reference_data.hpp"
+#include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/linear/eigen_analysis.hpp"
 
 namespace whipple {
 namespace {

@@ -5,10 +5,10 @@
 
 #include <string>
 
-#include "core/builtin_bicycles.hpp"
-#include "linear/linear_model.hpp"
 #include "matrix_compare.hpp"
 #include "reference_data.hpp"
+#include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/linear/linear_model.hpp"
 
 namespace whipple {
 namespace {

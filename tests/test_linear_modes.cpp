@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "linear/critical_speeds.hpp"
-#include "linear/eigen_analysis.hpp"
 #include "reference_data.hpp"
+#include "whipple/linear/critical_speeds.hpp"
+#include "whipple/linear/eigen_analysis.hpp"
 
 namespace whipple {
 namespace {

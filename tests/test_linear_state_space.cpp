@@ -7,9 +7,9 @@
 
 #include <limits>
 
-#include "linear/linear_model.hpp"
 #include "matrix_compare.hpp"
 #include "reference_data.hpp"
+#include "whipple/linear/linear_model.hpp"
 
 namespace whipple {
 namespace {

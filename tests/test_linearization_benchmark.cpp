@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "core/builtin_bicycles.hpp"
 #include "linearization_expect.hpp"
 #include "reference_data.hpp"
-#include "validation/linearization_check.hpp"
+#include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/validation/linearization_check.hpp"
 
 namespace whipple {
 namespace {

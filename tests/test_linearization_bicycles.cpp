@@ -8,14 +8,14 @@
 #include <string>
 #include <vector>
 
-#include "core/builtin_bicycles.hpp"
-#include "core/parameter_error.hpp"
-#include "core/parameter_fields.hpp"
-#include "core/validate_parameters.hpp"
-#include "nonlinear/model_errors.hpp"
 #include "linearization_expect.hpp"
 #include "reference_data.hpp"
-#include "validation/linearization_check.hpp"
+#include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/core/parameter_error.hpp"
+#include "whipple/core/parameter_fields.hpp"
+#include "whipple/core/validate_parameters.hpp"
+#include "whipple/nonlinear/model_errors.hpp"
+#include "whipple/validation/linearization_check.hpp"
 
 namespace whipple {
 namespace {

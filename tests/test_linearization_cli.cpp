@@ -9,9 +9,10 @@
 #include <vector>
 
 #include "cli_runner.hpp"
-#include "core/builtin_bicycles.hpp"
-#include "linear/linear_model.hpp"
 #include "linearization_expect.hpp"
+#include "whipple/common/installation.hpp"
+#include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/linear/linear_model.hpp"
 
 namespace whipple {
 namespace {
@@ -96,10 +97,10 @@ TEST_F(CommandTest, LinearizeRefusesBadInput) {
   expect_bad_input("linearize --bicycle nowhere.txt");
   // The two-mass skate loads but has no wheels for the nonlinear model to roll on.
   const test::CommandRun skate =
-      whipple("linearize --bicycle " + std::string(WHIPPLE_DATA_DIR) + "/bicycles/TmsBenchmark.txt");
+      whipple("linearize --bicycle " + whipple::data_directory().string() + "/bicycles/TmsBenchmark.txt");
   EXPECT_EQ(skate.status, 2);
   EXPECT_NE(skate.err.find("TmsBenchmark"), std::string::npos) << skate.err;
-  expect_bad_input("linearize --bicycle " + std::string(WHIPPLE_DATA_DIR) + "/bicycles/TmsBenchmark.txt");
+  expect_bad_input("linearize --bicycle " + whipple::data_directory().string() + "/bicycles/TmsBenchmark.txt");
 }
 
 }  // namespace

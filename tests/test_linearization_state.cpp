@@ -7,10 +7,10 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/builtin_bicycles.hpp"
-#include "linear/linear_model.hpp"
-#include "nonlinear/linearization.hpp"
-#include "nonlinear/linearization_fit.hpp"
+#include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/linear/linear_model.hpp"
+#include "whipple/nonlinear/linearization.hpp"
+#include "whipple/nonlinear/linearization_fit.hpp"
 
 namespace whipple {
 namespace {

@@ -13,12 +13,13 @@
 #include <type_traits>
 #include <vector>
 
-#include "linear/appendix_a.hpp"
-#include "nonlinear/constrained_accelerations.hpp"
-#include "nonlinear/dynamics.hpp"
-#include "nonlinear/eom.hpp"
-#include "nonlinear/model_errors.hpp"
 #include "nonlinear_bicycles.hpp"
+#include "whipple/common/installation.hpp"
+#include "whipple/linear/appendix_a.hpp"
+#include "whipple/nonlinear/constrained_accelerations.hpp"
+#include "whipple/nonlinear/dynamics.hpp"
+#include "whipple/nonlinear/eom.hpp"
+#include "whipple/nonlinear/model_errors.hpp"
 
 namespace whipple {
 namespace {
@@ -284,7 +285,7 @@ TEST(NonlinearEom, JetDerivativesAtAGeneralStateMatchCentralDifferences) {
 
 TEST(NonlinearEom, BicyclesWithoutWheelsAreRefused) {
   // The two-mass skate has rR = rF = 0: a legal linear model, no rolling contact point.
-  const ParameterSet skate = load_bicycle(std::string(WHIPPLE_DATA_DIR) + "/bicycles/TmsBenchmark.txt");
+  const ParameterSet skate = load_bicycle(whipple::data_directory().string() + "/bicycles/TmsBenchmark.txt");
   try {
     const WhippleModel model(skate.values);
     ADD_FAILURE() << "the two-mass skate was accepted";

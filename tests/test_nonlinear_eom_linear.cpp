@@ -11,9 +11,9 @@
 #include <cmath>
 #include <limits>
 
-#include "linear/linear_model.hpp"
-#include "nonlinear/eom.hpp"
 #include "nonlinear_bicycles.hpp"
+#include "whipple/linear/linear_model.hpp"
+#include "whipple/nonlinear/eom.hpp"
 
 namespace whipple {
 namespace {

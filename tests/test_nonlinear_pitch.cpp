@@ -12,9 +12,9 @@
 #include <optional>
 #include <string>
 
-#include "nonlinear/model_errors.hpp"
-#include "nonlinear/pitch.hpp"
 #include "nonlinear_bicycles.hpp"
+#include "whipple/nonlinear/model_errors.hpp"
+#include "whipple/nonlinear/pitch.hpp"
 
 namespace whipple {
 namespace {

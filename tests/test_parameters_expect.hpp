@@ -12,9 +12,9 @@
 #include <string>
 #include <string_view>
 
-#include "core/parameter_error.hpp"
-#include "core/parameter_fields.hpp"
-#include "core/parameter_set.hpp"
+#include "whipple/core/parameter_error.hpp"
+#include "whipple/core/parameter_fields.hpp"
+#include "whipple/core/parameter_set.hpp"
 
 namespace whipple::test {
 

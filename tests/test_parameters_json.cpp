@@ -6,11 +6,11 @@
 #include <sstream>
 #include <string>
 
-#include "core/builtin_bicycles.hpp"
-#include "core/number_text.hpp"
-#include "core/parameter_error.hpp"
-#include "core/parameters_json.hpp"
 #include "test_parameters_expect.hpp"
+#include "whipple/common/number_text.hpp"
+#include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/core/parameter_error.hpp"
+#include "whipple/core/parameters_json.hpp"
 
 namespace whipple {
 namespace {

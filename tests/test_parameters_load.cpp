@@ -11,20 +11,21 @@
 #include <string>
 #include <vector>
 
-#include "core/builtin_bicycles.hpp"
-#include "core/load_bicycle.hpp"
-#include "core/number_text.hpp"
-#include "core/parameter_error.hpp"
-#include "core/parameters_json.hpp"
-#include "core/parameters_text.hpp"
 #include "test_parameters_expect.hpp"
+#include "whipple/common/installation.hpp"
+#include "whipple/common/number_text.hpp"
+#include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/core/load_bicycle.hpp"
+#include "whipple/core/parameter_error.hpp"
+#include "whipple/core/parameters_json.hpp"
+#include "whipple/core/parameters_text.hpp"
 
 namespace whipple {
 namespace {
 
 using test::expect_parameter_error;
 
-const std::filesystem::path kBicycles = std::filesystem::path(WHIPPLE_DATA_DIR) / "bicycles";
+const std::filesystem::path kBicycles = whipple::data_directory() / "bicycles";
 
 // Every parameter file in data/bicycles (all *.txt but the license), so that a new file is
 // tested without touching this test.

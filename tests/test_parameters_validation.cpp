@@ -7,11 +7,11 @@
 #include <numbers>
 #include <random>
 
-#include "core/builtin_bicycles.hpp"
-#include "core/parameter_error.hpp"
-#include "core/parameter_fields.hpp"
-#include "core/validate_parameters.hpp"
 #include "test_parameters_expect.hpp"
+#include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/core/parameter_error.hpp"
+#include "whipple/core/parameter_fields.hpp"
+#include "whipple/core/validate_parameters.hpp"
 
 namespace whipple {
 namespace {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "cli_runner.hpp"
-#include "nonlinear/simulation.hpp"
+#include "whipple/nonlinear/simulation.hpp"
 
 namespace whipple {
 namespace {

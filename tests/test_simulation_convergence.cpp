@@ -9,9 +9,9 @@
 #include <cstdio>
 #include <vector>
 
-#include "nonlinear/model.hpp"
-#include "nonlinear/simulation.hpp"
 #include "test_simulation_support.hpp"
+#include "whipple/nonlinear/model.hpp"
+#include "whipple/nonlinear/simulation.hpp"
 
 namespace whipple {
 namespace {

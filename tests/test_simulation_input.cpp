@@ -10,8 +10,8 @@
 #include <string>
 #include <typeinfo>
 
-#include "nonlinear/model_errors.hpp"
 #include "test_simulation_support.hpp"
+#include "whipple/nonlinear/model_errors.hpp"
 
 namespace whipple {
 namespace {

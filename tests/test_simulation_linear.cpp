@@ -9,9 +9,9 @@
 
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "core/builtin_bicycles.hpp"
-#include "linear/linear_model.hpp"
 #include "test_simulation_support.hpp"
+#include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/linear/linear_model.hpp"
 
 namespace whipple {
 namespace {

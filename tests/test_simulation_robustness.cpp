@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "nonlinear/initial_conditions.hpp"
-#include "nonlinear/model_errors.hpp"
-#include "nonlinear/random_starts.hpp"
-#include "nonlinear/simulation.hpp"
+#include "whipple/nonlinear/initial_conditions.hpp"
+#include "whipple/nonlinear/model_errors.hpp"
+#include "whipple/nonlinear/random_starts.hpp"
+#include "whipple/nonlinear/simulation.hpp"
 
 namespace whipple {
 namespace {

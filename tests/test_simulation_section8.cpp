@@ -8,10 +8,10 @@
 #include <cstdio>
 #include <numbers>
 
-#include "core/builtin_bicycles.hpp"
-#include "linear/eigen_analysis.hpp"
-#include "linear/linear_model.hpp"
 #include "test_simulation_support.hpp"
+#include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/linear/eigen_analysis.hpp"
+#include "whipple/linear/linear_model.hpp"
 
 namespace whipple {
 namespace {

@@ -14,7 +14,8 @@
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 
-#include "nonlinear/simulation.hpp"
+#include "whipple/common/installation.hpp"
+#include "whipple/nonlinear/simulation.hpp"
 
 namespace whipple::test {
 
@@ -29,7 +30,7 @@ struct Section8Reference {
 };
 
 inline Section8Reference section8_reference() {
-  const std::string path = std::string(WHIPPLE_DATA_DIR) + "/reference/benchmark_section8.json";
+  const std::string path = whipple::data_directory().string() + "/reference/benchmark_section8.json";
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read " + path);
   const nlohmann::json json = nlohmann::json::parse(in);

@@ -15,6 +15,8 @@
 #include <sstream>
 #include <string>
 
+#include "whipple/common/installation.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -155,7 +157,7 @@ class TamperedReference : public ::testing::Test {
   void SetUp() override {
     dir_ = fs::temp_directory_path() / ("whipple_validate_tampered_" + std::to_string(::getpid()));
     fs::create_directories(dir_ / "reference");
-    for (const auto& entry : fs::directory_iterator(fs::path(WHIPPLE_DATA_DIR) / "reference")) {
+    for (const auto& entry : fs::directory_iterator(whipple::data_directory() / "reference")) {
       fs::copy_file(entry.path(), dir_ / "reference" / entry.path().filename());
     }
   }

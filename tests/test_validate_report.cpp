@@ -13,9 +13,9 @@
 #include <sstream>
 #include <string>
 
-#include "validation/atomic_file.hpp"
-#include "validation/report.hpp"
-#include "validation/report_json.hpp"
+#include "whipple/common/atomic_file.hpp"
+#include "whipple/validation/report.hpp"
+#include "whipple/validation/report_json.hpp"
 
 namespace {
 
@@ -73,14 +73,14 @@ TEST(ValidationReportJson, PaperIsNullWhereThePaperPrintsNoValue) {
 TEST(ValidationAtomicFile, WritesWholeAndLeavesNoTemporary) {
   const auto dir = std::filesystem::temp_directory_path() / ("whipple_atomic_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  write_file_atomically(dir / "a.txt", "first");
-  write_file_atomically(dir / "a.txt", "second");
+  whipple::write_file_atomically(dir / "a.txt", "first");
+  whipple::write_file_atomically(dir / "a.txt", "second");
   std::ifstream in(dir / "a.txt");
   std::stringstream text;
   text << in.rdbuf();
   EXPECT_EQ(text.str(), "second");
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 1);
-  EXPECT_THROW(write_file_atomically(dir / "missing" / "b.txt", "x"), OutputError);
+  EXPECT_THROW(whipple::write_file_atomically(dir / "missing" / "b.txt", "x"), whipple::OutputError);
   std::filesystem::remove_all(dir);
 }
 

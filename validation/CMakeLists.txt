@@ -1,7 +1,6 @@
 # whipple::validation: the paper reproduced. The checks of whipple against the paper's
 # printed values (data/reference), the figures, and the report files of `whipple validate`.
-add_library(whipple_validation
-  atomic_file.cpp
+whipple_add_library(validation
   build_info.cpp
   figures.cpp
   linear_checks.cpp
@@ -18,23 +17,43 @@ add_library(whipple_validation
   report_json.cpp
   report_markdown.cpp
   validate.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/source_commit.cpp
 )
-add_library(whipple::validation ALIAS whipple_validation)
 target_link_libraries(whipple_validation
-  PUBLIC whipple::linear
-  PRIVATE nlohmann_json::nlohmann_json whipple_options)
-target_link_libraries(whipple_validation PUBLIC whipple::nonlinear)  # linearization_check
+  PUBLIC whipple::linear whipple::nonlinear
+  PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
-# The commit at configure time, the fallback when git cannot be run at run time.
-execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse HEAD
-                OUTPUT_VARIABLE WHIPPLE_CONFIGURE_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET RESULT_VARIABLE git_result)
-if(NOT git_result EQUAL 0)
-  set(WHIPPLE_CONFIGURE_COMMIT "")
+# The commit the report names, fixed at configure time, with " (modified)" when tracked
+# files differed from it then. A new commit re-runs the configure step (HEAD and the branch
+# it names are configure dependencies), so the report never names a stale commit.
+find_package(Git QUIET)
+set(WHIPPLE_COMMIT "unknown")
+if(GIT_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE commit OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_result)
+  if(git_result EQUAL 0)
+    set(WHIPPLE_COMMIT ${commit})
+    execute_process(COMMAND ${GIT_EXECUTABLE} status --porcelain --untracked-files=no
+                    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE changes ERROR_QUIET)
+    if(NOT changes STREQUAL "")
+      string(APPEND WHIPPLE_COMMIT " (modified)")
+    endif()
+    execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --git-path HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                    OUTPUT_VARIABLE head_file OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    execute_process(COMMAND ${GIT_EXECUTABLE} symbolic-ref -q HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                    OUTPUT_VARIABLE branch OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    set(watched ${head_file})
+    if(NOT branch STREQUAL "")
+      execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --git-path ${branch} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                      OUTPUT_VARIABLE branch_file OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+      list(APPEND watched ${branch_file})
+    endif()
+    foreach(file IN LISTS watched)
+      cmake_path(ABSOLUTE_PATH file BASE_DIRECTORY ${PROJECT_SOURCE_DIR})
+      if(EXISTS ${file})
+        set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+      endif()
+    endforeach()
+  endif()
 endif()
-target_compile_definitions(whipple_validation
-  PUBLIC WHIPPLE_REFERENCE_DIR="${WHIPPLE_DATA_DIR}/reference"
-  PRIVATE WHIPPLE_VERSION="${PROJECT_VERSION}"
-          WHIPPLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-          WHIPPLE_CONFIGURE_COMMIT="${WHIPPLE_CONFIGURE_COMMIT}"
-          WHIPPLE_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_figures.py")
+configure_file(source_commit.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/source_commit.cpp @ONLY)

@@ -3,13 +3,17 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <cstdlib>
+#include <string_view>
 
+#include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "validation/atomic_file.hpp"
-#include "validation/concat.hpp"
+#include "whipple/common/atomic_file.hpp"
+#include "whipple/common/concat.hpp"
+#include "whipple/common/installation.hpp"
 
 extern char** environ;
 
@@ -22,19 +26,46 @@ std::string csv_number(double x) {
   return text;
 }
 
-/// Runs `argv` and waits; the exit status, or -1 when it could not be started.
-int run_program(std::vector<std::string> argv) {
+/// Runs `argv` and waits; the exit status, or -1 when it could not be started. `quiet`
+/// sends the program's output to /dev/null.
+int run_program(std::vector<std::string> argv, bool quiet = false) {
   std::vector<char*> args;
   for (std::string& a : argv) args.push_back(a.data());
   args.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  if (quiet) {
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  }
   pid_t pid{};
-  if (posix_spawn(&pid, args[0], nullptr, nullptr, args.data(), environ) != 0) return -1;
+  const int spawned = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) return -1;
   int status = 0;
   if (waitpid(pid, &status, 0) != pid) return -1;
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 }  // namespace
+
+std::filesystem::path find_python(const std::filesystem::path& given) {
+  if (!given.empty()) return given;
+  if (const char* chosen = std::getenv("WHIPPLE_PYTHON"); chosen != nullptr && *chosen != '\0') return chosen;
+  const char* path = std::getenv("PATH");
+  std::string_view folders = path != nullptr ? path : "";
+  while (!folders.empty()) {
+    const std::size_t colon = folders.find(':');
+    const std::filesystem::path candidate = std::filesystem::path(folders.substr(0, colon)) / "python3";
+    folders.remove_prefix(colon == std::string_view::npos ? folders.size() : colon + 1);
+    if (::access(candidate.c_str(), X_OK) == 0 &&
+        run_program({candidate.string(), "-c", "import matplotlib, numpy"}, true) == 0)
+      return candidate;
+  }
+  throw OutputError(
+      "no Python to draw the figures: no python3 on PATH imports matplotlib and numpy; "
+      "give --python or set WHIPPLE_PYTHON");
+}
 
 void write_csv(const std::filesystem::path& path, const CsvTable& table) {
   std::string text;
@@ -54,15 +85,16 @@ void write_csv(const std::filesystem::path& path, const CsvTable& table) {
 }
 
 std::vector<std::string> draw_figures(const std::filesystem::path& directory,
-                                      const std::vector<FigureSpec>& figures) {
+                                      const std::vector<FigureSpec>& figures,
+                                      const std::filesystem::path& python) {
   nlohmann::json jobs = nlohmann::json::array();
   for (const FigureSpec& f : figures) {
     jobs.push_back({{"kind", f.kind}, {"stem", f.stem}, {"title", f.title}, {"csv", f.csv}});
   }
   const std::filesystem::path job_file = directory / "figures.jobs.json";
   write_file_atomically(job_file, jobs.dump(2));
-  // The plotting libraries are Debian's, for Debian's interpreter (dependencies.md).
-  const int status = run_program({"/usr/bin/python3", WHIPPLE_PLOT_SCRIPT, job_file.string()});
+  const std::filesystem::path script = share_directory() / "plot_figures.py";
+  const int status = run_program({python.string(), script.string(), job_file.string()});
   std::filesystem::remove(job_file);
   if (status != 0) throw OutputError(concat({"plot_figures.py failed (exit status ", std::to_string(status), ")"}));
   std::vector<std::string> written;

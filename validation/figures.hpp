@@ -1,6 +1,6 @@
 // The report's figures: whipple writes the data behind each figure as CSV, then one run of
-// validation/plot_figures.py (matplotlib, through /usr/bin/python3) draws them all as PNG
-// and SVG.
+// plot_figures.py (installed beside the data, common/installation.hpp) draws them all as PNG
+// and SVG with matplotlib.
 #pragma once
 
 #include <filesystem>
@@ -26,10 +26,17 @@ struct FigureSpec {
   std::vector<std::string> csv;   ///< the data files it reads, relative to the output dir
 };
 
-/// Runs plot_figures.py once on `figures` in `directory`; returns the figure files written
-/// (stem.png, stem.svg for each), relative to `directory`.
+/// The Python interpreter that draws the figures: `given` when not empty, else
+/// $WHIPPLE_PYTHON when set, else the first python3 on PATH that imports matplotlib and numpy
+/// (a virtual environment's python3 may come before the system's, without them).
+/// @throws OutputError when none is found.
+std::filesystem::path find_python(const std::filesystem::path& given);
+
+/// Runs plot_figures.py once with `python` on `figures` in `directory`; returns the figure
+/// files written (stem.png, stem.svg for each), relative to `directory`.
 /// @throws OutputError when python fails or a figure file is missing.
 std::vector<std::string> draw_figures(const std::filesystem::path& directory,
-                                      const std::vector<FigureSpec>& figures);
+                                      const std::vector<FigureSpec>& figures,
+                                      const std::filesystem::path& python);
 
 }  // namespace whipple::validation

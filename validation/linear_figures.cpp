@@ -3,10 +3,10 @@
 #include <cmath>
 #include <vector>
 
-#include "linear/critical_speeds.hpp"
-#include "linear/eigen_analysis.hpp"
-#include "linear/linear_model.hpp"
-#include "validation/concat.hpp"
+#include "whipple/common/concat.hpp"
+#include "whipple/linear/critical_speeds.hpp"
+#include "whipple/linear/eigen_analysis.hpp"
+#include "whipple/linear/linear_model.hpp"
 
 namespace whipple::validation {
 

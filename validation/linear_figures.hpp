@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <string>
 
-#include "core/parameters.hpp"
 #include "validation/figures.hpp"
+#include "whipple/core/parameters.hpp"
 
 namespace whipple::validation {
 

@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "linear/linear_model.hpp"
+#include "whipple/linear/linear_model.hpp"
 
 namespace whipple::validation {
 

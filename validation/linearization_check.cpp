@@ -1,4 +1,4 @@
-#include "validation/linearization_check.hpp"
+#include "whipple/validation/linearization_check.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "linear/eigen_analysis.hpp"
+#include "whipple/linear/eigen_analysis.hpp"
 
 namespace whipple::validation {
 

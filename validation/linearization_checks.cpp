@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <string>
 
-#include "core/builtin_bicycles.hpp"
-#include "validation/concat.hpp"
-#include "validation/linearization_check.hpp"
+#include "whipple/common/concat.hpp"
+#include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/validation/linearization_check.hpp"
 
 namespace whipple::validation {
 namespace {

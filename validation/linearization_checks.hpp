@@ -5,8 +5,8 @@
 
 #include <vector>
 
-#include "validation/paper_values.hpp"
-#include "validation/report.hpp"
+#include "whipple/validation/paper_values.hpp"
+#include "whipple/validation/report.hpp"
 
 namespace whipple::validation {
 

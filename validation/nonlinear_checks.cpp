@@ -4,12 +4,12 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/builtin_bicycles.hpp"
-#include "linear/eigen_analysis.hpp"
-#include "linear/linear_model.hpp"
-#include "validation/concat.hpp"
 #include "validation/linear_checks.hpp"
 #include "validation/oscillation.hpp"
+#include "whipple/common/concat.hpp"
+#include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/linear/eigen_analysis.hpp"
+#include "whipple/linear/linear_model.hpp"
 
 namespace whipple::validation {
 namespace {

@@ -4,9 +4,9 @@
 
 #include <vector>
 
-#include "nonlinear/simulation.hpp"
-#include "validation/paper_values.hpp"
-#include "validation/report.hpp"
+#include "whipple/nonlinear/simulation.hpp"
+#include "whipple/validation/paper_values.hpp"
+#include "whipple/validation/report.hpp"
 
 namespace whipple::validation {
 

@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "core/builtin_bicycles.hpp"
-#include "linear/linear_model.hpp"
 #include "validation/linear_response.hpp"
+#include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/linear/linear_model.hpp"
 
 namespace whipple::validation {
 

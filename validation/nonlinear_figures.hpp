@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <vector>
 
-#include "nonlinear/simulation.hpp"
 #include "validation/figures.hpp"
+#include "whipple/nonlinear/simulation.hpp"
 
 namespace whipple::validation {
 

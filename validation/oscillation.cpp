@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "linear/brent.hpp"
+#include "whipple/linear/brent.hpp"
 
 namespace whipple::validation {
 

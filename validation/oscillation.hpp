@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "nonlinear/trajectory.hpp"
+#include "whipple/nonlinear/trajectory.hpp"
 
 namespace whipple::validation {
 

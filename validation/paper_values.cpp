@@ -1,10 +1,10 @@
-#include "validation/paper_values.hpp"
+#include "whipple/validation/paper_values.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <fstream>
 
-#include "validation/concat.hpp"
+#include "whipple/common/concat.hpp"
 
 namespace whipple::validation {
 namespace {

@@ -1,4 +1,4 @@
-#include "validation/report.hpp"
+#include "whipple/validation/report.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "validation/report.hpp"
+#include "whipple/validation/report.hpp"
 
 namespace whipple::validation {
 

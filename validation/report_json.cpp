@@ -1,4 +1,4 @@
-#include "validation/report_json.hpp"
+#include "whipple/validation/report_json.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,11 +1,11 @@
-#include "validation/report_markdown.hpp"
+#include "whipple/validation/report_markdown.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <vector>
 
-#include "validation/concat.hpp"
 #include "validation/report_cells.hpp"
+#include "whipple/common/concat.hpp"
 
 namespace whipple::validation {
 namespace {

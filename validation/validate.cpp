@@ -1,24 +1,25 @@
-#include "validation/validate.hpp"
+#include "whipple/validation/validate.hpp"
 
 #include <cstdio>
 #include <sstream>
 #include <utility>
 #include <vector>
 
-#include "core/builtin_bicycles.hpp"
-#include "core/parameters_text.hpp"
-#include "validation/atomic_file.hpp"
 #include "validation/build_info.hpp"
-#include "validation/concat.hpp"
 #include "validation/figures.hpp"
 #include "validation/linear_checks.hpp"
 #include "validation/linear_figures.hpp"
 #include "validation/linearization_checks.hpp"
 #include "validation/nonlinear_checks.hpp"
 #include "validation/nonlinear_figures.hpp"
-#include "validation/paper_values.hpp"
-#include "validation/report_json.hpp"
-#include "validation/report_markdown.hpp"
+#include "whipple/common/atomic_file.hpp"
+#include "whipple/common/concat.hpp"
+#include "whipple/common/installation.hpp"
+#include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/core/parameters_text.hpp"
+#include "whipple/validation/paper_values.hpp"
+#include "whipple/validation/report_json.hpp"
+#include "whipple/validation/report_markdown.hpp"
 
 namespace whipple::validation {
 namespace {
@@ -57,8 +58,10 @@ Report validate(const ValidateOptions& options) {
   report.parameters = {{"benchmark (Table 1)", parameters_text(benchmark)},
                        {"simplified benchmark (supplementary section 5)", parameters_text(simplified)}};
 
-  progress(concat({"reading the paper's values from ", options.reference_dir.string()}));
-  const PaperValues paper = read_paper_values(options.reference_dir);
+  const std::filesystem::path reference_dir =
+      options.reference_dir.empty() ? data_directory() / "reference" : options.reference_dir;
+  progress(concat({"reading the paper's values from ", reference_dir.string()}));
+  const PaperValues paper = read_paper_values(reference_dir);
   progress("linear model: (6.1)-(6.4), simplified matrices, Table 2 (a)(b)(c), Tables 3 and 4, symmetry");
   report.notes.push_back(
       "Values the paper prints to 14 decimals: threshold 13 digits. The paper's rounding is 5e-15 and it says results "
@@ -87,7 +90,7 @@ Report validate(const ValidateOptions& options) {
   for (FigureSpec& f : section8_figures(options.output_dir, runs.section8, paper.section8.v)) figures.push_back(std::move(f));
 
   progress("drawing the figures (matplotlib)");
-  report.figures = draw_figures(options.output_dir, figures);
+  report.figures = draw_figures(options.output_dir, figures, find_python(options.python));
 
   progress("writing report.md and report.json");
   write_file_atomically(options.output_dir / "report.json", report_json(report));

@@ -1,0 +1,19 @@
+// Where whipple's installed files are found at run time: nothing of the build or source tree
+// is compiled in. `cmake --install` puts the data (bicycles, the paper's values) and the plot
+// script under <prefix>/share/whipple beside <prefix>/bin and <prefix>/lib; the build tree
+// mirrors that layout, so a program finds them the same way built or installed.
+#pragma once
+
+#include <filesystem>
+
+namespace whipple {
+
+/// The folder holding data/ and plot_figures.py: $WHIPPLE_SHARE_DIR when set, else
+/// <folder of the running program>/../share/whipple.
+/// @throws InputError naming the places looked in when the folder does not exist.
+std::filesystem::path share_directory();
+
+/// share_directory() / "data": bicycles/ and reference/.
+std::filesystem::path data_directory();
+
+}  // namespace whipple

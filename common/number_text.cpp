@@ -1,0 +1,41 @@
+#include "whipple/common/number_text.hpp"
+
+#include <array>
+#include <cassert>
+#include <charconv>
+#include <limits>
+#include <system_error>
+
+namespace whipple {
+
+namespace {
+
+template <typename... Format>
+std::string to_text(double value, Format... format) {
+  std::array<char, 64> buffer{};  // ample: 17 digits, sign, point and exponent
+  const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value,
+                                          format...);
+  assert(error == std::errc{});
+  return std::string(buffer.data(), end);
+}
+
+}  // namespace
+
+std::string format_exact(double value) {
+  return to_text(value, std::chars_format::general, std::numeric_limits<double>::max_digits10);
+}
+
+std::string format_short(double value) { return to_text(value); }
+
+std::optional<double> parse_number(std::string_view token) {
+  // from_chars refuses a leading '+'; accept one if a digit or point follows it.
+  if (token.size() > 1 && token.front() == '+' && token[1] != '+' && token[1] != '-')
+    token.remove_prefix(1);
+  double value{};
+  const char* const end = token.data() + token.size();
+  const auto [stop, error] = std::from_chars(token.data(), end, value);
+  if (token.empty() || error != std::errc{} || stop != end) return std::nullopt;
+  return value;
+}
+
+}  // namespace whipple

@@ -1,0 +1,230 @@
+// Newton-Euler dynamics of the Whipple bicycle (sections 3-4), projected onto the tree.
+//
+// Formulation: the linear and angular momentum balance of each of the four rigid bodies
+// (R, B, H, F) about its mass centre,
+//   m_i a_i = m_i g z + F_i,   I_i alpha_i + omega_i x I_i omega_i = M_i,
+// with a_i = Jv_i u' + (Jv_i)' u and alpha_i = Jw_i u' + (Jw_i)' u from the open-chain tree
+// (kinematics.hpp). The ideal hinge reactions (rear axle, steer axis, front axle) do no work
+// on the tree's motions and are eliminated by projecting each body's balance onto them, i.e.
+// premultiplying by the transpose of its velocity Jacobians (TMT / Kane form). The five
+// contact-force components that the ground applies to the wheels are kept as Lagrange
+// multipliers lambda on the constraint rows G (contact.hpp):
+//   M(q) u' = f(q, u, t) + G(q)^T lambda,
+//   M = sum_i Jv_i^T m_i Jv_i + Jw_i^T I_i Jw_i,
+//   f = sum_i Jv_i^T m_i (g z - (Jv_i)' u) - Jw_i^T (I_i (Jw_i)' u + omega_i x I_i omega_i) + tau.
+// lambda = (front z, rear x, rear y, front x, front y), N components, force on the wheel.
+// The rear normal force is not a multiplier (the rear contact is on the ground by the choice
+// of coordinates); it follows from the whole bicycle's linear momentum balance.
+#pragma once
+
+#include <array>
+#include <cmath>
+
+#include <Eigen/Core>
+
+#include "whipple/nonlinear/contact.hpp"
+#include "whipple/nonlinear/coordinates.hpp"
+#include "whipple/nonlinear/kinematics.hpp"
+#include "whipple/nonlinear/model.hpp"
+
+namespace whipple {
+
+/// Applied inputs as generalized forces (their values at the current t, q, u).
+template <class T>
+struct GeneralizedInputs {
+  T T_phi = T(0.0);     ///< lean torque on the rear frame about the lean axis x_Y [N m]
+  T T_delta = T(0.0);   ///< steer torque, on H and -T_delta on B, about the steer axis [N m]
+  T T_thetaR = T(0.0);  ///< rear drive torque, on R and its reaction on B, about the axle [N m]
+};
+
+/// The terms of M u' = f + G^T lambda, G u = 0, Phi = 0 at one state.
+template <class T>
+struct DynamicsTerms {
+  Eigen::Matrix<T, kCoordinateCount, kCoordinateCount> M;  ///< mass matrix (symmetric)
+  Vector8<T> f;             ///< generalized applied, gravity and velocity-dependent forces
+  ConstraintJacobian<T> G;  ///< constraint rows, see contact.hpp (row 0 = Phi_q)
+  T Phi;                    ///< holonomic constraint: height of the front contact [m]
+};
+
+/// Everything the dynamics needs from the tree at one (q, u), computed once.
+template <class T>
+struct TreeState {
+  TreePose<T> pose;                  ///< poses
+  AngularJacobians<T> Jw;            ///< angular velocity Jacobians
+  TreeMotion<T> motion;              ///< angular velocities and bias accelerations
+  FrontContactDirection<T> front;    ///< front contact direction
+  Vector3<T> p_CF;                   ///< front geometric contact point
+  Jacobian3x8<T> Jv_R, Jv_B, Jv_H, Jv_F;  ///< mass-centre velocity Jacobians
+};
+
+template <class T>
+TreeState<T> tree_state(const WhippleModel& model, const Vector8<T>& q, const Vector8<T>& u) {
+  TreeState<T> s;
+  s.pose = tree_pose(model, q);
+  s.Jw = angular_jacobians(s.pose);
+  s.motion = tree_motion(s.pose, u);
+  s.front = front_contact_direction(s.pose.n_F);
+  s.p_CF = front_contact_point(model, s.pose, s.front);
+  s.Jv_R = point_jacobian(s.Jw.R, s.pose, s.pose.p_Ro);
+  s.Jv_B = point_jacobian(s.Jw.B, s.pose, s.pose.p_Bo);
+  s.Jv_H = point_jacobian(s.Jw.H, s.pose, s.pose.p_Ho);
+  s.Jv_F = point_jacobian(s.Jw.F, s.pose, s.pose.p_Fo);
+  return s;
+}
+
+namespace detail {
+
+/// One body's view of the tree state, for the per-body sums.
+template <class T>
+struct BodyView {
+  const RigidBodyInertia& inertia;  ///< mass and inertia in the body-fixed axes R_N
+  const Matrix3<T>& R_N;            ///< axes the inertia is given in (B or H)
+  const Jacobian3x8<T>& Jv;         ///< mass-centre velocity Jacobian
+  const Jacobian3x8<T>& Jw;         ///< angular velocity Jacobian
+  const Vector3<T>& a_bias;         ///< mass-centre bias acceleration
+  const Vector3<T>& alpha_bias;     ///< bias angular acceleration
+  const Vector3<T>& omega;          ///< angular velocity
+};
+
+template <class T>
+std::array<BodyView<T>, 4> body_views(const WhippleModel& model, const TreeState<T>& s) {
+  const ModelGeometry& g = model.geometry();
+  const TreeMotion<T>& m = s.motion;
+  return {BodyView<T>{g.R, s.pose.R_NB, s.Jv_R, s.Jw.R, m.a_Ro, m.alpha_R, m.w_R},
+          BodyView<T>{g.B, s.pose.R_NB, s.Jv_B, s.Jw.B, m.a_Bo, m.alpha_B, m.w_B},
+          BodyView<T>{g.H, s.pose.R_NH, s.Jv_H, s.Jw.H, m.a_Ho, m.alpha_H, m.w_H},
+          BodyView<T>{g.F, s.pose.R_NH, s.Jv_F, s.Jw.F, m.a_Fo, m.alpha_F, m.w_F}};
+}
+
+/// I in N components: R I R^T.
+template <class T>
+Matrix3<T> inertia_in_N(const BodyView<T>& b) {
+  return b.R_N * b.inertia.I.template cast<T>() * b.R_N.transpose();
+}
+
+}  // namespace detail
+
+/// M, f, G and Phi from a tree state (see the header comment for the formulation).
+template <class T>
+DynamicsTerms<T> dynamics_terms(const WhippleModel& model, const TreeState<T>& s,
+                                const GeneralizedInputs<T>& tau) {
+  const double g = model.geometry().g;
+  DynamicsTerms<T> d;
+  d.M.setZero();
+  d.f.setZero();
+  for (const detail::BodyView<T>& b : detail::body_views(model, s)) {
+    const T m(b.inertia.m);
+    const Matrix3<T> I_N = detail::inertia_in_N(b);
+    const Eigen::Matrix<T, 3, kCoordinateCount> IJw = I_N * b.Jw;
+    d.M.noalias() += m * (b.Jv.transpose() * b.Jv);
+    d.M.noalias() += b.Jw.transpose() * IJw;
+    Vector3<T> force = -m * b.a_bias;  // gravity m g z, minus the bias inertia force
+    force[2] += m * T(g);
+    const Vector3<T> torque = -(I_N * b.alpha_bias + b.omega.cross(I_N * b.omega));
+    d.f.noalias() += b.Jv.transpose() * force;
+    d.f.noalias() += b.Jw.transpose() * torque;
+  }
+  d.f[kPhi] += tau.T_phi;
+  d.f[kDelta] += tau.T_delta;
+  d.f[kThetaR] += tau.T_thetaR;
+  d.G = constraint_jacobian(s.pose, s.Jw, s.p_CF);
+  d.Phi = s.p_CF[2];
+  return d;
+}
+
+/// M, f, G and Phi at (q, u) with generalized inputs tau.
+template <class T>
+DynamicsTerms<T> dynamics_terms(const WhippleModel& model, const Vector8<T>& q,
+                                const Vector8<T>& u, const GeneralizedInputs<T>& tau) {
+  return dynamics_terms(model, tree_state(model, q, u), tau);
+}
+
+/// G_dot u at (q, u): the constraint rows' bias accelerations (contact.hpp), so that the
+/// acceleration-level constraints read G u' + G_dot u = 0.
+template <class T>
+ConstraintVector<T> constraint_bias(const WhippleModel& model, const Vector8<T>& q,
+                                    const Vector8<T>& u) {
+  const TreeState<T> s = tree_state(model, q, u);
+  return constraint_bias(model, s.pose, s.motion, s.front);
+}
+
+/// Kinetic and potential energy (potential zero with every mass centre on the ground).
+template <class T>
+struct Energy {
+  T kinetic;    ///< sum of m v^2 / 2 + omega . I omega / 2 [J]
+  T potential;  ///< V = -sum m_i g z_i (z down) [J]
+  T total() const { return kinetic + potential; }
+};
+
+template <class T>
+Energy<T> energy(const WhippleModel& model, const TreeState<T>& s, const Vector8<T>& u) {
+  const ModelGeometry& g = model.geometry();
+  T twice_kinetic(0.0);
+  for (const detail::BodyView<T>& b : detail::body_views(model, s)) {
+    const Vector3<T> v = b.Jv * u;
+    twice_kinetic += T(b.inertia.m) * v.squaredNorm() +
+                     b.omega.dot(detail::inertia_in_N(b) * b.omega);
+  }
+  const T potential = -T(g.g) * (T(g.R.m) * s.pose.p_Ro[2] + T(g.B.m) * s.pose.p_Bo[2] +
+                                 T(g.H.m) * s.pose.p_Ho[2] + T(g.F.m) * s.pose.p_Fo[2]);
+  return {T(0.5) * twice_kinetic, potential};
+}
+
+template <class T>
+Energy<T> energy(const WhippleModel& model, const Vector8<T>& q, const Vector8<T>& u) {
+  return energy(model, tree_state(model, q, u), u);
+}
+
+/// A contact force on one wheel in its heading frame.
+template <class T>
+struct WheelContactForce {
+  T longitudinal;  ///< along the wheel plane's ground line, forward (axle x N z) [N]
+  T lateral;       ///< along N z x longitudinal (to the right of the heading) [N]
+  T normal;        ///< upward force of the ground on the wheel (-N z component) [N]
+};
+
+/// The ground's forces on both wheels.
+template <class T>
+struct ContactForces {
+  WheelContactForce<T> rear;   ///< on the rear wheel at P
+  WheelContactForce<T> front;  ///< on the front wheel at its contact
+};
+
+namespace detail {
+
+template <class T>
+WheelContactForce<T> in_heading_frame(const Vector3<T>& axle, const Vector3<T>& F) {
+  using std::sqrt;
+  // axle x N z = (n_y, -n_x, 0): horizontal and in the wheel plane.
+  const T h = sqrt(axle[0] * axle[0] + axle[1] * axle[1]);
+  const T tx = axle[1] / h, ty = -axle[0] / h;
+  return {tx * F[0] + ty * F[1], -ty * F[0] + tx * F[1], -F[2]};
+}
+
+}  // namespace detail
+
+/// Contact forces from the multipliers lambda (front z, rear x, rear y, front x, front y)
+/// and, for the rear normal force, the whole bicycle's linear momentum balance
+///   sum_i m_i a_i = m_T g z + F_rear + F_front at (q, u, u').
+template <class T>
+ContactForces<T> contact_forces(const WhippleModel& model, const TreeState<T>& s,
+                                const Vector8<T>& u_dot, const ConstraintVector<T>& lambda) {
+  const ModelGeometry& g = model.geometry();
+  const Vector3<T> F_front(lambda[3], lambda[4], lambda[0]);
+  Vector3<T> momentum_rate = Vector3<T>::Zero();
+  for (const detail::BodyView<T>& b : detail::body_views(model, s)) {
+    momentum_rate += T(b.inertia.m) * (b.Jv * u_dot + b.a_bias);
+  }
+  Vector3<T> F_rear(lambda[1], lambda[2], momentum_rate[2] - T(g.mT * g.g) - F_front[2]);
+  return {detail::in_heading_frame(s.pose.y_L, F_rear),
+          detail::in_heading_frame(s.pose.n_F, F_front)};
+}
+
+template <class T>
+ContactForces<T> contact_forces(const WhippleModel& model, const Vector8<T>& q,
+                                const Vector8<T>& u, const Vector8<T>& u_dot,
+                                const ConstraintVector<T>& lambda) {
+  return contact_forces(model, tree_state(model, q, u), u_dot, lambda);
+}
+
+}  // namespace whipple

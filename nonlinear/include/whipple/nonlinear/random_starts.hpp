@@ -1,0 +1,42 @@
+// Seeded random starts over the admissible range of the simulator, for robustness tests,
+// benchmarks and studies: the same seed gives the same starts on every run of a build.
+#pragma once
+
+#include <random>
+#include <vector>
+
+#include "whipple/nonlinear/initial_conditions.hpp"
+
+namespace whipple {
+
+/// Uniform ranges of the drawn initial conditions; the rest of the state is zero.
+struct StartRanges {
+  double v_min = 0.5, v_max = 10.0;               ///< forward speed [m/s]
+  double phi_max = 0.6;                           ///< |lean| [rad]
+  double delta_max = 0.8;                         ///< |steer| [rad]
+  double phi_dot_max = 2.0;                       ///< |lean rate| [rad/s]
+  double delta_dot_max = 3.0;                     ///< |steer rate| [rad/s]
+};
+
+/// `count` starts drawn with std::mt19937_64(seed), in the order lean, steer, lean rate,
+/// steer rate, speed for each start.
+inline std::vector<InitialConditions> random_starts(unsigned long seed, int count,
+                                                    const StartRanges& r = {}) {
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> v(r.v_min, r.v_max), phi(-r.phi_max, r.phi_max),
+      delta(-r.delta_max, r.delta_max), phi_dot(-r.phi_dot_max, r.phi_dot_max),
+      delta_dot(-r.delta_dot_max, r.delta_dot_max);
+  std::vector<InitialConditions> starts;
+  for (int k = 0; k < count; ++k) {
+    InitialConditions i;
+    i.phi = phi(random);
+    i.delta = delta(random);
+    i.phi_dot = phi_dot(random);
+    i.delta_dot = delta_dot(random);
+    i.v = v(random);
+    starts.push_back(i);
+  }
+  return starts;
+}
+
+}  // namespace whipple

@@ -1,0 +1,63 @@
+// A simulation run of the nonlinear Whipple bicycle: IDA on the index-1 DAE
+// (nonlinear/dae_residual.hpp) from consistent initial conditions, sampled at fixed output
+// times, ended by the duration, a fall (root-located exactly) or an integrator failure.
+#pragma once
+
+#include <string>
+
+#include "whipple/nonlinear/simulation_options.hpp"
+#include "whipple/nonlinear/trajectory.hpp"
+
+namespace whipple {
+
+enum class SimulationStatus {
+  completed,  ///< reached the duration
+  fell,       ///< |phi| passed the fall limit, or a wheel's normal force turned negative
+  failed,     ///< IDA stopped (message has IDA's message)
+};
+
+/// "completed", "fell", "failed".
+const char* to_string(SimulationStatus status);
+
+/// Energy over the run (with zero inputs the model is conservative).
+struct EnergySummary {
+  double initial{};             ///< total energy at t = 0 [J]
+  double final{};               ///< total energy at the last sample [J]
+  double max_relative_drift{};  ///< max over the samples of |E - E(0)| / |E(0)|
+};
+
+struct SimulationSummary {
+  SimulationStatus status = SimulationStatus::completed;  ///< how the run ended
+  std::string message;   ///< what ended it (IDA's message on failure)
+  double t_end{};        ///< time of the last sample [s]
+  long steps{};          ///< IDA's internal steps
+  TrajectorySample initial;  ///< the consistent initial state
+  TrajectorySample final;    ///< the last sample
+  EnergySummary energy;      ///< energy conservation
+  double max_holonomic_residual{};     ///< max |Phi| over the samples [m]
+  double max_nonholonomic_residual{};  ///< max contact-velocity residual over the samples [m/s]
+  /// The same two maxima for IDA's own states at its last step before each output time,
+  /// which the samples' projection (constraint_projection.hpp) does not touch: what the
+  /// integrator itself holds.
+  double max_integrator_holonomic_residual{};     ///< [m]
+  double max_integrator_nonholonomic_residual{};  ///< [m/s]
+  double cpu_seconds{};      ///< processor time of the run [s]
+};
+
+struct SimulationResult {
+  SimulationSummary summary;  ///< status and figures of merit
+  Trajectory trajectory;      ///< samples at 0, output_step, 2 output_step, ..., t_end
+};
+
+/// Runs the simulation. Outputs at k * output_step and at the duration; a fall adds the
+/// sample at the exact event time and ends the run. An exception from an input function
+/// ends the run "failed" with its message (the trajectory then holds the samples before it,
+/// none if it threw at t = 0, and the summary's initial and final samples are then zero).
+/// @throws SimulationOptionsError, InitialConditionError (bad options),
+///   NonlinearModelError (a bicycle the model cannot represent),
+///   NoConfigurationError (an initial lean or steer with no configuration).
+/// @throws InitialConditionError also for a start where a wheel's normal force is negative
+///   (it would leave the ground at once).
+SimulationResult simulate(const SimulationOptions& options);
+
+}  // namespace whipple

@@ -1,0 +1,56 @@
+// Options of one simulation run, Ceres-style: a plain struct whose {} defaults are the
+// paper's section 8 run, and validate() that rejects what the integrator cannot use.
+#pragma once
+
+#include <functional>
+
+#include "whipple/common/error.hpp"
+
+#include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/core/parameters.hpp"
+#include "whipple/nonlinear/coordinates.hpp"
+#include "whipple/nonlinear/initial_conditions.hpp"
+
+namespace whipple {
+
+/// An applied input as a function of (t, q, u); an empty function means zero.
+using InputFunction =
+    std::function<double(double t, const Vector8<double>& q, const Vector8<double>& u)>;
+
+/// An option that breaks a rule; the message names the field and the rule.
+class SimulationOptionsError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
+struct SimulationOptions {
+  /// The bicycle (default: the benchmark bicycle of Table 1).
+  BicycleParameters bicycle = benchmark_bicycle().values;
+  /// Initial state (default: section 8, upright, v = 4.6 m/s, phi_dot = 0.5 rad/s).
+  InitialConditions initial{.phi_dot = 0.5, .v = 4.6};
+  double duration = 5.0;     ///< length of the run [s] (section 8: 5 s)
+  double output_step = 0.01; ///< time between trajectory samples [s]
+  double fall_limit = 1.2;   ///< the run ends "fell" when |phi| exceeds this [rad]
+  /// IDA's relative tolerance: governs the coordinates and rates of order 1 and larger.
+  double rtol = 1e-10;
+  /// IDA's absolute tolerance for coordinates [m, rad] and rates [m/s, rad/s]: governs
+  /// those near 0 (lean, steer and their rates in a dying oscillation). These defaults keep
+  /// the section 8 run's energy within 1e-9 relative (measured: 2.7e-10) in about 1200
+  /// steps (test_simulation_section8); docs/nonlinear-model.md says which unknowns they weigh.
+  double atol = 1e-12;
+  /// The most IDA steps the whole run may take; past it the run ends "failed" (a bound on
+  /// the cost of any one run in a study). The measured worst of 600 random starts over the
+  /// admissible range is under 3,300 steps for 3 s at any tolerance (test_simulation_robustness).
+  long max_steps = 1000000;
+  InputFunction T_phi;     ///< lean torque [N m] (generalized force on phi), zero if empty
+  InputFunction T_delta;   ///< steer torque between H and B [N m], zero if empty
+  InputFunction T_thetaR;  ///< rear drive torque between R and B [N m], zero if empty
+
+  /// @throws InitialConditionError for a non-finite initial condition.
+  /// @throws SimulationOptionsError naming the field: a non-finite number; duration <= 0;
+  ///   output_step <= 0 or more than 1e7 samples; fall_limit outside (0, pi/2); rtol outside
+  ///   [1e-14, 0.1]; atol <= 0; max_steps < 1; an initial |phi| not below fall_limit.
+  void validate() const;
+};
+
+}  // namespace whipple

@@ -1,0 +1,53 @@
+// One sample of a simulated run at an output time, and the trajectory of all samples.
+#pragma once
+
+#include <vector>
+
+#include "whipple/nonlinear/coordinates.hpp"
+#include "whipple/nonlinear/dynamics.hpp"
+#include "whipple/nonlinear/model.hpp"
+#include "whipple/nonlinear/speed_partition.hpp"
+
+namespace whipple {
+
+/// Everything the outputs report at one time.
+struct TrajectorySample {
+  double t{};                 ///< time [s]
+  Vector8<double> q = Vector8<double>::Zero();  ///< the eight coordinates [m, rad], by Coordinate
+  Vector8<double> u = Vector8<double>::Zero();  ///< their rates [m/s, rad/s]
+  double v{};                 ///< forward speed -rR dtheta_R/dt [m/s]
+  double phi_ddot{};          ///< lean acceleration [rad/s^2]
+  double delta_ddot{};        ///< steer acceleration [rad/s^2]
+  ContactForces<double> contact;  ///< ground forces on the wheels, heading frames [N]
+  double kinetic{};           ///< kinetic energy [J]
+  double potential{};         ///< potential energy -sum m_i g z_i [J]
+  double total{};             ///< kinetic + potential [J]
+  double holonomic_residual{};     ///< |Phi(q)|: front contact height [m]
+  double nonholonomic_residual{};  ///< max of the four horizontal contact velocities |G u| [m/s]
+  double vertical_velocity_residual{};  ///< |Phi_q u|: front contact vertical velocity [m/s]
+};
+
+using Trajectory = std::vector<TrajectorySample>;
+
+/// The sample at time t of the state (q, u) (on the constraints) with inputs tau. The
+/// accelerations and contact forces are those of the state itself, by Kane's equations for
+/// the rate split `partition` (constrained_accelerations.hpp), exact to rounding.
+/// @throws NoConfigurationError where that solve is singular.
+TrajectorySample make_sample(const WhippleModel& model, double t, const Vector8<double>& q,
+                             const Vector8<double>& u, const GeneralizedInputs<double>& tau,
+                             const SpeedPartition& partition);
+
+using Trajectory = std::vector<TrajectorySample>;
+
+/// The sample at time t of the state (q, u) (on the constraints) with inputs tau. The
+/// accelerations and contact forces are those of the state itself: from the Newton-Euler
+/// equations with the acceleration-level constraints (the index-1 system of eom.hpp), exact
+/// to rounding, rather than IDA's interpolated u' and lambda, whose accuracy is that of
+/// IDA's Newton test on the multipliers (about 1e-9 relative, simulation.cpp). Where that
+/// system is singular (G rank deficient) IDA's `u_dot_ida` and `lambda_ida` are reported.
+TrajectorySample make_sample(const WhippleModel& model, double t, const Vector8<double>& q,
+                             const Vector8<double>& u, const GeneralizedInputs<double>& tau,
+                             const Vector8<double>& u_dot_ida,
+                             const ConstraintVector<double>& lambda_ida);
+
+}  // namespace whipple
