@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# The installed package as a user gets it: `cmake --install` into a temporary prefix; no
+# installed file holds the path of the source or build tree; examples/ configured, built and
+# run against the prefix alone; the installed `whipple validate` run from another folder; a
+# copy of the program without its data refused with a clear message.
+# Usage: install_test.sh <build dir> <source dir> <CMake generator> <C++ compiler>
+set -euo pipefail
+build=$1 source=$2 generator=$3 compiler=$4
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+prefix=$work/prefix
+unset WHIPPLE_SHARE_DIR
+
+cmake --install "$build" --prefix "$prefix" >"$work/install.log"
+for layout in bin/whipple include/whipple/nonlinear/simulation.hpp lib/cmake/whipple/whipple-config.cmake \
+              share/whipple/plot_figures.py share/whipple/data/reference share/whipple/data/bicycles; do
+  [ -e "$prefix/$layout" ] || { echo "install_test: $layout is not installed" >&2; exit 1; }
+done
+if found=$(grep -rlF -e "$source" -e "$build" "$prefix"); then
+  echo "install_test: installed files hold the source or build path:" >&2
+  echo "$found" >&2
+  exit 1
+fi
+echo "no installed file holds '$source' or '$build'"
+
+cmake -S "$source/examples" -B "$work/example" -G "$generator" -DCMAKE_CXX_COMPILER="$compiler" \
+  -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" >"$work/example-configure.log"
+cmake --build "$work/example" >"$work/example-build.log" || { cat "$work/example-build.log" >&2; exit 1; }
+"$work/example/benchmark_bicycle"
+
+mkdir "$work/elsewhere"
+cd "$work/elsewhere"
+"$prefix/bin/whipple" validate --output report 2>"$work/validate.log" | tail -n 3
+[ -s report/report.md ] && [ -s report/report.json ] || { echo "install_test: no report written" >&2; exit 1; }
+echo "installed whipple validate: every check passed, report written in another folder"
+
+# A copy of the program away from its share/whipple is refused with a message naming the
+# variable that points it to the data (exit status 2, bad input), not a crash.
+mkdir "$work/copy"
+cp "$prefix/bin/whipple" "$work/copy/"
+status=0
+"$work/copy/whipple" validate --output report 2>"$work/copy.err" >/dev/null || status=$?
+[ "$status" -eq 2 ] && grep -q WHIPPLE_SHARE_DIR "$work/copy.err" ||
+  { echo "install_test: a copied whipple without data: status $status, $(cat "$work/copy.err")" >&2; exit 1; }
+echo "a copied whipple without its data: $(cat "$work/copy.err")"
