@@ -1,9 +1,10 @@
 #include "app/speed_list.hpp"
 
 #include "app/usage_error.hpp"
+#include "whipple/common/number_text.hpp"
 
-#include <charconv>
 #include <cmath>
+#include <optional>
 #include <string>
 
 namespace whipple::app {
@@ -22,12 +23,11 @@ std::vector<std::string_view> split(std::string_view text, char separator) {
 }  // namespace
 
 double parse_number(std::string_view text, std::string_view what) {
-  double value = 0.0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || error != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) {
+  const std::optional<double> value = whipple::parse_number(text);
+  if (!value || !std::isfinite(*value)) {
     throw UsageError(std::string(what) + ": '" + std::string(text) + "' is not a finite number");
   }
-  return value;
+  return *value;
 }
 
 std::vector<double> parse_speed_range(std::string_view text) {

@@ -15,7 +15,8 @@ std::vector<double> parse_speed_range(std::string_view text);
 /// "V1,V2,..." -> the speeds. @throws UsageError for a malformed or empty entry.
 std::vector<double> parse_speed_list(std::string_view text);
 
-/// One finite number, the whole of `text`. @throws UsageError naming `what`.
+/// One finite number, the whole of `text`, in the syntax of whipple::parse_number (the one
+/// parameter files use). @throws UsageError naming `what`.
 double parse_number(std::string_view text, std::string_view what);
 
 }  // namespace whipple::app

@@ -71,6 +71,15 @@ TEST_F(CommandTest, EigenCsvHasAHeaderAndOneRowPerSpeed) {
   EXPECT_EQ(rows, 5);
 }
 
+TEST_F(CommandTest, SpeedsAreReadAsParameterFilesReadNumbers) {
+  // The same parser as parameter files (whipple::parse_number): a leading '+' is allowed.
+  // Exact comparison: the parser rounds correctly and 0 + 1 * 1.5 is exact.
+  const auto json = parse(whipple("eigen --speeds +0:+3:+1.5 --json"));
+  EXPECT_EQ(json["speeds"].get<std::vector<double>>(), (std::vector<double>{0.0, 1.5, 3.0}));
+  expect_bad_input("eigen --speeds 0:nan:1");
+  expect_bad_input("eigen --speeds 0:+-2:1");
+}
+
 TEST_F(CommandTest, SpeedsJsonGivesTheCriticalSpeedsAndNullWhereAbsent) {
   const auto json = parse(whipple("speeds --json"));
   const whipple::ParameterSet bicycle = whipple::benchmark_bicycle();
