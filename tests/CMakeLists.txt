@@ -26,7 +26,7 @@ target_compile_definitions(test_cli_eom PRIVATE WHIPPLE_EXECUTABLE="$<TARGET_FIL
 add_dependencies(test_cli_eom whipple)
 # The linear model's tests: the paper's printed values from data/reference (reference_data).
 add_library(whipple_test_reference STATIC reference_data.cpp)
-target_link_libraries(whipple_test_reference PUBLIC whipple::linear PRIVATE nlohmann_json::nlohmann_json whipple_options)
+target_link_libraries(whipple_test_reference PUBLIC whipple::validation PRIVATE nlohmann_json::nlohmann_json whipple_options)
 target_include_directories(whipple_test_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 whipple_add_test(test_linear_matrices whipple::linear whipple_test_reference)
 whipple_add_test(test_linear_eigenvalues whipple::linear whipple_test_reference)

@@ -1,6 +1,6 @@
 // Shared by the numerical tests: entrywise comparison of two matrices under a tolerance
 // (relative, with an absolute floor below magnitude 1) that prints both matrices and their
-// difference on failure, and agreement in digits for reporting it.
+// difference on failure, and the fewest digits of agreement for reporting it.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -11,10 +11,11 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
-#include <limits>
 #include <sstream>
 #include <string>
 #include <utility>
+
+#include "whipple/validation/report.hpp"
 
 namespace whipple::test {
 
@@ -22,12 +23,6 @@ namespace whipple::test {
 /// |expected| >= 1, absolute below.
 inline double scaled_error(double expected, double actual) {
   return std::abs(actual - expected) / std::max(1.0, std::abs(expected));
-}
-
-/// Digits `actual` agrees with `expected`: -log10(scaled_error); +inf if they are equal,
-/// NaN if either is NaN.
-inline double digits(double expected, double actual) {
-  return -std::log10(scaled_error(expected, actual));
 }
 
 /// Whether every entry satisfies |actual - expected| <= tolerance * max(1, |expected|)
@@ -57,16 +52,15 @@ template <class DerivedE, class DerivedA>
   return ::testing::AssertionSuccess();
 }
 
-/// The fewest digits of agreement over many comparisons (NaN if any was NaN), reported
-/// once: as a test property (in the XML report) and as one line on stdout
-/// ("digits <label>: <min> over <n> values").
+/// The fewest digits of agreement (validation::agreement_digits, the report's definition)
+/// over many comparisons, reported once: as a test property (in the XML report) and as one
+/// line on stdout ("digits <label>: <min> over <n> values").
 class DigitsReport {
  public:
   explicit DigitsReport(std::string label) : label_(std::move(label)) {}
 
   void add(double expected, double actual) {
-    const double d = digits(expected, actual);
-    fewest_ = std::isnan(d) || std::isnan(fewest_) ? d + fewest_ : std::min(fewest_, d);
+    fewest_ = std::min(fewest_, validation::agreement_digits(expected, actual));
     ++count_;
   }
   template <class DerivedE, class DerivedA>
@@ -77,10 +71,10 @@ class DigitsReport {
 
   double fewest() const { return fewest_; }
 
-  /// Records and prints the summary ("exact" when every value agreed exactly).
+  /// Records and prints the summary ("exact" when every value agreed to kExactDigits).
   void report() const {
     std::ostringstream text;
-    if (std::isinf(fewest_)) text << "exact";
+    if (fewest_ >= validation::kExactDigits) text << "exact";
     else text << std::fixed << std::setprecision(1) << fewest_;
     ::testing::Test::RecordProperty("digits " + label_, text.str());
     std::cout << "digits " << label_ << ": " << text.str() << " over " << count_ << " values\n";
@@ -88,7 +82,7 @@ class DigitsReport {
 
  private:
   std::string label_;
-  double fewest_{std::numeric_limits<double>::infinity()};
+  double fewest_{validation::kExactDigits};
   int count_{0};
 };
 

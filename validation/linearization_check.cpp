@@ -10,23 +10,13 @@
 
 namespace whipple::validation {
 
-namespace {
-
-/// -log10(error / scale), or -log10(error) where scale is 0; NaN agrees nowhere.
-double digits_of(double error, double scale) {
-  const double scaled = scale == 0.0 ? error : error / scale;
-  if (!(scaled > 0.0)) return scaled == 0.0 ? kAllDigits : 0.0;
-  return std::clamp(-std::log10(scaled), 0.0, kAllDigits);
-}
-
-}  // namespace
-
 double agreeing_digits(double numerical, double analytic) {
-  return digits_of(std::abs(numerical - analytic), std::abs(analytic));
+  const double error = std::abs(numerical - analytic);
+  return error_digits(analytic == 0.0 ? error : error / std::abs(analytic));
 }
 
 double matrix_digits(const Eigen::Matrix2d& numerical, const Eigen::Matrix2d& analytic) {
-  double digits = kAllDigits;
+  double digits = kExactDigits;
   for (int k = 0; k < 4; ++k) digits = std::min(digits, agreeing_digits(numerical.data()[k], analytic.data()[k]));
   return digits;
 }
@@ -51,9 +41,9 @@ std::array<std::complex<double>, 4> matched_eigenvalues(
 
 double eigenvalue_digits(const Eigen::Matrix4d& A, const std::array<std::complex<double>, 4>& reference) {
   const std::array<std::complex<double>, 4> matched = matched_eigenvalues(A, reference);
-  double digits = kAllDigits;
+  double digits = kExactDigits;
   for (int k = 0; k < 4; ++k) {
-    digits = std::min(digits, digits_of(std::abs(matched[k] - reference[k]), std::max(std::abs(reference[k]), 1.0)));
+    digits = std::min(digits, error_digits(std::abs(matched[k] - reference[k]) / std::max(std::abs(reference[k]), 1.0)));
   }
   return digits;
 }
@@ -67,7 +57,7 @@ LinearizationDigits compare_with_analytic(const NumericalLinearization& numerica
   digits.C1 = matrix_digits(numerical.fit.C1, analytic.C1);
   digits.K0 = matrix_digits(numerical.fit.K0, analytic.K0);
   digits.K2 = matrix_digits(numerical.fit.K2, analytic.K2);
-  digits.eigenvalues = kAllDigits;
+  digits.eigenvalues = kExactDigits;
   for (std::size_t i = 0; i < numerical.speeds.size(); ++i) {
     const EigenAnalysis analysis = eigen_analysis(analytic, numerical.speeds[i], g);
     std::array<std::complex<double>, 4> reference;

@@ -7,12 +7,6 @@
 namespace whipple::validation {
 namespace {
 
-double residual_digits(double error) {
-  if (!std::isfinite(error)) return 0.0;
-  if (error == 0.0) return kExactDigits;
-  return std::min(kExactDigits, -std::log10(error));
-}
-
 Check make_check(std::string quantity, std::optional<double> paper, double whipple, double digits,
                  double threshold) {
   return {std::move(quantity), paper, whipple, digits, threshold, digits >= threshold};
@@ -20,8 +14,14 @@ Check make_check(std::string quantity, std::optional<double> paper, double whipp
 
 }  // namespace
 
+double error_digits(double scaled_error) {
+  if (!std::isfinite(scaled_error)) return 0.0;
+  if (scaled_error == 0.0) return kExactDigits;
+  return std::clamp(-std::log10(scaled_error), 0.0, kExactDigits);
+}
+
 double agreement_digits(double reference, double value) {
-  return residual_digits(std::abs(value - reference) / std::max(std::abs(reference), 1.0));
+  return error_digits(std::abs(value - reference) / std::max(std::abs(reference), 1.0));
 }
 
 double printed_threshold(double value, double unit) { return agreement_digits(value, value + unit); }
@@ -36,7 +36,7 @@ Check reference_check(std::string quantity, double reference, double whipple, do
 }
 
 Check bound_check(std::string quantity, double value, double limit) {
-  return make_check(std::move(quantity), std::nullopt, value, residual_digits(std::abs(value)),
+  return make_check(std::move(quantity), std::nullopt, value, error_digits(std::abs(value)),
                     -std::log10(limit));
 }
 

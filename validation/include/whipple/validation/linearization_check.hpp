@@ -1,8 +1,8 @@
 // The cross-check: the numerical linearization of the nonlinear model
 // (nonlinear/linearization_fit.hpp) against the analytic matrices of Appendix A
-// (whipple::linear), entry by entry and eigenvalue by eigenvalue, in digits:
-//   digits = -log10(|numerical - analytic| / |analytic|), or -log10(|numerical|) where the
-//   analytic entry is 0 (absolute, in the entry's SI unit), at most kAllDigits.
+// (whipple::linear), entry by entry and eigenvalue by eigenvalue, in digits (error_digits of
+// report.hpp) of |numerical - analytic| / |analytic|, or of |numerical| where the analytic
+// entry is 0 (absolute, in the entry's SI unit).
 #pragma once
 
 #include <array>
@@ -14,11 +14,9 @@
 #include "whipple/core/parameters.hpp"
 #include "whipple/linear/linear_model.hpp"
 #include "whipple/nonlinear/linearization_fit.hpp"
+#include "whipple/validation/report.hpp"
 
 namespace whipple::validation {
-
-/// The digits reported for exact agreement: a double carries about 16 significant digits.
-inline constexpr double kAllDigits = 16.0;
 
 /// Agreeing digits of one number (see the file comment).
 double agreeing_digits(double numerical, double analytic);

@@ -14,7 +14,12 @@ namespace whipple::validation {
 /// Digits reported for an exact agreement (a double carries about 16).
 inline constexpr double kExactDigits = 16.0;
 
-/// -log10(|value - reference| / max(|reference|, 1)), at most kExactDigits.
+/// The digits of an error already divided by its scale: -log10(scaled_error), clamped to
+/// [0, kExactDigits]; kExactDigits for 0, and 0 for NaN or infinity (no agreement). The one
+/// definition of digits: every agreement and bound in whipple is counted with it.
+double error_digits(double scaled_error);
+
+/// error_digits(|value - reference| / max(|reference|, 1)).
 double agreement_digits(double reference, double value);
 
 /// The digits a value printed to `unit` (0.01 for "1.60") carries: agreement_digits of an
