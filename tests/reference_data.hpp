@@ -1,12 +1,10 @@
-// Shared by the linear tests: the paper's printed values read from data/reference/*.json
-// (see data/reference/README.md for the layout), and the bicycles the tests run on.
+// Shared by the linear tests: the paper's printed values from data/reference/*.json (see
+// data/reference/README.md for the layout), and the bicycles the tests run on.
 #pragma once
 
 #include <gtest/gtest.h>
 
 #include <cctype>
-#include <complex>
-#include <optional>
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -14,6 +12,7 @@
 
 #include "whipple/core/parameter_set.hpp"
 #include "whipple/linear/linear_model.hpp"
+#include "whipple/validation/paper_values.hpp"
 
 namespace whipple::test {
 
@@ -24,53 +23,14 @@ namespace whipple::test {
 /// a factor 20 above the printed rounding for the rounding of both computations.
 constexpr double kPrintedTolerance = 1e-13;
 
-/// M, C1, K0, K2 as printed, with the file's "source".
-struct ReferenceMatrices {
-  std::string source;
-  LinearModel model;
-};
-
-/// A printed real cell: `value`, or "± value" when `plus_minus`.
-struct RealCell {
-  double value{};
-  bool plus_minus{};
-};
-
-/// One row of Table 2(b) or Table 3: the weave pair Re ± i Im, or none ("–").
-struct WeaveRow {
-  double v{};
-  std::optional<std::complex<double>> weave;  ///< Re + i Im, Im > 0
-};
-
-/// One row of Table 2(c) or Table 4.
-struct RealRow {
-  double v{};
-  RealCell capsize;
-  RealCell castering;
-};
-
-template <class Row>
-struct ReferenceTable {
-  std::string source;
-  std::vector<Row> rows;
-};
-
-/// Table 2(a).
-struct ReferenceCriticalValues {
-  std::string source;
-  double lambda_s1{};   ///< ± lambda_s1 at v = 0
-  double lambda_s2{};   ///< ± lambda_s2 at v = 0
-  double v_d{}, lambda_d{};
-  double v_w{}, lambda_w_re{}, lambda_w_im{};  ///< lambda_w = re ± i im
-  double v_c{}, lambda_c{};
-};
-
-/// Readers of data/reference/<file>. @throws std::runtime_error (naming the file) if it
-/// cannot be read, has no "source", or does not have the expected layout.
-ReferenceMatrices reference_matrices(std::string_view file);
-ReferenceTable<WeaveRow> reference_weave_table(std::string_view file);
-ReferenceTable<RealRow> reference_real_table(std::string_view file);
-ReferenceCriticalValues reference_critical_values(std::string_view file);
+/// The paper's values of data/reference/<file>, read by whipple::validation's readers.
+/// @throws validation::ReferenceDataError (naming the file) if a file cannot be read or does
+/// not have the expected layout.
+validation::PaperMatrices reference_matrices(std::string_view file);
+/// A weave table (Table 2(b) or 3) joined row by row with its real-root table (2(c) or 4).
+validation::PaperEigenvalueTable reference_eigenvalue_table(std::string_view weave_file,
+                                                            std::string_view real_file);
+validation::PaperCharacteristicValues reference_characteristic_values(std::string_view file);
 
 /// The bicycles the linear tests run on: the built-in benchmark and simplified benchmark,
 /// then each parameter file of data/bicycles that loads, in file-name order; the file

@@ -41,8 +41,8 @@ void expect_printed(const char* name, double printed, std::optional<double> comp
 }
 
 TEST(linearCriticalSpeeds, BenchmarkTable2a) {
-  const test::ReferenceCriticalValues printed =
-      test::reference_critical_values("benchmark_table2a.json");
+  const validation::PaperCharacteristicValues printed =
+      test::reference_characteristic_values("benchmark_table2a.json");
   SCOPED_TRACE(printed.source);
   const ParameterSet bicycle = benchmark_bicycle();
   const LinearModel model = linear_model(bicycle.values);

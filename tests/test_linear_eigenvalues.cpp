@@ -38,14 +38,14 @@ void expect_real_root(const EigenAnalysis& e, int slot, Mode mode, double printe
 }
 
 // Runs check(row, eigen-analysis at row.v, digits) on every row of `table`, then reports
-// the fewest digits.
-template <class Row, class Check>
-void check_rows(const ParameterSet& bicycle, const test::ReferenceTable<Row>& table,
-                const std::string& file, Check&& check) {
-  SCOPED_TRACE(table.source);
+// the fewest digits under `label`.
+template <class Check>
+void check_rows(const ParameterSet& bicycle, const validation::PaperEigenvalueTable& table,
+                const std::string& label, Check&& check) {
+  SCOPED_TRACE(table.weave_source + "; " + table.real_source);
   const LinearModel model = linear_model(bicycle.values);
-  test::DigitsReport digits(file);
-  for (const Row& row : table.rows) {
+  test::DigitsReport digits(label);
+  for (const validation::PaperEigenvalueRow& row : table.rows) {
     SCOPED_TRACE("v = " + std::to_string(row.v));
     check(row, eigen_analysis(model, row.v, bicycle.values.g), digits);
   }
@@ -53,8 +53,9 @@ void check_rows(const ParameterSet& bicycle, const test::ReferenceTable<Row>& ta
 }
 
 // Table 2(b) or Table 3: the weave pair at each printed speed; "–" means no weave.
-void expect_weave_table(const ParameterSet& bicycle, const std::string& file) {
-  const auto check = [](const test::WeaveRow& row, const EigenAnalysis& e,
+void expect_weave_table(const ParameterSet& bicycle, const std::string& weave_file,
+                        const std::string& real_file) {
+  const auto check = [](const validation::PaperEigenvalueRow& row, const EigenAnalysis& e,
                         test::DigitsReport& digits) {
     const auto weave = std::count_if(e.pairs.begin(), e.pairs.end(),
                                      [](const Eigenpair& p) { return p.mode == Mode::weave; });
@@ -73,50 +74,48 @@ void expect_weave_table(const ParameterSet& bicycle, const std::string& file) {
     digits.add(row.weave->real(), upper.real());
     digits.add(row.weave->imag(), upper.imag());
   };
-  check_rows(bicycle, test::reference_weave_table(file), file, check);
+  check_rows(bicycle, test::reference_eigenvalue_table(weave_file, real_file), weave_file, check);
 }
 
-// Table 2(c) or Table 4: capsize and castering at each printed speed. A "± x" cell is a
-// pendulum pair: its stable member in the capsize (castering) slot, the falling one in
+// Table 2(c) or Table 4: capsize and castering at each printed speed. A "± x" row holds
+// pendulum pairs: each stable member in the capsize (castering) slot, the falling one in
 // the slot that later joins the weave.
-void expect_real_table(const ParameterSet& bicycle, const std::string& file) {
-  const auto check = [](const test::RealRow& row, const EigenAnalysis& e,
+void expect_real_table(const ParameterSet& bicycle, const std::string& weave_file,
+                       const std::string& real_file) {
+  const auto check = [](const validation::PaperEigenvalueRow& row, const EigenAnalysis& e,
                         test::DigitsReport& digits) {
-    if (row.capsize.plus_minus) {
-      expect_real_root(e, kCapsize, Mode::capsize, -row.capsize.value, digits);
-      expect_real_root(e, kFallingCapsize, Mode::capsize, row.capsize.value, digits);
+    if (row.plus_minus) {
+      expect_real_root(e, kCapsize, Mode::capsize, -row.capsize, digits);
+      expect_real_root(e, kFallingCapsize, Mode::capsize, row.capsize, digits);
+      expect_real_root(e, kCastering, Mode::castering, -row.castering, digits);
+      expect_real_root(e, kFallingCastering, Mode::castering, row.castering, digits);
     } else {
-      expect_real_root(e, kCapsize, Mode::capsize, row.capsize.value, digits);
-    }
-    if (row.castering.plus_minus) {
-      expect_real_root(e, kCastering, Mode::castering, -row.castering.value, digits);
-      expect_real_root(e, kFallingCastering, Mode::castering, row.castering.value, digits);
-    } else {
-      expect_real_root(e, kCastering, Mode::castering, row.castering.value, digits);
+      expect_real_root(e, kCapsize, Mode::capsize, row.capsize, digits);
+      expect_real_root(e, kCastering, Mode::castering, row.castering, digits);
     }
   };
-  check_rows(bicycle, test::reference_real_table(file), file, check);
+  check_rows(bicycle, test::reference_eigenvalue_table(weave_file, real_file), real_file, check);
 }
 
 TEST(linearEigenvalues, BenchmarkWeaveTable2b) {
-  expect_weave_table(benchmark_bicycle(), "benchmark_table2b.json");
+  expect_weave_table(benchmark_bicycle(), "benchmark_table2b.json", "benchmark_table2c.json");
 }
 
 TEST(linearEigenvalues, BenchmarkCapsizeCasteringTable2c) {
-  expect_real_table(benchmark_bicycle(), "benchmark_table2c.json");
+  expect_real_table(benchmark_bicycle(), "benchmark_table2b.json", "benchmark_table2c.json");
 }
 
 TEST(linearEigenvalues, SimplifiedWeaveTable3) {
-  expect_weave_table(simplified_benchmark_bicycle(), "simplified_table3.json");
+  expect_weave_table(simplified_benchmark_bicycle(), "simplified_table3.json", "simplified_table4.json");
 }
 
 TEST(linearEigenvalues, SimplifiedCapsizeCasteringTable4) {
-  expect_real_table(simplified_benchmark_bicycle(), "simplified_table4.json");
+  expect_real_table(simplified_benchmark_bicycle(), "simplified_table3.json", "simplified_table4.json");
 }
 
 TEST(linearEigenvalues, BenchmarkPendulumPairsTable2a) {
-  const test::ReferenceCriticalValues printed =
-      test::reference_critical_values("benchmark_table2a.json");
+  const validation::PaperCharacteristicValues printed =
+      test::reference_characteristic_values("benchmark_table2a.json");
   SCOPED_TRACE(printed.source);
   const ParameterSet bicycle = benchmark_bicycle();
   const EigenAnalysis e = eigen_analysis(linear_model(bicycle.values), 0.0, bicycle.values.g);

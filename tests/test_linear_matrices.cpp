@@ -17,18 +17,18 @@ using test::kPrintedTolerance;  // 13 digits, the required threshold: reason in 
 
 // Every printed entry of the four matrices of `file` against those computed for `bicycle`.
 void expect_printed_matrices(const ParameterSet& bicycle, const std::string& file) {
-  const test::ReferenceMatrices printed = test::reference_matrices(file);
+  const validation::PaperMatrices printed = test::reference_matrices(file);
   const LinearModel model = linear_model(bicycle.values);
   SCOPED_TRACE(printed.source);
-  EXPECT_TRUE(test::matrices_near(printed.model.M, model.M, kPrintedTolerance)) << "M";
-  EXPECT_TRUE(test::matrices_near(printed.model.C1, model.C1, kPrintedTolerance)) << "C1";
-  EXPECT_TRUE(test::matrices_near(printed.model.K0, model.K0, kPrintedTolerance)) << "K0";
-  EXPECT_TRUE(test::matrices_near(printed.model.K2, model.K2, kPrintedTolerance)) << "K2";
+  EXPECT_TRUE(test::matrices_near(printed.M, model.M, kPrintedTolerance)) << "M";
+  EXPECT_TRUE(test::matrices_near(printed.C1, model.C1, kPrintedTolerance)) << "C1";
+  EXPECT_TRUE(test::matrices_near(printed.K0, model.K0, kPrintedTolerance)) << "K0";
+  EXPECT_TRUE(test::matrices_near(printed.K2, model.K2, kPrintedTolerance)) << "K2";
   test::DigitsReport digits(file);
-  digits.add(printed.model.M, model.M);
-  digits.add(printed.model.C1, model.C1);
-  digits.add(printed.model.K0, model.K0);
-  digits.add(printed.model.K2, model.K2);
+  digits.add(printed.M, model.M);
+  digits.add(printed.C1, model.C1);
+  digits.add(printed.K0, model.K0);
+  digits.add(printed.K2, model.K2);
   digits.report();
 }
 

@@ -39,18 +39,18 @@ const std::vector<PaperBicycle>& paper_bicycles() {
 }
 
 /// The table's speeds, v = 0, 1, ..., 10 m/s.
-std::vector<double> table_speeds(const test::ReferenceTable<test::WeaveRow>& weave) {
+std::vector<double> table_speeds(const validation::PaperEigenvalueTable& table) {
   std::vector<double> speeds;
-  for (const test::WeaveRow& row : weave.rows) speeds.push_back(row.v);
+  for (const validation::PaperEigenvalueRow& row : table.rows) speeds.push_back(row.v);
   return speeds;
 }
 
 /// The four eigenvalues a table row prints: the weave pair and the two real roots, or, where
 /// there is no weave (v = 0), the two real roots with both signs (Table 2(a): +-lambda_s1,
 /// +-lambda_s2; Table 4 prints them as "+- x").
-std::array<std::complex<double>, 4> printed_eigenvalues(const test::WeaveRow& weave, const test::RealRow& real) {
-  if (weave.weave) return {*weave.weave, std::conj(*weave.weave), real.capsize.value, real.castering.value};
-  return {real.capsize.value, -real.capsize.value, real.castering.value, -real.castering.value};
+std::array<std::complex<double>, 4> printed_eigenvalues(const validation::PaperEigenvalueRow& row) {
+  if (row.weave) return {*row.weave, std::conj(*row.weave), row.capsize, row.castering};
+  return {row.capsize, -row.capsize, row.castering, -row.castering};
 }
 
 class LinearizationOfPaperBicycle : public ::testing::TestWithParam<PaperBicycle> {
@@ -59,16 +59,15 @@ class LinearizationOfPaperBicycle : public ::testing::TestWithParam<PaperBicycle
     const double digits = test::required_digits(method);
     const PaperBicycle& paper = GetParam();
     const ParameterSet bicycle = paper.bicycle();
-    const auto weave = test::reference_weave_table(paper.weave_file);
-    const auto real = test::reference_real_table(paper.real_file);
-    const std::vector<double> speeds = table_speeds(weave);
+    const validation::PaperEigenvalueTable table = test::reference_eigenvalue_table(paper.weave_file, paper.real_file);
+    const std::vector<double> speeds = table_speeds(table);
     const LinearizationCheck check = validation::check_linearization(bicycle.values, speeds, method);
 
     // Against Appendix A, entry by entry, and the eigenvalues at every speed.
     test::expect_agreement(paper.name, check, method);
 
     // Against the printed matrices: the same digits, or the printed rounding.
-    const test::ReferenceMatrices printed = test::reference_matrices(paper.matrices_file);
+    const validation::PaperMatrices printed = test::reference_matrices(paper.matrices_file);
     const auto expect_near_printed = [&](const Eigen::Matrix2d& numerical, const Eigen::Matrix2d& value,
                                          const char* name) {
       for (int k = 0; k < 4; ++k) {
@@ -78,22 +77,21 @@ class LinearizationOfPaperBicycle : public ::testing::TestWithParam<PaperBicycle
         EXPECT_NEAR(numerical.data()[k], value.data()[k], tolerance) << name << " entry " << k << ", " << printed.source;
       }
     };
-    expect_near_printed(check.numerical.fit.M, printed.model.M, "M");
-    expect_near_printed(check.numerical.fit.C1, printed.model.C1, "C1");
-    expect_near_printed(check.numerical.fit.K0, printed.model.K0, "K0");
-    expect_near_printed(check.numerical.fit.K2, printed.model.K2, "K2");
+    expect_near_printed(check.numerical.fit.M, printed.M, "M");
+    expect_near_printed(check.numerical.fit.C1, printed.C1, "C1");
+    expect_near_printed(check.numerical.fit.K0, printed.K0, "K0");
+    expect_near_printed(check.numerical.fit.K2, printed.K2, "K2");
 
     // The eigenvalues of the numerical A against the printed tables.
-    ASSERT_EQ(weave.rows.size(), real.rows.size());
     for (std::size_t i = 0; i < speeds.size(); ++i) {
-      const auto reference = printed_eigenvalues(weave.rows[i], real.rows[i]);
+      const auto reference = printed_eigenvalues(table.rows[i]);
       const auto numerical = validation::matched_eigenvalues(check.numerical.state_spaces[i].A, reference);
       for (int k = 0; k < 4; ++k) {
         // Digits as in eigenvalue_digits: relative to max(|lambda|, 1/s).
         const double tolerance = std::pow(10.0, -digits) * std::max(std::abs(reference[k]), 1.0) + kPrintedRounding;
         EXPECT_LE(std::abs(numerical[k] - reference[k]), tolerance)
-            << "v = " << speeds[i] << ": " << numerical[k] << " vs " << reference[k] << " (" << weave.source
-            << "; " << real.source << ")";
+            << "v = " << speeds[i] << ": " << numerical[k] << " vs " << reference[k] << " (" << table.weave_source
+            << "; " << table.real_source << ")";
       }
     }
   }

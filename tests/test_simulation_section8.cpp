@@ -56,7 +56,7 @@ TEST(SimulationSection8, EnergyIsConservedAndTheConstraintsHoldAtEveryOutputTime
 }
 
 TEST(SimulationSection8, ForwardSpeedRisesByThePapersSpeedUp) {
-  const test::Section8Reference reference = test::section8_reference();
+  const validation::PaperSection8 reference = test::section8_reference();
   const SimulationResult& run = section8_run();
   const double speed_up = run.trajectory.back().v - run.trajectory.front().v;
   // The paper prints "about 0.022 m/s" (two digits, read off Figure 4 while v still
@@ -68,7 +68,7 @@ TEST(SimulationSection8, ForwardSpeedRisesByThePapersSpeedUp) {
 }
 
 TEST(SimulationSection8, LeanPeriodIsThePapers) {
-  const test::Section8Reference reference = test::section8_reference();
+  const validation::PaperSection8 reference = test::section8_reference();
   const double period = test::lean_rate_period(section8_run().trajectory);
   // "approximately T_0 = 1.60 s", read off Figure 4's roll rate: half a unit of the last
   // printed digit; this separates the nonlinear 1.60 from the linearized 1.622 the paper
@@ -78,7 +78,7 @@ TEST(SimulationSection8, LeanPeriodIsThePapers) {
 }
 
 TEST(SimulationSection8, SmallAmplitudePeriodIsTheLinearWeavePeriod) {
-  const test::Section8Reference reference = test::section8_reference();
+  const validation::PaperSection8 reference = test::section8_reference();
   SimulationOptions options = test::section8_options();
   options.initial.phi_dot /= 10.0;  // required: "the initial roll rate ten times smaller"
   const SimulationResult run = simulate(options);
@@ -89,7 +89,7 @@ TEST(SimulationSection8, SmallAmplitudePeriodIsTheLinearWeavePeriod) {
   const double period = 2.0 * std::numbers::pi / test::prony_weave_frequency(run.trajectory, 5);
 
   const BicycleParameters p = benchmark_bicycle().values;
-  const EigenAnalysis linear = eigen_analysis(linear_model(p), reference.initial.v, p.g);
+  const EigenAnalysis linear = eigen_analysis(linear_model(p), reference.v, p.g);
   const auto weave = std::find_if(linear.pairs.begin(), linear.pairs.end(), [](const Eigenpair& e) {
     return e.mode == Mode::weave && e.value.imag() > 0.0;
   });

@@ -6,55 +6,32 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <fstream>
 #include <stdexcept>
-#include <string>
 #include <vector>
 
 #include <Eigen/Dense>
-#include <nlohmann/json.hpp>
 
 #include "whipple/common/installation.hpp"
 #include "whipple/nonlinear/simulation.hpp"
+#include "whipple/validation/paper_values.hpp"
 
 namespace whipple::test {
 
-/// Section 8 and Figure 4 of the paper, as printed.
-struct Section8Reference {
-  std::string source;
-  InitialConditions initial;
-  double duration{};           ///< [s]
-  double speed_up{};           ///< "about 0.022 m/s"
-  double period{};             ///< "approximately T_0 = 1.60 s"
-  double linearized_period{};  ///< "the 1.622 s from the linearized stability analysis"
-};
-
-inline Section8Reference section8_reference() {
-  const std::string path = whipple::data_directory().string() + "/reference/benchmark_section8.json";
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read " + path);
-  const nlohmann::json json = nlohmann::json::parse(in);
-  Section8Reference r;
-  r.source = json.at("source").get<std::string>();
-  const nlohmann::json& i = json.at("initial");
-  r.initial.phi = i.at("phi");
-  r.initial.delta = i.at("delta");
-  r.initial.theta_R = i.at("theta_R");
-  r.initial.phi_dot = i.at("phi_dot");
-  r.initial.delta_dot = i.at("delta_dot");
-  r.initial.v = i.at("v");
-  r.duration = json.at("duration");
-  r.speed_up = json.at("speed_up");
-  r.period = json.at("period");
-  r.linearized_period = json.at("linearized_period");
-  return r;
+/// Section 8 and Figure 4 of the paper, as printed (whipple::validation's reader).
+inline validation::PaperSection8 section8_reference() {
+  return validation::read_section8(whipple::data_directory() / "reference" / "benchmark_section8.json");
 }
 
 /// The section 8 run at the default tolerances (the benchmark bicycle is the default).
 inline SimulationOptions section8_options() {
-  const Section8Reference reference = section8_reference();
+  const validation::PaperSection8 reference = section8_reference();
   SimulationOptions options;
-  options.initial = reference.initial;
+  options.initial.phi = reference.phi;
+  options.initial.delta = reference.delta;
+  options.initial.theta_R = reference.theta_R;
+  options.initial.phi_dot = reference.phi_dot;
+  options.initial.delta_dot = reference.delta_dot;
+  options.initial.v = reference.v;
   options.duration = reference.duration;
   return options;
 }

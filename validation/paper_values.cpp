@@ -61,10 +61,10 @@ struct ReferenceFile {
   }
 };
 
-ReferenceFile read_file(const std::filesystem::path& directory, const std::string& name) {
-  std::ifstream in(directory / name);
-  if (!in) throw ReferenceDataError(concat({"cannot read the reference file ", (directory / name).string()}));
-  ReferenceFile file{(directory / name).string(), Json::parse(in, nullptr, false)};
+ReferenceFile read_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw ReferenceDataError(concat({"cannot read the reference file ", path.string()}));
+  ReferenceFile file{path.string(), Json::parse(in, nullptr, false)};
   if (file.json.is_discarded()) throw ReferenceDataError(concat({file.name, ": not valid JSON"}));
   return file;
 }
@@ -138,13 +138,26 @@ PaperSection8 section8(const ReferenceFile& file) {
 
 }  // namespace
 
+PaperMatrices read_paper_matrices(const std::filesystem::path& file) { return matrices(read_file(file)); }
+
+PaperCharacteristicValues read_characteristic_values(const std::filesystem::path& file) {
+  return characteristic(read_file(file));
+}
+
+PaperEigenvalueTable read_eigenvalue_table(const std::filesystem::path& weave_file,
+                                           const std::filesystem::path& real_file) {
+  return eigenvalue_table(read_file(weave_file), read_file(real_file));
+}
+
+PaperSection8 read_section8(const std::filesystem::path& file) { return section8(read_file(file)); }
+
 PaperValues read_paper_values(const std::filesystem::path& directory) {
-  return {matrices(read_file(directory, "benchmark_matrices.json")),
-          matrices(read_file(directory, "simplified_matrices.json")),
-          characteristic(read_file(directory, "benchmark_table2a.json")),
-          eigenvalue_table(read_file(directory, "benchmark_table2b.json"), read_file(directory, "benchmark_table2c.json")),
-          eigenvalue_table(read_file(directory, "simplified_table3.json"), read_file(directory, "simplified_table4.json")),
-          section8(read_file(directory, "benchmark_section8.json"))};
+  return {read_paper_matrices(directory / "benchmark_matrices.json"),
+          read_paper_matrices(directory / "simplified_matrices.json"),
+          read_characteristic_values(directory / "benchmark_table2a.json"),
+          read_eigenvalue_table(directory / "benchmark_table2b.json", directory / "benchmark_table2c.json"),
+          read_eigenvalue_table(directory / "simplified_table3.json", directory / "simplified_table4.json"),
+          read_section8(directory / "benchmark_section8.json")};
 }
 
 }  // namespace whipple::validation

@@ -78,8 +78,17 @@ struct PaperValues {
   PaperSection8 section8;                       ///< section 8, Figure 4
 };
 
-/// Reads the reference files of `directory` (data/reference).
+/// Reads the reference files of `directory` (data/reference) with the readers below.
 /// @throws ReferenceDataError naming the file's path and the field that is missing or malformed.
 PaperValues read_paper_values(const std::filesystem::path& directory);
+
+/// The readers of single files (benchmark_matrices.json, benchmark_table2a.json, ...), for
+/// callers that need one table. @throws ReferenceDataError as read_paper_values.
+PaperMatrices read_paper_matrices(const std::filesystem::path& file);
+PaperCharacteristicValues read_characteristic_values(const std::filesystem::path& file);
+/// The weave table (v, Re, Im) joined row by row with the real-root table of the same speeds.
+PaperEigenvalueTable read_eigenvalue_table(const std::filesystem::path& weave_file,
+                                           const std::filesystem::path& real_file);
+PaperSection8 read_section8(const std::filesystem::path& file);
 
 }  // namespace whipple::validation
