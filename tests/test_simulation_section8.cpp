@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "test_simulation_support.hpp"
+#include "validation/oscillation.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
 #include "whipple/linear/eigen_analysis.hpp"
 #include "whipple/linear/linear_model.hpp"
@@ -69,7 +70,7 @@ TEST(SimulationSection8, ForwardSpeedRisesByThePapersSpeedUp) {
 
 TEST(SimulationSection8, LeanPeriodIsThePapers) {
   const validation::PaperSection8 reference = test::section8_reference();
-  const double period = test::lean_rate_period(section8_run().trajectory);
+  const double period = validation::lean_rate_period(section8_run().trajectory, 0.0);
   // "approximately T_0 = 1.60 s", read off Figure 4's roll rate: half a unit of the last
   // printed digit; this separates the nonlinear 1.60 from the linearized 1.622 the paper
   // contrasts it with.

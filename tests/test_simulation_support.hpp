@@ -1,6 +1,6 @@
 // Shared by the simulation tests: the paper's section 8 run read from
-// data/reference/benchmark_section8.json, its options, and the lean oscillation's period
-// and weave frequency measured on a trajectory.
+// data/reference/benchmark_section8.json, its options, and the weave frequency measured on
+// a trajectory (the lean period is validation/oscillation.hpp's).
 #pragma once
 
 #include <algorithm>
@@ -34,41 +34,6 @@ inline SimulationOptions section8_options() {
   options.initial.v = reference.v;
   options.duration = reference.duration;
   return options;
-}
-
-/// Times where the lean rate phi_dot crosses zero upwards, each located on the cubic Hermite
-/// interpolant of (phi_dot, phi_ddot) between two samples (error O(h^4), far below the
-/// periods' printed digits). The lean rate is what Figure 4 plots, and being a derivative it
-/// carries the slow capsize mode less than phi does.
-inline std::vector<double> lean_rate_upcrossings(const Trajectory& trajectory) {
-  std::vector<double> times;
-  for (std::size_t k = 1; k < trajectory.size(); ++k) {
-    const TrajectorySample& a = trajectory[k - 1];
-    const TrajectorySample& b = trajectory[k];
-    const double p0 = a.u[kPhi], p1 = b.u[kPhi];
-    if (!(p0 < 0.0 && p1 >= 0.0)) continue;
-    const double h = b.t - a.t, m0 = a.phi_ddot * h, m1 = b.phi_ddot * h;
-    const auto hermite = [&](double s) {
-      const double s2 = s * s, s3 = s2 * s;
-      return (2 * s3 - 3 * s2 + 1) * p0 + (s3 - 2 * s2 + s) * m0 + (-2 * s3 + 3 * s2) * p1 +
-             (s3 - s2) * m1;
-    };
-    double lo = 0.0, hi = 1.0;  // bisection to rounding: the bracket holds the sign change
-    for (int i = 0; i < 60; ++i) {
-      const double mid = 0.5 * (lo + hi);
-      (hermite(mid) < 0.0 ? lo : hi) = mid;
-    }
-    times.push_back(a.t + 0.5 * (lo + hi) * h);
-  }
-  return times;
-}
-
-/// Mean period of the lean oscillation as read off Figure 4: the span of the lean rate's
-/// up-crossings over their count - 1. @throws std::runtime_error with fewer than two.
-inline double lean_rate_period(const Trajectory& trajectory) {
-  const std::vector<double> times = lean_rate_upcrossings(trajectory);
-  if (times.size() < 2) throw std::runtime_error("fewer than two lean-rate up-crossings");
-  return (times.back() - times.front()) / static_cast<double>(times.size() - 1);
 }
 
 /// The damped weave frequency Im(lambda) [rad/s] fitted to the lean and steer samples by

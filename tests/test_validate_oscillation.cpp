@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "validation/oscillation.hpp"
+#include "whipple/common/error.hpp"
 
 namespace {
 
@@ -40,9 +41,9 @@ TEST(ValidationOscillation, UpcrossingsAreTheExactZerosOfADampedSine) {
   }
 }
 
-TEST(ValidationOscillation, PeriodIsTwoPiOverOmegaAndNanWithoutTwoCrossings) {
+TEST(ValidationOscillation, PeriodIsTwoPiOverOmegaAndAnErrorWithoutTwoCrossings) {
   EXPECT_NEAR(validation::lean_rate_period(damped_sine(10.0), 0.0), 2.0 * std::numbers::pi / kOmega, 1e-8);
-  EXPECT_TRUE(std::isnan(validation::lean_rate_period(damped_sine(1.0), 0.0)));
+  EXPECT_THROW(validation::lean_rate_period(damped_sine(1.0), 0.0), ComputationError);
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 #include "validation/oscillation.hpp"
 
-#include <cmath>
-
+#include "whipple/common/concat.hpp"
+#include "whipple/common/error.hpp"
+#include "whipple/common/number_text.hpp"
 #include "whipple/linear/brent.hpp"
 
 namespace whipple::validation {
@@ -26,7 +27,10 @@ std::vector<double> lean_rate_upcrossings(const Trajectory& trajectory, double t
 
 double lean_rate_period(const Trajectory& trajectory, double t_from) {
   const std::vector<double> times = lean_rate_upcrossings(trajectory, t_from);
-  if (times.size() < 2) return std::nan("");
+  if (times.size() < 2) {
+    throw ComputationError(concat({"fewer than two up-crossings of the lean rate after t = ", format_short(t_from),
+                                   " s: no lean period to read off"}));
+  }
   return (times.back() - times.front()) / static_cast<double>(times.size() - 1);
 }
 

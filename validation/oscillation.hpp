@@ -12,8 +12,8 @@ namespace whipple::validation {
 /// h = 0.01 s far below the digits compared), found by Brent's method.
 std::vector<double> lean_rate_upcrossings(const Trajectory& trajectory, double t_from);
 
-/// The mean period of those up-crossings: their span over their count - 1 [s]; NaN with
-/// fewer than two.
+/// The mean period of those up-crossings: their span over their count - 1 [s].
+/// @throws ComputationError with fewer than two (no period can be read off).
 double lean_rate_period(const Trajectory& trajectory, double t_from);
 
 }  // namespace whipple::validation
