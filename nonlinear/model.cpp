@@ -1,9 +1,11 @@
 #include "whipple/nonlinear/model.hpp"
 
 #include <cmath>
+#include <initializer_list>
 #include <sstream>
 #include <string_view>
 
+#include "whipple/core/parameter_fields.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
 
 namespace whipple {
@@ -17,28 +19,17 @@ namespace {
 }
 
 void check_parameters(const BicycleParameters& p) {
-  const std::pair<std::string_view, double> finite[] = {
-      {"w", p.w},       {"c", p.c},       {"lambda", p.lambda}, {"g", p.g},
-      {"rR", p.rR},     {"mR", p.mR},     {"IRxx", p.IRxx},     {"IRyy", p.IRyy},
-      {"xB", p.xB},     {"zB", p.zB},     {"mB", p.mB},         {"IBxx", p.IBxx},
-      {"IByy", p.IByy}, {"IBzz", p.IBzz}, {"IBxz", p.IBxz},     {"xH", p.xH},
-      {"zH", p.zH},     {"mH", p.mH},     {"IHxx", p.IHxx},     {"IHyy", p.IHyy},
-      {"IHzz", p.IHzz}, {"IHxz", p.IHxz}, {"rF", p.rF},         {"mF", p.mF},
-      {"IFxx", p.IFxx}, {"IFyy", p.IFyy}};
-  for (const auto& [field, value] : finite) {
-    if (!std::isfinite(value)) reject(field, value, "finite parameters");
+  for (const ParameterField& field : kParameterFields) {
+    if (!std::isfinite(p.*field.member)) reject(field.name, p.*field.member, "finite parameters");
   }
   // Knife-edge wheels: the contact point is the rim point lowest in the ground normal, which
   // a wheel of zero radius does not define (section 3(a)).
   if (!(p.rR > 0.0)) reject("rR", p.rR, "wheels of positive radius");
   if (!(p.rF > 0.0)) reject("rF", p.rF, "wheels of positive radius");
-  const std::pair<std::string_view, double> nonnegative[] = {
-      {"mR", p.mR},     {"mB", p.mB},     {"mH", p.mH},     {"mF", p.mF},
-      {"IRxx", p.IRxx}, {"IRyy", p.IRyy}, {"IFxx", p.IFxx}, {"IFyy", p.IFyy},
-      {"IBxx", p.IBxx}, {"IByy", p.IByy}, {"IBzz", p.IBzz}, {"IHxx", p.IHxx},
-      {"IHyy", p.IHyy}, {"IHzz", p.IHzz}};
-  for (const auto& [field, value] : nonnegative) {
-    if (value < 0.0) reject(field, value, "non-negative masses and inertias");
+  using P = BicycleParameters;
+  for (double P::*member : {&P::mR, &P::mB, &P::mH, &P::mF, &P::IRxx, &P::IRyy, &P::IFxx, &P::IFyy,
+                            &P::IBxx, &P::IByy, &P::IBzz, &P::IHxx, &P::IHyy, &P::IHzz}) {
+    if (p.*member < 0.0) reject(field_of(member).name, p.*member, "non-negative masses and inertias");
   }
   const double mT = p.mR + p.mB + p.mH + p.mF;
   if (!(mT > 0.0)) reject("mR + mB + mH + mF", mT, "a positive total mass");
