@@ -54,7 +54,7 @@ void expect_method(const nlohmann::json& json, const BicycleParameters& p, const
   EXPECT_LT(check.numerical.max_coupling_to_ignorable, test::kCouplingLimit);
 }
 
-TEST_F(CommandTest, LinearizeJsonHasTheIssuesLayoutForBothMethodsAtTheDefaultSpeeds) {
+TEST_F(CommandTest, LinearizeJsonHasBothMethodsAtTheDefaultSpeeds) {
   const auto json = parse(whipple("linearize --json"));
   const ParameterSet bicycle = benchmark_bicycle();
   EXPECT_EQ(json["bicycle"], "benchmark");
