@@ -66,7 +66,7 @@ TEST(SimulationSymmetry, MirroredInitialConditionsGiveTheMirroredRun) {
 }
 
 TEST(SimulationSymmetry, ReversingAllVelocitiesRetracesTheMotion) {
-  // The requirement is 2 s each way; that cannot be met in double precision. Reversed, the
+  // Retracing 2 s each way is out of reach in double precision. Reversed, the
   // stable castering root lambda = -13.3 1/s of the benchmark at 4.6 m/s (eigen_analysis)
   // becomes +13.3 1/s, so the backward run amplifies the forward run's error by
   // exp(13.3 T): 4e11 for T = 2 s (measured: 10 rad at the default tolerances, 0.1 at
