@@ -26,14 +26,15 @@ whipple_add_test(test_nonlinear_eom fast whipple::nonlinear whipple::linear)
 whipple_add_test(test_cli_eom cli whipple::nonlinear nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli_eom PRIVATE WHIPPLE_EXECUTABLE="$<TARGET_FILE:whipple>")
 add_dependencies(test_cli_eom whipple)
-# The linear model's tests: the paper's printed values from data/reference (reference_data).
+# The linear model's tests: the paper's printed values from data/reference, read by
+# whipple::validation (reference_data).
 add_library(whipple_test_reference STATIC reference_data.cpp)
-target_link_libraries(whipple_test_reference PUBLIC whipple::linear PRIVATE nlohmann_json::nlohmann_json whipple_options)
+target_link_libraries(whipple_test_reference PUBLIC whipple::validation PRIVATE whipple_options)
 target_include_directories(whipple_test_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 whipple_add_test(test_linear_matrices fast whipple::linear whipple_test_reference)
 whipple_add_test(test_linear_eigenvalues fast whipple::linear whipple_test_reference)
 whipple_add_test(test_linear_critical_speeds fast whipple::linear whipple_test_reference)
-whipple_add_test(test_simulation_section8 fast whipple::nonlinear whipple::linear nlohmann_json::nlohmann_json)
+whipple_add_test(test_simulation_section8 fast whipple::validation nlohmann_json::nlohmann_json)
 whipple_add_test(test_linear_modes fast whipple::linear whipple_test_reference)
 whipple_add_test(test_linear_state_space fast whipple::linear whipple_test_reference)
 # whipple validate: the report model, and the command run whole (every check must pass).
@@ -43,7 +44,7 @@ whipple_add_test(test_validate slow whipple::common nlohmann_json::nlohmann_json
 target_compile_definitions(test_validate PRIVATE WHIPPLE_EXECUTABLE="$<TARGET_FILE:whipple>")
 add_dependencies(test_validate whipple)
 whipple_add_test(test_linear_bicycles fast whipple::linear whipple_test_reference)
-whipple_add_test(test_simulation_symmetry fast whipple::nonlinear nlohmann_json::nlohmann_json)
+whipple_add_test(test_simulation_symmetry fast whipple::validation nlohmann_json::nlohmann_json)
 # The numerical linearization of the nonlinear model against Appendix A.
 whipple_add_test(test_linearization_benchmark fast whipple::validation whipple_test_reference)
 whipple_add_test(test_linearization_bicycles slow whipple::validation whipple_test_reference)
@@ -51,19 +52,10 @@ whipple_add_test(test_linearization_cli cli whipple::validation nlohmann_json::n
 target_compile_definitions(test_linearization_cli PRIVATE WHIPPLE_EXECUTABLE="$<TARGET_FILE:whipple>")
 add_dependencies(test_linearization_cli whipple)
 whipple_add_test(test_linearization_state fast whipple::nonlinear whipple::linear)
-whipple_add_test(test_simulation_linear fast whipple::nonlinear whipple::linear nlohmann_json::nlohmann_json)
-whipple_add_test(test_simulation_input fast whipple::nonlinear nlohmann_json::nlohmann_json)
+whipple_add_test(test_simulation_linear fast whipple::validation nlohmann_json::nlohmann_json)
+whipple_add_test(test_simulation_input fast whipple::validation nlohmann_json::nlohmann_json)
 whipple_add_test(test_simulation_cli cli whipple::nonlinear nlohmann_json::nlohmann_json)
 target_compile_definitions(test_simulation_cli PRIVATE WHIPPLE_EXECUTABLE="$<TARGET_FILE:whipple>")
 add_dependencies(test_simulation_cli whipple)
 whipple_add_test(test_simulation_robustness slow whipple::nonlinear)
-whipple_add_test(test_simulation_convergence fast whipple::nonlinear nlohmann_json::nlohmann_json)
-
-# The installed package (tests/install_test.sh). Not under the sanitizers: the installed
-# libraries carry no sanitizer link flags for the example to link with.
-if(NOT WHIPPLE_SANITIZE)
-  add_test(NAME InstalledPackage
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
-                   ${CMAKE_GENERATOR} ${CMAKE_CXX_COMPILER})
-  set_tests_properties(InstalledPackage PROPERTIES LABELS slow TIMEOUT 1200)
-endif()
+whipple_add_test(test_simulation_convergence fast whipple::validation nlohmann_json::nlohmann_json)

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "test_simulation_support.hpp"
+#include "validation/oscillation.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
 #include "whipple/linear/eigen_analysis.hpp"
 #include "whipple/linear/linear_model.hpp"
@@ -56,7 +57,7 @@ TEST(SimulationSection8, EnergyIsConservedAndTheConstraintsHoldAtEveryOutputTime
 }
 
 TEST(SimulationSection8, ForwardSpeedRisesByThePapersSpeedUp) {
-  const test::Section8Reference reference = test::section8_reference();
+  const validation::PaperSection8 reference = test::section8_reference();
   const SimulationResult& run = section8_run();
   const double speed_up = run.trajectory.back().v - run.trajectory.front().v;
   // The paper prints "about 0.022 m/s" (two digits, read off Figure 4 while v still
@@ -68,8 +69,8 @@ TEST(SimulationSection8, ForwardSpeedRisesByThePapersSpeedUp) {
 }
 
 TEST(SimulationSection8, LeanPeriodIsThePapers) {
-  const test::Section8Reference reference = test::section8_reference();
-  const double period = test::lean_rate_period(section8_run().trajectory);
+  const validation::PaperSection8 reference = test::section8_reference();
+  const double period = validation::lean_rate_period(section8_run().trajectory, 0.0);
   // "approximately T_0 = 1.60 s", read off Figure 4's roll rate: half a unit of the last
   // printed digit; this separates the nonlinear 1.60 from the linearized 1.622 the paper
   // contrasts it with.
@@ -78,7 +79,7 @@ TEST(SimulationSection8, LeanPeriodIsThePapers) {
 }
 
 TEST(SimulationSection8, SmallAmplitudePeriodIsTheLinearWeavePeriod) {
-  const test::Section8Reference reference = test::section8_reference();
+  const validation::PaperSection8 reference = test::section8_reference();
   SimulationOptions options = test::section8_options();
   options.initial.phi_dot /= 10.0;  // required: "the initial roll rate ten times smaller"
   const SimulationResult run = simulate(options);
@@ -89,7 +90,7 @@ TEST(SimulationSection8, SmallAmplitudePeriodIsTheLinearWeavePeriod) {
   const double period = 2.0 * std::numbers::pi / test::prony_weave_frequency(run.trajectory, 5);
 
   const BicycleParameters p = benchmark_bicycle().values;
-  const EigenAnalysis linear = eigen_analysis(linear_model(p), reference.initial.v, p.g);
+  const EigenAnalysis linear = eigen_analysis(linear_model(p), reference.v, p.g);
   const auto weave = std::find_if(linear.pairs.begin(), linear.pairs.end(), [](const Eigenpair& e) {
     return e.mode == Mode::weave && e.value.imag() > 0.0;
   });
