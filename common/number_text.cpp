@@ -15,7 +15,7 @@ std::string to_text(double value, Format... format) {
   std::array<char, 64> buffer{};  // ample: 17 digits, sign, point and exponent
   const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value,
                                           format...);
-  assert(error == std::errc{});
+  assert(error == std::errc{});  // the buffer fits every double, so to_chars cannot fail
   return std::string(buffer.data(), end);
 }
 

@@ -39,7 +39,7 @@ bool same_letter(char x, char y) {
 
 std::string_view nearest_name(std::string_view name,
                               std::span<const std::string_view> candidates) {
-  assert(!candidates.empty());
+  assert(!candidates.empty());  // the callers pass fixed tables of accepted names
   const auto cost = [&](std::string_view candidate) {
     return std::pair{edit_distance(name, candidate, same_letter),
                      edit_distance(name, candidate, std::equal_to<char>{})};

@@ -1,12 +1,14 @@
 #include "whipple/linear/eigen_analysis.hpp"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <limits>
 #include <numeric>
 
 #include <Eigen/Eigenvalues>
+
+#include "whipple/common/check.hpp"
+#include "whipple/common/number_text.hpp"
 
 namespace whipple {
 namespace {
@@ -41,7 +43,12 @@ Complex polish(const LinearModel& m, const Eigen::Matrix2d& K, double v, Complex
 // exact conjugate pairs.
 Roots roots(const LinearModel& m, double v, double g) {
   const Eigen::EigenSolver<Eigen::Matrix4d> solver(state_matrix(m, v, g), false);
-  assert(solver.info() == Eigen::Success);
+  // The real Schur iteration fails to converge on a matrix with a NaN or infinite entry
+  // (a model or speed that is not finite), which a caller can pass.
+  WHIPPLE_THROW_UNLESS(solver.info() == Eigen::Success,
+                       "eigen_analysis: Eigen's EigenSolver did not converge on the state matrix "
+                       "A(v, g) at v = " + format_exact(v) + " m/s, g = " + format_exact(g) +
+                           " N/kg (is every entry of the model finite?)");
   const Eigen::Matrix2d K = g * m.K0 + v * v * m.K2;
   Roots r;
   for (int k = 0; k < 4; ++k) r[k] = solver.eigenvalues()[k];

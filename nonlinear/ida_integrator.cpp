@@ -1,10 +1,10 @@
 #include "nonlinear/ida_integrator.hpp"
 
 #include <algorithm>
-#include <stdexcept>
 #include <utility>
 
-#include "nonlinear/number_text.hpp"
+#include "whipple/common/check.hpp"
+#include "whipple/common/number_text.hpp"
 
 namespace whipple {
 
@@ -31,8 +31,11 @@ IdaIntegrator::IdaIntegrator(ResidualFunction residual, double t0, const std::ve
       linear_system_(y_, context_),
       ida_(context_) {
   const auto n = static_cast<std::size_t>(y_.size());
-  if (yp0.size() != n || settings.atol.size() != n)
-    throw std::invalid_argument("IdaIntegrator: y0, yp0 and atol must have the same size");
+  // The copies below write n entries into each vector.
+  WHIPPLE_THROW_UNLESS(yp0.size() == n && settings.atol.size() == n,
+                       "IdaIntegrator: y0 (" + std::to_string(n) + " entries), yp0 (" +
+                           std::to_string(yp0.size()) + ") and atol (" +
+                           std::to_string(settings.atol.size()) + ") must have the same size");
   std::copy(y0.begin(), y0.end(), y_.data());
   std::copy(yp0.begin(), yp0.end(), yp_.data());
   std::copy(settings.atol.begin(), settings.atol.end(), atol_.data());
@@ -50,8 +53,10 @@ IdaIntegrator::IdaIntegrator(ResidualFunction residual, double t0, const std::ve
 }
 
 void IdaIntegrator::set_algebraic(const std::vector<bool>& algebraic) {
-  if (algebraic.size() != static_cast<std::size_t>(id_.size()))
-    throw std::invalid_argument("IdaIntegrator::set_algebraic: one flag per component");
+  WHIPPLE_THROW_UNLESS(algebraic.size() == static_cast<std::size_t>(id_.size()),
+                       "IdaIntegrator::set_algebraic: " + std::to_string(algebraic.size()) +
+                           " flags for " + std::to_string(id_.size()) +
+                           " components: one flag per component");
   for (std::size_t i = 0; i < algebraic.size(); ++i) id_.data()[i] = algebraic[i] ? 0.0 : 1.0;
   check_sundials(IDASetId(ida_.get(), id_.get()), "IDASetId");
   check_sundials(IDASetSuppressAlg(ida_.get(), SUNTRUE), "IDASetSuppressAlg");
@@ -83,7 +88,7 @@ AdvanceOutcome IdaIntegrator::advance(double t_out) {
   const int flag = IDASolve(ida_.get(), t_out, &t_reached, y_.get(), yp_.get(), IDA_NORMAL);
   t_ = t_reached;
   if (callback_error_.error) {
-    failure_message_ = "the residual or root function threw at t = " + number_text(t_) + ": " +
+    failure_message_ = "the residual or root function threw at t = " + format_exact(t_) + ": " +
                        exception_text(callback_error_.error);
     callback_error_.error = nullptr;
     return AdvanceOutcome::failed;

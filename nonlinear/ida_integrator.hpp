@@ -46,13 +46,13 @@ class IdaIntegrator {
 
   /// Sets up IDA at a consistent (t0, y0, yp0); every component enters the local error test
   /// until set_algebraic() says otherwise. @throws SundialsError if a setup call fails,
-  /// std::invalid_argument if the sizes of y0, yp0 and atol differ.
+  /// ComputationError if the sizes of y0, yp0 and atol differ (the caller's layout is wrong).
   IdaIntegrator(ResidualFunction residual, double t0, const std::vector<double>& y0,
                 const std::vector<double>& yp0, const IdaSettings& settings);
 
   /// Marks the components with `algebraic[i]` true as algebraic (IDASetId 0) and leaves them
   /// out of the local error test (IDASetSuppressAlg); may be called again between calls to
-  /// advance() as the split changes. @throws SundialsError, std::invalid_argument (size).
+  /// advance() as the split changes. @throws SundialsError, ComputationError (size).
   void set_algebraic(const std::vector<bool>& algebraic);
 
   /// Replaces IDA's difference-quotient Jacobian by `jacobian` (IDASetJacFn).

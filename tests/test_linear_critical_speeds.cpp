@@ -9,13 +9,16 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <numbers>
 #include <optional>
 #include <sstream>
 #include <string>
 
 #include "matrix_compare.hpp"
 #include "reference_data.hpp"
+#include "whipple/common/error.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/linear/brent.hpp"
 #include "whipple/linear/critical_speeds.hpp"
 #include "whipple/linear/eigen_analysis.hpp"
 
@@ -148,6 +151,20 @@ TEST(linearCriticalSpeeds, TwoMassSkateHasNoCapsizeSpeed) {
   for (double v = *speeds.v_w * (1.0 + kBracket); v <= 100.0; v += 0.25)
     for (const Eigenpair& p : eigen_analysis(model, v, g).pairs)
       EXPECT_LT(p.value.real(), 0.0) << "v = " << v << ": " << p.value;
+}
+
+// Brent's method needs a sign change; without one (or with NaN at an end) it refuses in every
+// build type instead of returning an end point as a "root".
+TEST(linearCriticalSpeeds, BrentRefusesAnIntervalWithoutASignChange) {
+  const auto parabola = [](double x) { return x * x + 1.0; };
+  EXPECT_THROW(brent_root(parabola, -1.0, 1.0), ComputationError);
+  const auto nan_at_end = [](double x) { return x < 1.0 ? -1.0 : std::nan(""); };
+  EXPECT_THROW(brent_root(nan_at_end, 0.0, 1.0), ComputationError);
+  // cos has its root pi/2 in [1, 2]. Brent stops when half the bracket is within
+  // 2 eps |x| + the smallest normal, so the root lies within twice that, 4 eps |x| < 8 eps
+  // here; cos near pi/2 (slope -1) is correct to far below that.
+  const double root = brent_root([](double x) { return std::cos(x); }, 1.0, 2.0);
+  EXPECT_NEAR(root, std::numbers::pi / 2, 4.0 * std::numeric_limits<double>::epsilon() * 2.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(, linearCriticalSpeedsEveryBicycle,

@@ -8,9 +8,11 @@
 #include <complex>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "matrix_compare.hpp"
 #include "reference_data.hpp"
+#include "whipple/common/error.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
 #include "whipple/linear/eigen_analysis.hpp"
 
@@ -161,6 +163,26 @@ TEST(linearEigenvalues, NegativeSpeedGivesNegatedEigenvalues) {
     std::cout << "symmetry " << bicycle.name << ": worst |lambda(-v) + lambda(v)| / max|lambda| = "
               << worst / std::numeric_limits<double>::epsilon() << " eps\n";
   }
+}
+
+// Eigen's solver does not converge on a state matrix with NaN entries; in every build type
+// that is a whipple computation error, not NaN eigenvalues classified as modes.
+TEST(linearEigenvalues, NonFiniteInputIsAComputationError) {
+  const LinearModel model = linear_model(benchmark_bicycle().values);
+  const double g = benchmark_bicycle().values.g;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(eigen_analysis(model, nan, g), ComputationError);
+  LinearModel broken = model;
+  broken.K0(0, 1) = nan;
+  try {
+    eigen_analysis(broken, 1.0, g);
+    ADD_FAILURE() << "eigen_analysis of a NaN matrix returned";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.kind(), ErrorKind::computation);
+    EXPECT_NE(std::string(error.what()).find("v = 1 m/s"), std::string::npos) << error.what();
+  }
+  const std::vector<double> speeds = {1.0, nan};
+  EXPECT_THROW(eigen_sweep(model, speeds, g), ComputationError);
 }
 
 }  // namespace

@@ -3,20 +3,28 @@
 // the bracket is as narrow as the floating-point numbers allow.
 #pragma once
 
-#include <cassert>
 #include <cmath>
 #include <limits>
 #include <utility>
+
+#include "whipple/common/check.hpp"
+#include "whipple/common/number_text.hpp"
 
 namespace whipple {
 
 /// A root of f in [a, b], where f(a) and f(b) differ in sign (or one is 0). Stops when the
 /// bracket is within 2 eps |x| (plus the smallest normal) of the root, or f(x) = 0.
+/// @throws ComputationError if [a, b] is no bracket: f(a) and f(b) of one sign, or NaN.
 template <class F>
 double brent_root(F&& f, double a, double b) {
   constexpr double eps = std::numeric_limits<double>::epsilon();
   double fa = f(a), fb = f(b);
-  assert(!(fa > 0.0 && fb > 0.0) && !(fa < 0.0 && fb < 0.0));
+  // Without a sign change zeroin converges to no root at all (it returns an end point).
+  WHIPPLE_THROW_UNLESS(!std::isnan(fa) && !std::isnan(fb) && !(fa > 0.0 && fb > 0.0) &&
+                           !(fa < 0.0 && fb < 0.0),
+                       "brent_root: [" + format_exact(a) + ", " + format_exact(b) +
+                           "] is no bracket: f(a) = " + format_exact(fa) +
+                           " and f(b) = " + format_exact(fb) + " must differ in sign");
   if (fa == 0.0) return a;
   if (fb == 0.0) return b;
   double c = a, fc = fa, d = b - a, e = d;

@@ -39,6 +39,8 @@ struct EigenAnalysis {
 /// Eigen-analysis of A(v, g) (state_matrix) at one speed: eigenvalues from Eigen's real
 /// Schur form of the fixed-size 4x4 matrix, each polished by a Newton step on (6.5);
 /// eigenvectors from the null space of M lambda^2 + v C1 lambda + g K0 + v^2 K2.
+/// @throws ComputationError if the eigenvalue solver does not converge (e.g. on a model, v
+///   or g that is not finite).
 EigenAnalysis eigen_analysis(const LinearModel& model, double v, double g);
 
 /// Eigen-analysis at each of `speeds` (any order, any sign), with the slots tracked from
@@ -47,6 +49,7 @@ EigenAnalysis eigen_analysis(const LinearModel& model, double v, double g);
 /// wherever that assignment is not the slot order or roots are closer than they move.
 /// Where the tracked order and the single-speed order disagree the tracked one is kept
 /// (the tests check that for the bicycles in data/ they never disagree).
+/// @throws ComputationError as eigen_analysis.
 std::vector<EigenAnalysis> eigen_sweep(const LinearModel& model, std::span<const double> speeds,
                                        double g);
 
