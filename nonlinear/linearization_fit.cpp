@@ -2,12 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
+#include <string>
 
 #include <Eigen/LU>
 #include <Eigen/QR>
 #include <ceres/ceres.h>
 
+#include "whipple/common/error.hpp"
 #include "whipple/nonlinear/model.hpp"
 
 namespace whipple {
@@ -43,9 +44,9 @@ void require_separable(std::span<const CanonicalSample> samples) {
     points.row(static_cast<Eigen::Index>(i)) << samples[i].g, samples[i].v * samples[i].v;
   }
   if (!moving || Eigen::ColPivHouseholderQR<Eigen::MatrixX2d>(points).rank() < 2) {
-    throw std::invalid_argument(
-        "the fit of (5.3) needs a nonzero speed (for C1) and two (g, v^2) not proportional "
-        "(to separate K0 from K2)");
+    throw InputError(
+        "fit_linear_model: samples (v, g): the fit of (5.3) needs a nonzero speed (for C1) "
+        "and two (g, v^2) not proportional (to separate K0 from K2)");
   }
 }
 
@@ -83,6 +84,12 @@ FittedLinearModel fit_linear_model(std::span<const CanonicalSample> samples) {
   options.max_num_iterations = 50;
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
+  // IsSolutionUsable: Ceres ended with CONVERGENCE or NO_CONVERGENCE (the iteration limit)
+  // and the parameters hold its best point; FAILURE (e.g. a NaN residual) leaves them
+  // meaningless (ceres::Solver::Summary, Ceres 2.1).
+  if (!summary.IsSolutionUsable())
+    throw ComputationError("fit_linear_model: the least-squares fit of (5.3) failed: " +
+                           summary.BriefReport());
 
   double residual_squared = 0.0, data_squared = 0.0;
   for (const CanonicalSample& sample : samples) {

@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <stdexcept>
+#include <limits>
+#include <string>
 #include <vector>
 
+#include "whipple/common/error.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
 #include "whipple/linear/linear_model.hpp"
 #include "whipple/nonlinear/linearization.hpp"
@@ -72,13 +74,32 @@ TEST(LinearizationPieces, FitRefusesSamplesThatCannotSeparateTheMatrices) {
     return CanonicalSample{v, g, {model.M, v * model.C1, g * model.K0 + v * v * model.K2}};
   };
   const std::vector<CanonicalSample> standing = {sample(0.0, 9.81), sample(0.0, 5.0)};  // no C1
-  EXPECT_THROW(fit_linear_model(standing), std::invalid_argument);
+  EXPECT_THROW(fit_linear_model(standing), InputError);
   // (g, v^2) = (9.81, 4) and (19.62, 8) are proportional: K0 and K2 are not separable.
   const std::vector<CanonicalSample> proportional = {sample(2.0, 9.81), sample(std::sqrt(8.0), 19.62)};
-  EXPECT_THROW(fit_linear_model(proportional), std::invalid_argument);
+  EXPECT_THROW(fit_linear_model(proportional), InputError);
   const std::vector<double> zero_speeds = {0.0, -0.0};
   EXPECT_THROW(numerical_linearization(kBenchmark, zero_speeds, DifferentiationMethod::automatic),
-               std::invalid_argument);
+               InputError);
+}
+
+// A separable set of samples with one NaN entry: Ceres cannot evaluate the residuals, its
+// summary says the solution is unusable, and the fit refuses to return it.
+TEST(LinearizationPieces, FitReportsCeresFailure) {
+  const LinearModel model = linear_model(kBenchmark);
+  const auto sample = [&](double v, double g) {
+    return CanonicalSample{v, g, {model.M, v * model.C1, g * model.K0 + v * v * model.K2}};
+  };
+  std::vector<CanonicalSample> samples = {sample(2.0, 9.81), sample(2.0, 19.62)};
+  samples[1].form.K(0, 1) = std::numeric_limits<double>::quiet_NaN();
+  try {
+    fit_linear_model(samples);
+    ADD_FAILURE() << "a fit with a NaN sample returned";
+  } catch (const ComputationError& error) {
+    EXPECT_EQ(error.kind(), ErrorKind::computation);
+    EXPECT_NE(std::string(error.what()).find("Ceres Solver Report"), std::string::npos)
+        << error.what();
+  }
 }
 
 TEST(LinearizationPieces, AwayFromUprightRunningBothMethodsAgreeAndTheIgnorableCoordinatesDoNotAppear) {

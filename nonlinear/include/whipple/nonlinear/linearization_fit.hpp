@@ -42,8 +42,9 @@ struct FittedLinearModel {
 };
 
 /// The least-squares fit (Ceres, dense QR).
-/// @throws std::invalid_argument unless the samples separate the four matrices: a nonzero
-///   speed (for C1) and two distinct points (g, v^2) not on one line through the origin.
+/// @throws InputError unless the samples separate the four matrices: a nonzero speed (for
+///   C1) and two distinct points (g, v^2) not on one line through the origin;
+///   ComputationError if Ceres reports no usable solution (e.g. a sample that is not finite).
 FittedLinearModel fit_linear_model(std::span<const CanonicalSample> samples);
 
 /// The numerical linearization at several speeds, with the recovered (5.3).
@@ -57,8 +58,8 @@ struct NumericalLinearization {
 /// Linearizes the nonlinear model of `p` about upright straight running at each of
 /// `speeds`, at the bicycle's g and at g + 9.81 N/kg (a second gravity separates g K0 from
 /// v^2 K2 at any speeds, also for g = 0), and fits (5.3).
-/// @throws std::invalid_argument (as fit_linear_model) if no speed is nonzero;
-///   NonlinearModelError as WhippleModel does
+/// @throws InputError (as fit_linear_model) if no speed is nonzero; ComputationError as
+///   fit_linear_model; NonlinearModelError as WhippleModel does
 NumericalLinearization numerical_linearization(const BicycleParameters& p,
                                                std::span<const double> speeds,
                                                DifferentiationMethod method);
