@@ -2,16 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+
+#include "whipple/common/number_text.hpp"
 
 namespace whipple::app {
 namespace {
 
 std::string number_text(double x) {
   if (!std::isfinite(x)) return "null";  // JSON has no NaN or infinity
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", x);
-  return buffer;
+  return format_exact(x);
 }
 
 void write(const Json& value, int depth, std::string& out) {

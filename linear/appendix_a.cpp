@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "whipple/common/number_text.hpp"
 #include "whipple/core/parameter_error.hpp"
 
 namespace whipple {
@@ -16,7 +17,7 @@ double gyrostatic_coefficient(double Iyy, double r, const char* r_name, const ch
   if (Iyy == 0.0) return 0.0;
   throw ParameterError("linear model (A 18)", std::string(r_name) + ", " + Iyy_name,
                        ParameterRule::zero_radius_spin,
-                       std::string(Iyy_name) + " = " + std::to_string(Iyy));
+                       std::string(Iyy_name) + " = " + format_short(Iyy));
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 
 #include <Eigen/LU>
 
-#include "nonlinear/number_text.hpp"
+#include "whipple/common/number_text.hpp"
 #include "whipple/nonlinear/dynamics.hpp"
 #include "whipple/nonlinear/pitch.hpp"
 
@@ -19,7 +19,7 @@ void validate_initial_conditions(const InitialConditions& i) {
   for (const auto& [value, field] : fields) {
     if (!std::isfinite(value))
       throw InitialConditionError(std::string("initial condition ") + field + " = " +
-                                  number_text(value) + " is not a finite number");
+                                  format_exact(value) + " is not a finite number");
   }
 }
 
@@ -51,7 +51,7 @@ ConsistentState consistent_state(const WhippleModel& model, const InitialConditi
   // steer and rear-wheel rates stop being independent.
   if (!lu.isInvertible())
     throw InitialConditionError(
-        "initial condition delta = " + number_text(initial.delta) +
+        "initial condition delta = " + format_exact(initial.delta) +
         ": at this steer angle lean rate, steer rate and speed do not determine the other "
         "rates (front wheel crosswise to the line between the contacts)");
   const Eigen::Matrix<double, 5, 1> u_dependent = lu.solve(-G * u);

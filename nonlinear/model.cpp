@@ -1,19 +1,19 @@
 #include "whipple/nonlinear/model.hpp"
 
 #include <cmath>
-#include <sstream>
+#include <string>
 #include <string_view>
 
+#include "whipple/common/number_text.hpp"
+#include "whipple/common/concat.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
 
 namespace whipple {
 namespace {
 
 [[noreturn]] void reject(std::string_view field, double value, std::string_view rule) {
-  std::ostringstream message;
-  message.precision(17);
-  message << "the nonlinear model needs " << rule << ": " << field << " = " << value;
-  throw NonlinearModelError(message.str());
+  throw NonlinearModelError(
+      concat({"the nonlinear model needs ", rule, ": ", field, " = ", format_exact(value)}));
 }
 
 void check_parameters(const BicycleParameters& p) {

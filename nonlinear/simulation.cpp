@@ -10,7 +10,7 @@
 #include "nonlinear/dae_jacobian.hpp"
 #include "nonlinear/dae_residual.hpp"
 #include "nonlinear/ida_integrator.hpp"
-#include "nonlinear/number_text.hpp"
+#include "whipple/common/number_text.hpp"
 #include "whipple/nonlinear/constrained_accelerations.hpp"
 #include "whipple/nonlinear/constraint_projection.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
@@ -39,9 +39,9 @@ double evaluate(const InputFunction& input, double t, const Vector8<double>& q,
 enum Root : int { kLeanRight, kLeanLeft, kRearNormal, kFrontNormal, kRootCount };
 
 std::string fall_message(const std::vector<int>& found, double fall_limit, double t) {
-  const std::string at = " at t = " + number_text(t) + " s";
+  const std::string at = " at t = " + format_exact(t) + " s";
   if (found[kLeanRight] != 0 || found[kLeanLeft] != 0)
-    return "|phi| passed the fall limit " + number_text(fall_limit) + " rad" + at;
+    return "|phi| passed the fall limit " + format_exact(fall_limit) + " rad" + at;
   if (found[kRearNormal] != 0) return "the rear wheel's normal force turned negative" + at;
   return "the front wheel's normal force turned negative" + at;
 }
@@ -70,7 +70,7 @@ void refuse_lift_off_at_start(const ContactForces<double>& contact) {
   for (const auto& [normal, wheel] : wheels) {
     if (normal < 0.0)
       throw InitialConditionError(std::string("initial state: the ") + wheel +
-                                  " wheel's normal force would be " + number_text(normal) +
+                                  " wheel's normal force would be " + format_exact(normal) +
                                   " N: the wheel leaves the ground at once, so the start cannot roll");
   }
 }
@@ -172,7 +172,7 @@ SimulationResult simulate(const SimulationOptions& options) {
     } catch (const std::exception& error) {
       if (summary.status == SimulationStatus::completed) {  // keep the first failure's message
         summary.status = SimulationStatus::failed;
-        summary.message = "at t = " + number_text(t) + " s: " + error.what();
+        summary.message = "at t = " + format_exact(t) + " s: " + error.what();
       }
     }
   };
@@ -197,7 +197,7 @@ SimulationResult simulate(const SimulationOptions& options) {
     }
   }
   if (summary.status == SimulationStatus::completed)
-    summary.message = "reached the duration " + number_text(options.duration) + " s";
+    summary.message = "reached the duration " + format_exact(options.duration) + " s";
 
   summary.steps = ida.steps();
   summary.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;

@@ -4,7 +4,7 @@
 #include <numbers>
 #include <string>
 
-#include "nonlinear/number_text.hpp"
+#include "whipple/common/number_text.hpp"
 
 namespace whipple {
 
@@ -13,13 +13,13 @@ namespace {
 void require_finite(double value, const char* field) {
   if (!std::isfinite(value))
     throw SimulationOptionsError(std::string("simulation option ") + field + " = " +
-                                 number_text(value) + " is not a finite number");
+                                 format_exact(value) + " is not a finite number");
 }
 
 void require(bool rule_holds, const char* field, double value, const char* rule) {
   if (!rule_holds)
     throw SimulationOptionsError(std::string("simulation option ") + field + " = " +
-                                 number_text(value) + ": " + rule);
+                                 format_exact(value) + ": " + rule);
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "nonlinear/number_text.hpp"
+#include "whipple/common/number_text.hpp"
 #include "whipple/nonlinear/constrained_accelerations.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
 
@@ -18,7 +18,7 @@ TrajectorySample make_sample(const WhippleModel& model, double t, const Vector8<
 
   const auto solved = constrained_accelerations(model, state, terms, partition);
   if (!solved) {
-    throw NoConfigurationError("at t = " + number_text(t) +
+    throw NoConfigurationError("at t = " + format_exact(t) +
                                " s the contact constraints are degenerate (the front axle is "
                                "vertical or the mass matrix singular on the allowed motions)");
   }

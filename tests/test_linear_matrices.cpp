@@ -8,6 +8,7 @@
 #include "matrix_compare.hpp"
 #include "reference_data.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/core/parameter_error.hpp"
 #include "whipple/linear/linear_model.hpp"
 
 namespace whipple {
@@ -51,6 +52,22 @@ TEST(linearMatrices, StructuralZerosAreExact) {
     EXPECT_EQ(model.C1(0, 0), 0.0);
     EXPECT_EQ(model.M(0, 1), model.M(1, 0));
     EXPECT_EQ(model.K0(0, 1), model.K0(1, 0));
+  }
+}
+
+// A zero-radius wheel with a tiny spin inertia is refused by (A 18), and the message shows
+// the value as written: six fixed decimals (std::to_string) would print 0.000000.
+TEST(linearMatrices, ZeroRadiusSpinMessageShowsTheValue) {
+  BicycleParameters p = benchmark_bicycle().values;
+  p.rR = 0.0;
+  p.IRyy = 1e-9;
+  try {
+    linear_model(p);
+    ADD_FAILURE() << "a zero-radius wheel with IRyy = 1e-9 was accepted";
+  } catch (const ParameterError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("IRyy = 1e-09"), std::string::npos) << message;
+    EXPECT_EQ(message.find("0.000000"), std::string::npos) << message;
   }
 }
 

@@ -2,7 +2,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cstdio>
 #include <cstdlib>
 #include <string_view>
 
@@ -14,17 +13,12 @@
 #include "whipple/common/atomic_file.hpp"
 #include "whipple/common/concat.hpp"
 #include "whipple/common/installation.hpp"
+#include "whipple/common/number_text.hpp"
 
 extern char** environ;
 
 namespace whipple::validation {
 namespace {
-
-std::string csv_number(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", x);
-  return text;
-}
 
 /// Runs `argv` and waits; the exit status, or -1 when it could not be started. `quiet`
 /// sends the program's output to /dev/null.
@@ -77,7 +71,7 @@ void write_csv(const std::filesystem::path& path, const CsvTable& table) {
   for (const std::vector<double>& row : table.rows) {
     for (std::size_t j = 0; j < row.size(); ++j) {
       if (j > 0) text += ',';
-      text += csv_number(row[j]);
+      text += format_exact(row[j]);
     }
     text += '\n';
   }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "whipple/common/concat.hpp"
+#include "whipple/common/number_text.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
 #include "whipple/linear/critical_speeds.hpp"
 #include "whipple/linear/eigen_analysis.hpp"
@@ -18,12 +19,6 @@ namespace {
 // root with Im > 0, slot 2 capsize, slot 3 castering; at v = 0 slots 0, 1 hold +lambda_s1,
 // +lambda_s2 and slots 2, 3 hold -lambda_s1, -lambda_s2.
 constexpr int kWeave = 0, kCapsize = 2, kCastering = 3;
-
-std::string number(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", x);
-  return text;
-}
 
 void add_matrix(Section& section, const char* name, const char* unit, const Eigen::Matrix2d& paper,
                 const Eigen::Matrix2d& whipple) {
@@ -90,7 +85,7 @@ Section weave_section(std::string name, const PaperEigenvalueTable& table, const
                   {}};
   for (const PaperEigenvalueRow& row : table.rows) {
     const EigenAnalysis analysis = eigen_analysis(model, row.v, bicycle.g);
-    const std::string at = concat({" (v = ", number(row.v), " m/s) [1/s]"});
+    const std::string at = concat({" (v = ", format_short(row.v), " m/s) [1/s]"});
     if (!row.weave) {
       // The paper prints "-": no oscillatory root. Every |Im lambda| must then be 0.
       double largest = 0.0;
@@ -115,7 +110,7 @@ Section real_root_section(std::string name, const PaperEigenvalueTable& table, c
   const double T = kPrintedDigitsThreshold;
   for (const PaperEigenvalueRow& row : table.rows) {
     const EigenAnalysis analysis = eigen_analysis(model, row.v, bicycle.g);
-    const std::string at = concat({" (v = ", number(row.v), " m/s) [1/s]"});
+    const std::string at = concat({" (v = ", format_short(row.v), " m/s) [1/s]"});
     // A "+-" row lists a pendulum pair; the falling roots are in slots 0 and 1.
     const double capsize = row.plus_minus ? -std::abs(row.capsize) : row.capsize;
     const double castering = row.plus_minus ? -std::abs(row.castering) : row.castering;
@@ -178,7 +173,7 @@ Section symmetry_section() {
     const LinearModel model = linear_model(bicycle);
     for (int k = 1; k <= 10; ++k) {
       const double v = k;
-      section.checks.push_back(bound_check(concat({name, ": lambda(-v) + lambda(v), v = ", number(v), " m/s"}),
+      section.checks.push_back(bound_check(concat({name, ": lambda(-v) + lambda(v), v = ", format_short(v), " m/s"}),
                                            mirror_error(model, v, bicycle.g), 1e-13));
     }
   }

@@ -2,10 +2,10 @@
 
 #include <array>
 #include <complex>
-#include <cstdio>
 #include <string>
 
 #include "whipple/common/concat.hpp"
+#include "whipple/common/number_text.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
 #include "whipple/validation/linearization_check.hpp"
 
@@ -48,12 +48,6 @@ std::vector<std::pair<std::string, std::complex<double>>> paper_roots(const Pape
           {"conj lambda_weave", std::conj(*row.weave)},
           {"lambda_capsize", row.capsize},
           {"lambda_castering", row.castering}};
-}
-
-std::string speed_text(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", v);
-  return text;
 }
 
 Section linearization_section(const std::string& bicycle_name, const BicycleParameters& bicycle,
@@ -101,7 +95,7 @@ Section linearization_section(const std::string& bicycle_name, const BicyclePara
       if (reference[j].imag() != 0.0) parts.push_back({concat({"Im ", roots[j].first}), reference[j].imag(), matched[j].imag()});
     }
     const Candidate& c = worst(parts);
-    section.checks.push_back(paper_check(concat({c.name, " (v = ", speed_text(table.rows[k].v), " m/s), least-agreeing root [1/s]"}),
+    section.checks.push_back(paper_check(concat({c.name, " (v = ", format_short(table.rows[k].v), " m/s), least-agreeing root [1/s]"}),
                                          c.reference, c.value, T));
   }
   return section;

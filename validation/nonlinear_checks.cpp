@@ -7,6 +7,7 @@
 #include "validation/linear_checks.hpp"
 #include "validation/oscillation.hpp"
 #include "whipple/common/concat.hpp"
+#include "whipple/common/number_text.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
 #include "whipple/linear/eigen_analysis.hpp"
 #include "whipple/linear/linear_model.hpp"
@@ -77,7 +78,7 @@ Section section8_section(const PaperSection8& paper, const NonlinearRuns& runs) 
   section.checks.push_back(paper_check("linearized period 2 pi / Im lambda_weave(4.6 m/s) [s]", paper.linearized_period,
                                        linear_period, printed_threshold(paper.linearized_period, 0.0005)));
   section.checks.push_back(reference_check(
-      concat({"lean period, phi_dot(0) ten times smaller, against the linearized ", std::to_string(linear_period), " s [s]"}),
+      concat({"lean period, phi_dot(0) ten times smaller, against the linearized ", format_short(linear_period), " s [s]"}),
       linear_period, lean_rate_period(runs.small.trajectory, kSmallPeriodFrom), printed_threshold(linear_period, 0.0005)));
   section.checks.push_back(bound_check("largest relative energy error |E - E(0)| / |E(0)|", s.energy.max_relative_drift, kEnergyLimit));
   section.checks.push_back(bound_check("largest holonomic residual |Phi| [m]", s.max_holonomic_residual, kConstraintLimit));

@@ -1,6 +1,5 @@
 #include "whipple/validation/validate.hpp"
 
-#include <cstdio>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -15,6 +14,7 @@
 #include "whipple/common/atomic_file.hpp"
 #include "whipple/common/concat.hpp"
 #include "whipple/common/installation.hpp"
+#include "whipple/common/number_text.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
 #include "whipple/core/parameters_text.hpp"
 #include "whipple/validation/paper_values.hpp"
@@ -26,12 +26,6 @@ namespace {
 
 void append(std::vector<Section>& to, std::vector<Section> sections) {
   for (Section& s : sections) to.push_back(std::move(s));
-}
-
-std::string number_text(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", x);
-  return text;
 }
 
 std::string parameters_text(const ParameterSet& bicycle) {
@@ -76,9 +70,9 @@ Report validate(const ValidateOptions& options) {
   progress("nonlinear runs (IDA): section 8, phi_dot(0) ten times smaller, mirrored, upright");
   const NonlinearRuns runs = run_nonlinear(paper.section8);
   append(report.sections, nonlinear_sections(paper.section8, runs));
-  report.notes.push_back(concat({"Nonlinear runs at the simulator's defaults: IDA rtol ", number_text(SimulationOptions{}.rtol),
-                                 ", atol ", number_text(SimulationOptions{}.atol), ", output every ",
-                                 number_text(SimulationOptions{}.output_step), " s."}));
+  report.notes.push_back(concat({"Nonlinear runs at the simulator's defaults: IDA rtol ", format_short(SimulationOptions{}.rtol),
+                                 ", atol ", format_short(SimulationOptions{}.atol), ", output every ",
+                                 format_short(SimulationOptions{}.output_step), " s."}));
 
   progress("Figure 3 data: eigenvalues for 0 <= v <= 10 m/s, both bicycles");
   std::vector<FigureSpec> figures{

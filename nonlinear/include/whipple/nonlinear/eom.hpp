@@ -9,11 +9,12 @@
 // the derivatives exact). No integration: exact to round-off.
 #pragma once
 
-#include <sstream>
 #include <string>
 
 #include <Eigen/Core>
 
+#include "whipple/common/concat.hpp"
+#include "whipple/common/number_text.hpp"
 #include "whipple/nonlinear/constrained_accelerations.hpp"
 #include "whipple/nonlinear/contact.hpp"
 #include "whipple/nonlinear/coordinates.hpp"
@@ -77,12 +78,10 @@ EquationsOfMotion<T> equations_of_motion(const WhippleModel& model,
   for (int j = 0; j < 5; ++j) G_dependent.col(j) = G.col(kDependent[j]);
   const auto u_dependent = detail::solve_dense<5>(G_dependent, ConstraintVector<T>(-(G * eom.u)));
   if (!u_dependent) {
-    std::ostringstream message;
-    message.precision(17);
-    message << "steer delta = " << value_of(coordinates[kEomDelta])
-            << " rad: the speeds phi_dot, delta_dot, theta_R_dot do not determine the motion "
-               "here (the front wheel is crosswise to the line between the contacts)";
-    throw NoConfigurationError(message.str());
+    throw NoConfigurationError(
+        concat({"steer delta = ", format_exact(value_of(coordinates[kEomDelta])),
+                " rad: the speeds phi_dot, delta_dot, theta_R_dot do not determine the motion "
+                "here (the front wheel is crosswise to the line between the contacts)"}));
   }
   for (int j = 0; j < 5; ++j) eom.u[kDependent[j]] = (*u_dependent)[j];
 

@@ -12,10 +12,10 @@
 
 #include <cmath>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <utility>
 
+#include "whipple/common/number_text.hpp"
 #include "whipple/nonlinear/contact.hpp"
 #include "whipple/nonlinear/kinematics.hpp"
 #include "whipple/nonlinear/model.hpp"
@@ -99,12 +99,7 @@ inline std::optional<double> find_pitch(const WhippleModel& model, double phi, d
   return std::nullopt;
 }
 
-inline std::string angle_text(double x) {
-  std::ostringstream text;
-  text.precision(17);
-  text << x << " rad";
-  return text.str();
-}
+inline std::string angle_text(double x) { return format_exact(x) + " rad"; }
 
 }  // namespace detail
 
