@@ -46,10 +46,4 @@ class CharacteristicPolynomial {
   SpeedPolynomials k_;
 };
 
-/// Evaluates a polynomial with real coefficients a[0..4] (Horner).
-template <class T>
-T evaluate(const QuarticCoefficients& a, T s) {
-  return (((a[4] * s + a[3]) * s + a[2]) * s + a[1]) * s + a[0];
-}
-
 }  // namespace whipple

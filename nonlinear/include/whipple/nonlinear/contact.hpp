@@ -46,13 +46,6 @@ Vector3<T> front_contact_point(const WhippleModel& model, const TreePose<T>& pos
   return pose.p_Fo + T(model.geometry().rF) * d.d;
 }
 
-/// The holonomic constraint: height (N z) of the front contact point (section 3(b)).
-template <class T>
-T holonomic_constraint(const WhippleModel& model, const Vector8<T>& q) {
-  const TreePose<T> pose = tree_pose(model, q);
-  return front_contact_point(model, pose, front_contact_direction(pose.n_F))[2];
-}
-
 /// G(q) from the wheels' angular Jacobians: rows of the contact material points' velocity
 /// Jacobians.
 template <class T>

@@ -139,15 +139,6 @@ DynamicsTerms<T> dynamics_terms(const WhippleModel& model, const Vector8<T>& q,
   return dynamics_terms(model, tree_state(model, q, u), tau);
 }
 
-/// G_dot u at (q, u): the constraint rows' bias accelerations (contact.hpp), so that the
-/// acceleration-level constraints read G u' + G_dot u = 0.
-template <class T>
-ConstraintVector<T> constraint_bias(const WhippleModel& model, const Vector8<T>& q,
-                                    const Vector8<T>& u) {
-  const TreeState<T> s = tree_state(model, q, u);
-  return constraint_bias(model, s.pose, s.motion, s.front);
-}
-
 /// Kinetic and potential energy (potential zero with every mass centre on the ground).
 template <class T>
 struct Energy {
