@@ -4,6 +4,7 @@
 // and the bicycles the model refuses.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>  // cross products
 #include <ceres/jet.h>
 
 #include <algorithm>

@@ -7,11 +7,13 @@
 // G (5 x 8) rows: 0 = Phi_q (= the z-row of the front material contact point's velocity
 // Jacobian: the rim tangent at the lowest point is horizontal, so moving the contact along
 // the rim does not change its height), 1-2 rear contact x, y, 3-4 front contact x, y.
+// G and its bias are defined in contact.cpp, compiled there for the scalars of scalar.hpp.
 #pragma once
 
 #include <Eigen/Core>
 
 #include "whipple/nonlinear/kinematics.hpp"
+#include "whipple/nonlinear/scalar.hpp"
 
 namespace whipple {
 
@@ -58,15 +60,7 @@ T holonomic_constraint(const WhippleModel& model, const Vector8<T>& q) {
 template <class T>
 ConstraintJacobian<T> constraint_jacobian(const TreePose<T>& pose,
                                           const AngularJacobians<T>& Jw,
-                                          const Vector3<T>& p_CF) {
-  ConstraintJacobian<T> G;
-  const Jacobian3x8<T> J_rear = point_jacobian(Jw.R, pose, pose.p_P);
-  const Jacobian3x8<T> J_front = point_jacobian(Jw.F, pose, p_CF);
-  G.row(0) = J_front.row(2);
-  G.template middleRows<2>(1) = J_rear.template topRows<2>();
-  G.template middleRows<2>(3) = J_front.template topRows<2>();
-  return G;
-}
+                                          const Vector3<T>& p_CF);
 
 /// The constraint bias G_dot u: the contact material points' accelerations at u' = 0,
 ///   a_c + alpha x (r d) + omega x (r d_dot),
@@ -76,22 +70,14 @@ ConstraintJacobian<T> constraint_jacobian(const TreePose<T>& pose,
 template <class T>
 ConstraintVector<T> constraint_bias(const WhippleModel& model, const TreePose<T>& pose,
                                     const TreeMotion<T>& motion,
-                                    const FrontContactDirection<T>& front) {
-  const ModelGeometry& g = model.geometry();
-  const Vector3<T> r_rear = T(g.rR) * pose.z_L;
-  const Vector3<T> rd_dot_rear = T(g.rR) * motion.w_L.cross(pose.z_L);
-  const Vector3<T> a_rear = motion.a_Ro + motion.alpha_R.cross(r_rear) + motion.w_R.cross(rd_dot_rear);
+                                    const FrontContactDirection<T>& front);
 
-  const Vector3<T> n_dot = motion.w_H.cross(pose.n_F);
-  const Vector3<T> p_dot = -n_dot[2] * pose.n_F - pose.n_F[2] * n_dot;
-  const Vector3<T> d_dot = (p_dot - front.d * front.d.dot(p_dot)) / front.p_norm;
-  const Vector3<T> r_front = T(g.rF) * front.d;
-  const Vector3<T> a_front =
-      motion.a_Fo + motion.alpha_F.cross(r_front) + motion.w_F.cross(T(g.rF) * d_dot);
-
-  ConstraintVector<T> bias;
-  bias << a_front[2], a_rear[0], a_rear[1], a_front[0], a_front[1];
-  return bias;
-}
+#define WHIPPLE_CONTACT_INSTANTIATIONS(prefix, T)                                          \
+  prefix template ConstraintJacobian<T> constraint_jacobian(                               \
+      const TreePose<T>&, const AngularJacobians<T>&, const Vector3<T>&);                  \
+  prefix template ConstraintVector<T> constraint_bias(                                     \
+      const WhippleModel&, const TreePose<T>&, const TreeMotion<T>&,                       \
+      const FrontContactDirection<T>&);
+WHIPPLE_FOR_EACH_SCALAR(WHIPPLE_CONTACT_INSTANTIATIONS, extern)
 
 }  // namespace whipple

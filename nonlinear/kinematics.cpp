@@ -1,0 +1,109 @@
+#include "whipple/nonlinear/kinematics.hpp"
+
+#include <cmath>
+
+#include <Eigen/Geometry>  // cross products
+
+namespace whipple {
+
+template <class T>
+TreePose<T> tree_pose(const WhippleModel& model, const Vector8<T>& q) {
+  using std::cos;
+  using std::sin;
+  const ModelGeometry& g = model.geometry();
+  TreePose<T> pose;
+  const Matrix3<T> R_NY = rotation_z<T>(cos(q[kPsi]), sin(q[kPsi]));
+  const Matrix3<T> R_NL = R_NY * rotation_x<T>(cos(q[kPhi]), sin(q[kPhi]));
+  pose.R_NB = R_NL * rotation_y<T>(cos(q[kThetaB]), sin(q[kThetaB]));
+  pose.R_NH = pose.R_NB * rotation_about_axis<T>(cos(q[kDelta]), sin(q[kDelta]), g.e_eT_B,
+                                                 g.e_cross_B);
+  pose.x_Y = R_NY.col(0);
+  pose.y_L = R_NL.col(1);
+  pose.z_L = R_NL.col(2);
+  pose.e_N = pose.R_NB * g.e_B.template cast<T>();
+  pose.n_F = pose.R_NH.col(1);
+  pose.p_P << q[kXP], q[kYP], T(0.0);
+  pose.p_Ro = pose.p_P - T(g.rR) * pose.z_L;
+  pose.p_Bo = pose.p_Ro + pose.R_NB * g.p_RoBo_B.template cast<T>();
+  pose.p_S = pose.p_Ro + pose.R_NB * g.p_RoS_B.template cast<T>();
+  pose.p_Ho = pose.p_S + pose.R_NH * g.p_SHo_H.template cast<T>();
+  pose.p_Fo = pose.p_S + pose.R_NH * g.p_SFo_H.template cast<T>();
+  return pose;
+}
+
+template <class T>
+AngularJacobians<T> angular_jacobians(const TreePose<T>& pose) {
+  AngularJacobians<T> J;
+  J.B.setZero();
+  J.B.col(kPsi) << T(0.0), T(0.0), T(1.0);
+  J.B.col(kPhi) = pose.x_Y;
+  J.B.col(kThetaB) = pose.y_L;
+  J.R = J.B;
+  J.R.col(kThetaR) = pose.y_L;
+  J.H = J.B;
+  J.H.col(kDelta) = pose.e_N;
+  J.F = J.H;
+  J.F.col(kThetaF) = pose.n_F;
+  return J;
+}
+
+template <class T>
+Jacobian3x8<T> point_jacobian(const Jacobian3x8<T>& Jw, const TreePose<T>& pose,
+                              const Vector3<T>& p) {
+  Jacobian3x8<T> Jv;
+  Jv.col(kXP) << T(1.0), T(0.0), T(0.0);
+  Jv.col(kYP) << T(0.0), T(1.0), T(0.0);
+  const Vector3<T> r_P = p - pose.p_P;
+  const Vector3<T> r_Ro = p - pose.p_Ro;
+  Jv.col(kPsi) = Jw.col(kPsi).cross(r_P);
+  Jv.col(kPhi) = Jw.col(kPhi).cross(r_P);
+  Jv.col(kThetaB) = Jw.col(kThetaB).cross(r_Ro);
+  Jv.col(kDelta) = Jw.col(kDelta).cross(p - pose.p_S);
+  Jv.col(kThetaR) = Jw.col(kThetaR).cross(r_Ro);
+  Jv.col(kThetaF) = Jw.col(kThetaF).cross(p - pose.p_Fo);
+  return Jv;
+}
+
+template <class T>
+TreeMotion<T> tree_motion(const TreePose<T>& pose, const Vector8<T>& u) {
+  TreeMotion<T> m;
+  const Vector3<T> w_Y(T(0.0), T(0.0), u[kPsi]);
+  const Vector3<T> lean = pose.x_Y * u[kPhi];
+  const Vector3<T> pitch = pose.y_L * u[kThetaB];
+  const Vector3<T> steer = pose.e_N * u[kDelta];
+  const Vector3<T> spin_R = pose.y_L * u[kThetaR];
+  const Vector3<T> spin_F = pose.n_F * u[kThetaF];
+  m.w_L = w_Y + lean;
+  const Vector3<T> alpha_L = w_Y.cross(lean);
+  m.w_B = m.w_L + pitch;
+  m.alpha_B = alpha_L + m.w_L.cross(pitch);
+  m.w_R = m.w_B + spin_R;
+  m.alpha_R = m.alpha_B + m.w_B.cross(spin_R);
+  m.w_H = m.w_B + steer;
+  m.alpha_H = m.alpha_B + m.w_B.cross(steer);
+  m.w_F = m.w_H + spin_F;
+  m.alpha_F = m.alpha_H + m.w_H.cross(spin_F);
+
+  // Points: P moves with (x_P', y_P', 0) and has no bias acceleration; Ro is fixed in L.
+  const Vector3<T> v_P(u[kXP], u[kYP], T(0.0));
+  const Vector3<T> r_PRo = pose.p_Ro - pose.p_P;
+  m.v_Ro = v_P + m.w_L.cross(r_PRo);
+  m.a_Ro = alpha_L.cross(r_PRo) + m.w_L.cross(m.w_L.cross(r_PRo));
+  const auto point_bias = [](const Vector3<T>& a_o, const Vector3<T>& alpha,
+                             const Vector3<T>& w, const Vector3<T>& r) -> Vector3<T> {
+    return a_o + alpha.cross(r) + w.cross(w.cross(r));
+  };
+  m.a_Bo = point_bias(m.a_Ro, m.alpha_B, m.w_B, pose.p_Bo - pose.p_Ro);
+  const Vector3<T> r_RoS = pose.p_S - pose.p_Ro;
+  m.a_S = point_bias(m.a_Ro, m.alpha_B, m.w_B, r_RoS);
+  const Vector3<T> v_S = m.v_Ro + m.w_B.cross(r_RoS);
+  m.a_Ho = point_bias(m.a_S, m.alpha_H, m.w_H, pose.p_Ho - pose.p_S);
+  const Vector3<T> r_SFo = pose.p_Fo - pose.p_S;
+  m.a_Fo = point_bias(m.a_S, m.alpha_H, m.w_H, r_SFo);
+  m.v_Fo = v_S + m.w_H.cross(r_SFo);
+  return m;
+}
+
+WHIPPLE_FOR_EACH_SCALAR(WHIPPLE_KINEMATICS_INSTANTIATIONS, )
+
+}  // namespace whipple
