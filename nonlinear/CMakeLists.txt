@@ -9,6 +9,9 @@ whipple_add_library(nonlinear
   kinematics.cpp
   contact.cpp
   dynamics.cpp
+  pitch.cpp
+  constrained_accelerations.cpp
+  eom.cpp
   constraint_projection.cpp
   ida_handles.cpp
   ida_integrator.cpp

@@ -7,131 +7,19 @@
 // bracket (the uphill direction only if the downhill march meets no root), so the root
 // found is the one the reference configuration deforms into. For a Jet scalar: solve the
 // values in double, then one Newton step in T gives the derivatives of the implicit
-// function (dtheta_B = -Phi_x dx / Phi_theta), exact.
+// function (dtheta_B = -Phi_x dx / Phi_theta), exact. Defined in pitch.cpp, compiled there
+// for the Jets of scalar.hpp.
 #pragma once
 
-#include <cmath>
-#include <optional>
-#include <sstream>
-#include <string>
-#include <utility>
-
-#include "whipple/nonlinear/contact.hpp"
-#include "whipple/nonlinear/kinematics.hpp"
 #include "whipple/nonlinear/model.hpp"
-#include "whipple/nonlinear/model_errors.hpp"
 #include "whipple/nonlinear/scalar.hpp"
 
 namespace whipple {
-namespace detail {
-
-/// Phi and dPhi/dtheta_B at (phi, theta_B, delta). dPhi/dtheta_B is the z-row of the front
-/// contact point's velocity for a unit pitch rate (the envelope argument of contact.hpp).
-/// Returns std::nullopt where the front axle is vertical (no lowest rim point).
-template <class T>
-std::optional<std::pair<T, T>> pitch_residual(const WhippleModel& model, const T& phi,
-                                              const T& theta_B, const T& delta) {
-  Vector8<T> q = Vector8<T>::Zero();
-  q[kPhi] = phi;
-  q[kThetaB] = theta_B;
-  q[kDelta] = delta;
-  const TreePose<T> pose = tree_pose(model, q);
-  if (!(std::abs(value_of(pose.n_F[2])) < 1.0 - 1e-12)) return std::nullopt;
-  const Vector3<T> p_CF = front_contact_point(model, pose, front_contact_direction(pose.n_F));
-  const T dPhi = pose.y_L[0] * (p_CF[1] - pose.p_Ro[1]) - pose.y_L[1] * (p_CF[0] - pose.p_Ro[0]);
-  return std::pair<T, T>{p_CF[2], dPhi};
-}
-
-/// Safeguarded Newton (bisection fallback) for Phi(theta) = 0 on a bracket [a, b] with
-/// Phi(a) Phi(b) <= 0.
-inline double newton_in_bracket(const WhippleModel& model, double phi, double delta, double a,
-                                double b, double Phi_a) {
-  double theta = 0.5 * (a + b);
-  for (int iteration = 0; iteration < 200; ++iteration) {
-    const auto r = pitch_residual(model, phi, theta, delta);
-    if (!r) {  // vertical front axle inside the bracket: bisect past it
-      theta = 0.5 * (a + b);
-      continue;
-    }
-    const auto [Phi, dPhi] = *r;
-    if (Phi == 0.0) return theta;
-    if ((Phi < 0.0) == (Phi_a < 0.0)) {
-      a = theta;
-      Phi_a = Phi;
-    } else {
-      b = theta;
-    }
-    double next = theta - Phi / dPhi;
-    if (!(next > std::min(a, b) && next < std::max(a, b))) next = 0.5 * (a + b);
-    const double step = next - theta;
-    theta = next;
-    // Converged when the step is at round-off of theta (Newton converges quadratically, so
-    // the last step bounds the remaining error), or the bracket has closed.
-    if (std::abs(step) <= 4e-16 * std::max(1.0, std::abs(theta)) ||
-        std::abs(b - a) <= 4e-16 * std::max(1.0, std::abs(theta))) {
-      return theta;
-    }
-  }
-  return theta;
-}
-
-/// The root nearest theta_B = 0, or std::nullopt if the front wheel cannot touch the ground
-/// for any pitch in [-pi, pi].
-inline std::optional<double> find_pitch(const WhippleModel& model, double phi, double delta) {
-  const auto r0 = pitch_residual(model, phi, 0.0, delta);
-  if (!r0) return std::nullopt;
-  if (r0->first == 0.0) return 0.0;
-  const double downhill = (r0->first / r0->second > 0.0) ? -1.0 : 1.0;
-  constexpr double h = 0.05;  // bracket march step [rad], far below the root spacing (~pi)
-  constexpr double pi = 3.14159265358979323846;
-  for (const double direction : {downhill, -downhill}) {
-    double a = 0.0, Phi_a = r0->first;
-    for (double theta = direction * h; std::abs(theta) <= pi; theta += direction * h) {
-      const auto r = pitch_residual(model, phi, theta, delta);
-      if (!r) break;
-      if ((r->first < 0.0) != (Phi_a < 0.0)) {
-        return newton_in_bracket(model, phi, delta, a, theta, Phi_a);
-      }
-      a = theta;
-      Phi_a = r->first;
-    }
-  }
-  return std::nullopt;
-}
-
-inline std::string angle_text(double x) {
-  std::ostringstream text;
-  text.precision(17);
-  text << x << " rad";
-  return text.str();
-}
-
-}  // namespace detail
 
 /// theta_B with the front wheel on the ground, in double.
 /// @throws NoConfigurationError naming the input (lean phi or steer delta) that keeps the
 ///   front wheel off the ground, or that is not finite.
-inline double solve_pitch(const WhippleModel& model, double phi, double delta) {
-  if (!std::isfinite(phi)) {
-    throw NoConfigurationError("lean phi = " + detail::angle_text(phi) + " is not finite");
-  }
-  if (!std::isfinite(delta)) {
-    throw NoConfigurationError("steer delta = " + detail::angle_text(delta) + " is not finite");
-  }
-  // The rear wheel stands on its rim only while its plane is not flat on the ground.
-  if (!(std::cos(phi) > 0.0)) {
-    throw NoConfigurationError("lean phi = " + detail::angle_text(phi) +
-                               ": the rear wheel lies flat, |phi| must be below pi/2");
-  }
-  if (const auto theta = detail::find_pitch(model, phi, delta)) return *theta;
-  if (detail::find_pitch(model, phi, 0.0)) {
-    throw NoConfigurationError("steer delta = " + detail::angle_text(delta) +
-                               ": the front wheel cannot touch the ground at lean phi = " +
-                               detail::angle_text(phi));
-  }
-  throw NoConfigurationError("lean phi = " + detail::angle_text(phi) +
-                             ": the front wheel cannot touch the ground at any steer");
-}
+double solve_pitch(const WhippleModel& model, double phi, double delta);
 
 /// theta_B for any scalar T (double or ceres::Jet): the double root, then one Newton step in
 /// T on the residual's derivative part only, theta_B = theta_0 - (Phi - value(Phi)) / Phi_theta,
@@ -139,10 +27,10 @@ inline double solve_pitch(const WhippleModel& model, double phi, double delta) {
 /// implicit function theta_B(phi, delta), -Phi_x dx / Phi_theta (exact at the root).
 /// @throws NoConfigurationError as the double overload.
 template <class T>
-T solve_pitch(const WhippleModel& model, const T& phi, const T& delta) {
-  const T theta_0(solve_pitch(model, value_of(phi), value_of(delta)));
-  const auto r = detail::pitch_residual(model, phi, theta_0, delta);  // exists: solved above
-  return theta_0 - (r->first - T(value_of(r->first))) / r->second;
-}
+T solve_pitch(const WhippleModel& model, const T& phi, const T& delta);
+
+#define WHIPPLE_PITCH_INSTANTIATIONS(prefix, T) \
+  prefix template T solve_pitch(const WhippleModel&, const T&, const T&);
+WHIPPLE_FOR_EACH_JET(WHIPPLE_PITCH_INSTANTIATIONS, extern)
 
 }  // namespace whipple

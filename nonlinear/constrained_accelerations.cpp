@@ -1,0 +1,38 @@
+#include "whipple/nonlinear/constrained_accelerations.hpp"
+
+#include <Eigen/Cholesky>
+
+#include "nonlinear/eom_linear_solve.hpp"
+
+namespace whipple {
+
+template <class T>
+std::optional<ConstrainedAccelerations<T>> constrained_accelerations(
+    const WhippleModel& model, const TreeState<T>& state, const DynamicsTerms<T>& d) {
+  Eigen::Matrix<T, 13, 13> A;
+  A << d.M, d.G.transpose(), d.G, Eigen::Matrix<T, 5, 5>::Zero();
+  Eigen::Matrix<T, 13, 1> b;
+  b << d.f, -constraint_bias(model, state.pose, state.motion, state.front);
+  const auto x = detail::solve_dense<13>(A, b);
+  if (!x) return std::nullopt;
+  return ConstrainedAccelerations<T>{x->template head<8>(), -x->template tail<5>()};
+}
+
+std::optional<ConstrainedAccelerations<double>> constrained_accelerations(
+    const WhippleModel& model, const TreeState<double>& state, const DynamicsTerms<double>& d,
+    const SpeedPartition& partition) {
+  const AllowedMotions<double> motions = allowed_motions(
+      d.G, constraint_bias(model, state.pose, state.motion, state.front), partition);
+  const Eigen::LLT<Eigen::Matrix3d> reduced_mass(motions.N.transpose() * d.M * motions.N);
+  if (reduced_mass.info() != Eigen::Success) return std::nullopt;
+  const Eigen::Vector3d u_dot_independent =
+      reduced_mass.solve(motions.N.transpose() * (d.f - d.M * motions.a_0));
+  const Vector8<double> u_dot = motions.N * u_dot_independent + motions.a_0;
+  const Eigen::LLT<Eigen::Matrix<double, 5, 5>> GGt(d.G * d.G.transpose());
+  if (GGt.info() != Eigen::Success) return std::nullopt;
+  return ConstrainedAccelerations<double>{u_dot, GGt.solve(d.G * (d.M * u_dot - d.f))};
+}
+
+WHIPPLE_FOR_EACH_SCALAR(WHIPPLE_CONSTRAINED_ACCELERATIONS_INSTANTIATIONS, )
+
+}  // namespace whipple

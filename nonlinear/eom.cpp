@@ -1,0 +1,64 @@
+#include "whipple/nonlinear/eom.hpp"
+
+#include <sstream>
+#include <string>
+
+#include "nonlinear/eom_linear_solve.hpp"
+#include "whipple/nonlinear/constrained_accelerations.hpp"
+#include "whipple/nonlinear/model_errors.hpp"
+#include "whipple/nonlinear/pitch.hpp"
+
+namespace whipple {
+
+template <class T>
+EquationsOfMotion<T> equations_of_motion(const WhippleModel& model,
+                                         const EomCoordinates<T>& coordinates,
+                                         const EomSpeeds<T>& speeds,
+                                         const GeneralizedInputs<T>& tau) {
+  constexpr int kFree[7] = {kXP, kYP, kPsi, kPhi, kDelta, kThetaR, kThetaF};
+  constexpr int kIndependent[3] = {kPhi, kDelta, kThetaR};
+  constexpr int kDependent[5] = {kXP, kYP, kPsi, kThetaB, kThetaF};
+  EquationsOfMotion<T> eom;
+  eom.theta_B = solve_pitch(model, coordinates[kEomPhi], coordinates[kEomDelta]);
+  for (int i = 0; i < 7; ++i) eom.q[kFree[i]] = coordinates[i];
+  eom.q[kThetaB] = eom.theta_B;
+
+  // Dependent rates: G_dependent u_dependent = -G_independent u_independent.
+  eom.u.setZero();
+  for (int i = 0; i < 3; ++i) eom.u[kIndependent[i]] = speeds[i];
+  const TreePose<T> pose = tree_pose(model, eom.q);
+  const ConstraintJacobian<T> G = constraint_jacobian(
+      pose, angular_jacobians(pose),
+      front_contact_point(model, pose, front_contact_direction(pose.n_F)));
+  Eigen::Matrix<T, 5, 5> G_dependent;
+  for (int j = 0; j < 5; ++j) G_dependent.col(j) = G.col(kDependent[j]);
+  const auto u_dependent = detail::solve_dense<5>(G_dependent, ConstraintVector<T>(-(G * eom.u)));
+  if (!u_dependent) {
+    std::ostringstream message;
+    message.precision(17);
+    message << "steer delta = " << value_of(coordinates[kEomDelta])
+            << " rad: the speeds phi_dot, delta_dot, theta_R_dot do not determine the motion "
+               "here (the front wheel is crosswise to the line between the contacts)";
+    throw NoConfigurationError(message.str());
+  }
+  for (int j = 0; j < 5; ++j) eom.u[kDependent[j]] = (*u_dependent)[j];
+
+  // Accelerations and multipliers from the Newton-Euler equations and G u' = -G_dot u. The
+  // matrix is regular where G has full row rank (checked above) and M is positive definite
+  // on the constraints' null space, i.e. every allowed motion has kinetic energy.
+  const TreeState<T> state = tree_state(model, eom.q, eom.u);
+  const auto solved = constrained_accelerations(model, state, dynamics_terms(model, state, tau));
+  if (!solved) {
+    throw NonlinearModelError(
+        "the nonlinear model needs every motion that the constraints allow to carry kinetic "
+        "energy: the mass matrix is singular on them for this bicycle");
+  }
+  eom.u_dot = solved->u_dot;
+  eom.lambda = solved->lambda;
+  eom.contact_forces = contact_forces(model, state, eom.u_dot, eom.lambda);
+  return eom;
+}
+
+WHIPPLE_FOR_EACH_SCALAR(WHIPPLE_EOM_INSTANTIATIONS, )
+
+}  // namespace whipple
