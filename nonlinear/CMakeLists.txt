@@ -12,6 +12,7 @@ whipple_add_library(nonlinear
   pitch.cpp
   constrained_accelerations.cpp
   eom.cpp
+  dae_residual.cpp
   constraint_projection.cpp
   ida_handles.cpp
   ida_integrator.cpp

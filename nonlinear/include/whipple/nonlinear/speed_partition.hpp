@@ -8,7 +8,7 @@
 
 #include <array>
 
-#include <Eigen/LU>
+#include <Eigen/Core>
 
 #include "whipple/nonlinear/contact.hpp"
 
@@ -41,22 +41,11 @@ struct AllowedMotions {
 
 template <class T>
 AllowedMotions<T> allowed_motions(const ConstraintJacobian<T>& G, const ConstraintVector<T>& bias,
-                                  const SpeedPartition& partition) {
-  Eigen::Matrix<T, 5, 5> G_D;
-  Eigen::Matrix<T, 5, 4> rhs;  // [G_I, G_dot u]
-  for (int j = 0; j < 5; ++j) G_D.col(j) = G.col(partition.dependent[j]);
-  for (int j = 0; j < 3; ++j) rhs.col(j) = G.col(partition.independent[j]);
-  rhs.col(3) = bias;
-  const Eigen::Matrix<T, 5, 4> solved = -G_D.partialPivLu().solve(rhs);
-  AllowedMotions<T> motions;
-  motions.N.setZero();
-  motions.a_0.setZero();
-  for (int j = 0; j < 3; ++j) motions.N(partition.independent[j], j) = T(1.0);
-  for (int i = 0; i < 5; ++i) {
-    motions.N.row(partition.dependent[i]) = solved.row(i).template head<3>();
-    motions.a_0[partition.dependent[i]] = solved(i, 3);
-  }
-  return motions;
-}
+                                  const SpeedPartition& partition);
+
+// In double only, as the simulation that uses it (speed_partition.cpp).
+extern template AllowedMotions<double> allowed_motions(const ConstraintJacobian<double>&,
+                                                       const ConstraintVector<double>&,
+                                                       const SpeedPartition&);
 
 }  // namespace whipple

@@ -1,0 +1,35 @@
+#include "nonlinear/dae_residual.hpp"
+
+namespace whipple {
+
+template <class T>
+dae::Vector<T> dae_residual(const WhippleModel& model, const dae::Vector<T>& y,
+                            const dae::Vector<T>& yp, const GeneralizedInputs<T>& tau,
+                            const SpeedPartition& partition) {
+  using namespace dae;
+  const Vector8<T> q = y.template segment<8>(kQ);
+  const Vector8<T> u = y.template segment<8>(kU);
+  const Vector8<T> q_dot = yp.template segment<8>(kQ);
+  const Vector8<T> u_dot = yp.template segment<8>(kU);
+
+  const TreeState<T> state = tree_state(model, q, u);
+  const DynamicsTerms<T> terms = dynamics_terms(model, state, tau);
+  const AllowedMotions<T> motions = allowed_motions(
+      terms.G, constraint_bias(model, state.pose, state.motion, state.front), partition);
+  Eigen::Matrix<T, 3, 1> u_dot_independent;
+  for (int j = 0; j < 3; ++j) u_dot_independent[j] = u_dot[partition.independent[j]];
+  const Vector8<T> a = motions.N * u_dot_independent + motions.a_0;
+
+  dae::Vector<T> r;
+  r.template segment<8>(kQ) = q_dot - u;
+  r(kQ + kThetaB) = terms.Phi;                                  // front contact height [m]
+  r.template segment<5>(kU) = terms.G * u;                      // contact velocities [m/s]
+  r.template segment<3>(kU + 5) = motions.N.transpose() * (terms.M * a - terms.f);  // [N m]
+  return r;
+}
+
+template dae::Vector<double> dae_residual(const WhippleModel&, const dae::Vector<double>&,
+                                          const dae::Vector<double>&,
+                                          const GeneralizedInputs<double>&, const SpeedPartition&);
+
+}  // namespace whipple
