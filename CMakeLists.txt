@@ -34,7 +34,7 @@ include(cmake/WhippleLibrary.cmake)
 
 # The installed data (bicycles, the paper's values) and plot script, <prefix>/share/whipple.
 # The build tree mirrors it (links to the sources), so that programs find it the same way
-# built or installed: ../share/whipple from the folder of the program (common/installation.hpp).
+# built or installed: ../share/whipple from the folder of the program (whipple/common/installation.hpp).
 set(WHIPPLE_SHARE_DESTINATION ${CMAKE_INSTALL_DATADIR}/whipple)
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/whipple)
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/data ${PROJECT_BINARY_DIR}/share/whipple/data SYMBOLIC)

@@ -1,5 +1,5 @@
-// Speed of the linear model's eigen-analysis (linear/eigen_analysis.hpp) and critical
-// speeds (linear/critical_speeds.hpp) for the benchmark bicycle. The aim: one speed's
+// Speed of the linear model's eigen-analysis (whipple/linear/eigen_analysis.hpp) and critical
+// speeds (whipple/linear/critical_speeds.hpp) for the benchmark bicycle. The aim: one speed's
 // eigen-analysis within 2 microseconds.
 #include <benchmark/benchmark.h>
 

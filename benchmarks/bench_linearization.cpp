@@ -1,4 +1,4 @@
-// Speed of the numerical linearization of the nonlinear model (nonlinear/linearization.hpp)
+// Speed of the numerical linearization of the nonlinear model (whipple/nonlinear/linearization.hpp)
 // for the benchmark bicycle. The aims: one linearization (A and B) at one speed within
 // 100 microseconds by automatic differentiation and within 1 ms by finite differences.
 #include <benchmark/benchmark.h>

@@ -7,6 +7,27 @@
 namespace whipple {
 
 template <class T>
+std::optional<Vector8<T>> rates_on_the_constraints(const WhippleModel& model, const Vector8<T>& q,
+                                                   const T& phi_dot, const T& delta_dot,
+                                                   const T& theta_R_dot) {
+  constexpr int kDependent[5] = {kXP, kYP, kPsi, kThetaB, kThetaF};
+  Vector8<T> u = Vector8<T>::Zero();
+  u[kPhi] = phi_dot;
+  u[kDelta] = delta_dot;
+  u[kThetaR] = theta_R_dot;
+  const TreePose<T> pose = tree_pose(model, q);
+  const ConstraintJacobian<T> G = constraint_jacobian(
+      pose, angular_jacobians(pose), front_contact_point(model, pose, front_contact_direction(pose.n_F)));
+  // G_dependent u_dependent = -G_chosen u_chosen.
+  Eigen::Matrix<T, 5, 5> G_dependent;
+  for (int j = 0; j < 5; ++j) G_dependent.col(j) = G.col(kDependent[j]);
+  const auto u_dependent = detail::solve_dense<5>(G_dependent, ConstraintVector<T>(-(G * u)));
+  if (!u_dependent) return std::nullopt;
+  for (int j = 0; j < 5; ++j) u[kDependent[j]] = (*u_dependent)[j];
+  return u;
+}
+
+template <class T>
 std::optional<ConstrainedAccelerations<T>> constrained_accelerations(
     const WhippleModel& model, const TreeState<T>& state, const DynamicsTerms<T>& d) {
   Eigen::Matrix<T, 13, 13> A;

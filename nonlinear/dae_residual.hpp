@@ -1,5 +1,5 @@
 // The residual F(y, y') = 0 that IDA integrates, built on the model's Newton-Euler terms
-// M u' = f + G^T lambda (nonlinear/dynamics.hpp). Templated on the scalar, defined in dae_residual.cpp.
+// M u' = f + G^T lambda (whipple/nonlinear/dynamics.hpp). Templated on the scalar, defined in dae_residual.cpp.
 //
 // A semi-explicit index-1 DAE in the full coordinates q and rates u
 // (docs/nonlinear-model.md), with the rates split into independent ones u_I and dependent

@@ -2,7 +2,6 @@
 
 #include <string>
 
-#include "nonlinear/eom_linear_solve.hpp"
 #include "whipple/common/concat.hpp"
 #include "whipple/common/number_text.hpp"
 #include "whipple/nonlinear/constrained_accelerations.hpp"
@@ -17,30 +16,20 @@ EquationsOfMotion<T> equations_of_motion(const WhippleModel& model,
                                          const EomSpeeds<T>& speeds,
                                          const GeneralizedInputs<T>& tau) {
   constexpr int kFree[7] = {kXP, kYP, kPsi, kPhi, kDelta, kThetaR, kThetaF};
-  constexpr int kIndependent[3] = {kPhi, kDelta, kThetaR};
-  constexpr int kDependent[5] = {kXP, kYP, kPsi, kThetaB, kThetaF};
   EquationsOfMotion<T> eom;
   eom.theta_B = solve_pitch(model, coordinates[kEomPhi], coordinates[kEomDelta]);
   for (int i = 0; i < 7; ++i) eom.q[kFree[i]] = coordinates[i];
   eom.q[kThetaB] = eom.theta_B;
 
-  // Dependent rates: G_dependent u_dependent = -G_independent u_independent.
-  eom.u.setZero();
-  for (int i = 0; i < 3; ++i) eom.u[kIndependent[i]] = speeds[i];
-  const TreePose<T> pose = tree_pose(model, eom.q);
-  const ConstraintJacobian<T> G = constraint_jacobian(
-      pose, angular_jacobians(pose),
-      front_contact_point(model, pose, front_contact_direction(pose.n_F)));
-  Eigen::Matrix<T, 5, 5> G_dependent;
-  for (int j = 0; j < 5; ++j) G_dependent.col(j) = G.col(kDependent[j]);
-  const auto u_dependent = detail::solve_dense<5>(G_dependent, ConstraintVector<T>(-(G * eom.u)));
-  if (!u_dependent) {
+  const auto u = rates_on_the_constraints(model, eom.q, speeds[kEomPhiDot], speeds[kEomDeltaDot],
+                                          speeds[kEomThetaRDot]);
+  if (!u) {
     throw NoConfigurationError(
         concat({"steer delta = ", format_exact(value_of(coordinates[kEomDelta])),
                 " rad: the speeds phi_dot, delta_dot, theta_R_dot do not determine the motion "
                 "here (the front wheel is crosswise to the line between the contacts)"}));
   }
-  for (int j = 0; j < 5; ++j) eom.u[kDependent[j]] = (*u_dependent)[j];
+  eom.u = *u;
 
   // Accelerations and multipliers from the Newton-Euler equations and G u' = -G_dot u. The
   // matrix is regular where G has full row rank (checked above) and M is positive definite

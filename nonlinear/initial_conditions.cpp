@@ -3,10 +3,8 @@
 #include <cmath>
 #include <string>
 
-#include <Eigen/LU>
-
 #include "whipple/common/number_text.hpp"
-#include "whipple/nonlinear/dynamics.hpp"
+#include "whipple/nonlinear/constrained_accelerations.hpp"
 #include "whipple/nonlinear/pitch.hpp"
 
 namespace whipple {
@@ -36,26 +34,16 @@ ConsistentState consistent_state(const WhippleModel& model, const InitialConditi
   q[kThetaF] = initial.theta_F;
   q[kThetaB] = solve_pitch(model, initial.phi, initial.delta);  // Phi(q) = 0
 
-  // G(q) u = 0 split into the chosen rates (phi, delta, theta_R) and the other five.
-  Vector8<double>& u = state.u;
-  u.setZero();
-  u[kPhi] = initial.phi_dot;
-  u[kDelta] = initial.delta_dot;
-  u[kThetaR] = -initial.v / model.geometry().rR;  // v = -rR dtheta_R/dt (section 3(b))
-  const Eigen::Matrix<double, 5, 8> G = dynamics_terms(model, q, u, GeneralizedInputs<double>{}).G;
-  constexpr int kDependent[5] = {kXP, kYP, kPsi, kThetaB, kThetaF};
-  Eigen::Matrix<double, 5, 5> G_dependent;
-  for (int j = 0; j < 5; ++j) G_dependent.col(j) = G.col(kDependent[j]);
-  const Eigen::FullPivLU<Eigen::Matrix<double, 5, 5>> lu(G_dependent);
-  // Singular where the front wheel is crosswise to the line between the contacts: there lean,
-  // steer and rear-wheel rates stop being independent.
-  if (!lu.isInvertible())
+  // G(q) u = 0 solved for the five rates other than the chosen lean, steer and rear-wheel rates.
+  // No solution where the front wheel is crosswise to the line between the contacts.
+  const auto u = rates_on_the_constraints(model, q, initial.phi_dot, initial.delta_dot,
+                                          -initial.v / model.geometry().rR);  // v = -rR dtheta_R/dt (section 3(b))
+  if (!u)
     throw InitialConditionError(
         "initial condition delta = " + format_exact(initial.delta) +
         ": at this steer angle lean rate, steer rate and speed do not determine the other "
         "rates (front wheel crosswise to the line between the contacts)");
-  const Eigen::Matrix<double, 5, 1> u_dependent = lu.solve(-G * u);
-  for (int j = 0; j < 5; ++j) u[kDependent[j]] = u_dependent[j];
+  state.u = *u;
   return state;
 }
 

@@ -1,4 +1,4 @@
-// The critical speeds (linear/critical_speeds.hpp) against Table 2(a), and, for every test
+// The critical speeds (whipple/linear/critical_speeds.hpp) against Table 2(a), and, for every test
 // bicycle, that each speed found is the event it names and each absent speed is absent.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Eigenvalues of (6.5) with their slots and modes (linear/eigen_analysis.hpp) against the
+// Eigenvalues of (6.5) with their slots and modes (whipple/linear/eigen_analysis.hpp) against the
 // paper's tables: Table 2(b)(c) for the benchmark, Tables 3 and 4 for the simplified
 // benchmark; and the time-reversal symmetry (v, lambda) -> (-v, -lambda) of section 6(b).
 #include <gtest/gtest.h>

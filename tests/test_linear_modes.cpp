@@ -1,4 +1,4 @@
-// Mode labels and slot order across a fine speed sweep (linear/eigen_analysis.hpp,
+// Mode labels and slot order across a fine speed sweep (whipple/linear/eigen_analysis.hpp,
 // eigen_sweep): each slot follows one root continuously, through v = 0, the merge at v_d
 // and the zero of the capsize root at v_c, and the labels change only at +-v_d.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The state-space form x' = A(v, g) x + B u of (5.3) (linear/linear_model.hpp) for
+// The state-space form x' = A(v, g) x + B u of (5.3) (whipple/linear/linear_model.hpp) for
 // x = (phi, delta, phi', delta') and u = (T_phi, T_delta): A and B must turn back into
 //   M q'' + v C1 q' + [g K0 + v^2 K2] q = f.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The equations of motion at one state (nonlinear/eom.hpp) away from the linear model's
+// The equations of motion at one state (whipple/nonlinear/eom.hpp) away from the linear model's
 // reach: the static normal forces of Appendix A, the constraints at the returned state, the
 // balance of energy and of the whole bicycle's momentum, Jet derivatives at a general state,
 // and the bicycles the model refuses.

@@ -1,4 +1,4 @@
-// The key proof that the Newton-Euler model (nonlinear/eom.hpp) is the paper's bicycle: at
+// The key proof that the Newton-Euler model (whipple/nonlinear/eom.hpp) is the paper's bicycle: at
 // upright straight running its lean and steer accelerations, differentiated with respect to
 // (phi, delta, phi', delta') and (T_phi, T_delta), reproduce the state-space form of (5.3)
 // built from Appendix A (whipple::linear, an independent derivation), for every bicycle and

@@ -1,4 +1,4 @@
-// The pitch solve (nonlinear/pitch.hpp): theta_B from the holonomic constraint that the front
+// The pitch solve (whipple/nonlinear/pitch.hpp): theta_B from the holonomic constraint that the front
 // wheel touches the ground (section 3(b)). Checked against a solve written here from
 // Figure 1 alone: Eigen's AngleAxis for the yaw-lean-pitch-steer chain and the closed form of
 // the height of a tilted wheel's lowest rim point, hub height + rF sqrt(1 - n_z^2).

@@ -1,4 +1,4 @@
-// The JSON reader and writer (core/parameters_json.hpp): every reader error, the symmetry
+// The JSON reader and writer (whipple/core/parameters_json.hpp): every reader error, the symmetry
 // keys, and exact round trips.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// load_bicycle (core/load_bicycle.hpp) and the shipped data: built-in names, file paths,
+// load_bicycle (whipple/core/load_bicycle.hpp) and the shipped data: built-in names, file paths,
 // bad specs, and every measured bicycle in data/bicycles.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The text reader and writer (core/parameters_text.hpp): every reader error, the
+// The text reader and writer (whipple/core/parameters_text.hpp): every reader error, the
 // symmetry keys, and exact round trips.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// One test for each rule of validate() (core/validate_parameters.hpp), and the boundary
+// One test for each rule of validate() (whipple/core/validate_parameters.hpp), and the boundary
 // cases that must pass exactly.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // The report's figures: whipple writes the data behind each figure as CSV, then one run of
-// plot_figures.py (installed beside the data, common/installation.hpp) draws them all as PNG
+// plot_figures.py (installed beside the data, whipple/common/installation.hpp) draws them all as PNG
 // and SVG with matplotlib.
 #pragma once
 

@@ -15,7 +15,7 @@
 namespace whipple::validation {
 namespace {
 
-// Slots of EigenAnalysis::pairs (linear/eigen_analysis.hpp): for v >= v_d slot 0 is the weave
+// Slots of EigenAnalysis::pairs (whipple/linear/eigen_analysis.hpp): for v >= v_d slot 0 is the weave
 // root with Im > 0, slot 2 capsize, slot 3 castering; at v = 0 slots 0, 1 hold +lambda_s1,
 // +lambda_s2 and slots 2, 3 hold -lambda_s1, -lambda_s2.
 constexpr int kWeave = 0, kCapsize = 2, kCastering = 3;
@@ -55,7 +55,7 @@ Section characteristic_section(const PaperCharacteristicValues& paper) {
   const CriticalSpeeds speeds = critical_speeds(model, bicycle.g);
   Section section{"Table 2 (a): characteristic speeds and eigenvalues, benchmark",
                   concat({"The paper's values: ", paper.source,
-                          ". whipple's: linear/critical_speeds.hpp (bracketing, then Brent or Newton to "
+                          ". whipple's: whipple/linear/critical_speeds.hpp (bracketing, then Brent or Newton to "
                           "machine precision) and eigen_analysis at those speeds."}),
                   {}};
   const double T = kPrintedDigitsThreshold;

@@ -61,7 +61,7 @@ Section linearization_section(const std::string& bicycle_name, const BicyclePara
       concat({"Numerical linearization by ", automatic ? "automatic differentiation" : "finite differences", ", ",
               bicycle_name}),
       concat({"The nonlinear Newton-Euler model (nonlinear/) linearized about upright straight running at the "
-              "table's speeds and two values of g (nonlinear/linearization_fit.hpp), M, C1, K0, K2 fitted; "
+              "table's speeds and two values of g (whipple/nonlinear/linearization_fit.hpp), M, C1, K0, K2 fitted; "
               "each matrix's least-agreeing entry against Appendix A, then the eigenvalues of the numerical A "
               "against ",
               table.weave_source, " and ", table.real_source, " (the least-agreeing part of the four roots). Threshold ",

@@ -22,7 +22,7 @@ constexpr double kSmallDuration = 30.0;
 constexpr double kSmallPeriodFrom = 15.0;
 constexpr double kUprightDuration = 1.0;
 
-// Limits, each from the simulator's accuracy (nonlinear/simulation_options.hpp):
+// Limits, each from the simulator's accuracy (whipple/nonlinear/simulation_options.hpp):
 // rtol 1e-10 keeps the section 8 energy within 1e-9 relative, as documented there;
 constexpr double kEnergyLimit = 1e-9;
 // the outputs are projected onto Phi = 0 and G u = 0, so the residuals are round-off of
@@ -59,7 +59,7 @@ Section section8_section(const PaperSection8& paper, const NonlinearRuns& runs) 
   Section section{
       "Section 8: the energy run (nonlinear, IDA), benchmark",
       concat({"The paper's values: ", paper.source,
-              ". whipple's: the index-1 DAE of docs/nonlinear-model.md integrated by IDA (nonlinear/simulation.hpp) from the "
+              ". whipple's: the index-1 DAE of docs/nonlinear-model.md integrated by IDA (whipple/nonlinear/simulation.hpp) from the "
               "printed initial state; run status: ",
               to_string(s.status),
               ". Printed values qualified 'about' or 'approximately' must agree to one unit of their last "

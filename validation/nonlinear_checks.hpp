@@ -1,4 +1,4 @@
-// The sections on the nonlinear simulation (nonlinear/simulation.hpp): the section 8 energy
+// The sections on the nonlinear simulation (whipple/nonlinear/simulation.hpp): the section 8 energy
 // run, its small-amplitude twin, the upright normal forces and the mirrored run.
 #pragma once
 

@@ -1,4 +1,5 @@
-// The accelerations and contact-force multipliers of a state on the constraints, from the
+// The constrained dynamics in one place: the rates that the rolling constraints leave free,
+// and the accelerations and contact-force multipliers of a state on the constraints, from the
 // Newton-Euler equations with the acceleration-level constraints (dynamics.hpp):
 //   [M  G^T] [ u'     ]   [ f        ]
 //   [G  0  ] [-lambda ] = [ -G_dot u ].
@@ -15,6 +16,15 @@
 #include "whipple/nonlinear/speed_partition.hpp"
 
 namespace whipple {
+
+/// The eight rates at the configuration q (Phi(q) = 0) from the three chosen ones: lean,
+/// steer and rear-wheel rates (phi_dot, delta_dot, theta_R_dot). G(q) u = 0 (section 3(c))
+/// solved for the other five (x_P, y_P, psi, theta_B, theta_F rates); std::nullopt where the
+/// three do not determine them (the front wheel crosswise to the line between the contacts).
+template <class T>
+std::optional<Vector8<T>> rates_on_the_constraints(const WhippleModel& model, const Vector8<T>& q,
+                                                   const T& phi_dot, const T& delta_dot,
+                                                   const T& theta_R_dot);
 
 template <class T>
 struct ConstrainedAccelerations {
@@ -39,6 +49,8 @@ std::optional<ConstrainedAccelerations<double>> constrained_accelerations(
     const SpeedPartition& partition);
 
 #define WHIPPLE_CONSTRAINED_ACCELERATIONS_INSTANTIATIONS(prefix, T)                         \
+  prefix template std::optional<Vector8<T>> rates_on_the_constraints(                       \
+      const WhippleModel&, const Vector8<T>&, const T&, const T&, const T&);                \
   prefix template std::optional<ConstrainedAccelerations<T>> constrained_accelerations(     \
       const WhippleModel&, const TreeState<T>&, const DynamicsTerms<T>&);
 WHIPPLE_FOR_EACH_SCALAR(WHIPPLE_CONSTRAINED_ACCELERATIONS_INSTANTIATIONS, extern)

@@ -38,7 +38,7 @@ struct ConsistentState {
 /// @throws InitialConditionError naming the first non-finite field.
 void validate_initial_conditions(const InitialConditions& initial);
 
-/// theta_B from the model's pitch solve (Phi = 0, nonlinear/pitch.hpp), then the rates of
+/// theta_B from the model's pitch solve (Phi = 0, whipple/nonlinear/pitch.hpp), then the rates of
 /// x_P, y_P, psi, theta_B, theta_F from the five velocity constraints G(q) u = 0 (linear in
 /// them) given phi_dot, delta_dot and theta_R_dot = -v / rR.
 /// @throws InitialConditionError naming the field for a non-finite input, or when lean

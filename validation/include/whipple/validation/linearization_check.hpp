@@ -1,5 +1,5 @@
 // The cross-check: the numerical linearization of the nonlinear model
-// (nonlinear/linearization_fit.hpp) against the analytic matrices of Appendix A
+// (whipple/nonlinear/linearization_fit.hpp) against the analytic matrices of Appendix A
 // (whipple::linear), entry by entry and eigenvalue by eigenvalue, in digits (error_digits of
 // report.hpp) of |numerical - analytic| / |analytic|, or of |numerical| where the analytic
 // entry is 0 (absolute, in the entry's SI unit).
