@@ -37,17 +37,4 @@ TrajectorySample make_sample(const WhippleModel& model, double t, const Vector8<
                              const Vector8<double>& u, const GeneralizedInputs<double>& tau,
                              const SpeedPartition& partition);
 
-using Trajectory = std::vector<TrajectorySample>;
-
-/// The sample at time t of the state (q, u) (on the constraints) with inputs tau. The
-/// accelerations and contact forces are those of the state itself: from the Newton-Euler
-/// equations with the acceleration-level constraints (the index-1 system of eom.hpp), exact
-/// to rounding, rather than IDA's interpolated u' and lambda, whose accuracy is that of
-/// IDA's Newton test on the multipliers (about 1e-9 relative, simulation.cpp). Where that
-/// system is singular (G rank deficient) IDA's `u_dot_ida` and `lambda_ida` are reported.
-TrajectorySample make_sample(const WhippleModel& model, double t, const Vector8<double>& q,
-                             const Vector8<double>& u, const GeneralizedInputs<double>& tau,
-                             const Vector8<double>& u_dot_ida,
-                             const ConstraintVector<double>& lambda_ida);
-
 }  // namespace whipple
