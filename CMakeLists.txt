@@ -16,8 +16,9 @@ option(WHIPPLE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 # Warnings and sanitizers apply to our targets only, through this interface target.
 add_library(whipple_options INTERFACE)
 target_compile_options(whipple_options INTERFACE -Wall -Wextra $<$<BOOL:${WHIPPLE_WERROR}>:-Werror>
-  # __FILE__ relative to the source root: no path of this machine inside a built file.
-  -fmacro-prefix-map=${PROJECT_SOURCE_DIR}/=)
+  # __FILE__ and debug information relative to the source and build roots: no path of this
+  # machine inside a built file.
+  -ffile-prefix-map=${PROJECT_BINARY_DIR}/= -ffile-prefix-map=${PROJECT_SOURCE_DIR}/=)
 if(WHIPPLE_SANITIZE)
   target_compile_options(whipple_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(whipple_options INTERFACE -fsanitize=address,undefined)

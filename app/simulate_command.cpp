@@ -175,14 +175,10 @@ SimulationOptions simulation_options(const SimulateOptions& options, const Bicyc
 SimulateResult simulate_command(const SimulateOptions& options) {
   const ParameterSet bicycle = load_bicycle(options.bicycle);
   const SimulationResult result = [&] {
-    // The library's typed errors name the field and the rule; here they become usage errors
-    // (exit status 2), prefixed with the bicycle where the bicycle is at fault.
+    // The library's typed errors name the field and the rule (input errors: exit status 2);
+    // two gain the context the library does not know: the initial state, the bicycle.
     try {
       return simulate(simulation_options(options, bicycle.values));
-    } catch (const SimulationOptionsError& error) {
-      throw UsageError(error.what());
-    } catch (const InitialConditionError& error) {
-      throw UsageError(error.what());
     } catch (const NoConfigurationError& error) {
       throw UsageError(std::string("initial state: ") + error.what());
     } catch (const NonlinearModelError& error) {

@@ -63,3 +63,12 @@ target_compile_definitions(test_simulation_cli PRIVATE WHIPPLE_EXECUTABLE="$<TAR
 add_dependencies(test_simulation_cli whipple)
 whipple_add_test(test_simulation_robustness slow whipple::nonlinear)
 whipple_add_test(test_simulation_convergence fast whipple::validation nlohmann_json::nlohmann_json whipple_test_simulation)
+
+# The installed package (tests/install_test.sh). Not under the sanitizers: the installed
+# libraries carry no sanitizer link flags for the example to link with.
+if(NOT WHIPPLE_SANITIZE)
+  add_test(NAME InstalledPackage
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_GENERATOR} ${CMAKE_CXX_COMPILER})
+  set_tests_properties(InstalledPackage PROPERTIES LABELS slow TIMEOUT 1200)
+endif()

@@ -9,7 +9,8 @@ namespace whipple::validation {
 std::string whipple_version();
 
 /// The git commit of the source tree at configure time (a commit re-runs the configure
-/// step), with " (modified)" when tracked files differed from it; "unknown" without git.
+/// step), with " (modified)" when tracked files differed from it at configure time;
+/// "unknown" without git.
 std::string source_commit();
 
 /// The current UTC time, ISO 8601 ("2026-12-13T15:00:00Z").

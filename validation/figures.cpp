@@ -20,7 +20,8 @@ extern char** environ;
 namespace whipple::validation {
 namespace {
 
-/// Runs `argv` and waits; the exit status, or -1 when it could not be started. `quiet`
+/// Runs `argv` (argv[0] looked up on PATH unless it holds a '/') and waits; the exit status,
+/// or -1 when it could not be started. `quiet`
 /// sends the program's output to /dev/null.
 int run_program(std::vector<std::string> argv, bool quiet = false) {
   std::vector<char*> args;
@@ -33,7 +34,7 @@ int run_program(std::vector<std::string> argv, bool quiet = false) {
     posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
   }
   pid_t pid{};
-  const int spawned = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
+  const int spawned = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (spawned != 0) return -1;
   int status = 0;

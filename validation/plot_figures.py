@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Draws the figures of `whipple validate` from the CSV files whipple writes.
 
 Usage: plot_figures.py JOBS.json   (written by validation/figures.cpp)

@@ -9,7 +9,9 @@
 namespace whipple {
 
 /// The folder holding data/ and plot_figures.py: $WHIPPLE_SHARE_DIR when set, else
-/// <folder of the running program>/../share/whipple.
+/// <folder of the running program>/../share/whipple. A program of another project that reads
+/// whipple's data (validate(), the measured bicycles) sets WHIPPLE_SHARE_DIR to
+/// <whipple's prefix>/share/whipple unless it is installed beside whipple.
 /// @throws InputError naming the places looked in when the folder does not exist.
 std::filesystem::path share_directory();
 

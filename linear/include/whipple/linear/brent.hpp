@@ -3,6 +3,7 @@
 // the bracket is as narrow as the floating-point numbers allow.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
