@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
 
   SimulateOptions simulate;
   {
-    auto* command = app.add_subcommand("simulate", "a run of the nonlinear bicycle integrated by IDA (defaults: the paper's section 8 run)");
+    auto* command = app.add_subcommand("simulate", "a run of the nonlinear bicycle (defaults: the paper's section 8 run)");
     add_bicycle_option(command, simulate.bicycle);
     const std::pair<const char*, double*> numbers[] = {
         {"--speed", &simulate.speed}, {"--lean", &simulate.lean}, {"--steer", &simulate.steer},
@@ -113,10 +113,15 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < std::size(numbers); ++i) {
       command->add_option(numbers[i].first, *numbers[i].second, units[i])->check(kFinite)->capture_default_str();
     }
-    command->add_option_function<double>("--rtol", [&](double x) { simulate.rtol = x; }, "IDA's relative tolerance (default 1e-10)")->check(kFinite);
-    command->add_option_function<double>("--atol", [&](double x) { simulate.atol = x; }, "IDA's absolute tolerance (default 1e-12)")->check(kFinite);
+    command->add_option("--integrator", simulate.integrator,
+                        "ida: IDA's BDF on the DAE, the integrator of record; erk: ARKODE's explicit "
+                        "Runge-Kutta of order 8 on the ODE in independent coordinates, faster")
+        ->check(CLI::IsMember({"ida", "erk"}))
+        ->capture_default_str();
+    command->add_option_function<double>("--rtol", [&](double x) { simulate.rtol = x; }, "relative tolerance (default 1e-10)")->check(kFinite);
+    command->add_option_function<double>("--atol", [&](double x) { simulate.atol = x; }, "absolute tolerance (default 1e-12)")->check(kFinite);
     command->add_option_function<long>("--max-steps", [&](long n) { simulate.max_steps = n; },
-                                       "IDA steps the run may take before it ends failed (default 1000000)");
+                                       "integrator steps the run may take before it ends failed (default 1000000)");
     command->add_option("--csv", simulate.csv, "write every output sample to FILE (CSV, header with units)");
     add_format_flags(command, simulate.format, false);
     command->footer("Exit status: 0 when the run completed or fell (physical outcomes), 2 for refused "

@@ -47,8 +47,11 @@ std::string summary_json(const std::string& bicycle, const SimulationSummary& s)
   return to_json_text({{"bicycle", bicycle},
                        {"status", to_string(s.status)},
                        {"message", s.message},
+                       {"integrator", to_string(s.integrator)},
                        {"t_end", s.t_end},
                        {"steps", s.steps},
+                       {"split_changes", s.split_changes},
+                       {"note", s.note},
                        {"initial", sample_json(s.initial)},
                        {"final", sample_json(s.final)},
                        {"energy", {{"initial", s.energy.initial},
@@ -69,6 +72,7 @@ std::string summary_text(const std::string& bicycle, const SimulationSummary& s)
   out += " (";
   out += s.message;
   out += ")\n";
+  if (!s.note.empty()) out += "note: " + s.note + "\n";
   char line[200];
   std::snprintf(line, sizeof line, "%-9s %24s %24s\n", "", "initial", "final");
   out += line;
@@ -87,9 +91,10 @@ std::string summary_text(const std::string& bicycle, const SimulationSummary& s)
   row("energy", s.energy.initial, s.energy.final, "J");
   std::snprintf(line, sizeof line,
                 "max relative energy drift %s, max |Phi| %s m, max contact velocity %s m/s\n"
-                "%ld steps, %s s of CPU\n",
+                "%ld %s steps, %s s of CPU\n",
                 text_number(s.energy.max_relative_drift).c_str(), text_number(s.max_holonomic_residual).c_str(),
-                text_number(s.max_nonholonomic_residual).c_str(), s.steps, text_number(s.cpu_seconds).c_str());
+                text_number(s.max_nonholonomic_residual).c_str(), s.steps, to_string(s.integrator),
+                text_number(s.cpu_seconds).c_str());
   out += line;
   return out;
 }
@@ -167,6 +172,7 @@ SimulationOptions simulation_options(const SimulateOptions& options, const Bicyc
   if (options.rtol) simulation.rtol = *options.rtol;
   if (options.atol) simulation.atol = *options.atol;
   if (options.max_steps) simulation.max_steps = *options.max_steps;
+  simulation.integrator = options.integrator == "erk" ? Integrator::erk : Integrator::ida;
   return simulation;
 }
 

@@ -1,4 +1,4 @@
-// `whipple simulate`: a run of the nonlinear Whipple bicycle integrated by IDA, its
+// `whipple simulate`: a run of the nonlinear Whipple bicycle integrated by IDA or ERK, its
 // summary on stdout (text or JSON) and, with --csv FILE, every output sample in FILE.
 #pragma once
 
@@ -19,11 +19,13 @@ struct SimulateOptions {
   double steer_rate = 0.0;           ///< delta_dot(0) [rad/s]
   double yaw = 0.0;                  ///< psi(0) [rad]
   double duration = 5.0;             ///< [s]
-  std::optional<double> rtol;        ///< IDA's relative tolerance (library default if unset)
-  std::optional<double> atol;        ///< IDA's absolute tolerance (library default if unset)
+  std::optional<double> rtol;        ///< relative tolerance (library default if unset)
+  std::optional<double> atol;        ///< absolute tolerance (library default if unset)
   double output_step = 0.01;         ///< time between samples [s]
   double fall_limit = 1.2;           ///< |phi| that ends the run as "fell" [rad]
-  std::optional<long> max_steps;     ///< IDA steps the run may take (library default if unset)
+  std::optional<long> max_steps;     ///< integrator steps the run may take (library default if unset)
+  std::string integrator{"ida"};     ///< "ida" or "erk"
+
   std::string csv;                   ///< file for the samples; none if empty
   OutputFormat format{OutputFormat::text};  ///< text or json summary
 };

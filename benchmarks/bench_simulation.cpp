@@ -1,13 +1,16 @@
-// Speed of the simulator: the paper's section 8 run (5 s) at the default tolerances, one
-// evaluation of the DAE residual IDA calls and one of its Jacobian, and the spread of cost
-// over 500 random starts.
+// Speed of the simulator: the paper's section 8 run (5 s) at the default tolerances by each
+// integrator, one evaluation of the DAE residual IDA calls, of its Jacobian and of the ODE's
+// right-hand side ERK calls, a work-precision table of both integrators, and the spread of
+// cost over 500 random starts.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "nonlinear/dae_jacobian.hpp"
 #include "nonlinear/dae_residual.hpp"
+#include "nonlinear/ode_model.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
 #include "whipple/nonlinear/initial_conditions.hpp"
 #include "whipple/nonlinear/random_starts.hpp"
@@ -17,8 +20,15 @@ namespace {
 
 using namespace whipple;
 
+/// Argument: 0 IDA, 1 ERK.
+Integrator integrator_of(const benchmark::State& state) {
+  return state.range(0) == 0 ? Integrator::ida : Integrator::erk;
+}
+
 void BM_Section8Run(benchmark::State& state) {
-  const SimulationOptions options;  // the defaults are the section 8 run
+  SimulationOptions options;  // the defaults are the section 8 run
+  options.integrator = integrator_of(state);
+  state.SetLabel(to_string(options.integrator));
   long steps = 0;
   for (auto _ : state) {
     const SimulationResult result = simulate(options);
@@ -27,7 +37,35 @@ void BM_Section8Run(benchmark::State& state) {
   }
   state.counters["steps"] = static_cast<double>(steps);
 }
-BENCHMARK(BM_Section8Run)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Section8Run)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+/// The section 8 run at rtol 10^-k (atol 10^-(k+2)), k = 4 ... 12: steps, the largest error
+/// of the final coordinates and rates against the explicit run at rtol 1e-13 (which agrees
+/// with IDA's at 1e-12 to 2.2e-10, test_simulation_erk), and the energy drift.
+void BM_WorkPrecision(benchmark::State& state) {
+  static const TrajectorySample reference = [] {
+    SimulationOptions tight;
+    tight.integrator = Integrator::erk;
+    tight.rtol = 1e-13;
+    tight.atol = 1e-15;
+    return simulate(tight).summary.final;
+  }();
+  SimulationOptions options;
+  options.integrator = integrator_of(state);
+  options.rtol = std::pow(10.0, -static_cast<double>(state.range(1)));
+  options.atol = 1e-2 * options.rtol;
+  state.SetLabel(to_string(options.integrator));
+  SimulationSummary summary;
+  for (auto _ : state) {
+    summary = simulate(options).summary;
+    benchmark::DoNotOptimize(summary.final.v);
+  }
+  state.counters["steps"] = static_cast<double>(summary.steps);
+  state.counters["error"] = std::max((summary.final.q - reference.q).cwiseAbs().maxCoeff(),
+                                     (summary.final.u - reference.u).cwiseAbs().maxCoeff());
+  state.counters["energy_drift"] = summary.energy.max_relative_drift;
+}
+BENCHMARK(BM_WorkPrecision)->ArgsProduct({{0, 1}, {4, 6, 8, 10, 12}})->Unit(benchmark::kMillisecond);
 
 /// A leaned, steering state of the section 8 bicycle as IDA's y and y'.
 struct DaeState {
@@ -69,8 +107,26 @@ void BM_DaeJacobian(benchmark::State& state) {
 }
 BENCHMARK(BM_DaeJacobian);
 
+/// One right-hand side of the explicit path's ODE at the same state.
+void BM_OdeRightHandSide(benchmark::State& state) {
+  DaeState s;
+  const TreeState<double> tree = tree_configuration(s.model, Vector8<double>(s.y.segment<8>(dae::kQ)));
+  ode::OdeModel ode(s.model,
+                    best_partition(constraint_jacobian(tree.pose, tree.Jw, tree.p_CF), PitchRate::dependent),
+                    s.y[dae::kQ + kThetaB]);
+  const ode::Vector x = ode.pack(s.y.segment<8>(dae::kQ), s.y.segment<8>(dae::kU));
+  ode::Vector x_dot;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    ode.derivative(x.data(), [](const Vector8<double>&, const Vector8<double>&) { return GeneralizedInputs<double>{}; },
+                   x_dot.data());
+    benchmark::DoNotOptimize(x_dot);
+  }
+}
+BENCHMARK(BM_OdeRightHandSide);
+
 /// The robustness test's 500 random starts (tests/test_simulation_robustness.cpp: same seed),
-/// 3 s each at the default tolerances, run once: median and largest CPU time per run, their
+/// 3 s each at the default tolerances, run once by each integrator: median and largest CPU time per run, their
 /// ratio, and IDA steps per simulated second (median over the runs); refused starts are skipped.
 void BM_RandomStartGrid(benchmark::State& state) {
   std::vector<double> cpu, steps_per_second;
@@ -81,6 +137,7 @@ void BM_RandomStartGrid(benchmark::State& state) {
       SimulationOptions options;
       options.initial = initial;
       options.duration = 3.0;
+      options.integrator = integrator_of(state);
       SimulationResult result;
       try {
         result = simulate(options);
@@ -101,6 +158,6 @@ void BM_RandomStartGrid(benchmark::State& state) {
   state.counters["max_over_median"] = largest / median(cpu);
   state.counters["steps_per_s"] = median(steps_per_second);
 }
-BENCHMARK(BM_RandomStartGrid)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_RandomStartGrid)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace

@@ -21,10 +21,14 @@ whipple_add_library(nonlinear
   linearization_fit.cpp
   simulation.cpp
   simulation_options.cpp
+  ida_simulation.cpp
+  erk_simulation.cpp
+  erk_integrator.cpp
+  ode_model.cpp
   speed_partition.cpp
   trajectory.cpp
 )
 # SUNDIALS is private: only the integrator's sources (and its private headers) include it.
 target_link_libraries(whipple_nonlinear
   PUBLIC whipple::core Eigen3::Eigen Ceres::ceres
-  PRIVATE SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
+  PRIVATE SUNDIALS::ida SUNDIALS::arkode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)

@@ -14,17 +14,17 @@ dae::Vector<T> dae_residual(const WhippleModel& model, const dae::Vector<T>& y,
 
   const TreeState<T> state = tree_state(model, q, u);
   const DynamicsTerms<T> terms = dynamics_terms(model, state, tau);
-  const AllowedMotions<T> motions = allowed_motions(
-      terms.G, constraint_bias(model, state.pose, state.motion, state.front), partition);
+  const AllowedMotions motions(terms.G, partition);
   Eigen::Matrix<T, 3, 1> u_dot_independent;
   for (int j = 0; j < 3; ++j) u_dot_independent[j] = u_dot[partition.independent[j]];
-  const Vector8<T> a = motions.N * u_dot_independent + motions.a_0;
+  const Vector8<T> a = motions.N() * u_dot_independent +
+                       motions.a_0(constraint_bias(model, state.pose, state.motion, state.front));
 
   dae::Vector<T> r;
   r.template segment<8>(kQ) = q_dot - u;
   r(kQ + kThetaB) = terms.Phi;                                  // front contact height [m]
   r.template segment<5>(kU) = terms.G * u;                      // contact velocities [m/s]
-  r.template segment<3>(kU + 5) = motions.N.transpose() * (terms.M * a - terms.f);  // [N m]
+  r.template segment<3>(kU + 5) = motions.N().transpose() * (terms.M * a - terms.f);  // [N m]
   return r;
 }
 

@@ -7,11 +7,10 @@
 namespace whipple {
 
 template <class T>
-TreeState<T> tree_state(const WhippleModel& model, const Vector8<T>& q, const Vector8<T>& u) {
+TreeState<T> tree_configuration(const WhippleModel& model, const Vector8<T>& q) {
   TreeState<T> s;
   s.pose = tree_pose(model, q);
   s.Jw = angular_jacobians(s.pose);
-  s.motion = tree_motion(s.pose, u);
   s.front = front_contact_direction(s.pose.n_F);
   s.p_CF = front_contact_point(model, s.pose, s.front);
   s.Jv_R = point_jacobian(s.Jw.R, s.pose, s.pose.p_Ro);

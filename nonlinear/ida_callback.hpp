@@ -1,9 +1,11 @@
-// The guard every SUNDIALS callback runs its C++ body in: no exception ever crosses into C.
-// SUNDIALS' convention: 0 ok, > 0 recoverable (IDA retries with a smaller step), < 0 stop.
+// The guard every SUNDIALS callback (IDA's and ARKODE's) runs its C++ body in: no exception
+// ever crosses into C. SUNDIALS' convention: 0 ok, > 0 recoverable (IDA retries with a
+// smaller step), < 0 stop.
 #pragma once
 
 #include <exception>
 #include <stdexcept>
+#include <string>
 
 namespace whipple {
 
@@ -17,6 +19,24 @@ class RecoverableCallbackError : public std::runtime_error {
 /// Holds the first exception a callback caught, for the caller of IDA to report.
 struct CallbackErrorSlot {
   std::exception_ptr error;  ///< first unrecoverable exception caught, or null
+};
+
+/// The message of a caught exception (as what() gives it).
+inline std::string exception_text(const std::exception_ptr& error) {
+  try {
+    std::rethrow_exception(error);
+  } catch (const std::exception& e) {
+    return e.what();
+  } catch (...) {
+    return "unknown exception";
+  }
+}
+
+/// How a call that advances an integrator ended.
+enum class AdvanceOutcome {
+  reached,  ///< arrived at the requested time (or took the requested step)
+  root,     ///< stopped at a root of the root function (roots_found() says which)
+  failed,   ///< the integrator gave up (failure_message() has its message)
 };
 
 /// Runs `body` (returning void) and maps its outcome to a SUNDIALS return code:

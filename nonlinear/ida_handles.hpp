@@ -28,8 +28,9 @@ class SundialsError : public ComputationError {
 /// IDA's name of a return flag, e.g. "IDA_CONV_FAIL".
 std::string ida_flag_name(int flag);
 
-/// @throws SundialsError if `flag` < 0 (SUNDIALS' convention for failure).
-void check_sundials(int flag, const char* call);
+/// @throws SundialsError if `flag` < 0 (SUNDIALS' convention for failure), naming the flag
+/// by `flag_name` (IDA's names unless an ARKODE call gives ARKODE's).
+void check_sundials(int flag, const char* call, std::string (*flag_name)(int) = &ida_flag_name);
 
 /// Owner of a SUNContext (created with SUNContext_Create(NULL, ...): no MPI communicator).
 class SunContext {

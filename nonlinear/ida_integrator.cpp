@@ -8,18 +8,6 @@
 
 namespace whipple {
 
-namespace {
-std::string exception_text(const std::exception_ptr& error) {
-  try {
-    std::rethrow_exception(error);
-  } catch (const std::exception& e) {
-    return e.what();
-  } catch (...) {
-    return "unknown exception";
-  }
-}
-}  // namespace
-
 IdaIntegrator::IdaIntegrator(ResidualFunction residual, double t0, const std::vector<double>& y0,
                              const std::vector<double>& yp0, const IdaSettings& settings)
     : residual_(std::move(residual)),

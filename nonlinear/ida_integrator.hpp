@@ -25,13 +25,6 @@ struct IdaSettings {
   double newton_convergence_coefficient = 0.1;
 };
 
-/// How a call to IdaIntegrator::advance ended.
-enum class AdvanceOutcome {
-  reached,  ///< arrived at the requested time
-  root,     ///< stopped at a root of the root function (roots_found() says which)
-  failed,   ///< IDA gave up (failure_message() has IDA's message)
-};
-
 class IdaIntegrator {
  public:
   /// r = F(t, y, y'); throw RecoverableCallbackError to ask for a smaller step.

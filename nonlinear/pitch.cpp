@@ -115,6 +115,24 @@ double solve_pitch(const WhippleModel& model, double phi, double delta) {
                              ": the front wheel cannot touch the ground at any steer");
 }
 
+double solve_pitch_from(const WhippleModel& model, double phi, double delta, double theta_guess) {
+  double theta = theta_guess;
+  for (int iteration = 0; iteration < 6 && std::isfinite(theta); ++iteration) {
+    const auto r = pitch_residual(model, phi, theta, delta);
+    if (!r) break;
+    const double step = r->first / r->second;
+    theta -= step;
+    // Quadratic convergence: the error left after a step of 1e-9 rad is of order
+    // (Phi'' / 2 Phi') 1e-18, far below round-off (Phi' and Phi'' are wheelbase-sized).
+    if (std::abs(step) <= 1e-9) {
+      // A root far from the guess may be another branch: the global solve decides.
+      if (std::abs(theta - theta_guess) < 0.25) return theta;
+      break;
+    }
+  }
+  return solve_pitch(model, phi, delta);
+}
+
 template <class T>
 T solve_pitch(const WhippleModel& model, const T& phi, const T& delta) {
   const T theta_0(solve_pitch(model, value_of(phi), value_of(delta)));

@@ -24,6 +24,14 @@ void require(bool rule_holds, const char* field, double value, const char* rule)
 
 }  // namespace
 
+const char* to_string(Integrator integrator) {
+  switch (integrator) {
+    case Integrator::ida: return "ida";
+    case Integrator::erk: return "erk";
+  }
+  return "unknown";
+}
+
 void SimulationOptions::validate() const {
   validate_initial_conditions(initial);
   const std::pair<double, const char*> finite_fields[] = {

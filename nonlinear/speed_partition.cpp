@@ -1,20 +1,37 @@
 #include "whipple/nonlinear/speed_partition.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <utility>
 #include <limits>
 
-#include <Eigen/LU>
 #include <Eigen/QR>
 #include <Eigen/SVD>
 
 namespace whipple {
 
-SpeedPartition best_partition(const ConstraintJacobian<double>& G) {
-  const Eigen::ColPivHouseholderQR<ConstraintJacobian<double>> qr(G);
-  const auto& permutation = qr.colsPermutation().indices();
-  SpeedPartition partition{};
+SpeedPartition best_partition(const ConstraintJacobian<double>& G, PitchRate pitch_rate) {
   std::array<bool, kCoordinateCount> is_dependent{};
-  for (int k = 0; k < kConstraintCount; ++k) is_dependent[permutation[k]] = true;
+  if (pitch_rate == PitchRate::dependent) {
+    // theta_B's column first, then the pivoted QR of the others projected onto its
+    // orthogonal complement (rank 4 there): what column pivoting does after a first pivot.
+    const Eigen::Matrix<double, kConstraintCount, 1> g = G.col(kThetaB);
+    ConstraintJacobian<double> projected = G - g * (g.transpose() * G) / g.squaredNorm();
+    projected.col(kThetaB).setZero();
+    const Eigen::ColPivHouseholderQR<ConstraintJacobian<double>> qr(projected);
+    const auto& permutation = qr.colsPermutation().indices();
+    is_dependent[kThetaB] = true;
+    for (int k = 0, picked = 0; picked < kConstraintCount - 1; ++k) {
+      if (permutation[k] == kThetaB) continue;
+      is_dependent[permutation[k]] = true;
+      ++picked;
+    }
+  } else {
+    const Eigen::ColPivHouseholderQR<ConstraintJacobian<double>> qr(G);
+    const auto& permutation = qr.colsPermutation().indices();
+    for (int k = 0; k < kConstraintCount; ++k) is_dependent[permutation[k]] = true;
+  }
+  SpeedPartition partition{};
   int d = 0, i = 0;
   for (int c = 0; c < kCoordinateCount; ++c) {
     if (is_dependent[c]) partition.dependent[d++] = c;
@@ -32,36 +49,61 @@ double partition_condition(const ConstraintJacobian<double>& G, const SpeedParti
   return smallest > 0.0 ? svd.singularValues()[0] / smallest : std::numeric_limits<double>::infinity();
 }
 
-bool update_partition(const ConstraintJacobian<double>& G, SpeedPartition& partition) {
-  const SpeedPartition best = best_partition(G);
+bool update_partition(const ConstraintJacobian<double>& G, SpeedPartition& partition,
+                      PitchRate pitch_rate) {
+  const SpeedPartition best = best_partition(G, pitch_rate);
   if (best.dependent == partition.dependent) return false;
   if (partition_condition(G, partition) <= kRepartitionFactor * partition_condition(G, best)) return false;
   partition = best;
   return true;
 }
 
-template <class T>
-AllowedMotions<T> allowed_motions(const ConstraintJacobian<T>& G, const ConstraintVector<T>& bias,
-                                  const SpeedPartition& partition) {
-  Eigen::Matrix<T, 5, 5> G_D;
-  Eigen::Matrix<T, 5, 4> rhs;  // [G_I, G_dot u]
-  for (int j = 0; j < 5; ++j) G_D.col(j) = G.col(partition.dependent[j]);
-  for (int j = 0; j < 3; ++j) rhs.col(j) = G.col(partition.independent[j]);
-  rhs.col(3) = bias;
-  const Eigen::Matrix<T, 5, 4> solved = -G_D.partialPivLu().solve(rhs);
-  AllowedMotions<T> motions;
-  motions.N.setZero();
-  motions.a_0.setZero();
-  for (int j = 0; j < 3; ++j) motions.N(partition.independent[j], j) = T(1.0);
-  for (int i = 0; i < 5; ++i) {
-    motions.N.row(partition.dependent[i]) = solved.row(i).template head<3>();
-    motions.a_0[partition.dependent[i]] = solved(i, 3);
+AllowedMotions::AllowedMotions(const ConstraintJacobian<double>& G, const SpeedPartition& partition)
+    : partition_(partition) {
+  for (int j = 0; j < 5; ++j) lu_.col(j) = G.col(partition.dependent[j]);
+  // Gaussian elimination with partial pivoting, written out for the fixed 5 x 5 block: the
+  // explicit integrator factors it at every evaluation, and Eigen's PartialPivLU takes the
+  // general blocked path at this size (measured: about three times the work).
+  for (int k = 0; k < 5; ++k) {
+    int p = k;
+    for (int i = k + 1; i < 5; ++i)
+      if (std::abs(lu_(i, k)) > std::abs(lu_(p, k))) p = i;
+    pivot_[k] = p;
+    if (lu_(p, k) == 0.0) {
+      regular_ = false;
+      return;
+    }
+    if (p != k) lu_.row(k).swap(lu_.row(p));
+    for (int i = k + 1; i < 5; ++i) {
+      lu_(i, k) /= lu_(k, k);
+      for (int j = k + 1; j < 5; ++j) lu_(i, j) -= lu_(i, k) * lu_(k, j);
+    }
   }
-  return motions;
+  N_.setZero();
+  for (int j = 0; j < 3; ++j) {
+    N_(partition.independent[j], j) = 1.0;
+    const Eigen::Matrix<double, 5, 1> dependent = solve(-G.col(partition.independent[j]));
+    for (int i = 0; i < 5; ++i) N_(partition.dependent[i], j) = dependent[i];
+  }
 }
 
-template AllowedMotions<double> allowed_motions(const ConstraintJacobian<double>&,
-                                                const ConstraintVector<double>&,
-                                                const SpeedPartition&);
+Eigen::Matrix<double, 5, 1> AllowedMotions::solve(Eigen::Matrix<double, 5, 1> b) const {
+  // The row swaps first (L's rows were swapped with them), then L y = P b and U x = y.
+  for (int k = 0; k < 5; ++k) std::swap(b[k], b[pivot_[k]]);
+  for (int k = 0; k < 5; ++k)
+    for (int i = k + 1; i < 5; ++i) b[i] -= lu_(i, k) * b[k];
+  for (int k = 4; k >= 0; --k) {
+    for (int j = k + 1; j < 5; ++j) b[k] -= lu_(k, j) * b[j];
+    b[k] /= lu_(k, k);
+  }
+  return b;
+}
+
+Vector8<double> AllowedMotions::a_0(const ConstraintVector<double>& bias) const {
+  Vector8<double> a = Vector8<double>::Zero();
+  const Eigen::Matrix<double, 5, 1> dependent = solve(-bias);
+  for (int i = 0; i < 5; ++i) a[partition_.dependent[i]] = dependent[i];
+  return a;
+}
 
 }  // namespace whipple

@@ -62,6 +62,7 @@ whipple_add_test(test_simulation_cli cli whipple::nonlinear nlohmann_json::nlohm
 target_compile_definitions(test_simulation_cli PRIVATE WHIPPLE_EXECUTABLE="$<TARGET_FILE:whipple>")
 add_dependencies(test_simulation_cli whipple)
 whipple_add_test(test_simulation_robustness slow whipple::nonlinear)
+whipple_add_test(test_simulation_erk slow whipple::validation nlohmann_json::nlohmann_json whipple_test_simulation)
 whipple_add_test(test_simulation_convergence fast whipple::validation nlohmann_json::nlohmann_json whipple_test_simulation)
 
 # The installed package (tests/install_test.sh). Not under the sanitizers: the installed

@@ -21,12 +21,12 @@ namespace whipple {
 namespace {
 
 /// The start as `whipple simulate` options, to reproduce a run from a failure message.
-std::string command_line(const InitialConditions& i, double rtol, double atol) {
+std::string command_line(const InitialConditions& i, double rtol, double atol, Integrator integrator) {
   std::ostringstream text;
   text.precision(17);
   text << "whipple simulate --speed " << i.v << " --lean " << i.phi << " --steer " << i.delta
        << " --lean-rate " << i.phi_dot << " --steer-rate " << i.delta_dot << " --duration 3"
-       << " --rtol " << rtol << " --atol " << atol;
+       << " --rtol " << rtol << " --atol " << atol << " --integrator " << to_string(integrator);
   return text.str();
 }
 
@@ -36,7 +36,8 @@ struct GridOutcome {
 };
 
 /// Runs `count` random starts (seed `seed`) at (rtol, atol) and checks each run.
-GridOutcome run_grid(unsigned seed, int count, double rtol, double atol, double max_energy_drift) {
+GridOutcome run_grid(unsigned seed, int count, double rtol, double atol, double max_energy_drift,
+                     Integrator integrator = Integrator::ida) {
   GridOutcome outcome;
   for (const InitialConditions& initial : random_starts(seed, count)) {  
     SimulationOptions options;
@@ -44,7 +45,8 @@ GridOutcome run_grid(unsigned seed, int count, double rtol, double atol, double 
     options.duration = 3.0;
     options.rtol = rtol;
     options.atol = atol;
-    const std::string start = command_line(options.initial, rtol, atol);
+    options.integrator = integrator;
+    const std::string start = command_line(options.initial, rtol, atol, integrator);
     ++outcome.runs;
     SimulationResult result;
     try {
@@ -62,6 +64,7 @@ GridOutcome run_grid(unsigned seed, int count, double rtol, double atol, double 
     if (s.status == SimulationStatus::fell) ++outcome.fell;
     if (s.status == SimulationStatus::completed) ++outcome.completed;
     EXPECT_NE(s.status, SimulationStatus::failed) << start << ": " << s.message;
+    EXPECT_EQ(s.note, "") << start;  // the explicit path ran by itself, no repeat by IDA
     // The outputs are projected onto the constraints (constraint_projection.hpp): rounding
     // of terms of order 1 m and 10 m/s, far below the required 1e-12.
     EXPECT_LT(s.max_holonomic_residual, 1e-12) << start;
@@ -73,9 +76,9 @@ GridOutcome run_grid(unsigned seed, int count, double rtol, double atol, double 
   std::sort(outcome.steps.begin(), outcome.steps.end());
   const long median = outcome.steps.empty() ? 0 : outcome.steps[outcome.steps.size() / 2];
   const long most = outcome.steps.empty() ? 0 : outcome.steps.back();
-  std::printf("rtol %.0e atol %.0e: %d starts, %d refused, %d completed, %d fell, %d failed; "
+  std::printf("%s, rtol %.0e atol %.0e: %d starts, %d refused, %d completed, %d fell, %d failed; "
               "steps per run median %ld, max %ld\n",
-              rtol, atol, outcome.runs, outcome.refused, outcome.completed, outcome.fell,
+              to_string(integrator), rtol, atol, outcome.runs, outcome.refused, outcome.completed, outcome.fell,
               outcome.failed, median, most);
   return outcome;
 }
@@ -100,6 +103,13 @@ TEST(SimulationRobustness, FiftyRandomStartsAtTightTolerances) {
   // Energy: 1e-8 as at the defaults (tighter tolerances only lower it).
   const GridOutcome outcome = run_grid(8, 50, 1e-12, 1e-14, 1e-8);
   EXPECT_EQ(outcome.failed, 0);
+}
+
+TEST(SimulationRobustness, TheExplicitPathOnTheSameStartsAtDefaultLooseAndTightTolerances) {
+  // The limits of the IDA grids above, on the same seeds.
+  EXPECT_EQ(run_grid(20261215, 500, 1e-10, 1e-12, 1e-8, Integrator::erk).failed, 0);
+  EXPECT_EQ(run_grid(7, 50, 1e-6, 1e-8, 1e-4, Integrator::erk).failed, 0);
+  EXPECT_EQ(run_grid(8, 50, 1e-12, 1e-14, 1e-8, Integrator::erk).failed, 0);
 }
 
 }  // namespace

@@ -38,6 +38,14 @@ template <class T>
 std::optional<ConstrainedAccelerations<T>> constrained_accelerations(
     const WhippleModel& model, const TreeState<T>& state, const DynamicsTerms<T>& d);
 
+/// The accelerations u' = N u_I' + a_0 by Kane's equations for the allowed motions of a rate
+/// split, (N^T M N) u_I' = N^T (f - M a_0) with a_0 from the constraint bias G_dot u: a 3 x 3
+/// solve, all the explicit integrator's right-hand side needs; std::nullopt where the split's
+/// block of G is singular or N^T M N is not numerically positive definite.
+std::optional<Vector8<double>> kane_accelerations(const DynamicsTerms<double>& d,
+                                                  const AllowedMotions& motions,
+                                                  const ConstraintVector<double>& bias);
+
 /// The same accelerations and multipliers by Kane's equations for a rate split
 /// (dae_residual.hpp): u' = N u_I' + a_0 with (N^T M N) u_I' = N^T (f - M a_0), then
 /// lambda = (G G^T)^-1 G (M u' - f). Three and five unknowns instead of thirteen: about four

@@ -58,8 +58,17 @@ struct TreeState {
   Jacobian3x8<T> Jv_R, Jv_B, Jv_H, Jv_F;  ///< mass-centre velocity Jacobians
 };
 
+/// The part of a tree state that depends on q alone, for a caller that needs G to find the
+/// rates before it has them; `motion` is left unset until tree_motion(s.pose, u) sets it.
 template <class T>
-TreeState<T> tree_state(const WhippleModel& model, const Vector8<T>& q, const Vector8<T>& u);
+TreeState<T> tree_configuration(const WhippleModel& model, const Vector8<T>& q);
+
+template <class T>
+TreeState<T> tree_state(const WhippleModel& model, const Vector8<T>& q, const Vector8<T>& u) {
+  TreeState<T> s = tree_configuration(model, q);
+  s.motion = tree_motion(s.pose, u);
+  return s;
+}
 
 namespace detail {
 
@@ -151,8 +160,7 @@ ContactForces<T> contact_forces(const WhippleModel& model, const Vector8<T>& q,
 }
 
 #define WHIPPLE_DYNAMICS_INSTANTIATIONS(prefix, T)                                          \
-  prefix template TreeState<T> tree_state(const WhippleModel&, const Vector8<T>&,           \
-                                          const Vector8<T>&);                               \
+  prefix template TreeState<T> tree_configuration(const WhippleModel&, const Vector8<T>&);  \
   prefix template DynamicsTerms<T> dynamics_terms(const WhippleModel&, const TreeState<T>&, \
                                                   const GeneralizedInputs<T>&);             \
   prefix template Energy<T> energy(const WhippleModel&, const TreeState<T>&,                \

@@ -21,6 +21,12 @@ namespace whipple {
 ///   front wheel off the ground, or that is not finite.
 double solve_pitch(const WhippleModel& model, double phi, double delta);
 
+/// theta_B by Newton's method from `theta_guess`, a root of a nearby configuration (the
+/// explicit integrator's previous stage), so that the root stays on the branch the motion
+/// is on; the global solve above where Newton does not converge in a few steps.
+/// @throws NoConfigurationError as the global solve.
+double solve_pitch_from(const WhippleModel& model, double phi, double delta, double theta_guess);
+
 /// theta_B for any scalar T (double or ceres::Jet): the double root, then one Newton step in
 /// T on the residual's derivative part only, theta_B = theta_0 - (Phi - value(Phi)) / Phi_theta,
 /// so that the value stays exactly the double root and a Jet carries the derivatives of the

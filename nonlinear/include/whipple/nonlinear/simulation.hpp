@@ -1,6 +1,7 @@
-// A simulation run of the nonlinear Whipple bicycle: IDA on the index-1 DAE
-// (nonlinear/dae_residual.hpp) from consistent initial conditions, sampled at fixed output
-// times, ended by the duration, a fall (root-located exactly) or an integrator failure.
+// A simulation run of the nonlinear Whipple bicycle from consistent initial conditions, by
+// IDA on the index-1 DAE (nonlinear/dae_residual.hpp) or by ARKODE's explicit Runge-Kutta
+// method on the ODE in independent coordinates (nonlinear/ode_model.hpp), sampled at fixed
+// output times, ended by the duration, a fall (root-located) or an integrator failure.
 #pragma once
 
 #include <string>
@@ -13,7 +14,7 @@ namespace whipple {
 enum class SimulationStatus {
   completed,  ///< reached the duration
   fell,       ///< |phi| passed the fall limit, or a wheel's normal force turned negative
-  failed,     ///< IDA stopped (message has IDA's message)
+  failed,     ///< the integrator stopped (message has its message)
 };
 
 /// "completed", "fell", "failed".
@@ -28,17 +29,24 @@ struct EnergySummary {
 
 struct SimulationSummary {
   SimulationStatus status = SimulationStatus::completed;  ///< how the run ended
-  std::string message;   ///< what ended it (IDA's message on failure)
+  std::string message;   ///< what ended it (the integrator's message on failure)
+  Integrator integrator = Integrator::ida;  ///< the integrator that ran
   double t_end{};        ///< time of the last sample [s]
-  long steps{};          ///< IDA's internal steps
+  long steps{};          ///< the integrator's internal steps
+  /// How often the rate split was re-picked (speed_partition.hpp): where the starting
+  /// split would turn singular, the run goes on in another.
+  long split_changes{};
+  /// Empty, or what the user should know of how the run was made: an explicit run that
+  /// failed is repeated by IDA, and this says why.
+  std::string note;
   TrajectorySample initial;  ///< the consistent initial state
   TrajectorySample final;    ///< the last sample
   EnergySummary energy;      ///< energy conservation
   double max_holonomic_residual{};     ///< max |Phi| over the samples [m]
   double max_nonholonomic_residual{};  ///< max contact-velocity residual over the samples [m/s]
-  /// The same two maxima for IDA's own states at its last step before each output time,
-  /// which the samples' projection (constraint_projection.hpp) does not touch: what the
-  /// integrator itself holds.
+  /// The same two maxima for the integrator's own states at its steps (IDA: the last step
+  /// before each output time), which the IDA samples' projection (constraint_projection.hpp)
+  /// does not touch: what the integrator itself holds.
   double max_integrator_holonomic_residual{};     ///< [m]
   double max_integrator_nonholonomic_residual{};  ///< [m/s]
   double cpu_seconds{};      ///< processor time of the run [s]

@@ -23,6 +23,15 @@ class SimulationOptionsError : public InputError {
   using InputError::InputError;
 };
 
+/// The integrator of a run. Both integrate the same equations: IDA, the integrator of
+/// record, the index-1 DAE in all sixteen unknowns by variable-order BDF; ERK, the ODE in
+/// the independent coordinates and speeds by ARKODE's explicit Runge-Kutta method of order 8
+/// (docs/nonlinear-model.md, "Two integrators"), several times faster on this non-stiff model.
+enum class Integrator { ida, erk };
+
+/// "ida", "erk".
+const char* to_string(Integrator integrator);
+
 struct SimulationOptions {
   /// The bicycle (default: the benchmark bicycle of Table 1).
   BicycleParameters bicycle = benchmark_bicycle().values;
@@ -31,14 +40,15 @@ struct SimulationOptions {
   double duration = 5.0;     ///< length of the run [s] (section 8: 5 s)
   double output_step = 0.01; ///< time between trajectory samples [s]
   double fall_limit = 1.2;   ///< the run ends "fell" when |phi| exceeds this [rad]
-  /// IDA's relative tolerance: governs the coordinates and rates of order 1 and larger.
+  Integrator integrator = Integrator::ida;  ///< the integrator of the run
+  /// The relative tolerance: governs the coordinates and rates of order 1 and larger.
   double rtol = 1e-10;
-  /// IDA's absolute tolerance for coordinates [m, rad] and rates [m/s, rad/s]: governs
+  /// The absolute tolerance for coordinates [m, rad] and rates [m/s, rad/s]: governs
   /// those near 0 (lean, steer and their rates in a dying oscillation). These defaults keep
   /// the section 8 run's energy within 1e-9 relative (measured: 2.7e-10) in about 1200
   /// steps (test_simulation_section8); docs/nonlinear-model.md says which unknowns they weigh.
   double atol = 1e-12;
-  /// The most IDA steps the whole run may take; past it the run ends "failed" (a bound on
+  /// The most integrator steps the whole run may take; past it the run ends "failed" (a bound on
   /// the cost of any one run in a study). The measured worst of 600 random starts over the
   /// admissible range is under 3,300 steps for 3 s at any tolerance (test_simulation_robustness).
   long max_steps = 1000000;

@@ -19,33 +19,48 @@ struct SpeedPartition {
   std::array<int, 5> dependent;    ///< by Coordinate, ascending; G's columns here are regular
 };
 
+/// Whether theta_B's rate must be dependent: the explicit integrator solves the pitch from
+/// the holonomic constraint (Phi_theta_B != 0 wherever it can), so its rate follows too.
+enum class PitchRate { free, dependent };
+
 /// The dependent rates as the five columns a column-pivoted Householder QR of G picks
-/// first, i.e. greedily the best conditioned 5 x 5 block.
-SpeedPartition best_partition(const ConstraintJacobian<double>& G);
+/// first, i.e. greedily the best conditioned 5 x 5 block (with theta_B's column taken first
+/// for PitchRate::dependent).
+SpeedPartition best_partition(const ConstraintJacobian<double>& G,
+                              PitchRate pitch_rate = PitchRate::free);
 
 /// The 2-norm condition number of G's dependent block (infinity where it is singular).
 double partition_condition(const ConstraintJacobian<double>& G, const SpeedPartition& partition);
 
 /// Keeps `partition` while its block's condition is within `kRepartitionFactor` of that of
-/// best_partition(G), else replaces it by the latter: the hysteresis keeps the split from
-/// flickering between two about equally good ones. @return whether it was replaced.
+/// best_partition(G, pitch_rate), else replaces it by the latter: the hysteresis keeps the
+/// split from flickering between two about equally good ones. @return whether it was replaced.
 inline constexpr double kRepartitionFactor = 10.0;
-bool update_partition(const ConstraintJacobian<double>& G, SpeedPartition& partition);
+bool update_partition(const ConstraintJacobian<double>& G, SpeedPartition& partition,
+                      PitchRate pitch_rate = PitchRate::free);
 
-/// The motions the velocity constraints allow at a state, for a rate split.
-template <class T>
-struct AllowedMotions {
-  Eigen::Matrix<T, kCoordinateCount, 3> N;  ///< column k: independent rate k at 1, the others 0; G N = 0
-  Vector8<T> a_0;  ///< accelerations at u_I' = 0 that satisfy G u' + G_dot u = 0: (0; -G_D^-1 G_dot u)
+/// The motions the velocity constraints allow at a configuration, for a rate split: G's
+/// block of dependent columns G_D factored once (LU with partial pivoting), then
+///   N   (8 x 3; column k: independent rate k at 1, the others 0; G N = 0), so u = N u_I,
+///   a_0 (the accelerations at u_I' = 0 that satisfy G u' + G_dot u = 0: (0; -G_D^-1 G_dot u)),
+/// so that every u' on the constraints is N u_I' + a_0.
+class AllowedMotions {
+ public:
+  AllowedMotions(const ConstraintJacobian<double>& G, const SpeedPartition& partition);
+  /// Whether G_D is regular (no zero pivot); N and a_0 are meaningless otherwise.
+  bool regular() const { return regular_; }
+  const Eigen::Matrix<double, kCoordinateCount, 3>& N() const { return N_; }
+  Vector8<double> a_0(const ConstraintVector<double>& bias) const;
+
+ private:
+  /// x with G_D x = b.
+  Eigen::Matrix<double, 5, 1> solve(Eigen::Matrix<double, 5, 1> b) const;
+
+  SpeedPartition partition_;
+  Eigen::Matrix<double, 5, 5> lu_;  ///< L (unit, below the diagonal) and U of P G_D
+  std::array<int, 5> pivot_{};      ///< row swapped into row k at step k
+  bool regular_ = true;
+  Eigen::Matrix<double, kCoordinateCount, 3> N_;
 };
-
-template <class T>
-AllowedMotions<T> allowed_motions(const ConstraintJacobian<T>& G, const ConstraintVector<T>& bias,
-                                  const SpeedPartition& partition);
-
-// In double only, as the simulation that uses it (speed_partition.cpp).
-extern template AllowedMotions<double> allowed_motions(const ConstraintJacobian<double>&,
-                                                       const ConstraintVector<double>&,
-                                                       const SpeedPartition&);
 
 }  // namespace whipple

@@ -1,0 +1,98 @@
+// The run by ARKODE's ERKStep: the ODE in the independent coordinates and speeds
+// (ode_model.hpp), its rate split re-picked after every step (generalized coordinate
+// partitioning), samples from ARKODE's interpolant inside each step.
+#include <vector>
+
+#include "nonlinear/erk_integrator.hpp"
+#include "nonlinear/ode_model.hpp"
+#include "nonlinear/simulation_run.hpp"
+#include "whipple/common/number_text.hpp"
+
+namespace whipple::detail {
+
+void run_erk(const RunSetup& run, SimulationResult& result) {
+  const SimulationOptions& options = run.options;
+  SimulationSummary& summary = result.summary;
+  const auto G_of = [&](const ode::FullState& s) {
+    return constraint_jacobian(s.tree.pose, s.tree.Jw, s.tree.p_CF);
+  };
+  const TreeState<double> start_tree = tree_configuration(run.model, run.start.q);
+  ode::OdeModel ode(run.model,
+                    best_partition(constraint_jacobian(start_tree.pose, start_tree.Jw, start_tree.p_CF),
+                                   PitchRate::dependent),
+                    run.start.q[kThetaB]);
+  const ode::Vector x0 = ode.pack(run.start.q, run.start.u);
+
+  ErkSettings settings;
+  settings.rtol = options.rtol;
+  settings.atol.assign(ode::kSize, options.atol);
+  ErkIntegrator erk(
+      [&](double t, const double* x, double* x_dot) {
+        ode.derivative(x, [&](const Vector8<double>& q, const Vector8<double>& u) { return run.inputs(t, q, u); },
+                       x_dot);
+      },
+      0.0, std::vector<double>(x0.begin(), x0.end()), settings);
+  erk.set_stop_time(options.duration);
+  erk.set_roots(kRootCount, [&](double t, const double* x, double* g) {
+    const ode::FullState s = ode.unpack(x);
+    event_functions(run, t, s.q, s.u, ode.partition(), g);
+  });
+
+  // The samples of x, a state on the constraints by construction (no projection).
+  auto add_sample = [&](double t, const double* x) {
+    const ode::FullState s = ode.unpack(x);
+    append_sample(run, t, s.q, s.u, ode.partition(), result);
+  };
+
+  add_sample(0.0, erk.y());
+  long k = 1;
+  const long outputs = output_count(options);
+  ode::Vector x;
+  while (summary.status == SimulationStatus::completed) {
+    if (erk.steps() >= options.max_steps) {
+      summary.status = SimulationStatus::failed;
+      summary.message = "took max_steps = " + std::to_string(options.max_steps) + " steps before t = " +
+                        format_exact(options.duration) + " s";
+      break;
+    }
+    const AdvanceOutcome outcome = erk.step();
+    if (outcome == AdvanceOutcome::failed) {
+      summary.status = SimulationStatus::failed;
+      summary.message = erk.failure_message();
+      break;
+    }
+    const bool at_root = outcome == AdvanceOutcome::root;
+    // The output times this step passed (an event's time ends the samples).
+    for (; k <= outputs && summary.status == SimulationStatus::completed; ++k) {
+      const double t_out = output_time(options, k);
+      if (t_out > erk.t() || (at_root && t_out == erk.t())) break;
+      if (t_out == erk.t()) {
+        add_sample(t_out, erk.y());
+      } else {
+        erk.interpolate(t_out, x.data());
+        add_sample(t_out, x.data());
+      }
+    }
+    const ode::FullState step_state = ode.unpack(erk.y());
+    record_integrator_residuals(run, step_state.q, step_state.u, summary);
+    if (at_root) {
+      add_sample(erk.t(), erk.y());
+      if (summary.status == SimulationStatus::completed) {
+        summary.status = SimulationStatus::fell;
+        summary.message = fall_message(erk.roots_found(), options.fall_limit, erk.t());
+      }
+      break;
+    }
+    if (k > outputs) break;  // the last output is the duration, where the stop time ends the steps
+    SpeedPartition partition = ode.partition();
+    if (update_partition(G_of(step_state), partition, PitchRate::dependent)) {
+      ode.set_partition(partition);
+      const ode::Vector x_new = ode.pack(step_state.q, step_state.u);
+      erk.reset(x_new.data());
+      ++summary.split_changes;
+    }
+  }
+  summary.steps = erk.steps();
+}
+
+}  // namespace whipple::detail

@@ -1,0 +1,100 @@
+// The run by IDA: the index-1 DAE (dae_residual.hpp) in all sixteen unknowns.
+#include <algorithm>
+#include <vector>
+
+#include "nonlinear/dae_jacobian.hpp"
+#include "nonlinear/dae_residual.hpp"
+#include "nonlinear/ida_integrator.hpp"
+#include "nonlinear/simulation_run.hpp"
+#include "whipple/nonlinear/constraint_projection.hpp"
+
+namespace whipple::detail {
+
+namespace {
+
+Vector8<double> part8(const double* y, int first) { return Eigen::Map<const Vector8<double>>(y + first); }
+
+/// The DAE's algebraic unknowns: theta_B and the dependent rates. The local error test covers
+/// the others, the independent state of the motion (docs/nonlinear-model.md, error test).
+std::vector<bool> algebraic_components(const SpeedPartition& partition) {
+  std::vector<bool> algebraic(dae::kSize, false);
+  algebraic[dae::kQ + kThetaB] = true;
+  for (int i : partition.dependent) algebraic[dae::kU + i] = true;
+  return algebraic;
+}
+
+}  // namespace
+
+void run_ida(const RunSetup& run, SimulationResult& result) {
+  const SimulationOptions& options = run.options;
+  const WhippleModel& model = run.model;
+  SimulationSummary& summary = result.summary;
+  // The rate split of the residual, re-picked at every output (speed_partition.hpp).
+  SpeedPartition partition = best_partition(dynamics_terms(model, run.start.q, run.start.u, {}).G);
+  auto residual = [&](double t, const double* y, const double* yp, double* r) {
+    const Eigen::Map<const dae::Vector<double>> y_map(y), yp_map(yp);
+    Eigen::Map<dae::Vector<double>> r_map(r);
+    r_map = dae_residual<double>(model, y_map, yp_map, run.inputs(t, part8(y, dae::kQ), part8(y, dae::kU)),
+                                 partition);
+  };
+
+  // y' at t = 0: q' = u and u' by Kane's equations for the split, consistent with the residual
+  // (docs/nonlinear-model.md, "Initial conditions").
+  std::vector<double> y0(dae::kSize), yp0(dae::kSize);
+  std::copy(run.start.q.begin(), run.start.q.end(), y0.begin() + dae::kQ);
+  std::copy(run.start.u.begin(), run.start.u.end(), y0.begin() + dae::kU);
+  std::copy(run.start.u.begin(), run.start.u.end(), yp0.begin() + dae::kQ);
+  const Vector8<double> u_dot0 =
+      state_forces(model, run.start.q, run.start.u, run.inputs(0.0, run.start.q, run.start.u), partition).u_dot;
+  std::copy(u_dot0.begin(), u_dot0.end(), yp0.begin() + dae::kU);
+
+  IdaSettings settings;
+  settings.rtol = options.rtol;
+  settings.atol.assign(dae::kSize, options.atol);
+  IdaIntegrator ida(residual, 0.0, y0, yp0, settings);
+  ida.set_jacobian([&](double t, double cj, const double* y, const double* yp, double* J) {
+    central_difference_jacobian(residual, dae::kSize, t, cj, y, yp, J);
+  });
+  ida.set_algebraic(algebraic_components(partition));
+  ida.set_stop_time(options.duration);
+  ida.set_roots(kRootCount, [&](double t, const double* y, const double*, double* g) {
+    event_functions(run, t, part8(y, dae::kQ), part8(y, dae::kU), partition, g);
+  });
+
+  // Appends the output at t, projected onto the constraints (constraint_projection.hpp).
+  auto add_sample = [&](double t, const double* y) {
+    // IDA's constraint residuals at its last step, where they are those of its Newton
+    // iteration (the interpolant at t is not error-controlled in the algebraic components).
+    // The rate split is re-picked from the same state's G.
+    const double* y_step = ida.step_y();
+    const Vector8<double> q_step = part8(y_step, dae::kQ), u_step = part8(y_step, dae::kU);
+    record_integrator_residuals(run, q_step, u_step, summary);
+    if (update_partition(dynamics_terms(model, q_step, u_step, {}).G, partition)) {
+      ida.set_algebraic(algebraic_components(partition));
+      ++summary.split_changes;
+    }
+    Vector8<double> q = part8(y, dae::kQ), u = part8(y, dae::kU);
+    project_onto_constraints(model, q, u);
+    append_sample(run, t, q, u, partition, result);
+  };
+
+  add_sample(0.0, ida.y());
+  for (long k = 1; k <= output_count(options) && summary.status == SimulationStatus::completed; ++k) {
+    ida.set_max_steps(options.max_steps - ida.steps());  // the run's budget, not each interval's
+    const AdvanceOutcome outcome = ida.advance(output_time(options, k));
+    if (outcome == AdvanceOutcome::failed) {
+      summary.status = SimulationStatus::failed;
+      summary.message = ida.failure_message();
+      break;
+    }
+    add_sample(ida.t(), ida.y());
+    if (outcome == AdvanceOutcome::root && summary.status == SimulationStatus::completed) {
+      summary.status = SimulationStatus::fell;
+      summary.message = fall_message(ida.roots_found(), options.fall_limit, ida.t());
+      break;
+    }
+  }
+  summary.steps = ida.steps();
+}
+
+}  // namespace whipple::detail

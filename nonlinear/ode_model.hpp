@@ -1,0 +1,73 @@
+// The equations of motion as an ODE in independent coordinates and speeds, for the explicit
+// integrator (erk_simulation.cpp). The state
+//   x = (x_P, y_P, psi, phi, delta, theta_R, theta_F, u_I)
+// holds the seven coordinates other than theta_B and the three independent rates u_I of a
+// rate split with theta_B's rate dependent (speed_partition.hpp). At each evaluation:
+// theta_B from Phi(phi, theta_B, delta) = 0 by Newton's method warm-started at the last pitch
+// (pitch.hpp); the other rates u = N u_I from G u = 0; the accelerations by Kane's equations
+// for the split, a 3 x 3 solve (constrained_accelerations.hpp). The state is on the
+// constraints by construction: nothing drifts off them but the pitch solve's round-off.
+// No fixed split is regular everywhere, so the split is part of the model and the caller
+// changes it (re-expressing x) when the pivots ask (generalized coordinate partitioning).
+#pragma once
+
+#include <array>
+
+#include <Eigen/Core>
+
+#include "whipple/nonlinear/dynamics.hpp"
+#include "whipple/nonlinear/model.hpp"
+#include "whipple/nonlinear/speed_partition.hpp"
+
+namespace whipple::ode {
+
+inline constexpr int kSize = 10;   ///< unknowns of the ODE
+inline constexpr int kSpeeds = 7;  ///< index of the first independent rate in x
+/// The coordinates x holds, in its order: all of q but theta_B.
+inline constexpr std::array<int, kSpeeds> kCoordinates = {kXP, kYP, kPsi, kPhi, kDelta, kThetaR, kThetaF};
+
+using Vector = Eigen::Matrix<double, kSize, 1>;
+
+/// A state of the bicycle on the constraints, with what the right-hand side needs of it.
+struct FullState {
+  Vector8<double> q;        ///< the eight coordinates
+  Vector8<double> u;        ///< the eight rates
+  TreeState<double> tree;   ///< kinematics at (q, u)
+  AllowedMotions motions;   ///< of the split at q: u = N u_I
+};
+
+/// The model with its rate split and the pitch it warm-starts from (mutable workspace: one
+/// per integration, not shared between threads).
+class OdeModel {
+ public:
+  /// @param partition a split with theta_B dependent; @param theta_B a pitch near the start's.
+  OdeModel(const WhippleModel& model, const SpeedPartition& partition, double theta_B);
+
+  const WhippleModel& model() const { return model_; }
+  const SpeedPartition& partition() const { return partition_; }
+  void set_partition(const SpeedPartition& partition) { partition_ = partition; }
+
+  /// x of the state (q, u) for the current split.
+  Vector pack(const Vector8<double>& q, const Vector8<double>& u) const;
+
+  /// The state x stands for. @throws NoConfigurationError where the pitch cannot be solved
+  /// or the split's dependent block is singular.
+  FullState unpack(const double* x);
+
+  /// dx/dt at x with the generalized inputs `inputs(q, u)`.
+  /// @throws NoConfigurationError as unpack, or where N^T M N is not positive definite.
+  template <class Inputs>
+  void derivative(const double* x, Inputs&& inputs, double* x_dot) {
+    const FullState s = unpack(x);
+    write_derivative(s, inputs(s.q, s.u), x_dot);
+  }
+
+ private:
+  void write_derivative(const FullState& s, const GeneralizedInputs<double>& tau, double* x_dot) const;
+
+  const WhippleModel& model_;
+  SpeedPartition partition_;
+  double theta_B_;  ///< the last pitch solved: Newton's next start
+};
+
+}  // namespace whipple::ode

@@ -1,0 +1,64 @@
+// What a simulation run shares between its two integrators (simulation.cpp): the model and
+// the consistent start, the inputs, the events and the samples. Each integrator's run
+// (ida_simulation.cpp, erk_simulation.cpp) fills the trajectory, the status and its message,
+// the step count and the integrator's own constraint residuals; simulate() the rest.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "whipple/nonlinear/initial_conditions.hpp"
+#include "whipple/nonlinear/simulation.hpp"
+#include "whipple/nonlinear/speed_partition.hpp"
+
+namespace whipple::detail {
+
+struct RunSetup {
+  const SimulationOptions& options;
+  const WhippleModel& model;
+  ConsistentState start;
+
+  /// The options' input functions at (t, q, u) (zero where empty).
+  GeneralizedInputs<double> inputs(double t, const Vector8<double>& q, const Vector8<double>& u) const;
+};
+
+/// Root functions: 0, 1: the fall limit on either side; 2, 3: rear and front normal force.
+enum Root : int { kLeanRight, kLeanLeft, kRearNormal, kFrontNormal, kRootCount };
+
+/// The kRootCount event functions at a state on the constraints, the normal forces from the
+/// state's own accelerations (constrained_accelerations.hpp), not from a noisy multiplier.
+/// @throws NoConfigurationError where the constrained solve is singular.
+void event_functions(const RunSetup& run, double t, const Vector8<double>& q, const Vector8<double>& u,
+                     const SpeedPartition& partition, double* g);
+
+/// What ended a run that stopped at a root: which event, at what time.
+std::string fall_message(const std::vector<int>& found, double fall_limit, double t);
+
+/// The accelerations and contact forces of a state by Kane's equations for a rate split.
+struct StateForces {
+  Vector8<double> u_dot;
+  ContactForces<double> contact;
+};
+/// @throws NoConfigurationError where singular.
+StateForces state_forces(const WhippleModel& model, const Vector8<double>& q, const Vector8<double>& u,
+                         const GeneralizedInputs<double>& tau, const SpeedPartition& partition);
+
+/// Appends the sample of (q, u), a state on the constraints, at t. An input or a solve that
+/// throws fails the run (the first failure's message is kept) and the sample is left out.
+void append_sample(const RunSetup& run, double t, const Vector8<double>& q, const Vector8<double>& u,
+                   const SpeedPartition& partition, SimulationResult& result);
+
+/// Raises the summary's integrator residuals to those of the integrator's own state (q, u).
+void record_integrator_residuals(const RunSetup& run, const Vector8<double>& q, const Vector8<double>& u,
+                                 SimulationSummary& summary);
+
+/// The output times: k * output_step for k = 1 .. output_count(), the last the duration.
+long output_count(const SimulationOptions& options);
+double output_time(const SimulationOptions& options, long k);
+
+/// The run by IDA on the index-1 DAE.
+void run_ida(const RunSetup& run, SimulationResult& result);
+/// The run by ARKODE's explicit Runge-Kutta method on the ODE in independent coordinates.
+void run_erk(const RunSetup& run, SimulationResult& result);
+
+}  // namespace whipple::detail
