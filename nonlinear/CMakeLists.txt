@@ -1,7 +1,8 @@
 # whipple::nonlinear: the nonlinear Whipple bicycle (sections 3-4 of the paper): templated
 # kinematics, contact constraints and Newton-Euler dynamics (double and ceres::Jet, compiled
 # once, here, for the scalars of scalar.hpp), the pitch solve, the equations of motion at a
-# state, the index-1 DAE and its IDA integration, the numerical linearization and the fit
+# state, the index-1 DAE and its IDA integration, the ODE in independent coordinates and its
+# ARKODE integration, the numerical linearization and the fit
 # of (5.3).
 # Depends on whipple::core only, never on whipple::linear.
 whipple_add_library(nonlinear

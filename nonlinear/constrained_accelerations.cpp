@@ -39,27 +39,27 @@ std::optional<ConstrainedAccelerations<T>> constrained_accelerations(
   return ConstrainedAccelerations<T>{x->template head<8>(), -x->template tail<5>()};
 }
 
-std::optional<Vector8<double>> kane_accelerations(const DynamicsTerms<double>& d,
+std::optional<Vector8<double>> kane_accelerations(const WhippleModel& model, const TreeState<double>& state,
                                                   const AllowedMotions& motions,
-                                                  const ConstraintVector<double>& bias) {
+                                                  const GeneralizedInputs<double>& tau) {
   if (!motions.regular()) return std::nullopt;
   const Eigen::Matrix<double, kCoordinateCount, 3>& N = motions.N();
-  const Vector8<double> a_0 = motions.a_0(bias);
-  const Eigen::LLT<Eigen::Matrix3d> reduced_mass(N.transpose() * d.M * N);
+  const Vector8<double> a_0 = motions.a_0(constraint_bias(model, state.pose, state.motion, state.front));
+  const KaneTerms kane = kane_terms(model, state, N, a_0, tau);
+  const Eigen::LLT<Eigen::Matrix3d> reduced_mass(kane.mass);
   if (reduced_mass.info() != Eigen::Success) return std::nullopt;
-  const Eigen::Vector3d u_dot_independent = reduced_mass.solve(N.transpose() * (d.f - d.M * a_0));
-  return Vector8<double>(N * u_dot_independent + a_0);
+  return Vector8<double>(N * reduced_mass.solve(kane.force) + a_0);
 }
 
 std::optional<ConstrainedAccelerations<double>> constrained_accelerations(
-    const WhippleModel& model, const TreeState<double>& state, const DynamicsTerms<double>& d,
-    const SpeedPartition& partition) {
-  const auto u_dot = kane_accelerations(d, AllowedMotions(d.G, partition),
-                                        constraint_bias(model, state.pose, state.motion, state.front));
+    const WhippleModel& model, const TreeState<double>& state, const ConstraintJacobian<double>& G,
+    const GeneralizedInputs<double>& tau, const SpeedPartition& partition) {
+  const auto u_dot = kane_accelerations(model, state, AllowedMotions(G, partition), tau);
   if (!u_dot) return std::nullopt;
-  const Eigen::LLT<Eigen::Matrix<double, 5, 5>> GGt(d.G * d.G.transpose());
+  const Eigen::LLT<Eigen::Matrix<double, 5, 5>> GGt(G * G.transpose());
   if (GGt.info() != Eigen::Success) return std::nullopt;
-  return ConstrainedAccelerations<double>{*u_dot, GGt.solve(d.G * (d.M * *u_dot - d.f))};
+  return ConstrainedAccelerations<double>{*u_dot,
+                                          GGt.solve(G * generalized_residual(model, state, *u_dot, tau))};
 }
 
 WHIPPLE_FOR_EACH_SCALAR(WHIPPLE_CONSTRAINED_ACCELERATIONS_INSTANTIATIONS, )

@@ -14,7 +14,8 @@ dae::Vector<T> dae_residual(const WhippleModel& model, const dae::Vector<T>& y,
 
   const TreeState<T> state = tree_state(model, q, u);
   const DynamicsTerms<T> terms = dynamics_terms(model, state, tau);
-  const AllowedMotions motions(terms.G, partition);
+  const ConstraintJacobian<T>& G = terms.G;
+  const AllowedMotions motions(G, partition);
   Eigen::Matrix<T, 3, 1> u_dot_independent;
   for (int j = 0; j < 3; ++j) u_dot_independent[j] = u_dot[partition.independent[j]];
   const Vector8<T> a = motions.N() * u_dot_independent +
@@ -22,8 +23,12 @@ dae::Vector<T> dae_residual(const WhippleModel& model, const dae::Vector<T>& y,
 
   dae::Vector<T> r;
   r.template segment<8>(kQ) = q_dot - u;
-  r(kQ + kThetaB) = terms.Phi;                                  // front contact height [m]
-  r.template segment<5>(kU) = terms.G * u;                      // contact velocities [m/s]
+  r(kQ + kThetaB) = state.p_CF[2];  // Phi: front contact height [m]
+  r.template segment<5>(kU) = G * u;  // contact velocities [m/s]
+  // With the assembled M and f. The body-by-body product (generalized_residual) is cheaper and
+  // agrees to rounding, but IDA's run follows its rounding: the section 8 run's own |G u|
+  // measured 2.5e-10 m/s with this form and 5.8e-10 m/s with that one, against validate's
+  // limit rtol v = 4.6e-10.
   r.template segment<3>(kU + 5) = motions.N().transpose() * (terms.M * a - terms.f);  // [N m]
   return r;
 }

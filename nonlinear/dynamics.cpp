@@ -28,16 +28,12 @@ DynamicsTerms<T> dynamics_terms(const WhippleModel& model, const TreeState<T>& s
   d.M.setZero();
   d.f.setZero();
   for (const detail::BodyView<T>& b : detail::body_views(model, s)) {
-    const T m(b.inertia.m);
-    const Matrix3<T> I_N = detail::inertia_in_N(b);
-    const Eigen::Matrix<T, 3, kCoordinateCount> IJw = I_N * b.Jw;
-    d.M.noalias() += m * (b.Jv.transpose() * b.Jv);
+    const detail::BodyLoads<T> loads = detail::body_loads(b, g);
+    const Eigen::Matrix<T, 3, kCoordinateCount> IJw = loads.I_N * b.Jw;
+    d.M.noalias() += T(b.inertia.m) * (b.Jv.transpose() * b.Jv);
     d.M.noalias() += b.Jw.transpose() * IJw;
-    Vector3<T> force = -m * b.a_bias;  // gravity m g z, minus the bias inertia force
-    force[2] += m * T(g);
-    const Vector3<T> torque = -(I_N * b.alpha_bias + b.omega.cross(I_N * b.omega));
-    d.f.noalias() += b.Jv.transpose() * force;
-    d.f.noalias() += b.Jw.transpose() * torque;
+    d.f.noalias() += b.Jv.transpose() * loads.force;
+    d.f.noalias() += b.Jw.transpose() * loads.torque;
   }
   d.f[kPhi] += tau.T_phi;
   d.f[kDelta] += tau.T_delta;
@@ -45,6 +41,40 @@ DynamicsTerms<T> dynamics_terms(const WhippleModel& model, const TreeState<T>& s
   d.G = constraint_jacobian(s.pose, s.Jw, s.p_CF);
   d.Phi = s.p_CF[2];
   return d;
+}
+
+KaneTerms kane_terms(const WhippleModel& model, const TreeState<double>& s,
+                     const Eigen::Matrix<double, kCoordinateCount, 3>& N, const Vector8<double>& a_0,
+                     const GeneralizedInputs<double>& tau) {
+  KaneTerms k{Eigen::Matrix3d::Zero(), Eigen::Vector3d::Zero()};
+  for (const detail::BodyView<double>& b : detail::body_views(model, s)) {
+    const detail::BodyLoads<double> loads = detail::body_loads(b, model.geometry().g);
+    const double m = b.inertia.m;
+    const Eigen::Matrix3d JvN = b.Jv * N, JwN = b.Jw * N;
+    const Eigen::Matrix3d IJwN = loads.I_N * JwN;
+    k.mass.noalias() += m * (JvN.transpose() * JvN);
+    k.mass.noalias() += JwN.transpose() * IJwN;
+    // f - M a_0, body by body: the loads less the inertia of the accelerations a_0.
+    k.force.noalias() += JvN.transpose() * (loads.force - m * (b.Jv * a_0));
+    k.force.noalias() += JwN.transpose() * (loads.torque - loads.I_N * (b.Jw * a_0));
+  }
+  k.force.noalias() += tau.T_phi * N.row(kPhi).transpose() + tau.T_delta * N.row(kDelta).transpose() +
+                       tau.T_thetaR * N.row(kThetaR).transpose();
+  return k;
+}
+
+Vector8<double> generalized_residual(const WhippleModel& model, const TreeState<double>& s,
+                                     const Vector8<double>& u_dot, const GeneralizedInputs<double>& tau) {
+  Vector8<double> r = Vector8<double>::Zero();
+  for (const detail::BodyView<double>& b : detail::body_views(model, s)) {
+    const detail::BodyLoads<double> loads = detail::body_loads(b, model.geometry().g);
+    r.noalias() += b.Jv.transpose() * (b.inertia.m * (b.Jv * u_dot) - loads.force);
+    r.noalias() += b.Jw.transpose() * (loads.I_N * (b.Jw * u_dot) - loads.torque);
+  }
+  r[kPhi] -= tau.T_phi;
+  r[kDelta] -= tau.T_delta;
+  r[kThetaR] -= tau.T_thetaR;
+  return r;
 }
 
 template <class T>

@@ -15,10 +15,9 @@ EquationsOfMotion<T> equations_of_motion(const WhippleModel& model,
                                          const EomCoordinates<T>& coordinates,
                                          const EomSpeeds<T>& speeds,
                                          const GeneralizedInputs<T>& tau) {
-  constexpr int kFree[7] = {kXP, kYP, kPsi, kPhi, kDelta, kThetaR, kThetaF};
   EquationsOfMotion<T> eom;
   eom.theta_B = solve_pitch(model, coordinates[kEomPhi], coordinates[kEomDelta]);
-  for (int i = 0; i < 7; ++i) eom.q[kFree[i]] = coordinates[i];
+  for (int i = 0; i < 7; ++i) eom.q[kFreeCoordinates[i]] = coordinates[i];
   eom.q[kThetaB] = eom.theta_B;
 
   const auto u = rates_on_the_constraints(model, eom.q, speeds[kEomPhiDot], speeds[kEomDeltaDot],

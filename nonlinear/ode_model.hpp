@@ -11,8 +11,6 @@
 // changes it (re-expressing x) when the pivots ask (generalized coordinate partitioning).
 #pragma once
 
-#include <array>
-
 #include <Eigen/Core>
 
 #include "whipple/nonlinear/dynamics.hpp"
@@ -22,9 +20,7 @@
 namespace whipple::ode {
 
 inline constexpr int kSize = 10;   ///< unknowns of the ODE
-inline constexpr int kSpeeds = 7;  ///< index of the first independent rate in x
-/// The coordinates x holds, in its order: all of q but theta_B.
-inline constexpr std::array<int, kSpeeds> kCoordinates = {kXP, kYP, kPsi, kPhi, kDelta, kThetaR, kThetaF};
+inline constexpr int kSpeeds = 7;  ///< index of the first independent rate in x (after kFreeCoordinates)
 
 using Vector = Eigen::Matrix<double, kSize, 1>;
 
@@ -67,7 +63,11 @@ class OdeModel {
 
   const WhippleModel& model_;
   SpeedPartition partition_;
-  double theta_B_;  ///< the last pitch solved: Newton's next start
+  // Newton's next start: the last pitch solved, moved to first order along the implicit
+  // function theta_B(phi, delta) (slopes -Phi_phi / Phi_theta, -Phi_delta / Phi_theta).
+  double theta_B_;
+  double phi_ = 0.0, delta_ = 0.0;
+  double dtheta_dphi_ = 0.0, dtheta_ddelta_ = 0.0;
 };
 
 }  // namespace whipple::ode

@@ -8,7 +8,6 @@
 
 #include "nonlinear/simulation_run.hpp"
 #include "whipple/common/number_text.hpp"
-#include "whipple/nonlinear/constrained_accelerations.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
 
 namespace whipple {
@@ -36,14 +35,6 @@ GeneralizedInputs<double> RunSetup::inputs(double t, const Vector8<double>& q, c
   tau.T_delta = evaluate(options.T_delta, t, q, u);
   tau.T_thetaR = evaluate(options.T_thetaR, t, q, u);
   return tau;
-}
-
-StateForces state_forces(const WhippleModel& model, const Vector8<double>& q, const Vector8<double>& u,
-                         const GeneralizedInputs<double>& tau, const SpeedPartition& partition) {
-  const TreeState<double> state = tree_state(model, q, u);
-  const auto solved = constrained_accelerations(model, state, dynamics_terms(model, state, tau), partition);
-  if (!solved) throw NoConfigurationError("the contact constraints are degenerate (G rank deficient)");
-  return {solved->u_dot, contact_forces(model, state, solved->u_dot, solved->lambda)};
 }
 
 void event_functions(const RunSetup& run, double t, const Vector8<double>& q, const Vector8<double>& u,
@@ -135,7 +126,7 @@ SimulationResult simulate(const SimulationOptions& options) {
     return result;
   }
   const SpeedPartition partition = best_partition(dynamics_terms(model, q0, u0, {}).G);
-  detail::refuse_lift_off_at_start(detail::state_forces(model, q0, u0, tau0, partition).contact);
+  detail::refuse_lift_off_at_start(state_forces(model, q0, u0, tau0, partition).contact);
 
   if (options.integrator == Integrator::erk) {
     detail::run_erk(run, result);

@@ -34,15 +34,6 @@ void event_functions(const RunSetup& run, double t, const Vector8<double>& q, co
 /// What ended a run that stopped at a root: which event, at what time.
 std::string fall_message(const std::vector<int>& found, double fall_limit, double t);
 
-/// The accelerations and contact forces of a state by Kane's equations for a rate split.
-struct StateForces {
-  Vector8<double> u_dot;
-  ContactForces<double> contact;
-};
-/// @throws NoConfigurationError where singular.
-StateForces state_forces(const WhippleModel& model, const Vector8<double>& q, const Vector8<double>& u,
-                         const GeneralizedInputs<double>& tau, const SpeedPartition& partition);
-
 /// Appends the sample of (q, u), a state on the constraints, at t. An input or a solve that
 /// throws fails the run (the first failure's message is kept) and the sample is left out.
 void append_sample(const RunSetup& run, double t, const Vector8<double>& q, const Vector8<double>& u,

@@ -139,8 +139,9 @@ TEST(NonlinearEom, ConstraintsHoldAtTheReturnedState) {
 
 TEST(NonlinearEom, KanesEquationsForAnyRateSplitAgreeWithTheFullSolve) {
   // Two algorithms for the same accelerations and contact forces: the 13 x 13 index-1 solve
-  // and Kane's equations for the best split (what the simulation's events use) and for the
-  // fixed split (phi, delta, theta_R) of the equations of motion.
+  // and Kane's equations, summed body by body (kane_terms), for the best split (what the
+  // simulation's events use), the best with theta_B dependent (the explicit integrator's) and
+  // the fixed split (phi, delta, theta_R) of the equations of motion.
   for (const ParameterSet& bicycle : test::nonlinear_bicycles()) {
     const WhippleModel model(bicycle.values);
     for (const GeneralState& state : kStates) {
@@ -148,8 +149,14 @@ TEST(NonlinearEom, KanesEquationsForAnyRateSplitAgreeWithTheFullSolve) {
       const TreeState<double> tree = tree_state(model, eom.q, eom.u);
       const DynamicsTerms<double> terms = dynamics_terms(model, tree, inputs());
       const SpeedPartition fixed{{kPhi, kDelta, kThetaR}, {kXP, kYP, kPsi, kThetaB, kThetaF}};
-      for (const SpeedPartition& split : {best_partition(terms.G), fixed}) {
-        const auto kane = constrained_accelerations(model, tree, terms, split);
+      // M u' - f summed body by body, as Kane's equations and the multipliers use it, against
+      // the product with the assembled M and f: rounding of terms of the size of f.
+      const Vector8<double> residual = generalized_residual(model, tree, eom.u_dot, inputs());
+      EXPECT_LT((residual - (terms.M * eom.u_dot - terms.f)).cwiseAbs().maxCoeff(),
+                1e-12 * terms.f.cwiseAbs().maxCoeff()) << bicycle.name;
+      for (const SpeedPartition& split :
+           {best_partition(terms.G), best_partition(terms.G, PitchRate::dependent), fixed}) {
+        const auto kane = constrained_accelerations(model, tree, terms.G, inputs(), split);
         ASSERT_TRUE(kane.has_value()) << bicycle.name;
         const std::string where = bicycle.name + " at phi = " + std::to_string(state.phi) +
                                   ", delta = " + std::to_string(state.delta);

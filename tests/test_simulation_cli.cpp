@@ -1,7 +1,7 @@
 // `whipple simulate` as other programs use it: the JSON summary with the documented keys and
 // every digit of the library's run, the CSV with a unit in each header and one row per
 // output time, bad input refused with exit status 2, one line, no output, no file, and the
-// exit status 0 for "completed" and "fell", 3 for "failed".
+// exit status 0 for "completed" and "fell", 3 for "failed"; the same through --integrator erk.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -37,6 +37,24 @@ TEST_F(CommandTest, SimulateJsonSummaryIsTheLibrarysSection8Run) {
     EXPECT_TRUE(json.contains(key)) << key;
   }
   EXPECT_TRUE(json.at("final").at("contact_forces").at("front").contains("normal"));
+}
+
+TEST_F(CommandTest, SimulateByTheExplicitPathIsTheLibrarysRun) {
+  const nlohmann::json json = test::parse(whipple("simulate --integrator erk --json"));
+  SimulationOptions options;
+  options.integrator = Integrator::erk;
+  const SimulationResult run = simulate(options);
+  EXPECT_EQ(json.at("integrator"), "erk");
+  EXPECT_EQ(json.at("note"), "");
+  EXPECT_EQ(json.at("steps"), run.summary.steps);
+  EXPECT_EQ(json.at("split_changes"), run.summary.split_changes);
+  for (int i = 0; i < kCoordinateCount; ++i) {
+    EXPECT_EQ(json.at("final").at(std::string(kCoordinateNames[i])).get<double>(), run.summary.final.q[i]);
+  }
+  const CommandRun refused = whipple("simulate --integrator rk4");
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.err.find("--integrator"), std::string::npos) << refused.err;
+  EXPECT_TRUE(refused.out.empty());
 }
 
 TEST_F(CommandTest, SimulateCsvHasUnitsAndOneRowPerOutputTime) {

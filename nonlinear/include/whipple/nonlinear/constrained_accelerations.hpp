@@ -39,22 +39,23 @@ std::optional<ConstrainedAccelerations<T>> constrained_accelerations(
     const WhippleModel& model, const TreeState<T>& state, const DynamicsTerms<T>& d);
 
 /// The accelerations u' = N u_I' + a_0 by Kane's equations for the allowed motions of a rate
-/// split, (N^T M N) u_I' = N^T (f - M a_0) with a_0 from the constraint bias G_dot u: a 3 x 3
-/// solve, all the explicit integrator's right-hand side needs; std::nullopt where the split's
-/// block of G is singular or N^T M N is not numerically positive definite.
-std::optional<Vector8<double>> kane_accelerations(const DynamicsTerms<double>& d,
+/// split, (N^T M N) u_I' = N^T (f - M a_0) with a_0 from the constraint bias G_dot u
+/// (dynamics.hpp, kane_terms): a 3 x 3 solve, all the explicit integrator's right-hand side
+/// needs; std::nullopt where the split's block of G is singular or N^T M N is not numerically
+/// positive definite.
+std::optional<Vector8<double>> kane_accelerations(const WhippleModel& model, const TreeState<double>& state,
                                                   const AllowedMotions& motions,
-                                                  const ConstraintVector<double>& bias);
+                                                  const GeneralizedInputs<double>& tau);
 
 /// The same accelerations and multipliers by Kane's equations for a rate split
-/// (dae_residual.hpp): u' = N u_I' + a_0 with (N^T M N) u_I' = N^T (f - M a_0), then
-/// lambda = (G G^T)^-1 G (M u' - f). Three and five unknowns instead of thirteen: about four
+/// (kane_accelerations above), then lambda = (G G^T)^-1 G (M u' - f), both summed body by
+/// body (dynamics.hpp), at G = constraint_jacobian of the state. Three and five unknowns instead of thirteen: about four
 /// times cheaper, for the lift-off events that IDA evaluates at every step. Agrees with the
 /// solve above to rounding (test_nonlinear_eom); std::nullopt where N^T M N or G G^T is
 /// not numerically positive definite.
 std::optional<ConstrainedAccelerations<double>> constrained_accelerations(
-    const WhippleModel& model, const TreeState<double>& state, const DynamicsTerms<double>& d,
-    const SpeedPartition& partition);
+    const WhippleModel& model, const TreeState<double>& state, const ConstraintJacobian<double>& G,
+    const GeneralizedInputs<double>& tau, const SpeedPartition& partition);
 
 #define WHIPPLE_CONSTRAINED_ACCELERATIONS_INSTANTIATIONS(prefix, T)                         \
   prefix template std::optional<Vector8<T>> rates_on_the_constraints(                       \

@@ -32,6 +32,11 @@ inline constexpr int kCoordinateCount = 8;
 inline constexpr std::array<std::string_view, kCoordinateCount> kCoordinateNames = {
     "x_P", "y_P", "psi", "phi", "theta_B", "delta", "theta_R", "theta_F"};
 
+/// The seven coordinates other than theta_B (which the holonomic constraint gives), in this
+/// order: the free coordinates of the equations of motion (eom.hpp) and of the explicit
+/// integrator's state.
+inline constexpr std::array<int, 7> kFreeCoordinates = {kXP, kYP, kPsi, kPhi, kDelta, kThetaR, kThetaF};
+
 /// Eight coordinates, rates or accelerations, ordered by Coordinate.
 template <class T>
 using Vector8 = Eigen::Matrix<T, kCoordinateCount, 1>;

@@ -100,7 +100,43 @@ Matrix3<T> inertia_in_N(const BodyView<T>& b) {
   return b.R_N * b.inertia.I.template cast<T>() * b.R_N.transpose();
 }
 
+/// A body's applied and bias terms of its momentum balance at u' = 0: the force
+/// m (g z - a_bias) and the torque -(I alpha_bias + omega x I omega), with I in N components.
+template <class T>
+struct BodyLoads {
+  Matrix3<T> I_N;
+  Vector3<T> force;
+  Vector3<T> torque;
+};
+
+template <class T>
+BodyLoads<T> body_loads(const BodyView<T>& b, double g) {
+  BodyLoads<T> loads{inertia_in_N(b), -T(b.inertia.m) * b.a_bias, Vector3<T>::Zero()};
+  loads.force[2] += T(b.inertia.m) * T(g);
+  loads.torque = -(loads.I_N * b.alpha_bias + b.omega.cross(loads.I_N * b.omega));
+  return loads;
+}
+
 }  // namespace detail
+
+/// Kane's equations for a rate split: with u' = N u_I' + a_0 on the constraints,
+///   (N^T M N) u_I' = N^T (f - M a_0),
+/// summed body by body from the projected Jacobians Jv N and Jw N (3 x 3 each) without
+/// forming M and f (8 x 8 and 8): the explicit integrator's right-hand side, about half the
+/// work of dynamics_terms and the products with N after it.
+struct KaneTerms {
+  Eigen::Matrix3d mass;   ///< N^T M N
+  Eigen::Vector3d force;  ///< N^T (f - M a_0)
+};
+KaneTerms kane_terms(const WhippleModel& model, const TreeState<double>& s,
+                     const Eigen::Matrix<double, kCoordinateCount, 3>& N, const Vector8<double>& a_0,
+                     const GeneralizedInputs<double>& tau);
+
+/// M u' - f at a tree state for accelerations u_dot and inputs tau, summed body by body
+/// (the momentum balances' residuals projected on the tree) without forming M: the Kane and
+/// multiplier equations of the simulation need only this product.
+Vector8<double> generalized_residual(const WhippleModel& model, const TreeState<double>& s,
+                                     const Vector8<double>& u_dot, const GeneralizedInputs<double>& tau);
 
 /// M, f, G and Phi from a tree state (see the header comment for the formulation).
 template <class T>

@@ -20,9 +20,14 @@
 
 namespace whipple {
 
-/// Index of each free coordinate in EomCoordinates (all of q but theta_B).
+/// Index of each free coordinate in EomCoordinates (all of q but theta_B, the order of
+/// kFreeCoordinates).
 enum EomCoordinate : int {
   kEomXP = 0, kEomYP, kEomPsi, kEomPhi, kEomDelta, kEomThetaR, kEomThetaF };
+static_assert(kFreeCoordinates[kEomXP] == kXP && kFreeCoordinates[kEomYP] == kYP &&
+              kFreeCoordinates[kEomPsi] == kPsi && kFreeCoordinates[kEomPhi] == kPhi &&
+              kFreeCoordinates[kEomDelta] == kDelta && kFreeCoordinates[kEomThetaR] == kThetaR &&
+              kFreeCoordinates[kEomThetaF] == kThetaF);
 /// Index of each independent speed in EomSpeeds.
 enum EomSpeed : int { kEomPhiDot = 0, kEomDeltaDot, kEomThetaRDot };
 

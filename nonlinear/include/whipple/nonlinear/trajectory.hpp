@@ -29,9 +29,25 @@ struct TrajectorySample {
 
 using Trajectory = std::vector<TrajectorySample>;
 
+/// The accelerations and contact forces of a state on the constraints, by Kane's equations
+/// for a rate split (constrained_accelerations.hpp), exact to rounding.
+struct StateForces {
+  Vector8<double> u_dot;           ///< the eight accelerations
+  ContactForces<double> contact;   ///< ground forces on the wheels, heading frames [N]
+};
+
+/// At a tree state and its G, with the inputs tau.
+/// @throws NoConfigurationError where the solve is singular.
+StateForces state_forces(const WhippleModel& model, const TreeState<double>& state,
+                         const ConstraintJacobian<double>& G, const GeneralizedInputs<double>& tau,
+                         const SpeedPartition& partition);
+
+/// At (q, u) with the inputs tau. @throws NoConfigurationError where the solve is singular.
+StateForces state_forces(const WhippleModel& model, const Vector8<double>& q, const Vector8<double>& u,
+                         const GeneralizedInputs<double>& tau, const SpeedPartition& partition);
+
 /// The sample at time t of the state (q, u) (on the constraints) with inputs tau. The
-/// accelerations and contact forces are those of the state itself, by Kane's equations for
-/// the rate split `partition` (constrained_accelerations.hpp), exact to rounding.
+/// accelerations and contact forces are those of the state itself (state_forces).
 /// @throws NoConfigurationError where that solve is singular.
 TrajectorySample make_sample(const WhippleModel& model, double t, const Vector8<double>& q,
                              const Vector8<double>& u, const GeneralizedInputs<double>& tau,
