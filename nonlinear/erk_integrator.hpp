@@ -27,8 +27,8 @@ struct ErkSettings {
   /// is of order 5: 365 against 2,515 steps at rtol 1e-10, with less energy drift.
   int table = ARKODE_FEHLBERG_13_7_8;
   /// Degree of ARKODE's Hermite interpolant for outputs between steps: 4 costs one
-  /// right-hand side per output, 5 two, for the same error in the section 8 run's samples
-  /// (2.6e-9 against 1.9e-9 at rtol 1e-10; 3 gives 1.3e-7).
+  /// right-hand side per output, 5 two, for about the same error in the section 8 run's
+  /// samples (2.6e-9 against 1.9e-9 at rtol 1e-10; 3 gives 1.3e-7).
   int interpolant_degree = 4;
 };
 
