@@ -12,6 +12,7 @@ option(WHIPPLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(WHIPPLE_WERROR "Treat compiler warnings as errors" OFF)
 option(WHIPPLE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(WHIPPLE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(WHIPPLE_FUZZERS "Build only the libFuzzer targets of the file readers (fuzz/), with clang" OFF)
 
 # Warnings and sanitizers apply to our targets only, through this interface target.
 add_library(whipple_options INTERFACE)
@@ -19,6 +20,14 @@ target_compile_options(whipple_options INTERFACE -Wall -Wextra $<$<BOOL:${WHIPPL
   # __FILE__ and debug information relative to the source and build roots: no path of this
   # machine inside a built file.
   -ffile-prefix-map=${PROJECT_BINARY_DIR}/= -ffile-prefix-map=${PROJECT_SOURCE_DIR}/=)
+if(WHIPPLE_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "WHIPPLE_FUZZERS needs clang's libFuzzer: configure with -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  target_compile_options(whipple_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(whipple_options INTERFACE -fsanitize=address,undefined)
+endif()
 if(WHIPPLE_SANITIZE)
   target_compile_options(whipple_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(whipple_options INTERFACE -fsanitize=address,undefined)
@@ -46,6 +55,10 @@ install(PROGRAMS validation/plot_figures.py DESTINATION ${WHIPPLE_SHARE_DESTINAT
 
 add_subdirectory(common)
 add_subdirectory(core)
+if(WHIPPLE_FUZZERS)  # the readers and their fuzz targets only
+  add_subdirectory(fuzz)
+  return()
+endif()
 add_subdirectory(linear)
 add_subdirectory(nonlinear)
 add_subdirectory(validation)

@@ -16,6 +16,7 @@
 #include "app/usage_error.hpp"
 #include "app/validate_command.hpp"
 #include "whipple/common/error.hpp"
+#include "whipple/common/printable_text.hpp"
 #include "whipple/common/version.hpp"
 
 namespace {
@@ -183,7 +184,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
     if (error.get_exit_code() == 0) return app.exit(error);  // --help, --version
-    std::cerr << "whipple: " << error.what() << " (see whipple --help)\n";
+    std::cerr << "whipple: " << whipple::printable(error.what()) << " (see whipple --help)\n";
     return 2;
   } catch (const whipple::Error& error) {
     std::cerr << "whipple: " << error.what() << "\n";
@@ -198,7 +199,7 @@ int main(int argc, char** argv) {
     std::cerr << "whipple: " << error.what() << "\n";
     return error.kind() == whipple::ErrorKind::input ? 2 : 1;
   } catch (const std::exception& error) {
-    std::cerr << "whipple: internal error: " << error.what() << "\n";
+    std::cerr << "whipple: internal error: " << whipple::printable(error.what()) << "\n";
     return 1;
   }
 }

@@ -27,15 +27,37 @@ std::string format_exact(double value) {
 
 std::string format_short(double value) { return to_text(value); }
 
-std::optional<double> parse_number(std::string_view token) {
+namespace {
+
+struct Parsed {
+  double value{};
+  std::errc error{};
+  bool whole = false;  ///< the number spans all of the token
+};
+
+Parsed parse(std::string_view token) {
   // from_chars refuses a leading '+'; accept one if a digit or point follows it.
   if (token.size() > 1 && token.front() == '+' && token[1] != '+' && token[1] != '-')
     token.remove_prefix(1);
-  double value{};
+  Parsed parsed;
   const char* const end = token.data() + token.size();
-  const auto [stop, error] = std::from_chars(token.data(), end, value);
-  if (token.empty() || error != std::errc{} || stop != end) return std::nullopt;
-  return value;
+  const auto [stop, error] = std::from_chars(token.data(), end, parsed.value);
+  parsed.error = error;
+  parsed.whole = !token.empty() && stop == end;
+  return parsed;
+}
+
+}  // namespace
+
+std::optional<double> parse_number(std::string_view token) {
+  const Parsed parsed = parse(token);
+  if (!parsed.whole || parsed.error != std::errc{}) return std::nullopt;
+  return parsed.value;
+}
+
+bool outside_double_range(std::string_view token) {
+  const Parsed parsed = parse(token);
+  return parsed.whole && parsed.error == std::errc::result_out_of_range;
 }
 
 }  // namespace whipple

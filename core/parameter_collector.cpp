@@ -58,6 +58,12 @@ std::string ParameterCollector::suggestion(std::string_view name,
 
 void ParameterCollector::add(std::string_view name, double value, std::optional<double> sigma,
                              std::optional<std::size_t> line) {
+  // A subnormal number has lost digits to underflow: no measured value is one.
+  for (const auto& [number, what] : {std::pair{value, "value"}, std::pair{sigma.value_or(0.0), "uncertainty"}}) {
+    if (std::fpclassify(number) == FP_SUBNORMAL)
+      throw ParameterError(source_, std::string(name), ParameterRule::out_of_range,
+                           std::string(what) + " " + format_exact(number), line);
+  }
   const auto repeated = [&](std::optional<std::size_t> first) {
     return ParameterError(source_, std::string(name), ParameterRule::repeated_field,
                           first ? "first given on line " + std::to_string(*first) : "",

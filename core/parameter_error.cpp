@@ -7,6 +7,9 @@ namespace whipple {
 std::string_view describe(ParameterRule rule) {
   switch (rule) {
     case ParameterRule::not_finite: return "value must be a finite number";
+    case ParameterRule::out_of_range:
+      return "number outside the range of a double (0, or a magnitude from 2.2250738585072014e-308 "
+             "to 1.7976931348623157e308)";
     case ParameterRule::negative_mass: return "a mass must not be negative";
     case ParameterRule::negative_radius: return "a wheel radius must not be negative";
     case ParameterRule::negative_inertia:
@@ -35,6 +38,7 @@ std::string_view describe(ParameterRule rule) {
     case ParameterRule::wrong_type: return "wrong JSON type";
     case ParameterRule::malformed_json: return "malformed JSON";
     case ParameterRule::unreadable_file: return "cannot read file";
+    case ParameterRule::not_text: return "not a parameter file's text";
     case ParameterRule::unwritable_file: return "cannot write file";
     case ParameterRule::unknown_bicycle: return "unknown bicycle";
   }

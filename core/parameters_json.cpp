@@ -13,6 +13,7 @@
 #include "core/parameter_collector.hpp"
 #include "core/parameter_file.hpp"
 #include "whipple/common/number_text.hpp"
+#include "whipple/common/printable_text.hpp"
 #include "whipple/core/parameter_error.hpp"
 
 namespace whipple {
@@ -22,8 +23,9 @@ namespace {
 using nlohmann::json;
 
 // nlohmann::json keeps only the last of repeated keys, so note the first repeated key of
-// any object while parsing (a stack of the keys seen in each open object or array).
-class RepeatedKeyWatch {
+// any object while parsing (a stack of the keys seen in each open object or array), and the
+// path of keys to the value being read, for a value the parser itself refuses.
+class ParseWatch {
  public:
   bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
     switch (event) {
@@ -32,17 +34,31 @@ class RepeatedKeyWatch {
       case json::parse_event_t::object_end:
       case json::parse_event_t::array_end: open_.pop_back(); break;
       case json::parse_event_t::key:
-        if (!open_.back().insert(parsed.get<std::string>()).second && !repeated_)
-          repeated_ = parsed.get<std::string>();
+        open_.back().key = parsed.get<std::string>();
+        if (!open_.back().keys.insert(open_.back().key).second && !repeated_) repeated_ = open_.back().key;
         break;
       case json::parse_event_t::value: break;
     }
     return true;
   }
   const std::optional<std::string>& repeated() const { return repeated_; }
+  /// The keys from the document to the value being read, joined by '.'.
+  std::string path() const {
+    std::string joined;
+    for (const Container& container : open_) {
+      if (container.key.empty()) continue;
+      if (!joined.empty()) joined += '.';
+      joined += container.key;
+    }
+    return joined;
+  }
 
  private:
-  std::vector<std::set<std::string>> open_;
+  struct Container {
+    std::set<std::string> keys;  ///< seen so far (objects only)
+    std::string key;             ///< the last key (objects only)
+  };
+  std::vector<Container> open_;
   std::optional<std::string> repeated_;
 };
 
@@ -85,14 +101,16 @@ void add_parameter(ParameterCollector& collector, const std::string& key, const 
 ParameterSet read_parameters_json(std::istream& in, std::string_view source,
                                   std::string default_name) {
   const std::string where(source);
-  RepeatedKeyWatch watch;
+  const std::string text = read_parameter_text(in, where);
+  ParseWatch watch;
   json document;
   try {
-    document = json::parse(in, std::ref(watch));
+    document = json::parse(text, std::ref(watch));
   } catch (const json::parse_error& error) {
     throw ParameterError(where, "", ParameterRule::malformed_json, error.what());
+  } catch (const json::out_of_range& error) {  // a number beyond the range of a double (406)
+    throw ParameterError(where, watch.path(), ParameterRule::out_of_range, error.what());
   }
-  if (in.bad()) throw ParameterError(where, "", ParameterRule::unreadable_file, "read error");
   if (watch.repeated())
     throw ParameterError(where, *watch.repeated(), ParameterRule::repeated_field);
   if (!document.is_object())
@@ -106,6 +124,9 @@ ParameterSet read_parameters_json(std::istream& in, std::string_view source,
       throw ParameterError(where, "name", ParameterRule::wrong_type,
                            "must be a string, not " + std::string(type_of(document["name"])));
     name = document["name"].get<std::string>();
+    // The name heads the text format's first line and every report: one printable line.
+    if (printable(name) != name)
+      throw ParameterError(where, "name", ParameterRule::not_text, "control characters in the name");
   }
   if (!document.contains("parameters"))
     throw ParameterError(where, "parameters", ParameterRule::missing_field);

@@ -4,6 +4,7 @@
 #include <istream>
 #include <optional>
 #include <ostream>
+#include <sstream>
 
 #include "core/parameter_collector.hpp"
 #include "core/parameter_file.hpp"
@@ -27,7 +28,8 @@ std::string_view trim(std::string_view text) {
 double number(std::string_view token, std::string_view what, std::string_view name,
               const std::string& source, std::size_t line) {
   if (const std::optional<double> value = parse_number(token)) return *value;
-  throw ParameterError(source, std::string(name), ParameterRule::malformed_number,
+  throw ParameterError(source, std::string(name),
+                       outside_double_range(token) ? ParameterRule::out_of_range : ParameterRule::malformed_number,
                        std::string(what) + " '" + std::string(token) + "'", line);
 }
 
@@ -36,8 +38,9 @@ double number(std::string_view token, std::string_view what, std::string_view na
 ParameterSet read_parameters_text(std::istream& in, std::string_view source, std::string name) {
   const std::string where(source);
   ParameterCollector collector(where);
+  std::istringstream lines(read_parameter_text(in, where));
   std::string text;
-  for (std::size_t line = 1; std::getline(in, text); ++line) {
+  for (std::size_t line = 1; std::getline(lines, text); ++line) {
     std::string_view content = text;
     content = trim(content.substr(0, content.find('#')));
     if (content.empty()) continue;
@@ -56,7 +59,6 @@ ParameterSet read_parameters_text(std::istream& in, std::string_view source, std
                      line);
     collector.add(key, value, sigma, line);
   }
-  if (in.bad()) throw ParameterError(where, "", ParameterRule::unreadable_file, "read error");
   return collector.finish(std::move(name));
 }
 

@@ -1,10 +1,13 @@
 // The one base of every exception whipple throws on purpose. Its kind tells a caller whether
 // the input was refused (a bad parameter, option, file or output path: the command line's
-// exit status 2) or a computation could not be completed on valid input.
+// exit status 2) or a computation could not be completed on valid input. Every message is one
+// line: whatever it quotes (a file's bytes, a path) is made printable (printable_text.hpp).
 #pragma once
 
 #include <stdexcept>
 #include <string>
+
+#include "whipple/common/printable_text.hpp"
 
 namespace whipple {
 
@@ -15,7 +18,7 @@ enum class ErrorKind {
 
 class Error : public std::runtime_error {
  public:
-  Error(ErrorKind kind, const std::string& message) : std::runtime_error(message), kind_(kind) {}
+  Error(ErrorKind kind, const std::string& message) : std::runtime_error(printable(message)), kind_(kind) {}
   ErrorKind kind() const { return kind_; }
 
  private:

@@ -17,4 +17,8 @@ std::string format_short(double value);
 /// rounded; std::nullopt unless the whole token is one number ("1.0x" is not).
 std::optional<double> parse_number(std::string_view token);
 
+/// Whether parse_number refused `token` because it spells a number whose magnitude no double
+/// holds (above the largest, or nonzero below the smallest subnormal).
+bool outside_double_range(std::string_view token);
+
 }  // namespace whipple

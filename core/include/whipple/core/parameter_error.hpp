@@ -14,6 +14,7 @@ namespace whipple {
 /// The rules a parameter set or parameter file can break.
 enum class ParameterRule {
   not_finite,            ///< a value (or uncertainty) is NaN or infinite
+  out_of_range,          ///< a number too large for a double, or nonzero below its normal range
   negative_mass,         ///< mR, mB, mH or mF < 0
   negative_radius,       ///< rR or rF < 0
   negative_inertia,      ///< a principal moment of an inertia tensor < 0
@@ -34,6 +35,7 @@ enum class ParameterRule {
   wrong_type,            ///< a JSON value of the wrong type
   malformed_json,        ///< JSON syntax error
   unreadable_file,       ///< a file that cannot be opened or read
+  not_text,              ///< input that is empty, too large for a parameter file, or not UTF-8
   unwritable_file,       ///< a file that cannot be written
   unknown_bicycle,       ///< a bicycle spec that is neither a built-in name nor a .json/.txt path
 };

@@ -15,10 +15,12 @@ namespace whipple {
 /// Reads and validates one parameter set from `in`. Its name is the document's "name",
 /// or `default_name` if it has none.
 /// @param source names the input in error messages (usually the file path)
-/// @throws ParameterError naming the source, field and rule: malformed JSON, a value of
-///         the wrong type, a missing, repeated (also detected, though JSON parsers usually
-///         keep the last) or unknown name, a symmetry key that disagrees, or any rule of
-///         validate()
+/// @throws ParameterError naming the source, field (its JSON path) and rule: input that is
+///         empty, larger than 1 MiB or not UTF-8; malformed JSON; a number outside the range
+///         of a double (overflow, or underflow to a subnormal); a value of the wrong type; a
+///         name with control characters; a missing, repeated (also detected, though JSON
+///         parsers usually keep the last) or unknown name; a symmetry key that disagrees; or
+///         any rule of validate()
 ParameterSet read_parameters_json(std::istream& in, std::string_view source,
                                   std::string default_name);
 

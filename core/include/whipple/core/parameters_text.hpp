@@ -15,9 +15,10 @@ namespace whipple {
 
 /// Reads and validates one parameter set named `name` from `in`.
 /// @param source names the input in error messages (usually the file path)
-/// @throws ParameterError naming the source, line, field and rule: malformed line or
-///         number, missing, repeated or unknown name, symmetry key that disagrees, or any
-///         rule of validate()
+/// @throws ParameterError naming the source, line, field and rule: input that is empty,
+///         larger than 1 MiB or not UTF-8; a malformed line or number; a number outside the
+///         range of a double (overflow, or underflow to a subnormal); a missing, repeated or
+///         unknown name; a symmetry key that disagrees; or any rule of validate()
 ParameterSet read_parameters_text(std::istream& in, std::string_view source, std::string name);
 
 /// Reads the file at `path`; the set is named after the file's stem.

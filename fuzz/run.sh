@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Builds the fuzz targets with clang in build-fuzz/ and runs each for SECONDS (default 60)
+# from a fixed seed, starting from the measured bicycles of data/bicycles: as text, and as
+# JSON written by the whipple program WHIPPLE (default build/app/whipple). A crash, leak,
+# undefined behaviour, failed check or hang (10 s on one input) ends it with a non-zero
+# status and leaves the input in build-fuzz/artifacts/.
+# usage: bash fuzz/run.sh [SECONDS] [WHIPPLE]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-60}
+whipple=${2:-build/app/whipple}
+
+cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
+  -DWHIPPLE_FUZZERS=ON > /dev/null
+cmake --build build-fuzz
+mkdir -p build-fuzz/artifacts
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+mkdir -p "$work/text" "$work/json" "$work/text-seeds" "$work/json-seeds"
+for file in data/bicycles/*Benchmark.txt; do
+  cp "$file" "$work/text-seeds/"
+  # A bicycle the model refuses (one breaks the inertia triangle) has no JSON form.
+  "$whipple" params --bicycle "$file" --json > "$work/json-seeds/$(basename "$file" .txt).json" 2> /dev/null ||
+    rm "$work/json-seeds/$(basename "$file" .txt).json"
+done
+for format in text json; do
+  echo "== fuzz_parameters_$format: $seconds s =="
+  build-fuzz/fuzz/fuzz_parameters_$format -seed=1 -max_total_time="$seconds" -timeout=10 \
+    -print_final_stats=1 -artifact_prefix=build-fuzz/artifacts/ "$work/$format" "$work/$format-seeds"
+done
