@@ -109,7 +109,10 @@ ParameterSet read_parameters_json(std::istream& in, std::string_view source,
   } catch (const json::parse_error& error) {
     throw ParameterError(where, "", ParameterRule::malformed_json, error.what());
   } catch (const json::out_of_range& error) {  // a number beyond the range of a double (406)
-    throw ParameterError(where, watch.path(), ParameterRule::out_of_range, error.what());
+    // Named as this reader names fields elsewhere: "c.value", not "parameters.c.value".
+    std::string field = watch.path();
+    if (field.starts_with("parameters.")) field.erase(0, std::string_view("parameters.").size());
+    throw ParameterError(where, field, ParameterRule::out_of_range, error.what());
   }
   if (watch.repeated())
     throw ParameterError(where, *watch.repeated(), ParameterRule::repeated_field);

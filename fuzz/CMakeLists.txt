@@ -1,4 +1,4 @@
-# libFuzzer targets of the parameter readers, built with clang in a build of their own
+# libFuzzer targets of the files whipple reads (parameter files, the reference values), built with clang in a build of their own
 # (WHIPPLE_FUZZERS=ON; fuzz/run.sh builds and runs them): the readers and everything they
 # call are compiled with the fuzzer's coverage and with ASan and UBSan.
 function(whipple_add_fuzzer name)
@@ -9,3 +9,10 @@ endfunction()
 
 whipple_add_fuzzer(fuzz_parameters_text)
 whipple_add_fuzzer(fuzz_parameters_json)
+
+# The reference values' readers, compiled here from their one source file: the rest of
+# whipple::validation (the linear and nonlinear models) is not part of this build.
+whipple_add_fuzzer(fuzz_reference_json)
+target_sources(fuzz_reference_json PRIVATE ${PROJECT_SOURCE_DIR}/validation/paper_values.cpp)
+target_include_directories(fuzz_reference_json PRIVATE ${PROJECT_SOURCE_DIR}/validation/include)
+target_link_libraries(fuzz_reference_json PRIVATE nlohmann_json::nlohmann_json)

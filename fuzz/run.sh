@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the fuzz targets with clang in build-fuzz/ and runs each for SECONDS (default 60)
-# from a fixed seed, starting from the measured bicycles of data/bicycles: as text, and as
-# JSON written by the whipple program WHIPPLE (default build/app/whipple). A crash, leak,
+# from a fixed seed, starting from the measured bicycles of data/bicycles (as text, and as
+# JSON written by the whipple program WHIPPLE, default build/app/whipple) and from the
+# reference values of data/reference. A crash, leak,
 # undefined behaviour, failed check or hang (10 s on one input) ends it with a non-zero
 # status and leaves the input in build-fuzz/artifacts/.
 # usage: bash fuzz/run.sh [SECONDS] [WHIPPLE]
@@ -16,15 +17,17 @@ cmake --build build-fuzz
 mkdir -p build-fuzz/artifacts
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-mkdir -p "$work/text" "$work/json" "$work/text-seeds" "$work/json-seeds"
+mkdir -p "$work/text" "$work/json" "$work/reference" "$work/text-seeds" "$work/json-seeds"
+cp -r data/reference "$work/reference-seeds"
 for file in data/bicycles/*Benchmark.txt; do
   cp "$file" "$work/text-seeds/"
   # A bicycle the model refuses (one breaks the inertia triangle) has no JSON form.
   "$whipple" params --bicycle "$file" --json > "$work/json-seeds/$(basename "$file" .txt).json" 2> /dev/null ||
     rm "$work/json-seeds/$(basename "$file" .txt).json"
 done
-for format in text json; do
-  echo "== fuzz_parameters_$format: $seconds s =="
-  build-fuzz/fuzz/fuzz_parameters_$format -seed=1 -max_total_time="$seconds" -timeout=10 \
-    -print_final_stats=1 -artifact_prefix=build-fuzz/artifacts/ "$work/$format" "$work/$format-seeds"
+for target in parameters_text:text parameters_json:json reference_json:reference; do
+  name=${target%%:*} corpus=${target##*:}
+  echo "== fuzz_$name: $seconds s =="
+  build-fuzz/fuzz/fuzz_$name -seed=1 -max_total_time="$seconds" -timeout=10 \
+    -print_final_stats=1 -artifact_prefix=build-fuzz/artifacts/ "$work/$corpus" "$work/$corpus-seeds"
 done

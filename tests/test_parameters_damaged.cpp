@@ -36,7 +36,7 @@ TEST(DamagedParameterFiles, AJsonNumberBeyondTheRangeOfADoubleIsRefusedNamingIts
   // Was: exit status 1, "internal error: [json.exception.out_of_range.406] number overflow".
   const ParameterError error = refusal("number_overflow.json");
   EXPECT_EQ(error.rule(), ParameterRule::out_of_range);
-  EXPECT_EQ(error.field(), "parameters.c.value");
+  EXPECT_EQ(error.field(), "c.value");
   expect_one_line(error);
 }
 

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <istream>
 
 #include "whipple/common/concat.hpp"
 
@@ -61,12 +62,16 @@ struct ReferenceFile {
   }
 };
 
+ReferenceFile parse_file(std::istream& in, const std::string& source) {
+  ReferenceFile file{source, Json::parse(in, nullptr, false)};
+  if (file.json.is_discarded()) throw ReferenceDataError(concat({file.name, ": not valid JSON"}));
+  return file;
+}
+
 ReferenceFile read_file(const std::filesystem::path& path) {
   std::ifstream in(path);
   if (!in) throw ReferenceDataError(concat({"cannot read the reference file ", path.string()}));
-  ReferenceFile file{path.string(), Json::parse(in, nullptr, false)};
-  if (file.json.is_discarded()) throw ReferenceDataError(concat({file.name, ": not valid JSON"}));
-  return file;
+  return parse_file(in, path.string());
 }
 
 PaperMatrices matrices(const ReferenceFile& file) {
@@ -150,6 +155,23 @@ PaperEigenvalueTable read_eigenvalue_table(const std::filesystem::path& weave_fi
 }
 
 PaperSection8 read_section8(const std::filesystem::path& file) { return section8(read_file(file)); }
+
+PaperMatrices read_paper_matrices(std::istream& in, const std::string& source) {
+  return matrices(parse_file(in, source));
+}
+
+PaperCharacteristicValues read_characteristic_values(std::istream& in, const std::string& source) {
+  return characteristic(parse_file(in, source));
+}
+
+PaperEigenvalueTable read_eigenvalue_table(std::istream& weave, const std::string& weave_source,
+                                           std::istream& real, const std::string& real_source) {
+  return eigenvalue_table(parse_file(weave, weave_source), parse_file(real, real_source));
+}
+
+PaperSection8 read_section8(std::istream& in, const std::string& source) {
+  return section8(parse_file(in, source));
+}
 
 PaperValues read_paper_values(const std::filesystem::path& directory) {
   return {read_paper_matrices(directory / "benchmark_matrices.json"),

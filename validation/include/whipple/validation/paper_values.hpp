@@ -4,6 +4,7 @@
 
 #include <complex>
 #include <filesystem>
+#include <iosfwd>
 #include <optional>
 #include <string>
 #include <vector>
@@ -90,5 +91,12 @@ PaperCharacteristicValues read_characteristic_values(const std::filesystem::path
 PaperEigenvalueTable read_eigenvalue_table(const std::filesystem::path& weave_file,
                                            const std::filesystem::path& real_file);
 PaperSection8 read_section8(const std::filesystem::path& file);
+
+/// The same readers on streams that hold a file's text; `source` names it in the messages.
+PaperMatrices read_paper_matrices(std::istream& in, const std::string& source);
+PaperCharacteristicValues read_characteristic_values(std::istream& in, const std::string& source);
+PaperEigenvalueTable read_eigenvalue_table(std::istream& weave, const std::string& weave_source,
+                                           std::istream& real, const std::string& real_source);
+PaperSection8 read_section8(std::istream& in, const std::string& source);
 
 }  // namespace whipple::validation
