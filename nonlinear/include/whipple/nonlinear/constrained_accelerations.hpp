@@ -49,10 +49,11 @@ std::optional<Vector8<double>> kane_accelerations(const WhippleModel& model, con
 
 /// The same accelerations and multipliers by Kane's equations for a rate split
 /// (kane_accelerations above), then lambda = (G G^T)^-1 G (M u' - f), both summed body by
-/// body (dynamics.hpp), at G = constraint_jacobian of the state. Three and five unknowns instead of thirteen: about four
-/// times cheaper, for the lift-off events that IDA evaluates at every step. Agrees with the
-/// solve above to rounding (test_nonlinear_eom); std::nullopt where N^T M N or G G^T is
-/// not numerically positive definite.
+/// body (dynamics.hpp), at G = constraint_jacobian of the state. Three and five unknowns
+/// instead of thirteen: cheaper, for the samples and the lift-off events that the
+/// integrators evaluate at every step. Agrees with the solve above to rounding
+/// (test_nonlinear_eom); std::nullopt where N^T M N or G G^T is not numerically positive
+/// definite.
 std::optional<ConstrainedAccelerations<double>> constrained_accelerations(
     const WhippleModel& model, const TreeState<double>& state, const ConstraintJacobian<double>& G,
     const GeneralizedInputs<double>& tau, const SpeedPartition& partition);
