@@ -77,10 +77,7 @@ void run_erk(const RunSetup& run, SimulationResult& result) {
     record_integrator_residuals(run, step_state.q, step_state.u, summary);
     if (at_root) {
       add_sample(erk.t(), erk.y());
-      if (summary.status == SimulationStatus::completed) {
-        summary.status = SimulationStatus::fell;
-        summary.message = fall_message(erk.roots_found(), options.fall_limit, erk.t());
-      }
+      record_fall(erk.roots_found(), options.fall_limit, erk.t(), summary);
       break;
     }
     if (k > outputs) break;  // the last output is the duration, where the stop time ends the steps

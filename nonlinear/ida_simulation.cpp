@@ -88,9 +88,8 @@ void run_ida(const RunSetup& run, SimulationResult& result) {
       break;
     }
     add_sample(ida.t(), ida.y());
-    if (outcome == AdvanceOutcome::root && summary.status == SimulationStatus::completed) {
-      summary.status = SimulationStatus::fell;
-      summary.message = fall_message(ida.roots_found(), options.fall_limit, ida.t());
+    if (outcome == AdvanceOutcome::root) {
+      record_fall(ida.roots_found(), options.fall_limit, ida.t(), summary);
       break;
     }
   }

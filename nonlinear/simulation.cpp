@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <ctime>
 #include <string>
 #include <utility>
 
 #include "nonlinear/simulation_run.hpp"
+#include "whipple/common/cpu_time.hpp"
 #include "whipple/common/number_text.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
 
@@ -47,12 +47,20 @@ void event_functions(const RunSetup& run, double t, const Vector8<double>& q, co
   g[kFrontNormal] = forces.front.normal;
 }
 
-std::string fall_message(const std::vector<int>& found, double fall_limit, double t) {
+void record_fall(const std::vector<int>& found, double fall_limit, double t, SimulationSummary& summary) {
+  if (summary.status != SimulationStatus::completed) return;  // a failure's message comes first
   const std::string at = " at t = " + format_exact(t) + " s";
-  if (found[kLeanRight] != 0 || found[kLeanLeft] != 0)
-    return "|phi| passed the fall limit " + format_exact(fall_limit) + " rad" + at;
-  if (found[kRearNormal] != 0) return "the rear wheel's normal force turned negative" + at;
-  return "the front wheel's normal force turned negative" + at;
+  summary.status = SimulationStatus::fell;
+  if (found[kLeanRight] != 0 || found[kLeanLeft] != 0) {
+    summary.fall_event = FallEvent::lean_limit;
+    summary.message = "|phi| passed the fall limit " + format_exact(fall_limit) + " rad" + at;
+  } else if (found[kRearNormal] != 0) {
+    summary.fall_event = FallEvent::rear_lift_off;
+    summary.message = "the rear wheel's normal force turned negative" + at;
+  } else {
+    summary.fall_event = FallEvent::front_lift_off;
+    summary.message = "the front wheel's normal force turned negative" + at;
+  }
 }
 
 void append_sample(const RunSetup& run, double t, const Vector8<double>& q, const Vector8<double>& u,
@@ -107,7 +115,7 @@ void refuse_lift_off_at_start(const ContactForces<double>& contact) {
 
 SimulationResult simulate(const SimulationOptions& options) {
   options.validate();
-  const std::clock_t cpu_start = std::clock();
+  const double cpu_start = thread_cpu_seconds();
   const WhippleModel model(options.bicycle);
   const detail::RunSetup run{options, model, consistent_state(model, options.initial)};
   const Vector8<double>& q0 = run.start.q;
@@ -122,7 +130,7 @@ SimulationResult simulate(const SimulationOptions& options) {
   } catch (const std::exception& error) {
     summary.status = SimulationStatus::failed;
     summary.message = std::string("an input threw at t = 0 s: ") + error.what();
-    summary.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+    summary.cpu_seconds = thread_cpu_seconds() - cpu_start;
     return result;
   }
   const SpeedPartition partition = best_partition(dynamics_terms(model, q0, u0, {}).G);
@@ -142,7 +150,7 @@ SimulationResult simulate(const SimulationOptions& options) {
   if (summary.status == SimulationStatus::completed)
     summary.message = "reached the duration " + format_exact(options.duration) + " s";
 
-  summary.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  summary.cpu_seconds = thread_cpu_seconds() - cpu_start;
   const Trajectory& trajectory = result.trajectory;
   if (trajectory.empty()) return result;
   summary.t_end = trajectory.back().t;

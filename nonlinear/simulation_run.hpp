@@ -31,8 +31,9 @@ enum Root : int { kLeanRight, kLeanLeft, kRearNormal, kFrontNormal, kRootCount }
 void event_functions(const RunSetup& run, double t, const Vector8<double>& q, const Vector8<double>& u,
                      const SpeedPartition& partition, double* g);
 
-/// What ended a run that stopped at a root: which event, at what time.
-std::string fall_message(const std::vector<int>& found, double fall_limit, double t);
+/// Ends a run that stopped at a root "fell" (unless it failed already): the event among the
+/// roots found and the message naming it and the time t.
+void record_fall(const std::vector<int>& found, double fall_limit, double t, SimulationSummary& summary);
 
 /// Appends the sample of (q, u), a state on the constraints, at t. An input or a solve that
 /// throws fails the run (the first failure's message is kept) and the sample is left out.

@@ -20,6 +20,14 @@ enum class SimulationStatus {
 /// "completed", "fell", "failed".
 const char* to_string(SimulationStatus status);
 
+/// The event that ended a run "fell".
+enum class FallEvent {
+  none,            ///< the run did not fall
+  lean_limit,      ///< |phi| passed the fall limit
+  rear_lift_off,   ///< the rear wheel's normal force turned negative
+  front_lift_off,  ///< the front wheel's normal force turned negative
+};
+
 /// Energy over the run (with zero inputs the model is conservative).
 struct EnergySummary {
   double initial{};             ///< total energy at t = 0 [J]
@@ -30,6 +38,7 @@ struct EnergySummary {
 struct SimulationSummary {
   SimulationStatus status = SimulationStatus::completed;  ///< how the run ended
   std::string message;   ///< what ended it (the integrator's message on failure)
+  FallEvent fall_event = FallEvent::none;  ///< which event, for a run that fell
   Integrator integrator = Integrator::ida;  ///< the integrator that ran
   double t_end{};        ///< time of the last sample [s]
   long steps{};          ///< the integrator's internal steps
@@ -49,7 +58,7 @@ struct SimulationSummary {
   /// does not touch: what the integrator itself holds.
   double max_integrator_holonomic_residual{};     ///< [m]
   double max_integrator_nonholonomic_residual{};  ///< [m/s]
-  double cpu_seconds{};      ///< processor time of the run [s]
+  double cpu_seconds{};      ///< processor time of the run, in the thread that ran it [s]
 };
 
 struct SimulationResult {
