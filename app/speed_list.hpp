@@ -12,8 +12,8 @@ namespace whipple::app {
 /// or more than 10,000,001 speeds.
 std::vector<double> parse_speed_range(std::string_view text);
 
-/// "V1,V2,..." -> the speeds. @throws UsageError for a malformed or empty entry.
-std::vector<double> parse_speed_list(std::string_view text);
+/// "V1,V2,..." -> the values. @throws UsageError naming `option` for a malformed or empty entry.
+std::vector<double> parse_speed_list(std::string_view text, std::string_view option = "--speeds");
 
 /// One finite number, the whole of `text`, in the syntax of whipple::parse_number (the one
 /// parameter files use). @throws UsageError naming `what`.

@@ -35,7 +35,7 @@ FigureSpec eigenvalue_figure(const std::filesystem::path& directory, const std::
                        {{critical.v_d.value_or(nan), critical.v_w.value_or(nan), critical.v_c.value_or(nan)}}};
   write_csv(directory / (stem + ".csv"), roots);
   write_csv(directory / (stem + "_speeds.csv"), marks);
-  return {"eigenvalues", stem, title, {stem + ".csv", stem + "_speeds.csv"}};
+  return {"eigenvalues", stem, title, {stem + ".csv", stem + "_speeds.csv"}, ""};
 }
 
 }  // namespace whipple::validation

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-#include "validation/figures.hpp"
+#include "whipple/common/figures.hpp"
 #include "whipple/core/parameters.hpp"
 
 namespace whipple::validation {

@@ -29,9 +29,9 @@ std::vector<FigureSpec> section8_figures(const std::filesystem::path& directory,
   write_csv(directory / "figure4.csv", rates);
   write_csv(directory / "lean.csv", lean);
   write_csv(directory / "energy.csv", energy);
-  return {{"figure4", "figure4", "Figure 4 redrawn: the section 8 run, nonlinear (IDA)", {"figure4.csv"}},
-          {"lean", "lean", "Lean of the section 8 run: nonlinear model and linearized (5.3)", {"lean.csv"}},
-          {"energy", "energy", "Energy conservation of the section 8 run", {"energy.csv"}}};
+  return {{"figure4", "figure4", "Figure 4 redrawn: the section 8 run, nonlinear (IDA)", {"figure4.csv"}, ""},
+          {"lean", "lean", "Lean of the section 8 run: nonlinear model and linearized (5.3)", {"lean.csv"}, ""},
+          {"energy", "energy", "Energy conservation of the section 8 run", {"energy.csv"}, ""}};
 }
 
 }  // namespace whipple::validation

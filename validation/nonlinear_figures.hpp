@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "validation/figures.hpp"
+#include "whipple/common/figures.hpp"
 #include "whipple/nonlinear/simulation.hpp"
 
 namespace whipple::validation {

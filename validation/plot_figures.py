@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
 """Draws the figures of `whipple validate` from the CSV files whipple writes.
 
-Usage: plot_figures.py JOBS.json   (written by validation/figures.cpp)
+Usage: plot_figures.py JOBS.json   (written by common/figures.cpp)
 Each job names its kind, the CSV files (relative to the job file's folder), the output stem
-and a title; every figure is saved as stem.png and stem.svg, each written to a temporary
-file first and renamed, so that no half-written figure is ever left.
+and a title (a "boundary" job may also name its "push", e.g. "lean_rate [rad/s]"); every
+figure is saved as stem.png and stem.svg, each written to a temporary file first and
+renamed, so that no half-written figure is ever left. An unknown kind exits with status 2
+before any figure is drawn.
 """
 import json
 import math
@@ -15,10 +17,17 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (after the backend is chosen)
+from matplotlib import colors, lines, patches, patheffects  # noqa: E402
 import numpy as np  # noqa: E402
 
 MODE_NAMES = ["weave", "capsize", "castering"]
 MODE_COLOURS = ["tab:blue", "tab:red", "tab:green"]
+
+# The outcome codes of a parameter study's runs (the "outcome" column), with their colours.
+OUTCOME_NAMES = ["upright", "turning", "weaving", "fell", "lifted", "failed", "refused"]
+OUTCOME_COLOURS = ["tab:green", "tab:blue", "tab:orange", "tab:red", "tab:purple", "black", "0.65"]
+# The critical speeds of the linear model: name, line style; v_d dotted, v_w and v_c dashed.
+CRITICAL_SPEEDS = [("d", ":"), ("w", "--"), ("c", "--")]
 
 
 def read_csv(path):
@@ -120,6 +129,171 @@ def energy(ax, folder, csv, title):
     ax.set_title(title)
     ax.legend(loc="lower right")
 
+def quantity(label):
+    """The quantity of a header or push label: "lean_rate [rad/s]" -> "lean_rate"."""
+    return label.split("[")[0].strip()
+
+
+def unit(label):
+    """The unit of a header or push label: "lean_rate [rad/s]" -> "rad/s", "" when none."""
+    return label.split("[", 1)[1].rsplit("]", 1)[0].strip() if "[" in label else ""
+
+
+def cell_edges(values):
+    """Edges of the cells centred on sorted distinct values: halfway between neighbours, the
+    outer ones as far out as the nearest inner one (half a unit, or 5 %, for a single value)."""
+    if len(values) == 1:
+        half = 0.05 * abs(values[0]) if values[0] != 0 else 0.5
+        return np.array([values[0] - half, values[0] + half])
+    middle = 0.5 * (values[1:] + values[:-1])
+    return np.concatenate(([2 * values[0] - middle[0]], middle, [2 * values[-1] - middle[-1]]))
+
+
+def full_grid(x, y):
+    """(distinct x, distinct y, row index of each cell as an (ny, nx) array) when the points
+    are every x value with every y value once each, else None (a scattered sample)."""
+    xs, ys = np.unique(x), np.unique(y)
+    if len(xs) * len(ys) != len(x) or not (np.isfinite(xs).all() and np.isfinite(ys).all()):
+        return None
+    cell = np.full((len(ys), len(xs)), -1)
+    cell[np.searchsorted(ys, y), np.searchsorted(xs, x)] = np.arange(len(x))
+    return (xs, ys, cell) if (cell >= 0).all() else None
+
+
+def point_layer(ax, x, y, values, grid, cmap, norm):
+    """The values drawn as grid cells (pcolormesh, NaN cells blank) or as small markers (NaN
+    points as small open grey circles); returns the artist, for a colorbar."""
+    if grid is not None:
+        xs, ys, cell = grid
+        x_edges, y_edges = cell_edges(xs), cell_edges(ys)
+        artist = ax.pcolormesh(x_edges, y_edges, np.ma.masked_invalid(values[cell]), cmap=cmap, norm=norm,
+                               shading="flat")
+        ax.set_xlim(x_edges[0], x_edges[-1])
+        ax.set_ylim(y_edges[0], y_edges[-1])
+        return artist
+    known = np.isfinite(values)
+    if not known.all():
+        ax.scatter(x[~known], y[~known], s=10, facecolors="none", edgecolors="0.6", linewidths=0.6)
+    artist = ax.scatter(x[known], y[known], c=values[known], s=12, cmap=cmap, norm=norm, linewidths=0)
+    ax.margins(0.03)
+    return artist
+
+
+def critical_speed_lines(ax, marks):
+    """Vertical lines at the linear model's critical speeds v_d (dotted), v_w and v_c (dashed)
+    inside the x range, black with a white edge (visible on any colour), each labelled
+    "v_w (linear) = ... m/s" for the legend and named on a top axis; NaN ones are skipped.
+    Returns the handles of the lines drawn."""
+    low, high = ax.get_xlim()
+    handles, ticks, names = [], [], []
+    for (letter, style), value in zip(CRITICAL_SPEEDS, marks):
+        if math.isnan(value) or not low <= value <= high:
+            continue
+        handles.append(ax.axvline(value, color="k", ls=style, lw=1.2, label=f"v_{letter} (linear) = {value:.3f} m/s",
+                                  path_effects=[patheffects.withStroke(linewidth=2.6, foreground="white")]))
+        ticks.append(value)
+        names.append(f"$v_{letter}$")
+    ax.set_xlim(low, high)  # axvline does not widen the view
+    if ticks:
+        top = ax.secondary_xaxis("top")
+        top.set_xticks(ticks, names)
+        top.tick_params(length=3, labelsize=9)
+    return handles
+
+
+def study_points(folder, csv):
+    """The outcomes CSV and the critical speeds of a map: (header, x, y, outcome, time, grid,
+    marks); the critical speeds only when x is the forward speed, else all NaN."""
+    header, data = read_csv(os.path.join(folder, csv[0]))
+    _, marks = read_csv(os.path.join(folder, csv[1]))
+    x, y = data[:, 0], data[:, 1]
+    marks = marks[0] if quantity(header[0]) == "speed" else [math.nan] * 3
+    return header, x, y, data[:, 2], data[:, 3], full_grid(x, y), marks
+
+
+def outcome_map(ax, folder, csv, title):
+    """A parameter study's outcome (upright, turning, weaving, fell, ...) over its two start
+    quantities: a categorical map when the runs form a full grid, else a scatter; the legend,
+    beside the axes, lists only the outcomes that occur."""
+    header, x, y, outcome, _, grid, marks = study_points(folder, csv)
+    codes = np.where(np.isfinite(outcome), outcome, -1).astype(int)
+    count = len(OUTCOME_NAMES)
+    known = (codes >= 0) & (codes < count)
+    values = np.where(known, codes, math.nan)
+    cmap = colors.ListedColormap(OUTCOME_COLOURS)
+    norm = colors.BoundaryNorm(np.arange(-0.5, count + 0.5), count)
+    point_layer(ax, x, y, values, grid, cmap, norm)
+    handles = [patches.Patch(color=OUTCOME_COLOURS[k], label=OUTCOME_NAMES[k])
+               for k in range(count) if (codes == k).any()]
+    if not known.all():
+        handles.append(patches.Patch(facecolor="white", edgecolor="0.5", label="unknown code"))
+    handles += critical_speed_lines(ax, marks)
+    ax.set_xlabel(header[0])
+    ax.set_ylabel(header[1])
+    ax.set_title(title)
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+
+
+def time_map(ax, folder, csv, title):
+    """A parameter study's settling time (upright, turning) or fall time (fell, lifted) over
+    its two start quantities, on a continuous colour scale; runs without a time are blank
+    (grid) or open grey circles (scatter)."""
+    header, x, y, _, time, grid, marks = study_points(folder, csv)
+    cmap = matplotlib.colormaps["viridis"].copy()
+    cmap.set_bad("white")
+    finite = time[np.isfinite(time)]
+    norm = colors.Normalize(*(finite.min(), finite.max()) if len(finite) else (0, 1))
+    artist = point_layer(ax, x, y, time, grid, cmap, norm)
+    ax.figure.colorbar(artist, ax=ax, label="settling or fall time [s]")
+    handles = critical_speed_lines(ax, marks)
+    if len(finite) < len(time):
+        handles.append(patches.Patch(facecolor="white", edgecolor="0.5", label="no time")
+                       if grid is not None else
+                       lines.Line2D([], [], ls="none", marker="o", ms=4, mfc="none", mec="0.6",
+                                               label="no time"))
+    ax.set_xlabel(header[0])
+    ax.set_ylabel(header[1])
+    ax.set_title(title)
+    if handles:  # below the axes: the colorbar is beside them
+        ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=2, fontsize=8)
+
+
+def boundary(ax, folder, csv, title, push=None):
+    """The recovery boundary against forward speed: the largest push that still recovers,
+    the smallest that does not, the band between them (where the boundary lies) shaded, and
+    the linear critical speeds with the self-stable range v_w < v < v_c. `push` names the
+    pushed quantity with its unit, e.g. "lean_rate [rad/s]"."""
+    header, data = read_csv(os.path.join(folder, csv[0]))
+    _, marks = read_csv(os.path.join(folder, csv[1]))
+    v, recovers, fails = data[:, 0], data[:, 1], data[:, 2]
+    name = f"{quantity(push)} push [{unit(push)}]" if push else f"push [{unit(header[1])}]"
+    both = np.isfinite(recovers) & np.isfinite(fails)
+    ax.fill_between(v, recovers, fails, where=both, color="tab:orange", alpha=0.25, lw=0,
+                    label="boundary lies here")
+    ax.plot(v, recovers, "o-", color="tab:green", ms=4, lw=1.6, label="largest push that recovers")
+    ax.plot(v, fails, "x-", color="tab:red", ms=4, lw=0.8, label="smallest push that does not")
+    never = ~np.isfinite(recovers)
+    if never.any():
+        ax.plot(v[never], np.zeros(never.sum()), "v", color="tab:red", ms=6, ls="none", clip_on=False,
+                label="not even zero push recovers")
+    always = np.isfinite(recovers) & ~np.isfinite(fails)
+    if always.any():
+        ax.plot(v[always], recovers[always], "^", color="tab:green", ms=7, ls="none",
+                label="largest push tried recovers")
+    ax.margins(x=0.02)
+    finite = np.concatenate((recovers[np.isfinite(recovers)], fails[np.isfinite(fails)]))
+    if len(finite) == 0 or finite.min() >= 0:
+        ax.set_ylim(bottom=0)
+    v_w, v_c = marks[0][1], marks[0][2]
+    low, high = ax.get_xlim()
+    if not (math.isnan(v_w) or math.isnan(v_c)) and v_w < v_c and v_w < high and v_c > low:
+        ax.axvspan(v_w, v_c, color="0.9", zorder=0, label="self-stable (linear) $v_w < v < v_c$")
+    critical_speed_lines(ax, marks[0])
+    ax.set_xlabel("forward speed v [m/s]")
+    ax.set_ylabel(f"largest recovering {name}")
+    ax.set_title(title)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+
 
 def save(fig, folder, stem):
     for extension in ("png", "svg"):
@@ -130,19 +304,41 @@ def save(fig, folder, stem):
     plt.close(fig)
 
 
+# kind -> (figure size in inches, drawing function taking (ax, folder, csv, title));
+# figure4 draws its own axes and is called with the figure instead.
+KINDS = {
+    "eigenvalues": ((8.5, 5), eigenvalues),
+    "figure4": ((7, 5), figure4),
+    "lean": ((7, 5), lean),
+    "energy": ((7, 5), energy),
+    "outcome_map": ((8.5, 5), outcome_map),
+    "time_map": ((7.5, 5.5), time_map),
+    "boundary": ((8.5, 5), boundary),
+}
+
+
 def main():
+    if len(sys.argv) != 2:
+        sys.exit("usage: plot_figures.py JOBS.json")  # exit status 1
     job_file = sys.argv[1]
     folder = os.path.dirname(os.path.abspath(job_file))
     with open(job_file, encoding="utf-8") as f:
         jobs = json.load(f)
+    for job in jobs:  # all kinds checked before any figure is drawn
+        if job.get("kind") not in KINDS:
+            print(f"plot_figures.py: unknown figure kind {job.get('kind')!r} (stem {job.get('stem')!r})",
+                  file=sys.stderr)
+            sys.exit(2)
     for job in jobs:
         kind = job["kind"]
+        size, draw = KINDS[kind]
         if kind == "figure4":
-            fig = plt.figure(figsize=(7, 5), layout="constrained")
-            figure4(fig, folder, job["csv"], job["title"])
+            fig = plt.figure(figsize=size, layout="constrained")
+            draw(fig, folder, job["csv"], job["title"])
         else:
-            fig, ax = plt.subplots(figsize=(8.5, 5) if kind == "eigenvalues" else (7, 5), layout="constrained")
-            {"eigenvalues": eigenvalues, "lean": lean, "energy": energy}[kind](ax, folder, job["csv"], job["title"])
+            fig, ax = plt.subplots(figsize=size, layout="constrained")
+            extra = {"push": job.get("push")} if kind == "boundary" else {}
+            draw(ax, folder, job["csv"], job["title"], **extra)
         save(fig, folder, job["stem"])
 
 

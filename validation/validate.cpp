@@ -4,8 +4,8 @@
 #include <utility>
 #include <vector>
 
-#include "validation/build_info.hpp"
-#include "validation/figures.hpp"
+#include "whipple/common/build_info.hpp"
+#include "whipple/common/figures.hpp"
 #include "validation/linear_checks.hpp"
 #include "validation/linear_figures.hpp"
 #include "validation/linearization_checks.hpp"

@@ -1,4 +1,4 @@
-#include "validation/figures.hpp"
+#include "whipple/common/figures.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -17,7 +17,7 @@
 
 extern char** environ;
 
-namespace whipple::validation {
+namespace whipple {
 namespace {
 
 /// Runs `argv` (argv[0] looked up on PATH unless it holds a '/') and waits; the exit status,
@@ -85,6 +85,7 @@ std::vector<std::string> draw_figures(const std::filesystem::path& directory,
   nlohmann::json jobs = nlohmann::json::array();
   for (const FigureSpec& f : figures) {
     jobs.push_back({{"kind", f.kind}, {"stem", f.stem}, {"title", f.title}, {"csv", f.csv}});
+    if (!f.push.empty()) jobs.back()["push"] = f.push;
   }
   const std::filesystem::path job_file = directory / "figures.jobs.json";
   write_file_atomically(job_file, jobs.dump(2));
@@ -103,4 +104,4 @@ std::vector<std::string> draw_figures(const std::filesystem::path& directory,
   return written;
 }
 
-}  // namespace whipple::validation
+}  // namespace whipple

@@ -1,9 +1,9 @@
-// What the report says about the whipple that produced it.
+// What whipple says of itself in what it writes (the validation report, a study's database).
 #pragma once
 
 #include <string>
 
-namespace whipple::validation {
+namespace whipple {
 
 /// The project version (CMake's PROJECT_VERSION).
 std::string whipple_version();
@@ -16,4 +16,4 @@ std::string source_commit();
 /// The current UTC time, ISO 8601 ("2026-12-13T15:00:00Z").
 std::string utc_now();
 
-}  // namespace whipple::validation
+}  // namespace whipple

@@ -1,10 +1,10 @@
-#include "validation/build_info.hpp"
+#include "whipple/common/build_info.hpp"
 
 #include <ctime>
 
 #include "whipple/common/version.hpp"
 
-namespace whipple::validation {
+namespace whipple {
 
 std::string whipple_version() { return WHIPPLE_VERSION; }
 
@@ -17,4 +17,4 @@ std::string utc_now() {
   return text;
 }
 
-}  // namespace whipple::validation
+}  // namespace whipple

@@ -1,13 +1,15 @@
-// The report's figures: whipple writes the data behind each figure as CSV, then one run of
-// plot_figures.py (installed beside the data, whipple/common/installation.hpp) draws them all as PNG
-// and SVG with matplotlib.
+// Figures (the validation report's, a study's): whipple writes the data behind each figure
+// as CSV, then one run of plot_figures.py (installed beside the data,
+// whipple/common/installation.hpp) draws them all as PNG and SVG with matplotlib.
 #pragma once
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
-namespace whipple::validation {
+#include "whipple/common/atomic_file.hpp"  // OutputError
+
+namespace whipple {
 
 /// A table of numbers with a header, written as CSV with 17 significant digits.
 struct CsvTable {
@@ -20,10 +22,13 @@ void write_csv(const std::filesystem::path& path, const CsvTable& table);
 
 /// One figure for plot_figures.py: its kind selects the drawing function there.
 struct FigureSpec {
-  std::string kind;               ///< "eigenvalues", "figure4", "lean", "energy"
+  /// "eigenvalues", "figure4", "lean", "energy" (the validation report's); "outcome_map",
+  /// "time_map", "boundary" (a study's)
+  std::string kind;
   std::string stem;               ///< output names stem.png and stem.svg
   std::string title;
   std::vector<std::string> csv;   ///< the data files it reads, relative to the output dir
+  std::string push;               ///< "boundary": the pushed quantity and its unit
 };
 
 /// The Python interpreter that draws the figures: `given` when not empty, else
@@ -39,4 +44,4 @@ std::vector<std::string> draw_figures(const std::filesystem::path& directory,
                                       const std::vector<FigureSpec>& figures,
                                       const std::filesystem::path& python);
 
-}  // namespace whipple::validation
+}  // namespace whipple
