@@ -12,6 +12,7 @@ option(WHIPPLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(WHIPPLE_WERROR "Treat compiler warnings as errors" OFF)
 option(WHIPPLE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(WHIPPLE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(WHIPPLE_MPI "Spread studies over MPI ranks (needs an MPI implementation: Open MPI)" ON)
 option(WHIPPLE_FUZZERS "Build only the libFuzzer targets of the file readers (fuzz/), with clang" OFF)
 
 # Warnings and sanitizers apply to our targets only, through this interface target.
@@ -38,6 +39,11 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS ida arkode nvecserial sunmatrixdense sunlinsoldense)
 find_package(Ceres 2.1 REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(Threads REQUIRED)
+if(WHIPPLE_MPI)
+  find_package(MPI COMPONENTS CXX REQUIRED)
+endif()
 
 include(GNUInstallDirs)
 include(cmake/WhippleLibrary.cmake)
@@ -62,6 +68,7 @@ endif()
 add_subdirectory(linear)
 add_subdirectory(nonlinear)
 add_subdirectory(validation)
+add_subdirectory(study)
 add_subdirectory(app)
 
 # The CMake package: find_package(whipple) gives whipple::common, ::core, ::linear,

@@ -67,6 +67,17 @@ whipple_add_test(test_simulation_robustness slow whipple::nonlinear)
 whipple_add_test(test_simulation_erk slow whipple::validation nlohmann_json::nlohmann_json whipple_test_simulation)
 whipple_add_test(test_simulation_convergence fast whipple::validation nlohmann_json::nlohmann_json whipple_test_simulation)
 
+# Studies: the description, the outcome rules and the boundary, the database, the runner.
+whipple_add_test(test_study_description fast whipple::study)
+target_compile_definitions(test_study_description PRIVATE WHIPPLE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+whipple_add_test(test_study_database fast whipple::study SQLite::SQLite3)
+whipple_add_test(test_study_outcomes fast whipple::study)
+whipple_add_test(test_study_runner slow whipple::study)
+whipple_add_test(test_study_cli cli whipple::study nlohmann_json::nlohmann_json)
+target_compile_definitions(test_study_cli PRIVATE WHIPPLE_EXECUTABLE="$<TARGET_FILE:whipple>"
+                           $<$<BOOL:${WHIPPLE_MPI}>:WHIPPLE_MPIEXEC="${MPIEXEC_EXECUTABLE}">)
+add_dependencies(test_study_cli whipple)
+
 # The installed package (tests/install_test.sh). Not under the sanitizers: the installed
 # libraries carry no sanitizer link flags for the example to link with.
 if(NOT WHIPPLE_SANITIZE)

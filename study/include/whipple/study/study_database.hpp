@@ -1,0 +1,96 @@
+// The SQLite database of a study, DIR/study.sqlite: the study's identity (its description,
+// the whipple version and commit, the date), the linear critical speeds of its bicycles, one
+// row per finished run and per finished boundary speed. WAL journal mode, and every row
+// committed in its own transaction as it arrives, so a study killed at any moment loses at
+// most the rows not yet handed to insert(). Schema and units: docs/studies.md, "The database".
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "whipple/common/error.hpp"
+#include "whipple/study/study_records.hpp"
+
+struct sqlite3;
+
+namespace whipple::study {
+
+/// A database that cannot be created, opened, read or written, or that is not a whipple
+/// study; the message names the file and SQLite's reason.
+class StudyDatabaseError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
+/// The linear model's critical speeds of one bicycle (whipple::critical_speeds), drawn on
+/// the study's figures; nullopt where the bicycle has none in the search range.
+struct BicycleSpeeds {
+  std::string bicycle;           ///< the bicycle's name in the study
+  std::optional<double> v_d;     ///< weave appears [m/s]
+  std::optional<double> v_w;     ///< weave speed [m/s]
+  std::optional<double> v_c;     ///< capsize speed [m/s]
+};
+
+/// What a study is: written once when the database is created, compared on resume.
+struct StudyIdentity {
+  std::string description;       ///< the description as canonical JSON (study_description.hpp)
+  std::string description_hash;  ///< 16 hex digits of description and version
+  std::string version;           ///< whipple's version (WHIPPLE_VERSION)
+  std::string commit;            ///< the commit whipple was built from (WHIPPLE_COMMIT)
+  std::string created;           ///< UTC date and time of creation, ISO 8601 (set by create())
+  long run_count{};              ///< runs of the grid or sample
+  long boundary_count{};         ///< (bicycle, speed) pairs of the boundary search
+  std::vector<BicycleSpeeds> bicycles;  ///< in the study's order
+};
+
+class StudyDatabase {
+ public:
+  /// The database file of the study folder `dir`.
+  static std::filesystem::path file_in(const std::filesystem::path& dir);
+
+  /// Creates `dir` (and its parents) if missing and a new database in it holding `identity`
+  /// (its `created` is set here).
+  /// @throws StudyDatabaseError if the file exists already or cannot be created.
+  static StudyDatabase create(const std::filesystem::path& dir, StudyIdentity identity);
+
+  /// Opens the database of an existing study folder for reading and writing.
+  /// @throws StudyDatabaseError if there is none, or it is not a whipple study database.
+  static StudyDatabase open(const std::filesystem::path& dir);
+
+  StudyDatabase(StudyDatabase&&) noexcept;
+  StudyDatabase& operator=(StudyDatabase&&) noexcept;
+  ~StudyDatabase();
+
+  const StudyIdentity& identity() const { return identity_; }
+
+  /// Commits one run's row. @throws StudyDatabaseError if it cannot be written (a row of
+  /// that index already present included).
+  void insert(const RunRecord& record);
+  /// Commits one boundary speed's row. @throws StudyDatabaseError as insert(RunRecord).
+  void insert(const BoundaryRecord& record);
+
+  /// The run rows present, ordered by run index. Every double comes back with the bits it
+  /// was inserted with, except that a NaN (stored as NULL) comes back as a quiet NaN, or as
+  /// absent in an optional field.
+  /// @throws StudyDatabaseError if the rows cannot be read.
+  std::vector<RunRecord> runs() const;
+  /// The boundary rows present, ordered by task index. @throws StudyDatabaseError as runs().
+  std::vector<BoundaryRecord> boundaries() const;
+
+ private:
+  struct Connection;  // the sqlite3 handle, closed by its destructor
+  StudyDatabase(std::unique_ptr<Connection> connection, StudyIdentity identity);
+  std::unique_ptr<Connection> connection_;
+  StudyIdentity identity_;
+};
+
+/// The run rows as CSV: a header naming each column with its unit (for example
+/// "speed [m/s]"), then one row per run in index order, numbers with 17 significant digits,
+/// empty fields for absent values, "nan" for a NaN, text fields quoted (RFC 4180) where they
+/// hold a comma, a quote or a line break.
+std::string runs_csv(const std::vector<RunRecord>& runs);
+
+}  // namespace whipple::study

@@ -1,0 +1,27 @@
+// Workers outside this process (MPI ranks) that take tasks from a study's WorkerPool and
+// return their rows, and the run of a study that uses them.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+
+#include "study/worker_pool.hpp"
+#include "whipple/study/study_runner.hpp"
+
+namespace whipple::study {
+
+class RemoteWorkers {
+ public:
+  virtual ~RemoteWorkers() = default;
+  /// Serves the remote workers' requests (a finished row, a request for a task) for a
+  /// moment; returns a row one of them finished, if any.
+  virtual std::optional<Row> poll(WorkerPool& pool) = 0;
+  /// Whether every remote worker has been told that no task is left.
+  virtual bool finished() const = 0;
+};
+
+/// run_study, with `remote` taking tasks beside the local threads (nullptr: none).
+StudyRunReport run_study(const StudyDescription& description, const std::filesystem::path& dir,
+                         const StudyRunOptions& options, RemoteWorkers* remote);
+
+}  // namespace whipple::study

@@ -1,0 +1,16 @@
+// A study's row as text and back, exactly (17 significant digits; a non-finite number as
+// null, read back as NaN): what MPI ranks send to rank 0.
+#pragma once
+
+#include <string>
+
+#include "study/worker_pool.hpp"
+
+namespace whipple::study {
+
+std::string encode_row(const Row& row);
+
+/// @throws ComputationError for text encode_row did not write.
+Row decode_row(const std::string& text);
+
+}  // namespace whipple::study

@@ -1,0 +1,87 @@
+#include "whipple/study/study_figures.hpp"
+
+#include <limits>
+#include <optional>
+
+#include "whipple/common/concat.hpp"
+#include "whipple/common/figures.hpp"
+#include "whipple/study/study_runs.hpp"
+
+namespace whipple::study {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string header_of(StartQuantity quantity) {
+  return concat({to_string(quantity), " [", unit_of(quantity), "]"});
+}
+
+/// The quantities a map is drawn over: the first two the grid or the sample varies.
+std::vector<StartQuantity> varied_quantities(const StudyDescription& description) {
+  std::vector<StartQuantity> varied;
+  if (description.random) {
+    for (const SampleRange& range : description.random->ranges) varied.push_back(range.quantity);
+  } else {
+    for (const GridAxis& axis : description.grid) varied.push_back(axis.quantity);
+  }
+  return varied;
+}
+
+/// On a grid, a run is on the map when every axis after the first two is at its first value.
+bool on_map(const StudyDescription& description, const RunRecord& run) {
+  for (std::size_t a = 2; !description.random && a < description.grid.size(); ++a)
+    if (value_of(run.start, description.grid[a].quantity) != description.grid[a].values.front()) return false;
+  return true;
+}
+
+CsvTable critical_speeds_table(const BicycleSpeeds& speeds) {
+  return {{"v_d [m/s]", "v_w [m/s]", "v_c [m/s]"},
+          {{speeds.v_d.value_or(kNaN), speeds.v_w.value_or(kNaN), speeds.v_c.value_or(kNaN)}}};
+}
+
+}  // namespace
+
+std::vector<std::string> draw_study_figures(const std::filesystem::path& dir, const StudyDescription& description,
+                                            const StudyDatabase& database, const std::filesystem::path& python) {
+  const std::vector<StartQuantity> varied = varied_quantities(description);
+  const std::vector<RunRecord> runs = database.runs();
+  const std::vector<BoundaryRecord> boundaries = database.boundaries();
+  std::vector<FigureSpec> figures;
+  for (std::size_t b = 0; b < description.bicycles.size(); ++b) {
+    const std::string& name = description.bicycles[b].name;
+    const std::string suffix = description.bicycles.size() > 1 ? concat({"-", std::to_string(b)}) : "";
+    const std::string speeds_csv = concat({"critical_speeds", suffix, ".csv"});
+    write_csv(dir / speeds_csv, critical_speeds_table(database.identity().bicycles[b]));
+    if (varied.size() >= 2) {
+      CsvTable outcomes{{header_of(varied[0]), header_of(varied[1]), "outcome", "time [s]", "final_speed [m/s]"}, {}};
+      for (const RunRecord& run : runs) {
+        if (run.bicycle != name || !on_map(description, run)) continue;
+        const std::optional<double> time = run.settling_time ? run.settling_time : run.fall_time;
+        outcomes.rows.push_back({value_of(run.start, varied[0]), value_of(run.start, varied[1]),
+                                 static_cast<double>(run.outcome), time.value_or(kNaN), run.final_speed});
+      }
+      const std::string outcomes_csv = concat({"outcomes", suffix, ".csv"});
+      write_csv(dir / outcomes_csv, outcomes);
+      figures.push_back({"outcome_map", concat({"outcome_map", suffix}), concat({"Outcomes: ", name}),
+                         {outcomes_csv, speeds_csv}, ""});
+      figures.push_back({"time_map", concat({"time_map", suffix}), concat({"Settling or fall time: ", name}),
+                         {outcomes_csv, speeds_csv}, ""});
+    }
+    if (description.boundary) {
+      const StartQuantity push = description.boundary->push;
+      CsvTable curve{{"speed [m/s]", concat({"recovers [", unit_of(push), "]"}),
+                      concat({"does_not_recover [", unit_of(push), "]"})}, {}};
+      for (const BoundaryRecord& row : boundaries)
+        if (row.bicycle == name)
+          curve.rows.push_back({row.speed, row.recovers.value_or(kNaN), row.does_not_recover.value_or(kNaN)});
+      const std::string boundary_csv = concat({"boundary", suffix, ".csv"});
+      write_csv(dir / boundary_csv, curve);
+      figures.push_back({"boundary", concat({"boundary", suffix}), concat({"Recoverable push: ", name}),
+                         {boundary_csv, speeds_csv}, header_of(push)});
+    }
+  }
+  if (figures.empty()) return {};
+  return draw_figures(dir, figures, python);
+}
+
+}  // namespace whipple::study

@@ -1,0 +1,131 @@
+#include "whipple/study/study_runner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <thread>
+#include <vector>
+
+#include "study/remote_workers.hpp"
+#include "study/worker_pool.hpp"
+
+#include "whipple/common/build_info.hpp"
+#include "whipple/common/version.hpp"
+#include "whipple/linear/critical_speeds.hpp"
+#include "whipple/linear/linear_model.hpp"
+#include "whipple/study/study_runs.hpp"
+
+namespace whipple::study {
+namespace {
+
+/// The study `dir` holds, checked against `description`, or a new one.
+StudyDatabase open_or_create(const StudyDescription& description, const std::filesystem::path& dir,
+                             const StudyRunOptions& options) {
+  const std::filesystem::path file = StudyDatabase::file_in(dir);
+  StudyIdentity identity = study_identity(description);
+  if (!std::filesystem::exists(file)) return StudyDatabase::create(dir, std::move(identity));
+  if (!options.resume)
+    throw StudyDatabaseError(file.string() + ": holds a study already; --resume continues it");
+  StudyDatabase database = StudyDatabase::open(dir);
+  if (database.identity().description_hash != identity.description_hash ||
+      database.identity().description != identity.description)
+    throw StudyDatabaseError(file.string() + ": holds another study (description hash " +
+                             database.identity().description_hash + ", this description's " +
+                             identity.description_hash + "); a changed study needs a folder of its own");
+  return database;
+}
+
+/// The rows `database` lacks, boundary speeds first (the longest tasks, so that the workers
+/// finish together); refuses a present row whose hash is not its task's.
+std::vector<Task> missing_tasks(const StudyDescription& description, const std::filesystem::path& dir,
+                                const StudyDatabase& database, StudyRunReport& report) {
+  const std::string file = StudyDatabase::file_in(dir).string();
+  std::vector<bool> boundary_done(static_cast<std::size_t>(description.boundary_count()));
+  for (const BoundaryRecord& row : database.boundaries()) {
+    if (row.task < 0 || row.task >= description.boundary_count() ||
+        row.hash != boundary_hash(description, row.task))
+      throw StudyDatabaseError(file + ": boundary row " + std::to_string(row.task) + " does not belong to this study");
+    boundary_done[static_cast<std::size_t>(row.task)] = true;
+  }
+  std::vector<bool> run_done(static_cast<std::size_t>(description.run_count()));
+  for (const RunRecord& row : database.runs()) {
+    if (row.run < 0 || row.run >= description.run_count() ||
+        row.hash != run_hash(description, run_start(description, row.run)))
+      throw StudyDatabaseError(file + ": run " + std::to_string(row.run) + " does not belong to this study");
+    run_done[static_cast<std::size_t>(row.run)] = true;
+    ++report.outcomes[static_cast<std::size_t>(row.outcome)];
+  }
+  std::vector<Task> tasks;
+  for (std::size_t b = 0; b < boundary_done.size(); ++b)
+    if (!boundary_done[b]) tasks.push_back({true, static_cast<long>(b)});
+  for (std::size_t r = 0; r < run_done.size(); ++r)
+    if (!run_done[r]) tasks.push_back({false, static_cast<long>(r)});
+  return tasks;
+}
+
+/// The next row of the local workers or the remote ones, nullopt when all are done.
+std::optional<Row> next_row(WorkerPool& pool, RemoteWorkers* remote) {
+  using std::chrono::milliseconds;
+  for (;;) {
+    if (remote != nullptr) {
+      if (std::optional<Row> row = remote->poll(pool)) return row;
+    }
+    // Without remote workers the local ones can be waited for; with them, only briefly.
+    if (std::optional<Row> row = pool.next_within(milliseconds(remote != nullptr ? 1 : 100))) return row;
+    if (pool.finished() && (remote == nullptr || remote->finished())) return std::nullopt;
+  }
+}
+
+}  // namespace
+
+StudyIdentity study_identity(const StudyDescription& description) {
+  StudyIdentity identity;
+  identity.description = canonical_json(description);
+  identity.version = WHIPPLE_VERSION;
+  identity.description_hash = text_hash(identity.description + ' ' + identity.version);
+  identity.commit = source_commit();
+  identity.run_count = description.run_count();
+  identity.boundary_count = description.boundary_count();
+  for (const ParameterSet& bicycle : description.bicycles) {
+    const CriticalSpeeds speeds = critical_speeds(linear_model(bicycle.values), bicycle.values.g);
+    identity.bicycles.push_back({bicycle.name, speeds.v_d, speeds.v_w, speeds.v_c});
+  }
+  return identity;
+}
+
+StudyRunReport run_study(const StudyDescription& description, const std::filesystem::path& dir,
+                         const StudyRunOptions& options) {
+  return run_study(description, dir, options, nullptr);
+}
+
+StudyRunReport run_study(const StudyDescription& description, const std::filesystem::path& dir,
+                         const StudyRunOptions& options, RemoteWorkers* remote) {
+  const auto start = std::chrono::steady_clock::now();
+  StudyDatabase database = open_or_create(description, dir, options);
+  StudyRunReport report;
+  report.total = description.run_count() + description.boundary_count();
+  const std::vector<Task> tasks = missing_tasks(description, dir, database, report);
+  report.done_before = report.total - static_cast<long>(tasks.size());
+
+  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int jobs = static_cast<int>(
+      std::min<std::size_t>(options.jobs > 0 ? options.jobs : cores, std::max<std::size_t>(1, tasks.size())));
+  WorkerPool pool(description, tasks, jobs);
+  while (std::optional<Row> row = next_row(pool, remote)) {
+    if (const auto* run = std::get_if<RunRecord>(&*row)) {
+      database.insert(*run);
+      ++report.outcomes[static_cast<std::size_t>(run->outcome)];
+      report.cpu_seconds += run->cpu_seconds;
+    } else {
+      const auto& boundary = std::get<BoundaryRecord>(*row);
+      database.insert(boundary);
+      report.cpu_seconds += boundary.cpu_seconds;
+    }
+    ++report.done_now;
+    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (options.progress) options.progress({report.done_before + report.done_now, report.total, report.done_now, report.seconds});
+  }
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+
+}  // namespace whipple::study

@@ -1,0 +1,61 @@
+#include "study/worker_pool.hpp"
+
+#include "whipple/study/study_runs.hpp"
+
+namespace whipple::study {
+
+Row compute_row(const StudyDescription& description, const Task& task) {
+  return task.boundary ? Row(search_boundary(description, task.index)) : Row(simulate_run(description, task.index));
+}
+
+WorkerPool::WorkerPool(const StudyDescription& description, const std::vector<Task>& tasks, int jobs)
+    : description_(description), tasks_(tasks) {
+  for (int j = 0; j < jobs; ++j) workers_.emplace_back([this] { work(); });
+}
+
+WorkerPool::~WorkerPool() {
+  stop_ = true;
+  for (std::thread& worker : workers_) worker.join();
+}
+
+std::optional<Task> WorkerPool::take() {
+  if (stop_) return std::nullopt;
+  const std::size_t i = next_task_++;
+  if (i >= tasks_.size()) return std::nullopt;
+  return tasks_[i];
+}
+
+std::optional<Row> WorkerPool::next_within(std::chrono::milliseconds wait) {
+  std::unique_lock lock(mutex_);
+  ready_.wait_for(lock, wait, [this] { return !rows_.empty() || error_ || ended_ == workers_.size(); });
+  if (error_) std::rethrow_exception(error_);
+  if (rows_.empty()) return std::nullopt;
+  Row row = std::move(rows_.front());
+  rows_.pop_front();
+  return row;
+}
+
+bool WorkerPool::finished() {
+  std::lock_guard lock(mutex_);
+  return ended_ == workers_.size() && rows_.empty();
+}
+
+void WorkerPool::work() {
+  try {
+    while (const std::optional<Task> task = take()) {
+      Row row = compute_row(description_, *task);
+      std::lock_guard lock(mutex_);
+      rows_.push_back(std::move(row));
+      ready_.notify_one();
+    }
+  } catch (...) {
+    std::lock_guard lock(mutex_);
+    if (!error_) error_ = std::current_exception();
+    stop_ = true;
+  }
+  std::lock_guard lock(mutex_);
+  ++ended_;
+  ready_.notify_one();
+}
+
+}  // namespace whipple::study

@@ -1,0 +1,65 @@
+// The rows of a study computed on worker threads: tasks taken in order from one shared
+// counter, rows handed to the calling thread in the order they finish.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <variant>
+#include <vector>
+
+#include "whipple/study/study_description.hpp"
+#include "whipple/study/study_records.hpp"
+
+namespace whipple::study {
+
+/// One row to compute: a boundary speed or a run.
+struct Task {
+  bool boundary = false;
+  long index = 0;
+};
+
+using Row = std::variant<BoundaryRecord, RunRecord>;
+
+/// The row of `task` (search_boundary or simulate_run).
+Row compute_row(const StudyDescription& description, const Task& task);
+
+class WorkerPool {
+ public:
+  /// Starts `jobs` threads (0 is allowed: then take() alone hands out the tasks).
+  WorkerPool(const StudyDescription& description, const std::vector<Task>& tasks, int jobs);
+  ~WorkerPool();  // stops taking tasks, waits for the rows in flight
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+
+  /// The next task no worker has taken, for a worker elsewhere (another MPI rank).
+  std::optional<Task> take();
+
+  /// The next finished row, waiting at most `wait` for one; nullopt if none came. Rethrows
+  /// a worker's exception.
+  std::optional<Row> next_within(std::chrono::milliseconds wait);
+
+  /// Whether every thread has ended (no task left for them) and every row was handed out.
+  bool finished();
+
+ private:
+  void work();
+
+  const StudyDescription& description_;
+  const std::vector<Task>& tasks_;
+  std::atomic<std::size_t> next_task_{0};
+  std::atomic<bool> stop_{false};
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  std::deque<Row> rows_;
+  std::exception_ptr error_;
+  std::size_t ended_ = 0;
+  std::vector<std::thread> workers_;  // last: started after everything they use
+};
+
+}  // namespace whipple::study

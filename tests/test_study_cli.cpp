@@ -1,0 +1,131 @@
+// `whipple study` as a user runs it: options and description files, refusals with exit
+// status 2 and one line, the same rows with 1 and 2 threads and with 1 and 2 MPI ranks, a
+// study killed by SIGKILL and resumed, export as CSV.
+#include <chrono>
+#include <csignal>
+#include <thread>
+
+#include "cli_runner.hpp"
+#include "study_rows_expect.hpp"
+#include "whipple/study/study_database.hpp"
+
+namespace whipple::test {
+namespace {
+
+using study::StudyDatabase;
+
+/// 36 runs of 3 s and a boundary of 2 speeds: lift-offs, weaves, recoveries among them.
+const std::string kSmallStudy =
+    "--speed 1:6:1 --lean-rate 0,0.3,1,2,2.5,3 --duration 3 --boundary lean_rate --boundary-speeds 4.6,5.5 --no-plot";
+
+class StudyCli : public CommandTest {
+ protected:
+  std::string folder(const std::string& name) const { return (dir_ / name).string(); }
+};
+
+TEST_F(StudyCli, ExamplePrintsACommentedDescriptionThatRuns) {
+  const CommandRun example = whipple("study --example");
+  ASSERT_EQ(example.status, 0) << example.err;
+  EXPECT_NE(example.out.find("//"), std::string::npos);
+  EXPECT_NE(example.out.find("\"grid\""), std::string::npos);
+  EXPECT_NE(example.out.find("\"boundary\""), std::string::npos);
+}
+
+TEST_F(StudyCli, ThreadsOneAndTwoGiveTheSameRows) {
+  const CommandRun one = whipple("study " + kSmallStudy + " --jobs 1 --output " + folder("one"));
+  ASSERT_EQ(one.status, 0) << one.err;
+  EXPECT_NE(one.out.find("38 rows"), std::string::npos) << one.out;
+  EXPECT_NE(one.out.find("failed 0"), std::string::npos) << one.out;
+  const CommandRun two = whipple("study " + kSmallStudy + " --jobs 2 --output " + folder("two"));
+  ASSERT_EQ(two.status, 0) << two.err;
+  study::expect_same_rows(StudyDatabase::open(folder("one")), StudyDatabase::open(folder("two")));
+}
+
+#ifdef WHIPPLE_MPIEXEC
+TEST_F(StudyCli, MpiRanksOneAndTwoGiveTheRowsOfThreads) {
+  // Root needs --allow-run-as-root; two ranks on fewer cores need --oversubscribe.
+  const std::string mpirun = std::string(WHIPPLE_MPIEXEC) + " --allow-run-as-root --oversubscribe -n ";
+  auto run_ranks = [&](int ranks, const std::string& name) {
+    const std::string command = mpirun + std::to_string(ranks) + " " + WHIPPLE_EXECUTABLE + " study " + kSmallStudy +
+                                " --output " + folder(name) + " >" + folder(name + ".out") + " 2>&1";
+    return std::system(command.c_str());
+  };
+  ASSERT_EQ(run_ranks(1, "rank1"), 0) << read_file(folder("rank1.out"));
+  ASSERT_EQ(run_ranks(2, "rank2"), 0) << read_file(folder("rank2.out"));
+  ASSERT_EQ(whipple("study " + kSmallStudy + " --jobs 2 --output " + folder("threads")).status, 0);
+  study::expect_same_rows(StudyDatabase::open(folder("rank1")), StudyDatabase::open(folder("threads")));
+  study::expect_same_rows(StudyDatabase::open(folder("rank2")), StudyDatabase::open(folder("threads")));
+}
+#endif
+
+TEST_F(StudyCli, KilledStudyResumesToTheRowsOfAnUninterruptedOne) {
+  // 190 runs of 5 s, one worker: about 1.5 s, long enough to be killed in the middle.
+  const std::string study = "--speed 1:10:0.5 --lean-rate 0:2.25:0.25 --duration 5 --jobs 1 --no-plot";
+  const std::string killed = folder("killed");
+  const std::string start = std::string(WHIPPLE_EXECUTABLE) + " study " + study + " --output " + killed +
+                            " >/dev/null 2>&1 & echo $! >" + folder("pid");
+  ASSERT_EQ(std::system(start.c_str()), 0);
+  const pid_t pid = std::stoi(read_file(folder("pid")));
+  std::size_t rows = 0;
+  for (int wait = 0; wait < 3000 && rows < 20; ++wait) {  // at most 30 s
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    try {
+      rows = StudyDatabase::open(killed).runs().size();
+    } catch (const study::StudyDatabaseError&) {  // not created yet
+    }
+  }
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  ::waitpid(pid, nullptr, 0);
+  const std::size_t kept = StudyDatabase::open(killed).runs().size();
+  ASSERT_GE(kept, 20u);
+  ASSERT_LT(kept, 190u) << "the study ended before it was killed";
+
+  const CommandRun resumed = whipple("study --resume --output " + killed + " --jobs 2 --no-plot");
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find(std::to_string(190 - kept) + " rows"), std::string::npos) << resumed.out;
+  ASSERT_EQ(whipple("study " + study + " --output " + folder("whole")).status, 0);
+  study::expect_same_rows(StudyDatabase::open(killed), StudyDatabase::open(folder("whole")));
+
+  const CommandRun again = whipple("study --resume --output " + killed + " --no-plot");
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_NE(again.out.find("0 rows"), std::string::npos) << again.out;
+}
+
+TEST_F(StudyCli, ExportWritesEveryRunWithUnitsInTheHeader) {
+  ASSERT_EQ(whipple("study --speed 4:5:0.5 --lean-rate 0,0.5 --duration 2 --no-plot --output " + folder("s")).status, 0);
+  const CommandRun exported = whipple("study export " + folder("s") + " --csv " + folder("runs.csv"));
+  ASSERT_EQ(exported.status, 0) << exported.err;
+  const std::string csv = read_file(folder("runs.csv"));
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "run,hash,bicycle,speed [m/s],lean [rad],steer [rad],lean_rate [rad/s],steer_rate [rad/s],yaw [rad],"
+            "outcome,message,end_time [s],final_speed [m/s],final_lean [rad],final_steer [rad],max_abs_lean [rad],"
+            "settling_time [s],fall_time [s],energy_drift,holonomic_residual [m],nonholonomic_residual [m/s],steps,"
+            "cpu_seconds [s]");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 6);
+}
+
+TEST_F(StudyCli, RefusalsExitWithStatusTwoAndOneLine) {
+  write("unknown_key.json", R"({"bicycle": "benchmark", "grid": {"speed": "1:2:1"}, "duratoin": 3})");
+  expect_bad_input("study " + (dir_ / "unknown_key.json").string() + " --output " + folder("a"));
+  EXPECT_NE(read_file(dir_ / "err").find("duratoin"), std::string::npos);
+  write("zero_step.json", R"({"grid": {"speed": "1:10:0"}})");
+  expect_bad_input("study " + (dir_ / "zero_step.json").string() + " --output " + folder("b"));
+  EXPECT_NE(read_file(dir_ / "err").find("grid.speed"), std::string::npos);
+  write("not_json.json", "{\"grid\": ");
+  expect_bad_input("study " + (dir_ / "not_json.json").string() + " --output " + folder("c"));
+  expect_bad_input("study --speed 1:2:1");                     // no --output
+  expect_bad_input("study --output " + folder("d"));           // nothing described
+  expect_bad_input("study --speed 1:2:1 --rtol 1 --output " + folder("e"));
+  expect_bad_input("study --boundary lean_rate --output " + folder("f"));  // no speeds
+  expect_bad_input("study export " + folder("none") + " --csv " + folder("x.csv"));
+
+  // A folder that holds a study: refused without --resume, and refused when it differs.
+  ASSERT_EQ(whipple("study --speed 4.6 --lean-rate 0,0.5 --duration 1 --no-plot --output " + folder("s")).status, 0);
+  expect_bad_input("study --speed 4.6 --lean-rate 0,0.5 --duration 1 --no-plot --output " + folder("s"));
+  EXPECT_NE(read_file(dir_ / "err").find("--resume"), std::string::npos);
+  expect_bad_input("study --speed 4.6 --lean-rate 0,0.5 --duration 2 --no-plot --resume --output " + folder("s"));
+  EXPECT_NE(read_file(dir_ / "err").find("another study"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace whipple::test
