@@ -10,7 +10,9 @@ add_executable(whipple
   validate_command.cpp
   simulate_command.cpp
   eom_command.cpp
+  study_command.cpp
+  progress_meter.cpp
 )
 target_include_directories(whipple PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(whipple PRIVATE whipple::validation nlohmann_json::nlohmann_json CLI11::CLI11 whipple_options)
+target_link_libraries(whipple PRIVATE whipple::validation whipple::study nlohmann_json::nlohmann_json CLI11::CLI11 whipple_options)
 install(TARGETS whipple RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

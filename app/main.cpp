@@ -3,6 +3,7 @@
 // exits with status 2 and one line on stderr; stdout then stays empty.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <iostream>
@@ -13,11 +14,13 @@
 #include "app/linearize_command.hpp"
 #include "app/simulate_command.hpp"
 #include "app/speed_list.hpp"
+#include "app/study_command.hpp"
 #include "app/usage_error.hpp"
 #include "app/validate_command.hpp"
 #include "whipple/common/error.hpp"
 #include "whipple/common/printable_text.hpp"
 #include "whipple/common/version.hpp"
+#include "whipple/study/study_description.hpp"
 
 namespace {
 
@@ -134,6 +137,62 @@ int main(int argc, char** argv) {
         return result.output;
       };
     });
+  }
+
+  StudyOptions study;
+  std::string study_export_dir, study_export_csv;
+  {
+    auto* command = app.add_subcommand("study", "a nonlinear initial-condition study: outcome maps and the recoverable push, in a SQLite database");
+    command->add_option("description", study.description, "the study's description (JSON; --example prints one)");
+    command->add_option("--output", study.output, "the study's folder: study.sqlite, figures, CSV");
+    command->add_flag("--resume", study.resume, "continue the study in --output, running only what it lacks");
+    command->add_option("--jobs", study.jobs, "worker threads (default: one per core)");
+    command->add_flag_callback("--no-plot", [&] { study.plot = false; }, "do not draw the figures");
+    command->add_option("--python", study.python, "the Python that draws the figures (as for validate)");
+    command->add_flag_callback("--example", [&] { run = [] { return whipple::study::example_description(); }; },
+                               "print a commented description with every field and its default");
+    add_bicycle_option(command, study.bicycle);
+    const std::pair<const char*, const char*> quantities[] = {
+        {"speed", "forward speed [m/s]"}, {"lean", "lean phi [rad]"}, {"steer", "steer delta [rad]"},
+        {"lean-rate", "lean rate [rad/s]"}, {"steer-rate", "steer rate [rad/s]"}, {"yaw", "yaw psi [rad]"}};
+    for (const auto& [name, what] : quantities) {
+      std::string field = name;
+      std::replace(field.begin(), field.end(), '-', '_');
+      command->add_option_function<std::string>(
+          std::string("--") + name, [&study, field](const std::string& text) { study.quantities.emplace_back(field, text); },
+          std::string("start ") + what + ": one value, or START:STOP:STEP or V1,V2,... for an axis of the grid");
+    }
+    const std::pair<const char*, const char*> numbers[] = {
+        {"duration", "each run's length [s] (default 10)"}, {"output-step", "between the samples judged [s] (default 0.01)"},
+        {"fall-limit", "|phi| that ends a run fallen [rad] (default 1.2)"}, {"rtol", "relative tolerance (default 1e-8)"},
+        {"atol", "absolute tolerance (default 1e-10)"}, {"boundary-max", "the largest push tried (default 4)"},
+        {"boundary-tolerance", "the boundary's bracket at the end (default 1e-3)"}};
+    for (const auto& [name, what] : numbers) {
+      std::string field = name;
+      std::replace(field.begin(), field.end(), '-', '_');
+      if (field.rfind("boundary_", 0) == 0) field = "boundary." + field.substr(9);
+      command->add_option_function<double>(
+          std::string("--") + name, [&study, field](double x) { study.numbers.emplace_back(field, x); }, what)
+          ->check(kFinite);
+    }
+    command->add_option("--integrator", study.integrator, "erk (the studies' default) or ida")
+        ->check(CLI::IsMember({"ida", "erk"}));
+    command->add_option("--boundary", study.boundary, "search the largest push that recovers: lean_rate, steer_rate, lean or steer");
+    command->add_option("--boundary-speeds", study.boundary_speeds, "the boundary's speeds, START:STOP:STEP or V1,V2,... [m/s]");
+    command->footer("Exit status: 0 when the study ran (whatever its outcomes), 2 for refused input or a "
+                    "folder that holds another study, 3 when a run ended failed.");
+    command->callback([&] {
+      if (run) return;  // --example
+      run = [&] {
+        StudyResult result = study_command(study);
+        exit_status = result.status;
+        return result.output;
+      };
+    });
+    auto* export_command = command->add_subcommand("export", "write a study's runs as CSV, units in the header");
+    export_command->add_option("dir", study_export_dir, "the study's folder")->required();
+    export_command->add_option("--csv", study_export_csv, "the CSV file to write")->required();
+    export_command->callback([&] { run = [&] { return study_export_command(study_export_dir, study_export_csv); }; });
   }
 
   ValidateCommandOptions validate;

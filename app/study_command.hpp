@@ -1,0 +1,50 @@
+// `whipple study`: runs a nonlinear initial-condition study into its folder (the SQLite
+// database, the figures), resumes one, exports its rows as CSV, prints an example
+// description. The work is whipple::study's; this file turns options into a description
+// and reports.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace whipple::app {
+
+/// The command's options. Without a description file, the options describe a study on one
+/// bicycle: each start quantity given as START:STOP:STEP or V1,V2,... is an axis of the grid
+/// (in the order speed, lean, steer, lean_rate, steer_rate, yaw), as one number it is the
+/// start's value.
+struct StudyOptions {
+  std::string description;  ///< the description file; empty: the options below
+  std::string output;       ///< the study folder
+  bool resume = false;      ///< continue the study in `output`
+  int jobs = 0;             ///< worker threads, 0: one per core
+  bool plot = true;         ///< draw the figures at the end
+  std::string python;       ///< the Python for the figures; empty: found at run time
+
+  std::string bicycle{"benchmark"};
+  std::vector<std::pair<std::string, std::string>> quantities;  ///< (name, value text) given
+  std::vector<std::pair<std::string, double>> numbers;         ///< (description field, value) given
+  std::string integrator;     ///< empty: the studies' default
+  std::string boundary;       ///< the pushed quantity of a boundary search; empty: none
+  std::string boundary_speeds;  ///< its speeds, START:STOP:STEP or V1,V2,...
+};
+
+/// The command's output on stdout and its exit status (0, or kSimulationFailedStatus when a
+/// run of the study ended "failed").
+struct StudyResult {
+  std::string output;
+  int status = 0;
+};
+
+/// Runs (or resumes) the study; progress on stderr.
+/// @throws UsageError for options that contradict each other; StudyDescriptionError,
+///   StudyDatabaseError, ParameterError, OutputError as the library does.
+StudyResult study_command(const StudyOptions& options);
+
+/// `whipple study export DIR --csv FILE`: the runs of the study in `dir` as CSV in `file`
+/// (whole, through a temporary file and a rename); returns a one-line report.
+std::string study_export_command(const std::string& dir, const std::string& file);
+
+}  // namespace whipple::app
