@@ -5,11 +5,11 @@
 #include <istream>
 #include <optional>
 #include <ostream>
-#include <set>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "common/json_path_watch.hpp"
 #include "core/parameter_collector.hpp"
 #include "core/parameter_file.hpp"
 #include "whipple/common/number_text.hpp"
@@ -22,45 +22,11 @@ namespace {
 
 using nlohmann::json;
 
-// nlohmann::json keeps only the last of repeated keys, so note the first repeated key of
-// any object while parsing (a stack of the keys seen in each open object or array), and the
-// path of keys to the value being read, for a value the parser itself refuses.
-class ParseWatch {
- public:
-  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
-    switch (event) {
-      case json::parse_event_t::object_start:
-      case json::parse_event_t::array_start: open_.emplace_back(); break;
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end: open_.pop_back(); break;
-      case json::parse_event_t::key:
-        open_.back().key = parsed.get<std::string>();
-        if (!open_.back().keys.insert(open_.back().key).second && !repeated_) repeated_ = open_.back().key;
-        break;
-      case json::parse_event_t::value: break;
-    }
-    return true;
-  }
-  const std::optional<std::string>& repeated() const { return repeated_; }
-  /// The keys from the document to the value being read, joined by '.'.
-  std::string path() const {
-    std::string joined;
-    for (const Container& container : open_) {
-      if (container.key.empty()) continue;
-      if (!joined.empty()) joined += '.';
-      joined += container.key;
-    }
-    return joined;
-  }
-
- private:
-  struct Container {
-    std::set<std::string> keys;  ///< seen so far (objects only)
-    std::string key;             ///< the last key (objects only)
-  };
-  std::vector<Container> open_;
-  std::optional<std::string> repeated_;
-};
+/// Fields named as this reader names them elsewhere: "c.value", not "parameters.c.value".
+std::string field_of(std::string path) {
+  if (path.starts_with("parameters.")) path.erase(0, std::string_view("parameters.").size());
+  return path;
+}
 
 std::string_view type_of(const json& value) { return value.type_name(); }
 
@@ -102,20 +68,17 @@ ParameterSet read_parameters_json(std::istream& in, std::string_view source,
                                   std::string default_name) {
   const std::string where(source);
   const std::string text = read_parameter_text(in, where);
-  ParseWatch watch;
+  JsonPathWatch<json> watch;
   json document;
   try {
     document = json::parse(text, std::ref(watch));
   } catch (const json::parse_error& error) {
     throw ParameterError(where, "", ParameterRule::malformed_json, error.what());
   } catch (const json::out_of_range& error) {  // a number beyond the range of a double (406)
-    // Named as this reader names fields elsewhere: "c.value", not "parameters.c.value".
-    std::string field = watch.path();
-    if (field.starts_with("parameters.")) field.erase(0, std::string_view("parameters.").size());
-    throw ParameterError(where, field, ParameterRule::out_of_range, error.what());
+    throw ParameterError(where, field_of(watch.path()), ParameterRule::out_of_range, error.what());
   }
   if (watch.repeated())
-    throw ParameterError(where, *watch.repeated(), ParameterRule::repeated_field);
+    throw ParameterError(where, field_of(*watch.repeated()), ParameterRule::repeated_field);
   if (!document.is_object())
     throw ParameterError(where, "", ParameterRule::wrong_type,
                          "the document must be an object, not " + std::string(type_of(document)));

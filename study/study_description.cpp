@@ -7,13 +7,13 @@
 #include <functional>
 #include <initializer_list>
 #include <limits>
-#include <set>
 #include <sstream>
 #include <type_traits>
 #include <utility>
 
 #include <nlohmann/json.hpp>
 
+#include "common/json_path_watch.hpp"
 #include "whipple/common/concat.hpp"
 #include "whipple/common/number_text.hpp"
 #include "whipple/common/printable_text.hpp"
@@ -82,57 +82,8 @@ std::string parameter_names() {
 // ---------------------------------------------------------------------------------------
 // Parsing: the JSON tree, with what nlohmann does not report
 
-// nlohmann keeps only the last of repeated keys, and names no field when a number overflows:
-// follow the path to the value being read (keys and array indices) while parsing.
-class PathWatch {
- public:
-  bool operator()(int /*depth*/, Json::parse_event_t event, Json& parsed) {
-    switch (event) {
-      case Json::parse_event_t::object_start: open_.emplace_back().array = false; break;
-      case Json::parse_event_t::array_start: open_.emplace_back().array = true; break;
-      case Json::parse_event_t::object_end:
-      case Json::parse_event_t::array_end:
-        open_.pop_back();
-        count_element();
-        break;
-      case Json::parse_event_t::key: note_key(parsed.get<std::string>()); break;
-      case Json::parse_event_t::value: count_element(); break;
-    }
-    return true;
-  }
-  /// The path of the first key repeated within its object, if any.
-  const std::optional<std::string>& repeated() const { return repeated_; }
-  /// The path to the value being read: "grid.speed[2]".
-  std::string path() const {
-    std::string text;
-    for (const Container& container : open_) {
-      if (container.array) text = element_path(text, container.index);
-      else if (!container.key.empty()) text = member_path(text, container.key);
-    }
-    return text;
-  }
-
- private:
-  struct Container {
-    bool array = false;
-    std::size_t index = 0;       ///< arrays: the element being read
-    std::string key;             ///< objects: the key being read
-    std::set<std::string> keys;  ///< objects: the keys so far
-  };
-  void note_key(std::string key) {
-    Container& object = open_.back();
-    object.key = std::move(key);
-    if (!object.keys.insert(object.key).second && !repeated_) repeated_ = path();
-  }
-  void count_element() {
-    if (!open_.empty() && open_.back().array) ++open_.back().index;
-  }
-  std::vector<Container> open_;
-  std::optional<std::string> repeated_;
-};
-
 Json parse_document(std::string_view text, const std::string& source) {
-  PathWatch watch;
+  JsonPathWatch<Json> watch;
   Json document;
   try {
     document = Json::parse(text, std::ref(watch), true, /*ignore_comments=*/true);
