@@ -11,8 +11,10 @@
 #include "app/speed_list.hpp"
 #include "app/usage_error.hpp"
 #include "whipple/common/atomic_file.hpp"
+#include "whipple/common/concat.hpp"
 #include "whipple/common/figures.hpp"
 #include "whipple/common/number_text.hpp"
+#include "whipple/common/printable_text.hpp"
 #include "whipple/study/study_database.hpp"
 #include "whipple/study/study_figures.hpp"
 #include "whipple/study/study_mpi.hpp"
@@ -22,32 +24,29 @@ namespace whipple::app {
 namespace {
 
 using OrderedJson = nlohmann::ordered_json;
+
+constexpr int kMaxJobs = 1024;  // worker threads: far beyond the cores of one machine
 using study::StudyDescription;
 
-/// Whether an option's text is several values (a range or a list) rather than one.
-bool is_values(const std::string& text) {
-  return text.find(':') != std::string::npos || text.find(',') != std::string::npos;
-}
-
-/// START:STOP:STEP as the description writes it, V1,V2,... as an array of numbers.
+/// START:STOP:STEP as the description writes it, V1,V2,... as an array of numbers, one
+/// number as itself.
 OrderedJson values_json(const std::string& text, const std::string& option) {
-  if (text.find(',') == std::string::npos) return text;
-  return parse_speed_list(text, option);
+  if (text.find(':') != std::string::npos) return text;
+  const std::vector<double> values = parse_speed_list(text, option);
+  return values.size() == 1 ? OrderedJson(values.front()) : OrderedJson(values);
 }
 
 /// The description the options give: a quantity with ':' or ',' is a grid axis, a number
-/// the start's value; "outcome.x" and "boundary.x" numbers go into those objects.
+/// the start's value; "boundary.x" numbers go into the boundary search.
 OrderedJson description_from_options(const StudyOptions& options) {
   OrderedJson description = {{"bicycle", options.bicycle}};
   OrderedJson start = OrderedJson::object(), grid = OrderedJson::object();
   for (const auto& [name, text] : options.quantities) {
     std::string option = "--" + name;  // lean_rate: --lean-rate
     std::replace(option.begin(), option.end(), '_', '-');
-    if (is_values(text)) {
-      grid[name] = values_json(text, option);
-    } else {
-      start[name] = parse_number(text, option);
-    }
+    // Several values are an axis of the grid, one is the start's value.
+    const OrderedJson values = values_json(text, option);
+    (values.is_number() ? start : grid)[name] = values;
   }
   if (!start.empty()) description["start"] = start;
   if (!grid.empty()) description["grid"] = grid;
@@ -56,16 +55,15 @@ OrderedJson description_from_options(const StudyOptions& options) {
     if (options.boundary_speeds.empty()) throw UsageError("--boundary needs --boundary-speeds");
     description["boundary"] = {{"push", options.boundary}, {"speeds", values_json(options.boundary_speeds, "--boundary-speeds")}};
   }
+  constexpr std::string_view kBoundary = "boundary.";
   for (const auto& [field, value] : options.numbers) {
-    const std::size_t dot = field.find('.');
-    if (dot == std::string::npos) {
+    if (!field.starts_with(kBoundary)) {
       description[field] = value;
-    } else {
-      const std::string object = field.substr(0, dot);
-      if (object == "boundary" && !description.contains("boundary"))
-        throw UsageError("--boundary-" + field.substr(dot + 1) + " needs --boundary");
-      description[object][field.substr(dot + 1)] = value;
+      continue;
     }
+    const std::string key = field.substr(kBoundary.size());
+    if (!description.contains("boundary")) throw UsageError(concat({"--boundary-", key, " needs --boundary"}));
+    description["boundary"][key] = value;
   }
   return description;
 }
@@ -92,46 +90,55 @@ StudyDescription description_of(const StudyOptions& options) {
   throw UsageError("no study described: give a description file, options such as --speed 1:10:0.5, or --resume");
 }
 
+/// `text` and spaces to `width`, one at least: a table's cell.
+std::string cell(const std::string& text, std::size_t width) {
+  return text + std::string(text.size() < width ? width - text.size() : 1, ' ');
+}
+
 std::string report_text(const std::string& dir, const StudyDescription& description,
                         const study::StudyRunReport& report, const study::StudyDatabase& database) {
   char line[256];
-  std::string out = "study: " + dir + " (" + std::to_string(description.run_count()) + " runs, " +
-                    std::to_string(description.boundary_count()) + " boundary speeds)\n";
+  std::string out = concat({"study: ", dir, " (", std::to_string(description.run_count()), " runs, ",
+                            std::to_string(description.boundary_count()), " boundary speeds)\n"});
   std::snprintf(line, sizeof line, "this invocation: %ld rows in %.1f s (%ld present before); %.3g s of processor time per row\n",
                 report.done_now, report.seconds, report.done_before,
                 report.done_now > 0 ? report.cpu_seconds / static_cast<double>(report.done_now) : 0.0);
   out += line;
   out += "outcomes:";
   for (int o = 0; o <= static_cast<int>(study::Outcome::refused); ++o)
-    out += std::string(" ") + to_string(static_cast<study::Outcome>(o)) + " " +
-           std::to_string(report.outcomes[static_cast<std::size_t>(o)]);
+    out += concat({" ", to_string(static_cast<study::Outcome>(o)), " ",
+                   std::to_string(report.outcomes[static_cast<std::size_t>(o)])});
   out += "\n";
-  if (description.boundary) {
-    const study::StartQuantity push = description.boundary->push;
-    std::snprintf(line, sizeof line, "%-10s %-22s %-22s %s\n", "bicycle", "speed [m/s]",
-                  (std::string("recovers [") + unit_of(push) + "]").c_str(), "does not recover");
-    out += std::string("boundary of the ") + to_string(push) + " push:\n" + line;
-    for (const study::BoundaryRecord& row : database.boundaries()) {
-      std::snprintf(line, sizeof line, "%-10s %-22s %-22s %s\n", row.bicycle.c_str(), format_short(row.speed).c_str(),
-                    row.recovers ? format_short(*row.recovers).c_str() : "none",
-                    row.does_not_recover ? (format_short(*row.does_not_recover) + " (" +
-                                            to_string(*row.outcome_above) + ")").c_str()
-                                         : "none up to the maximum");
-      out += line;
-    }
+  if (!description.boundary) return out;
+  const study::StartQuantity push = description.boundary->push;
+  out += concat({"boundary of the ", to_string(push), " push:\n", cell("bicycle", 12), cell("speed [m/s]", 14),
+                 cell(concat({"recovers [", unit_of(push), "]"}), 24), "does not recover\n"});
+  for (const study::BoundaryRecord& row : database.boundaries()) {
+    const std::string above = row.does_not_recover ? concat({format_short(*row.does_not_recover), " (",
+                                                             to_string(*row.outcome_above), ")"})
+                                                   : "none up to the maximum";
+    out += concat({cell(row.bicycle, 12), cell(format_short(row.speed), 14),
+                   cell(row.recovers ? format_short(*row.recovers) : "none", 24), above, "\n"});
   }
   return out;
 }
 
-/// The description rank 0 reads and shares with the other MPI ranks (every rank ends if it
-/// refuses it).
-StudyDescription shared_description(const StudyOptions& options, const study::MpiSession& session) {
+/// What rank 0 reads before the study runs: the description it shares with the other MPI
+/// ranks (every rank ends if it refuses it), and the Python for the figures, if any.
+struct Prepared {
+  StudyDescription description;
+  std::filesystem::path python;
+};
+
+Prepared prepare(const StudyOptions& options, const study::MpiSession& session) {
   try {
     if (options.output.empty()) throw UsageError("--output DIR is required: the study's folder");
-    if (options.jobs < 0) throw UsageError("--jobs must be 0 (one per core) or more");
-    StudyDescription description = description_of(options);
-    session.share_description(study::canonical_json(description));
-    return description;
+    if (options.jobs < 0 || options.jobs > kMaxJobs)
+    throw UsageError(concat({"--jobs must be 0 (one per core) to ", std::to_string(kMaxJobs)}));
+    Prepared prepared{description_of(options), {}};
+    if (options.plot && study::has_study_figures(prepared.description)) prepared.python = find_python(options.python);
+    session.share_description(study::canonical_json(prepared.description));
+    return prepared;
   } catch (...) {
     session.share_description(std::nullopt);
     throw;
@@ -144,10 +151,11 @@ StudyResult study_command(const StudyOptions& options) {
   const study::MpiSession session;
   if (session.rank() > 0) {  // a worker of rank 0, which reports
     if (const std::optional<std::string> canonical = session.receive_description())
-      study::serve_study(study::parse_study_description(*canonical, "the description of MPI rank 0", {}), session);
+      study::serve_study(*canonical, session);
     return {};
   }
-  const StudyDescription description = shared_description(options, session);
+  const Prepared prepared = prepare(options, session);
+  const StudyDescription& description = prepared.description;
   ProgressMeter meter;
   study::StudyRunOptions run_options;
   // Under MPI one worker per rank: the launcher places one rank per core.
@@ -157,10 +165,11 @@ StudyResult study_command(const StudyOptions& options) {
   study::StudyRunReport report;
   try {
     report = study::run_study(description, options.output, run_options, session);
-  } catch (const Error& error) {
+  } catch (const std::exception& error) {
     if (session.size() > 1) {  // the other ranks wait for tasks: end them all
-      std::fprintf(stderr, "whipple: %s\n", error.what());
-      session.abort(error.kind() == ErrorKind::input ? 2 : 1);
+      std::fprintf(stderr, "whipple: %s\n", printable(error.what()).c_str());
+      const auto* known = dynamic_cast<const Error*>(&error);
+      session.abort(known != nullptr && known->kind() == ErrorKind::input ? 2 : 1);
     }
     throw;
   }
@@ -169,8 +178,8 @@ StudyResult study_command(const StudyOptions& options) {
   const study::StudyDatabase database = study::StudyDatabase::open(options.output);
   StudyResult result;
   result.output = report_text(options.output, description, report, database);
-  if (options.plot) {
-    const auto figures = study::draw_study_figures(options.output, description, database, find_python(options.python));
+  if (!prepared.python.empty()) {
+    const auto figures = study::draw_study_figures(options.output, description, database, prepared.python);
     result.output += "figures:";
     for (const std::string& figure : figures) result.output += " " + figure;
     result.output += "\n";

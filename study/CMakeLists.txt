@@ -5,6 +5,8 @@
 whipple_add_library(study
   study_records.cpp
   study_description.cpp
+  description_rules.cpp
+  description_json.cpp
   outcome.cpp
   study_runs.cpp
   study_database.cpp

@@ -13,9 +13,9 @@ namespace whipple::study {
 class RemoteWorkers {
  public:
   virtual ~RemoteWorkers() = default;
-  /// Serves the remote workers' requests (a finished row, a request for a task) for a
-  /// moment; returns a row one of them finished, if any.
-  virtual std::optional<Row> poll(WorkerPool& pool) = 0;
+  /// Serves one request of a remote worker (a finished row, a request for a task), if one
+  /// is waiting, or with `wait` the next to come; returns the row it brought, if any.
+  virtual std::optional<Row> poll(WorkerPool& pool, bool wait) = 0;
   /// Whether every remote worker has been told that no task is left.
   virtual bool finished() const = 0;
 };

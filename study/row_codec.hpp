@@ -1,5 +1,5 @@
-// A study's row as text and back, exactly (17 significant digits; a non-finite number as
-// null, read back as NaN): what MPI ranks send to rank 0.
+// A study's row as text and back, exactly (numbers in nlohmann's shortest round-trip form,
+// infinities and NaN as text): what MPI ranks send to rank 0.
 #pragma once
 
 #include <string>

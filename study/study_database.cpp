@@ -133,6 +133,9 @@ constexpr const char* kInsertBoundary =
     "outcome_above, runs) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)";
 constexpr const char* kInsertBoundaryCost =
     "INSERT INTO boundary_costs (task, cpu_seconds) VALUES (?, ?)";
+constexpr const char* kSelectRunKeys = "SELECT run, hash, outcome FROM runs ORDER BY run";
+constexpr const char* kSelectBoundaryKeys = "SELECT task, hash FROM boundary ORDER BY task";
+
 constexpr const char* kSelectBoundaries =
     "SELECT b.task, b.hash, b.bicycle, b.speed, b.push, b.recovers, b.does_not_recover, "
     "b.outcome_above, b.runs, c.cpu_seconds "
@@ -160,8 +163,8 @@ struct Session {
   std::filesystem::path file;
   Database db;  // declared before the statements: they are finalized before it closes
   Statement begin, commit, rollback;
-  Statement insert_run, insert_run_cost, select_runs;
-  Statement insert_boundary, insert_boundary_cost, select_boundaries;
+  Statement insert_run, insert_run_cost, select_runs, select_run_keys;
+  Statement insert_boundary, insert_boundary_cost, select_boundaries, select_boundary_keys;
 
   [[noreturn]] void fail(std::string_view what) const { study::fail(file, what, db.get()); }
   Statement prepare(const char* sql, std::string_view what) const;
@@ -298,6 +301,8 @@ void Session::prepare_statements() {
   insert_boundary = prepare(kInsertBoundary, what);
   insert_boundary_cost = prepare(kInsertBoundaryCost, what);
   select_boundaries = prepare(kSelectBoundaries, what);
+  select_run_keys = prepare(kSelectRunKeys, what);
+  select_boundary_keys = prepare(kSelectBoundaryKeys, what);
 }
 
 Session connect(const std::filesystem::path& file, int flags) {
@@ -484,7 +489,7 @@ BoundaryRecord read_boundary(const Session& connection, Use& use) {
   const std::optional<StartQuantity> quantity = start_quantity_from_string(push);
   if (!quantity) fail(connection.file, concat({row, ": unknown push \"", push, "\""}));
   record.push = *quantity;
-  record.recovers = use.real();
+  record.recovers = use.optional_real();
   record.does_not_recover = use.optional_real();
   record.outcome_above = outcome_named(connection, row, use.optional_text());
   record.runs = use.integer();
@@ -600,6 +605,31 @@ std::vector<RunRecord> StudyDatabase::runs() const {
   Use use(*connection_, connection_->select_runs);
   while (use.row("cannot read the runs")) records.push_back(read_run(*connection_, use));
   return records;
+}
+
+std::vector<RowKey> StudyDatabase::run_keys() const {
+  std::vector<RowKey> keys;
+  Use use(*connection_, connection_->select_run_keys);
+  while (use.row("cannot read the runs")) {
+    RowKey key;
+    key.index = use.integer();
+    key.hash = use.text();
+    key.outcome = *outcome_named(*connection_, concat({"run ", std::to_string(key.index)}), use.text());
+    keys.push_back(std::move(key));
+  }
+  return keys;
+}
+
+std::vector<RowKey> StudyDatabase::boundary_keys() const {
+  std::vector<RowKey> keys;
+  Use use(*connection_, connection_->select_boundary_keys);
+  while (use.row("cannot read the boundary")) {
+    RowKey key;
+    key.index = use.integer();
+    key.hash = use.text();
+    keys.push_back(std::move(key));
+  }
+  return keys;
 }
 
 std::vector<BoundaryRecord> StudyDatabase::boundaries() const {

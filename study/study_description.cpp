@@ -1,7 +1,6 @@
 #include "whipple/study/study_description.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -14,9 +13,9 @@
 #include <nlohmann/json.hpp>
 
 #include "common/json_path_watch.hpp"
+#include "study/description_text.hpp"
 #include "whipple/common/concat.hpp"
 #include "whipple/common/number_text.hpp"
-#include "whipple/common/printable_text.hpp"
 #include "whipple/core/load_bicycle.hpp"
 #include "whipple/core/parameter_error.hpp"
 #include "whipple/core/parameter_fields.hpp"
@@ -26,58 +25,11 @@
 
 namespace whipple::study {
 
+using namespace detail;
+
 namespace {
 
-// Ordered, so that the grid's axes keep the order they are written in.
-using Json = nlohmann::ordered_json;
-
-constexpr long kMaxRuns = 100'000'000;
-// Each bicycle gets its critical speeds computed and its own figures; the bound also keeps
-// a long "vary" range from filling memory with copies.
-constexpr std::size_t kMaxBicycles = 10'000;
 constexpr std::size_t kMaxDescriptionBytes = 1 << 20;
-
-constexpr std::array kQuantities{StartQuantity::speed,     StartQuantity::lean,
-                                 StartQuantity::steer,     StartQuantity::lean_rate,
-                                 StartQuantity::steer_rate, StartQuantity::yaw};
-constexpr std::array kPushes{StartQuantity::lean, StartQuantity::steer, StartQuantity::lean_rate,
-                             StartQuantity::steer_rate};
-
-// ---------------------------------------------------------------------------------------
-// Messages
-
-/// "<source>: <field>: <rule>", or "<source>: <rule>" for the document as a whole.
-[[noreturn]] void fail(const std::string& source, std::string_view field, std::string_view rule) {
-  if (field.empty()) throw StudyDescriptionError(concat({source, ": ", rule}));
-  throw StudyDescriptionError(concat({source, ": ", field, ": ", rule}));
-}
-
-std::string member_path(std::string_view parent, std::string_view key) {
-  return parent.empty() ? std::string(key) : concat({parent, ".", key});
-}
-
-std::string element_path(std::string_view parent, std::size_t index) {
-  return concat({parent, "[", std::to_string(index), "]"});
-}
-
-std::string joined(std::initializer_list<std::string_view> names) {
-  std::string text;
-  for (std::string_view name : names) text += text.empty() ? std::string(name) : concat({", ", name});
-  return text;
-}
-
-template <std::size_t N>
-std::string quantity_names(const std::array<StartQuantity, N>& quantities) {
-  std::string text;
-  for (StartQuantity quantity : quantities) text += concat({text.empty() ? "" : ", ", to_string(quantity)});
-  return text;
-}
-
-std::string parameter_names() {
-  std::string text;
-  for (const ParameterField& field : kParameterFields) text += concat({text.empty() ? "" : ", ", field.name});
-  return text;
-}
 
 // ---------------------------------------------------------------------------------------
 // Parsing: the JSON tree, with what nlohmann does not report
@@ -106,7 +58,7 @@ struct Reader {
   const std::filesystem::path& base_dir;
 
   [[noreturn]] void fail(std::string_view field, std::string_view rule) const {
-    study::fail(source, field, rule);
+    detail::fail(source, field, rule);
   }
 
   [[noreturn]] void wrong_type(const Json& value, std::string_view field, std::string_view expected) const {
@@ -169,7 +121,7 @@ struct Reader {
   StartQuantity quantity(std::string_view name, std::string_view field) const {
     const std::optional<StartQuantity> quantity = start_quantity_from_string(std::string(name));
     if (!quantity)
-      fail(field, concat({"unknown key; expected one of: ", quantity_names(kQuantities)}));
+      fail(field, concat({"unknown key; expected one of: ", quantity_names(kStartQuantities)}));
     return *quantity;
   }
 
@@ -392,209 +344,6 @@ std::optional<BoundarySearch> read_boundary(const Reader& reader, const Json& do
   return search;
 }
 
-// ---------------------------------------------------------------------------------------
-// Validation
-
-struct Checker {
-  const StudyDescription& d;
-  const std::string& source;
-
-  void require(bool rule_holds, std::string_view field, std::string_view rule) const {
-    if (!rule_holds) fail(source, field, rule);
-  }
-  void require_finite(double value, std::string_view field) const {
-    require(std::isfinite(value), field, "not a finite number");
-  }
-  void require_positive(double value, std::string_view field) const {
-    require_finite(value, field);
-    require(value > 0.0, field, concat({"must be positive, not ", format_short(value)}));
-  }
-  void require_inside_fall_limit(double lean, std::string_view field) const {
-    require(std::abs(lean) < d.fall_limit, field,
-            concat({"|lean| must be below fall_limit = ", format_short(d.fall_limit), ", not ",
-                    format_short(lean)}));
-  }
-
-  void bicycles() const {
-    require(!d.bicycles.empty(), "bicycle", "needs at least one bicycle");
-    require(d.bicycles.size() <= kMaxBicycles, "bicycle", "more than 10,000 bicycles");
-    for (std::size_t i = 0; i < d.bicycles.size(); ++i) bicycle(i);
-  }
-
-  void bicycle(std::size_t i) const {
-    const std::string field = element_path("bicycle", i);
-    const std::string& name = d.bicycles[i].name;
-    require(!name.empty(), member_path(field, "name"), "must not be empty");
-    // Names head every report and enter the canonical JSON: one line of UTF-8.
-    require(printable(name) == name, member_path(field, "name"), "must be UTF-8 text without control characters");
-    for (std::size_t j = 0; j < i; ++j)
-      require(d.bicycles[j].name != name, member_path(field, "name"),
-              concat({"'", name, "' is already the name of ", element_path("bicycle", j)}));
-    try {
-      whipple::validate(d.bicycles[i], concat({source, ": ", field}));
-    } catch (const ParameterError& error) {
-      throw StudyDescriptionError(error.what());
-    }
-  }
-
-  /// The options as SimulationOptions::validate sees them; its message names its field as
-  /// the description does ("simulation option rtol = ...: must lie in ...").
-  void simulation() const {
-    for (auto [key, value] : {std::pair{"duration", d.duration}, std::pair{"output_step", d.output_step},
-                              std::pair{"fall_limit", d.fall_limit}, std::pair{"rtol", d.rtol},
-                              std::pair{"atol", d.atol}})
-      require_finite(value, key);
-    for (StartQuantity quantity : kQuantities)
-      require_finite(value_of(d.start, quantity), member_path("start", to_string(quantity)));
-    SimulationOptions options = shared_simulation_options(d);
-    options.initial = d.start;
-    try {
-      options.validate();
-    } catch (const InputError& error) {
-      option_failed(error.what());
-    }
-  }
-
-  [[noreturn]] void option_failed(const std::string& message) const {
-    constexpr std::string_view prefix = "simulation option ";
-    const std::size_t equals = message.find(" = ");
-    const std::size_t colon = equals == std::string::npos ? equals : message.find(": ", equals);
-    if (!message.starts_with(prefix) || colon == std::string::npos) fail(source, "simulation options", message);
-    std::string field = message.substr(prefix.size(), equals - prefix.size());
-    if (field == "initial lean phi") field = "start.lean";
-    fail(source, field, std::string_view(message).substr(colon + 2));
-  }
-
-  void starts() const {
-    require(d.grid.empty() || !d.random, "random", "a study has a grid or a random sample, not both");
-    std::vector<StartQuantity> seen;
-    for (const GridAxis& axis : d.grid) grid_axis(axis, seen);
-    if (d.random) random(*d.random);
-  }
-
-  void distinct(StartQuantity quantity, std::vector<StartQuantity>& seen, std::string_view field) const {
-    require(std::find(seen.begin(), seen.end(), quantity) == seen.end(), field, "repeats a quantity");
-    seen.push_back(quantity);
-  }
-
-  void grid_axis(const GridAxis& axis, std::vector<StartQuantity>& seen) const {
-    const std::string field = member_path("grid", to_string(axis.quantity));
-    distinct(axis.quantity, seen, field);
-    require(!axis.values.empty(), field, "has no values");
-    for (std::size_t i = 0; i < axis.values.size(); ++i) {
-      require_finite(axis.values[i], element_path(field, i));
-      if (axis.quantity == StartQuantity::lean) require_inside_fall_limit(axis.values[i], element_path(field, i));
-    }
-  }
-
-  void random(const RandomSample& sample) const {
-    require(sample.count >= 1, "random.count", concat({"must be at least 1, not ", std::to_string(sample.count)}));
-    require(!sample.ranges.empty(), "random.ranges", "has no quantities");
-    std::vector<StartQuantity> seen;
-    for (const SampleRange& range : sample.ranges) {
-      const std::string field = member_path("random.ranges", to_string(range.quantity));
-      distinct(range.quantity, seen, field);
-      require_finite(range.min, element_path(field, 0));
-      require_finite(range.max, element_path(field, 1));
-      require(range.min <= range.max, field, "min must not exceed max");
-      // std::uniform_real_distribution needs max - min to be a double.
-      require(std::isfinite(range.max - range.min), field, "is wider than the range of a double");
-      if (range.quantity == StartQuantity::lean) {
-        require_inside_fall_limit(range.min, element_path(field, 0));
-        require_inside_fall_limit(range.max, element_path(field, 1));
-      }
-    }
-  }
-
-  void counts() const {
-    const std::string_view field = d.random ? "random.count" : "grid";
-    require(d.run_count() <= kMaxRuns, field, "gives more than 100,000,000 runs (bicycles times starts)");
-    require(d.boundary_count() <= kMaxRuns, "boundary.speeds",
-            "gives more than 100,000,000 searches (bicycles times speeds)");
-  }
-
-  void outcome() const {
-    for (auto [key, value] : {std::pair{"outcome.lean", d.rules.lean}, std::pair{"outcome.steer", d.rules.steer},
-                              std::pair{"outcome.lean_rate", d.rules.lean_rate},
-                              std::pair{"outcome.steer_rate", d.rules.steer_rate}})
-      require_positive(value, key);
-    require_finite(d.rules.hold, "outcome.hold");
-    require(d.rules.hold > 0.0 && d.rules.hold <= d.duration, "outcome.hold",
-            concat({"must be in (0, duration = ", format_short(d.duration), "], not ", format_short(d.rules.hold)}));
-  }
-
-  void boundary() const {
-    if (!d.boundary) return;
-    const BoundarySearch& search = *d.boundary;
-    require(std::find(kPushes.begin(), kPushes.end(), search.push) != kPushes.end(), "boundary.push",
-            concat({"must be one of ", quantity_names(kPushes), ", not ", to_string(search.push)}));
-    require(!search.speeds.empty(), "boundary.speeds", "has no values");
-    for (std::size_t i = 0; i < search.speeds.size(); ++i)
-      require_finite(search.speeds[i], element_path("boundary.speeds", i));
-    require_positive(search.max, "boundary.max");
-    // The push replaces the start's lean: every push tried must start inside the fall limit.
-    if (search.push == StartQuantity::lean) require_inside_fall_limit(search.max, "boundary.max");
-    require_finite(search.tolerance, "boundary.tolerance");
-    require(search.tolerance > 0.0 && search.tolerance < search.max, "boundary.tolerance",
-            concat({"must be in (0, max = ", format_short(search.max), "), not ", format_short(search.tolerance)}));
-  }
-};
-
-// ---------------------------------------------------------------------------------------
-// Counting, without overflow
-
-long saturated(std::size_t n) {
-  return n > static_cast<std::size_t>(std::numeric_limits<long>::max()) ? std::numeric_limits<long>::max()
-                                                                        : static_cast<long>(n);
-}
-
-/// a * b for a, b >= 0, held at the largest long where it would overflow.
-long saturating_product(long a, long b) {
-  if (a == 0 || b == 0) return 0;
-  if (a > std::numeric_limits<long>::max() / b) return std::numeric_limits<long>::max();
-  return a * b;
-}
-
-// ---------------------------------------------------------------------------------------
-// The canonical JSON
-
-Json bicycle_json(const ParameterSet& bicycle) {
-  std::ostringstream out;
-  write_parameters_json(out, bicycle);
-  return Json::parse(out.str());
-}
-
-Json start_json(const InitialConditions& start) {
-  Json object = Json::object();
-  for (StartQuantity quantity : kQuantities) object[to_string(quantity)] = value_of(start, quantity);
-  return object;
-}
-
-Json grid_json(const std::vector<GridAxis>& grid) {
-  Json object = Json::object();
-  for (const GridAxis& axis : grid) object[to_string(axis.quantity)] = axis.values;
-  return object;
-}
-
-Json random_json(const RandomSample& sample) {
-  Json ranges = Json::object();
-  for (const SampleRange& range : sample.ranges) ranges[to_string(range.quantity)] = {range.min, range.max};
-  return {{"seed", sample.seed}, {"count", sample.count}, {"ranges", ranges}};
-}
-
-Json outcome_json(const OutcomeRules& rules) {
-  return {{"lean", rules.lean},           {"steer", rules.steer}, {"lean_rate", rules.lean_rate},
-          {"steer_rate", rules.steer_rate}, {"hold", rules.hold}};
-}
-
-Json boundary_json(const std::optional<BoundarySearch>& search) {
-  if (!search) return nullptr;
-  return {{"push", to_string(search->push)},
-          {"speeds", search->speeds},
-          {"max", search->max},
-          {"tolerance", search->tolerance}};
-}
-
 std::string read_description_file(const std::filesystem::path& path, const std::string& source) {
   std::error_code error;
   const auto status = std::filesystem::status(path, error);
@@ -612,34 +361,6 @@ std::string read_description_file(const std::filesystem::path& path, const std::
 }
 
 }  // namespace
-
-SimulationOptions shared_simulation_options(const StudyDescription& description) {
-  SimulationOptions options;
-  options.duration = description.duration;
-  options.output_step = description.output_step;
-  options.fall_limit = description.fall_limit;
-  options.integrator = description.integrator;
-  options.rtol = description.rtol;
-  options.atol = description.atol;
-  options.max_steps = description.max_steps;
-  return options;
-}
-
-long StudyDescription::run_count() const {
-  long per_bicycle = 0;
-  if (random) {
-    per_bicycle = std::max(random->count, 0L);
-  } else if (!grid.empty()) {
-    per_bicycle = 1;
-    for (const GridAxis& axis : grid) per_bicycle = saturating_product(per_bicycle, saturated(axis.values.size()));
-  }
-  return saturating_product(saturated(bicycles.size()), per_bicycle);
-}
-
-long StudyDescription::boundary_count() const {
-  if (!boundary) return 0;
-  return saturating_product(saturated(bicycles.size()), saturated(boundary->speeds.size()));
-}
 
 StudyDescription parse_study_description(std::string_view text, const std::string& source,
                                          const std::filesystem::path& base_dir) {
@@ -664,87 +385,6 @@ StudyDescription parse_study_description(std::string_view text, const std::strin
 StudyDescription read_study_description(const std::filesystem::path& path) {
   const std::string source = path.string();
   return parse_study_description(read_description_file(path, source), source, path.parent_path());
-}
-
-void validate(const StudyDescription& description, const std::string& source) {
-  const Checker checker{description, source};
-  checker.bicycles();
-  checker.simulation();
-  checker.starts();
-  checker.outcome();
-  checker.boundary();
-  checker.counts();
-}
-
-std::string canonical_json(const StudyDescription& description) {
-  Json document = Json::object();
-  Json& bicycles = document["bicycles"] = Json::array();
-  for (const ParameterSet& bicycle : description.bicycles) bicycles.push_back(bicycle_json(bicycle));
-  document["start"] = start_json(description.start);
-  if (description.random) document["random"] = random_json(*description.random);
-  else if (!description.grid.empty()) document["grid"] = grid_json(description.grid);
-  document["duration"] = description.duration;
-  document["output_step"] = description.output_step;
-  document["fall_limit"] = description.fall_limit;
-  document["integrator"] = to_string(description.integrator);
-  document["rtol"] = description.rtol;
-  document["atol"] = description.atol;
-  document["max_steps"] = description.max_steps;
-  document["outcome"] = outcome_json(description.rules);
-  document["boundary"] = boundary_json(description.boundary);
-  // One line, no spaces: nlohmann writes each double in the shortest form that reads back
-  // exactly, so the text is a function of the description's values alone.
-  return document.dump(-1, ' ', false, Json::error_handler_t::replace);
-}
-
-std::string example_description() {
-  return R"(// A study description (docs/studies.md, "The description"). Comments are allowed;
-// every field below shows its default, except "grid" and "boundary", which have none.
-{
-  // "benchmark", "simplified", a parameter file (.txt or .json, relative to this file's
-  // folder), an inline {"name": ..., "parameters": {...}}, or a list of these.
-  "bicycle": "benchmark",
-  // Copies of the one bicycle with one parameter set to each value, named "<name> c=<value>".
-  // "vary": {"parameter": "c", "values": "0.04:0.12:0.02"},
-  // The start of every run; the grid's or sample's values replace the quantities they vary.
-  "start": {
-    "speed": 4.6,      // forward speed [m/s]
-    "lean": 0,         // [rad], |lean| below fall_limit
-    "steer": 0,        // [rad]
-    "lean_rate": 0,    // [rad/s]
-    "steer_rate": 0,   // [rad/s]
-    "yaw": 0           // [rad]
-  },
-  // Every combination of the axes, in this order, the last fastest. An axis is a number, a
-  // list of numbers, or "START:STOP:STEP" (STOP included).
-  "grid": {"speed": "1:10:0.5", "lean_rate": "0:3:0.25"},
-  // Instead of "grid": count starts drawn uniformly from the ranges [min, max], seeded.
-  // "random": {"seed": 1, "count": 1000, "ranges": {"speed": [0.5, 10], "lean": [-0.6, 0.6]}},
-  "duration": 10,        // each run's length [s]
-  "output_step": 0.01,   // between the samples the outcome rules read [s]
-  "fall_limit": 1.2,     // |lean| that ends a run "fell" [rad], in (0, pi/2)
-  "integrator": "erk",   // "erk" (explicit Runge-Kutta, faster) or "ida" (BDF on the DAE)
-  "rtol": 1e-8,          // relative tolerance, in [1e-14, 0.1]
-  "atol": 1e-10,         // absolute tolerance [m, rad, m/s, rad/s], > 0
-  "max_steps": 1000000,  // integrator steps after which a run ends "failed"
-  // A run is upright when all four stay below their thresholds for the last `hold` seconds.
-  "outcome": {
-    "lean": 0.01,        // [rad]
-    "steer": 0.01,       // [rad]
-    "lean_rate": 0.01,   // [rad/s]
-    "steer_rate": 0.01,  // [rad/s]
-    "hold": 1            // [s], in (0, duration]
-  },
-  // At each speed, the largest push of "push" (replacing the start's value) that still comes
-  // back upright, by bisection on [0, max] down to tolerance. Leave out for no search.
-  "boundary": {
-    "push": "lean_rate",  // lean, steer, lean_rate or steer_rate
-    "speeds": "1:10:0.5", // [m/s]
-    "max": 4,             // the largest push tried [unit of push]
-    "tolerance": 1e-3     // the bracket's width at the end [unit of push], in (0, max)
-  }
-}
-)";
 }
 
 }  // namespace whipple::study

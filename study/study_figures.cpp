@@ -41,6 +41,10 @@ CsvTable critical_speeds_table(const BicycleSpeeds& speeds) {
 
 }  // namespace
 
+bool has_study_figures(const StudyDescription& description) {
+  return varied_quantities(description).size() >= 2 || description.boundary.has_value();
+}
+
 std::vector<std::string> draw_study_figures(const std::filesystem::path& dir, const StudyDescription& description,
                                             const StudyDatabase& database, const std::filesystem::path& python) {
   const std::vector<StartQuantity> varied = varied_quantities(description);

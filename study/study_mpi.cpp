@@ -5,6 +5,7 @@
 
 #include "study/remote_workers.hpp"
 #include "study/row_codec.hpp"
+#include "whipple/study/study_description.hpp"
 
 #ifdef WHIPPLE_HAVE_MPI
 #include <mpi.h>
@@ -53,11 +54,15 @@ class MpiWorkers : public RemoteWorkers {
  public:
   explicit MpiWorkers(int size) : active_(size - 1) {}
 
-  std::optional<Row> poll(WorkerPool& pool) override {
-    int waiting = 0;
+  std::optional<Row> poll(WorkerPool& pool, bool wait) override {
     MPI_Status status;
-    MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &waiting, &status);
-    if (waiting == 0) return std::nullopt;
+    if (wait) {
+      MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+    } else {
+      int waiting = 0;
+      MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &waiting, &status);
+      if (waiting == 0) return std::nullopt;
+    }
     const std::string text = receive_text(status);
     if (status.MPI_TAG == kError)
       throw ComputationError("MPI rank " + std::to_string(status.MPI_SOURCE) + ": " + text);
@@ -81,6 +86,8 @@ MpiSession::MpiSession() {
   int provided = 0;
   MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);  // worker threads make no MPI calls
   initialized_ = true;
+  if (provided < MPI_THREAD_FUNNELED)
+    throw ComputationError("the MPI library does not support threads beside MPI calls (MPI_THREAD_FUNNELED)");
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
 }
@@ -116,19 +123,21 @@ StudyRunReport run_study(const StudyDescription& description, const std::filesys
   return run_study(description, dir, options, &workers);
 }
 
-void serve_study(const StudyDescription& description, const MpiSession&) {
-  std::string row;  // empty: the first request
-  for (;;) {
-    send_text(row, 0, kRequest);
-    long message[2] = {0, -1};
-    MPI_Recv(message, 2, MPI_LONG, 0, kTask, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    if (message[1] < 0) return;
-    try {
+void serve_study(const std::string& canonical, const MpiSession&) {
+  try {
+    const StudyDescription description = parse_study_description(canonical, "the description of MPI rank 0", {});
+    std::string row;  // empty: the first request
+    for (;;) {
+      send_text(row, 0, kRequest);
+      long message[2] = {0, -1};
+      MPI_Recv(message, 2, MPI_LONG, 0, kTask, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      if (message[1] < 0) return;
       row = encode_row(compute_row(description, {message[0] == 1, message[1]}));
-    } catch (const std::exception& error) {
-      send_text(error.what(), 0, kError);
-      return;
     }
+  } catch (const std::exception& error) {  // rank 0 ends the study with the message
+    send_text(error.what(), 0, kError);
+  } catch (...) {
+    send_text("an exception that is not a std::exception", 0, kError);
   }
 }
 
@@ -151,7 +160,7 @@ StudyRunReport run_study(const StudyDescription& description, const std::filesys
   return run_study(description, dir, options);
 }
 
-void serve_study(const StudyDescription&, const MpiSession&) {}
+void serve_study(const std::string&, const MpiSession&) {}
 
 #endif
 

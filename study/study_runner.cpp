@@ -7,6 +7,7 @@
 
 #include "study/remote_workers.hpp"
 #include "study/worker_pool.hpp"
+#include "whipple/common/concat.hpp"
 
 #include "whipple/common/build_info.hpp"
 #include "whipple/common/version.hpp"
@@ -26,6 +27,9 @@ StudyDatabase open_or_create(const StudyDescription& description, const std::fil
   if (!options.resume)
     throw StudyDatabaseError(file.string() + ": holds a study already; --resume continues it");
   StudyDatabase database = StudyDatabase::open(dir);
+  if (database.identity().version != identity.version)  // every row's hash covers the version
+    throw StudyDatabaseError(concat({file.string(), ": made by whipple ", database.identity().version, ", this is ",
+                                     identity.version, ": resume it with that version, or start it anew in another folder"}));
   if (database.identity().description_hash != identity.description_hash ||
       database.identity().description != identity.description)
     throw StudyDatabaseError(file.string() + ": holds another study (description hash " +
@@ -40,18 +44,18 @@ std::vector<Task> missing_tasks(const StudyDescription& description, const std::
                                 const StudyDatabase& database, StudyRunReport& report) {
   const std::string file = StudyDatabase::file_in(dir).string();
   std::vector<bool> boundary_done(static_cast<std::size_t>(description.boundary_count()));
-  for (const BoundaryRecord& row : database.boundaries()) {
-    if (row.task < 0 || row.task >= description.boundary_count() ||
-        row.hash != boundary_hash(description, row.task))
-      throw StudyDatabaseError(file + ": boundary row " + std::to_string(row.task) + " does not belong to this study");
-    boundary_done[static_cast<std::size_t>(row.task)] = true;
+  for (const RowKey& row : database.boundary_keys()) {
+    if (row.index < 0 || row.index >= description.boundary_count() ||
+        row.hash != boundary_hash(description, row.index))
+      throw StudyDatabaseError(file + ": boundary row " + std::to_string(row.index) + " does not belong to this study");
+    boundary_done[static_cast<std::size_t>(row.index)] = true;
   }
   std::vector<bool> run_done(static_cast<std::size_t>(description.run_count()));
-  for (const RunRecord& row : database.runs()) {
-    if (row.run < 0 || row.run >= description.run_count() ||
-        row.hash != run_hash(description, run_start(description, row.run)))
-      throw StudyDatabaseError(file + ": run " + std::to_string(row.run) + " does not belong to this study");
-    run_done[static_cast<std::size_t>(row.run)] = true;
+  for (const RowKey& row : database.run_keys()) {
+    if (row.index < 0 || row.index >= description.run_count() ||
+        row.hash != run_hash(description, run_start(description, row.index)))
+      throw StudyDatabaseError(file + ": run " + std::to_string(row.index) + " does not belong to this study");
+    run_done[static_cast<std::size_t>(row.index)] = true;
     ++report.outcomes[static_cast<std::size_t>(row.outcome)];
   }
   std::vector<Task> tasks;
@@ -66,12 +70,14 @@ std::vector<Task> missing_tasks(const StudyDescription& description, const std::
 std::optional<Row> next_row(WorkerPool& pool, RemoteWorkers* remote) {
   using std::chrono::milliseconds;
   for (;;) {
-    if (remote != nullptr) {
-      if (std::optional<Row> row = remote->poll(pool)) return row;
-    }
     // Without remote workers the local ones can be waited for; with them, only briefly.
     if (std::optional<Row> row = pool.next_within(milliseconds(remote != nullptr ? 1 : 100))) return row;
-    if (pool.finished() && (remote == nullptr || remote->finished())) return std::nullopt;
+    const bool local_done = pool.finished();
+    if (remote == nullptr || remote->finished()) {
+      if (local_done) return std::nullopt;
+    } else if (std::optional<Row> row = remote->poll(pool, local_done)) {  // wait once only they work
+      return row;
+    }
   }
 }
 

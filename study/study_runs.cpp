@@ -14,17 +14,6 @@
 namespace whipple::study {
 namespace {
 
-constexpr StartQuantity kQuantities[] = {StartQuantity::speed,     StartQuantity::lean,
-                                         StartQuantity::steer,     StartQuantity::lean_rate,
-                                         StartQuantity::steer_rate, StartQuantity::yaw};
-
-long points_per_bicycle(const StudyDescription& description) {
-  if (description.random) return description.random->count;
-  long points = description.grid.empty() ? 0 : 1;
-  for (const GridAxis& axis : description.grid) points *= static_cast<long>(axis.values.size());
-  return points;
-}
-
 /// The grid point `point`: mixed-radix digits, the last axis fastest.
 void place_on_grid(const std::vector<GridAxis>& grid, long point, InitialConditions& initial) {
   for (auto axis = grid.rbegin(); axis != grid.rend(); ++axis) {
@@ -78,7 +67,7 @@ bool comes_back_upright(const StudyDescription& description, const RunStart& sta
 }  // namespace
 
 RunStart run_start(const StudyDescription& description, long run) {
-  const long points = points_per_bicycle(description);
+  const long points = description.starts_per_bicycle();
   RunStart start{static_cast<std::size_t>(run / points), description.start};
   if (description.random) {
     draw_sample(*description.random, run % points, start.initial);
@@ -99,7 +88,7 @@ std::string run_hash(const StudyDescription& description, const RunStart& start,
   std::string text = WHIPPLE_VERSION;
   auto add = [&text](double value) { text += ' ' + format_exact(value); };
   for (const ParameterField& field : kParameterFields) add(description.bicycles[start.bicycle].values.*field.member);
-  for (StartQuantity quantity : kQuantities) add(value_of(start.initial, quantity));
+  for (StartQuantity quantity : kStartQuantities) add(value_of(start.initial, quantity));
   for (double x : {description.duration, description.output_step, description.fall_limit, description.rtol,
                    description.atol, static_cast<double>(description.max_steps)})
     add(x);
@@ -170,8 +159,8 @@ BoundaryRecord search_boundary(const StudyDescription& description, long task) {
     record.outcome_above = outcome;
   } else {
     Outcome above = at_high;
-    while (high - low > search.tolerance) {
-      const double middle = 0.5 * (low + high);
+    for (double middle = 0.5 * (low + high); high - low > search.tolerance && middle != low && middle != high;
+         middle = 0.5 * (low + high)) {  // the bracket cannot shrink below adjacent doubles
       if (recovers_at(middle)) {
         low = middle;
       } else {

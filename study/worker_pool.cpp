@@ -10,7 +10,13 @@ Row compute_row(const StudyDescription& description, const Task& task) {
 
 WorkerPool::WorkerPool(const StudyDescription& description, const std::vector<Task>& tasks, int jobs)
     : description_(description), tasks_(tasks) {
-  for (int j = 0; j < jobs; ++j) workers_.emplace_back([this] { work(); });
+  try {
+    for (int j = 0; j < jobs; ++j) workers_.emplace_back([this] { work(); });
+  } catch (...) {  // a thread the system would not start: end those that did
+    stop_ = true;
+    for (std::thread& worker : workers_) worker.join();
+    throw;
+  }
 }
 
 WorkerPool::~WorkerPool() {
@@ -28,8 +34,10 @@ std::optional<Task> WorkerPool::take() {
 std::optional<Row> WorkerPool::next_within(std::chrono::milliseconds wait) {
   std::unique_lock lock(mutex_);
   ready_.wait_for(lock, wait, [this] { return !rows_.empty() || error_ || ended_ == workers_.size(); });
-  if (error_) std::rethrow_exception(error_);
-  if (rows_.empty()) return std::nullopt;
+  if (rows_.empty()) {  // the rows finished before an error are handed out first
+    if (error_) std::rethrow_exception(error_);
+    return std::nullopt;
+  }
   Row row = std::move(rows_.front());
   rows_.pop_front();
   return row;
@@ -37,7 +45,7 @@ std::optional<Row> WorkerPool::next_within(std::chrono::milliseconds wait) {
 
 bool WorkerPool::finished() {
   std::lock_guard lock(mutex_);
-  return ended_ == workers_.size() && rows_.empty();
+  return ended_ == workers_.size() && rows_.empty() && !error_;  // an error is for next_within to raise
 }
 
 void WorkerPool::work() {

@@ -40,11 +40,12 @@ class WorkerPool {
   /// The next task no worker has taken, for a worker elsewhere (another MPI rank).
   std::optional<Task> take();
 
-  /// The next finished row, waiting at most `wait` for one; nullopt if none came. Rethrows
-  /// a worker's exception.
+  /// The next finished row, waiting at most `wait` for one; nullopt if none came. Once the
+  /// rows finished before it are handed out, rethrows a worker's exception.
   std::optional<Row> next_within(std::chrono::milliseconds wait);
 
-  /// Whether every thread has ended (no task left for them) and every row was handed out.
+  /// Whether every thread has ended (no task left for them), every row was handed out and no
+  /// error waits to be raised.
   bool finished();
 
  private:

@@ -238,7 +238,10 @@ class StudyDatabaseTest : public ::testing::Test {
 
 TEST_F(StudyDatabaseTest, RowsComeBackBitForBitAfterReopening) {
   const std::vector<RunRecord> runs = {full_run(0), failed_run(1), full_run(2)};
-  const std::vector<BoundaryRecord> boundaries = {boundary(0, true), boundary(1, false)};
+  BoundaryRecord none_recovers = boundary(2, true);  // not even the start without a push
+  none_recovers.recovers.reset();
+  none_recovers.does_not_recover = 0.0;
+  const std::vector<BoundaryRecord> boundaries = {boundary(0, true), boundary(1, false), none_recovers};
   StudyIdentity created;
   {
     StudyDatabase database = StudyDatabase::create(dir_, sample_identity());
@@ -248,6 +251,7 @@ TEST_F(StudyDatabaseTest, RowsComeBackBitForBitAfterReopening) {
     database.insert(runs[0]);
     database.insert(runs[1]);
     database.insert(boundaries[1]);
+    database.insert(boundaries[2]);
     database.insert(boundaries[0]);
   }
   EXPECT_TRUE(is_utc_time(created.created)) << created.created;

@@ -55,7 +55,7 @@ std::string describe_values(const std::vector<double>& values) {
 // ---------------------------------------------------------------------------------------
 // Ranges
 
-TEST(studyValueRange, EndsExactlyAtStop) {
+TEST(StudyValueRange, EndsExactlyAtStop) {
   const std::vector<double> values = parse_value_range("0:10:0.1");
   ASSERT_EQ(values.size(), 101u);
   EXPECT_EQ(values.front(), 0.0);
@@ -63,7 +63,7 @@ TEST(studyValueRange, EndsExactlyAtStop) {
   EXPECT_EQ(values.back(), 10.0);
 }
 
-TEST(studyValueRange, StepsOfEitherSign) {
+TEST(StudyValueRange, StepsOfEitherSign) {
   EXPECT_EQ(parse_value_range("1:10:0.5").size(), 19u);
   EXPECT_EQ(parse_value_range("10:1:-3"), (std::vector<double>{10, 7, 4, 1}));
   EXPECT_EQ(parse_value_range("2:2:1"), (std::vector<double>{2}));
@@ -71,7 +71,7 @@ TEST(studyValueRange, StepsOfEitherSign) {
   EXPECT_EQ(parse_value_range("+1:2:1"), (std::vector<double>{1, 2}));
 }
 
-TEST(studyValueRange, Refusals) {
+TEST(StudyValueRange, Refusals) {
   const auto reason = [](const std::string& text) -> std::string {
     try {
       parse_value_range(text);
@@ -97,7 +97,7 @@ TEST(studyValueRange, Refusals) {
 // ---------------------------------------------------------------------------------------
 // What descriptions give
 
-TEST(studyDescription, ExampleParses) {
+TEST(StudyDescription, ExampleParses) {
   const StudyDescription d = parse(example_description());
   ASSERT_EQ(d.bicycles.size(), 1u);
   EXPECT_EQ(d.bicycles.front(), benchmark_bicycle());
@@ -114,7 +114,7 @@ TEST(studyDescription, ExampleParses) {
   EXPECT_FALSE(d.random.has_value());
 }
 
-TEST(studyDescription, ExampleShowsTheDefaults) {
+TEST(StudyDescription, ExampleShowsTheDefaults) {
   const StudyDescription d = parse(example_description());
   const StudyDescription defaults;
   EXPECT_EQ(d.start.v, defaults.start.v);
@@ -131,7 +131,7 @@ TEST(studyDescription, ExampleShowsTheDefaults) {
   EXPECT_EQ(d.boundary->tolerance, BoundarySearch{}.tolerance);
 }
 
-TEST(studyDescription, EmptyDescriptionIsTheBenchmarkWithoutRuns) {
+TEST(StudyDescription, EmptyDescriptionIsTheBenchmarkWithoutRuns) {
   const StudyDescription d = parse("{}");
   ASSERT_EQ(d.bicycles.size(), 1u);
   EXPECT_EQ(d.bicycles.front().name, "benchmark");
@@ -140,7 +140,7 @@ TEST(studyDescription, EmptyDescriptionIsTheBenchmarkWithoutRuns) {
   EXPECT_EQ(d.start.v, 4.6);
 }
 
-TEST(studyDescription, GridKeepsItsAxisOrder) {
+TEST(StudyDescription, GridKeepsItsAxisOrder) {
   const StudyDescription d = parse(R"({
     "bicycle": ["benchmark", "simplified"],
     "start": {"speed": 3, "steer": 0.1, "yaw": 0.5},
@@ -162,7 +162,7 @@ TEST(studyDescription, GridKeepsItsAxisOrder) {
   EXPECT_EQ(d.max_steps, 200000);
 }
 
-TEST(studyDescription, RandomSample) {
+TEST(StudyDescription, RandomSample) {
   const StudyDescription d = parse(R"({
     "bicycle": ["benchmark", "simplified"],
     "random": {"seed": 18446744073709551615, "count": 1000,
@@ -181,7 +181,7 @@ TEST(studyDescription, RandomSample) {
   EXPECT_EQ(parse(R"({"random": {"count": 3, "ranges": {"yaw": [0, 1]}}})").random->seed, 1u);
 }
 
-TEST(studyDescription, VaryMakesNamedCopies) {
+TEST(StudyDescription, VaryMakesNamedCopies) {
   const StudyDescription d = parse(R"({"bicycle": "benchmark",
     "vary": {"parameter": "c", "values": "0.04:0.12:0.02"},
     "grid": {"speed": [4, 5]}})");
@@ -197,14 +197,14 @@ TEST(studyDescription, VaryMakesNamedCopies) {
   EXPECT_EQ(d.run_count(), 10);
 }
 
-TEST(studyDescription, VaryRefusesAnInvalidBicycle) {
+TEST(StudyDescription, VaryRefusesAnInvalidBicycle) {
   const std::string message =
       refusal(R"({"vary": {"parameter": "w", "values": [1, 0, 2]}})");
   EXPECT_EQ(message.rfind("test.json: vary.values[1]: w: ", 0), 0u) << message;
   EXPECT_NE(message.find(describe(ParameterRule::wheel_base)), std::string::npos) << message;
 }
 
-TEST(studyDescription, InlineBicycle) {
+TEST(StudyDescription, InlineBicycle) {
   const StudyDescription d = parse(R"({"bicycle": [{"name": "stiff", "parameters": {
       "w": 1.02, "c": {"value": 0.08, "uncertainty": 0.001}, "lam": 0.3141592653589793, "g": 9.81,
       "rR": 0.3, "mR": 2, "IRxx": 0.0603, "IRyy": 0.12,
@@ -229,7 +229,24 @@ void expect_round_trip(const StudyDescription& d) {
   EXPECT_EQ(again.boundary_count(), d.boundary_count());
 }
 
-TEST(studyDescription, CanonicalRoundTrips) {
+TEST(StudyDescription, BicycleTheNonlinearModelCannotHoldIsRefused) {
+  ParameterSet flat = benchmark_bicycle();  // valid for the linear model: a wheel of zero radius
+  flat.name = "flat";
+  flat.values.rR = 0.0;
+  flat.values.IRyy = 0.0;
+  StudyDescription description;
+  description.bicycles = {flat};
+  description.grid = {{StartQuantity::speed, {4.0}}};
+  try {
+    validate(description, "test.json");
+    ADD_FAILURE() << "a bicycle with a zero-radius wheel was accepted";
+  } catch (const StudyDescriptionError& error) {
+    EXPECT_EQ(std::string(error.what()).rfind("test.json: bicycle[0]: 'flat' cannot be simulated: ", 0), 0u)
+        << error.what();
+  }
+}
+
+TEST(StudyDescription, CanonicalRoundTrips) {
   expect_round_trip(parse(example_description()));
   expect_round_trip(parse("{}"));
   expect_round_trip(parse(R"({"bicycle": ["benchmark", "simplified"],
@@ -242,7 +259,7 @@ TEST(studyDescription, CanonicalRoundTrips) {
   expect_round_trip(read_study_description(kStudyData / "two_bicycles.json"));
 }
 
-TEST(studyDescription, CanonicalWritesEveryField) {
+TEST(StudyDescription, CanonicalWritesEveryField) {
   const std::string canonical = canonical_json(parse(R"({"vary": {"parameter": "c", "values": [0.07]}})"));
   for (const char* key : {"\"bicycles\"", "\"parameters\"", "\"start\"", "\"yaw\"", "\"duration\"",
                           "\"output_step\"", "\"fall_limit\"", "\"integrator\"", "\"rtol\"", "\"atol\"",
@@ -253,7 +270,7 @@ TEST(studyDescription, CanonicalWritesEveryField) {
   EXPECT_NE(canonical.find("\"benchmark c=0.07\""), std::string::npos) << canonical;
 }
 
-TEST(studyDescription, CanonicalKeepsEveryBitOfItsNumbers) {
+TEST(StudyDescription, CanonicalKeepsEveryBitOfItsNumbers) {
   StudyDescription d = parse("{}");
   std::vector<double> speeds{0.1 + 0.2, 1.0 / 3.0, std::nextafter(4.6, 5.0), 5e-324, -0.0,
                              std::numeric_limits<double>::max()};
@@ -273,7 +290,7 @@ TEST(studyDescription, CanonicalKeepsEveryBitOfItsNumbers) {
 // ---------------------------------------------------------------------------------------
 // Files
 
-TEST(studyDescription, FileBicyclesAreRelativeToTheDescription) {
+TEST(StudyDescription, FileBicyclesAreRelativeToTheDescription) {
   const StudyDescription d = read_study_description(kStudyData / "two_bicycles.json");
   ASSERT_EQ(d.bicycles.size(), 2u);
   EXPECT_EQ(d.bicycles[1].name, "light");
@@ -283,7 +300,7 @@ TEST(studyDescription, FileBicyclesAreRelativeToTheDescription) {
   EXPECT_EQ(d.rules.hold, 0.5);
 }
 
-TEST(studyDescription, MissingBicycleFileIsAParameterError) {
+TEST(StudyDescription, MissingBicycleFileIsAParameterError) {
   try {
     read_study_description(kStudyData / "missing_bicycle.json");
     ADD_FAILURE() << "no error";
@@ -293,7 +310,7 @@ TEST(studyDescription, MissingBicycleFileIsAParameterError) {
   }
 }
 
-TEST(studyDescription, UnreadableFilesAreRefusedNamingThePath) {
+TEST(StudyDescription, UnreadableFilesAreRefusedNamingThePath) {
   const std::filesystem::path missing = kStudyData / "no_such_study.json";
   try {
     read_study_description(missing);
@@ -331,9 +348,9 @@ struct Refusal {
   const char* rule;   ///< a part of the rule's wording
 };
 
-class studyDescriptionRefusal : public ::testing::TestWithParam<Refusal> {};
+class StudyDescriptionRefusal : public ::testing::TestWithParam<Refusal> {};
 
-TEST_P(studyDescriptionRefusal, NamesTheField) {
+TEST_P(StudyDescriptionRefusal, NamesTheField) {
   const Refusal& r = GetParam();
   const std::string message = refusal(r.text);
   ASSERT_FALSE(message.empty()) << "accepted: " << r.text;
@@ -344,7 +361,7 @@ TEST_P(studyDescriptionRefusal, NamesTheField) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    studyDescription, studyDescriptionRefusal,
+    studyDescription, StudyDescriptionRefusal,
     ::testing::Values(
         Refusal{R"({"grd": {}})", "grd", "unknown key; expected one of: bicycle, bicycles, vary, start, grid"},
         Refusal{R"({"outcome": {"hlod": 1}})", "outcome.hlod", "expected one of: lean, steer, lean_rate, steer_rate, hold"},
@@ -381,7 +398,8 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{R"({"max_steps": 1.5})", "max_steps", "must be a whole number, not 1.5"},
         Refusal{R"({"max_steps": 1e30})", "max_steps", "must lie in ["},
         Refusal{R"({"integrator": "rk4"})", "integrator", "'rk4' is not 'erk' or 'ida'"},
-        Refusal{R"({"boundary": {"speeds": 5, "max": 1, "tolerance": 1}})", "boundary.tolerance", "must be in (0, max = 1)"},
+        Refusal{R"({"boundary": {"speeds": 5, "max": 1, "tolerance": 1}})", "boundary.tolerance", "must be in [1e-12 max, max) with max = 1"},
+        Refusal{R"({"boundary": {"speeds": 5, "max": 4, "tolerance": 1e-20}})", "boundary.tolerance", "must be in [1e-12 max"},
         Refusal{R"({"boundary": {"speeds": 5, "max": 0}})", "boundary.max", "must be positive"},
         Refusal{R"({"boundary": {"push": "lean", "speeds": 5, "max": 1.5}})", "boundary.max", "below fall_limit"},
         Refusal{R"({"boundary": {"push": "speed", "speeds": 5}})", "boundary.push", "'speed' is not one of lean, steer, lean_rate, steer_rate"},
@@ -415,7 +433,7 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{"", "", "not valid JSON: "},
         Refusal{R"([1, 2])", "", "the description must be a JSON object, not array"}));
 
-TEST(studyDescription, InlineBicycleErrorsNameTheDescription) {
+TEST(StudyDescription, InlineBicycleErrorsNameTheDescription) {
   try {
     parse(R"({"bicycle": [{"name": "a", "parameters": {"w": 1}}]})");
     ADD_FAILURE() << "no error";
@@ -428,7 +446,7 @@ TEST(studyDescription, InlineBicycleErrorsNameTheDescription) {
 // ---------------------------------------------------------------------------------------
 // validate() of descriptions built in code
 
-TEST(studyDescription, ValidateNamesTheFieldOfBuiltDescriptions) {
+TEST(StudyDescription, ValidateNamesTheFieldOfBuiltDescriptions) {
   StudyDescription d;
   EXPECT_EQ(validation_refusal(d), "built: bicycle: needs at least one bicycle");
   d.bicycles = {benchmark_bicycle()};
@@ -455,7 +473,7 @@ TEST(studyDescription, ValidateNamesTheFieldOfBuiltDescriptions) {
   EXPECT_EQ(validation_refusal(d), "");
 }
 
-TEST(studyDescription, RunCountsDoNotOverflow) {
+TEST(StudyDescription, RunCountsDoNotOverflow) {
   StudyDescription d;
   d.bicycles = {benchmark_bicycle(), simplified_benchmark_bicycle()};
   const std::vector<double> values(1000, 1.0);

@@ -46,6 +46,13 @@ struct StudyIdentity {
   std::vector<BicycleSpeeds> bicycles;  ///< in the study's order
 };
 
+/// What resuming needs of a row present: its index, hash and (runs) outcome.
+struct RowKey {
+  long index{};
+  std::string hash;
+  Outcome outcome = Outcome::failed;  ///< runs only
+};
+
 class StudyDatabase {
  public:
   /// The database file of the study folder `dir`.
@@ -79,6 +86,11 @@ class StudyDatabase {
   std::vector<RunRecord> runs() const;
   /// The boundary rows present, ordered by task index. @throws StudyDatabaseError as runs().
   std::vector<BoundaryRecord> boundaries() const;
+
+  /// The keys of the run rows present, ordered by run index (without reading whole rows).
+  std::vector<RowKey> run_keys() const;
+  /// The keys of the boundary rows present, ordered by task index.
+  std::vector<RowKey> boundary_keys() const;
 
  private:
   struct Connection;  // the sqlite3 handle, closed by its destructor

@@ -36,9 +36,9 @@ struct SampleRange {
   double min{}, max{};
 };
 
-/// A seeded random sample: run k's start is drawn from std::mt19937_64 seeded by
-/// std::seed_seq{seed, k} (so it does not depend on the other runs), the ranges in the
-/// order given.
+/// A seeded random sample: run k's start is drawn from std::mt19937_64 seeded through a
+/// std::seed_seq of the 32-bit halves of seed and k (so it does not depend on the other
+/// runs), the ranges in the order given.
 struct RandomSample {
   unsigned long seed = 1;
   long count = 0;
@@ -84,7 +84,9 @@ struct StudyDescription {
   long max_steps = 1000000;
   OutcomeRules rules;
 
-  /// Runs of the grid or sample (0 with neither: a boundary-only study).
+  /// Starts of the grid or sample for each bicycle (0 with neither: a boundary-only study).
+  long starts_per_bicycle() const;
+  /// Runs of the grid or sample: bicycles times starts_per_bicycle().
   long run_count() const;
   /// (bicycle, speed) pairs of the boundary search (0 without one).
   long boundary_count() const;

@@ -13,6 +13,9 @@
 
 namespace whipple::study {
 
+/// Whether the study has figures: two varied quantities (the maps) or a boundary search.
+bool has_study_figures(const StudyDescription& description);
+
 /// Writes the figures' data (CSV) into `dir` and draws them with `python`; returns the
 /// figure files written, relative to `dir`. A map needs two varied quantities (other varied
 /// quantities held at their first grid value); with fewer, or no boundary, those figures

@@ -45,7 +45,9 @@ class MpiSession {
 StudyRunReport run_study(const StudyDescription& description, const std::filesystem::path& dir,
                          const StudyRunOptions& options, const MpiSession& session);
 
-/// Ranks > 0 of `session`: computes what rank 0 hands out until it says that no task is left.
-void serve_study(const StudyDescription& description, const MpiSession& session);
+/// Ranks > 0 of `session`: computes the rows of the description rank 0 shared (its canonical
+/// JSON) that rank 0 hands out, until it says that no task is left. An error is sent to
+/// rank 0, which ends the study with it.
+void serve_study(const std::string& canonical, const MpiSession& session);
 
 }  // namespace whipple::study

@@ -31,6 +31,11 @@ std::optional<Outcome> outcome_from_string(const std::string& text);
 /// The start quantities a study can vary, by their names in descriptions and databases.
 enum class StartQuantity { speed, lean, steer, lean_rate, steer_rate, yaw };
 
+/// Every start quantity, in the order of the enumeration.
+inline constexpr StartQuantity kStartQuantities[] = {StartQuantity::speed,     StartQuantity::lean,
+                                                     StartQuantity::steer,     StartQuantity::lean_rate,
+                                                     StartQuantity::steer_rate, StartQuantity::yaw};
+
 /// "speed", "lean", "steer", "lean_rate", "steer_rate", "yaw".
 const char* to_string(StartQuantity quantity);
 
