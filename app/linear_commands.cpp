@@ -4,6 +4,7 @@
 
 #include "app/json_output.hpp"
 #include "app/text_format.hpp"
+#include "whipple/common/csv.hpp"
 #include "whipple/core/load_bicycle.hpp"
 #include "whipple/core/parameters_json.hpp"
 #include "whipple/core/parameters_text.hpp"

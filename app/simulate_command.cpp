@@ -5,6 +5,7 @@
 
 #include "app/json_output.hpp"
 #include "app/text_format.hpp"
+#include "whipple/common/csv.hpp"
 #include "app/usage_error.hpp"
 #include "whipple/common/atomic_file.hpp"
 #include "whipple/core/load_bicycle.hpp"

@@ -16,6 +16,7 @@
 #include "whipple/common/number_text.hpp"
 #include "whipple/common/printable_text.hpp"
 #include "whipple/study/study_database.hpp"
+#include "whipple/study/runs_csv.hpp"
 #include "whipple/study/study_figures.hpp"
 #include "whipple/study/study_mpi.hpp"
 #include "whipple/study/study_runner.hpp"

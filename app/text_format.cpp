@@ -17,7 +17,6 @@ std::string printf_number(const char* format, double x) {
 
 std::string text_number(double x) { return printf_number("%.15g", x); }
 
-std::string csv_number(double x) { return format_exact(x); }
 
 std::string text_matrix(std::string_view name, const Eigen::MatrixXd& matrix) {
   std::string out = std::string(name) + " =\n";

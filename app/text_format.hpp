@@ -14,7 +14,4 @@ std::string text_number(double x);
 /// "name =\n  a  b\n  c  d\n" with aligned columns.
 std::string text_matrix(std::string_view name, const Eigen::MatrixXd& matrix);
 
-/// format_exact (17 significant digits, as %.17g): every digit of a double, for CSV.
-std::string csv_number(double x);
-
 }  // namespace whipple::app

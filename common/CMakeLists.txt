@@ -7,6 +7,7 @@ whipple_add_library(common
   atomic_file.cpp
   build_info.cpp
   check.cpp
+  csv.cpp
   figures.cpp
   installation.cpp
   number_text.cpp

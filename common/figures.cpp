@@ -12,6 +12,7 @@
 
 #include "whipple/common/atomic_file.hpp"
 #include "whipple/common/concat.hpp"
+#include "whipple/common/csv.hpp"
 #include "whipple/common/installation.hpp"
 #include "whipple/common/number_text.hpp"
 
@@ -72,7 +73,7 @@ void write_csv(const std::filesystem::path& path, const CsvTable& table) {
   for (const std::vector<double>& row : table.rows) {
     for (std::size_t j = 0; j < row.size(); ++j) {
       if (j > 0) text += ',';
-      text += format_exact(row[j]);
+      text += csv_number(row[j]);
     }
     text += '\n';
   }

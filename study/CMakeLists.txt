@@ -10,6 +10,7 @@ whipple_add_library(study
   outcome.cpp
   study_runs.cpp
   study_database.cpp
+  runs_csv.cpp
   study_runner.cpp
   study_figures.cpp
   worker_pool.cpp

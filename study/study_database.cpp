@@ -35,10 +35,7 @@
 
 #include <cerrno>
 #include <charconv>
-#include <chrono>
 #include <cmath>
-#include <ctime>
-#include <initializer_list>
 #include <limits>
 #include <map>
 #include <string_view>
@@ -47,7 +44,6 @@
 
 #include "whipple/common/concat.hpp"
 #include "whipple/common/build_info.hpp"  // utc_now
-#include "whipple/common/number_text.hpp"
 
 namespace whipple::study {
 
@@ -637,59 +633,6 @@ std::vector<BoundaryRecord> StudyDatabase::boundaries() const {
   Use use(*connection_, connection_->select_boundaries);
   while (use.row("cannot read the boundary")) records.push_back(read_boundary(*connection_, use));
   return records;
-}
-
-namespace {
-
-// RFC 4180: a field with a comma, a quote or a line break is quoted, its quotes doubled.
-std::string csv_text(std::string_view text) {
-  if (text.find_first_of(",\"\r\n") == std::string_view::npos) return std::string(text);
-  std::string quoted = "\"";
-  for (char c : text) {
-    if (c == '"') quoted += '"';
-    quoted += c;
-  }
-  quoted += '"';
-  return quoted;
-}
-
-// A NaN (NULL in the database) as "nan" whatever its sign: it is a value, not an absence.
-std::string csv_number(double value) { return std::isnan(value) ? "nan" : format_exact(value); }
-
-std::string csv_number(const std::optional<double>& value) { return value ? csv_number(*value) : ""; }
-
-void append_row(std::string& csv, std::initializer_list<std::string_view> fields) {
-  bool first = true;
-  for (std::string_view field : fields) {
-    if (!first) csv += ',';
-    csv += field;
-    first = false;
-  }
-  csv += '\n';
-}
-
-}  // namespace
-
-std::string runs_csv(const std::vector<RunRecord>& runs) {
-  std::string csv;
-  append_row(csv, {"run", "hash", "bicycle", "speed [m/s]", "lean [rad]", "steer [rad]",
-                   "lean_rate [rad/s]", "steer_rate [rad/s]", "yaw [rad]", "outcome", "message",
-                   "end_time [s]", "final_speed [m/s]", "final_lean [rad]", "final_steer [rad]",
-                   "max_abs_lean [rad]", "settling_time [s]", "fall_time [s]", "energy_drift",
-                   "holonomic_residual [m]", "nonholonomic_residual [m/s]", "steps",
-                   "cpu_seconds [s]"});
-  for (const RunRecord& r : runs)
-    append_row(csv, {std::to_string(r.run), csv_text(r.hash), csv_text(r.bicycle),
-                     csv_number(r.start.v), csv_number(r.start.phi), csv_number(r.start.delta),
-                     csv_number(r.start.phi_dot), csv_number(r.start.delta_dot),
-                     csv_number(r.start.psi), csv_text(to_string(r.outcome)), csv_text(r.message),
-                     csv_number(r.end_time), csv_number(r.final_speed), csv_number(r.final_lean),
-                     csv_number(r.final_steer), csv_number(r.max_abs_lean),
-                     csv_number(r.settling_time), csv_number(r.fall_time),
-                     csv_number(r.energy_drift), csv_number(r.holonomic_residual),
-                     csv_number(r.nonholonomic_residual), std::to_string(r.steps),
-                     csv_number(r.cpu_seconds)});
-  return csv;
 }
 
 }  // namespace whipple::study

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "whipple/study/runs_csv.hpp"
 #include "whipple/study/study_database.hpp"
 
 namespace {
