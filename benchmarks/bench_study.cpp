@@ -16,20 +16,22 @@ namespace {
 using namespace whipple;
 using namespace whipple::study;
 
-/// 100 runs over speed 1 ... 10 m/s and lean-rate push 0 ... 1.8 rad/s: recoveries, weaves,
-/// turns and falls, as a study meets them.
-StudyDescription study_of_100() {
+/// 400 runs of 5 s over speed 0.5 ... 10 m/s and lean-rate push 0 ... 1.9 rad/s:
+/// recoveries, weaves, turns and falls, as a study meets them.
+StudyDescription study_of_400() {
   StudyDescription description;
   description.bicycles = {benchmark_bicycle()};
-  description.grid = {{StartQuantity::speed, {1, 2, 3, 4, 5, 6, 7, 8, 9, 10}},
-                      {StartQuantity::lean_rate, {0, 0.2, 0.4, 0.6, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8}}};
+  GridAxis speed{StartQuantity::speed, {}}, push{StartQuantity::lean_rate, {}};
+  for (int k = 1; k <= 20; ++k) speed.values.push_back(0.5 * k);
+  for (int k = 0; k < 20; ++k) push.values.push_back(0.1 * k);
+  description.grid = {speed, push};
   description.duration = 5.0;
   return description;
 }
 
 /// Argument: the number of workers.
 void BM_StudyRuns(benchmark::State& state) {
-  const StudyDescription description = study_of_100();
+  const StudyDescription description = study_of_400();
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("whipple-bench-study-" + std::to_string(::getpid()));
   StudyRunOptions options;
@@ -44,6 +46,6 @@ void BM_StudyRuns(benchmark::State& state) {
       static_cast<double>(state.iterations() * description.run_count()) / static_cast<double>(state.range(0)),
       benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_StudyRuns)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_StudyRuns)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(4.0);
 
 }  // namespace

@@ -43,8 +43,11 @@ TEST_F(StudyCli, ThreadsOneAndTwoGiveTheSameRows) {
 
 #ifdef WHIPPLE_MPIEXEC
 TEST_F(StudyCli, MpiRanksOneAndTwoGiveTheRowsOfThreads) {
-  // Root needs --allow-run-as-root; two ranks on fewer cores need --oversubscribe.
-  const std::string mpirun = std::string(WHIPPLE_MPIEXEC) + " --allow-run-as-root --oversubscribe -n ";
+  // Root needs --allow-run-as-root; two ranks on fewer cores need --oversubscribe. Open MPI
+  // never frees what MPI_Init allocates (its plugins among it): under AddressSanitizer the
+  // leak check is off for the ranks (the same study's threads are checked above).
+  const std::string mpirun = "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 " + std::string(WHIPPLE_MPIEXEC) +
+                             " --allow-run-as-root --oversubscribe -n ";
   auto run_ranks = [&](int ranks, const std::string& name) {
     const std::string command = mpirun + std::to_string(ranks) + " " + WHIPPLE_EXECUTABLE + " study " + kSmallStudy +
                                 " --output " + folder(name) + " >" + folder(name + ".out") + " 2>&1";
