@@ -131,17 +131,17 @@ struct Prepared {
   std::filesystem::path python;
 };
 
-Prepared prepare(const StudyOptions& options, const study::MpiSession& session) {
+Prepared prepare(const StudyOptions& options, const study::MpiWorld& world) {
   try {
     if (options.output.empty()) throw UsageError("--output DIR is required: the study's folder");
     if (options.jobs < 0 || options.jobs > kMaxJobs)
     throw UsageError(concat({"--jobs must be 0 (one per core) to ", std::to_string(kMaxJobs)}));
     Prepared prepared{description_of(options), {}};
     if (options.plot && study::has_study_figures(prepared.description)) prepared.python = find_python(options.python);
-    session.share_description(study::canonical_json(prepared.description));
+    world.share_description(study::canonical_json(prepared.description));
     return prepared;
   } catch (...) {
-    session.share_description(std::nullopt);
+    world.share_description(std::nullopt);
     throw;
   }
 }
@@ -149,28 +149,28 @@ Prepared prepare(const StudyOptions& options, const study::MpiSession& session) 
 }  // namespace
 
 StudyResult study_command(const StudyOptions& options) {
-  const study::MpiSession session;
-  if (session.rank() > 0) {  // a worker of rank 0, which reports
-    if (const std::optional<std::string> canonical = session.receive_description())
-      study::serve_study(*canonical, session);
+  const study::MpiWorld world;
+  if (world.rank() > 0) {  // a worker of rank 0, which reports
+    if (const std::optional<std::string> canonical = world.receive_description())
+      study::serve_study(*canonical, world);
     return {};
   }
-  const Prepared prepared = prepare(options, session);
+  const Prepared prepared = prepare(options, world);
   const StudyDescription& description = prepared.description;
   ProgressMeter meter;
   study::StudyRunOptions run_options;
   // Under MPI one worker per rank: the launcher places one rank per core.
-  run_options.jobs = options.jobs == 0 && session.size() > 1 ? 1 : options.jobs;
+  run_options.jobs = options.jobs == 0 && world.size() > 1 ? 1 : options.jobs;
   run_options.resume = options.resume;
   run_options.progress = [&meter](const study::StudyProgress& progress) { meter.update(progress); };
   study::StudyRunReport report;
   try {
-    report = study::run_study(description, options.output, run_options, session);
+    report = study::run_study(description, options.output, run_options, world);
   } catch (const std::exception& error) {
-    if (session.size() > 1) {  // the other ranks wait for tasks: end them all
+    if (world.size() > 1) {  // the other ranks wait for tasks: end them all
       std::fprintf(stderr, "whipple: %s\n", printable(error.what()).c_str());
       const auto* known = dynamic_cast<const Error*>(&error);
-      session.abort(known != nullptr && known->kind() == ErrorKind::input ? 2 : 1);
+      world.abort(known != nullptr && known->kind() == ErrorKind::input ? 2 : 1);
     }
     throw;
   }

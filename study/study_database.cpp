@@ -155,7 +155,7 @@ using Statement = std::unique_ptr<sqlite3_stmt, FinalizeStatement>;
 }
 
 // The open database: its handle and the statements prepared on it.
-struct Session {
+struct DatabaseHandle {
   std::filesystem::path file;
   Database db;  // declared before the statements: they are finalized before it closes
   Statement begin, commit, rollback;
@@ -173,7 +173,7 @@ struct Session {
 // (an unfinished SELECT would hold its snapshot) and the next use starts afresh.
 class Use {
  public:
-  Use(const Session& connection, const Statement& statement)
+  Use(const DatabaseHandle& connection, const Statement& statement)
       : connection_(connection), statement_(statement.get()) {}
   Use(const Use&) = delete;
   Use& operator=(const Use&) = delete;
@@ -236,7 +236,7 @@ class Use {
     return *this;
   }
 
-  const Session& connection_;
+  const DatabaseHandle& connection_;
   sqlite3_stmt* statement_;
   int bound_ = 0;
   int read_ = 0;
@@ -246,7 +246,7 @@ class Use {
 // halfway through the rows. Rolled back unless committed.
 class Transaction {
  public:
-  Transaction(const Session& connection, std::string_view what)
+  Transaction(const DatabaseHandle& connection, std::string_view what)
       : connection_(connection), what_(what) {
     Use(connection_, connection_.begin).done(what_);
   }
@@ -265,12 +265,12 @@ class Transaction {
   }
 
  private:
-  const Session& connection_;
+  const DatabaseHandle& connection_;
   std::string_view what_;
   bool committed_ = false;
 };
 
-Statement Session::prepare(const char* sql, std::string_view what) const {
+Statement DatabaseHandle::prepare(const char* sql, std::string_view what) const {
   sqlite3_stmt* statement = nullptr;
   const int status = sqlite3_prepare_v3(db.get(), sql, -1, SQLITE_PREPARE_PERSISTENT, &statement, nullptr);
   Statement owned(statement);
@@ -278,18 +278,18 @@ Statement Session::prepare(const char* sql, std::string_view what) const {
   return owned;
 }
 
-void Session::execute(const char* sql, std::string_view what) const {
+void DatabaseHandle::execute(const char* sql, std::string_view what) const {
   if (sqlite3_exec(db.get(), sql, nullptr, nullptr, nullptr) != SQLITE_OK) fail(what);
 }
 
-void Session::prepare_transactions() {
+void DatabaseHandle::prepare_transactions() {
   begin = prepare("BEGIN IMMEDIATE", "cannot prepare BEGIN");
   commit = prepare("COMMIT", "cannot prepare COMMIT");
   rollback = prepare("ROLLBACK", "cannot prepare ROLLBACK");
 }
 
 // Once the tables exist: a file that lacks one is not a study database.
-void Session::prepare_statements() {
+void DatabaseHandle::prepare_statements() {
   constexpr std::string_view what = "not a whipple study database";
   insert_run = prepare(kInsertRun, what);
   insert_run_cost = prepare(kInsertRunCost, what);
@@ -301,23 +301,23 @@ void Session::prepare_statements() {
   select_boundary_keys = prepare(kSelectBoundaryKeys, what);
 }
 
-Session connect(const std::filesystem::path& file, int flags) {
-  Session session;
-  session.file = file;
+DatabaseHandle connect(const std::filesystem::path& file, int flags) {
+  DatabaseHandle handle;
+  handle.file = file;
   sqlite3* db = nullptr;
   const int status = sqlite3_open_v2(file.c_str(), &db, flags, nullptr);
-  session.db.reset(db);  // a handle comes back even when opening fails; it holds the reason
+  handle.db.reset(db);  // a handle comes back even when opening fails; it holds the reason
   if (status != SQLITE_OK) {
     if (!db) fail(file, "cannot open the study database: out of memory");
-    session.fail("cannot open the study database");
+    handle.fail("cannot open the study database");
   }
   sqlite3_extended_result_codes(db, 1);
   sqlite3_busy_timeout(db, kBusyMilliseconds);
-  session.prepare_transactions();
-  return session;
+  handle.prepare_transactions();
+  return handle;
 }
 
-void use_write_ahead_log(const Session& connection) {
+void use_write_ahead_log(const DatabaseHandle& connection) {
   const Statement pragma = connection.prepare("PRAGMA journal_mode=WAL", "cannot set the journal mode");
   Use use(connection, pragma);
   const std::string mode = use.row("cannot set the journal mode") ? use.text() : std::string();
@@ -327,7 +327,7 @@ void use_write_ahead_log(const Session& connection) {
   connection.execute("PRAGMA synchronous=NORMAL", "cannot set synchronous=NORMAL");
 }
 
-void write_identity(const Session& connection, const StudyIdentity& identity) {
+void write_identity(const DatabaseHandle& connection, const StudyIdentity& identity) {
   constexpr std::string_view what = "cannot write the study's identity";
   const Statement insert = connection.prepare("INSERT INTO study (key, value) VALUES (?, ?)", what);
   const auto put = [&](std::string_view key, std::string_view value) {
@@ -356,7 +356,7 @@ void write_identity(const Session& connection, const StudyIdentity& identity) {
 }
 
 // Checked before anything else touches the file: a database that is not ours is left as it is.
-void check_marker(const Session& connection) {
+void check_marker(const DatabaseHandle& connection) {
   constexpr std::string_view what = "not a whipple study database";
   const Statement marker = connection.prepare("SELECT value FROM study WHERE key = ?", what);
   Use use(connection, marker);
@@ -376,7 +376,7 @@ long count_of(const std::filesystem::path& file, const std::string& key, const s
   return value;
 }
 
-StudyIdentity read_identity(const Session& connection) {
+StudyIdentity read_identity(const DatabaseHandle& connection) {
   std::map<std::string, std::string> values;
   {
     constexpr std::string_view what = "cannot read the study's identity";
@@ -438,7 +438,7 @@ void create_empty_file(const std::filesystem::path& file) {
   fail(file, concat({"cannot create the study database: ", std::generic_category().message(reason)}));
 }
 
-std::optional<Outcome> outcome_named(const Session& connection, std::string_view row,
+std::optional<Outcome> outcome_named(const DatabaseHandle& connection, std::string_view row,
                                      const std::optional<std::string>& text) {
   if (!text) return std::nullopt;
   const std::optional<Outcome> outcome = outcome_from_string(*text);
@@ -446,7 +446,7 @@ std::optional<Outcome> outcome_named(const Session& connection, std::string_view
   return outcome;
 }
 
-RunRecord read_run(const Session& connection, Use& use) {
+RunRecord read_run(const DatabaseHandle& connection, Use& use) {
   RunRecord record;
   record.run = use.integer();
   record.hash = use.text();
@@ -474,7 +474,7 @@ RunRecord read_run(const Session& connection, Use& use) {
   return record;
 }
 
-BoundaryRecord read_boundary(const Session& connection, Use& use) {
+BoundaryRecord read_boundary(const DatabaseHandle& connection, Use& use) {
   BoundaryRecord record;
   record.task = use.integer();
   record.hash = use.text();
@@ -495,8 +495,8 @@ BoundaryRecord read_boundary(const Session& connection, Use& use) {
 
 }  // namespace
 
-struct StudyDatabase::Connection : Session {
-  explicit Connection(Session session) : Session(std::move(session)) {}
+struct StudyDatabase::Connection : DatabaseHandle {
+  explicit Connection(DatabaseHandle handle) : DatabaseHandle(std::move(handle)) {}
 };
 
 std::filesystem::path StudyDatabase::file_in(const std::filesystem::path& dir) { return dir / "study.sqlite"; }
@@ -544,7 +544,7 @@ StudyDatabase& StudyDatabase::operator=(StudyDatabase&&) noexcept = default;
 StudyDatabase::~StudyDatabase() = default;
 
 void StudyDatabase::insert(const RunRecord& record) {
-  const Session& connection = *connection_;
+  const DatabaseHandle& connection = *connection_;
   const std::string what = concat({"cannot insert run ", std::to_string(record.run)});
   Transaction transaction(connection, what);
   Use(connection, connection.insert_run)
@@ -576,7 +576,7 @@ void StudyDatabase::insert(const RunRecord& record) {
 }
 
 void StudyDatabase::insert(const BoundaryRecord& record) {
-  const Session& connection = *connection_;
+  const DatabaseHandle& connection = *connection_;
   const std::string what = concat({"cannot insert boundary task ", std::to_string(record.task)});
   Transaction transaction(connection, what);
   Use use(connection, connection.insert_boundary);

@@ -81,7 +81,7 @@ class MpiWorkers : public RemoteWorkers {
 
 }  // namespace
 
-MpiSession::MpiSession() {
+MpiWorld::MpiWorld() {
   if (launched_ranks() == 0) return;
   int provided = 0;
   MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);  // worker threads make no MPI calls
@@ -92,18 +92,18 @@ MpiSession::MpiSession() {
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
 }
 
-MpiSession::~MpiSession() {
+MpiWorld::~MpiWorld() {
   if (initialized_) MPI_Finalize();
 }
 
-void MpiSession::share_description(const std::optional<std::string>& canonical) const {
+void MpiWorld::share_description(const std::optional<std::string>& canonical) const {
   if (size_ == 1) return;
   long length = canonical ? static_cast<long>(canonical->size()) : -1;
   MPI_Bcast(&length, 1, MPI_LONG, 0, MPI_COMM_WORLD);
   if (canonical) MPI_Bcast(const_cast<char*>(canonical->data()), static_cast<int>(length), MPI_CHAR, 0, MPI_COMM_WORLD);
 }
 
-std::optional<std::string> MpiSession::receive_description() const {
+std::optional<std::string> MpiWorld::receive_description() const {
   long length = -1;
   MPI_Bcast(&length, 1, MPI_LONG, 0, MPI_COMM_WORLD);
   if (length < 0) return std::nullopt;
@@ -112,18 +112,18 @@ std::optional<std::string> MpiSession::receive_description() const {
   return canonical;
 }
 
-void MpiSession::abort(int status) const {
+void MpiWorld::abort(int status) const {
   if (size_ > 1) MPI_Abort(MPI_COMM_WORLD, status);
 }
 
 StudyRunReport run_study(const StudyDescription& description, const std::filesystem::path& dir,
-                         const StudyRunOptions& options, const MpiSession& session) {
-  if (session.size() == 1) return run_study(description, dir, options);
-  MpiWorkers workers(session.size());
+                         const StudyRunOptions& options, const MpiWorld& world) {
+  if (world.size() == 1) return run_study(description, dir, options);
+  MpiWorkers workers(world.size());
   return run_study(description, dir, options, &workers);
 }
 
-void serve_study(const std::string& canonical, const MpiSession&) {
+void serve_study(const std::string& canonical, const MpiWorld&) {
   try {
     const StudyDescription description = parse_study_description(canonical, "the description of MPI rank 0", {});
     std::string row;  // empty: the first request
@@ -143,24 +143,24 @@ void serve_study(const std::string& canonical, const MpiSession&) {
 
 #else  // a build without MPI: one rank, and several refused
 
-MpiSession::MpiSession() {
+MpiWorld::MpiWorld() {
   if (launched_ranks() > 1)
     throw InputError(
         "an MPI launcher started " + std::to_string(launched_ranks()) +
         " ranks, but this whipple was built without MPI (WHIPPLE_MPI=OFF): each rank would run the whole study");
 }
 
-MpiSession::~MpiSession() = default;
-void MpiSession::share_description(const std::optional<std::string>&) const {}
-std::optional<std::string> MpiSession::receive_description() const { return std::nullopt; }
-void MpiSession::abort(int) const {}
+MpiWorld::~MpiWorld() = default;
+void MpiWorld::share_description(const std::optional<std::string>&) const {}
+std::optional<std::string> MpiWorld::receive_description() const { return std::nullopt; }
+void MpiWorld::abort(int) const {}
 
 StudyRunReport run_study(const StudyDescription& description, const std::filesystem::path& dir,
-                         const StudyRunOptions& options, const MpiSession&) {
+                         const StudyRunOptions& options, const MpiWorld&) {
   return run_study(description, dir, options);
 }
 
-void serve_study(const std::string&, const MpiSession&) {}
+void serve_study(const std::string&, const MpiWorld&) {}
 
 #endif
 

@@ -50,18 +50,17 @@ std::string text_hash(const std::string& text) {
 
 namespace {
 
-bool comes_back_upright(const StudyDescription& description, const RunStart& start, Outcome& outcome) {
-  const RunRecord record = [&] {
-    RunRecord r;
-    try {
-      r = judge_run(simulate(simulation_options(description, start)), description.rules);
-    } catch (const InputError&) {  // a start the model cannot hold
-      r.outcome = Outcome::refused;
-    }
-    return r;
-  }();
-  outcome = record.outcome;
-  return outcome == Outcome::upright;
+/// The judged run from `start`; a start the model cannot hold (the options are valid) is
+/// "refused" with the reason.
+RunRecord judged_run(const StudyDescription& description, const RunStart& start) {
+  try {
+    return judge_run(simulate(simulation_options(description, start)), description.rules);
+  } catch (const InputError& refused) {
+    RunRecord record;
+    record.outcome = Outcome::refused;
+    record.message = refused.what();
+    return record;
+  }
 }
 
 }  // namespace
@@ -101,14 +100,7 @@ std::string run_hash(const StudyDescription& description, const RunStart& start,
 
 RunRecord simulate_run(const StudyDescription& description, long run) {
   const RunStart start = run_start(description, run);
-  RunRecord record;
-  try {
-    record = judge_run(simulate(simulation_options(description, start)), description.rules);
-  } catch (const InputError& refused) {  // a start the model cannot hold; the options are valid
-    record = RunRecord{};
-    record.outcome = Outcome::refused;
-    record.message = refused.what();
-  }
+  RunRecord record = judged_run(description, start);
   record.run = run;
   record.hash = run_hash(description, start);
   record.bicycle = description.bicycles[start.bicycle].name;
@@ -149,7 +141,8 @@ BoundaryRecord search_boundary(const StudyDescription& description, long task) {
     RunStart pushed = start;
     value_of(pushed.initial, search.push) = push;
     ++record.runs;
-    return comes_back_upright(description, pushed, outcome);
+    outcome = judged_run(description, pushed).outcome;
+    return outcome == Outcome::upright;
   };
   double low = 0.0, high = search.max;
   if (recovers_at(high)) {

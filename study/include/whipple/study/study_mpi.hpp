@@ -15,13 +15,13 @@ namespace whipple::study {
 
 /// MPI for the length of one study command: initialized when an MPI launcher started this
 /// process (its environment says so), finalized at the end. Without a launcher, one rank.
-class MpiSession {
+class MpiWorld {
  public:
   /// @throws InputError when a launcher started several ranks of a build without MPI.
-  MpiSession();
-  ~MpiSession();
-  MpiSession(const MpiSession&) = delete;
-  MpiSession& operator=(const MpiSession&) = delete;
+  MpiWorld();
+  ~MpiWorld();
+  MpiWorld(const MpiWorld&) = delete;
+  MpiWorld& operator=(const MpiWorld&) = delete;
 
   int rank() const { return rank_; }
   int size() const { return size_; }
@@ -41,13 +41,13 @@ class MpiSession {
   int size_ = 1;
 };
 
-/// Rank 0 of `session`: run_study with the other ranks taking tasks beside the local threads.
+/// Rank 0 of `world`: run_study with the other ranks taking tasks beside the local threads.
 StudyRunReport run_study(const StudyDescription& description, const std::filesystem::path& dir,
-                         const StudyRunOptions& options, const MpiSession& session);
+                         const StudyRunOptions& options, const MpiWorld& world);
 
-/// Ranks > 0 of `session`: computes the rows of the description rank 0 shared (its canonical
+/// Ranks > 0 of `world`: computes the rows of the description rank 0 shared (its canonical
 /// JSON) that rank 0 hands out, until it says that no task is left. An error is sent to
 /// rank 0, which ends the study with it.
-void serve_study(const std::string& canonical, const MpiSession& session);
+void serve_study(const std::string& canonical, const MpiWorld& world);
 
 }  // namespace whipple::study
