@@ -9,6 +9,7 @@ add_executable(whipple
   linearize_command.cpp
   validate_command.cpp
   simulate_command.cpp
+  simulate_inputs.cpp
   eom_command.cpp
   study_command.cpp
   progress_meter.cpp

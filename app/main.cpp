@@ -7,6 +7,7 @@
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include "app/eom_command.hpp"
@@ -126,6 +127,13 @@ int main(int argc, char** argv) {
     command->add_option_function<double>("--atol", [&](double x) { simulate.atol = x; }, "absolute tolerance (default 1e-12)")->check(kFinite);
     command->add_option_function<long>("--max-steps", [&](long n) { simulate.max_steps = n; },
                                        "integrator steps the run may take before it ends failed (default 1000000)");
+    command->add_option_function<double>("--lean-torque", [&](double x) { simulate.lean_torque = x; },
+                                         "constant lean torque T_phi [N m] (default 0)")->check(kFinite);
+    command->add_option_function<double>("--steer-torque", [&](double x) { simulate.steer_torque = x; },
+                                         "constant steer torque T_delta [N m] (default 0)")->check(kFinite);
+    command->add_option("--inputs", simulate.inputs,
+                        "torques against time from FILE (CSV: t, T_delta, optional T_phi, T_thetaR; linear "
+                        "between rows, the last held after)");
     command->add_option("--csv", simulate.csv, "write every output sample to FILE (CSV, header with units)");
     add_format_flags(command, simulate.format, false);
     command->footer("Exit status: 0 when the run completed or fell (physical outcomes), 2 for refused "
@@ -238,6 +246,7 @@ int main(int argc, char** argv) {
     add_format_flags(command, linearize.format, false);
     command->callback([&] { run = [&] { return linearize_command(linearize); }; });
   }
+
 
   try {
     app.parse(argc, argv);

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "app/json_output.hpp"
+#include "app/simulate_inputs.hpp"
 #include "app/text_format.hpp"
 #include "whipple/common/csv.hpp"
 #include "app/usage_error.hpp"
@@ -36,6 +37,7 @@ Json sample_json(const TrajectorySample& s) {
   json["v"] = s.v;
   json["phi_ddot"] = s.phi_ddot;
   json["delta_ddot"] = s.delta_ddot;
+  json["inputs"] = {{"T_phi", s.inputs.T_phi}, {"T_delta", s.inputs.T_delta}, {"T_thetaR", s.inputs.T_thetaR}};
   json["contact_forces"] = {{"rear", force_json(s.contact.rear)}, {"front", force_json(s.contact.front)}};
   json["energy"] = {{"kinetic", s.kinetic}, {"potential", s.potential}, {"total", s.total}};
   json["residuals"] = {{"holonomic", s.holonomic_residual},
@@ -65,7 +67,8 @@ std::string summary_json(const std::string& bicycle, const SimulationSummary& s)
                        {"cpu_seconds", s.cpu_seconds}});
 }
 
-std::string summary_text(const std::string& bicycle, const SimulationSummary& s) {
+/// `inputs`: the line naming the applied torques, empty without them.
+std::string summary_text(const std::string& bicycle, const std::string& inputs, const SimulationSummary& s) {
   std::string out = "bicycle: ";
   out += bicycle;
   out += "\nstatus: ";
@@ -74,6 +77,7 @@ std::string summary_text(const std::string& bicycle, const SimulationSummary& s)
   out += s.message;
   out += ")\n";
   if (!s.note.empty()) out += "note: " + s.note + "\n";
+  out += inputs;
   char line[200];
   std::snprintf(line, sizeof line, "%-9s %24s %24s\n", "", "initial", "final");
   out += line;
@@ -139,7 +143,11 @@ std::vector<Column> csv_columns() {
       {"total_energy [J]", [](S s, int) { return s.total; }},
       {"holonomic_residual [m]", [](S s, int) { return s.holonomic_residual; }},
       {"nonholonomic_residual [m/s]", [](S s, int) { return s.nonholonomic_residual; }},
-      {"vertical_velocity_residual [m/s]", [](S s, int) { return s.vertical_velocity_residual; }}};
+      {"vertical_velocity_residual [m/s]", [](S s, int) { return s.vertical_velocity_residual; }},
+      // Appended after the older columns, whose positions stay as they were.
+      {"T_phi [N m]", [](S s, int) { return s.inputs.T_phi; }},
+      {"T_delta [N m]", [](S s, int) { return s.inputs.T_delta; }},
+      {"T_thetaR [N m]", [](S s, int) { return s.inputs.T_thetaR; }}};
   for (const auto& [header, value] : scalars) columns.push_back({header, value, 0});
   return columns;
 }
@@ -162,7 +170,8 @@ std::string trajectory_csv(const Trajectory& trajectory) {
   return out;
 }
 
-SimulationOptions simulation_options(const SimulateOptions& options, const BicycleParameters& bicycle) {
+SimulationOptions simulation_options(const SimulateOptions& options, const BicycleParameters& bicycle,
+                                     const SimulateInputs& inputs) {
   SimulationOptions simulation;
   simulation.bicycle = bicycle;
   simulation.initial = {.psi = options.yaw, .phi = options.lean, .delta = options.steer,
@@ -174,6 +183,9 @@ SimulationOptions simulation_options(const SimulateOptions& options, const Bicyc
   if (options.atol) simulation.atol = *options.atol;
   if (options.max_steps) simulation.max_steps = *options.max_steps;
   simulation.integrator = options.integrator == "erk" ? Integrator::erk : Integrator::ida;
+  simulation.T_phi = inputs.T_phi;
+  simulation.T_delta = inputs.T_delta;
+  simulation.T_thetaR = inputs.T_thetaR;
   return simulation;
 }
 
@@ -181,11 +193,12 @@ SimulationOptions simulation_options(const SimulateOptions& options, const Bicyc
 
 SimulateResult simulate_command(const SimulateOptions& options) {
   const ParameterSet bicycle = load_bicycle(options.bicycle);
+  const SimulateInputs inputs = simulate_inputs(options);
   const SimulationResult result = [&] {
     // The library's typed errors name the field and the rule (input errors: exit status 2);
     // two gain the context the library does not know: the initial state, the bicycle.
     try {
-      return simulate(simulation_options(options, bicycle.values));
+      return simulate(simulation_options(options, bicycle.values, inputs));
     } catch (const NoConfigurationError& error) {
       throw UsageError(std::string("initial state: ") + error.what());
     } catch (const NonlinearModelError& error) {
@@ -194,7 +207,7 @@ SimulateResult simulate_command(const SimulateOptions& options) {
   }();
   if (!options.csv.empty()) write_file_atomically(options.csv, trajectory_csv(result.trajectory));
   return {options.format == OutputFormat::json ? summary_json(bicycle.name, result.summary)
-                                               : summary_text(bicycle.name, result.summary),
+                                               : summary_text(bicycle.name, inputs.summary, result.summary),
           result.summary.status == SimulationStatus::failed ? kSimulationFailedStatus : 0};
 }
 

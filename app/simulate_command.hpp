@@ -1,5 +1,6 @@
-// `whipple simulate`: a run of the nonlinear Whipple bicycle integrated by IDA or ERK, its
-// summary on stdout (text or JSON) and, with --csv FILE, every output sample in FILE.
+// `whipple simulate`: a run of the nonlinear Whipple bicycle integrated by IDA or ERK, with
+// the torques given as constants or by a table (simulate_inputs.hpp), its summary on stdout
+// (text or JSON) and, with --csv FILE, every output sample in FILE.
 #pragma once
 
 #include <optional>
@@ -25,6 +26,9 @@ struct SimulateOptions {
   double fall_limit = 1.2;           ///< |phi| that ends the run as "fell" [rad]
   std::optional<long> max_steps;     ///< integrator steps the run may take (library default if unset)
   std::string integrator{"ida"};     ///< "ida" or "erk"
+  std::optional<double> lean_torque;   ///< constant T_phi [N m] (zero if unset)
+  std::optional<double> steer_torque;  ///< constant T_delta [N m] (zero if unset)
+  std::string inputs;                ///< CSV table of torques against time (input_table.hpp); none if empty
 
   std::string csv;                   ///< file for the samples; none if empty
   OutputFormat format{OutputFormat::text};  ///< text or json summary
@@ -44,10 +48,11 @@ struct SimulateResult {
 /// Runs the simulation; writes the CSV (whole, through a temporary file and a rename) and
 /// returns the summary. A run that fell or failed still returns its summary and writes the
 /// samples up to its end.
-/// @throws ParameterError for a bicycle that cannot be loaded; UsageError (naming the option)
-///   for an option the simulation refuses, a bicycle the nonlinear model cannot represent or
-///   an initial state with no configuration; OutputError if the CSV cannot be
-///   written.
+/// @throws ParameterError for a bicycle that cannot be loaded; InputTableError for an inputs
+///   file that cannot be read or breaks a rule; UsageError (naming the option) for an option
+///   the simulation refuses, a torque given both as a constant and by the inputs file, a
+///   bicycle the nonlinear model cannot represent or an initial state with no configuration;
+///   OutputError if the CSV cannot be written.
 SimulateResult simulate_command(const SimulateOptions& options);
 
 }  // namespace whipple::app

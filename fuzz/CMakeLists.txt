@@ -1,6 +1,7 @@
-# libFuzzer targets of the files whipple reads (parameter files, the reference values), built with clang in a build of their own
-# (WHIPPLE_FUZZERS=ON; fuzz/run.sh builds and runs them): the readers and everything they
-# call are compiled with the fuzzer's coverage and with ASan and UBSan.
+# libFuzzer targets of the files whipple reads (parameter files, the reference values, input
+# tables), built with clang in a build of their own (WHIPPLE_FUZZERS=ON; fuzz/run.sh builds
+# and runs them): the readers and everything they call are compiled with the fuzzer's
+# coverage and with ASan and UBSan.
 function(whipple_add_fuzzer name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE whipple::core whipple_options)
@@ -16,3 +17,10 @@ whipple_add_fuzzer(fuzz_reference_json)
 target_sources(fuzz_reference_json PRIVATE ${PROJECT_SOURCE_DIR}/validation/paper_values.cpp)
 target_include_directories(fuzz_reference_json PRIVATE ${PROJECT_SOURCE_DIR}/validation/include)
 target_link_libraries(fuzz_reference_json PRIVATE nlohmann_json::nlohmann_json)
+
+# The input tables' reader, compiled here from its two source files: the rest of
+# whipple::nonlinear (the model and its integrators) is not part of this build.
+whipple_add_fuzzer(fuzz_input_table)
+target_sources(fuzz_input_table PRIVATE ${PROJECT_SOURCE_DIR}/nonlinear/input_table.cpp
+                                        ${PROJECT_SOURCE_DIR}/nonlinear/input_interpolation.cpp)
+target_include_directories(fuzz_input_table PRIVATE ${PROJECT_SOURCE_DIR}/nonlinear/include ${PROJECT_SOURCE_DIR})

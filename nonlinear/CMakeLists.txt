@@ -2,8 +2,8 @@
 # kinematics, contact constraints and Newton-Euler dynamics (double and ceres::Jet, compiled
 # once, here, for the scalars of scalar.hpp), the pitch solve, the equations of motion at a
 # state, the index-1 DAE and its IDA integration, the ODE in independent coordinates and its
-# ARKODE integration, the numerical linearization and the fit
-# of (5.3).
+# ARKODE integration, input tables of applied torques, the numerical linearization and the
+# fit of (5.3).
 # Depends on whipple::core only, never on whipple::linear.
 whipple_add_library(nonlinear
   model.cpp
@@ -22,6 +22,8 @@ whipple_add_library(nonlinear
   linearization_fit.cpp
   simulation.cpp
   simulation_options.cpp
+  input_table.cpp
+  input_interpolation.cpp
   ida_simulation.cpp
   erk_simulation.cpp
   erk_integrator.cpp

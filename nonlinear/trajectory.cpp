@@ -42,6 +42,7 @@ TrajectorySample make_sample(const WhippleModel& model, double t, const Vector8<
   s.v = -model.geometry().rR * u[kThetaR];  // v = -rR dtheta_R/dt (section 3(b))
   s.phi_ddot = forces.u_dot[kPhi];
   s.delta_ddot = forces.u_dot[kDelta];
+  s.inputs = tau;
   s.contact = forces.contact;
   s.kinetic = e.kinetic;
   s.potential = e.potential;

@@ -74,7 +74,8 @@ TEST_F(CommandTest, SimulateCsvHasUnitsAndOneRowPerOutputTime) {
     ++count;
     EXPECT_NE(column.find(" ["), std::string::npos) << "no unit: " << column;
   }
-  EXPECT_EQ(count, 32);  // t, 8 coordinates, 8 rates, v, 2 accelerations, 6 forces, 3 energies, 3 residuals
+  // t, 8 coordinates, 8 rates, v, 2 accelerations, 6 forces, 3 energies, 3 residuals, 3 torques
+  EXPECT_EQ(count, 35);
   EXPECT_EQ(header.substr(0, 5), "t [s]");
   EXPECT_EQ(rows.back().substr(0, 2), "1,");
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator{}), 3)  // out, err, run.csv

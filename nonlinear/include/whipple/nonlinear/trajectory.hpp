@@ -18,6 +18,7 @@ struct TrajectorySample {
   double v{};                 ///< forward speed -rR dtheta_R/dt [m/s]
   double phi_ddot{};          ///< lean acceleration [rad/s^2]
   double delta_ddot{};        ///< steer acceleration [rad/s^2]
+  GeneralizedInputs<double> inputs;  ///< the torques applied at this time and state [N m]
   ContactForces<double> contact;  ///< ground forces on the wheels, heading frames [N]
   double kinetic{};           ///< kinetic energy [J]
   double potential{};         ///< potential energy -sum m_i g z_i [J]
