@@ -69,6 +69,7 @@ add_subdirectory(linear)
 add_subdirectory(nonlinear)
 add_subdirectory(validation)
 add_subdirectory(study)
+add_subdirectory(turns)
 add_subdirectory(app)
 
 # The CMake package: find_package(whipple) gives whipple::common, ::core, ::linear,

@@ -127,6 +127,11 @@ LateralStateSpace linearize(const WhippleModel& model, const OperatingPoint& poi
   return state_space_from(jacobian<6>(model, point, kLateralVariables, method).topRows<2>());
 }
 
+Eigen::Matrix<double, 3, 6> steady_motion_jacobian(const WhippleModel& model, const OperatingPoint& point,
+                                                   DifferentiationMethod method) {
+  return jacobian<6>(model, point, kSteadyMotionVariables, method);
+}
+
 LateralStateSpace lateral_state_space(const AccelerationJacobian& jacobian) {
   Eigen::Matrix<double, 2, 6> lateral;
   for (int k = 0; k < 6; ++k) lateral.col(k) = jacobian.col(kLateralVariables[k]).topRows<2>();

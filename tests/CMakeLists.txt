@@ -43,6 +43,8 @@ whipple_add_test(test_linear_critical_speeds fast whipple::linear whipple_test_r
 whipple_add_test(test_simulation_section8 fast whipple::validation nlohmann_json::nlohmann_json whipple_test_simulation)
 whipple_add_test(test_linear_modes fast whipple::linear whipple_test_reference)
 whipple_add_test(test_linear_state_space fast whipple::linear whipple_test_reference)
+whipple_add_test(test_turns fast whipple::turns whipple_test_reference)
+whipple_add_test(test_turn_simulation fast whipple::turns)
 # whipple validate: the report model, and the command run whole (every check must pass).
 whipple_add_test(test_validate_report fast whipple::validation nlohmann_json::nlohmann_json)
 whipple_add_test(test_validate_oscillation fast whipple::validation)

@@ -58,10 +58,20 @@ EquationsOfMotion<T> equations_of_motion(const WhippleModel& model,
                                          const EomSpeeds<T>& speeds,
                                          const GeneralizedInputs<T>& tau = {});
 
+/// The same at a configuration q whose pitch theta_B already satisfies the holonomic
+/// constraint (a caller that solved it once for several evaluations at one configuration).
+/// @throws NoConfigurationError if the three speeds do not determine the others at q.
+template <class T>
+EquationsOfMotion<T> equations_of_motion_on_constraint(const WhippleModel& model, const Vector8<T>& q,
+                                                       const EomSpeeds<T>& speeds,
+                                                       const GeneralizedInputs<T>& tau = {});
+
 #define WHIPPLE_EOM_INSTANTIATIONS(prefix, T)                                                  \
   prefix template EquationsOfMotion<T> equations_of_motion(                                    \
       const WhippleModel&, const EomCoordinates<T>&, const EomSpeeds<T>&,                      \
-      const GeneralizedInputs<T>&);
+      const GeneralizedInputs<T>&);                                                            \
+  prefix template EquationsOfMotion<T> equations_of_motion_on_constraint(                      \
+      const WhippleModel&, const Vector8<T>&, const EomSpeeds<T>&, const GeneralizedInputs<T>&);
 WHIPPLE_FOR_EACH_SCALAR(WHIPPLE_EOM_INSTANTIATIONS, extern)
 
 }  // namespace whipple

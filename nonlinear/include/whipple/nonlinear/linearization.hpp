@@ -11,6 +11,8 @@
 // coordinates and to the speed (section 4(c)).
 #pragma once
 
+#include <array>
+
 #include <Eigen/Core>
 
 #include "whipple/nonlinear/eom.hpp"
@@ -65,6 +67,18 @@ struct LateralStateSpace {
 /// @throws NoConfigurationError, NonlinearModelError as equations_of_motion does
 LateralStateSpace linearize(const WhippleModel& model, const OperatingPoint& point,
                             DifferentiationMethod method);
+
+/// The variables of the linearization about a steady motion (a steady turn, upright straight
+/// running), where the ignorable coordinates drop out: lean, steer, their rates, the rear
+/// wheel rate, and the steer torque.
+inline constexpr std::array<int, 6> kSteadyMotionVariables = {kLinPhi,      kLinDelta,     kLinPhiDot,
+                                                              kLinDeltaDot, kLinThetaRDot, kLinTDelta};
+
+/// d(phi'', delta'', theta_R'') / d(kSteadyMotionVariables) at `point` (a 6-wide Jet, or 24
+/// evaluations for finite differences).
+/// @throws NoConfigurationError, NonlinearModelError as equations_of_motion does
+Eigen::Matrix<double, 3, 6> steady_motion_jacobian(const WhippleModel& model, const OperatingPoint& point,
+                                                   DifferentiationMethod method);
 
 /// A and B from the lateral rows and columns of a full Jacobian.
 LateralStateSpace lateral_state_space(const AccelerationJacobian& jacobian);
