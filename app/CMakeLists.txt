@@ -12,8 +12,13 @@ add_executable(whipple
   simulate_inputs.cpp
   eom_command.cpp
   study_command.cpp
+  contact_forces_output.cpp
+  turn_output.cpp
+  turn_command.cpp
+  turns_command.cpp
+  turn_figures.cpp
   progress_meter.cpp
 )
 target_include_directories(whipple PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(whipple PRIVATE whipple::validation whipple::study nlohmann_json::nlohmann_json CLI11::CLI11 whipple_options)
+target_link_libraries(whipple PRIVATE whipple::validation whipple::study whipple::turns nlohmann_json::nlohmann_json CLI11::CLI11 whipple_options)
 install(TARGETS whipple RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -3,8 +3,8 @@
 #include <array>
 #include <cstdio>
 #include <string_view>
-#include <utility>
 
+#include "app/contact_forces_output.hpp"
 #include "app/json_output.hpp"
 #include "app/speed_list.hpp"
 #include "app/text_format.hpp"
@@ -63,10 +63,6 @@ Json vector_json(const Vector8<double>& x) {
   return object;
 }
 
-Json force_json(const WheelContactForce<double>& F) {
-  return {{"longitudinal", F.longitudinal}, {"lateral", F.lateral}, {"normal", F.normal}};
-}
-
 std::string eom_text(const std::string& bicycle, const EquationsOfMotion<double>& eom) {
   std::string out = "bicycle: ";
   out += bicycle;
@@ -81,14 +77,7 @@ std::string eom_text(const std::string& bicycle, const EquationsOfMotion<double>
                   text_number(eom.u[i]).c_str(), text_number(eom.u_dot[i]).c_str());
     out += line;
   }
-  out += "contact forces [N], in each wheel's heading frame:\n";
-  std::snprintf(line, sizeof line, "%-9s %24s %24s %24s\n", "", "longitudinal", "lateral", "normal");
-  out += line;
-  for (const auto& [name, F] : {std::pair{"rear", eom.contact_forces.rear}, std::pair{"front", eom.contact_forces.front}}) {
-    std::snprintf(line, sizeof line, "%-9s %24s %24s %24s\n", name, text_number(F.longitudinal).c_str(),
-                  text_number(F.lateral).c_str(), text_number(F.normal).c_str());
-    out += line;
-  }
+  out += contact_forces_text(eom.contact_forces);
   out += "units: rates m/s (x_P, y_P) and rad/s, accelerations m/s^2 and rad/s^2\n";
   return out;
 }
@@ -118,9 +107,7 @@ std::string eom_command(const EomOptions& options) {
   return to_json_text({{"theta_B", eom.theta_B},
                        {"rates", vector_json(eom.u)},
                        {"accelerations", vector_json(eom.u_dot)},
-                       {"contact_forces",
-                        {{"rear", force_json(eom.contact_forces.rear)},
-                         {"front", force_json(eom.contact_forces.front)}}}});
+                       {"contact_forces", contact_forces_json(eom.contact_forces)}});
 }
 
 }  // namespace whipple::app

@@ -72,6 +72,10 @@ add_dependencies(test_simulation_torques_cli whipple)
 whipple_add_test(test_simulation_robustness slow whipple::nonlinear)
 whipple_add_test(test_simulation_erk slow whipple::validation nlohmann_json::nlohmann_json whipple_test_simulation)
 whipple_add_test(test_simulation_convergence fast whipple::validation nlohmann_json::nlohmann_json whipple_test_simulation)
+# Steady turns: the `turn` and `turns` commands against the library.
+whipple_add_test(test_turn_cli cli whipple::turns nlohmann_json::nlohmann_json)
+target_compile_definitions(test_turn_cli PRIVATE WHIPPLE_EXECUTABLE="$<TARGET_FILE:whipple>")
+add_dependencies(test_turn_cli whipple)
 
 # Studies: the description, the outcome rules and the boundary, the database, the runner.
 whipple_add_test(test_study_description fast whipple::study)

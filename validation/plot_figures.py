@@ -295,6 +295,59 @@ def boundary(ax, folder, csv, title, push=None):
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
 
 
+def turn_lines(ax, x, y, family, stable, wrap=None):
+    """Each family of steady turns as one line through its points in order: thin grey where
+    unstable, bold blue where stable (a stable run joined to the next point, as Figure 3's
+    modes are), its number at its first point. The line breaks where x jumps by more than
+    `wrap` (a steer family crossing +-pi). Returns the legend's handles."""
+    for k in np.unique(family):
+        rows = np.flatnonzero(family == k)
+        xs, ys, st = x[rows], y[rows], stable[rows] > 0.5
+        breaks = np.flatnonzero(np.abs(np.diff(xs)) > wrap) + 1 if wrap is not None else []
+        for px, py, ps in zip(np.split(xs, breaks), np.split(ys, breaks), np.split(st, breaks)):
+            ax.plot(px, py, "-", color="0.55", lw=0.9)
+            for start, stop in runs(ps):
+                stop = min(stop + 1, len(px))
+                ax.plot(px[start:stop], py[start:stop], "-", color="tab:blue", lw=2.6, solid_capstyle="round")
+        ax.annotate(f"{int(k)}", (xs[0], ys[0]), fontsize=8, color="0.2", xytext=(3, 3), textcoords="offset points")
+    return [lines.Line2D([], [], color="0.55", lw=0.9, label="unstable"),
+            lines.Line2D([], [], color="tab:blue", lw=2.6, label="stable (every eigenvalue Re < 0)")]
+
+
+def turn_plane(ax, folder, csv, title):
+    """`whipple turns`: the families of steady turns in the lean-steer plane over the whole
+    range of both angles, each family numbered as in the command's summary."""
+    header, data = read_csv(os.path.join(folder, csv[0]))
+    handles = turn_lines(ax, data[:, 2], data[:, 1], data[:, 0], data[:, 4], wrap=math.pi)
+    ax.axhline(0, color="k", lw=0.6)
+    ax.axvline(0, color="k", lw=0.6)
+    ax.set_xlim(-math.pi, math.pi)
+    ax.set_ylim(-math.pi / 2, math.pi / 2)
+    ax.set_xlabel(f"steer $\\delta$ [{unit(header[2])}]")
+    ax.set_ylabel(f"lean $\\phi$ [{unit(header[1])}]")
+    ax.set_title(title)
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+
+
+def turn_curve(ax, folder, csv, title):
+    """`whipple turns`: the speed (hands-free families) or the steer torque (families at one
+    speed) of each steady turn against its lean; the fourth column's header names which."""
+    header, data = read_csv(os.path.join(folder, csv[0]))
+    handles = turn_lines(ax, data[:, 1], data[:, 3], data[:, 0], data[:, 4])
+    ax.axhline(0, color="k", lw=0.6)
+    ax.set_xlim(-math.pi / 2, math.pi / 2)
+    if quantity(header[3]) == "T_delta":
+        # Where the steer nears +-pi/2 the rear contact's circle shrinks to millimetres, the
+        # yaw rate grows into thousands of rad/s and the torque into millions of N m; a
+        # symmetric log scale, linear within +-1 N m, keeps the turns of ordinary riding visible.
+        ax.set_yscale("symlog", linthresh=1.0)
+    names = {"v": "forward speed v", "T_delta": "steer torque $T_\\delta$"}
+    ax.set_xlabel(f"lean $\\phi$ [{unit(header[1])}]")
+    ax.set_ylabel(f"{names.get(quantity(header[3]), quantity(header[3]))} [{unit(header[3])}]")
+    ax.set_title(title)
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+
+
 def save(fig, folder, stem):
     for extension in ("png", "svg"):
         final = os.path.join(folder, f"{stem}.{extension}")
@@ -314,6 +367,8 @@ KINDS = {
     "outcome_map": ((8.5, 5), outcome_map),
     "time_map": ((7.5, 5.5), time_map),
     "boundary": ((8.5, 5), boundary),
+    "turn_plane": ((8.5, 5), turn_plane),
+    "turn_curve": ((8.5, 5), turn_curve),
 }
 
 

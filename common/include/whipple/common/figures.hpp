@@ -23,7 +23,7 @@ void write_csv(const std::filesystem::path& path, const CsvTable& table);
 /// One figure for plot_figures.py: its kind selects the drawing function there.
 struct FigureSpec {
   /// "eigenvalues", "figure4", "lean", "energy" (the validation report's); "outcome_map",
-  /// "time_map", "boundary" (a study's)
+  /// "time_map", "boundary" (a study's); "turn_plane", "turn_curve" (`whipple turns`)
   std::string kind;
   std::string stem;               ///< output names stem.png and stem.svg
   std::string title;

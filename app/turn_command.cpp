@@ -1,0 +1,154 @@
+#include "app/turn_command.hpp"
+
+#include <cstdio>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "app/contact_forces_output.hpp"
+#include "app/json_output.hpp"
+#include "app/text_format.hpp"
+#include "app/turn_output.hpp"
+#include "app/usage_error.hpp"
+#include "whipple/common/concat.hpp"
+#include "whipple/nonlinear/model_errors.hpp"
+#include "whipple/turns/turn_search.hpp"
+
+namespace whipple::app {
+namespace {
+
+/// The options by the library's names of their quantities (TurnRequest::validate).
+constexpr OptionName kOptionNames[] = {
+    {"lean phi", "--lean"}, {"steer delta", "--steer"}, {"speed v", "--speed"}, {"steer torque", "--steer-torque"}};
+
+/// The given quantities by their keys in the turn's JSON, with their text names and units.
+struct Given {
+  const char* key;
+  const char* name;
+  const char* unit;
+  const std::optional<double>& value;
+};
+
+std::vector<Given> given_quantities(const TurnOptions& options) {
+  const std::vector<Given> all = {{"phi", "lean phi", "rad", options.lean},
+                                  {"delta", "steer delta", "rad", options.steer},
+                                  {"v", "forward speed v", "m/s", options.speed},
+                                  {"T_delta", "steer torque T_delta", "N m", options.steer_torque}};
+  std::vector<Given> given;
+  for (const Given& g : all)
+    if (g.value) given.push_back(g);
+  return given;
+}
+
+/// An infinite radius (psi_dot = 0: straight running) is written null by to_json_text.
+Json turn_json(const SteadyTurn& turn) {
+  Json eigenvalues = Json::array();
+  for (const std::complex<double>& lambda : turn.stability.eigenvalues) eigenvalues.push_back(complex_json(lambda));
+  return {{"phi", turn.phi},
+          {"delta", turn.delta},
+          {"theta_B", turn.theta_B},
+          {"v", turn.v},
+          {"theta_R_dot", turn.theta_R_dot},
+          {"theta_F_dot", turn.theta_F_dot},
+          {"psi_dot", turn.psi_dot},
+          {"radius", turn.radius},
+          {"T_delta", turn.T_delta},
+          {"contact_forces", contact_forces_json(turn.contact_forces)},
+          {"accelerations",
+           {{"phi_ddot", turn.accelerations[0]},
+            {"delta_ddot", turn.accelerations[1]},
+            {"theta_R_ddot", turn.accelerations[2]}}},
+          {"family_eigenvalue", complex_json(turn.stability.family_eigenvalue)},
+          {"family_alignment", turn.stability.family_alignment},
+          {"eigenvalues", std::move(eigenvalues)},
+          {"stable", turn.stability.stable},
+          {"on_the_ground", turn.on_the_ground}};
+}
+
+std::string turn_text(const SteadyTurn& turn) {
+  std::string out;
+  char line[160];
+  const auto row = [&](const char* name, double value, const char* unit) {
+    std::snprintf(line, sizeof line, "  %-22s %24s  %s\n", name, text_number(value).c_str(), unit);
+    out += line;
+  };
+  row("lean phi", turn.phi, "rad");
+  row("steer delta", turn.delta, "rad");
+  row("pitch theta_B", turn.theta_B, "rad");
+  row("forward speed v", turn.v, "m/s");
+  row("theta_R_dot", turn.theta_R_dot, "rad/s");
+  row("theta_F_dot", turn.theta_F_dot, "rad/s");
+  row("yaw rate psi_dot", turn.psi_dot, "rad/s");
+  row("radius", turn.radius, "m (of the rear contact's circle)");
+  row("steer torque T_delta", turn.T_delta, "N m");
+  row("phi_ddot", turn.accelerations[0], "rad/s^2 (residual of the equations)");
+  row("delta_ddot", turn.accelerations[1], "rad/s^2");
+  row("theta_R_ddot", turn.accelerations[2], "rad/s^2");
+  out += contact_forces_text(turn.contact_forces, "  ");
+  out += "  eigenvalues [1/s] of the linearization about the turn:\n";
+  for (const std::complex<double>& lambda : turn.stability.eigenvalues) out += concat({"    ", complex_text(lambda), "\n"});
+  out += concat({"  family eigenvalue [1/s]: ", complex_text(turn.stability.family_eigenvalue), " (alignment ",
+                 text_number(turn.stability.family_alignment), ")\n"});
+  out += turn.stability.stable ? "  stable: yes (every eigenvalue has a negative real part)\n"
+                               : "  stable: no\n";
+  if (!turn.on_the_ground) {
+    out += "  on the ground: no (a normal force is negative: that wheel would lift; the model's contacts also pull)\n";
+  }
+  return out;
+}
+
+std::string search_text(const std::string& bicycle, const std::vector<Given>& given, const TurnSearch& search) {
+  std::string out = concat({"bicycle: ", bicycle, "\ngiven:"});
+  for (std::size_t i = 0; i < given.size(); ++i)
+    out += concat({i == 0 ? " " : ", ", given[i].name, " = ", text_number(*given[i].value), " ", given[i].unit});
+  out += "\n";
+  if (search.turns.empty()) return concat({out, search.no_turn_reason, "\n"});
+  const std::string count = std::to_string(search.turns.size());
+  for (std::size_t i = 0; i < search.turns.size(); ++i)
+    out += concat({"steady turn ", std::to_string(i + 1), " of ", count, ":\n", turn_text(search.turns[i])});
+  return out;
+}
+
+std::string search_json(const std::string& bicycle, DifferentiationMethod method, const std::vector<Given>& given,
+                        const TurnSearch& search) {
+  Json given_json = Json::object();
+  for (const Given& g : given) given_json[g.key] = *g.value;
+  Json turns = Json::array();
+  for (const SteadyTurn& turn : search.turns) turns.push_back(turn_json(turn));
+  return to_json_text({{"bicycle", bicycle},
+                       {"method", method == DifferentiationMethod::automatic ? "ad" : "fd"},
+                       {"given", std::move(given_json)},
+                       {"turns", std::move(turns)},
+                       {"no_turn_reason", search.no_turn_reason}});
+}
+
+}  // namespace
+
+DifferentiationMethod parse_turn_method(const std::string& text) {
+  if (text == "ad") return DifferentiationMethod::automatic;
+  if (text == "fd") return DifferentiationMethod::finite_differences;
+  throw UsageError("turn --method: '" + text + "' is not one of ad, fd");
+}
+
+std::string turn_command(const TurnOptions& options) {
+  const ParameterSet bicycle = load_bicycle(options.bicycle);
+  const WhippleModel model = turn_model(bicycle);
+  TurnSearch search = [&] {
+    try {
+      return find_turns(model, {options.lean, options.steer, options.speed, options.steer_torque});
+    } catch (const TurnRequestError& error) {
+      throw_usage_error("turn", error, kOptionNames);
+    } catch (const NoConfigurationError& error) {
+      throw UsageError(concat({"turn --lean --steer: ", error.what()}));
+    }
+  }();
+  // find_turns differentiates automatically; the same turns' linearizations by the other
+  // method are what steady_turn(..., method) would compute (steady_turn.hpp).
+  if (options.method != DifferentiationMethod::automatic)
+    for (SteadyTurn& turn : search.turns) turn.stability = turn_stability(model, turn, options.method);
+  const std::vector<Given> given = given_quantities(options);
+  return options.format == OutputFormat::json ? search_json(bicycle.name, options.method, given, search)
+                                              : search_text(bicycle.name, given, search);
+}
+
+}  // namespace whipple::app

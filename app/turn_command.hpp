@@ -1,0 +1,35 @@
+// `whipple turn`: the steady turns of the nonlinear Whipple bicycle that match two given
+// quantities among lean, steer, speed and steer torque (whipple/turns/turn_search.hpp), each
+// with its rates, radius, contact forces and the eigenvalues of the linearization about it.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "app/linear_commands.hpp"  // OutputFormat
+#include "whipple/nonlinear/linearization.hpp"
+
+namespace whipple::app {
+
+struct TurnOptions {
+  std::string bicycle{"benchmark"};  ///< built-in name or parameter file path
+  std::optional<double> lean;          ///< phi [rad]
+  std::optional<double> steer;         ///< delta [rad]
+  std::optional<double> speed;         ///< v [m/s]
+  std::optional<double> steer_torque;  ///< T_delta [N m]
+  /// How the linearization about each turn is differentiated (its eigenvalues, "stable").
+  DifferentiationMethod method{DifferentiationMethod::automatic};
+  OutputFormat format{OutputFormat::text};
+};
+
+/// "ad" or "fd". @throws UsageError naming the option otherwise.
+DifferentiationMethod parse_turn_method(const std::string& text);
+
+/// The turns, or the reason there is none (not an error: exit status 0).
+/// @throws ParameterError for a bicycle that cannot be loaded; NonlinearModelError naming a
+///   bicycle the nonlinear model cannot represent; UsageError "turn --OPTION: ..." for a
+///   request the search refuses (not two given, neither angle, lean or steer out of range)
+///   and for given angles that put the front wheel off the ground.
+std::string turn_command(const TurnOptions& options);
+
+}  // namespace whipple::app

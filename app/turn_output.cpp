@@ -1,0 +1,36 @@
+#include "app/turn_output.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "app/text_format.hpp"
+#include "app/usage_error.hpp"
+#include "whipple/common/concat.hpp"
+#include "whipple/nonlinear/model_errors.hpp"
+
+namespace whipple::app {
+
+WhippleModel turn_model(const ParameterSet& bicycle) {
+  try {
+    return WhippleModel(bicycle.values);
+  } catch (const NonlinearModelError& error) {
+    throw NonlinearModelError(concat({bicycle.name, ": ", error.what()}));
+  }
+}
+
+void throw_usage_error(std::string_view command, const TurnRequestError& error,
+                       std::span<const OptionName> options) {
+  const std::string_view message = error.what();
+  for (const auto& [quantity, option] : options) {
+    if (message.starts_with(quantity)) throw UsageError(concat({command, " ", option, ": ", message}));
+  }
+  throw UsageError(concat({command, ": ", message}));
+}
+
+Json complex_json(std::complex<double> z) { return {{"re", z.real()}, {"im", z.imag()}}; }
+
+std::string complex_text(std::complex<double> z) {
+  return concat({text_number(z.real()), std::signbit(z.imag()) ? " - " : " + ", text_number(std::abs(z.imag())), "i"});
+}
+
+}  // namespace whipple::app

@@ -1,0 +1,36 @@
+// What `whipple turn` and `whipple turns` share: the model of the chosen bicycle, the mapping
+// of the turn library's refusals to the options that caused them, and complex numbers as JSON
+// and text.
+#pragma once
+
+#include <complex>
+#include <span>
+#include <string_view>
+#include <utility>
+
+#include "app/json_output.hpp"
+#include "whipple/core/load_bicycle.hpp"
+#include "whipple/nonlinear/model.hpp"
+#include "whipple/turns/turn_search.hpp"
+
+namespace whipple::app {
+
+/// The nonlinear model of `bicycle`. @throws NonlinearModelError naming the bicycle when the
+///   model cannot represent it (a wheel of zero radius).
+WhippleModel turn_model(const ParameterSet& bicycle);
+
+/// A library name of a quantity and the option that gives it: {"lean phi", "--lean"}.
+using OptionName = std::pair<std::string_view, std::string_view>;
+
+/// `error` as a UsageError "COMMAND --OPTION: message" when its message begins with the name
+/// of one of `options` (the library names the quantity first), else "COMMAND: message".
+[[noreturn]] void throw_usage_error(std::string_view command, const TurnRequestError& error,
+                                    std::span<const OptionName> options);
+
+/// {"re": ..., "im": ...}
+Json complex_json(std::complex<double> z);
+
+/// "re + im i" or "re - im i", each part with text_number's 15 digits.
+std::string complex_text(std::complex<double> z);
+
+}  // namespace whipple::app

@@ -1,0 +1,209 @@
+#include "app/turns_command.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <system_error>
+#include <utility>
+
+#include "app/json_output.hpp"
+#include "app/text_format.hpp"
+#include "app/turn_figures.hpp"
+#include "app/turn_output.hpp"
+#include "app/usage_error.hpp"
+#include "whipple/common/concat.hpp"
+#include "whipple/common/figures.hpp"
+#include "whipple/turns/turn_families.hpp"
+
+namespace whipple::app {
+namespace {
+
+/// The options by the library's names of the fields they set (FamilyOptions::validate).
+constexpr OptionName kOptionNames[] = {{"speed", "--speed"}, {"step", "--step"}, {"max_speed", "--max-speed"}};
+
+/// What varies along a family besides the angles: the speed of hands-free turns, the steer
+/// torque of turns at one speed.
+struct Varying {
+  const char* key;   ///< its key in the JSON, and its name in a stable part's line
+  const char* name;  ///< for people
+  const char* unit;
+  double SteadyTurn::*member;
+};
+
+Varying varying_of(bool hands_free) {
+  return hands_free ? Varying{"v", "speed v", "m/s", &SteadyTurn::v}
+                    : Varying{"T_delta", "steer torque T_delta", "N m", &SteadyTurn::T_delta};
+}
+
+struct Range {
+  double min, max;
+};
+
+/// The range of `member` over turns [begin, end).
+Range range_of(const std::vector<SteadyTurn>& turns, std::size_t begin, std::size_t end, double SteadyTurn::*member) {
+  Range range{turns[begin].*member, turns[begin].*member};
+  for (std::size_t i = begin + 1; i < end; ++i) {
+    range.min = std::min(range.min, turns[i].*member);
+    range.max = std::max(range.max, turns[i].*member);
+  }
+  return range;
+}
+
+/// [begin, end) of each run of consecutive stable turns, in order.
+std::vector<std::pair<std::size_t, std::size_t>> stable_parts(const std::vector<SteadyTurn>& turns) {
+  std::vector<std::pair<std::size_t, std::size_t>> parts;
+  for (std::size_t i = 0; i < turns.size(); ++i) {
+    if (!turns[i].stability.stable) continue;
+    if (!parts.empty() && parts.back().second == i) {
+      parts.back().second = i + 1;
+    } else {
+      parts.emplace_back(i, i + 1);
+    }
+  }
+  return parts;
+}
+
+Json range_json(const Range& range) { return {{"min", range.min}, {"max", range.max}}; }
+
+/// The points, and the lean, steer and varying ranges, of turns [begin, end).
+Json part_json(const std::vector<SteadyTurn>& turns, std::size_t begin, std::size_t end, const Varying& varying) {
+  return {{"points", end - begin},
+          {"phi", range_json(range_of(turns, begin, end, &SteadyTurn::phi))},
+          {"delta", range_json(range_of(turns, begin, end, &SteadyTurn::delta))},
+          {varying.key, range_json(range_of(turns, begin, end, varying.member))}};
+}
+
+std::string range_text(const Range& range, const char* unit) {
+  return concat({text_number(range.min), " to ", text_number(range.max), " ", unit});
+}
+
+std::string families_json(const std::string& bicycle, const FamilyOptions& family_options,
+                          const std::vector<TurnFamily>& families, const std::vector<std::string>& figures) {
+  const Varying varying = varying_of(!family_options.speed);
+  Json list = Json::array();
+  for (std::size_t k = 0; k < families.size(); ++k) {
+    const std::vector<SteadyTurn>& turns = families[k].turns;
+    Json family = {{"family", k + 1}};
+    family.update(part_json(turns, 0, turns.size(), varying));
+    Json parts = Json::array();
+    for (const auto& [begin, end] : stable_parts(turns)) parts.push_back(part_json(turns, begin, end, varying));
+    family["stable_parts"] = std::move(parts);
+    list.push_back(std::move(family));
+  }
+  const Json given = family_options.speed ? Json{{"v", *family_options.speed}} : Json{{"T_delta", 0.0}};
+  Json options = {{"step", family_options.step}};
+  if (!family_options.speed) options["max_speed"] = family_options.max_speed;
+  return to_json_text({{"bicycle", bicycle},
+                       {"given", given},
+                       {"options", std::move(options)},
+                       {"families", std::move(list)},
+                       {"figures", figures}});
+}
+
+std::string families_text(const std::string& bicycle, const FamilyOptions& family_options,
+                          const std::vector<TurnFamily>& families, const std::vector<std::string>& figures) {
+  const Varying varying = varying_of(!family_options.speed);
+  std::string out = concat({"bicycle: ", bicycle, "\n"});
+  out += family_options.speed
+             ? concat({"steady turns at forward speed v = ", text_number(*family_options.speed), " m/s"})
+             : concat({"hands-free steady turns (steer torque 0) up to v = ", text_number(family_options.max_speed), " m/s"});
+  out += concat({", ", text_number(family_options.step), " rad between points\n"});
+  out += families.empty()       ? std::string("no family of turns found\n")
+         : families.size() == 1 ? std::string("1 family\n")
+                                : concat({std::to_string(families.size()), " families\n"});
+  for (std::size_t k = 0; k < families.size(); ++k) {
+    const std::vector<SteadyTurn>& turns = families[k].turns;
+    out += concat({"family ", std::to_string(k + 1), ": ", std::to_string(turns.size()), " points\n"});
+    const auto row = [&](const char* name, double SteadyTurn::*member, const char* unit) {
+      char label[32];
+      std::snprintf(label, sizeof label, "  %-22s", name);
+      out += concat({label, range_text(range_of(turns, 0, turns.size(), member), unit), "\n"});
+    };
+    row("lean phi", &SteadyTurn::phi, "rad");
+    row("steer delta", &SteadyTurn::delta, "rad");
+    row(varying.name, varying.member, varying.unit);
+    const auto parts = stable_parts(turns);
+    out += concat({"  stable parts: ", parts.empty() ? "none" : std::to_string(parts.size()), "\n"});
+    for (const auto& [begin, end] : parts) {
+      out += concat({"    lean ", range_text(range_of(turns, begin, end, &SteadyTurn::phi), "rad"), ", ", varying.key, " ",
+                     range_text(range_of(turns, begin, end, varying.member), varying.unit), " (",
+                     std::to_string(end - begin), " points)\n"});
+    }
+  }
+  if (!figures.empty()) {
+    out += "figures:";
+    for (const std::string& figure : figures) out += concat({" ", figure});
+    out += "\n";
+  }
+  return out;
+}
+
+/// Every point: the family (from 1), the turn, its eigenvalues and its stability (0 or 1).
+CsvTable families_csv(const std::vector<TurnFamily>& families) {
+  CsvTable table{{"family", "phi [rad]", "delta [rad]", "theta_B [rad]", "v [m/s]", "T_delta [N m]", "radius [m]",
+                  "psi_dot [rad/s]"},
+                 {}};
+  for (int k = 1; k <= 4; ++k) {
+    const std::string n = std::to_string(k);
+    table.header.push_back(concat({"re", n, " [1/s]"}));
+    table.header.push_back(concat({"im", n, " [1/s]"}));
+  }
+  table.header.push_back("family_re [1/s]");
+  table.header.push_back("stable");
+  table.header.push_back("on_the_ground");
+  for (std::size_t k = 0; k < families.size(); ++k) {
+    for (const SteadyTurn& t : families[k].turns) {
+      std::vector<double> row = {double(k + 1), t.phi, t.delta, t.theta_B, t.v, t.T_delta, t.radius, t.psi_dot};
+      for (const std::complex<double>& lambda : t.stability.eigenvalues) {
+        row.push_back(lambda.real());
+        row.push_back(lambda.imag());
+      }
+      row.push_back(t.stability.family_eigenvalue.real());
+      row.push_back(t.stability.stable ? 1.0 : 0.0);
+      row.push_back(t.on_the_ground ? 1.0 : 0.0);
+      table.rows.push_back(std::move(row));
+    }
+  }
+  return table;
+}
+
+FamilyOptions family_options(const TurnsOptions& options) {
+  if (options.hands_free == options.speed.has_value())
+    throw UsageError("turns: give exactly one of --hands-free and --speed V");
+  if (options.speed && options.max_speed)
+    throw UsageError("turns --max-speed: limits the speed of hands-free turns; at --speed V every turn has speed V");
+  FamilyOptions family;
+  family.speed = options.speed;
+  if (options.step) family.step = *options.step;
+  if (options.max_speed) family.max_speed = *options.max_speed;
+  try {
+    family.validate();
+  } catch (const TurnRequestError& error) {
+    throw_usage_error("turns", error, kOptionNames);
+  }
+  return family;
+}
+
+}  // namespace
+
+std::string turns_command(const TurnsOptions& options) {
+  const FamilyOptions family = family_options(options);
+  const ParameterSet bicycle = load_bicycle(options.bicycle);
+  const WhippleModel model = turn_model(bicycle);
+  // Found before the tracing, so that a missing Python fails at once.
+  const std::filesystem::path python = options.figures.empty() ? std::filesystem::path() : find_python(options.python);
+  std::vector<TurnFamily> families = trace_turn_families(model, family);
+  std::erase_if(families, [](const TurnFamily& f) { return f.turns.empty(); });  // nothing to summarize
+  if (!options.csv.empty()) write_csv(options.csv, families_csv(families));
+  std::vector<std::string> figures;
+  if (!options.figures.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(options.figures, error);
+    if (error) throw OutputError(concat({"turns --figures: cannot create ", options.figures, ": ", error.message()}));
+    figures = draw_turn_figures(options.figures, families, family.speed, bicycle.name, python);
+  }
+  return options.format == OutputFormat::json ? families_json(bicycle.name, family, families, figures)
+                                              : families_text(bicycle.name, family, families, figures);
+}
+
+}  // namespace whipple::app

@@ -1,0 +1,34 @@
+// `whipple turns`: the families of steady turns of the nonlinear Whipple bicycle, hands-free
+// (steer torque 0) or at one forward speed, traced by continuation
+// (whipple/turns/turn_families.hpp): a summary of each family and of its stable parts, with
+// every point in a CSV file and two figures on request.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "app/linear_commands.hpp"  // OutputFormat
+
+namespace whipple::app {
+
+struct TurnsOptions {
+  std::string bicycle{"benchmark"};  ///< built-in name or parameter file path
+  bool hands_free = false;           ///< the turns without steer torque, each at the speed it needs
+  std::optional<double> speed;       ///< or the turns at this speed [m/s], each with the torque it needs
+  std::optional<double> step;        ///< between a family's points [rad] (library default if unset)
+  std::optional<double> max_speed;   ///< hands-free turns above it left out [m/s] (library default if unset)
+  std::string csv;                   ///< file for every point; none if empty
+  std::string figures;               ///< folder for the two figures and their data; none if empty
+  std::string python;                ///< the Python that draws them (find_python when empty)
+  OutputFormat format{OutputFormat::text};
+};
+
+/// The summary; writes the CSV and the figures when asked.
+/// @throws ParameterError for a bicycle that cannot be loaded; NonlinearModelError naming a
+///   bicycle the nonlinear model cannot represent; UsageError "turns --OPTION: ..." for
+///   neither or both of hands_free and speed, --max-speed with a speed, or an option the
+///   tracing refuses (FamilyOptions::validate); OutputError when a file cannot be written or
+///   the figures cannot be drawn.
+std::string turns_command(const TurnsOptions& options);
+
+}  // namespace whipple::app
