@@ -13,6 +13,7 @@ add_executable(whipple
   eom_command.cpp
   study_command.cpp
   contact_forces_output.cpp
+  bicycle_model.cpp
   turn_output.cpp
   turn_command.cpp
   turns_command.cpp

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <string_view>
 
+#include "app/bicycle_model.hpp"
 #include "app/contact_forces_output.hpp"
 #include "app/json_output.hpp"
 #include "app/speed_list.hpp"
@@ -89,13 +90,7 @@ std::string eom_command(const EomOptions& options) {
       parse_values(options.coordinates, "--coordinates", kCoordinateNamesInOrder);
   const EomSpeeds<double> speeds = parse_values(options.speeds, "--speeds", kSpeedNamesInOrder);
   const ParameterSet bicycle = load_bicycle(options.bicycle);
-  const auto model = [&] {
-    try {
-      return WhippleModel(bicycle.values);
-    } catch (const NonlinearModelError& error) {
-      throw NonlinearModelError(bicycle.name + ": " + error.what());
-    }
-  }();
+  const WhippleModel model = nonlinear_model(bicycle);
   const EquationsOfMotion<double> eom = [&] {
     try {
       return equations_of_motion(model, coordinates, speeds);

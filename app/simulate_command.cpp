@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <utility>
 
+#include "app/contact_forces_output.hpp"
 #include "app/json_output.hpp"
 #include "app/simulate_inputs.hpp"
 #include "app/text_format.hpp"
@@ -26,10 +27,6 @@ std::string rate_name(int i) {
   return name;
 }
 
-Json force_json(const WheelContactForce<double>& F) {
-  return {{"longitudinal", F.longitudinal}, {"lateral", F.lateral}, {"normal", F.normal}};
-}
-
 Json sample_json(const TrajectorySample& s) {
   Json json = {{"t", s.t}};
   for (int i = 0; i < kCoordinateCount; ++i) json[std::string(kCoordinateNames[i])] = s.q[i];
@@ -38,7 +35,7 @@ Json sample_json(const TrajectorySample& s) {
   json["phi_ddot"] = s.phi_ddot;
   json["delta_ddot"] = s.delta_ddot;
   json["inputs"] = {{"T_phi", s.inputs.T_phi}, {"T_delta", s.inputs.T_delta}, {"T_thetaR", s.inputs.T_thetaR}};
-  json["contact_forces"] = {{"rear", force_json(s.contact.rear)}, {"front", force_json(s.contact.front)}};
+  json["contact_forces"] = contact_forces_json(s.contact);
   json["energy"] = {{"kinetic", s.kinetic}, {"potential", s.potential}, {"total", s.total}};
   json["residuals"] = {{"holonomic", s.holonomic_residual},
                        {"nonholonomic", s.nonholonomic_residual},
@@ -144,7 +141,8 @@ std::vector<Column> csv_columns() {
       {"holonomic_residual [m]", [](S s, int) { return s.holonomic_residual; }},
       {"nonholonomic_residual [m/s]", [](S s, int) { return s.nonholonomic_residual; }},
       {"vertical_velocity_residual [m/s]", [](S s, int) { return s.vertical_velocity_residual; }},
-      // Appended after the older columns, whose positions stay as they were.
+      // The torques applied: last, so that a reader of the columns before them by position
+      // reads the same columns with or without inputs.
       {"T_phi [N m]", [](S s, int) { return s.inputs.T_phi; }},
       {"T_delta [N m]", [](S s, int) { return s.inputs.T_delta; }},
       {"T_thetaR [N m]", [](S s, int) { return s.inputs.T_thetaR; }}};

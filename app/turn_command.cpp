@@ -8,9 +8,11 @@
 #include "app/contact_forces_output.hpp"
 #include "app/json_output.hpp"
 #include "app/text_format.hpp"
+#include "app/bicycle_model.hpp"
 #include "app/turn_output.hpp"
 #include "app/usage_error.hpp"
 #include "whipple/common/concat.hpp"
+#include "whipple/core/load_bicycle.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
 #include "whipple/turns/turn_search.hpp"
 
@@ -26,14 +28,15 @@ struct Given {
   const char* key;
   const char* name;
   const char* unit;
+  const char* option;
   const std::optional<double>& value;
 };
 
 std::vector<Given> given_quantities(const TurnOptions& options) {
-  const std::vector<Given> all = {{"phi", "lean phi", "rad", options.lean},
-                                  {"delta", "steer delta", "rad", options.steer},
-                                  {"v", "forward speed v", "m/s", options.speed},
-                                  {"T_delta", "steer torque T_delta", "N m", options.steer_torque}};
+  const std::vector<Given> all = {{"phi", "lean phi", "rad", "--lean", options.lean},
+                                  {"delta", "steer delta", "rad", "--steer", options.steer},
+                                  {"v", "forward speed v", "m/s", "--speed", options.speed},
+                                  {"T_delta", "steer torque T_delta", "N m", "--steer-torque", options.steer_torque}};
   std::vector<Given> given;
   for (const Given& g : all)
     if (g.value) given.push_back(g);
@@ -132,21 +135,22 @@ DifferentiationMethod parse_turn_method(const std::string& text) {
 
 std::string turn_command(const TurnOptions& options) {
   const ParameterSet bicycle = load_bicycle(options.bicycle);
-  const WhippleModel model = turn_model(bicycle);
-  TurnSearch search = [&] {
+  const WhippleModel model = nonlinear_model(bicycle);
+  const std::vector<Given> given = given_quantities(options);
+  const TurnRequest request{options.lean, options.steer, options.speed, options.steer_torque};
+  const TurnSearch search = [&] {
     try {
-      return find_turns(model, {options.lean, options.steer, options.speed, options.steer_torque});
+      return find_turns(model, request, options.method);
     } catch (const TurnRequestError& error) {
       throw_usage_error("turn", error, kOptionNames);
     } catch (const NoConfigurationError& error) {
-      throw UsageError(concat({"turn --lean --steer: ", error.what()}));
+      std::string options_given = "turn";
+      for (const Given& g : given) options_given += concat({" ", g.option});
+      throw UsageError(concat({options_given, ": ", error.what()}));
+    } catch (const NonlinearModelError& error) {
+      throw NonlinearModelError(concat({bicycle.name, ": ", error.what()}));
     }
   }();
-  // find_turns differentiates automatically; the same turns' linearizations by the other
-  // method are what steady_turn(..., method) would compute (steady_turn.hpp).
-  if (options.method != DifferentiationMethod::automatic)
-    for (SteadyTurn& turn : search.turns) turn.stability = turn_stability(model, turn, options.method);
-  const std::vector<Given> given = given_quantities(options);
   return options.format == OutputFormat::json ? search_json(bicycle.name, options.method, given, search)
                                               : search_text(bicycle.name, given, search);
 }

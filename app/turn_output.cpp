@@ -6,17 +6,8 @@
 #include "app/text_format.hpp"
 #include "app/usage_error.hpp"
 #include "whipple/common/concat.hpp"
-#include "whipple/nonlinear/model_errors.hpp"
 
 namespace whipple::app {
-
-WhippleModel turn_model(const ParameterSet& bicycle) {
-  try {
-    return WhippleModel(bicycle.values);
-  } catch (const NonlinearModelError& error) {
-    throw NonlinearModelError(concat({bicycle.name, ": ", error.what()}));
-  }
-}
 
 void throw_usage_error(std::string_view command, const TurnRequestError& error,
                        std::span<const OptionName> options) {

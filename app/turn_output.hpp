@@ -1,6 +1,5 @@
-// What `whipple turn` and `whipple turns` share: the model of the chosen bicycle, the mapping
-// of the turn library's refusals to the options that caused them, and complex numbers as JSON
-// and text.
+// What `whipple turn` and `whipple turns` share: the mapping of the turn library's refusals
+// to the options that caused them, and complex numbers as JSON and text.
 #pragma once
 
 #include <complex>
@@ -9,15 +8,9 @@
 #include <utility>
 
 #include "app/json_output.hpp"
-#include "whipple/core/load_bicycle.hpp"
-#include "whipple/nonlinear/model.hpp"
 #include "whipple/turns/turn_search.hpp"
 
 namespace whipple::app {
-
-/// The nonlinear model of `bicycle`. @throws NonlinearModelError naming the bicycle when the
-///   model cannot represent it (a wheel of zero radius).
-WhippleModel turn_model(const ParameterSet& bicycle);
 
 /// A library name of a quantity and the option that gives it: {"lean phi", "--lean"}.
 using OptionName = std::pair<std::string_view, std::string_view>;

@@ -9,10 +9,12 @@
 #include "app/json_output.hpp"
 #include "app/text_format.hpp"
 #include "app/turn_figures.hpp"
+#include "app/bicycle_model.hpp"
 #include "app/turn_output.hpp"
 #include "app/usage_error.hpp"
 #include "whipple/common/concat.hpp"
 #include "whipple/common/figures.hpp"
+#include "whipple/core/load_bicycle.hpp"
 #include "whipple/turns/turn_families.hpp"
 
 namespace whipple::app {
@@ -189,7 +191,7 @@ FamilyOptions family_options(const TurnsOptions& options) {
 std::string turns_command(const TurnsOptions& options) {
   const FamilyOptions family = family_options(options);
   const ParameterSet bicycle = load_bicycle(options.bicycle);
-  const WhippleModel model = turn_model(bicycle);
+  const WhippleModel model = nonlinear_model(bicycle);
   // Found before the tracing, so that a missing Python fails at once.
   const std::filesystem::path python = options.figures.empty() ? std::filesystem::path() : find_python(options.python);
   std::vector<TurnFamily> families = trace_turn_families(model, family);

@@ -1,5 +1,6 @@
 // A column of an input table as an input function: linear interpolation in time.
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <utility>
@@ -37,8 +38,10 @@ InputFunction interpolated_input(const InputTable& table, InputColumn column) {
   if (table.values[column].size() != table.t.size())
     throw InputTableError(concat({"input table: ", std::to_string(table.values[column].size()), " values of ", name,
                                   " for ", std::to_string(table.t.size()), " times"}));
-  for (std::size_t i = 1; i < table.t.size(); ++i) {
-    if (!(table.t[i] > table.t[i - 1]))
+  for (std::size_t i = 0; i < table.t.size(); ++i) {
+    if (!std::isfinite(table.t[i]) || !std::isfinite(table.values[column][i]))
+      throw InputTableError(concat({"input table: row ", std::to_string(i + 1), " is not finite"}));
+    if (i > 0 && !(table.t[i] > table.t[i - 1]))
       throw InputTableError(concat({"input table: the times are not strictly increasing at row ", std::to_string(i + 1)}));
   }
   auto samples = std::make_shared<const Samples>(Samples{table.t, table.values[column]});

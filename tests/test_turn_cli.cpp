@@ -212,12 +212,11 @@ void expect_family_rows(const CommandRun& run, const std::string& csv, const nlo
     }
     // The row's own numbers, read back exactly (17 digits), are a turn of the model.
     const SteadyTurn turn = steady_turn(benchmark_model(), row[1], row[2], row[4], row[5]);
-    // 1e-9 rad/s^2 where the terms that cancel are of order 1 to 100 rad/s^2 (rounding there
-    // is about 1e-14). Near steer +-pi/2 at a fixed speed the torque reaches millions of N m
-    // and the terms grow with it: there rounding is relative to their size, up to 1.5e-13 of
-    // it in these rows; 1e-12 of it (the search's own acceptance of a turn, turn_search.cpp)
-    // leaves a margin of 6.
-    const double limit = std::max(1e-9, 1e-12 * term_size(row[1], row[2], row[4], row[5]));
+    // The rounding of the terms that cancel in the accelerations: 1e-12 rad/s^2 where they
+    // are below 5 rad/s^2 (measured: 7e-14), else 1e-12 of their size (measured: 1.8e-13 of
+    // it; near steer +-pi/2 at a fixed speed the torque reaches millions of N m and the terms
+    // grow with it).
+    const double limit = std::max(1e-12, 1e-12 * term_size(row[1], row[2], row[4], row[5]));
     EXPECT_LT(turn.accelerations.cwiseAbs().maxCoeff(), limit) << line;
     EXPECT_EQ(row[17], turn.stability.stable ? 1.0 : 0.0) << line;
     EXPECT_EQ(row[18], turn.on_the_ground ? 1.0 : 0.0) << line;
@@ -231,13 +230,13 @@ void expect_family_rows(const CommandRun& run, const std::string& csv, const nlo
 
 TEST_F(CommandTest, TurnsCsvRowsAreSteadyTurnsOfTheModel) {
   const std::string csv = (dir_ / "turns.csv").string();
-  expect_family_rows(whipple("turns --hands-free --step 0.05 --json --csv " + csv), csv, {{"T_delta", 0.0}});
-  expect_family_rows(whipple("turns --speed 5 --step 0.05 --json --csv " + csv), csv, {{"v", 5.0}});
+  expect_family_rows(whipple("turns --hands-free --step 0.04 --json --csv " + csv), csv, {{"T_delta", 0.0}});
+  expect_family_rows(whipple("turns --speed 5 --step 0.04 --json --csv " + csv), csv, {{"v", 5.0}});
 }
 
 TEST_F(CommandTest, TurnsFiguresAreDrawnWithTheirData) {
   const fs::path figures = dir_ / "figures";
-  const CommandRun run = whipple("turns --hands-free --step 0.05 --json --figures " + figures.string());
+  const CommandRun run = whipple("turns --hands-free --step 0.04 --json --figures " + figures.string());
   if (run.status == 2 && run.err.find("no Python") != std::string::npos) GTEST_SKIP() << run.err;
   const nlohmann::json summary = parse(run);
   EXPECT_EQ(summary.at("figures"),

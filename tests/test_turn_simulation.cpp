@@ -39,7 +39,8 @@ TEST(TurnSimulation, AStableTurnStaysOnItsLeanAndSteer) {
   const SimulationResult run = simulate(started_on(*turn, 5.0));
   ASSERT_EQ(run.summary.status, SimulationStatus::completed);
   // The start holds the turn to rounding and the integration's local errors (rtol 1e-10 of
-  // angles of 0.1 rad) decay on a stable turn: 1e-8 rad after 5 s (measured: 1.3e-12).
+  // angles of 0.1 rad, 1e-11 rad) decay on a stable turn. 1e-8 rad is the bound asked of a
+  // stable turn over 5 s; measured: 1.3e-12.
   for (const TrajectorySample& s : run.trajectory) {
     EXPECT_NEAR(s.q[kPhi], turn->phi, 1e-8) << "t = " << s.t;
     EXPECT_NEAR(s.q[kDelta], turn->delta, 1e-8) << "t = " << s.t;

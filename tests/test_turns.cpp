@@ -143,17 +143,16 @@ TEST(SteadyTurns, TheMirroredTurnHasTheSameSpeedAndEigenvalues) {
     const SteadyTurn& a = right.turns[k];
     const SteadyTurn& b = left.turns[right.turns.size() - 1 - k];  // steer ascending: mirrored order
     // The mirror image is exact in the model; the roots are each converged to adjacent
-    // doubles by Brent's method, so they agree to a few units of rounding (measured: steer
-    // 4e-16 rad, speed 3e-15 relative).
-    EXPECT_NEAR(b.delta, -a.delta, 1e-12);
-    EXPECT_NEAR(b.v, a.v, 1e-11 * a.v);
-    EXPECT_NEAR(b.radius, a.radius, 1e-10 * a.radius);
-    EXPECT_NEAR(b.psi_dot, -a.psi_dot, 1e-10 * std::abs(a.psi_dot));
+    // doubles by Brent's method, so they agree to a few units of rounding: 100 of them
+    // (measured: steer 4e-16 rad, speed 2.5e-15 relative, radius and yaw rate likewise).
+    EXPECT_NEAR(b.delta, -a.delta, 1e-14);
+    EXPECT_NEAR(b.v, a.v, 1e-13 * a.v);
+    EXPECT_NEAR(b.radius, a.radius, 1e-13 * a.radius);
+    EXPECT_NEAR(b.psi_dot, -a.psi_dot, 1e-13 * std::abs(a.psi_dot));
     for (int i = 0; i < 4; ++i) {
-      // 1/s: the eigenvalues of matrices that agree to rounding; 1e-9 relative covers the
-      // conditioning of the eigen-problem (measured: 2.6e-14 relative).
+      // 1/s: the eigenvalues of matrices that agree to rounding (measured: 2.6e-14 relative).
       EXPECT_NEAR(std::abs(b.stability.eigenvalues[i] - a.stability.eigenvalues[i]), 0.0,
-                  1e-9 * std::abs(a.stability.eigenvalues[i]) + 1e-12);
+                  1e-12 * std::abs(a.stability.eigenvalues[i]));
     }
     EXPECT_EQ(a.stability.stable, b.stability.stable);
   }
@@ -231,6 +230,48 @@ TEST(SteadyTurns, HandsFreeFamiliesAreTurnsAndOneLeavesUprightAtTheCapsizeSpeed)
   // m/s: v - v_c is quadratic in r (measured: -2.4 (m/s)/rad^2, -5e-5 m/s at the closest
   // point, r = 0.0044 rad); 1e-2 holds for any r within the bound above at 25 (m/s)/rad^2.
   EXPECT_NEAR(its_speed, *speeds.v_c, 1e-2);
+}
+
+/// The distance from (phi, delta) to the polyline of a family in the lean-steer plane, the
+/// steer taken modulo 2 pi [rad].
+double distance_to(const TurnFamily& family, double phi, double delta) {
+  double nearest = INFINITY;
+  for (std::size_t k = 0; k + 1 < family.turns.size(); ++k) {
+    const SteadyTurn &a = family.turns[k], &b = family.turns[k + 1];
+    const double ex = b.phi - a.phi, ey = std::remainder(b.delta - a.delta, 2.0 * M_PI);
+    const double dx = phi - a.phi, dy = std::remainder(delta - a.delta, 2.0 * M_PI);
+    const double along = std::clamp((dx * ex + dy * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+    nearest = std::min(nearest, std::hypot(dx - along * ex, dy - along * ey));
+  }
+  return nearest;
+}
+
+// The model is mirror-symmetric (lean and steer negated), so the families are: every point's
+// mirror image lies on a traced family, and has the same speed and stability there.
+TEST(SteadyTurns, HandsFreeFamiliesAreMirrorSymmetric) {
+  const FamilyOptions options;
+  const std::vector<TurnFamily> families = trace_turn_families(benchmark(), options);
+  double worst_inside = 0.0, worst_end = 0.0;
+  int points = 0;
+  for (const TurnFamily& family : families) {
+    for (std::size_t k = 0; k < family.turns.size(); ++k) {
+      const SteadyTurn& turn = family.turns[k];
+      double nearest = INFINITY;
+      for (const TurnFamily& other : families) nearest = std::min(nearest, distance_to(other, -turn.phi, -turn.delta));
+      const bool end = k == 0 || k + 1 == family.turns.size();
+      (end ? worst_end : worst_inside) = std::max(end ? worst_end : worst_inside, nearest);
+      ++points;
+    }
+  }
+  EXPECT_GT(points, 1000);
+  // rad: the mirror image is on the mirrored curve to rounding, and the chords between the
+  // points stray from the curve by kappa h^2 / 8 (h = 0.01 rad; the curvature kappa reaches
+  // about 40 1/rad at the bends near steer +-2.98 rad: 5e-4 rad; measured 6.3e-4).
+  EXPECT_LT(worst_inside, 2e-3);
+  // A family ends where its points stop being turns in range or the tracing meets a traced
+  // curve; the two sides end at their own points, within a step of each other (measured
+  // 2.6e-3 rad).
+  EXPECT_LT(worst_end, options.step);
 }
 
 }  // namespace

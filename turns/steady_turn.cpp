@@ -14,7 +14,7 @@ SteadyTurn steady_turn(const WhippleModel& model, double phi, double delta, doub
   turn.delta = delta;
   turn.v = v;
   turn.T_delta = T_delta;
-  turn.theta_R_dot = -v / model.geometry().rR;  // v = -rR dtheta_R/dt (section 4(c))
+  turn.theta_R_dot = -v / model.geometry().rR;  // v = -rR dtheta_R/dt (section 5)
   EomCoordinates<double> coordinates = EomCoordinates<double>::Zero();
   coordinates[kEomPhi] = phi;
   coordinates[kEomDelta] = delta;

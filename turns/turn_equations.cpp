@@ -65,6 +65,14 @@ TurnCoefficients TurnCoefficientsAlongPath::at(double phi, double delta, bool wi
   return c;
 }
 
+bool turn_holds(const SteadyTurn& turn, const TurnEquations& equations) {
+  const TurnCoefficients c = equations.at(turn.phi, turn.delta);
+  const double s = turn.theta_R_dot * turn.theta_R_dot;
+  const double terms = c.gravity.norm() + c.velocity.norm() * s + c.torque.norm() * std::abs(turn.T_delta);
+  constexpr double kCancellation = 1e-12;
+  return turn.accelerations.head<2>().cwiseAbs().maxCoeff() <= kCancellation * terms;
+}
+
 namespace {
 double cross(const Eigen::Vector2d& x, const Eigen::Vector2d& y) { return x[0] * y[1] - x[1] * y[0]; }
 }  // namespace

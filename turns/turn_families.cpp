@@ -49,6 +49,8 @@ class FamilyEquation {
     }
   }
 
+  const TurnEquations& equations() const { return equations_; }
+
   /// The turn at a point of a curve, if it is one within the options' range.
   std::optional<SteadyTurn> turn_at(PlanePoint p) const {
     const double delta = wrapped_steer(p.delta);
@@ -74,13 +76,18 @@ class FamilyEquation {
 };
 
 /// The seed grid: F at nodes (phi_i, delta_j), offset by half a spacing from the lean limits
-/// and from delta = 0 and pi (where the hands-free function is 0 / 0), and the points traced
-/// so far by cell of the same spacing, periodic in delta.
+/// and from delta = 0 and pi (where the hands-free function is 0 / 0), periodic in delta;
+/// which of its edges the traced curves cross (a seed on a crossed edge lies on a traced
+/// curve: the sign change is that curve's), and the traced segments by cell.
 class SeedGrid {
  public:
+  /// An edge between two neighbouring nodes: along a row (to column j + 1) or a column.
+  enum class Edge { along_row, along_column };
+
   SeedGrid(const FamilyEquation& F, const FamilyOptions& options)
-      : rows_(options.lean_lines), columns_(options.steer_lines),
-        dphi_(kPi / rows_), ddelta_(2.0 * kPi / columns_), values_(rows_ * columns_), traced_(rows_ * columns_) {
+      : rows_(options.lean_lines), columns_(options.steer_lines), dphi_(kPi / rows_),
+        ddelta_(2.0 * kPi / columns_), values_(rows_ * columns_), crossed_(2 * rows_ * columns_),
+        segments_(rows_ * columns_) {
     for (int i = 0; i < rows_; ++i) {
       for (int j = 0; j < columns_; ++j) values_[i * columns_ + j] = F(node(i, j));
     }
@@ -89,22 +96,41 @@ class SeedGrid {
   int rows() const { return rows_; }
   int columns() const { return columns_; }
   PlanePoint node(int i, int j) const { return {-kPi / 2.0 + (i + 0.5) * dphi_, -kPi + (j + 0.5) * ddelta_}; }
-  double value(int i, int j) const { return values_[i * columns_ + (j % columns_)]; }
+  double value(int i, int j) const { return values_[i * columns_ + column(j)]; }
 
-  /// Records a point of curve `curve` in the cell that holds it.
-  void visit(PlanePoint p, int curve) {
-    if (const std::optional<int> k = cell(p)) traced_[*k].push_back({p, curve});
+  bool crossed(Edge edge, int i, int j) const { return crossed_[edge_index(edge, i, j)]; }
+  void mark(Edge edge, int i, int j) { crossed_[edge_index(edge, i, j)] = true; }
+
+  /// Records the segment p -> q of curve `curve`: the edges it crosses, and the segment in
+  /// the cells of its ends (a segment is shorter than a cell).
+  void record(PlanePoint p, PlanePoint q, int curve) {
+    for (int i = 0; i < rows_; ++i) {  // crossings of the rows of nodes
+      const double phi_i = node(i, 0).phi;
+      if ((p.phi < phi_i) == (q.phi < phi_i)) continue;
+      const double delta = p.delta + (phi_i - p.phi) / (q.phi - p.phi) * (q.delta - p.delta);
+      mark(Edge::along_row, i, static_cast<int>(std::floor((wrapped_steer(delta) + kPi) / ddelta_ - 0.5)));
+    }
+    const double lo = std::min(p.delta, q.delta), hi = std::max(p.delta, q.delta);
+    for (double k = std::ceil((lo + kPi) / ddelta_ - 0.5); -kPi + (k + 0.5) * ddelta_ < hi; ++k) {
+      const double delta_k = -kPi + (k + 0.5) * ddelta_;  // a column of nodes, unwrapped
+      const double phi = p.phi + (delta_k - p.delta) / (q.delta - p.delta) * (q.phi - p.phi);
+      const int i = static_cast<int>(std::floor((phi + kPi / 2.0) / dphi_ - 0.5));
+      if (i >= 0 && i + 1 < rows_) mark(Edge::along_column, i, static_cast<int>(k));
+    }
+    for (const PlanePoint end : {p, q}) {
+      if (const std::optional<int> k = cell(end)) segments_[*k].push_back({p, q, curve});
+    }
   }
-  /// Whether a point of a curve other than `curve` lies within r of p (r below a cell's size).
-  bool near_traced(PlanePoint p, double r, int curve = -1) const {
+
+  /// Whether a segment of a curve other than `curve` passes within r of p, parallel to t
+  /// (|cos| > 0.9): p is on that curve again, not crossing it.
+  bool on_other_curve(PlanePoint p, PlanePoint t, double r, int curve) const {
     for (int di = -1; di <= 1; ++di) {
       for (int dj = -1; dj <= 1; ++dj) {
         const std::optional<int> k = cell({p.phi + di * dphi_, p.delta + dj * ddelta_});
         if (!k) continue;
-        for (const auto& [q, other] : traced_[*k]) {
-          if (other != curve && std::hypot(p.phi - q.phi, std::remainder(p.delta - q.delta, 2.0 * kPi)) < r) {
-            return true;
-          }
+        for (const Segment& s : segments_[*k]) {
+          if (s.curve != curve && s.passes_near(p, t, r)) return true;
         }
       }
     }
@@ -112,17 +138,36 @@ class SeedGrid {
   }
 
  private:
+  struct Segment {
+    PlanePoint p, q;
+    int curve;
+
+    bool passes_near(PlanePoint x, PlanePoint t, double r) const {
+      const double shift = std::round((x.delta - p.delta) / (2.0 * kPi)) * 2.0 * kPi;  // the same turn of delta
+      const double dx = x.phi - p.phi, dy = x.delta - shift - p.delta;
+      const double ex = q.phi - p.phi, ey = q.delta - p.delta, length2 = ex * ex + ey * ey;
+      const double along = std::clamp((dx * ex + dy * ey) / length2, 0.0, 1.0);
+      const double parallel = std::abs(t.phi * ex + t.delta * ey) / std::sqrt(length2);
+      return std::hypot(dx - along * ex, dy - along * ey) < r && parallel > 0.9;
+    }
+  };
+
+  int column(int j) const { return ((j % columns_) + columns_) % columns_; }
+  std::size_t edge_index(Edge edge, int i, int j) const {
+    return (edge == Edge::along_row ? 0 : rows_ * columns_) + i * columns_ + column(j);
+  }
   std::optional<int> cell(PlanePoint p) const {
     const int i = static_cast<int>(std::floor((p.phi + kPi / 2.0) / dphi_));
     const int j = static_cast<int>(std::floor((wrapped_steer(p.delta) + kPi) / ddelta_));
     if (i < 0 || i >= rows_) return std::nullopt;
-    return i * columns_ + ((j % columns_) + columns_) % columns_;
+    return i * columns_ + column(j);
   }
 
   int rows_, columns_;
   double dphi_, ddelta_;
   std::vector<double> values_;
-  std::vector<std::vector<std::pair<PlanePoint, int>>> traced_;  ///< points and their curves, by cell
+  std::vector<bool> crossed_;  ///< edges along rows, then along columns
+  std::vector<std::vector<Segment>> segments_;  ///< by cell
 };
 
 bool sign_change(double a, double b) {
@@ -167,30 +212,33 @@ std::optional<PlanePoint> next_point(const FamilyEquation& F, PlanePoint p, Plan
 }
 
 /// Curve `curve` through the seed in one direction, without the seed; `closed` when it comes
-/// back to the seed. It stops where it meets a curve traced before (where two curves cross,
-/// the corrector may also have changed over to the other).
+/// back to the seed. It stops where it runs onto a curve traced before.
 std::vector<PlanePoint> trace_one_way(const FamilyEquation& F, SeedGrid& grid, int curve, PlanePoint seed,
                                       PlanePoint t, double step, bool& closed) {
   constexpr int kMaxPoints = 200000;  // a curve of the range's perimeter many times over
   constexpr int kHalvings = 4;        // the step shrinks to 1/16 where the curve bends sharply
+  // The corrector puts points on the curve to rounding, but a chord strays from the curve by
+  // kappa h^2 / 8, and the curvature kappa reaches about 40 1/rad (at the bends near steer
+  // +-2.98 rad of the benchmark's hands-free families); 0.05 h beyond that.
+  const double same_curve = 0.05 * step + 5.0 * step * step;
   std::vector<PlanePoint> points;
   PlanePoint p = seed;
+  double arc = 0.0;
   while (static_cast<int>(points.size()) < kMaxPoints) {
     std::optional<PlanePoint> q;
     for (int halving = 0; halving <= kHalvings && !q; ++halving) {
-      const double h = std::ldexp(step, -halving);
-      q = next_point(F, p, t, h);
-      // A corrector that lands far from the predictor has jumped to another curve.
-      if (q && !(distance(*q, p) > 0.25 * h && distance(*q, p) < 2.0 * h)) q.reset();
+      q = next_point(F, p, t, std::ldexp(step, -halving));
+      // A turn of more than 60 degrees in one step is the corrector changing to another curve.
+      if (q && ((q->phi - p.phi) * t.phi + (q->delta - p.delta) * t.delta) < 0.5 * distance(*q, p)) q.reset();
     }
     if (!q) break;
     const double length = distance(*q, p);
     t = {(q->phi - p.phi) / length, (q->delta - p.delta) / length};  // secant predictor
+    if (grid.on_other_curve(*q, t, same_curve, curve)) break;
+    grid.record(p, *q, curve);
     p = *q;
-    if (grid.near_traced(p, 0.5 * step, curve)) break;
-    grid.visit(p, curve);
-    if (points.size() > 2 && std::abs(p.phi - seed.phi) < step &&
-        std::abs(std::remainder(p.delta - seed.delta, 2.0 * kPi)) < step) {
+    arc += length;
+    if (arc > 2.0 * step && std::hypot(p.phi - seed.phi, std::remainder(p.delta - seed.delta, 2.0 * kPi)) < step) {
       closed = true;
       break;
     }
@@ -217,7 +265,8 @@ std::vector<PlanePoint> trace_curve(const FamilyEquation& F, SeedGrid& grid, int
   return points;
 }
 
-/// The pieces of a curve that are turns in range.
+/// The pieces of a curve that are turns in range (and satisfy the equations of motion: the
+/// pitch of a point, solved afresh, is on the branch the curve was traced on).
 void add_families(const FamilyEquation& F, const std::vector<PlanePoint>& curve, std::vector<TurnFamily>& families) {
   TurnFamily family;
   for (const PlanePoint& p : curve) {
@@ -226,7 +275,7 @@ void add_families(const FamilyEquation& F, const std::vector<PlanePoint>& curve,
       turn = F.turn_at(p);
     } catch (const NoConfigurationError&) {
     }
-    if (turn) {
+    if (turn && turn_holds(*turn, F.equations())) {
       family.turns.push_back(*turn);
     } else if (!family.turns.empty()) {
       families.push_back(std::move(family));
@@ -240,7 +289,11 @@ void add_families(const FamilyEquation& F, const std::vector<PlanePoint>& curve,
 
 void FamilyOptions::validate() const {
   if (speed && !std::isfinite(*speed)) throw TurnRequestError(concat({"speed v is not finite: ", format_exact(*speed)}));
-  if (!(step > 0.0 && step <= 0.1)) throw TurnRequestError(concat({"step = ", format_exact(step), " rad: must lie in (0, 0.1]"}));
+  // Below 1e-3 rad the families hold hundreds of thousands of points, each linearized; above
+  // 0.04 rad the distance that tells a curve met again (trace_one_way) reaches a quarter step.
+  if (!(step >= 1e-3 && step <= 0.04)) {
+    throw TurnRequestError(concat({"step = ", format_exact(step), " rad: must lie in [0.001, 0.04]"}));
+  }
   if (!(max_speed > 0.0)) throw TurnRequestError(concat({"max_speed = ", format_exact(max_speed), " m/s: must be positive"}));
   for (const auto& [lines, name] : {std::pair{lean_lines, "lean_lines"}, std::pair{steer_lines, "steer_lines"}}) {
     if (lines < 8 || lines > 10000) {
@@ -255,22 +308,20 @@ std::vector<TurnFamily> trace_turn_families(const WhippleModel& model, const Fam
   SeedGrid grid(F, options);
   std::vector<TurnFamily> families;
   int curves = 0;
-  const auto seed_from = [&](int i, int j, int i2, int j2) {
-    if (!sign_change(grid.value(i, j), grid.value(i2, j2))) return;
-    const PlanePoint p = grid.node(i, j), q0 = grid.node(i2, j2);
-    const PlanePoint q{q0.phi, j2 < j ? q0.delta + 2.0 * kPi : q0.delta};
+  const auto seed_from = [&](SeedGrid::Edge edge, int i, int j) {
+    const int i2 = edge == SeedGrid::Edge::along_row ? i : i + 1, j2 = edge == SeedGrid::Edge::along_row ? j + 1 : j;
+    if (grid.crossed(edge, i, j) || !sign_change(grid.value(i, j), grid.value(i2, j2))) return;
+    const PlanePoint p = grid.node(i, j), q = grid.node(i2, j2);  // j + 1 = columns: delta beyond pi
     const std::optional<PlanePoint> seed = zero_on_segment(F, p, q);
-    // A seed within two steps of a traced curve lies on it (curves closer than that are
-    // taken for one).
-    if (!seed || grid.near_traced(*seed, 2.0 * options.step)) return;
-    grid.visit(*seed, curves);
+    if (!seed) return;
+    grid.mark(edge, i, j);
     add_families(F, trace_curve(F, grid, curves, *seed, options.step), families);
     ++curves;
   };
   for (int i = 0; i < grid.rows(); ++i) {
     for (int j = 0; j < grid.columns(); ++j) {
-      seed_from(i, j, i, (j + 1) % grid.columns());
-      if (i + 1 < grid.rows()) seed_from(i, j, i + 1, j);
+      seed_from(SeedGrid::Edge::along_row, i, j);
+      if (i + 1 < grid.rows()) seed_from(SeedGrid::Edge::along_column, i, j);
     }
   }
   return families;

@@ -16,19 +16,26 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-/// Straight running: steer 0 or +-pi, where the velocity terms vanish (a = 0).
-bool is_straight(double delta) { return delta == 0.0 || std::abs(delta) == kPi; }
+/// Straight running: steer within 1e-6 rad of 0 or +-pi, where the velocity terms vanish
+/// (a = 0). Closer than that a is below 1e-6 of its size and keeps fewer than 10 of its
+/// digits (the rounding of the terms that cancel in it: measured 3e-17 at delta = 0), and a
+/// turn there has a radius of over 1000 km.
+bool is_straight(double delta) { return std::abs(std::sin(delta)) < 1e-6; }
 
 const char* const kStraightRunning =
-    "no steady turn: steer 0 and +-pi are straight running, where the speed leaves the equations (the "
-    "upright bicycle runs straight at any speed without torque, a leaned one falls); give the speed";
+    "no steady turn: a steer within 1e-6 rad of 0 or +-pi is straight running, where the speed leaves the "
+    "equations (the upright bicycle runs straight at any speed without torque, a leaned one falls); give the "
+    "speed";
+
+/// What a zero of the scan is.
+enum class ZeroKind { turn, below_zero, overflow, not_a_turn };
 
 /// One angle given with the speed or the torque: the scalar whose zeros in the other angle
 /// are the turns, and the unknown that follows at a zero.
 class OneAngleSearch {
  public:
-  OneAngleSearch(const TurnEquations& equations, const TurnRequest& request)
-      : equations_(equations), path_(equations), request_(request), delta_unknown_(!request.delta) {}
+  OneAngleSearch(const TurnEquations& equations, const TurnRequest& request, DifferentiationMethod method)
+      : equations_(equations), path_(equations), request_(request), method_(method), delta_unknown_(!request.delta) {}
 
   bool delta_unknown() const { return delta_unknown_; }
 
@@ -45,17 +52,23 @@ class OneAngleSearch {
                             : speed_turn_residual(c, rear_rate_squared());
   }
 
-  /// The turn at a zero x, if it is one (v^2 >= 0).
-  std::optional<SteadyTurn> turn_at(double x) const {
+  /// The turn at a zero x, if it is one (v^2 >= 0, finite, and the equations hold).
+  std::pair<ZeroKind, std::optional<SteadyTurn>> turn_at(double x) const {
     const auto [phi, delta] = angles(x);
     const TurnCoefficients c = path_.at(phi, delta, torque_needed());
+    const double rR = equations_.model().geometry().rR;
+    double v = request_.v.value_or(0.0), T = request_.T_delta.value_or(0.0);
     if (request_.T_delta) {
-      const double s = turn_rear_rate_squared(c, *request_.T_delta);
-      if (!(s >= 0.0) || !std::isfinite(s)) return std::nullopt;
-      return steady_turn(equations_.model(), phi, delta, equations_.model().geometry().rR * std::sqrt(s),
-                         *request_.T_delta);
+      const double s = turn_rear_rate_squared(c, T);
+      if (std::isnan(s) || s < 0.0) return {ZeroKind::below_zero, std::nullopt};
+      v = rR * std::sqrt(s);
+    } else {
+      T = turn_steer_torque(c, rear_rate_squared()) + 0.0;  // + 0.0: no -0 torque
     }
-    return steady_turn(equations_.model(), phi, delta, *request_.v, turn_steer_torque(c, rear_rate_squared()));
+    if (!std::isfinite(v) || !std::isfinite(T)) return {ZeroKind::overflow, std::nullopt};
+    SteadyTurn turn = steady_turn(equations_.model(), phi, delta, v, T, method_);
+    if (!turn_holds(turn, equations_)) return {ZeroKind::not_a_turn, std::nullopt};
+    return {ZeroKind::turn, std::move(turn)};
   }
 
  private:
@@ -69,6 +82,7 @@ class OneAngleSearch {
   const TurnEquations& equations_;
   mutable TurnCoefficientsAlongPath path_;  // a cache of the last pitch, not state of the search
   const TurnRequest& request_;
+  DifferentiationMethod method_;
   bool delta_unknown_;
 };
 
@@ -110,25 +124,15 @@ std::vector<double> scan_zeros(F&& f, bool periodic) {
       zeros.push_back(root);
     } catch (const NoConfigurationError&) {
       // the bracket crosses a region with no configuration: no turn there
+    } catch (const ComputationError&) {
+      // no bracket when evaluated again: an end's pitch changed branch, so no turn of one branch
     }
   }
   std::sort(zeros.begin(), zeros.end());
   return zeros;
 }
 
-/// A zero of the scan that is a turn satisfies the equations of motion; a sign change of the
-/// scalar across a jump (the front wheel's pitch changing branch) does not. The accelerations
-/// of a true zero are rounding of the terms that cancel in them: gravity's, the velocity
-/// terms' and the torque's, each of up to |b|, |a| s and |c T|.
-bool holds(const SteadyTurn& turn, const TurnEquations& equations) {
-  const TurnCoefficients c = equations.at(turn.phi, turn.delta);
-  const double s = turn.theta_R_dot * turn.theta_R_dot;
-  const double terms = c.gravity.norm() + c.velocity.norm() * s + c.torque.norm() * std::abs(turn.T_delta);
-  constexpr double kCancellation = 1e-12;  // relative; true zeros measure below 1e-15
-  return turn.accelerations.head<2>().cwiseAbs().maxCoeff() <= kCancellation * terms;
-}
-
-TurnSearch both_angles(const TurnEquations& equations, double phi, double delta) {
+TurnSearch both_angles(const TurnEquations& equations, double phi, double delta, DifferentiationMethod method) {
   TurnSearch search;
   if (is_straight(delta)) {
     search.no_turn_reason = kStraightRunning;
@@ -139,40 +143,53 @@ TurnSearch both_angles(const TurnEquations& equations, double phi, double delta)
   const auto cross = [](const Eigen::Vector2d& x, const Eigen::Vector2d& y) { return x[0] * y[1] - x[1] * y[0]; };
   const double det = cross(c.velocity, c.torque);
   const double s = cross(c.torque, c.gravity) / det, T = cross(c.gravity, c.velocity) / det;
-  if (!(s >= 0.0) || !std::isfinite(s)) {
-    const double rR = equations.model().geometry().rR;
+  const double rR = equations.model().geometry().rR;
+  if (!std::isfinite(s) || !std::isfinite(T)) {
+    search.no_turn_reason = "no steady turn: this lean and steer need a speed or a steer torque beyond the range "
+                            "of doubles";
+    return search;
+  }
+  if (!(s >= 0.0)) {
     search.no_turn_reason = concat({"no steady turn: this lean and steer need v^2 = ", format_exact(rR * rR * s),
                                     " m^2/s^2, below zero"});
     return search;
   }
-  search.turns.push_back(steady_turn(equations.model(), phi, delta, equations.model().geometry().rR * std::sqrt(s), T));
+  SteadyTurn turn = steady_turn(equations.model(), phi, delta, rR * std::sqrt(s), T + 0.0, method);  // + 0.0: no -0
+  if (!turn_holds(turn, equations)) {
+    search.no_turn_reason = "no steady turn: the equations of motion do not hold to rounding at the solution of "
+                            "this lean and steer";
+    return search;
+  }
+  search.turns.push_back(std::move(turn));
   return search;
 }
 
-TurnSearch one_angle(const TurnEquations& equations, const TurnRequest& request) {
+TurnSearch one_angle(const TurnEquations& equations, const TurnRequest& request, DifferentiationMethod method) {
   TurnSearch search;
-  if (request.delta && request.T_delta && is_straight(*request.delta)) {
+  if (request.delta && request.T_delta && is_straight(*request.delta)) {  // a = 0: no scalar to scan
     search.no_turn_reason = kStraightRunning;
     return search;
   }
-  const OneAngleSearch equation(equations, request);
+  const OneAngleSearch equation(equations, request, method);
   const std::vector<double> zeros =
       scan_zeros([&](double x) { return equation.residual(x); }, equation.delta_unknown());
-  int below_zero = 0;
+  int below_zero = 0, overflow = 0;
   for (double x : zeros) {
-    const std::optional<SteadyTurn> turn = equation.turn_at(x);
-    if (!turn) {
-      ++below_zero;
-    } else if (holds(*turn, equations)) {
-      search.turns.push_back(*turn);
-    }
+    auto [kind, turn] = equation.turn_at(x);
+    if (kind == ZeroKind::turn) search.turns.push_back(std::move(*turn));
+    below_zero += kind == ZeroKind::below_zero;
+    overflow += kind == ZeroKind::overflow;
   }
-  if (search.turns.empty()) {
-    search.no_turn_reason =
-        below_zero > 0 ? concat({"no steady turn: the equations' ", std::to_string(below_zero),
-                                 below_zero == 1 ? " solution needs" : " solutions need", " v^2 below zero"})
-                       : concat({"no steady turn: no ", equation.delta_unknown() ? "steer" : "lean",
-                                 " in range satisfies the equations"});
+  if (!search.turns.empty()) return search;
+  const auto solutions = [](int n) { return concat({std::to_string(n), n == 1 ? " solution needs" : " solutions need"}); };
+  if (below_zero > 0) {
+    search.no_turn_reason = concat({"no steady turn: the equations' ", solutions(below_zero), " v^2 below zero"});
+  } else if (overflow > 0) {
+    search.no_turn_reason = concat({"no steady turn: the equations' ", solutions(overflow), " a ",
+                                    request.T_delta ? "speed" : "steer torque", " beyond the range of doubles"});
+  } else {
+    search.no_turn_reason = concat({"no steady turn: no ", equation.delta_unknown() ? "steer" : "lean",
+                                    " in range satisfies the equations"});
   }
   return search;
 }
@@ -205,11 +222,11 @@ void TurnRequest::validate() const {
   }
 }
 
-TurnSearch find_turns(const WhippleModel& model, const TurnRequest& request) {
+TurnSearch find_turns(const WhippleModel& model, const TurnRequest& request, DifferentiationMethod method) {
   request.validate();
   const TurnEquations equations(model);
-  if (request.phi && request.delta) return both_angles(equations, *request.phi, *request.delta);
-  return one_angle(equations, request);
+  if (request.phi && request.delta) return both_angles(equations, *request.phi, *request.delta, method);
+  return one_angle(equations, request, method);
 }
 
 }  // namespace whipple

@@ -75,8 +75,8 @@ InputTable read_input_table(const std::filesystem::path& path);
 /// the first row's value before the first time and the last row's after the last time (a
 /// table that ends before the run holds its last torques). The function shares the samples
 /// (copies of it are cheap) and never throws.
-/// @throws InputTableError if the table lacks the column, has not one value per time, or its
-///   times are not strictly increasing.
+/// @throws InputTableError if the table lacks the column, has not one value per time, a time
+///   or value that is not finite, or times that are not strictly increasing.
 InputFunction interpolated_input(const InputTable& table, InputColumn column);
 
 }  // namespace whipple

@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 
 #include "whipple/nonlinear/model.hpp"
+#include "whipple/turns/steady_turn.hpp"
 
 namespace whipple {
 
@@ -63,6 +64,14 @@ class TurnCoefficientsAlongPath {
   double last_phi_{}, last_delta_{};
   std::optional<double> last_theta_B_;
 };
+
+/// Whether a turn found from the coefficients satisfies the equations of motion, which it
+/// does to the rounding of the terms that cancel in them: gravity's, the velocity terms' and
+/// the torque's, each of up to |b|, |a| s and |c T| (1e-12 of them; true zeros measure below
+/// 1e-13 of them). A sign change of the scalars below across a jump (the pitch changing
+/// branch), or coefficients that have lost their digits (a steer within rounding of straight
+/// running), give a point that does not.
+bool turn_holds(const SteadyTurn& turn, const TurnEquations& equations);
 
 /// At a given steer torque T: a s + (b + c T) = 0 has a solution s iff a and b + c T are
 /// parallel, so the turns are the zeros of cross(a, b + c T), divided by sin(delta) because a

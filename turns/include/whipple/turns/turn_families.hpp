@@ -28,7 +28,7 @@ struct FamilyOptions {
   int steer_lines = 180;     ///< seed grid: lines of constant steer over (-pi, pi]
 
   /// @throws TurnRequestError (turn_search.hpp) naming the field: speed not finite, step not
-  ///   in (0, 0.1], max_speed not positive, grid lines fewer than 8 or more than 10000.
+  ///   in [0.001, 0.04], max_speed not positive, grid lines fewer than 8 or more than 10000.
   void validate() const;
 };
 

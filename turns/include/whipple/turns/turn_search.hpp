@@ -42,9 +42,10 @@ struct TurnSearch {
   std::string no_turn_reason;     ///< why there is none, when `turns` is empty
 };
 
-/// The turns that match `request`.
+/// The turns that match `request`, each linearized by `method`.
 /// @throws TurnRequestError as validate(); NoConfigurationError for given angles that put
 ///   the front wheel off the ground.
-TurnSearch find_turns(const WhippleModel& model, const TurnRequest& request);
+TurnSearch find_turns(const WhippleModel& model, const TurnRequest& request,
+                      DifferentiationMethod method = DifferentiationMethod::automatic);
 
 }  // namespace whipple
