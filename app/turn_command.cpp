@@ -5,10 +5,10 @@
 #include <utility>
 #include <vector>
 
+#include "app/bicycle_model.hpp"
 #include "app/contact_forces_output.hpp"
 #include "app/json_output.hpp"
 #include "app/text_format.hpp"
-#include "app/bicycle_model.hpp"
 #include "app/turn_output.hpp"
 #include "app/usage_error.hpp"
 #include "whipple/common/concat.hpp"

@@ -6,10 +6,10 @@
 #include <system_error>
 #include <utility>
 
+#include "app/bicycle_model.hpp"
 #include "app/json_output.hpp"
 #include "app/text_format.hpp"
 #include "app/turn_figures.hpp"
-#include "app/bicycle_model.hpp"
 #include "app/turn_output.hpp"
 #include "app/usage_error.hpp"
 #include "whipple/common/concat.hpp"

@@ -60,7 +60,7 @@ class OneAngleSearch {
     double v = request_.v.value_or(0.0), T = request_.T_delta.value_or(0.0);
     if (request_.T_delta) {
       const double s = turn_rear_rate_squared(c, T);
-      if (std::isnan(s) || s < 0.0) return {ZeroKind::below_zero, std::nullopt};
+      if (s < 0.0) return {ZeroKind::below_zero, std::nullopt};  // NaN (inf - inf) is an overflow below
       v = rR * std::sqrt(s);
     } else {
       T = turn_steer_torque(c, rear_rate_squared()) + 0.0;  // + 0.0: no -0 torque
