@@ -66,7 +66,9 @@ TurnCoefficients TurnCoefficientsAlongPath::at(double phi, double delta, bool wi
 }
 
 bool turn_holds(const SteadyTurn& turn, const TurnEquations& equations) {
-  const TurnCoefficients c = equations.at(turn.phi, turn.delta);
+  // The turn's pitch is a root already (solved afresh by steady_turn): Newton from it stays
+  // there in one step, where the solve from upright marches to it again.
+  const TurnCoefficients c = equations.at(turn.phi, turn.delta, true, turn.theta_B);
   const double s = turn.theta_R_dot * turn.theta_R_dot;
   const double terms = c.gravity.norm() + c.velocity.norm() * s + c.torque.norm() * std::abs(turn.T_delta);
   constexpr double kCancellation = 1e-12;
