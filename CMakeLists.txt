@@ -70,10 +70,15 @@ add_subdirectory(nonlinear)
 add_subdirectory(validation)
 add_subdirectory(study)
 add_subdirectory(turns)
+add_subdirectory(output)
 add_subdirectory(app)
+if(WHIPPLE_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # The CMake package: find_package(whipple) gives whipple::common, ::core, ::linear,
-# ::nonlinear and ::validation, with their dependencies found by find_dependency.
+# ::nonlinear, ::validation, ::study, ::turns and ::output, with their dependencies found by
+# find_dependency.
 include(CMakePackageConfigHelpers)
 set(WHIPPLE_CMAKE_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/whipple)
 install(EXPORT whipple_targets NAMESPACE whipple:: FILE whipple-targets.cmake DESTINATION ${WHIPPLE_CMAKE_DESTINATION})

@@ -2,7 +2,6 @@
 # alone (it is the slowest header to compile); each subcommand's work is in its own file.
 add_executable(whipple
   main.cpp
-  json_output.cpp
   speed_list.cpp
   text_format.cpp
   linear_commands.cpp
@@ -21,5 +20,5 @@ add_executable(whipple
   progress_meter.cpp
 )
 target_include_directories(whipple PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(whipple PRIVATE whipple::validation whipple::study whipple::turns nlohmann_json::nlohmann_json CLI11::CLI11 whipple_options)
+target_link_libraries(whipple PRIVATE whipple::output whipple::study nlohmann_json::nlohmann_json CLI11::CLI11 whipple_options)
 install(TARGETS whipple RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

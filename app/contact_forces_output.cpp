@@ -6,17 +6,6 @@
 #include "app/text_format.hpp"
 
 namespace whipple::app {
-namespace {
-
-Json force_json(const WheelContactForce<double>& F) {
-  return {{"longitudinal", F.longitudinal}, {"lateral", F.lateral}, {"normal", F.normal}};
-}
-
-}  // namespace
-
-Json contact_forces_json(const ContactForces<double>& forces) {
-  return {{"rear", force_json(forces.rear)}, {"front", force_json(forces.front)}};
-}
 
 std::string contact_forces_text(const ContactForces<double>& forces, std::string_view indent) {
   const int label = 9 - static_cast<int>(indent.size());  // the wheel's name, columns unmoved

@@ -6,7 +6,6 @@
 
 #include "app/bicycle_model.hpp"
 #include "app/contact_forces_output.hpp"
-#include "app/json_output.hpp"
 #include "app/speed_list.hpp"
 #include "app/text_format.hpp"
 #include "app/usage_error.hpp"
@@ -15,6 +14,7 @@
 #include "whipple/nonlinear/eom.hpp"
 #include "whipple/nonlinear/model.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
+#include "whipple/output/nonlinear_json.hpp"
 
 namespace whipple::app {
 namespace {
@@ -58,12 +58,6 @@ Eigen::Matrix<double, static_cast<int>(N), 1> parse_values(std::string_view text
   return values;
 }
 
-Json vector_json(const Vector8<double>& x) {
-  Json object = Json::object();
-  for (int i = 0; i < kCoordinateCount; ++i) object[std::string(kCoordinateNames[i])] = x[i];
-  return object;
-}
-
 std::string eom_text(const std::string& bicycle, const EquationsOfMotion<double>& eom) {
   std::string out = "bicycle: ";
   out += bicycle;
@@ -99,10 +93,7 @@ std::string eom_command(const EomOptions& options) {
     }
   }();
   if (options.format != OutputFormat::json) return eom_text(bicycle.name, eom);
-  return to_json_text({{"theta_B", eom.theta_B},
-                       {"rates", vector_json(eom.u)},
-                       {"accelerations", vector_json(eom.u_dot)},
-                       {"contact_forces", contact_forces_json(eom.contact_forces)}});
+  return output::to_json_text(output::eom_json(eom));
 }
 
 }  // namespace whipple::app

@@ -2,7 +2,6 @@
 
 #include <sstream>
 
-#include "app/json_output.hpp"
 #include "app/text_format.hpp"
 #include "whipple/common/csv.hpp"
 #include "whipple/core/load_bicycle.hpp"
@@ -11,36 +10,13 @@
 #include "whipple/linear/critical_speeds.hpp"
 #include "whipple/linear/eigen_analysis.hpp"
 #include "whipple/linear/linear_model.hpp"
+#include "whipple/output/linear_json.hpp"
 
 namespace whipple::app {
 namespace {
 
-Json matrix_json(const Eigen::Matrix2d& m) {
-  return Json::array({Json::array({m(0, 0), m(0, 1)}), Json::array({m(1, 0), m(1, 1)})});
-}
-
-Json optional_json(const std::optional<double>& x) { return x ? Json(*x) : Json(nullptr); }
-
 // "0.684 m/s", or "absent" (no unit) where the bicycle has no such speed.
 std::string speed_text(const std::optional<double>& x) { return x ? text_number(*x) + " m/s" : "absent"; }
-
-Json eigenvalues_json(const EigenAnalysis& analysis) {
-  Json list = Json::array();
-  for (const Eigenpair& pair : analysis.pairs) {
-    list.push_back({{"re", pair.value.real()}, {"im", pair.value.imag()}, {"mode", std::string(to_string(pair.mode))}});
-  }
-  return list;
-}
-
-std::string eigen_json(const ParameterSet& bicycle, const std::vector<EigenAnalysis>& sweep) {
-  Json speeds = Json::array();
-  Json eigenvalues = Json::array();
-  for (const EigenAnalysis& analysis : sweep) {
-    speeds.push_back(analysis.v);
-    eigenvalues.push_back(eigenvalues_json(analysis));
-  }
-  return to_json_text({{"bicycle", bicycle.name}, {"speeds", speeds}, {"eigenvalues", eigenvalues}});
-}
 
 std::string eigen_csv(const std::vector<EigenAnalysis>& sweep) {
   std::string out = "v [m/s]";
@@ -104,11 +80,9 @@ std::string matrices_command(const MatricesOptions& options) {
   const ParameterSet bicycle = load_bicycle(options.bicycle);
   const LinearModel model = linear_model(bicycle.values);
   if (options.format == OutputFormat::json) {
-    return to_json_text({{"bicycle", bicycle.name},
-                         {"M", matrix_json(model.M)},
-                         {"C1", matrix_json(model.C1)},
-                         {"K0", matrix_json(model.K0)},
-                         {"K2", matrix_json(model.K2)}});
+    output::Json document = {{"bicycle", bicycle.name}};
+    document.update(output::matrices_json(model));
+    return output::to_json_text(document);
   }
   return "bicycle: " + bicycle.name + "\nM q'' + v C1 q' + [g K0 + v^2 K2] q = f   (5.3), q = (phi, delta)\n" +
          text_matrix("M [kg m^2]", model.M) + text_matrix("C1 [kg m]", model.C1) +
@@ -120,7 +94,7 @@ std::string eigen_command(const EigenOptions& options) {
   const LinearModel model = linear_model(bicycle.values);
   const std::vector<EigenAnalysis> sweep = eigen_sweep(model, options.speeds, bicycle.values.g);
   switch (options.format) {
-    case OutputFormat::json: return eigen_json(bicycle, sweep);
+    case OutputFormat::json: return output::to_json_text(output::eigen_json(bicycle.name, sweep));
     case OutputFormat::csv: return eigen_csv(sweep);
     case OutputFormat::text: break;
   }
@@ -131,14 +105,7 @@ std::string speeds_command(const SpeedsOptions& options) {
   const ParameterSet bicycle = load_bicycle(options.bicycle);
   const CriticalSpeeds speeds = critical_speeds(linear_model(bicycle.values), bicycle.values.g);
   const auto range = speeds.self_stable_range();
-  if (options.format == OutputFormat::json) {
-    Json stable = range ? Json::array({range->first, range->second}) : Json(nullptr);
-    return to_json_text({{"bicycle", bicycle.name},
-                         {"v_d", optional_json(speeds.v_d)},
-                         {"v_w", optional_json(speeds.v_w)},
-                         {"v_c", optional_json(speeds.v_c)},
-                         {"self_stable_range", stable}});
-  }
+  if (options.format == OutputFormat::json) return output::to_json_text(output::speeds_json(bicycle.name, speeds));
   std::string out = "bicycle: " + bicycle.name + "\n";
   out += "v_d = " + speed_text(speeds.v_d) + "   (two real roots merge into the weave)\n";
   out += "v_w = " + speed_text(speeds.v_w) + "   (the weave turns stable: Hopf)\n";

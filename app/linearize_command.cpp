@@ -4,47 +4,16 @@
 #include <cstdio>
 #include <utility>
 
-#include "app/json_output.hpp"
 #include "app/text_format.hpp"
 #include "app/usage_error.hpp"
 #include "whipple/core/load_bicycle.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
+#include "whipple/output/linear_json.hpp"
+#include "whipple/output/nonlinear_json.hpp"
 #include "whipple/validation/linearization_check.hpp"
 
 namespace whipple::app {
 namespace {
-
-Json matrix_json(const Eigen::MatrixXd& m) {
-  Json rows = Json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    Json row = Json::array();
-    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
-    rows.push_back(std::move(row));
-  }
-  return rows;
-}
-
-Json matrices_json(const Eigen::Matrix2d& M, const Eigen::Matrix2d& C1, const Eigen::Matrix2d& K0,
-                   const Eigen::Matrix2d& K2) {
-  return {{"M", matrix_json(M)}, {"C1", matrix_json(C1)}, {"K0", matrix_json(K0)}, {"K2", matrix_json(K2)}};
-}
-
-Json method_json(const validation::LinearizationCheck& check) {
-  const NumericalLinearization& n = check.numerical;
-  Json json = matrices_json(n.fit.M, n.fit.C1, n.fit.K0, n.fit.K2);
-  Json A = Json::array(), B = Json::array();
-  for (const LateralStateSpace& s : n.state_spaces) {
-    A.push_back(matrix_json(s.A));
-    B.push_back(matrix_json(s.B));
-  }
-  json["A"] = std::move(A);
-  json["B"] = std::move(B);
-  const validation::LinearizationDigits& d = check.digits;
-  json["digits"] = {{"M", d.M}, {"C1", d.C1}, {"K0", d.K0}, {"K2", d.K2}, {"eigenvalues", d.eigenvalues}};
-  json["fit_residual"] = n.fit.relative_residual;
-  json["max_coupling_to_ignorable"] = n.max_coupling_to_ignorable;
-  return json;
-}
 
 std::string method_text(const char* title, const validation::LinearizationCheck& check) {
   const NumericalLinearization& n = check.numerical;
@@ -99,7 +68,7 @@ std::string linearize_command(const LinearizeOptions& options) {
   if (options.method != LinearizeMethod::fd) methods.emplace_back("ad", DifferentiationMethod::automatic);
   if (options.method != LinearizeMethod::ad) methods.emplace_back("fd", DifferentiationMethod::finite_differences);
 
-  Json methods_json = Json::object();
+  output::Json methods_json = output::Json::object();
   const LinearModel analytic = linear_model(bicycle.values);
   std::string text = "bicycle: " + bicycle.name +
                      "\nnumerical linearization of the nonlinear model about upright straight running, (5.3) "
@@ -108,15 +77,15 @@ std::string linearize_command(const LinearizeOptions& options) {
                      text_matrix("Appendix A: K0 [kg m]", analytic.K0) + text_matrix("Appendix A: K2 [kg]", analytic.K2);
   for (const auto& [key, method] : methods) {
     const validation::LinearizationCheck check = checked(bicycle, options.speeds, method);
-    methods_json[key] = method_json(check);
+    methods_json[key] = output::linearization_json(check);
     text += method_text(method == DifferentiationMethod::automatic ? "automatic differentiation (ceres::Jet):"
                                                                     : "central differences with Richardson extrapolation:",
                         check);
   }
   if (options.format != OutputFormat::json) return text;
-  return to_json_text({{"bicycle", bicycle.name},
+  return output::to_json_text({{"bicycle", bicycle.name},
                        {"speeds", options.speeds},
-                       {"analytic", matrices_json(analytic.M, analytic.C1, analytic.K0, analytic.K2)},
+                       {"analytic", output::matrices_json(analytic)},
                        {"methods", methods_json}});
 }
 

@@ -3,66 +3,18 @@
 #include <cstdio>
 #include <utility>
 
-#include "app/contact_forces_output.hpp"
-#include "app/json_output.hpp"
 #include "app/simulate_inputs.hpp"
 #include "app/text_format.hpp"
-#include "whipple/common/csv.hpp"
 #include "app/usage_error.hpp"
 #include "whipple/common/atomic_file.hpp"
 #include "whipple/core/load_bicycle.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
 #include "whipple/nonlinear/simulation.hpp"
+#include "whipple/output/nonlinear_json.hpp"
+#include "whipple/output/trajectory_columns.hpp"
 
 namespace whipple::app {
 namespace {
-
-/// Units of the coordinates and of their rates, by Coordinate.
-constexpr const char* kCoordinateUnits[kCoordinateCount] = {"m", "m", "rad", "rad", "rad", "rad", "rad", "rad"};
-constexpr const char* kRateUnits[kCoordinateCount] = {"m/s", "m/s", "rad/s", "rad/s", "rad/s", "rad/s", "rad/s", "rad/s"};
-
-std::string rate_name(int i) {
-  std::string name(kCoordinateNames[i]);
-  name += "_dot";
-  return name;
-}
-
-Json sample_json(const TrajectorySample& s) {
-  Json json = {{"t", s.t}};
-  for (int i = 0; i < kCoordinateCount; ++i) json[std::string(kCoordinateNames[i])] = s.q[i];
-  for (int i = 0; i < kCoordinateCount; ++i) json[rate_name(i)] = s.u[i];
-  json["v"] = s.v;
-  json["phi_ddot"] = s.phi_ddot;
-  json["delta_ddot"] = s.delta_ddot;
-  json["inputs"] = {{"T_phi", s.inputs.T_phi}, {"T_delta", s.inputs.T_delta}, {"T_thetaR", s.inputs.T_thetaR}};
-  json["contact_forces"] = contact_forces_json(s.contact);
-  json["energy"] = {{"kinetic", s.kinetic}, {"potential", s.potential}, {"total", s.total}};
-  json["residuals"] = {{"holonomic", s.holonomic_residual},
-                       {"nonholonomic", s.nonholonomic_residual},
-                       {"vertical_velocity", s.vertical_velocity_residual}};
-  return json;
-}
-
-std::string summary_json(const std::string& bicycle, const SimulationSummary& s) {
-  return to_json_text({{"bicycle", bicycle},
-                       {"status", to_string(s.status)},
-                       {"message", s.message},
-                       {"integrator", to_string(s.integrator)},
-                       {"t_end", s.t_end},
-                       {"steps", s.steps},
-                       {"split_changes", s.split_changes},
-                       {"note", s.note},
-                       {"initial", sample_json(s.initial)},
-                       {"final", sample_json(s.final)},
-                       {"energy", {{"initial", s.energy.initial},
-                                   {"final", s.energy.final},
-                                   {"max_relative_drift", s.energy.max_relative_drift}}},
-                       {"max_holonomic_residual", s.max_holonomic_residual},
-                       {"max_nonholonomic_residual", s.max_nonholonomic_residual},
-                       {"max_integrator_holonomic_residual", s.max_integrator_holonomic_residual},
-                       {"max_integrator_nonholonomic_residual", s.max_integrator_nonholonomic_residual},
-                       {"cpu_seconds", s.cpu_seconds}});
-}
 
 /// `inputs`: the line naming the applied torques, empty without them.
 std::string summary_text(const std::string& bicycle, const std::string& inputs, const SimulationSummary& s) {
@@ -85,7 +37,8 @@ std::string summary_text(const std::string& bicycle, const std::string& inputs, 
   };
   row("t", s.initial.t, s.final.t, "s");
   for (int i = 0; i < kCoordinateCount; ++i) {
-    row(std::string(kCoordinateNames[i]), s.initial.q[i], s.final.q[i], kCoordinateUnits[i]);
+    const output::TrajectoryColumn& column = output::trajectory_columns()[1 + i];  // after t
+    row(column.name, s.initial.q[i], s.final.q[i], column.unit.c_str());
   }
   row("phi_dot", s.initial.u[kPhi], s.final.u[kPhi], "rad/s");
   row("delta_dot", s.initial.u[kDelta], s.final.u[kDelta], "rad/s");
@@ -98,73 +51,6 @@ std::string summary_text(const std::string& bicycle, const std::string& inputs, 
                 text_number(s.max_nonholonomic_residual).c_str(), s.steps, to_string(s.integrator),
                 text_number(s.cpu_seconds).c_str());
   out += line;
-  return out;
-}
-
-/// One column of the CSV: its header and its value in a sample.
-struct Column {
-  std::string header;
-  double (*value)(const TrajectorySample&, int);
-  int index;
-};
-
-std::vector<Column> csv_columns() {
-  std::vector<Column> columns = {{"t [s]", [](const TrajectorySample& s, int) { return s.t; }, 0}};
-  for (int i = 0; i < kCoordinateCount; ++i) {
-    std::string header(kCoordinateNames[i]);
-    header += " [";
-    header += kCoordinateUnits[i];
-    header += ']';
-    columns.push_back({header, [](const TrajectorySample& s, int k) { return s.q[k]; }, i});
-  }
-  for (int i = 0; i < kCoordinateCount; ++i) {
-    std::string header = rate_name(i);
-    header += " [";
-    header += kRateUnits[i];
-    header += ']';
-    columns.push_back({header, [](const TrajectorySample& s, int k) { return s.u[k]; }, i});
-  }
-  using S = const TrajectorySample&;
-  const std::pair<const char*, double (*)(S, int)> scalars[] = {
-      {"v [m/s]", [](S s, int) { return s.v; }},
-      {"phi_ddot [rad/s^2]", [](S s, int) { return s.phi_ddot; }},
-      {"delta_ddot [rad/s^2]", [](S s, int) { return s.delta_ddot; }},
-      {"rear_longitudinal [N]", [](S s, int) { return s.contact.rear.longitudinal; }},
-      {"rear_lateral [N]", [](S s, int) { return s.contact.rear.lateral; }},
-      {"rear_normal [N]", [](S s, int) { return s.contact.rear.normal; }},
-      {"front_longitudinal [N]", [](S s, int) { return s.contact.front.longitudinal; }},
-      {"front_lateral [N]", [](S s, int) { return s.contact.front.lateral; }},
-      {"front_normal [N]", [](S s, int) { return s.contact.front.normal; }},
-      {"kinetic_energy [J]", [](S s, int) { return s.kinetic; }},
-      {"potential_energy [J]", [](S s, int) { return s.potential; }},
-      {"total_energy [J]", [](S s, int) { return s.total; }},
-      {"holonomic_residual [m]", [](S s, int) { return s.holonomic_residual; }},
-      {"nonholonomic_residual [m/s]", [](S s, int) { return s.nonholonomic_residual; }},
-      {"vertical_velocity_residual [m/s]", [](S s, int) { return s.vertical_velocity_residual; }},
-      // The torques applied: last, so that a reader of the columns before them by position
-      // reads the same columns with or without inputs.
-      {"T_phi [N m]", [](S s, int) { return s.inputs.T_phi; }},
-      {"T_delta [N m]", [](S s, int) { return s.inputs.T_delta; }},
-      {"T_thetaR [N m]", [](S s, int) { return s.inputs.T_thetaR; }}};
-  for (const auto& [header, value] : scalars) columns.push_back({header, value, 0});
-  return columns;
-}
-
-std::string trajectory_csv(const Trajectory& trajectory) {
-  const std::vector<Column> columns = csv_columns();
-  std::string out;
-  for (std::size_t c = 0; c < columns.size(); ++c) {
-    if (c > 0) out += ',';
-    out += columns[c].header;
-  }
-  out += '\n';
-  for (const TrajectorySample& s : trajectory) {
-    for (std::size_t c = 0; c < columns.size(); ++c) {
-      if (c > 0) out += ',';
-      out += csv_number(columns[c].value(s, columns[c].index));
-    }
-    out += '\n';
-  }
   return out;
 }
 
@@ -203,8 +89,8 @@ SimulateResult simulate_command(const SimulateOptions& options) {
       throw UsageError(bicycle.name + ": " + error.what());
     }
   }();
-  if (!options.csv.empty()) write_file_atomically(options.csv, trajectory_csv(result.trajectory));
-  return {options.format == OutputFormat::json ? summary_json(bicycle.name, result.summary)
+  if (!options.csv.empty()) write_file_atomically(options.csv, output::trajectory_csv(result.trajectory));
+  return {options.format == OutputFormat::json ? output::to_json_text(output::simulation_json(bicycle.name, result.summary))
                                                : summary_text(bicycle.name, inputs.summary, result.summary),
           result.summary.status == SimulationStatus::failed ? kSimulationFailedStatus : 0};
 }

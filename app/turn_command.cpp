@@ -7,13 +7,13 @@
 
 #include "app/bicycle_model.hpp"
 #include "app/contact_forces_output.hpp"
-#include "app/json_output.hpp"
 #include "app/text_format.hpp"
 #include "app/turn_output.hpp"
 #include "app/usage_error.hpp"
 #include "whipple/common/concat.hpp"
 #include "whipple/core/load_bicycle.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
+#include "whipple/output/nonlinear_json.hpp"
 #include "whipple/turns/turn_search.hpp"
 
 namespace whipple::app {
@@ -41,31 +41,6 @@ std::vector<Given> given_quantities(const TurnOptions& options) {
   for (const Given& g : all)
     if (g.value) given.push_back(g);
   return given;
-}
-
-/// An infinite radius (psi_dot = 0: straight running) is written null by to_json_text.
-Json turn_json(const SteadyTurn& turn) {
-  Json eigenvalues = Json::array();
-  for (const std::complex<double>& lambda : turn.stability.eigenvalues) eigenvalues.push_back(complex_json(lambda));
-  return {{"phi", turn.phi},
-          {"delta", turn.delta},
-          {"theta_B", turn.theta_B},
-          {"v", turn.v},
-          {"theta_R_dot", turn.theta_R_dot},
-          {"theta_F_dot", turn.theta_F_dot},
-          {"psi_dot", turn.psi_dot},
-          {"radius", turn.radius},
-          {"T_delta", turn.T_delta},
-          {"contact_forces", contact_forces_json(turn.contact_forces)},
-          {"accelerations",
-           {{"phi_ddot", turn.accelerations[0]},
-            {"delta_ddot", turn.accelerations[1]},
-            {"theta_R_ddot", turn.accelerations[2]}}},
-          {"family_eigenvalue", complex_json(turn.stability.family_eigenvalue)},
-          {"family_alignment", turn.stability.family_alignment},
-          {"eigenvalues", std::move(eigenvalues)},
-          {"stable", turn.stability.stable},
-          {"on_the_ground", turn.on_the_ground}};
 }
 
 std::string turn_text(const SteadyTurn& turn) {
@@ -112,19 +87,6 @@ std::string search_text(const std::string& bicycle, const std::vector<Given>& gi
   return out;
 }
 
-std::string search_json(const std::string& bicycle, DifferentiationMethod method, const std::vector<Given>& given,
-                        const TurnSearch& search) {
-  Json given_json = Json::object();
-  for (const Given& g : given) given_json[g.key] = *g.value;
-  Json turns = Json::array();
-  for (const SteadyTurn& turn : search.turns) turns.push_back(turn_json(turn));
-  return to_json_text({{"bicycle", bicycle},
-                       {"method", method == DifferentiationMethod::automatic ? "ad" : "fd"},
-                       {"given", std::move(given_json)},
-                       {"turns", std::move(turns)},
-                       {"no_turn_reason", search.no_turn_reason}});
-}
-
 }  // namespace
 
 DifferentiationMethod parse_turn_method(const std::string& text) {
@@ -151,7 +113,8 @@ std::string turn_command(const TurnOptions& options) {
       throw NonlinearModelError(concat({bicycle.name, ": ", error.what()}));
     }
   }();
-  return options.format == OutputFormat::json ? search_json(bicycle.name, options.method, given, search)
+  return options.format == OutputFormat::json
+             ? output::to_json_text(output::turn_search_json(bicycle.name, options.method, request, search))
                                               : search_text(bicycle.name, given, search);
 }
 

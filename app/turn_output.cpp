@@ -18,8 +18,6 @@ void throw_usage_error(std::string_view command, const TurnRequestError& error,
   throw UsageError(concat({command, ": ", message}));
 }
 
-Json complex_json(std::complex<double> z) { return {{"re", z.real()}, {"im", z.imag()}}; }
-
 std::string complex_text(std::complex<double> z) {
   return concat({text_number(z.real()), std::signbit(z.imag()) ? " - " : " + ", text_number(std::abs(z.imag())), "i"});
 }

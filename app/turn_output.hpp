@@ -1,5 +1,5 @@
 // What `whipple turn` and `whipple turns` share: the mapping of the turn library's refusals
-// to the options that caused them, and complex numbers as JSON and text.
+// to the options that caused them, and complex numbers as text.
 #pragma once
 
 #include <complex>
@@ -7,7 +7,7 @@
 #include <string_view>
 #include <utility>
 
-#include "app/json_output.hpp"
+#include <string>
 #include "whipple/turns/turn_search.hpp"
 
 namespace whipple::app {
@@ -19,9 +19,6 @@ using OptionName = std::pair<std::string_view, std::string_view>;
 /// of one of `options` (the library names the quantity first), else "COMMAND: message".
 [[noreturn]] void throw_usage_error(std::string_view command, const TurnRequestError& error,
                                     std::span<const OptionName> options);
-
-/// {"re": ..., "im": ...}
-Json complex_json(std::complex<double> z);
 
 /// "re + im i" or "re - im i", each part with text_number's 15 digits.
 std::string complex_text(std::complex<double> z);

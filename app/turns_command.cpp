@@ -7,7 +7,6 @@
 #include <utility>
 
 #include "app/bicycle_model.hpp"
-#include "app/json_output.hpp"
 #include "app/text_format.hpp"
 #include "app/turn_figures.hpp"
 #include "app/turn_output.hpp"
@@ -15,10 +14,13 @@
 #include "whipple/common/concat.hpp"
 #include "whipple/common/figures.hpp"
 #include "whipple/core/load_bicycle.hpp"
+#include "whipple/output/json_text.hpp"
 #include "whipple/turns/turn_families.hpp"
 
 namespace whipple::app {
 namespace {
+
+using output::Json;
 
 /// The options by the library's names of the fields they set (FamilyOptions::validate).
 constexpr OptionName kOptionNames[] = {{"speed", "--speed"}, {"step", "--step"}, {"max_speed", "--max-speed"}};
@@ -95,7 +97,7 @@ std::string families_json(const std::string& bicycle, const FamilyOptions& famil
   const Json given = family_options.speed ? Json{{"v", *family_options.speed}} : Json{{"T_delta", 0.0}};
   Json options = {{"step", family_options.step}};
   if (!family_options.speed) options["max_speed"] = family_options.max_speed;
-  return to_json_text({{"bicycle", bicycle},
+  return output::to_json_text({{"bicycle", bicycle},
                        {"given", given},
                        {"options", std::move(options)},
                        {"families", std::move(list)},

@@ -11,6 +11,7 @@ whipple_add_library(study
   study_runs.cpp
   study_database.cpp
   runs_csv.cpp
+  run_columns.cpp
   study_runner.cpp
   study_figures.cpp
   worker_pool.cpp

@@ -1,11 +1,11 @@
-#include "app/json_output.hpp"
+#include "whipple/output/json_text.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "whipple/common/number_text.hpp"
 
-namespace whipple::app {
+namespace whipple::output {
 namespace {
 
 std::string number_text(double x) {
@@ -62,4 +62,4 @@ std::string to_json_text(const Json& value) {
   return out;
 }
 
-}  // namespace whipple::app
+}  // namespace whipple::output

@@ -1,0 +1,9 @@
+# whipple::output: whipple's results as JSON documents and CSV tables, one definition of
+# each, for the `whipple` command's output and the Python module's dictionaries and arrays.
+whipple_add_library(output
+  json_text.cpp
+  linear_json.cpp
+  nonlinear_json.cpp
+  trajectory_columns.cpp
+)
+target_link_libraries(whipple_output PUBLIC whipple::validation whipple::turns nlohmann_json::nlohmann_json)

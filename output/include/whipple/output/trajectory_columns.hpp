@@ -1,0 +1,33 @@
+// The columns of a simulated trajectory, in the order of `whipple simulate --csv` and of the
+// Python module's result: t, the eight coordinates, their rates, v, the lean and steer
+// accelerations, the contact forces, the energies, the constraint residuals and, last, the
+// torques applied (so that a reader of the columns before them by position reads the same
+// columns with or without inputs).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "whipple/nonlinear/trajectory.hpp"
+
+namespace whipple::output {
+
+struct TrajectoryColumn {
+  std::string name;  ///< "t", "phi", "phi_dot", "rear_normal", ...
+  std::string unit;  ///< "s", "rad", "N", ...
+  double (*value)(const TrajectorySample&, int index);
+  int index;         ///< the coordinate of a coordinate's or rate's column
+
+  /// The column's value in `sample`.
+  double of(const TrajectorySample& sample) const { return value(sample, index); }
+  /// "name [unit]", the CSV header.
+  std::string header() const { return name + " [" + unit + "]"; }
+};
+
+/// Every column, in order.
+const std::vector<TrajectoryColumn>& trajectory_columns();
+
+/// The trajectory as CSV: the headers, then a row per sample, 17 significant digits.
+std::string trajectory_csv(const Trajectory& trajectory);
+
+}  // namespace whipple::output

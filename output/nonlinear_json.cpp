@@ -1,0 +1,129 @@
+#include "whipple/output/nonlinear_json.hpp"
+
+#include <utility>
+
+#include "whipple/output/linear_json.hpp"
+
+namespace whipple::output {
+namespace {
+
+Json force_json(const WheelContactForce<double>& F) {
+  return {{"longitudinal", F.longitudinal}, {"lateral", F.lateral}, {"normal", F.normal}};
+}
+
+Json coordinates_json(const Vector8<double>& x) {
+  Json object = Json::object();
+  for (int i = 0; i < kCoordinateCount; ++i) object[std::string(kCoordinateNames[i])] = x[i];
+  return object;
+}
+
+Json fitted_matrices_json(const FittedLinearModel& fit) {
+  return {{"M", matrix_json(fit.M)}, {"C1", matrix_json(fit.C1)}, {"K0", matrix_json(fit.K0)}, {"K2", matrix_json(fit.K2)}};
+}
+
+}  // namespace
+
+Json complex_json(std::complex<double> z) { return {{"re", z.real()}, {"im", z.imag()}}; }
+
+Json contact_forces_json(const ContactForces<double>& forces) {
+  return {{"rear", force_json(forces.rear)}, {"front", force_json(forces.front)}};
+}
+
+Json eom_json(const EquationsOfMotion<double>& eom) {
+  return {{"theta_B", eom.theta_B},
+          {"rates", coordinates_json(eom.u)},
+          {"accelerations", coordinates_json(eom.u_dot)},
+          {"contact_forces", contact_forces_json(eom.contact_forces)}};
+}
+
+Json sample_json(const TrajectorySample& s) {
+  Json json = {{"t", s.t}};
+  for (int i = 0; i < kCoordinateCount; ++i) json[std::string(kCoordinateNames[i])] = s.q[i];
+  for (int i = 0; i < kCoordinateCount; ++i) json[std::string(kCoordinateNames[i]) + "_dot"] = s.u[i];
+  json["v"] = s.v;
+  json["phi_ddot"] = s.phi_ddot;
+  json["delta_ddot"] = s.delta_ddot;
+  json["inputs"] = {{"T_phi", s.inputs.T_phi}, {"T_delta", s.inputs.T_delta}, {"T_thetaR", s.inputs.T_thetaR}};
+  json["contact_forces"] = contact_forces_json(s.contact);
+  json["energy"] = {{"kinetic", s.kinetic}, {"potential", s.potential}, {"total", s.total}};
+  json["residuals"] = {{"holonomic", s.holonomic_residual},
+                       {"nonholonomic", s.nonholonomic_residual},
+                       {"vertical_velocity", s.vertical_velocity_residual}};
+  return json;
+}
+
+Json simulation_json(const std::string& bicycle, const SimulationSummary& s) {
+  return {{"bicycle", bicycle},
+          {"status", to_string(s.status)},
+          {"message", s.message},
+          {"integrator", to_string(s.integrator)},
+          {"t_end", s.t_end},
+          {"steps", s.steps},
+          {"split_changes", s.split_changes},
+          {"note", s.note},
+          {"initial", sample_json(s.initial)},
+          {"final", sample_json(s.final)},
+          {"energy", {{"initial", s.energy.initial}, {"final", s.energy.final}, {"max_relative_drift", s.energy.max_relative_drift}}},
+          {"max_holonomic_residual", s.max_holonomic_residual},
+          {"max_nonholonomic_residual", s.max_nonholonomic_residual},
+          {"max_integrator_holonomic_residual", s.max_integrator_holonomic_residual},
+          {"max_integrator_nonholonomic_residual", s.max_integrator_nonholonomic_residual},
+          {"cpu_seconds", s.cpu_seconds}};
+}
+
+Json linearization_json(const validation::LinearizationCheck& check) {
+  const NumericalLinearization& n = check.numerical;
+  Json json = fitted_matrices_json(n.fit);
+  Json A = Json::array(), B = Json::array();
+  for (const LateralStateSpace& s : n.state_spaces) {
+    A.push_back(matrix_json(s.A));
+    B.push_back(matrix_json(s.B));
+  }
+  json["A"] = std::move(A);
+  json["B"] = std::move(B);
+  const validation::LinearizationDigits& d = check.digits;
+  json["digits"] = {{"M", d.M}, {"C1", d.C1}, {"K0", d.K0}, {"K2", d.K2}, {"eigenvalues", d.eigenvalues}};
+  json["fit_residual"] = n.fit.relative_residual;
+  json["max_coupling_to_ignorable"] = n.max_coupling_to_ignorable;
+  return json;
+}
+
+Json turn_json(const SteadyTurn& turn) {
+  Json eigenvalues = Json::array();
+  for (const std::complex<double>& lambda : turn.stability.eigenvalues) eigenvalues.push_back(complex_json(lambda));
+  return {{"phi", turn.phi},
+          {"delta", turn.delta},
+          {"theta_B", turn.theta_B},
+          {"v", turn.v},
+          {"theta_R_dot", turn.theta_R_dot},
+          {"theta_F_dot", turn.theta_F_dot},
+          {"psi_dot", turn.psi_dot},
+          {"radius", turn.radius},
+          {"T_delta", turn.T_delta},
+          {"contact_forces", contact_forces_json(turn.contact_forces)},
+          {"accelerations",
+           {{"phi_ddot", turn.accelerations[0]}, {"delta_ddot", turn.accelerations[1]}, {"theta_R_ddot", turn.accelerations[2]}}},
+          {"family_eigenvalue", complex_json(turn.stability.family_eigenvalue)},
+          {"family_alignment", turn.stability.family_alignment},
+          {"eigenvalues", std::move(eigenvalues)},
+          {"stable", turn.stability.stable},
+          {"on_the_ground", turn.on_the_ground}};
+}
+
+Json turn_search_json(const std::string& bicycle, DifferentiationMethod method, const TurnRequest& request,
+                      const TurnSearch& search) {
+  Json given = Json::object();
+  const std::pair<const char*, const std::optional<double>&> quantities[] = {
+      {"phi", request.phi}, {"delta", request.delta}, {"v", request.v}, {"T_delta", request.T_delta}};
+  for (const auto& [key, value] : quantities)
+    if (value) given[key] = *value;
+  Json turns = Json::array();
+  for (const SteadyTurn& turn : search.turns) turns.push_back(turn_json(turn));
+  return {{"bicycle", bicycle},
+          {"method", method == DifferentiationMethod::automatic ? "ad" : "fd"},
+          {"given", std::move(given)},
+          {"turns", std::move(turns)},
+          {"no_turn_reason", search.no_turn_reason}};
+}
+
+}  // namespace whipple::output
