@@ -67,6 +67,11 @@ void append_sample(const RunSetup& run, double t, const Vector8<double>& q, cons
                    const SpeedPartition& partition, SimulationResult& result) {
   try {
     result.trajectory.push_back(make_sample(run.model, t, q, u, run.inputs(t, q, u), partition));
+    if (run.options.interrupt && run.options.interrupt() && result.summary.status == SimulationStatus::completed) {
+      result.summary.status = SimulationStatus::failed;
+      result.summary.interrupted = true;
+      result.summary.message = "interrupted at t = " + format_exact(t) + " s";
+    }
   } catch (const std::exception& error) {
     SimulationSummary& summary = result.summary;
     if (summary.status == SimulationStatus::completed) {  // keep the first failure's message
@@ -139,7 +144,7 @@ SimulationResult simulate(const SimulationOptions& options) {
   if (options.integrator == Integrator::erk) {
     detail::run_erk(run, result);
     // Never a hole where IDA can go on; a run that used up its step budget stays failed.
-    if (summary.status == SimulationStatus::failed && summary.steps < options.max_steps) {
+    if (summary.status == SimulationStatus::failed && !summary.interrupted && summary.steps < options.max_steps) {
       const std::string why = summary.message;
       result = SimulationResult{};
       summary.integrator = Integrator::ida;

@@ -37,6 +37,7 @@ void record_fall(const std::vector<int>& found, double fall_limit, double t, Sim
 
 /// Appends the sample of (q, u), a state on the constraints, at t. An input or a solve that
 /// throws fails the run (the first failure's message is kept) and the sample is left out.
+/// Then asks the options' interrupt whether to stop, and if so ends the run interrupted.
 void append_sample(const RunSetup& run, double t, const Vector8<double>& q, const Vector8<double>& u,
                    const SpeedPartition& partition, SimulationResult& result);
 

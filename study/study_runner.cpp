@@ -129,6 +129,10 @@ StudyRunReport run_study(const StudyDescription& description, const std::filesys
     ++report.done_now;
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (options.progress) options.progress({report.done_before + report.done_now, report.total, report.done_now, report.seconds});
+    if (options.interrupt && options.interrupt()) {
+      report.interrupted = true;
+      break;
+    }
   }
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;

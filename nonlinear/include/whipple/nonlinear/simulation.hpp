@@ -48,6 +48,8 @@ struct SimulationSummary {
   /// Empty, or what the user should know of how the run was made: an explicit run that
   /// failed is repeated by IDA, and this says why.
   std::string note;
+  /// The run was stopped by SimulationOptions::interrupt (its status is then failed).
+  bool interrupted = false;
   TrajectorySample initial;  ///< the consistent initial state
   TrajectorySample final;    ///< the last sample
   EnergySummary energy;      ///< energy conservation

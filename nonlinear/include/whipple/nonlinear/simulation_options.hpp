@@ -55,6 +55,10 @@ struct SimulationOptions {
   InputFunction T_phi;     ///< lean torque [N m] (generalized force on phi), zero if empty
   InputFunction T_delta;   ///< steer torque between H and B [N m], zero if empty
   InputFunction T_thetaR;  ///< rear drive torque between R and B [N m], zero if empty
+  /// Asked after every output sample whether to stop: a run for which it returns true ends
+  /// "failed" there, interrupted (SimulationSummary::interrupted), with the samples so far.
+  /// Empty: never. For a caller that lets its user stop a long run (Ctrl-C in Python).
+  std::function<bool()> interrupt;
 
   /// @throws InitialConditionError for a non-finite initial condition.
   /// @throws SimulationOptionsError naming the field: a non-finite number; duration <= 0;

@@ -27,6 +27,10 @@ struct StudyRunOptions {
   bool resume = false;    ///< continue the study the folder holds (refused if it differs)
   /// Called on the calling thread after each committed row.
   std::function<void(const StudyProgress&)> progress;
+  /// Asked on the calling thread after each committed row whether to stop; true stops the
+  /// study there (the rows in flight are dropped; those committed stay, and resume goes on
+  /// from them). Empty: never. For a caller that lets its user stop a study (Ctrl-C in Python).
+  std::function<bool()> interrupt;
 };
 
 /// What one invocation did.
@@ -37,6 +41,7 @@ struct StudyRunReport {
   std::array<long, 7> outcomes{};  ///< runs of the whole study per Outcome (by its value)
   double seconds{};       ///< wall time [s]
   double cpu_seconds{};   ///< processor time of the rows it added [s]
+  bool interrupted{};     ///< stopped by StudyRunOptions::interrupt before the last row
 };
 
 /// The identity a new database of `description` records (its canonical JSON and hash,
