@@ -48,6 +48,40 @@ endif()
 include(GNUInstallDirs)
 include(cmake/WhippleLibrary.cmake)
 
+# The Python module (python/), where pybind11 and Python's headers are: for Debian's
+# /usr/bin/python3 unless Python3_EXECUTABLE names another. Not with the sanitizers (the
+# interpreter would need their run-time libraries preloaded) nor the fuzz targets.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+if(NOT WHIPPLE_SANITIZE AND NOT WHIPPLE_FUZZERS)
+  find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+  find_package(pybind11 2.10 CONFIG QUIET)
+endif()
+if(Python3_FOUND AND pybind11_FOUND)
+  set(whipple_python_default ON)
+else()
+  set(whipple_python_default OFF)
+endif()
+option(WHIPPLE_PYTHON "Build the Python module (pybind11; default: on where pybind11 and Python are found)"
+       ${whipple_python_default})
+if(WHIPPLE_PYTHON)
+  if(NOT (Python3_FOUND AND pybind11_FOUND))
+    message(FATAL_ERROR "WHIPPLE_PYTHON needs Python 3 with its headers and pybind11 (Debian: python3-dev pybind11-dev)")
+  endif()
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the static libraries are linked into the module
+  # Where Debian's Python looks: /usr/lib/python3/dist-packages for the system's prefix,
+  # <prefix>/lib/python3.X/dist-packages for /usr/local (and the same under any other prefix,
+  # which then goes on PYTHONPATH).
+  if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+    set(whipple_python_dir lib/python3/dist-packages)
+  else()
+    set(whipple_python_dir lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages)
+  endif()
+  set(WHIPPLE_PYTHON_INSTALL_DIR ${whipple_python_dir} CACHE STRING
+      "where cmake --install puts the Python module, relative to the prefix")
+endif()
+
 # The installed data (bicycles, the paper's values) and plot script, <prefix>/share/whipple.
 # The build tree mirrors it (links to the sources), so that programs find it the same way
 # built or installed: ../share/whipple from the folder of the program (whipple/common/installation.hpp).

@@ -1,0 +1,28 @@
+// Numbers and arrays from Python arguments, checked (TypeError for a wrong type or shape,
+// ValueError for a number that is not finite), and Eigen matrices as numpy arrays.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+namespace whipple::python {
+
+namespace py = pybind11;
+
+/// The finite numbers of a float or a 1-D array-like (list, tuple, numpy array); with `size`,
+/// exactly that many and no scalar.
+/// @throws py::type_error naming `what`: not numbers, not 1-D, another size;
+///   py::value_error naming `what` for a number that is not finite.
+std::vector<double> numbers_argument(py::handle value, std::string_view what,
+                                     std::optional<std::size_t> size = std::nullopt);
+
+/// A float64 numpy array of the matrix's shape, a copy.
+py::array_t<double> to_numpy(const Eigen::MatrixXd& matrix);
+
+}  // namespace whipple::python

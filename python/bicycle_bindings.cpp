@@ -1,0 +1,87 @@
+// whipple.Bicycle: a validated parameter set (whipple/core/parameter_set.hpp), from a built-in
+// name, a parameter file or a dict, with the paper's symbols as read-only attributes.
+#include <sstream>
+#include <string>
+
+#include <pybind11/stl.h>
+
+#include "python/bindings.hpp"
+#include "python/python_json.hpp"
+#include "whipple/core/load_bicycle.hpp"
+#include "whipple/core/parameter_fields.hpp"
+#include "whipple/core/parameters_json.hpp"
+#include "whipple/core/parameters_text.hpp"
+
+namespace whipple::python {
+namespace {
+
+/// The file at `path`: JSON if it ends in ".json", else the text format.
+ParameterSet bicycle_from_file(const std::string& path) {
+  const std::filesystem::path file(path);
+  return file.extension() == ".json" ? read_parameters_json_file(file) : read_parameters_text_file(file);
+}
+
+/// `values` in the form of a JSON parameter file's "parameters" (or the whole file, with
+/// "parameters"), read by the JSON reader: the same rules and messages, "dict" as the source.
+ParameterSet bicycle_from_dict(const py::dict& values, const std::optional<std::string>& name) {
+  output::Json document = to_json(values, "Bicycle.from_dict");
+  if (!document.contains("parameters")) document = {{"parameters", std::move(document)}};
+  if (name) document["name"] = *name;
+  std::istringstream text(output::to_json_text(document));
+  return read_parameters_json(text, "dict", "dict");
+}
+
+py::dict values_dict(const ParameterSet& set) {
+  py::dict dict;
+  for (const ParameterField& field : kParameterFields) dict[py::str(std::string(field.name))] = set.values.*field.member;
+  return dict;
+}
+
+py::dict uncertainties_dict(const ParameterSet& set) {
+  py::dict dict;
+  for (std::size_t i = 0; i < kParameterCount; ++i) {
+    const std::optional<double>& sigma = set.uncertainties[i];
+    dict[py::str(std::string(kParameterFields[i].name))] = sigma ? py::object(py::float_(*sigma)) : py::object(py::none());
+  }
+  return dict;
+}
+
+}  // namespace
+
+void bind_bicycle(py::module_& m) {
+  py::class_<ParameterSet> bicycle(m, "Bicycle", R"doc(
+A bicycle: the 25 parameters of Table 1 of the paper and g, validated (SI units).
+
+Bicycle("benchmark") is Table 1, Bicycle("simplified") the simplified benchmark of the
+supplementary material; any other argument is the path of a .json or .txt parameter file, as
+for the whipple command's --bicycle. Attributes are the paper's symbols as in parameter files
+(w, c, lam, g, rR, mR, IRxx, IRyy, xB, zB, mB, IBxx, ..., IFyy), read-only; to change one,
+Bicycle.from_dict({**b.to_dict(), "w": 1.1}).
+
+Raises ValueError naming the source, the field and the rule for parameters that are not
+physically possible or a file that cannot be read.)doc");
+  bicycle.def(py::init([](const std::string& name) { return load_bicycle(name); }), py::arg("name") = "benchmark",
+              "A built-in bicycle by name ('benchmark', 'simplified') or a .json or .txt parameter file.");
+  bicycle.def_static("from_file", &bicycle_from_file, py::arg("path"),
+                     "The bicycle of a parameter file: JSON if its name ends in .json, else the text "
+                     "format (name = value or name = value+/-sigma per line), named after its stem.");
+  bicycle.def_static("from_dict", &bicycle_from_dict, py::arg("values"), py::arg("name") = py::none(),
+                     "The bicycle of a dict of all 26 parameters by their names (w, c, lam, g, ...): each a "
+                     "number or {'value': x, 'uncertainty': sigma}; or a dict in the form of a JSON parameter "
+                     "file ({'name': ..., 'parameters': {...}}). Named `name`, else the dict's 'name', else "
+                     "'dict'.");
+  bicycle.def_readonly("name", &ParameterSet::name, "the bicycle's name (built-in name, file stem or given)");
+  for (const ParameterField& field : kParameterFields) {
+    const std::string doc = std::string(field.meaning) + " [" + std::string(field.unit) + "]";
+    bicycle.def_property_readonly(
+        std::string(field.name).c_str(), [member = field.member](const ParameterSet& set) { return set.values.*member; },
+        doc.c_str());
+  }
+  bicycle.def_property_readonly("uncertainties", &uncertainties_dict,
+                                "the standard uncertainty of each parameter (same units), None where the source gives none");
+  bicycle.def("to_dict", &values_dict, "the 26 parameter values by name (a dict from_dict reads back exactly)");
+  bicycle.def("__eq__", [](const ParameterSet& a, const ParameterSet& b) { return a == b; }, py::is_operator());
+  bicycle.def("__repr__", [](const ParameterSet& set) { return "whipple.Bicycle('" + set.name + "')"; });
+}
+
+}  // namespace whipple::python

@@ -1,0 +1,114 @@
+// The nonlinear model of a Bicycle at one state: the equations of motion, the numerical
+// linearization about upright straight running, and the steady turns, as dicts (the
+// documents of `whipple eom`, `linearize` and `turn` with --json), matrices as numpy arrays.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <pybind11/stl.h>
+
+#include "python/arrays.hpp"
+#include "python/bindings.hpp"
+#include "python/python_json.hpp"
+#include "whipple/common/concat.hpp"
+#include "whipple/core/parameter_set.hpp"
+#include "whipple/nonlinear/model_errors.hpp"
+#include "whipple/output/nonlinear_json.hpp"
+#include "whipple/turns/turn_search.hpp"
+
+namespace whipple::python {
+namespace {
+
+/// The nonlinear model of `bicycle`, an error naming the bicycle as the command does.
+WhippleModel nonlinear_model(const ParameterSet& bicycle) {
+  try {
+    return WhippleModel(bicycle.values);
+  } catch (const NonlinearModelError& error) {
+    throw NonlinearModelError(concat({bicycle.name, ": ", error.what()}));
+  }
+}
+
+DifferentiationMethod method_of(const std::string& method) {
+  if (method == "ad") return DifferentiationMethod::automatic;
+  if (method == "fd") return DifferentiationMethod::finite_differences;
+  throw py::value_error("method: '" + method + "' is not one of ad, fd");
+}
+
+template <int N>
+Eigen::Matrix<double, N, 1> fixed_vector(py::handle value, std::string_view what) {
+  const std::vector<double> numbers = numbers_argument(value, what, N);
+  return Eigen::Map<const Eigen::Matrix<double, N, 1>>(numbers.data());
+}
+
+py::object eom(const ParameterSet& bicycle, py::handle coordinates, py::handle speeds) {
+  const EomCoordinates<double> q = fixed_vector<7>(coordinates, "coordinates (x_P, y_P, psi, phi, delta, theta_R, theta_F)");
+  const EomSpeeds<double> u = fixed_vector<3>(speeds, "speeds (phi_dot, delta_dot, theta_R_dot)");
+  const WhippleModel model = nonlinear_model(bicycle);
+  try {
+    return to_python(output::eom_json(equations_of_motion(model, q, u)));
+  } catch (const NoConfigurationError& error) {
+    throw NoConfigurationError(concat({"coordinates: ", error.what()}));
+  }
+}
+
+py::object linearize(const ParameterSet& bicycle, py::handle speeds, const std::string& method) {
+  const std::vector<double> v = numbers_argument(speeds, "speeds");
+  const DifferentiationMethod how = method_of(method);
+  if (std::none_of(v.begin(), v.end(), [](double x) { return x != 0.0; }))
+    throw py::value_error("speeds: give at least one nonzero speed (C1 and K2 multiply v and v^2)");
+  nonlinear_model(bicycle);  // refuses a bicycle the model cannot represent, naming it
+  validation::LinearizationCheck check;
+  {
+    py::gil_scoped_release release;
+    check = validation::check_linearization(bicycle.values, v, how);
+  }
+  output::Json document = {{"bicycle", bicycle.name}, {"method", method}, {"speeds", v}};
+  document.update(output::linearization_json(check));
+  return to_python(document);
+}
+
+std::optional<double> optional_number(const std::optional<py::object>& value, std::string_view what) {
+  if (!value || value->is_none()) return std::nullopt;
+  return numbers_argument(*value, what).front();
+}
+
+py::object turn(const ParameterSet& bicycle, const std::optional<py::object>& lean, const std::optional<py::object>& steer,
+                const std::optional<py::object>& speed, const std::optional<py::object>& steer_torque,
+                const std::string& method) {
+  const TurnRequest request{optional_number(lean, "lean"), optional_number(steer, "steer"), optional_number(speed, "speed"),
+                            optional_number(steer_torque, "steer_torque")};
+  const DifferentiationMethod how = method_of(method);
+  const WhippleModel model = nonlinear_model(bicycle);
+  TurnSearch search;
+  {
+    py::gil_scoped_release release;
+    search = find_turns(model, request, how);
+  }
+  return to_python(output::turn_search_json(bicycle.name, how, request, search));
+}
+
+}  // namespace
+
+void bind_nonlinear(py::module_& m) {
+  m.def("eom", &eom, py::arg("bicycle"), py::arg("coordinates"), py::arg("speeds"),
+        "The nonlinear equations of motion at one state, as `whipple eom --json`: from the seven\n"
+        "coordinates (x_P [m], y_P [m], psi, phi, delta, theta_R, theta_F [rad]) and the three\n"
+        "independent speeds (phi_dot, delta_dot, theta_R_dot [rad/s]; forward: theta_R_dot = -v/rR),\n"
+        "the pitch theta_B [rad] that keeps the front wheel on the ground, all eight rates and\n"
+        "accelerations by coordinate name, and the contact forces [N] in each wheel's heading frame.");
+  m.def("linearize", &linearize, py::arg("bicycle"), py::arg("speeds"), py::arg("method") = "ad",
+        "The nonlinear model linearized numerically about upright straight running at each of `speeds`\n"
+        "[m/s] (one nonzero at least), by automatic differentiation (method='ad') or central differences\n"
+        "with Richardson extrapolation ('fd'), as one method of `whipple linearize --json`: A (n, 4, 4) and\n"
+        "B (n, 4, 2) at each speed, M, C1, K0, K2 of (5.3) fitted over the speeds, the digits agreeing\n"
+        "with Appendix A, the fit's residual and the largest coupling to the ignorable coordinates.");
+  m.def("turn", &turn, py::arg("bicycle"), py::kw_only(), py::arg("lean") = py::none(), py::arg("steer") = py::none(),
+        py::arg("speed") = py::none(), py::arg("steer_torque") = py::none(), py::arg("method") = "ad",
+        "The steady turns fixed by two of lean [rad], steer [rad], speed [m/s] and steer_torque [N m]\n"
+        "(lean or steer among them), as `whipple turn --json`: every turn found, each with its pitch,\n"
+        "rates, radius [m] (inf for straight running), steer torque, contact forces, the eigenvalues\n"
+        "of the linearization about it (by method 'ad' or 'fd') and whether it is stable; or none and\n"
+        "'no_turn_reason'.");
+}
+
+}  // namespace whipple::python

@@ -1,0 +1,24 @@
+// Between whipple's JSON documents (whipple/output/) and Python objects: a document becomes
+// dicts, lists, floats, ints, bools, str and None, with every rectangular array of numbers a
+// numpy array of float64 (a matrix, a list of matrices); and a Python value becomes JSON.
+#pragma once
+
+#include <string_view>
+
+#include <pybind11/pybind11.h>
+
+#include "whipple/output/json_text.hpp"
+
+namespace whipple::python {
+
+namespace py = pybind11;
+
+/// The document as Python objects; null is None, except that a null inside an array of
+/// numbers (a non-finite number) is NaN.
+py::object to_python(const output::Json& document);
+
+/// A Python value (dict with str keys, list or tuple, float, int, bool, str, None) as JSON.
+/// @throws py::type_error naming `what` for anything else.
+output::Json to_json(py::handle value, std::string_view what);
+
+}  // namespace whipple::python

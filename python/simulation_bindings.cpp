@@ -1,0 +1,272 @@
+// whipple.simulate: a run of the nonlinear bicycle (whipple/nonlinear/simulation.hpp) with the
+// GIL released, Ctrl-C honoured at every output sample, torques given as constants, by a
+// table (the rules of `whipple simulate --inputs`) or by a Python function of (t, q, u); the
+// result's columns those of `simulate --csv`, its summary that of `simulate --json`.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <pybind11/stl.h>
+
+#include "python/arrays.hpp"
+#include "python/bindings.hpp"
+#include "python/python_error.hpp"
+#include "python/python_json.hpp"
+#include "whipple/common/concat.hpp"
+#include "whipple/common/number_text.hpp"
+#include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/nonlinear/input_table.hpp"
+#include "whipple/nonlinear/model_errors.hpp"
+#include "whipple/nonlinear/simulation.hpp"
+#include "whipple/output/nonlinear_json.hpp"
+#include "whipple/output/trajectory_columns.hpp"
+
+namespace whipple::python {
+namespace {
+
+/// A Python function inputs(t, q, u) -> (T_phi, T_delta, T_thetaR), called once per state
+/// (the three torques' functions share the call).
+struct PythonInputs {
+  py::object function;
+  std::shared_ptr<PythonError> error;
+  bool evaluated = false;
+  double t{};
+  Vector8<double> q, u;
+  std::array<double, kInputColumnCount> torques{};
+
+  double at(int column, double time, const Vector8<double>& q_now, const Vector8<double>& u_now) {
+    if (!evaluated || time != t || q_now != q || u_now != u) {
+      py::gil_scoped_acquire acquire;
+      if (error->kept()) throw std::runtime_error("the inputs function raised");  // stop calling it
+      try {
+        const std::vector<double> values =
+            numbers_argument(function(time, to_numpy(q_now), to_numpy(u_now)), "inputs(t, q, u)", 3);
+        std::copy(values.begin(), values.end(), torques.begin());
+      } catch (py::error_already_set& e) {
+        e.restore();
+        error->keep();
+        throw std::runtime_error("the inputs function raised");
+      } catch (py::builtin_exception& e) {
+        e.set_error();
+        error->keep();
+        throw std::runtime_error("the inputs function returned no three torques");
+      }
+      evaluated = true;
+      t = time;
+      q = q_now;
+      u = u_now;
+    }
+    return torques[column];
+  }
+};
+
+/// The table of `value`: a dict of 1-D arrays by column name (t, T_delta, T_phi, T_thetaR), or
+/// a 2-D array whose columns are t, T_delta and optionally T_phi, T_thetaR. Written as the CSV
+/// text `whipple simulate --inputs` reads and parsed by its reader: the same rules, "inputs"
+/// as the source (line 2 is the first row).
+InputTable table_of(py::handle value) {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> columns;
+  if (py::isinstance<py::dict>(value)) {
+    for (const auto& [key, column] : value.cast<py::dict>()) {
+      if (!py::isinstance<py::str>(key)) throw py::type_error("inputs: a column name is not a str");
+      names.push_back(key.cast<std::string>());
+      columns.push_back(numbers_argument(column, concat({"inputs[", names.back(), "]"})));
+      if (columns.back().size() != columns.front().size())
+        throw py::type_error(concat({"inputs: column ", names.back(), " has ", std::to_string(columns.back().size()),
+                                     " values, column ", names.front(), " ", std::to_string(columns.front().size())}));
+    }
+  } else {
+    auto array = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
+    if (!array) {
+      PyErr_Clear();
+      throw py::type_error("inputs: expected a function, a dict of columns or a 2-D array of numbers");
+    }
+    if (array.ndim() != 2 || array.shape(1) < 2 || array.shape(1) > 4)
+      throw py::type_error("inputs: a 2-D array has 2 to 4 columns: t, T_delta, then T_phi, T_thetaR");
+    const char* order[] = {"t", "T_delta", "T_phi", "T_thetaR"};
+    auto view = array.unchecked<2>();
+    for (py::ssize_t c = 0; c < array.shape(1); ++c) {
+      names.emplace_back(order[c]);
+      columns.emplace_back();
+      for (py::ssize_t r = 0; r < array.shape(0); ++r) columns.back().push_back(view(r, c));
+    }
+  }
+  std::string text;
+  for (std::size_t c = 0; c < names.size(); ++c) text += concat({c ? "," : "", names[c]});
+  text += '\n';
+  const std::size_t rows = columns.empty() ? 0 : columns.front().size();
+  for (std::size_t r = 0; r < rows; ++r) {
+    for (std::size_t c = 0; c < names.size(); ++c) text += concat({c ? "," : "", format_exact(columns[c][r])});
+    text += '\n';
+  }
+  return parse_input_table(text, "inputs");
+}
+
+/// The result of a run: the columns of `simulate --csv` as numpy arrays, their units, and the
+/// summary of `simulate --json`.
+struct Simulation {
+  py::dict columns;
+  py::dict units;
+  py::dict summary;
+  std::size_t samples{};
+};
+
+Simulation make_simulation(const std::string& bicycle, const SimulationResult& result) {
+  Simulation simulation;
+  simulation.samples = result.trajectory.size();
+  for (const output::TrajectoryColumn& column : output::trajectory_columns()) {
+    py::array_t<double> values(static_cast<py::ssize_t>(result.trajectory.size()));
+    double* out = values.mutable_data();
+    for (const TrajectorySample& sample : result.trajectory) *out++ = column.of(sample);
+    simulation.columns[py::str(column.name)] = values;
+    simulation.units[py::str(column.name)] = column.unit;
+  }
+  simulation.summary = to_python(output::simulation_json(bicycle, result.summary));
+  return simulation;
+}
+
+InputFunction constant_input(double value) {
+  return [value](double, const Vector8<double>&, const Vector8<double>&) { return value; };
+}
+
+Simulation simulate_bicycle(const ParameterSet& bicycle, double speed, double lean, double steer, double lean_rate,
+                            double steer_rate, double yaw, double duration, double output_step, double fall_limit,
+                            const std::string& integrator, double rtol, double atol, long max_steps,
+                            std::optional<double> lean_torque, std::optional<double> steer_torque,
+                            const py::object& inputs) {
+  SimulationOptions options;
+  options.bicycle = bicycle.values;
+  options.initial = {.psi = yaw, .phi = lean, .delta = steer, .phi_dot = lean_rate, .delta_dot = steer_rate, .v = speed};
+  options.duration = duration;
+  options.output_step = output_step;
+  options.fall_limit = fall_limit;
+  if (integrator != "ida" && integrator != "erk")
+    throw py::value_error("integrator: '" + integrator + "' is not one of ida, erk");
+  options.integrator = integrator == "erk" ? Integrator::erk : Integrator::ida;
+  options.rtol = rtol;
+  options.atol = atol;
+  options.max_steps = max_steps;
+
+  const auto error = std::make_shared<PythonError>();
+  // By InputColumn: the argument giving each torque as a constant (T_thetaR: by inputs only).
+  const std::pair<const char*, std::optional<double>> constants[kInputColumnCount] = {
+      {"lean_torque", lean_torque}, {"steer_torque", steer_torque}, {nullptr, std::nullopt}};
+  std::array<InputFunction*, kInputColumnCount> torques = {&options.T_phi, &options.T_delta, &options.T_thetaR};
+  for (int c = 0; c < kInputColumnCount; ++c)
+    if (constants[c].second) *torques[c] = constant_input(*constants[c].second);
+  if (!inputs.is_none()) {
+    if (PyCallable_Check(inputs.ptr())) {
+      for (const auto& [name, constant] : constants)
+        if (constant) throw py::value_error(concat({name, " and a function as inputs: the function gives all three torques"}));
+      const auto function = std::make_shared<PythonInputs>();
+      function->function = inputs;
+      function->error = error;
+      for (int c = 0; c < kInputColumnCount; ++c)
+        *torques[c] = [function, c](double t, const Vector8<double>& q, const Vector8<double>& u) {
+          return function->at(c, t, q, u);
+        };
+    } else {
+      const InputTable table = table_of(inputs);
+      for (int c = 0; c < kInputColumnCount; ++c) {
+        const auto column = static_cast<InputColumn>(c);
+        if (!table.has(column)) continue;
+        if (constants[c].second)
+          throw py::value_error(concat({constants[c].first, " and inputs both give ", kInputColumnNames[c],
+                                        ": give each torque once"}));
+        *torques[c] = interpolated_input(table, column);
+      }
+    }
+  }
+  options.interrupt = InterruptPoll{error};
+
+  SimulationResult result;
+  try {
+    py::gil_scoped_release release;
+    result = simulate(options);
+  } catch (const NoConfigurationError& e) {
+    throw NoConfigurationError(concat({"initial state: ", e.what()}));
+  } catch (const NonlinearModelError& e) {
+    throw NonlinearModelError(concat({bicycle.name, ": ", e.what()}));
+  }
+  error->raise();
+  return make_simulation(bicycle.name, result);
+}
+
+}  // namespace
+
+void bind_simulation(py::module_& m) {
+  py::class_<Simulation>(m, "Simulation", R"doc(
+The result of whipple.simulate. Its columns are those of `whipple simulate --csv`, one numpy
+array each, one value per output sample: t, the coordinates x_P, y_P, psi, phi, theta_B, delta,
+theta_R, theta_F and their rates x_P_dot ... theta_F_dot, v, phi_ddot, delta_ddot, the contact
+forces rear_longitudinal ... front_normal, kinetic_energy, potential_energy, total_energy,
+holonomic_residual, nonholonomic_residual, vertical_velocity_residual, T_phi, T_delta,
+T_thetaR. Read one as result["phi"] or result.phi; result.units["phi"] is its unit.
+result.summary is the dict of `whipple simulate --json` (status, message, steps, the initial
+and final samples, energy drift, residuals).)doc")
+      .def_readonly("columns", &Simulation::columns, "every column by name, in the CSV's order (numpy arrays)")
+      .def_readonly("units", &Simulation::units, "the unit of each column")
+      .def_readonly("summary", &Simulation::summary, "the summary, as `whipple simulate --json`")
+      .def_property_readonly("status", [](const Simulation& s) { return s.summary["status"]; },
+                             "'completed', 'fell' (fall limit or a wheel's lift-off) or 'failed' (the integrator stopped)")
+      .def_property_readonly("message", [](const Simulation& s) { return s.summary["message"]; }, "what ended the run")
+      .def("__getitem__",
+           [](const Simulation& s, const std::string& name) -> py::object {
+             if (!s.columns.contains(name)) throw py::key_error(name);
+             return s.columns[py::str(name)];
+           })
+      .def("__getattr__",
+           [](const Simulation& s, const std::string& name) -> py::object {
+             if (!s.columns.contains(name)) throw py::attribute_error("Simulation has no column '" + name + "'");
+             return s.columns[py::str(name)];
+           })
+      .def("__contains__", [](const Simulation& s, const std::string& name) { return s.columns.contains(name); })
+      .def("__len__", [](const Simulation& s) { return s.samples; })
+      .def("__repr__", [](const Simulation& s) {
+        return concat({"<whipple.Simulation ", py::str(s.summary["status"]).cast<std::string>(), ", ",
+                       std::to_string(s.samples), " samples>"});
+      });
+
+  const SimulationOptions defaults;
+  m.def("simulate", &simulate_bicycle, py::arg("bicycle") = benchmark_bicycle(), py::kw_only(),
+        py::arg("speed") = defaults.initial.v, py::arg("lean") = 0.0, py::arg("steer") = 0.0,
+        py::arg("lean_rate") = defaults.initial.phi_dot, py::arg("steer_rate") = 0.0, py::arg("yaw") = 0.0,
+        py::arg("duration") = defaults.duration, py::arg("output_step") = defaults.output_step,
+        py::arg("fall_limit") = defaults.fall_limit, py::arg("integrator") = "ida", py::arg("rtol") = defaults.rtol,
+        py::arg("atol") = defaults.atol, py::arg("max_steps") = defaults.max_steps, py::arg("lean_torque") = py::none(),
+        py::arg("steer_torque") = py::none(), py::arg("inputs") = py::none(),
+        R"doc(
+A run of the nonlinear bicycle, as `whipple simulate` (defaults: the paper's section 8 run).
+
+bicycle      the Bicycle (default: the benchmark)
+speed        forward speed v = -rR theta_R_dot [m/s]
+lean, steer  initial lean phi and steer delta [rad]
+lean_rate, steer_rate  initial phi_dot, delta_dot [rad/s]
+yaw          initial yaw psi [rad]
+duration     length of the run [s]
+output_step  time between output samples [s]
+fall_limit   |phi| that ends the run as fallen [rad], in (0, pi/2)
+integrator   'ida' (BDF on the DAE, the integrator of record) or 'erk' (explicit Runge-Kutta of
+             order 8 on the ODE in independent coordinates, faster)
+rtol, atol   relative and absolute tolerances (atol in m, rad, m/s, rad/s)
+max_steps    integrator steps the run may take before it ends 'failed'
+lean_torque, steer_torque  constant T_phi, T_delta [N m]
+inputs       torques against time: a function inputs(t, q, u) -> (T_phi, T_delta, T_thetaR) [N m]
+             (q, u: the eight coordinates and rates, in the order of the columns), called with
+             the GIL; or a table, linear between rows and the last row held after, as a dict of
+             columns {'t': [...], 'T_delta': [...], 'T_phi': [...], 'T_thetaR': [...]} (t and
+             T_delta required) or a 2-D array with columns t, T_delta[, T_phi[, T_thetaR]], by
+             the rules of `whipple simulate --inputs` (t strictly increasing, the first 0 or less).
+             A torque comes from one source: a constant beside a table column of the same
+             torque, or beside a function, raises ValueError.
+
+Returns a Simulation. A run that fell or failed is a result, not an error (see its status).
+The GIL is released while it runs; Ctrl-C stops it at the next output sample with
+KeyboardInterrupt, and an exception raised by an inputs function is raised again.
+Raises ValueError for an option, bicycle or initial state the simulator refuses (the message
+of the whipple command), TypeError for arguments of the wrong type.)doc");
+}
+
+}  // namespace whipple::python
