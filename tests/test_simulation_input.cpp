@@ -116,5 +116,33 @@ TEST(SimulationEnd, AnInputThatThrowsAtTheStartFailsTheRun) {
   EXPECT_TRUE(run.trajectory.empty());
 }
 
+TEST(SimulationEnd, AnInterruptStopsTheRunAtTheSampleItWasAskedAfter) {
+  for (const Integrator integrator : {Integrator::ida, Integrator::erk}) {
+    SimulationOptions options;
+    options.integrator = integrator;
+    int asked = 0;
+    options.interrupt = [&asked] { return ++asked == 30; };  // after the 30th sample
+    const SimulationResult run = simulate(options);
+    EXPECT_EQ(run.summary.status, SimulationStatus::failed);
+    EXPECT_TRUE(run.summary.interrupted);
+    EXPECT_EQ(run.summary.integrator, integrator);  // an interrupted explicit run is not repeated by IDA
+    EXPECT_EQ(asked, 30);
+    ASSERT_EQ(run.trajectory.size(), 30u);  // the samples up to the interrupt are kept
+    EXPECT_EQ(run.trajectory.back().t, 29 * options.output_step);
+    EXPECT_EQ(run.summary.message, "interrupted at t = 0.28999999999999998 s");
+  }
+}
+
+TEST(SimulationEnd, AnInterruptThatNeverAsksToStopChangesNothing) {
+  SimulationOptions options;
+  const SimulationResult plain = simulate(options);
+  options.interrupt = [] { return false; };
+  const SimulationResult asked = simulate(options);
+  EXPECT_EQ(asked.summary.status, SimulationStatus::completed);
+  EXPECT_FALSE(asked.summary.interrupted);
+  ASSERT_EQ(asked.trajectory.size(), plain.trajectory.size());
+  EXPECT_EQ(asked.trajectory.back().q, plain.trajectory.back().q);  // bit for bit
+}
+
 }  // namespace
 }  // namespace whipple

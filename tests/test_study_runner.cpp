@@ -1,6 +1,6 @@
 // A study run into its database: the same rows for any number of workers, a study killed
-// by SIGKILL and resumed equal to one never interrupted, a finished study left alone, a
-// changed study refused.
+// by SIGKILL or stopped by its interrupt hook and resumed equal to one never interrupted, a
+// finished study left alone, a changed study refused.
 #include <gtest/gtest.h>
 
 #include <csignal>
@@ -101,6 +101,28 @@ TEST(StudyRunner, KilledStudyResumedHasTheRowsOfAnUninterruptedOne) {
   const StudyRunReport again = run_with(description, killed, 2, true);  // finished: nothing to do
   EXPECT_EQ(again.done_now, 0);
   EXPECT_EQ(again.done_before, 26);
+}
+
+TEST(StudyRunner, InterruptedStudyKeepsItsRowsAndResumesToTheWholeOne) {
+  const ScratchFolder scratch;
+  const StudyDescription description = small_study();
+  StudyRunOptions options;
+  options.jobs = 2;
+  long committed = 0;
+  options.progress = [&committed](const StudyProgress& progress) { committed = progress.done_now; };
+  options.interrupt = [&committed] { return committed == 7; };
+  const StudyRunReport stopped = run_study(description, scratch / "stopped", options);
+  EXPECT_TRUE(stopped.interrupted);
+  EXPECT_EQ(stopped.done_now, 7);
+  const StudyDatabase database = StudyDatabase::open(scratch / "stopped");
+  EXPECT_EQ(database.runs().size() + database.boundaries().size(), 7u);
+
+  const StudyRunReport resumed = run_with(description, scratch / "stopped", 2, true);
+  EXPECT_FALSE(resumed.interrupted);
+  EXPECT_EQ(resumed.done_before, 7);
+  EXPECT_EQ(resumed.done_now, 26 - 7);
+  run_with(description, scratch / "whole", 1);
+  expect_same_rows(StudyDatabase::open(scratch / "stopped"), StudyDatabase::open(scratch / "whole"));
 }
 
 TEST(StudyRunner, ExistingStudyNeedsResumeAndAChangedStudyIsRefused) {
