@@ -33,6 +33,19 @@ std::vector<double> numbers_argument(py::handle value, std::string_view what, st
   return numbers;
 }
 
+double number_argument(py::handle value, std::string_view what) {
+  if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value) ||
+      (py::isinstance<py::array>(value) && value.cast<py::array>().ndim() != 0))
+    throw py::type_error(concat({std::string(what), ": expected a number, got ", type_name(value)}));
+  return numbers_argument(value, what).front();
+}
+
+py::array_t<double> vector_to_numpy(const Eigen::VectorXd& vector) {
+  py::array_t<double> array(vector.size());
+  std::copy(vector.data(), vector.data() + vector.size(), array.mutable_data());
+  return array;
+}
+
 py::array_t<double> to_numpy(const Eigen::MatrixXd& matrix) {
   py::array_t<double> array({matrix.rows(), matrix.cols()});
   auto view = array.mutable_unchecked<2>();

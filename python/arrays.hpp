@@ -22,7 +22,15 @@ namespace py = pybind11;
 std::vector<double> numbers_argument(py::handle value, std::string_view what,
                                      std::optional<std::size_t> size = std::nullopt);
 
+/// The finite number of a float, an int or a 0-d array (a numpy scalar).
+/// @throws py::type_error naming `what` for anything else (a list, a str, an array of one);
+///   py::value_error naming `what` for a number that is not finite.
+double number_argument(py::handle value, std::string_view what);
+
 /// A float64 numpy array of the matrix's shape, a copy.
 py::array_t<double> to_numpy(const Eigen::MatrixXd& matrix);
+
+/// A 1-D float64 numpy array, a copy.
+py::array_t<double> vector_to_numpy(const Eigen::VectorXd& vector);
 
 }  // namespace whipple::python

@@ -3,6 +3,7 @@
 #include <sstream>
 #include <string>
 
+#include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include "python/bindings.hpp"
@@ -21,11 +22,40 @@ ParameterSet bicycle_from_file(const std::string& path) {
   return file.extension() == ".json" ? read_parameters_json_file(file) : read_parameters_text_file(file);
 }
 
+/// An int or a float (not a bool), or a numpy scalar of an integer or floating type.
+bool is_number(py::handle value) {
+  if (py::isinstance<py::bool_>(value)) return false;
+  if (py::isinstance<py::int_>(value) || py::isinstance<py::float_>(value)) return true;
+  if (!py::hasattr(value, "dtype") || py::isinstance<py::array>(value)) return false;
+  const std::string kind = py::str(value.attr("dtype").attr("kind")).cast<std::string>();
+  return kind == "i" || kind == "u" || kind == "f";
+}
+
+/// Each parameter is a number or a dict of numbers ({"value": x, "uncertainty": sigma}).
+/// @throws py::type_error naming the parameter otherwise.
+void check_parameter_types(const py::dict& parameters) {
+  for (const auto& [key, value] : parameters) {
+    const std::string name = py::str(key).cast<std::string>();
+    bool numbers = is_number(value);
+    if (py::isinstance<py::dict>(value)) {
+      numbers = true;
+      for (const auto& [part, number] : value.cast<py::dict>()) numbers = numbers && is_number(number);
+    }
+    if (!numbers)
+      throw py::type_error("Bicycle.from_dict: " + name + ": " + py::str(value.get_type().attr("__name__")).cast<std::string>() +
+                           " is not a number or {'value': x, 'uncertainty': sigma}");
+  }
+}
+
 /// `values` in the form of a JSON parameter file's "parameters" (or the whole file, with
 /// "parameters"), read by the JSON reader: the same rules and messages, "dict" as the source.
 ParameterSet bicycle_from_dict(const py::dict& values, const std::optional<std::string>& name) {
+  const bool file_form = values.contains("parameters");
+  if (file_form && !py::isinstance<py::dict>(values["parameters"]))
+    throw py::type_error("Bicycle.from_dict: parameters: not a dict");
+  check_parameter_types(file_form ? values["parameters"].cast<py::dict>() : values);
   output::Json document = to_json(values, "Bicycle.from_dict");
-  if (!document.contains("parameters")) document = {{"parameters", std::move(document)}};
+  if (!file_form) document = {{"parameters", std::move(document)}};
   if (name) document["name"] = *name;
   std::istringstream text(output::to_json_text(document));
   return read_parameters_json(text, "dict", "dict");

@@ -19,7 +19,7 @@ py::object matrices(const ParameterSet& bicycle) {
 }
 
 py::tuple state_space(const ParameterSet& bicycle, py::handle v) {
-  const double speed = numbers_argument(v, "v").front();
+  const double speed = number_argument(v, "v");
   const LinearModel model = linear_model(bicycle.values);
   return py::make_tuple(to_numpy(state_matrix(model, speed, bicycle.values.g)), to_numpy(input_matrix(model)));
 }

@@ -69,7 +69,7 @@ py::object linearize(const ParameterSet& bicycle, py::handle speeds, const std::
 
 std::optional<double> optional_number(const std::optional<py::object>& value, std::string_view what) {
   if (!value || value->is_none()) return std::nullopt;
-  return numbers_argument(*value, what).front();
+  return number_argument(*value, what);
 }
 
 py::object turn(const ParameterSet& bicycle, const std::optional<py::object>& lean, const std::optional<py::object>& steer,

@@ -67,7 +67,17 @@ py::object to_python(const output::Json& document) {
 output::Json to_json(py::handle value, std::string_view what) {
   if (value.is_none()) return nullptr;
   if (py::isinstance<py::bool_>(value)) return value.cast<bool>();
-  if (py::isinstance<py::int_>(value)) return value.cast<long long>();
+  if (py::isinstance<py::int_>(value)) {
+    int overflow = 0;
+    const long long integer = PyLong_AsLongLongAndOverflow(value.ptr(), &overflow);
+    if (overflow == 0) return integer;
+    const double number = PyLong_AsDouble(value.ptr());  // beyond 64 bits: as a JSON text of it reads
+    if (number == -1.0 && PyErr_Occurred()) {
+      PyErr_Clear();
+      throw py::value_error(std::string(what) + ": an int too large for a double");
+    }
+    return number;
+  }
   if (py::isinstance<py::float_>(value)) return value.cast<double>();
   if (py::isinstance<py::str>(value)) return value.cast<std::string>();
   if (py::isinstance<py::dict>(value)) {

@@ -41,7 +41,7 @@ struct PythonInputs {
       if (error->kept()) throw std::runtime_error("the inputs function raised");  // stop calling it
       try {
         const std::vector<double> values =
-            numbers_argument(function(time, to_numpy(q_now), to_numpy(u_now)), "inputs(t, q, u)", 3);
+            numbers_argument(function(time, vector_to_numpy(q_now), vector_to_numpy(u_now)), "inputs(t, q, u)", 3);
         std::copy(values.begin(), values.end(), torques.begin());
       } catch (py::error_already_set& e) {
         e.restore();
