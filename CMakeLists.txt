@@ -69,7 +69,10 @@ if(WHIPPLE_PYTHON)
   if(NOT (Python3_FOUND AND pybind11_FOUND))
     message(FATAL_ERROR "WHIPPLE_PYTHON needs Python 3 with its headers and pybind11 (Debian: python3-dev pybind11-dev)")
   endif()
-  set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the static libraries are linked into the module
+  # The static libraries are linked into the module. Without semantic interposition, which no
+  # library of ours needs, position-independent code still inlines and calls directly.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(whipple_options INTERFACE -fno-semantic-interposition)
   # Where Debian's Python looks: /usr/lib/python3/dist-packages for the system's prefix,
   # <prefix>/lib/python3.X/dist-packages for /usr/local (and the same under any other prefix,
   # which then goes on PYTHONPATH).

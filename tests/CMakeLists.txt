@@ -93,6 +93,24 @@ add_dependencies(test_study_cli whipple)
 if(NOT WHIPPLE_SANITIZE)
   add_test(NAME InstalledPackage
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
-                   ${CMAKE_GENERATOR} ${CMAKE_CXX_COMPILER})
+                   ${CMAKE_GENERATOR} ${CMAKE_CXX_COMPILER}
+                   $<$<BOOL:${WHIPPLE_PYTHON}>:${Python3_EXECUTABLE}> $<$<BOOL:${WHIPPLE_PYTHON}>:${WHIPPLE_PYTHON_INSTALL_DIR}>)
   set_tests_properties(InstalledPackage PROPERTIES LABELS slow TIMEOUT 1200)
+endif()
+
+# The Python module's tests (pytest, python/tests), one ctest entry per file, against the
+# module of this build and the `whipple` program (the same input to both).
+if(WHIPPLE_PYTHON)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest, numpy" RESULT_VARIABLE no_pytest OUTPUT_QUIET ERROR_QUIET)
+  if(no_pytest)
+    message(WARNING "${Python3_EXECUTABLE} lacks pytest or numpy (Debian: python3-pytest python3-numpy): "
+                    "the Python module's tests are not registered")
+  else()
+    foreach(file test_bicycle test_linear test_nonlinear test_simulate test_study)
+      add_test(NAME python_${file}
+               COMMAND ${Python3_EXECUTABLE} -m pytest -p no:cacheprovider -q ${PROJECT_SOURCE_DIR}/python/tests/${file}.py)
+      set_tests_properties(python_${file} PROPERTIES LABELS python TIMEOUT 300
+        ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:whipple_python>;WHIPPLE_EXECUTABLE=$<TARGET_FILE:whipple>")
+    endforeach()
+  endif()
 endif()

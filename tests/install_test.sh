@@ -2,10 +2,12 @@
 # The installed package as a user gets it: `cmake --install` into a temporary prefix; no
 # installed file holds the path of the source or build tree; examples/ configured, built and
 # run against the prefix alone; the installed `whipple validate` run from another folder; a
-# copy of the program without its data refused with a clear message.
+# copy of the program without its data refused with a clear message; with a Python, the
+# installed module imported from the prefix alone.
 # Usage: install_test.sh <build dir> <source dir> <CMake generator> <C++ compiler>
+#          [<Python> <module folder relative to the prefix>]
 set -euo pipefail
-build=$1 source=$2 generator=$3 compiler=$4
+build=$1 source=$2 generator=$3 compiler=$4 python=${5:-} python_dir=${6:-}
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -23,6 +25,15 @@ if found=$(grep -rlF -e "$source" -e "$build" "$prefix"); then
   exit 1
 fi
 echo "no installed file holds '$source' or '$build'"
+
+if [ -n "$python" ]; then
+  (cd "$work" && PYTHONPATH="$prefix/$python_dir" "$python" -c '
+import whipple
+assert whipple.__file__.startswith("'"$prefix"'"), whipple.__file__
+speeds = whipple.critical_speeds(whipple.Bicycle("benchmark"))
+print("installed Python module: v_w = %.4f m/s, v_c = %.4f m/s from %s" % (speeds["v_w"], speeds["v_c"], whipple.__file__[len("'"$prefix"'") + 1:]))
+')
+fi
 
 cmake -S "$source/examples" -B "$work/example" -G "$generator" -DCMAKE_CXX_COMPILER="$compiler" \
   -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" >"$work/example-configure.log"
