@@ -44,8 +44,11 @@ void run_ida(const RunSetup& run, SimulationResult& result) {
   std::copy(run.start.q.begin(), run.start.q.end(), y0.begin() + dae::kQ);
   std::copy(run.start.u.begin(), run.start.u.end(), y0.begin() + dae::kU);
   std::copy(run.start.u.begin(), run.start.u.end(), yp0.begin() + dae::kQ);
-  const Vector8<double> u_dot0 =
-      state_forces(model, run.start.q, run.start.u, run.inputs(0.0, run.start.q, run.start.u), partition).u_dot;
+  // Asked again: a run repeated by IDA after the explicit integrator failed must not let an
+  // input's exception escape now.
+  const std::optional<GeneralizedInputs<double>> tau0 = inputs_at_start(run, summary);
+  if (!tau0) return;
+  const Vector8<double> u_dot0 = state_forces(model, run.start.q, run.start.u, *tau0, partition).u_dot;
   std::copy(u_dot0.begin(), u_dot0.end(), yp0.begin() + dae::kU);
 
   IdaSettings settings;

@@ -91,6 +91,16 @@ void record_integrator_residuals(const RunSetup& run, const Vector8<double>& q, 
       std::max(summary.max_integrator_nonholonomic_residual, (G * u).cwiseAbs().maxCoeff());
 }
 
+std::optional<GeneralizedInputs<double>> inputs_at_start(const RunSetup& run, SimulationSummary& summary) {
+  try {
+    return run.inputs(0.0, run.start.q, run.start.u);
+  } catch (const std::exception& error) {
+    summary.status = SimulationStatus::failed;
+    summary.message = std::string("an input threw at t = 0 s: ") + error.what();
+    return std::nullopt;
+  }
+}
+
 long output_count(const SimulationOptions& options) {
   return static_cast<long>(std::ceil(options.duration / options.output_step * (1.0 - 1e-12)));
 }
@@ -129,17 +139,14 @@ SimulationResult simulate(const SimulationOptions& options) {
   SimulationResult result;
   SimulationSummary& summary = result.summary;
   summary.integrator = options.integrator;
-  GeneralizedInputs<double> tau0;
-  try {  // an input that throws at the start fails the run before any integration
-    tau0 = run.inputs(0.0, q0, u0);
-  } catch (const std::exception& error) {
-    summary.status = SimulationStatus::failed;
-    summary.message = std::string("an input threw at t = 0 s: ") + error.what();
+  // An input that throws at the start fails the run before any integration.
+  const std::optional<GeneralizedInputs<double>> tau0 = detail::inputs_at_start(run, summary);
+  if (!tau0) {
     summary.cpu_seconds = thread_cpu_seconds() - cpu_start;
     return result;
   }
   const SpeedPartition partition = best_partition(dynamics_terms(model, q0, u0, {}).G);
-  detail::refuse_lift_off_at_start(state_forces(model, q0, u0, tau0, partition).contact);
+  detail::refuse_lift_off_at_start(state_forces(model, q0, u0, *tau0, partition).contact);
 
   if (options.integrator == Integrator::erk) {
     detail::run_erk(run, result);

@@ -4,6 +4,7 @@
 // the step count and the integrator's own constraint residuals; simulate() the rest.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,10 @@ struct RunSetup {
   /// The options' input functions at (t, q, u) (zero where empty).
   GeneralizedInputs<double> inputs(double t, const Vector8<double>& q, const Vector8<double>& u) const;
 };
+
+/// The inputs at the consistent start (t = 0), or nullopt when an input threw: the run has
+/// then failed with the message saying so.
+std::optional<GeneralizedInputs<double>> inputs_at_start(const RunSetup& run, SimulationSummary& summary);
 
 /// Root functions: 0, 1: the fall limit on either side; 2, 3: rear and front normal force.
 enum Root : int { kLeanRight, kLeanLeft, kRearNormal, kFrontNormal, kRootCount };

@@ -105,6 +105,27 @@ TEST(SimulationEnd, AnInputThatThrowsFailsTheRunWithoutCrossingIda) {
   EXPECT_GE(run.trajectory.back().t, 0.49);  // the samples up to the failure are kept
 }
 
+TEST(SimulationEnd, AnInputThatThrowsInAnExplicitRunRepeatedByIdaFailsTheRun) {
+  SimulationOptions options;
+  options.integrator = Integrator::erk;
+  int calls_after_failure = 0;
+  bool failed_once = false;
+  // Throws past 0.5 s and, once it has, at every call: also at t = 0 of IDA's repetition.
+  options.T_delta = [&](double t, const Vector8<double>&, const Vector8<double>&) -> double {
+    if (failed_once) ++calls_after_failure;
+    if (failed_once || t > 0.5) {
+      failed_once = true;
+      throw std::runtime_error("steer torque unavailable");
+    }
+    return 0.0;
+  };
+  const SimulationResult run = simulate(options);  // the exception must not escape
+  EXPECT_EQ(run.summary.status, SimulationStatus::failed);
+  EXPECT_EQ(run.summary.integrator, Integrator::ida);
+  EXPECT_EQ(run.summary.message, "an input threw at t = 0 s: steer torque unavailable");
+  EXPECT_GE(calls_after_failure, 1);
+}
+
 TEST(SimulationEnd, AnInputThatThrowsAtTheStartFailsTheRun) {
   SimulationOptions options;
   options.T_delta = [](double, const Vector8<double>&, const Vector8<double>&) -> double {
