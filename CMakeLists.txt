@@ -66,6 +66,9 @@ endif()
 option(WHIPPLE_PYTHON "Build the Python module (pybind11; default: on where pybind11 and Python are found)"
        ${whipple_python_default})
 if(WHIPPLE_PYTHON)
+  if(WHIPPLE_SANITIZE OR WHIPPLE_FUZZERS)
+    message(FATAL_ERROR "WHIPPLE_PYTHON: not with WHIPPLE_SANITIZE or WHIPPLE_FUZZERS (Python would need their run-time libraries preloaded)")
+  endif()
   if(NOT (Python3_FOUND AND pybind11_FOUND))
     message(FATAL_ERROR "WHIPPLE_PYTHON needs Python 3 with its headers and pybind11 (Debian: python3-dev pybind11-dev)")
   endif()
@@ -73,15 +76,9 @@ if(WHIPPLE_PYTHON)
   # library of ours needs, position-independent code still inlines and calls directly.
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
   target_compile_options(whipple_options INTERFACE -fno-semantic-interposition)
-  # Where Debian's Python looks: /usr/lib/python3/dist-packages for the system's prefix,
-  # <prefix>/lib/python3.X/dist-packages for /usr/local (and the same under any other prefix,
-  # which then goes on PYTHONPATH).
-  if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
-    set(whipple_python_dir lib/python3/dist-packages)
-  else()
-    set(whipple_python_dir lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages)
-  endif()
-  set(WHIPPLE_PYTHON_INSTALL_DIR ${whipple_python_dir} CACHE STRING
+  # Where Debian's Python looks under the prefixes /usr and /usr/local (both are on its path);
+  # under any other prefix, the folder goes on PYTHONPATH.
+  set(WHIPPLE_PYTHON_INSTALL_DIR lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages CACHE STRING
       "where cmake --install puts the Python module, relative to the prefix")
 endif()
 

@@ -21,10 +21,10 @@ std::string csv_text(std::string_view text) {
   return quoted;
 }
 
-std::string csv_row(std::initializer_list<std::string_view> cells) {
+std::string csv_row(std::span<const std::string> cells) {
   std::string row;
   bool first = true;
-  for (std::string_view cell : cells) {
+  for (const std::string& cell : cells) {
     if (!first) row += ',';
     row += cell;
     first = false;

@@ -11,17 +11,30 @@ namespace {
 
 std::string type_name(py::handle value) { return py::str(value.get_type().attr("__name__")).cast<std::string>(); }
 
+
+/// `value` as numpy sees it, if it is an array of ints or floats (not bools, complex numbers,
+/// strings or objects).
+py::array real_array(py::handle value, const std::string& name) {
+  const auto refuse = [&] { return py::type_error(concat({name, ": expected numbers, got ", type_name(value)})); };
+  if (py::isinstance<py::str>(value) || py::isinstance<py::bytes>(value) || value.is_none()) throw refuse();
+  py::array array = py::array::ensure(value);
+  if (!array) {
+    // numpy could not make an array of it; anything but its own refusal (Ctrl-C, memory) goes on
+    if (!PyErr_ExceptionMatches(PyExc_TypeError) && !PyErr_ExceptionMatches(PyExc_ValueError)) throw py::error_already_set();
+    PyErr_Clear();
+    throw refuse();
+  }
+  const char kind = array.dtype().kind();
+  if (kind != 'i' && kind != 'u' && kind != 'f') throw refuse();
+  return array;
+}
+
 }  // namespace
 
 std::vector<double> numbers_argument(py::handle value, std::string_view what, std::optional<std::size_t> size) {
   const std::string name(what);
-  if (py::isinstance<py::str>(value) || py::isinstance<py::bytes>(value) || value.is_none())
-    throw py::type_error(concat({name, ": expected numbers, got ", type_name(value)}));
-  auto array = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
-  if (!array) {
-    PyErr_Clear();
-    throw py::type_error(concat({name, ": expected numbers, got ", type_name(value)}));
-  }
+  const auto array = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(real_array(value, name));
+  if (!array) throw py::error_already_set();
   if (array.ndim() > 1 || (size && array.ndim() != 1))
     throw py::type_error(concat({name, ": expected ", size ? std::to_string(*size) + " numbers" : "a number or a 1-D array",
                                  ", got an array of ", std::to_string(array.ndim()), " dimensions"}));
@@ -34,10 +47,18 @@ std::vector<double> numbers_argument(py::handle value, std::string_view what, st
 }
 
 double number_argument(py::handle value, std::string_view what) {
-  if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value) ||
-      (py::isinstance<py::array>(value) && value.cast<py::array>().ndim() != 0))
-    throw py::type_error(concat({std::string(what), ": expected a number, got ", type_name(value)}));
+  const std::string name(what);
+  if (real_array(value, name).ndim() != 0) throw py::type_error(concat({name, ": expected a number, got ", type_name(value)}));
   return numbers_argument(value, what).front();
+}
+
+std::string path_argument(py::handle value, std::string_view what) {
+  if (!py::isinstance<py::str>(value) && !py::hasattr(value, "__fspath__"))
+    throw py::type_error(concat({std::string(what), ": expected a path (str or os.PathLike), got ", type_name(value)}));
+  py::object path = py::module_::import("os").attr("fspath")(value);
+  if (!py::isinstance<py::str>(path))
+    throw py::type_error(concat({std::string(what), ": expected a path as str, got ", type_name(path)}));
+  return path.cast<std::string>();
 }
 
 py::array_t<double> vector_to_numpy(const Eigen::VectorXd& vector) {

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -15,17 +16,20 @@ namespace whipple::python {
 
 namespace py = pybind11;
 
-/// The finite numbers of a float or a 1-D array-like (list, tuple, numpy array); with `size`,
-/// exactly that many and no scalar.
-/// @throws py::type_error naming `what`: not numbers, not 1-D, another size;
+/// The finite numbers of a float or a 1-D array-like (list, tuple, numpy array) of ints or
+/// floats (not bools, complex numbers or strings); with `size`, exactly that many and no scalar.
+/// @throws py::type_error naming `what`: not such numbers, not 1-D, another size;
 ///   py::value_error naming `what` for a number that is not finite.
 std::vector<double> numbers_argument(py::handle value, std::string_view what,
                                      std::optional<std::size_t> size = std::nullopt);
 
-/// The finite number of a float, an int or a 0-d array (a numpy scalar).
+/// The finite number of a float, an int or a numpy scalar (or 0-d array) of either.
 /// @throws py::type_error naming `what` for anything else (a list, a str, an array of one);
 ///   py::value_error naming `what` for a number that is not finite.
 double number_argument(py::handle value, std::string_view what);
+
+/// The path of a str or an os.PathLike. @throws py::type_error naming `what` otherwise.
+std::string path_argument(py::handle value, std::string_view what);
 
 /// A float64 numpy array of the matrix's shape, a copy.
 py::array_t<double> to_numpy(const Eigen::MatrixXd& matrix);

@@ -1,14 +1,18 @@
 // whipple.Bicycle: a validated parameter set (whipple/core/parameter_set.hpp), from a built-in
 // name, a parameter file or a dict, with the paper's symbols as read-only attributes.
+#include <cmath>
 #include <sstream>
 #include <string>
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include "python/arrays.hpp"
 #include "python/bindings.hpp"
 #include "python/python_json.hpp"
+#include "whipple/common/number_text.hpp"
 #include "whipple/core/load_bicycle.hpp"
+#include "whipple/core/parameter_error.hpp"
 #include "whipple/core/parameter_fields.hpp"
 #include "whipple/core/parameters_json.hpp"
 #include "whipple/core/parameters_text.hpp"
@@ -17,8 +21,8 @@ namespace whipple::python {
 namespace {
 
 /// The file at `path`: JSON if it ends in ".json", else the text format.
-ParameterSet bicycle_from_file(const std::string& path) {
-  const std::filesystem::path file(path);
+ParameterSet bicycle_from_file(const py::object& path) {
+  const std::filesystem::path file(path_argument(path, "path"));
   return file.extension() == ".json" ? read_parameters_json_file(file) : read_parameters_text_file(file);
 }
 
@@ -31,15 +35,26 @@ bool is_number(py::handle value) {
   return kind == "i" || kind == "u" || kind == "f";
 }
 
-/// Each parameter is a number or a dict of numbers ({"value": x, "uncertainty": sigma}).
-/// @throws py::type_error naming the parameter otherwise.
+/// A number that JSON cannot hold is refused as the readers refuse it in a text file.
+/// @throws ParameterError (not_finite) naming the parameter.
+void check_finite(py::handle number, const std::string& name) {
+  const double x = number.cast<double>();
+  if (!std::isfinite(x)) throw ParameterError("dict", name, ParameterRule::not_finite, format_exact(x));
+}
+
+/// Each parameter is a finite number or a dict of them ({"value": x, "uncertainty": sigma}).
+/// @throws py::type_error naming the parameter otherwise; ParameterError for one not finite.
 void check_parameter_types(const py::dict& parameters) {
   for (const auto& [key, value] : parameters) {
     const std::string name = py::str(key).cast<std::string>();
     bool numbers = is_number(value);
+    if (numbers) check_finite(value, name);
     if (py::isinstance<py::dict>(value)) {
       numbers = true;
-      for (const auto& [part, number] : value.cast<py::dict>()) numbers = numbers && is_number(number);
+      for (const auto& [part, number] : value.cast<py::dict>()) {
+        numbers = numbers && is_number(number);
+        if (numbers) check_finite(number, name);
+      }
     }
     if (!numbers)
       throw py::type_error("Bicycle.from_dict: " + name + ": " + py::str(value.get_type().attr("__name__")).cast<std::string>() +
@@ -90,7 +105,8 @@ Bicycle.from_dict({**b.to_dict(), "w": 1.1}).
 
 Raises ValueError naming the source, the field and the rule for parameters that are not
 physically possible or a file that cannot be read.)doc");
-  bicycle.def(py::init([](const std::string& name) { return load_bicycle(name); }), py::arg("name") = "benchmark",
+  bicycle.def(py::init([](const py::object& name) { return load_bicycle(path_argument(name, "name")); }),
+              py::arg("name") = "benchmark",
               "A built-in bicycle by name ('benchmark', 'simplified') or a .json or .txt parameter file.");
   bicycle.def_static("from_file", &bicycle_from_file, py::arg("path"),
                      "The bicycle of a parameter file: JSON if its name ends in .json, else the text "
@@ -109,9 +125,12 @@ physically possible or a file that cannot be read.)doc");
   }
   bicycle.def_property_readonly("uncertainties", &uncertainties_dict,
                                 "the standard uncertainty of each parameter (same units), None where the source gives none");
-  bicycle.def("to_dict", &values_dict, "the 26 parameter values by name (a dict from_dict reads back exactly)");
+  bicycle.def("to_dict", &values_dict,
+              "the 26 parameter values by name, without their uncertainties (from_dict of it gives the same values)");
   bicycle.def("__eq__", [](const ParameterSet& a, const ParameterSet& b) { return a == b; }, py::is_operator());
-  bicycle.def("__repr__", [](const ParameterSet& set) { return "whipple.Bicycle('" + set.name + "')"; });
+  bicycle.def("__repr__", [](const ParameterSet& set) {
+    return "<whipple.Bicycle " + py::repr(py::str(set.name)).cast<std::string>() + ">";
+  });
 }
 
 }  // namespace whipple::python

@@ -68,7 +68,7 @@ py::object linearize(const ParameterSet& bicycle, py::handle speeds, const std::
 }
 
 std::optional<double> optional_number(const std::optional<py::object>& value, std::string_view what) {
-  if (!value || value->is_none()) return std::nullopt;
+  if (!value) return std::nullopt;
   return number_argument(*value, what);
 }
 

@@ -23,6 +23,7 @@ bool InterruptPoll::operator()() {
   const auto now = std::chrono::steady_clock::now();
   if (now < next) return false;
   next = now + std::chrono::milliseconds(50);
+  if (_Py_IsFinalizing()) return true;  // a daemon thread's interpreter is gone: stop, no GIL to take
   py::gil_scoped_acquire acquire;
   if (PyErr_CheckSignals() == 0) return false;
   error->keep();

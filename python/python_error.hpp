@@ -28,7 +28,8 @@ class PythonError {
 };
 
 /// Polls Python's signal handlers (Ctrl-C: KeyboardInterrupt) at most every 50 ms, taking the
-/// GIL only then; true when one raised, its exception kept in `error`.
+/// GIL only then; true when one raised, its exception kept in `error`, and when the
+/// interpreter is shutting down.
 struct InterruptPoll {
   std::shared_ptr<PythonError> error;
   std::chrono::steady_clock::time_point next = std::chrono::steady_clock::now();

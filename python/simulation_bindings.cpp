@@ -2,6 +2,8 @@
 // GIL released, Ctrl-C honoured at every output sample, torques given as constants, by a
 // table (the rules of `whipple simulate --inputs`) or by a Python function of (t, q, u); the
 // result's columns those of `simulate --csv`, its summary that of `simulate --json`.
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -37,6 +39,8 @@ struct PythonInputs {
 
   double at(int column, double time, const Vector8<double>& q_now, const Vector8<double>& u_now) {
     if (!evaluated || time != t || q_now != q || u_now != u) {
+      // The interpreter of a daemon thread's run may be gone: no GIL to take.
+      if (_Py_IsFinalizing()) throw std::runtime_error("the Python interpreter is shutting down");
       py::gil_scoped_acquire acquire;
       if (error->kept()) throw std::runtime_error("the inputs function raised");  // stop calling it
       try {
@@ -61,7 +65,8 @@ struct PythonInputs {
   }
 };
 
-/// The table of `value`: a dict of 1-D arrays by column name (t, T_delta, T_phi, T_thetaR), or
+/// The table of `value`: a dict of 1-D arrays by column name (t, T_delta, T_phi, T_thetaR, in
+/// any order), or
 /// a 2-D array whose columns are t, T_delta and optionally T_phi, T_thetaR. Written as the CSV
 /// text `whipple simulate --inputs` reads and parsed by its reader: the same rules, "inputs"
 /// as the source (line 2 is the first row).
@@ -69,14 +74,23 @@ InputTable table_of(py::handle value) {
   std::vector<std::string> names;
   std::vector<std::vector<double>> columns;
   if (py::isinstance<py::dict>(value)) {
-    for (const auto& [key, column] : value.cast<py::dict>()) {
+    const py::dict table = value.cast<py::dict>();
+    for (const auto& [key, column] : table) {
       if (!py::isinstance<py::str>(key)) throw py::type_error("inputs: a column name is not a str");
-      names.push_back(key.cast<std::string>());
-      columns.push_back(numbers_argument(column, concat({"inputs[", names.back(), "]"})));
-      if (columns.back().size() != columns.front().size())
-        throw py::type_error(concat({"inputs: column ", names.back(), " has ", std::to_string(columns.back().size()),
-                                     " values, column ", names.front(), " ", std::to_string(columns.front().size())}));
+      const std::string name = key.cast<std::string>();
+      // A name the CSV text cannot carry; any other the reader judges.
+      if (name.find_first_of(",\r\n") != std::string::npos)
+        throw py::value_error(concat({"inputs: ", py::repr(key).cast<std::string>(),
+                                      " is not a column (t, T_delta, T_phi, T_thetaR)"}));
+      // t first, as the reader wants it: a dict's order is not a table's
+      const auto at = name == "t" ? names.begin() : names.end();
+      columns.insert(columns.begin() + (at - names.begin()), numbers_argument(column, concat({"inputs[", name, "]"})));
+      names.insert(at, name);
     }
+    for (std::size_t c = 1; c < columns.size(); ++c)
+      if (columns[c].size() != columns.front().size())
+        throw py::type_error(concat({"inputs: column ", names[c], " has ", std::to_string(columns[c].size()),
+                                     " values, column ", names.front(), " ", std::to_string(columns.front().size())}));
   } else {
     auto array = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
     if (!array) {
@@ -155,7 +169,11 @@ Simulation simulate_bicycle(const ParameterSet& bicycle, double speed, double le
       {"lean_torque", lean_torque}, {"steer_torque", steer_torque}, {nullptr, std::nullopt}};
   std::array<InputFunction*, kInputColumnCount> torques = {&options.T_phi, &options.T_delta, &options.T_thetaR};
   for (int c = 0; c < kInputColumnCount; ++c)
-    if (constants[c].second) *torques[c] = constant_input(*constants[c].second);
+    if (const std::optional<double>& constant = constants[c].second) {
+      if (!std::isfinite(*constant))
+        throw py::value_error(concat({constants[c].first, ": ", format_exact(*constant), " is not a finite number"}));
+      *torques[c] = constant_input(*constant);
+    }
   if (!inputs.is_none()) {
     if (PyCallable_Check(inputs.ptr())) {
       for (const auto& [name, constant] : constants)
@@ -189,6 +207,9 @@ Simulation simulate_bicycle(const ParameterSet& bicycle, double speed, double le
     throw NoConfigurationError(concat({"initial state: ", e.what()}));
   } catch (const NonlinearModelError& e) {
     throw NonlinearModelError(concat({bicycle.name, ": ", e.what()}));
+  } catch (...) {
+    error->raise();  // a Python exception that ended the run comes first
+    throw;
   }
   error->raise();
   return make_simulation(bicycle.name, result);

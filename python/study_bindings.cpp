@@ -7,6 +7,7 @@
 
 #include <pybind11/numpy.h>
 
+#include "python/arrays.hpp"
 #include "python/bindings.hpp"
 #include "python/python_error.hpp"
 #include "python/python_json.hpp"
@@ -95,8 +96,8 @@ py::dict identity_dict(const StudyIdentity& identity) {
   return dict;
 }
 
-py::dict read_study(const std::string& folder) {
-  StudyDatabase database = StudyDatabase::open(folder);
+py::dict read_study(const py::object& folder) {
+  StudyDatabase database = StudyDatabase::open(path_argument(folder, "folder"));
   std::vector<RunRecord> runs;
   std::vector<BoundaryRecord> boundaries;
   {
@@ -112,12 +113,13 @@ py::dict read_study(const std::string& folder) {
   return study;
 }
 
-py::dict run_study_folder(const py::object& description, const std::string& output, int jobs, bool resume) {
+py::dict run_study_folder(const py::object& description, const py::object& output_folder, int jobs, bool resume) {
+  const std::string output = path_argument(output_folder, "output");
   const StudyDescription parsed =
       py::isinstance<py::dict>(description)
           ? parse_study_description(output::to_json_text(to_json(description, "description")), "description",
                                     std::filesystem::current_path())
-          : read_study_description(description.cast<std::string>());
+          : read_study_description(path_argument(description, "description (a dict or the path of a description file)"));
   if (jobs < 0) throw py::value_error("jobs: " + std::to_string(jobs) + " must be 0 (one per core) or more");
   StudyRunOptions options;
   options.jobs = jobs;
@@ -159,7 +161,7 @@ void bind_study(py::module_& m) {
         "current folder) or the path of one; rows committed to OUTPUT/study.sqlite as they finish, on\n"
         "`jobs` worker threads (0: one per core); resume=True continues the study OUTPUT holds. The GIL\n"
         "is released while it runs; Ctrl-C stops it after the next committed row with KeyboardInterrupt\n"
-        "(resume=True goes on from the rows committed). Returns {'total', 'done_before', 'done_now', 'outcomes' (runs per\n"
+        "once the rows in flight are done (resume=True goes on from the rows committed). Returns {'total', 'done_before', 'done_now', 'outcomes' (runs per\n"
         "outcome), 'seconds', 'cpu_seconds'}; read the rows with read_study(OUTPUT).");
 }
 

@@ -12,14 +12,6 @@ std::string cell_text(const RunCell& cell) {
   return csv_text(std::get<std::string>(cell));
 }
 
-void append_row(const std::vector<std::string>& cells, std::string& csv) {
-  for (std::size_t i = 0; i < cells.size(); ++i) {
-    if (i > 0) csv += ',';
-    csv += cells[i];
-  }
-  csv += '\n';
-}
-
 }  // namespace
 
 std::string runs_csv(const std::vector<RunRecord>& runs) {
@@ -27,11 +19,11 @@ std::string runs_csv(const std::vector<RunRecord>& runs) {
   std::string csv;
   std::vector<std::string> cells;
   for (const RunColumn& column : columns) cells.push_back(column.header());
-  append_row(cells, csv);
+  csv += csv_row(cells);
   for (const RunRecord& r : runs) {
     cells.clear();
     for (const RunColumn& column : columns) cells.push_back(cell_text(column.value(r)));
-    append_row(cells, csv);
+    csv += csv_row(cells);
   }
   return csv;
 }

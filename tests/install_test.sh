@@ -27,6 +27,11 @@ fi
 echo "no installed file holds '$source' or '$build'"
 
 if [ -n "$python" ]; then
+  # Where the module goes is on the path of Debian's Python for the prefixes /usr and /usr/local.
+  for system_prefix in /usr /usr/local; do
+    "$python" -c "import sys; assert '$system_prefix/$python_dir' in sys.path, sys.path" ||
+      { echo "install_test: $system_prefix/$python_dir is not on the path of $python" >&2; exit 1; }
+  done
   (cd "$work" && PYTHONPATH="$prefix/$python_dir" "$python" -c '
 import whipple
 assert whipple.__file__.startswith("'"$prefix"'"), whipple.__file__

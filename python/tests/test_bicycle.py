@@ -2,6 +2,7 @@
 dicts, and the messages of refused parameters."""
 
 import json
+import math
 
 import numpy as np
 import pytest
@@ -46,7 +47,7 @@ def test_builtin_bicycle_equals_params(cli, name):
 
 def test_default_bicycle_is_the_benchmark():
     assert whipple.Bicycle() == whipple.Bicycle("benchmark")
-    assert repr(whipple.Bicycle()) == "whipple.Bicycle('benchmark')"
+    assert repr(whipple.Bicycle()) == "<whipple.Bicycle 'benchmark'>"
 
 
 @pytest.mark.parametrize(
@@ -276,3 +277,24 @@ def test_uncertainties_dict_is_a_copy():
     assert sigma == 0.02
     bicycle.uncertainties["mB"] = 5.0
     assert bicycle.uncertainties["mB"] == sigma
+
+
+@pytest.mark.parametrize("value", [math.nan, -math.inf, {"value": 2.0, "uncertainty": math.nan}])
+def test_from_dict_refuses_a_number_that_is_not_finite(value):
+    # As the text reader refuses "mR = nan": the source, the field and the rule.
+    with pytest.raises(ValueError, match="^dict: mR: .*finite"):
+        whipple.Bicycle.from_dict({**whipple.Bicycle().to_dict(), "mR": value})
+
+
+def test_a_dict_that_contains_itself_is_refused_not_a_crash():
+    nested = []
+    nested.append(nested)
+    with pytest.raises(ValueError, match="nested more than 100 levels"):
+        whipple.Bicycle.from_dict({"parameters": whipple.Bicycle().to_dict(), "notes": nested})
+
+
+def test_paths_may_be_pathlib_paths():
+    path = BICYCLES_DIR / "BenchmarkBenchmark.txt"
+    assert whipple.Bicycle(path.with_suffix(".txt")) == whipple.Bicycle.from_file(path)
+    with pytest.raises(TypeError, match="expected a path"):
+        whipple.Bicycle.from_file(3.0)

@@ -192,3 +192,16 @@ def test_functions_refuse_a_non_bicycle():
             function("benchmark")
     with pytest.raises(TypeError):
         whipple.eigen("benchmark", 5.0)
+
+
+@pytest.mark.parametrize("v", [range(0), range(3), [], [4.6], np.array([4.6]), np.array([]), True, 4.6 + 0j])
+def test_state_space_wants_one_real_number(v):
+    # One speed: an empty or longer sequence, a bool or a complex number is no speed.
+    with pytest.raises(TypeError, match="v: expected"):
+        whipple.state_space(whipple.Bicycle(), v)
+
+
+@pytest.mark.parametrize("speeds", [["5"], np.array([1 + 2j]), np.array([True]), [None]])
+def test_eigen_wants_real_numbers(speeds):
+    with pytest.raises(TypeError, match="speeds: expected numbers"):
+        whipple.eigen(whipple.Bicycle(), speeds)

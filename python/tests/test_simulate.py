@@ -167,6 +167,19 @@ def test_inputs_table_beside_a_constant_of_another_torque_equals_the_command(tmp
     check_against_command(whipple.simulate(**options, inputs=table), command)
 
 
+def test_a_dicts_columns_in_any_order_are_the_same_table():
+    # A dict's order is not a table's: t need not come first.
+    first = whipple.simulate(duration=1.0, inputs={"t": [0.0, 1.0], "T_delta": [0.0, 0.5]})
+    last = whipple.simulate(duration=1.0, inputs={"T_delta": [0.0, 0.5], "t": [0.0, 1.0]})
+    for name in first.columns:
+        assert np.array_equal(first[name], last[name]), name  # exact: the same table
+
+
+def test_a_column_name_the_csv_text_cannot_carry_is_refused():
+    with pytest.raises(ValueError, match="is not a column"):
+        whipple.simulate(inputs={"t": [0.0, 1.0], "T_delta": [0.0, 1.0], "T_phi,x": [0.0, 1.0]})
+
+
 def test_refused_inputs_table_gives_the_command_message(cli_error, tmp_path):
     table = {"t": [0.0, 1.0, 0.5], "T_delta": [0.0, 0.0, 0.0]}
     path = write_table(tmp_path / "bad.csv", table)
@@ -184,8 +197,8 @@ def test_refused_inputs_table_gives_the_command_message(cli_error, tmp_path):
 @pytest.mark.parametrize(
     "inputs",
     [{"t": [0.0, 1.0]}, {"t": [0.0, 1.0], "T_delta": [0.0, 1.0], "T_steer": [0.0, 1.0]},
-     {"T_delta": [0.0, 1.0], "t": [0.0, 1.0]}, {"t": [0.5, 1.0], "T_delta": [0.0, 1.0]}],
-    ids=["no T_delta", "unknown column", "t not first", "first t above 0"],
+     {"t": [0.5, 1.0], "T_delta": [0.0, 1.0]}],
+    ids=["no T_delta", "unknown column", "first t above 0"],
 )
 def test_refused_inputs_tables_give_the_command_messages(cli_error, tmp_path, inputs):
     path = write_table(tmp_path / "bad.csv", inputs)
@@ -273,14 +286,16 @@ class InputsFailure(Exception):
 
 
 @pytest.mark.parametrize("error", [ZeroDivisionError, InputsFailure, KeyError])
-def test_inputs_function_exception_is_raised_again(error):
+@pytest.mark.parametrize("integrator", ["ida", "erk"])
+def test_inputs_function_exception_is_raised_again(error, integrator):
+    # With erk the failed explicit run is repeated by IDA, which must not hide the exception.
     def inputs(t, q, u):
         if t > 0.3:
             raise error("from the inputs function")
         return (0.0, 0.0, 0.0)
 
     with pytest.raises(error):
-        whipple.simulate(duration=1.0, inputs=inputs)
+        whipple.simulate(duration=1.0, inputs=inputs, integrator=integrator)
 
 
 def test_inputs_function_raising_at_once_is_raised_again():
@@ -428,3 +443,17 @@ def test_simulations_run_with_the_gil_released():
         quarter = (end - start) / 4
         inside = [t for t in stamps if start + quarter < t < end - quarter]
         assert inside, f"no count in the middle of a run of {end - start:.3f} s"
+
+
+@pytest.mark.parametrize("name", ["lean_torque", "steer_torque"])
+@pytest.mark.parametrize("value", [math.nan, math.inf])
+def test_a_torque_that_is_not_finite_is_refused(name, value):
+    # The command refuses it too ("--lean-torque: 'nan' is not a finite number").
+    with pytest.raises(ValueError, match=name + ": .* is not a finite number"):
+        whipple.simulate(duration=0.1, **{name: value})
+
+
+@pytest.mark.parametrize("returned", [("0", "0", "0"), (1j, 0.0, 0.0), (True, False, True)])
+def test_inputs_function_returning_no_real_numbers_is_a_type_error(returned):
+    with pytest.raises(TypeError, match="expected numbers"):
+        whipple.simulate(duration=0.1, inputs=lambda t, q, u: returned)

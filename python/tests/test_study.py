@@ -203,3 +203,9 @@ def test_run_study_refuses_wrong_arguments(tmp_path):
         whipple.run_study({**DESCRIPTION, "duration": object()}, str(tmp_path / "out"))
     with pytest.raises(TypeError):
         whipple.run_study(DESCRIPTION, str(tmp_path / "out"), 2)  # jobs by keyword only
+
+
+@pytest.mark.parametrize("description", [["grid"], 5, None])
+def test_run_study_wants_a_dict_or_a_path(tmp_path, description):
+    with pytest.raises(TypeError, match="description"):
+        whipple.run_study(description, tmp_path / "out")

@@ -2,8 +2,8 @@
 // runs): numbers with every digit of a double, text quoted as RFC 4180 asks.
 #pragma once
 
-#include <initializer_list>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -20,6 +20,6 @@ std::string csv_number(const std::optional<double>& value);
 std::string csv_text(std::string_view text);
 
 /// The cells joined by commas, with the line's end.
-std::string csv_row(std::initializer_list<std::string_view> cells);
+std::string csv_row(std::span<const std::string> cells);
 
 }  // namespace whipple
