@@ -388,7 +388,7 @@ def test_ctrl_c_stops_a_run_with_keyboard_interrupt():
         "    sys.exit(0)\n"
     )
     environment = dict(os.environ, PYTHONPATH=os.pathsep.join(p for p in sys.path if p))
-    child = subprocess.Popen(["/usr/bin/python3", "-c", code], stdout=subprocess.PIPE,
+    child = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE,
                              stderr=subprocess.PIPE, text=True, env=environment)
     try:
         assert child.stdout.readline().strip() == "ready"
