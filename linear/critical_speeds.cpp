@@ -36,16 +36,6 @@ double discriminant(const QuarticCoefficients& k) {
          b * b * c * c * d * d;
 }
 
-// The Hurwitz determinant a1 a2 a3 - a0 a3^2 - a1^2 a4 divided by v^2 (a1 and a3 are odd in
-// v), so that it has no spurious zero at v = 0.
-double hurwitz_over_v2(const CharacteristicPolynomial& poly, double v) {
-  const QuarticCoefficients a = poly.coefficients(v);
-  const SpeedPolynomials& k = poly.speed_polynomials();
-  const double alpha3 = k.c3;                   // a3 / v
-  const double alpha1 = k.d1 + v * v * k.e1;    // a1 / v
-  return alpha1 * a[2] * alpha3 - a[0] * alpha3 * alpha3 - alpha1 * alpha1 * a[4];
-}
-
 // Newton's method on f(s, v) = 0, df/ds(s, v) = 0 (a double real root of (6.5)).
 void polish_double_root(const CharacteristicPolynomial& poly, double& s, double& v) {
   for (int iteration = 0; iteration < 8; ++iteration) {
@@ -121,17 +111,18 @@ std::optional<std::pair<double, double>> CriticalSpeeds::self_stable_range() con
 CriticalSpeeds critical_speeds(const LinearModel& model, double g,
                                const CriticalSpeedSearch& search) {
   const CharacteristicPolynomial poly(model, g);
+  const SpeedPolynomials& k = poly.speed_polynomials();
   CriticalSpeeds out;
   out.v_c = capsize_speed(model, g, poly, search);
 
   const auto n = static_cast<int>(std::ceil(search.v_max / search.step));
   auto grid = [&](int i) { return std::min(i * search.step, search.v_max); };
   double disc_prev = discriminant(poly.coefficients(0.0));
-  double hurwitz_prev = hurwitz_over_v2(poly, 0.0);
+  double hurwitz_prev = hurwitz_over_v2(k, 0.0);
   for (int i = 1; i <= n && !(out.v_d && out.v_w); ++i) {
     const double lo = grid(i - 1), hi = grid(i);
     const double disc = discriminant(poly.coefficients(hi));
-    const double hurwitz = hurwitz_over_v2(poly, hi);
+    const double hurwitz = hurwitz_over_v2(k, hi);
     const bool disc_change = (disc_prev > 0.0) != (disc > 0.0) || disc == 0.0;
     const bool hurwitz_change = (hurwitz_prev > 0.0) != (hurwitz > 0.0) || hurwitz == 0.0;
     if ((disc_change && !out.v_d) || (hurwitz_change && !out.v_w)) {
@@ -151,7 +142,7 @@ CriticalSpeeds critical_speeds(const LinearModel& model, double g,
       }
       if (hurwitz_change && !out.v_w && weave_count(below) == 2 && weave_count(above) == 2 &&
           weave_real_part(below) > 0.0 && weave_real_part(above) <= 0.0) {
-        const double v = brent_root([&](double x) { return hurwitz_over_v2(poly, x); }, lo, hi);
+        const double v = brent_root([&](double x) { return hurwitz_over_v2(k, x); }, lo, hi);
         const QuarticCoefficients a = poly.coefficients(v);
         out.v_w = v;
         out.omega_w = std::sqrt(a[1] / a[3]);  // a1 - a3 omega^2 = 0 at lambda = i omega

@@ -2,14 +2,7 @@
 
 #include <Eigen/LU>  // inverse()
 
-#include "whipple/linear/appendix_a.hpp"
-
 namespace whipple {
-
-LinearModel linear_model(const BicycleParameters& p) {
-  const AppendixA a = appendix_a(p);
-  return {a.M, a.C1, a.K0, a.K2};
-}
 
 Eigen::Matrix4d state_matrix(const LinearModel& model, double v, double g) {
   const Eigen::Matrix2d M_inv = model.M.inverse();  // 2x2: closed-form inverse

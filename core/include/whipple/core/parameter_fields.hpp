@@ -52,6 +52,21 @@ inline constexpr std::array<ParameterField, kParameterCount> kParameterFields{{
     {"IFyy", &BicycleParameters::IFyy, "kg m^2", "front wheel axial inertia"},
 }};
 
+/// The members of BasicBicycleParameters<T> in the order of kParameterFields, for any scalar
+/// (e.g. to seed one ceres::Jet derivative per field). Checked against kParameterFields below.
+template <class T>
+inline constexpr std::array<T BasicBicycleParameters<T>::*, kParameterCount> kParameterMembers{{
+#define WHIPPLE_MEMBER(name) &BasicBicycleParameters<T>::name
+    WHIPPLE_MEMBER(w), WHIPPLE_MEMBER(c), WHIPPLE_MEMBER(lambda), WHIPPLE_MEMBER(g),
+    WHIPPLE_MEMBER(rR), WHIPPLE_MEMBER(mR), WHIPPLE_MEMBER(IRxx), WHIPPLE_MEMBER(IRyy),
+    WHIPPLE_MEMBER(xB), WHIPPLE_MEMBER(zB), WHIPPLE_MEMBER(mB), WHIPPLE_MEMBER(IBxx),
+    WHIPPLE_MEMBER(IByy), WHIPPLE_MEMBER(IBzz), WHIPPLE_MEMBER(IBxz),
+    WHIPPLE_MEMBER(xH), WHIPPLE_MEMBER(zH), WHIPPLE_MEMBER(mH), WHIPPLE_MEMBER(IHxx),
+    WHIPPLE_MEMBER(IHyy), WHIPPLE_MEMBER(IHzz), WHIPPLE_MEMBER(IHxz),
+    WHIPPLE_MEMBER(rF), WHIPPLE_MEMBER(mF), WHIPPLE_MEMBER(IFxx), WHIPPLE_MEMBER(IFyy),
+#undef WHIPPLE_MEMBER
+}};
+
 /// Position of `member` in kParameterFields (every member is there: see the checks below).
 constexpr std::size_t field_index(double BicycleParameters::*member) {
   std::size_t i = 0;
@@ -75,6 +90,7 @@ namespace detail {
 constexpr bool fields_distinct() {
   for (std::size_t i = 0; i < kParameterCount; ++i) {
     if (field_index(kParameterFields[i].member) != i) return false;
+    if (kParameterMembers<double>[i] != kParameterFields[i].member) return false;
     for (std::size_t j = 0; j < i; ++j)
       if (kParameterFields[i].name == kParameterFields[j].name) return false;
   }
@@ -83,7 +99,7 @@ constexpr bool fields_distinct() {
 }  // namespace detail
 
 // Every member of BicycleParameters appears exactly once: the struct holds 26 doubles and
-// the table's members and names are distinct.
+// the table's members and names are distinct, and kParameterMembers lists them in its order.
 static_assert(sizeof(BicycleParameters) == kParameterCount * sizeof(double));
 static_assert(detail::fields_distinct());
 

@@ -5,44 +5,51 @@
 // rider's right, z down; the origin is the rear contact P in the upright reference
 // configuration (both wheels on the ground, zero steer). Inertias are the entries of each
 // body's inertia tensor about its own mass centre along these axes, in that configuration.
+//
+// The struct is templated on the scalar so that the linear model can be evaluated with
+// ceres::Jet parameters (derivatives with respect to every parameter, for the propagation of
+// their uncertainties); BicycleParameters is the double one everything else uses.
 #pragma once
 
 namespace whipple {
 
-struct BicycleParameters {
-  double w{};       ///< wheel base: distance from rear contact P to front contact Q [m]
-  double c{};       ///< trail: distance Q lies behind the steer axis' ground point [m]
-  double lambda{};  ///< steer axis tilt from the upward vertical, pi/2 - head angle [rad]
-  double g{};       ///< downward gravitational acceleration [N/kg]
+template <class T>
+struct BasicBicycleParameters {
+  T w{};       ///< wheel base: distance from rear contact P to front contact Q [m]
+  T c{};       ///< trail: distance Q lies behind the steer axis' ground point [m]
+  T lambda{};  ///< steer axis tilt from the upward vertical, pi/2 - head angle [rad]
+  T g{};       ///< downward gravitational acceleration [N/kg]
 
-  double rR{};    ///< rear wheel radius [m]
-  double mR{};    ///< rear wheel mass [kg]
-  double IRxx{};  ///< rear wheel moment of inertia about a diameter (= IRzz) [kg m^2]
-  double IRyy{};  ///< rear wheel moment of inertia about its axle [kg m^2]
+  T rR{};      ///< rear wheel radius [m]
+  T mR{};      ///< rear wheel mass [kg]
+  T IRxx{};    ///< rear wheel moment of inertia about a diameter (= IRzz) [kg m^2]
+  T IRyy{};    ///< rear wheel moment of inertia about its axle [kg m^2]
 
-  double xB{};    ///< rear frame (with rider) mass centre, x [m]
-  double zB{};    ///< rear frame (with rider) mass centre, z (negative: above ground) [m]
-  double mB{};    ///< rear frame (with rider) mass [kg]
-  double IBxx{};  ///< rear frame inertia tensor, xx entry [kg m^2]
-  double IByy{};  ///< rear frame inertia tensor, yy entry [kg m^2]
-  double IBzz{};  ///< rear frame inertia tensor, zz entry [kg m^2]
-  double IBxz{};  ///< rear frame inertia tensor, xz entry (3.1) [kg m^2]
+  T xB{};      ///< rear frame (with rider) mass centre, x [m]
+  T zB{};      ///< rear frame (with rider) mass centre, z (negative: above ground) [m]
+  T mB{};      ///< rear frame (with rider) mass [kg]
+  T IBxx{};    ///< rear frame inertia tensor, xx entry [kg m^2]
+  T IByy{};    ///< rear frame inertia tensor, yy entry [kg m^2]
+  T IBzz{};    ///< rear frame inertia tensor, zz entry [kg m^2]
+  T IBxz{};    ///< rear frame inertia tensor, xz entry (3.1) [kg m^2]
 
-  double xH{};    ///< front frame (fork and handlebar) mass centre, x [m]
-  double zH{};    ///< front frame mass centre, z [m]
-  double mH{};    ///< front frame mass [kg]
-  double IHxx{};  ///< front frame inertia tensor, xx entry [kg m^2]
-  double IHyy{};  ///< front frame inertia tensor, yy entry [kg m^2]
-  double IHzz{};  ///< front frame inertia tensor, zz entry [kg m^2]
-  double IHxz{};  ///< front frame inertia tensor, xz entry (3.1) [kg m^2]
+  T xH{};      ///< front frame (fork and handlebar) mass centre, x [m]
+  T zH{};      ///< front frame mass centre, z [m]
+  T mH{};      ///< front frame mass [kg]
+  T IHxx{};    ///< front frame inertia tensor, xx entry [kg m^2]
+  T IHyy{};    ///< front frame inertia tensor, yy entry [kg m^2]
+  T IHzz{};    ///< front frame inertia tensor, zz entry [kg m^2]
+  T IHxz{};    ///< front frame inertia tensor, xz entry (3.1) [kg m^2]
 
-  double rF{};    ///< front wheel radius [m]
-  double mF{};    ///< front wheel mass [kg]
-  double IFxx{};  ///< front wheel moment of inertia about a diameter (= IFzz) [kg m^2]
-  double IFyy{};  ///< front wheel moment of inertia about its axle [kg m^2]
+  T rF{};      ///< front wheel radius [m]
+  T mF{};      ///< front wheel mass [kg]
+  T IFxx{};    ///< front wheel moment of inertia about a diameter (= IFzz) [kg m^2]
+  T IFyy{};    ///< front wheel moment of inertia about its axle [kg m^2]
 
   /// Exact equality, field by field (round trips through files must be exact).
-  bool operator==(const BicycleParameters&) const = default;
+  bool operator==(const BasicBicycleParameters&) const = default;
 };
+
+using BicycleParameters = BasicBicycleParameters<double>;
 
 }  // namespace whipple

@@ -6,20 +6,28 @@
 #include <Eigen/Core>
 
 #include "whipple/core/parameters.hpp"
+#include "whipple/linear/appendix_a.hpp"
 
 namespace whipple {
 
-/// The four constant matrices of (5.3), from Appendix A.
-struct LinearModel {
-  Eigen::Matrix2d M;   ///< symmetric mass matrix (A 20)-(A 21) [kg m^2]
-  Eigen::Matrix2d C1;  ///< "damping" matrix (A 26)-(A 27), multiplied by v [kg m]
-  Eigen::Matrix2d K0;  ///< symmetric gravity stiffness (A 22)-(A 23), multiplied by g [kg m]
-  Eigen::Matrix2d K2;  ///< speed stiffness (A 24)-(A 25), multiplied by v^2 [kg]
+/// The four constant matrices of (5.3), from Appendix A (scalar T as for BasicAppendixA).
+template <class T>
+struct BasicLinearModel {
+  Eigen::Matrix<T, 2, 2> M;   ///< symmetric mass matrix (A 20)-(A 21) [kg m^2]
+  Eigen::Matrix<T, 2, 2> C1;  ///< "damping" matrix (A 26)-(A 27), multiplied by v [kg m]
+  Eigen::Matrix<T, 2, 2> K0;  ///< symmetric gravity stiffness (A 22)-(A 23), multiplied by g [kg m]
+  Eigen::Matrix<T, 2, 2> K2;  ///< speed stiffness (A 24)-(A 25), multiplied by v^2 [kg]
 };
+
+using LinearModel = BasicLinearModel<double>;
 
 /// M, C1, K0 and K2 of (5.3) for `p` (p.g is not used: g is a factor of K0).
 /// @throws ParameterError (zero_radius_spin) for a wheel with r = 0 but Iyy != 0.
-LinearModel linear_model(const BicycleParameters& p);
+template <class T>
+BasicLinearModel<T> linear_model(const BasicBicycleParameters<T>& p) {
+  const BasicAppendixA<T> a = appendix_a(p);
+  return {a.M, a.C1, a.K0, a.K2};
+}
 
 /// The state matrix A of x' = A x + B u for x = (phi, delta, phi', delta') and
 /// u = (T_phi, T_delta), from (5.3): A = [0 I; -M^-1 (g K0 + v^2 K2), -M^-1 v C1].

@@ -1,20 +1,11 @@
-// The scalars the nonlinear model is written for: double and forward-mode ceres::Jet. The
-// value part of either, so that templated code can branch, iterate in double and check
-// finiteness on the value alone; and the list of scalars the library compiles the model for.
+// The scalars the nonlinear model is written for: double and forward-mode ceres::Jet (their
+// value part: whipple/common/scalar_value.hpp), and the list of scalars the library compiles
+// the model for.
 #pragma once
 
 #include <ceres/jet.h>
 
-namespace whipple {
-
-inline double value_of(double x) { return x; }
-
-template <class S, int N>
-double value_of(const ceres::Jet<S, N>& x) {
-  return value_of(x.a);
-}
-
-}  // namespace whipple
+#include "whipple/common/scalar_value.hpp"
 
 /// The forward-mode Jet with N derivatives.
 #define WHIPPLE_JET(N) ceres::Jet<double, N>
