@@ -13,6 +13,7 @@ add_executable(whipple
   study_command.cpp
   contact_forces_output.cpp
   bicycle_model.cpp
+  bicycle_loading.cpp
   turn_output.cpp
   turn_command.cpp
   turns_command.cpp

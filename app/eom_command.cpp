@@ -4,12 +4,13 @@
 #include <cstdio>
 #include <string_view>
 
+#include "app/bicycle_loading.hpp"
 #include "app/bicycle_model.hpp"
 #include "app/contact_forces_output.hpp"
 #include "app/speed_list.hpp"
 #include "app/text_format.hpp"
 #include "app/usage_error.hpp"
-#include "whipple/core/load_bicycle.hpp"
+#include "whipple/common/concat.hpp"
 #include "whipple/nonlinear/coordinates.hpp"
 #include "whipple/nonlinear/eom.hpp"
 #include "whipple/nonlinear/model.hpp"
@@ -83,13 +84,15 @@ std::string eom_command(const EomOptions& options) {
   const EomCoordinates<double> coordinates =
       parse_values(options.coordinates, "--coordinates", kCoordinateNamesInOrder);
   const EomSpeeds<double> speeds = parse_values(options.speeds, "--speeds", kSpeedNamesInOrder);
-  const ParameterSet bicycle = load_bicycle(options.bicycle);
+  const ParameterSet bicycle = load_command_bicycle(options.bicycle, options.accept_measured_inertia);
   const WhippleModel model = nonlinear_model(bicycle);
   const EquationsOfMotion<double> eom = [&] {
     try {
       return equations_of_motion(model, coordinates, speeds);
     } catch (const NoConfigurationError& error) {
       throw NoConfigurationError(std::string("--coordinates: ") + error.what());
+    } catch (const NonlinearModelError& error) {  // a mass matrix singular on the allowed motions
+      throw NonlinearModelError(concat({bicycle.name, ": ", error.what()}));
     }
   }();
   if (options.format != OutputFormat::json) return eom_text(bicycle.name, eom);

@@ -10,6 +10,7 @@ namespace whipple::app {
 
 struct EomOptions {
   std::string bicycle{"benchmark"};  ///< built-in name or parameter file path
+  bool accept_measured_inertia = false;  ///< --accept-measured-inertia (bicycle_loading.hpp)
   std::string coordinates;           ///< "x_P,y_P,psi,phi,delta,theta_R,theta_F" [m, m, rad...]
   std::string speeds;                ///< "phi_dot,delta_dot,theta_R_dot" [rad/s]
   OutputFormat format{OutputFormat::text};
@@ -17,7 +18,8 @@ struct EomOptions {
 
 /// @throws ParameterError for a bicycle that cannot be loaded; UsageError for a list of the
 ///   wrong length or a non-finite value; NonlinearModelError for a bicycle the nonlinear model
-///   cannot represent (zero wheel radius); NoConfigurationError where the front wheel cannot
+///   cannot represent (zero wheel radius, a mass matrix singular on the allowed motions);
+///   NoConfigurationError where the front wheel cannot
 ///   touch the ground. Each message names its source (the bicycle, or the option).
 std::string eom_command(const EomOptions& options);
 

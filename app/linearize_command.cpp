@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <utility>
 
+#include "app/bicycle_loading.hpp"
 #include "app/text_format.hpp"
 #include "app/usage_error.hpp"
-#include "whipple/core/load_bicycle.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
 #include "whipple/output/linear_json.hpp"
 #include "whipple/output/nonlinear_json.hpp"
@@ -60,7 +60,7 @@ LinearizeMethod parse_linearize_method(const std::string& text) {
 }
 
 std::string linearize_command(const LinearizeOptions& options) {
-  const ParameterSet bicycle = load_bicycle(options.bicycle);
+  const ParameterSet bicycle = load_command_bicycle(options.bicycle, options.accept_measured_inertia);
   if (std::none_of(options.speeds.begin(), options.speeds.end(), [](double v) { return v != 0.0; })) {
     throw UsageError("--speeds: give at least one nonzero speed (C1 and K2 multiply v and v^2)");
   }

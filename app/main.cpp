@@ -41,10 +41,18 @@ const CLI::Validator kFinite(
     },
     "FINITE");
 
+/// --bicycle alone: `study` validates its bicycles without waivers (whipple/study).
 void add_bicycle_option(CLI::App* command, std::string& bicycle) {
   command->add_option("--bicycle", bicycle,
                       "'benchmark' (Table 1), 'simplified' (supplementary section 5), or a .json or .txt parameter file")
       ->default_val("benchmark");
+}
+
+/// --bicycle and --accept-measured-inertia (app/bicycle_loading.hpp).
+void add_bicycle_option(CLI::App* command, std::string& bicycle, bool& accept_measured_inertia) {
+  add_bicycle_option(command, bicycle);
+  command->add_flag("--accept-measured-inertia", accept_measured_inertia,
+                    "load a measured bicycle whose inertias break the triangle inequality, with a warning");
 }
 
 void add_format_flags(CLI::App* command, OutputFormat& format, bool with_csv) {
@@ -108,7 +116,7 @@ int main(int argc, char** argv) {
   SimulateOptions simulate;
   {
     auto* command = app.add_subcommand("simulate", "a run of the nonlinear bicycle (defaults: the paper's section 8 run)");
-    add_bicycle_option(command, simulate.bicycle);
+    add_bicycle_option(command, simulate.bicycle, simulate.accept_measured_inertia);
     const std::pair<const char*, double*> numbers[] = {
         {"--speed", &simulate.speed}, {"--lean", &simulate.lean}, {"--steer", &simulate.steer},
         {"--lean-rate", &simulate.lean_rate}, {"--steer-rate", &simulate.steer_rate}, {"--yaw", &simulate.yaw},
@@ -226,7 +234,7 @@ int main(int argc, char** argv) {
   EomOptions eom;
   {
     auto* command = app.add_subcommand("eom", "the nonlinear equations of motion at one state: pitch, rates, accelerations, contact forces");
-    add_bicycle_option(command, eom.bicycle);
+    add_bicycle_option(command, eom.bicycle, eom.accept_measured_inertia);
     command->add_option("--coordinates", eom.coordinates, "x_P,y_P,psi,phi,delta,theta_R,theta_F [m, m, rad, rad, rad, rad, rad]")
         ->required();
     command->add_option("--speeds", eom.speeds, "phi_dot,delta_dot,theta_R_dot [rad/s] (forward: theta_R_dot = -v / rR)")
@@ -238,7 +246,7 @@ int main(int argc, char** argv) {
   LinearizeOptions linearize;
   {
     auto* command = app.add_subcommand("linearize", "the nonlinear model linearized numerically (fd, ad) and checked against Appendix A");
-    add_bicycle_option(command, linearize.bicycle);
+    add_bicycle_option(command, linearize.bicycle, linearize.accept_measured_inertia);
     command->add_option_function<std::string>(
         "--speeds", [&](const std::string& text) { linearize.speeds = parse_speed_list(text); },
         "V1,V2,... [m/s] (default 0,1,...,10; one at least nonzero)");
@@ -252,7 +260,7 @@ int main(int argc, char** argv) {
   TurnOptions turn;
   {
     auto* command = app.add_subcommand("turn", "the steady turns of the nonlinear model fixed by two of lean, steer, speed, steer torque");
-    add_bicycle_option(command, turn.bicycle);
+    add_bicycle_option(command, turn.bicycle, turn.accept_measured_inertia);
     const std::pair<const char*, std::optional<double>*> given[] = {
         {"--lean", &turn.lean}, {"--steer", &turn.steer}, {"--speed", &turn.speed}, {"--steer-torque", &turn.steer_torque}};
     const char* units[] = {"lean phi [rad]", "steer delta [rad]", "forward speed v [m/s]", "steer torque T_delta [N m]"};
@@ -272,7 +280,7 @@ int main(int argc, char** argv) {
   TurnsOptions turns;
   {
     auto* command = app.add_subcommand("turns", "the families of steady turns, hands-free or at one speed, and their stable parts");
-    add_bicycle_option(command, turns.bicycle);
+    add_bicycle_option(command, turns.bicycle, turns.accept_measured_inertia);
     command->add_flag("--hands-free", turns.hands_free, "the turns without steer torque, each at the speed it needs");
     command->add_option_function<double>(
         "--speed", [&](double v) { turns.speed = v; }, "the turns at forward speed v [m/s], each with the torque it needs")

@@ -3,11 +3,11 @@
 #include <cstdio>
 #include <utility>
 
+#include "app/bicycle_loading.hpp"
 #include "app/simulate_inputs.hpp"
 #include "app/text_format.hpp"
 #include "app/usage_error.hpp"
 #include "whipple/common/atomic_file.hpp"
-#include "whipple/core/load_bicycle.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
 #include "whipple/nonlinear/simulation.hpp"
 #include "whipple/output/nonlinear_json.hpp"
@@ -76,7 +76,7 @@ SimulationOptions simulation_options(const SimulateOptions& options, const Bicyc
 }  // namespace
 
 SimulateResult simulate_command(const SimulateOptions& options) {
-  const ParameterSet bicycle = load_bicycle(options.bicycle);
+  const ParameterSet bicycle = load_command_bicycle(options.bicycle, options.accept_measured_inertia);
   const SimulateInputs inputs = simulate_inputs(options);
   const SimulationResult result = [&] {
     // The library's typed errors name the field and the rule (input errors: exit status 2);

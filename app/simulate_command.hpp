@@ -13,6 +13,7 @@ namespace whipple::app {
 /// The command's options; the defaults are the paper's section 8 run.
 struct SimulateOptions {
   std::string bicycle{"benchmark"};  ///< built-in name or parameter file path
+  bool accept_measured_inertia = false;  ///< --accept-measured-inertia (bicycle_loading.hpp)
   double speed = 4.6;                ///< v = -rR dtheta_R/dt [m/s]
   double lean = 0.0;                 ///< phi(0) [rad]
   double steer = 0.0;                ///< delta(0) [rad]

@@ -5,13 +5,13 @@
 #include <utility>
 #include <vector>
 
+#include "app/bicycle_loading.hpp"
 #include "app/bicycle_model.hpp"
 #include "app/contact_forces_output.hpp"
 #include "app/text_format.hpp"
 #include "app/turn_output.hpp"
 #include "app/usage_error.hpp"
 #include "whipple/common/concat.hpp"
-#include "whipple/core/load_bicycle.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
 #include "whipple/output/nonlinear_json.hpp"
 #include "whipple/turns/turn_search.hpp"
@@ -96,7 +96,7 @@ DifferentiationMethod parse_turn_method(const std::string& text) {
 }
 
 std::string turn_command(const TurnOptions& options) {
-  const ParameterSet bicycle = load_bicycle(options.bicycle);
+  const ParameterSet bicycle = load_command_bicycle(options.bicycle, options.accept_measured_inertia);
   const WhippleModel model = nonlinear_model(bicycle);
   const std::vector<Given> given = given_quantities(options);
   const TurnRequest request{options.lean, options.steer, options.speed, options.steer_torque};

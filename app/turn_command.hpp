@@ -13,6 +13,7 @@ namespace whipple::app {
 
 struct TurnOptions {
   std::string bicycle{"benchmark"};  ///< built-in name or parameter file path
+  bool accept_measured_inertia = false;  ///< --accept-measured-inertia (bicycle_loading.hpp)
   std::optional<double> lean;          ///< phi [rad]
   std::optional<double> steer;         ///< delta [rad]
   std::optional<double> speed;         ///< v [m/s]

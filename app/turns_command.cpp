@@ -6,6 +6,7 @@
 #include <system_error>
 #include <utility>
 
+#include "app/bicycle_loading.hpp"
 #include "app/bicycle_model.hpp"
 #include "app/text_format.hpp"
 #include "app/turn_figures.hpp"
@@ -13,7 +14,7 @@
 #include "app/usage_error.hpp"
 #include "whipple/common/concat.hpp"
 #include "whipple/common/figures.hpp"
-#include "whipple/core/load_bicycle.hpp"
+#include "whipple/nonlinear/model_errors.hpp"
 #include "whipple/output/json_text.hpp"
 #include "whipple/turns/turn_families.hpp"
 
@@ -192,11 +193,17 @@ FamilyOptions family_options(const TurnsOptions& options) {
 
 std::string turns_command(const TurnsOptions& options) {
   const FamilyOptions family = family_options(options);
-  const ParameterSet bicycle = load_bicycle(options.bicycle);
+  const ParameterSet bicycle = load_command_bicycle(options.bicycle, options.accept_measured_inertia);
   const WhippleModel model = nonlinear_model(bicycle);
   // Found before the tracing, so that a missing Python fails at once.
   const std::filesystem::path python = options.figures.empty() ? std::filesystem::path() : find_python(options.python);
-  std::vector<TurnFamily> families = trace_turn_families(model, family);
+  std::vector<TurnFamily> families = [&] {
+    try {
+      return trace_turn_families(model, family);
+    } catch (const NonlinearModelError& error) {  // a mass matrix singular on the allowed motions
+      throw NonlinearModelError(concat({bicycle.name, ": ", error.what()}));
+    }
+  }();
   std::erase_if(families, [](const TurnFamily& f) { return f.turns.empty(); });  // nothing to summarize
   if (!options.csv.empty()) write_csv(options.csv, families_csv(families));
   std::vector<std::string> figures;

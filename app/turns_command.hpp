@@ -13,6 +13,7 @@ namespace whipple::app {
 
 struct TurnsOptions {
   std::string bicycle{"benchmark"};  ///< built-in name or parameter file path
+  bool accept_measured_inertia = false;  ///< --accept-measured-inertia (bicycle_loading.hpp)
   bool hands_free = false;           ///< the turns without steer torque, each at the speed it needs
   std::optional<double> speed;       ///< or the turns at this speed [m/s], each with the torque it needs
   std::optional<double> step;        ///< between a family's points [rad] (library default if unset)

@@ -2,6 +2,7 @@
 # built-in bicycles). Depends on whipple::common.
 whipple_add_library(core
   builtin_bicycles.cpp
+  inertia_violations.cpp
   load_bicycle.cpp
   nearest_name.cpp
   parameter_collector.cpp
@@ -9,6 +10,7 @@ whipple_add_library(core
   parameter_file.cpp
   parameters_json.cpp
   parameters_text.cpp
+  principal_moments.cpp
   validate_parameters.cpp
 )
 target_link_libraries(whipple_core

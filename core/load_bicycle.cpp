@@ -10,12 +10,12 @@
 
 namespace whipple {
 
-ParameterSet load_bicycle(std::string_view spec) {
+ParameterSet load_bicycle(std::string_view spec, const ValidationOptions& options) {
   if (spec == "benchmark") return benchmark_bicycle();
   if (spec == "simplified") return simplified_benchmark_bicycle();
   const std::filesystem::path path{std::string(spec)};
-  if (path.extension() == ".json") return read_parameters_json_file(path);
-  if (path.extension() == ".txt") return read_parameters_text_file(path);
+  if (path.extension() == ".json") return read_parameters_json_file(path, options);
+  if (path.extension() == ".txt") return read_parameters_text_file(path, options);
   throw ParameterError(std::string(spec), "", ParameterRule::unknown_bicycle,
                        "expected 'benchmark', 'simplified', or the path of a .json or .txt "
                        "parameter file");

@@ -42,7 +42,8 @@ constexpr double kSymmetryTolerance = 1e-12;
 
 }  // namespace
 
-ParameterCollector::ParameterCollector(std::string source) : source_(std::move(source)) {}
+ParameterCollector::ParameterCollector(std::string source, const ValidationOptions& options)
+    : source_(std::move(source)), options_(options) {}
 
 std::vector<std::string_view> ParameterCollector::accepted_names() {
   std::vector<std::string_view> names;
@@ -114,7 +115,7 @@ ParameterSet ParameterCollector::finish(std::string name) const {
 
   ParameterSet set = set_;
   set.name = std::move(name);
-  validate(set, source_);
+  validate(set, source_, options_);
   return set;
 }
 

@@ -13,13 +13,15 @@
 
 #include "whipple/core/parameter_fields.hpp"
 #include "whipple/core/parameter_set.hpp"
+#include "whipple/core/validate_parameters.hpp"
 
 namespace whipple {
 
 class ParameterCollector {
  public:
   /// @param source names the input in error messages
-  explicit ParameterCollector(std::string source);
+  /// @param options what the final validation waives
+  explicit ParameterCollector(std::string source, const ValidationOptions& options = {});
 
   /// Records `name = value[+/-sigma]`, given on `line` if the format has lines.
   /// @throws ParameterError for an unknown name (suggesting the nearest) or a repeated one
@@ -28,7 +30,7 @@ class ParameterCollector {
 
   /// The complete, validated set named `name`.
   /// @throws ParameterError for a missing field, a symmetry key that disagrees with the
-  ///         model, or any rule of validate()
+  ///         model, or any rule of validate() not waived by the options
   ParameterSet finish(std::string name) const;
 
   /// Every name a file may use: the 26 fields, then the symmetry keys.
@@ -44,6 +46,7 @@ class ParameterCollector {
     std::optional<std::size_t> line;
   };
   std::string source_;
+  ValidationOptions options_;
   ParameterSet set_;
   std::array<bool, kParameterCount> given_{};
   std::array<std::optional<std::size_t>, kParameterCount> line_{};

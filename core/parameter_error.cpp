@@ -66,6 +66,7 @@ ParameterError::ParameterError(std::string source, std::string field, ParameterR
       source_(std::move(source)),
       field_(std::move(field)),
       rule_(rule),
+      detail_(std::move(detail)),
       line_(line) {}
 
 }  // namespace whipple

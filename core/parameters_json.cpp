@@ -65,7 +65,7 @@ void add_parameter(ParameterCollector& collector, const std::string& key, const 
 }  // namespace
 
 ParameterSet read_parameters_json(std::istream& in, std::string_view source,
-                                  std::string default_name) {
+                                  std::string default_name, const ValidationOptions& options) {
   const std::string where(source);
   const std::string text = read_parameter_text(in, where);
   JsonPathWatch<json> watch;
@@ -101,14 +101,14 @@ ParameterSet read_parameters_json(std::istream& in, std::string_view source,
     throw ParameterError(where, "parameters", ParameterRule::wrong_type,
                          "must be an object, not " + std::string(type_of(parameters)));
 
-  ParameterCollector collector(where);
+  ParameterCollector collector(where, options);
   for (const auto& [key, entry] : parameters.items()) add_parameter(collector, key, entry, where);
   return collector.finish(std::move(name));
 }
 
-ParameterSet read_parameters_json_file(const std::filesystem::path& path) {
+ParameterSet read_parameters_json_file(const std::filesystem::path& path, const ValidationOptions& options) {
   std::ifstream in = open_for_reading(path);
-  return read_parameters_json(in, path.string(), path.stem().string());
+  return read_parameters_json(in, path.string(), path.stem().string(), options);
 }
 
 void write_parameters_json(std::ostream& out, const ParameterSet& set) {

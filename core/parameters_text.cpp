@@ -35,9 +35,10 @@ double number(std::string_view token, std::string_view what, std::string_view na
 
 }  // namespace
 
-ParameterSet read_parameters_text(std::istream& in, std::string_view source, std::string name) {
+ParameterSet read_parameters_text(std::istream& in, std::string_view source, std::string name,
+                                  const ValidationOptions& options) {
   const std::string where(source);
-  ParameterCollector collector(where);
+  ParameterCollector collector(where, options);
   std::istringstream lines(read_parameter_text(in, where));
   std::string text;
   for (std::size_t line = 1; std::getline(lines, text); ++line) {
@@ -62,9 +63,9 @@ ParameterSet read_parameters_text(std::istream& in, std::string_view source, std
   return collector.finish(std::move(name));
 }
 
-ParameterSet read_parameters_text_file(const std::filesystem::path& path) {
+ParameterSet read_parameters_text_file(const std::filesystem::path& path, const ValidationOptions& options) {
   std::ifstream in = open_for_reading(path);
-  return read_parameters_text(in, path.string(), path.stem().string());
+  return read_parameters_text(in, path.string(), path.stem().string(), options);
 }
 
 void write_parameters_text(std::ostream& out, const ParameterSet& set) {

@@ -1,13 +1,13 @@
 #include "whipple/core/validate_parameters.hpp"
 
-#include <algorithm>
 #include <array>
 #include <cassert>
 #include <cmath>
-#include <limits>
 #include <numbers>
 #include <string>
 
+#include "core/principal_moments.hpp"
+#include "whipple/common/concat.hpp"
 #include "whipple/common/number_text.hpp"
 #include "whipple/core/parameter_error.hpp"
 #include "whipple/core/parameter_fields.hpp"
@@ -44,37 +44,30 @@ void check_not_negative(const BicycleParameters& p, std::string_view source,
 }
 
 // A rigid body's inertia tensor [[Ixx, 0, Ixz], [0, Iyy, 0], [Ixz, 0, Izz]] (3.1): its
-// principal moments are Iyy and the eigenvalues of the xz block, mean +- radius.
-void check_tensor(const BicycleParameters& p, std::string_view source, char body) {
+// principal moments must not be negative and, unless waived, must satisfy the triangle
+// inequality.
+void check_tensor(const BicycleParameters& p, std::string_view source, char body,
+                  const ValidationOptions& options) {
   const std::string I = std::string("I") + body;
   const auto entry = [&](const char* axes) { return p.*named(I + axes).member; };
-  const double xx = entry("xx"), yy = entry("yy"), zz = entry("zz"), xz = entry("xz");
-  const double mean = 0.5 * (xx + zz);
-  const double radius = std::hypot(0.5 * (xx - zz), xz);
-  std::array<double, 3> moments{mean + radius, yy, mean - radius};
-  std::sort(moments.begin(), moments.end());
-
-  // The moments carry a few roundings (a sum, a halving, hypot, a sum) of the tensor's
-  // largest entry, so a tensor exactly on a boundary (a planar body, a rod, a point mass:
-  // zero tensor) may come out a few ulps over it. Allow 8 ulps of the tensor's scale; a
-  // genuinely impossible tensor is off by far more. Zero tensors get a zero tolerance and
-  // pass exactly.
-  const double scale = std::max({std::abs(xx), std::abs(yy), std::abs(zz), std::abs(xz)});
-  const double tolerance = 8.0 * std::numeric_limits<double>::epsilon() * scale;
+  const detail::PrincipalMoments principal =
+      detail::principal_moments(entry("xx"), entry("yy"), entry("zz"), entry("xz"));
+  const std::array<double, 3>& moments = principal.sorted;
   const std::string fields = I + "xx, " + I + "yy, " + I + "zz, " + I + "xz";
   const std::string values = "principal moments " + format_short(moments[0]) + ", " +
                              format_short(moments[1]) + ", " + format_short(moments[2]);
-  if (moments[0] < -tolerance)
+  if (moments[0] < -principal.tolerance)
     throw ParameterError(std::string(source), fields, ParameterRule::negative_inertia, values);
-  if (moments[2] > moments[0] + moments[1] + tolerance)
+  if (principal.breaks_triangle() && !options.accept_measured_inertia)
     throw ParameterError(std::string(source), fields, ParameterRule::inertia_triangle,
                          values + ": " + format_short(moments[2]) + " > " +
                              format_short(moments[0]) + " + " + format_short(moments[1]));
 }
 
 // A wheel's tensor is diag(Ixx, Iyy, Ixx) (A 6): its principal moments are its entries, so
-// the triangle inequality reduces to Iyy <= 2 Ixx (Ixx <= Ixx + Iyy is Iyy >= 0).
-void check_wheel(const BicycleParameters& p, std::string_view source, char wheel) {
+// the triangle inequality reduces to Iyy <= 2 Ixx (principal_moments.hpp).
+void check_wheel(const BicycleParameters& p, std::string_view source, char wheel,
+                 const ValidationOptions& options) {
   const std::string I = std::string("I") + wheel;
   const ParameterField& radius = named(std::string("r") + wheel);
   const ParameterField& diametral = named(I + "xx");
@@ -85,9 +78,7 @@ void check_wheel(const BicycleParameters& p, std::string_view source, char wheel
       throw ParameterError(std::string(source), std::string(field->name),
                            ParameterRule::negative_inertia,
                            shown(field->name, p.*field->member));
-  // Doubling is exact in binary floating point, so the planar wheel Iyy = 2 Ixx passes
-  // exactly with no tolerance.
-  if (Iyy > 2.0 * Ixx)
+  if (detail::wheel_breaks_triangle(Ixx, Iyy) && !options.accept_measured_inertia)
     throw ParameterError(std::string(source), std::string(axial.name),
                          ParameterRule::wheel_axial_inertia,
                          shown(axial.name, Iyy) + " > 2 " + std::string(diametral.name) +
@@ -104,7 +95,7 @@ void check_wheel(const BicycleParameters& p, std::string_view source, char wheel
 
 }  // namespace
 
-void validate(const BicycleParameters& p, std::string_view source) {
+void validate(const BicycleParameters& p, std::string_view source, const ValidationOptions& options) {
   check_finite(p, source);
   if (p.w <= 0.0)
     throw ParameterError(std::string(source), "w", ParameterRule::wheel_base, shown("w", p.w));
@@ -119,14 +110,22 @@ void validate(const BicycleParameters& p, std::string_view source) {
     throw ParameterError(std::string(source), "mR, mB, mH, mF", ParameterRule::no_mass);
   for (auto radius : {&BicycleParameters::rR, &BicycleParameters::rF})
     check_not_negative(p, source, radius, ParameterRule::negative_radius);
-  check_wheel(p, source, 'R');
-  check_wheel(p, source, 'F');
-  check_tensor(p, source, 'B');
-  check_tensor(p, source, 'H');
+  check_wheel(p, source, 'R', options);
+  check_wheel(p, source, 'F', options);
+  check_tensor(p, source, 'B', options);
+  check_tensor(p, source, 'H', options);
 }
 
-void validate(const ParameterSet& set, std::string_view source) {
-  validate(set.values, source);
+ParameterError with_measured_inertia_hint(const ParameterError& error, std::string_view option) {
+  if (error.rule() != ParameterRule::inertia_triangle && error.rule() != ParameterRule::wheel_axial_inertia)
+    return error;
+  return ParameterError(error.source(), error.field(), error.rule(),
+                        concat({error.detail(), "; ", option, " loads a measured bicycle that breaks it, with a warning"}),
+                        error.line());
+}
+
+void validate(const ParameterSet& set, std::string_view source, const ValidationOptions& options) {
+  validate(set.values, source, options);
   for (std::size_t i = 0; i < kParameterCount; ++i) {
     const std::optional<double>& sigma = set.uncertainties[i];
     if (!sigma) continue;

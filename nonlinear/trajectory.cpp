@@ -12,9 +12,10 @@ StateForces state_forces(const WhippleModel& model, const TreeState<double>& sta
                          const SpeedPartition& partition) {
   const auto solved = constrained_accelerations(model, state, G, tau, partition);
   if (!solved) {
-    throw NoConfigurationError(
-        "the contact constraints are degenerate (the front axle is vertical or the mass matrix "
-        "singular on the allowed motions)");
+    // With the split's block of G regular, G has full row rank and what failed is N^T M N: an
+    // allowed motion without kinetic energy, a property of the bicycle, not of the state.
+    if (AllowedMotions(G, partition).regular()) throw singular_mass_error();
+    throw NoConfigurationError("the contact constraints are degenerate (the front axle is vertical)");
   }
   return {solved->u_dot, contact_forces(model, state, solved->u_dot, solved->lambda)};
 }

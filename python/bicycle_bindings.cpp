@@ -16,14 +16,47 @@
 #include "whipple/core/parameter_fields.hpp"
 #include "whipple/core/parameters_json.hpp"
 #include "whipple/core/parameters_text.hpp"
+#include "whipple/core/validate_parameters.hpp"
 
 namespace whipple::python {
 namespace {
 
+/// The bicycle `read(options)` gives from `source`, as the command's --accept-measured-inertia
+/// does: a refusal the waiver lifts names the argument, and each body whose principal moments
+/// break the triangle inequality (only with the waiver) gets one UserWarning.
+/// @throws ParameterError as `read`; py::error_already_set if the warnings filter turns the
+///   warning into an error
+template <class Read>
+ParameterSet measured(Read&& read, const std::string& source, bool accept_measured_inertia) {
+  constexpr std::string_view kArgument = "accept_measured_inertia=True";
+  const ParameterSet bicycle = [&] {
+    try {
+      return read(ValidationOptions{.accept_measured_inertia = accept_measured_inertia});
+    } catch (const ParameterError& error) {
+      throw with_measured_inertia_hint(error, kArgument);
+    }
+  }();
+  for (const InertiaViolation& violation : inertia_violations(bicycle))
+    py::module_::import("warnings").attr("warn")(violation.message(source) + "; accepted by " + std::string(kArgument));
+  return bicycle;
+}
+
+/// The built-in bicycle `name` or the parameter file it names, as for --bicycle.
+ParameterSet bicycle_by_name(const py::object& name, bool accept_measured_inertia) {
+  const std::string spec = path_argument(name, "name");
+  return measured([&](const ValidationOptions& options) { return load_bicycle(spec, options); }, spec,
+                  accept_measured_inertia);
+}
+
 /// The file at `path`: JSON if it ends in ".json", else the text format.
-ParameterSet bicycle_from_file(const py::object& path) {
+ParameterSet bicycle_from_file(const py::object& path, bool accept_measured_inertia) {
   const std::filesystem::path file(path_argument(path, "path"));
-  return file.extension() == ".json" ? read_parameters_json_file(file) : read_parameters_text_file(file);
+  return measured(
+      [&](const ValidationOptions& options) {
+        return file.extension() == ".json" ? read_parameters_json_file(file, options)
+                                           : read_parameters_text_file(file, options);
+      },
+      file.string(), accept_measured_inertia);
 }
 
 /// An int or a float (not a bool), or a numpy scalar of an integer or floating type.
@@ -64,7 +97,8 @@ void check_parameter_types(const py::dict& parameters) {
 
 /// `values` in the form of a JSON parameter file's "parameters" (or the whole file, with
 /// "parameters"), read by the JSON reader: the same rules and messages, "dict" as the source.
-ParameterSet bicycle_from_dict(const py::dict& values, const std::optional<std::string>& name) {
+ParameterSet bicycle_from_dict(const py::dict& values, const std::optional<std::string>& name,
+                               bool accept_measured_inertia) {
   const bool file_form = values.contains("parameters");
   if (file_form && !py::isinstance<py::dict>(values["parameters"]))
     throw py::type_error("Bicycle.from_dict: parameters: not a dict");
@@ -72,8 +106,13 @@ ParameterSet bicycle_from_dict(const py::dict& values, const std::optional<std::
   output::Json document = to_json(values, "Bicycle.from_dict");
   if (!file_form) document = {{"parameters", std::move(document)}};
   if (name) document["name"] = *name;
-  std::istringstream text(output::to_json_text(document));
-  return read_parameters_json(text, "dict", "dict");
+  const std::string text = output::to_json_text(document);
+  return measured(
+      [&](const ValidationOptions& options) {
+        std::istringstream in(text);
+        return read_parameters_json(in, "dict", "dict", options);
+      },
+      "dict", accept_measured_inertia);
 }
 
 py::dict values_dict(const ParameterSet& set) {
@@ -104,18 +143,26 @@ for the whipple command's --bicycle. Attributes are the paper's symbols as in pa
 Bicycle.from_dict({**b.to_dict(), "w": 1.1}).
 
 Raises ValueError naming the source, the field and the rule for parameters that are not
-physically possible or a file that cannot be read.)doc");
-  bicycle.def(py::init([](const py::object& name) { return load_bicycle(path_argument(name, "name")); }),
-              py::arg("name") = "benchmark",
-              "A built-in bicycle by name ('benchmark', 'simplified') or a .json or .txt parameter file.");
-  bicycle.def_static("from_file", &bicycle_from_file, py::arg("path"),
+physically possible or a file that cannot be read. accept_measured_inertia=True (Bicycle(),
+from_file, from_dict) loads a measured bicycle whose principal moments of inertia break the
+triangle inequality, with a UserWarning for each such body (data/bicycles/README.md: Browser,
+Yellow), as the command's --accept-measured-inertia.)doc");
+  bicycle.def(py::init(&bicycle_by_name), py::arg("name") = "benchmark", py::kw_only(),
+              py::arg("accept_measured_inertia") = false,
+              "A built-in bicycle by name ('benchmark', 'simplified') or a .json or .txt parameter file; "
+              "accept_measured_inertia: load one whose principal moments of inertia break the triangle "
+              "inequality, with a UserWarning for each such body.");
+  bicycle.def_static("from_file", &bicycle_from_file, py::arg("path"), py::kw_only(),
+                     py::arg("accept_measured_inertia") = false,
                      "The bicycle of a parameter file: JSON if its name ends in .json, else the text "
-                     "format (name = value or name = value+/-sigma per line), named after its stem.");
-  bicycle.def_static("from_dict", &bicycle_from_dict, py::arg("values"), py::arg("name") = py::none(),
+                     "format (name = value or name = value+/-sigma per line), named after its stem; "
+                     "accept_measured_inertia as for Bicycle().");
+  bicycle.def_static("from_dict", &bicycle_from_dict, py::arg("values"), py::arg("name") = py::none(), py::kw_only(),
+                     py::arg("accept_measured_inertia") = false,
                      "The bicycle of a dict of all 26 parameters by their names (w, c, lam, g, ...): each a "
                      "number or {'value': x, 'uncertainty': sigma}; or a dict in the form of a JSON parameter "
                      "file ({'name': ..., 'parameters': {...}}). Named `name`, else the dict's 'name', else "
-                     "'dict'.");
+                     "'dict'; accept_measured_inertia as for Bicycle().");
   bicycle.def_readonly("name", &ParameterSet::name, "the bicycle's name (built-in name, file stem or given)");
   for (const ParameterField& field : kParameterFields) {
     const std::string doc = std::string(field.meaning) + " [" + std::string(field.unit) + "]";

@@ -10,15 +10,14 @@
 #include "whipple/common/installation.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
 #include "whipple/core/load_bicycle.hpp"
-#include "whipple/core/parameter_error.hpp"
 #include "whipple/core/parameter_set.hpp"
 #include "whipple/nonlinear/eom.hpp"
 
 namespace whipple::test {
 
-/// The benchmark, the simplified benchmark and every measured bicycle in data/bicycles that
-/// loads (Browser and Yellow are refused by validation, see data/bicycles/README.md) and has
-/// wheels (the two-mass skate's zero radii are a bad-input test of their own).
+/// The benchmark, the simplified benchmark and every measured bicycle in data/bicycles, loaded
+/// with accept_measured_inertia (Browser and Yellow need it, see data/bicycles/README.md), that
+/// has wheels (the two-mass skate's zero radii are a bad-input test of their own).
 inline std::vector<ParameterSet> nonlinear_bicycles() {
   std::vector<ParameterSet> bicycles = {benchmark_bicycle(), simplified_benchmark_bicycle()};
   std::vector<std::filesystem::path> files;
@@ -31,12 +30,8 @@ inline std::vector<ParameterSet> nonlinear_bicycles() {
   }
   std::sort(files.begin(), files.end());
   for (const std::filesystem::path& path : files) {
-    try {
-      ParameterSet bicycle = load_bicycle(path.string());
-      if (bicycle.values.rR > 0.0 && bicycle.values.rF > 0.0) bicycles.push_back(std::move(bicycle));
-    } catch (const ParameterError&) {
-      // refused by validation: not a bicycle at all
-    }
+    ParameterSet bicycle = load_bicycle(path.string(), {.accept_measured_inertia = true});
+    if (bicycle.values.rR > 0.0 && bicycle.values.rF > 0.0) bicycles.push_back(std::move(bicycle));
   }
   return bicycles;
 }

@@ -7,7 +7,7 @@
 #include "whipple/common/installation.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
 #include "whipple/core/load_bicycle.hpp"
-#include "whipple/core/parameter_error.hpp"
+#include "whipple/core/validate_parameters.hpp"
 
 namespace whipple::test {
 namespace {
@@ -38,11 +38,8 @@ const TestBicycles& test_bicycles() {
         files.push_back(entry.path());
     std::sort(files.begin(), files.end());
     for (const std::filesystem::path& file : files) {
-      try {
-        out.loaded.push_back(load_bicycle(file.string()));
-      } catch (const ParameterError&) {
-        out.refused.push_back(file.filename().string());
-      }
+      out.loaded.push_back(load_bicycle(file.string(), {.accept_measured_inertia = true}));
+      if (!inertia_violations(out.loaded.back()).empty()) out.measured_inertia.push_back(file.filename().string());
     }
     return out;
   }();

@@ -33,11 +33,12 @@ validation::PaperEigenvalueTable reference_eigenvalue_table(std::string_view wea
 validation::PaperCharacteristicValues reference_characteristic_values(std::string_view file);
 
 /// The bicycles the linear tests run on: the built-in benchmark and simplified benchmark,
-/// then each parameter file of data/bicycles that loads, in file-name order; the file
-/// names of those refused (with a ParameterError; test_parameters_load checks why).
+/// then each parameter file of data/bicycles, in file-name order, loaded with
+/// ValidationOptions::accept_measured_inertia; the file names of those that need it (their
+/// measured inertias break the triangle inequality: test_parameters_measured_inertia).
 struct TestBicycles {
   std::vector<ParameterSet> loaded;
-  std::vector<std::string> refused;
+  std::vector<std::string> measured_inertia;
 };
 const TestBicycles& test_bicycles();
 /// The loaded test bicycle named `name`. @throws std::runtime_error if there is none.

@@ -20,11 +20,11 @@
 namespace whipple {
 namespace {
 
-TEST(linearBicycles, RefusedFilesAreTheDocumentedOnes) {
-  // data/bicycles/README.md: Browser and Yellow have inertias no rigid body has; every
-  // other file must load.
+TEST(linearBicycles, WaivedFilesAreTheDocumentedOnes) {
+  // data/bicycles/README.md: Browser and Yellow have inertias no rigid body has and load with
+  // accept_measured_inertia only; every other file loads without it.
   const std::vector<std::string> documented{"BrowserBenchmark.txt", "YellowBenchmark.txt"};
-  EXPECT_EQ(test::test_bicycles().refused, documented);
+  EXPECT_EQ(test::test_bicycles().measured_inertia, documented);
 }
 
 class linearBicyclesEach : public ::testing::TestWithParam<ParameterSet> {};

@@ -125,9 +125,9 @@ TEST(parametersLoad, KeepsAbsenceOfUncertainty) {
   EXPECT_TRUE(balance.uncertainty(&BicycleParameters::mB).has_value());
 }
 
-// Two measured sets break the triangle inequality of Table 1's caption by more than their
-// own stated uncertainties (data/bicycles/README.md gives the numbers); no rigid body has
-// such an inertia, so they are refused, naming the body's inertia fields.
+// Two measured sets break the triangle inequality of Table 1's caption (data/bicycles/README.md
+// gives the numbers); no rigid body has such an inertia, so they are refused, naming the
+// body's inertia fields, unless ValidationOptions::accept_measured_inertia waives the rule.
 struct RefusedBicycle {
   std::string_view file;
   std::string_view fields;
@@ -147,12 +147,13 @@ class parametersMeasured : public testing::TestWithParam<std::string> {};
 
 TEST_P(parametersMeasured, LoadsValidatesAndRoundTrips) {
   const std::filesystem::path path = kBicycles / GetParam();
+  ValidationOptions options;
   if (const RefusedBicycle* entry = refused(GetParam())) {
     expect_parameter_error([&] { load_bicycle(path.string()); }, ParameterRule::inertia_triangle,
                            path.string(), entry->fields);
-    return;
+    options.accept_measured_inertia = true;
   }
-  const ParameterSet set = load_bicycle(path.string());
+  const ParameterSet set = load_bicycle(path.string(), options);
   EXPECT_EQ(set.name, path.stem().string());
   for (const ParameterField& field : kParameterFields)  // e.g. Browser's IBxx sigma
     EXPECT_EQ(set.uncertainty(field.member), uncertainty_in_file(path, std::string(field.name)))
@@ -160,9 +161,9 @@ TEST_P(parametersMeasured, LoadsValidatesAndRoundTrips) {
   // Exact: 17 significant digits and correctly rounded parsing lose nothing.
   std::stringstream text, json;
   write_parameters_text(text, set);
-  EXPECT_EQ(read_parameters_text(text, "text", set.name), set);
+  EXPECT_EQ(read_parameters_text(text, "text", set.name, options), set);
   write_parameters_json(json, set);
-  EXPECT_EQ(read_parameters_json(json, "json", "unnamed"), set);
+  EXPECT_EQ(read_parameters_json(json, "json", "unnamed", options), set);
 }
 
 INSTANTIATE_TEST_SUITE_P(dataBicycles, parametersMeasured, testing::ValuesIn(measured_bicycle_files()),

@@ -3,12 +3,13 @@ dicts, and the messages of refused parameters."""
 
 import json
 import math
+import warnings
 
 import numpy as np
 import pytest
 import whipple
 
-from conftest import BICYCLES_DIR, cli_message
+from conftest import BICYCLES_DIR, cli_message, run_cli
 
 # The 26 parameter names, in the order of parameter files (whipple/core/parameter_fields.hpp).
 NAMES = [
@@ -151,6 +152,12 @@ def unknown_entry_field(document):
     document["parameters"]["c"]["sigma"] = 0.01
 
 
+def python_message(command_message):
+    """The module's message for the command's `command_message`: a refusal that the
+    command's --accept-measured-inertia lifts names the module's argument instead."""
+    return command_message.replace("--accept-measured-inertia", "accept_measured_inertia=True")
+
+
 @pytest.mark.parametrize(
     "change",
     [negative_mass, broken_inertia_triangle, missing_field, unknown_field,
@@ -163,7 +170,7 @@ def test_refused_json_parameters_give_the_command_message(cli_error, tmp_path, c
     path.write_text(json.dumps(document))
     status, stderr = cli_error("params", "--json", "--bicycle", str(path))
     assert status == 2
-    message = cli_message(stderr)
+    message = python_message(cli_message(stderr))
     assert message.startswith(str(path) + ": ")
     for load in (whipple.Bicycle.from_file, whipple.Bicycle):
         with pytest.raises(ValueError) as raised:
@@ -184,14 +191,62 @@ def test_refused_measured_bicycle_gives_the_command_message(cli_error):
     path = str(BICYCLES_DIR / "BrowserBenchmark.txt")
     status, stderr = cli_error("params", "--bicycle", path)
     assert status == 2
-    message = cli_message(stderr)
+    message = python_message(cli_message(stderr))
     assert "no principal moment of inertia may exceed the sum of the other two" in message
+    assert message.endswith("; accept_measured_inertia=True loads a measured bicycle that breaks it, with a warning)")
     with pytest.raises(ValueError) as raised:
         whipple.Bicycle.from_file(path)
     assert str(raised.value) == message
     with pytest.raises(ValueError) as raised:
         whipple.Bicycle(path)
     assert str(raised.value) == message
+
+
+MEASURED_INERTIA_SUFFIX = "; accepted by accept_measured_inertia=True"
+
+
+@pytest.mark.parametrize(
+    "file, body",
+    [("BrowserBenchmark.txt", "rear frame B (IBxx, IByy, IBzz, IBxz)"),
+     ("YellowBenchmark.txt", "front frame H (IHxx, IHyy, IHzz, IHxz)")],
+)
+def test_measured_inertia_loads_with_one_warning_worded_as_the_command(file, body):
+    # Refused by default, loaded with the option (data/bicycles/README.md); the warning is the
+    # command's (`whipple eom --accept-measured-inertia`) but for the option's name.
+    path = str(BICYCLES_DIR / file)
+    command = run_cli("eom", "--accept-measured-inertia", "--bicycle", path,
+                      "--coordinates", "0,0,0,0,0,0,0", "--speeds", "0,0,-13")
+    assert command.returncode == 0, command.stderr
+    prefix, suffix = "whipple: warning: ", "; accepted by --accept-measured-inertia\n"
+    assert command.stderr.startswith(prefix) and command.stderr.endswith(suffix), command.stderr
+    expected = command.stderr[len(prefix):-len(suffix)] + MEASURED_INERTIA_SUFFIX
+    assert expected.startswith(f"{path}: {body}: principal moments ")
+    for load in (whipple.Bicycle, whipple.Bicycle.from_file):
+        with pytest.raises(ValueError):
+            load(path)
+        with pytest.warns(UserWarning) as warned:
+            bicycle = load(path, accept_measured_inertia=True)
+        assert [str(w.message) for w in warned] == [expected]
+        assert bicycle.name == file[:-len(".txt")]
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            with pytest.raises(UserWarning):
+                load(path, accept_measured_inertia=True)
+    # The same values and uncertainties from a dict: the same warning, "dict" its source.
+    document = {name: {"value": getattr(bicycle, name), "uncertainty": bicycle.uncertainties[name]} for name in NAMES}
+    with pytest.raises(ValueError):
+        whipple.Bicycle.from_dict(document)
+    with pytest.warns(UserWarning) as warned:
+        whipple.Bicycle.from_dict(document, accept_measured_inertia=True)
+    assert [str(w.message) for w in warned] == ["dict" + expected[len(path):]]
+
+
+def test_measured_inertia_option_is_silent_for_a_rigid_bicycle():
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert whipple.Bicycle("benchmark", accept_measured_inertia=True) == whipple.Bicycle()
+        path = str(BICYCLES_DIR / "FisherBenchmark.txt")
+        assert whipple.Bicycle.from_file(path, accept_measured_inertia=True) == whipple.Bicycle.from_file(path)
 
 
 @pytest.mark.parametrize(

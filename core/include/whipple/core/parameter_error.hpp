@@ -57,12 +57,14 @@ class ParameterError : public InputError {
   const std::string& source() const { return source_; }  ///< where the input came from
   const std::string& field() const { return field_; }    ///< field(s) concerned, or ""
   ParameterRule rule() const { return rule_; }            ///< the rule broken
+  const std::string& detail() const { return detail_; }  ///< the offending values or hint, or ""
   std::optional<std::size_t> line() const { return line_; }  ///< 1-based line, if known
 
  private:
   std::string source_;
   std::string field_;
   ParameterRule rule_;
+  std::string detail_;
   std::optional<std::size_t> line_;
 };
 

@@ -38,18 +38,20 @@ struct StateForces {
 };
 
 /// At a tree state and its G, with the inputs tau.
-/// @throws NoConfigurationError where the solve is singular.
+/// @throws NoConfigurationError where the constraints are degenerate (the front axle
+///   vertical); NonlinearModelError (singular_mass_error) where the mass matrix is singular on
+///   the allowed motions.
 StateForces state_forces(const WhippleModel& model, const TreeState<double>& state,
                          const ConstraintJacobian<double>& G, const GeneralizedInputs<double>& tau,
                          const SpeedPartition& partition);
 
-/// At (q, u) with the inputs tau. @throws NoConfigurationError where the solve is singular.
+/// At (q, u) with the inputs tau. @throws as the state_forces above.
 StateForces state_forces(const WhippleModel& model, const Vector8<double>& q, const Vector8<double>& u,
                          const GeneralizedInputs<double>& tau, const SpeedPartition& partition);
 
 /// The sample at time t of the state (q, u) (on the constraints) with inputs tau. The
 /// accelerations and contact forces are those of the state itself (state_forces).
-/// @throws NoConfigurationError where that solve is singular.
+/// @throws as state_forces.
 TrajectorySample make_sample(const WhippleModel& model, double t, const Vector8<double>& q,
                              const Vector8<double>& u, const GeneralizedInputs<double>& tau,
                              const SpeedPartition& partition);

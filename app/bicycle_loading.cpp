@@ -1,0 +1,24 @@
+#include "app/bicycle_loading.hpp"
+
+#include <iostream>
+
+#include "whipple/core/load_bicycle.hpp"
+#include "whipple/core/parameter_error.hpp"
+#include "whipple/core/validate_parameters.hpp"
+
+namespace whipple::app {
+
+ParameterSet load_command_bicycle(std::string_view spec, bool accept_measured_inertia) {
+  const ParameterSet bicycle = [&] {
+    try {
+      return load_bicycle(spec, {.accept_measured_inertia = accept_measured_inertia});
+    } catch (const ParameterError& error) {
+      throw with_measured_inertia_hint(error, "--accept-measured-inertia");
+    }
+  }();
+  for (const InertiaViolation& violation : inertia_violations(bicycle))
+    std::cerr << "whipple: warning: " << violation.message(spec) << "; accepted by --accept-measured-inertia\n";
+  return bicycle;
+}
+
+}  // namespace whipple::app
