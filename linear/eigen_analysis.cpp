@@ -54,8 +54,12 @@ Roots roots(const LinearModel& m, double v, double g) {
   for (int k = 0; k < 4; ++k) r[k] = solver.eigenvalues()[k];
   for (int k = 0; k < 4; ++k) {
     if (r[k].imag() < 0.0) continue;  // set from its partner below
+    const bool pair = r[k].imag() > 0.0;
     r[k] = polish(m, K, v, r[k]);
-    if (r[k].imag() > 0.0) {
+    if (pair) {
+      // At a double real root (v = v_d) the step may cross the real axis: the conjugate is
+      // the same root of the real polynomial, and keeps the pair's member with Im >= 0.
+      if (r[k].imag() < 0.0) r[k] = std::conj(r[k]);
       // Eigen stores a conjugate pair in neighbouring entries
       const int partner = (k + 1 < 4 && r[k + 1].imag() < 0.0) ? k + 1 : k - 1;
       r[partner] = std::conj(r[k]);
@@ -82,6 +86,9 @@ void classify(const Roots& r, Slots& slots, std::array<Mode, 4>& modes) {
     if (r[k].imag() == 0.0) real[n_real++] = k;
     else if (r[k].imag() > 0.0) upper[n_upper++] = k;
   }
+  // roots() gives real roots and exact conjugate pairs, so these are all four roots.
+  WHIPPLE_THROW_UNLESS(n_real + 2 * n_upper == 4,
+                       "eigen_analysis: the roots of (6.5) are no set of real roots and conjugate pairs");
   auto conj_of = [&](int k) {
     for (int j = 0; j < 4; ++j)
       if (j != k && r[j] == std::conj(r[k])) return j;

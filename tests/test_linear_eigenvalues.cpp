@@ -14,6 +14,8 @@
 #include "reference_data.hpp"
 #include "whipple/common/error.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/linear/characteristic_polynomial.hpp"
+#include "whipple/linear/critical_speeds.hpp"
 #include "whipple/linear/eigen_analysis.hpp"
 
 namespace whipple {
@@ -161,6 +163,41 @@ TEST(linearEigenvalues, NegativeSpeedGivesNegatedEigenvalues) {
     }
     std::cout << "symmetry " << bicycle.name << ": worst |lambda(-v) + lambda(v)| / max|lambda| = "
               << worst / std::numeric_limits<double>::epsilon() << " eps\n";
+  }
+}
+
+// At exactly v_d the weave forms from a double real root lambda_d; the Schur iteration gives
+// it as a near-real pair or two near-equal reals, and the polish must keep the set of roots
+// (real ones and exact conjugate pairs): two roots at lambda_d, the other two those of the
+// quartic (6.5) deflated by (s - lambda_d)^2.
+TEST(linearEigenvalues, AtExactlyVdTheDoubleRootIsKept) {
+  for (const ParameterSet& bicycle : test::test_bicycles().loaded) {
+    const LinearModel model = linear_model(bicycle.values);
+    const CriticalSpeeds speeds = critical_speeds(model, bicycle.values.g);
+    if (!speeds.v_d) continue;
+    const double v = *speeds.v_d, s = *speeds.lambda_d;
+    const QuarticCoefficients a = CharacteristicPolynomial(model, bicycle.values.g).coefficients(v);
+    // a4 s^4 + ... = (s - s_d)^2 (a4 s^2 + b s + c): match the s^3 and s^2 coefficients.
+    const double b = a[3] + 2.0 * s * a[4];
+    const double c = a[2] + 2.0 * s * b - s * s * a[4];
+    const std::complex<double> root = std::sqrt(std::complex<double>(b * b - 4.0 * a[4] * c));
+    const std::complex<double> others[2] = {(-b + root) / (2.0 * a[4]), (-b - root) / (2.0 * a[4])};
+    const EigenAnalysis e = eigen_analysis(model, v, bicycle.values.g);
+    int near_double = 0;
+    double scale = 0.0;
+    for (const Eigenpair& pair : e.pairs) scale = std::max(scale, std::abs(pair.value));
+    for (const Eigenpair& pair : e.pairs) {
+      // A double root moves by sqrt(rounding): ~1e-8 of the roots' scale; 1e-6 allows for
+      // the conditioning of a real bicycle's quartic.
+      if (std::abs(pair.value - s) <= 1e-6 * scale) {
+        ++near_double;
+        continue;
+      }
+      // The simple roots: to ~1e-12 of the scale, here 1e-9 (the deflation divides by a4).
+      const double distance = std::min(std::abs(pair.value - others[0]), std::abs(pair.value - others[1]));
+      EXPECT_LE(distance, 1e-9 * scale) << bicycle.name << ": " << pair.value;
+    }
+    EXPECT_EQ(near_double, 2) << bicycle.name << " at v_d = " << v;
   }
 }
 
