@@ -100,6 +100,7 @@ if(WHIPPLE_FUZZERS)  # the readers and their fuzz targets only
   return()
 endif()
 add_subdirectory(linear)
+add_subdirectory(uncertainty)
 add_subdirectory(nonlinear)
 add_subdirectory(validation)
 add_subdirectory(study)

@@ -5,6 +5,7 @@ add_executable(whipple
   speed_list.cpp
   text_format.cpp
   linear_commands.cpp
+  uncertainty_commands.cpp
   linearize_command.cpp
   validate_command.cpp
   simulate_command.cpp

@@ -2,9 +2,10 @@
 
 #include <sstream>
 
+#include "app/bicycle_loading.hpp"
 #include "app/text_format.hpp"
+#include "app/uncertainty_commands.hpp"
 #include "whipple/common/csv.hpp"
-#include "whipple/core/load_bicycle.hpp"
 #include "whipple/core/parameters_json.hpp"
 #include "whipple/core/parameters_text.hpp"
 #include "whipple/linear/critical_speeds.hpp"
@@ -66,7 +67,7 @@ std::string eigen_text(const ParameterSet& bicycle, const std::vector<EigenAnaly
 }  // namespace
 
 std::string params_command(const ParamsOptions& options) {
-  const ParameterSet bicycle = load_bicycle(options.bicycle);
+  const ParameterSet bicycle = load_command_bicycle(options.bicycle, options.accept_measured_inertia);
   std::ostringstream out;
   if (options.format == OutputFormat::json) {
     write_parameters_json(out, bicycle);
@@ -77,7 +78,7 @@ std::string params_command(const ParamsOptions& options) {
 }
 
 std::string matrices_command(const MatricesOptions& options) {
-  const ParameterSet bicycle = load_bicycle(options.bicycle);
+  const ParameterSet bicycle = load_command_bicycle(options.bicycle, options.accept_measured_inertia);
   const LinearModel model = linear_model(bicycle.values);
   if (options.format == OutputFormat::json) {
     output::Json document = {{"bicycle", bicycle.name}};
@@ -90,7 +91,10 @@ std::string matrices_command(const MatricesOptions& options) {
 }
 
 std::string eigen_command(const EigenOptions& options) {
-  const ParameterSet bicycle = load_bicycle(options.bicycle);
+  const ParameterSet bicycle = load_command_bicycle(options.bicycle, options.accept_measured_inertia);
+  if (options.uncertainty.requested())
+    return eigen_uncertainty_text(bicycle, options.speeds, options.uncertainty, options.format,
+                                  options.accept_measured_inertia);
   const LinearModel model = linear_model(bicycle.values);
   const std::vector<EigenAnalysis> sweep = eigen_sweep(model, options.speeds, bicycle.values.g);
   switch (options.format) {
@@ -102,7 +106,9 @@ std::string eigen_command(const EigenOptions& options) {
 }
 
 std::string speeds_command(const SpeedsOptions& options) {
-  const ParameterSet bicycle = load_bicycle(options.bicycle);
+  const ParameterSet bicycle = load_command_bicycle(options.bicycle, options.accept_measured_inertia);
+  if (options.uncertainty.requested())
+    return speeds_uncertainty_text(bicycle, options.uncertainty, options.format, options.accept_measured_inertia);
   const CriticalSpeeds speeds = critical_speeds(linear_model(bicycle.values), bicycle.values.g);
   const auto range = speeds.self_stable_range();
   if (options.format == OutputFormat::json) return output::to_json_text(output::speeds_json(bicycle.name, speeds));

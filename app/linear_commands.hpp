@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "app/uncertainty_options.hpp"
+
 namespace whipple::app {
 
 /// Output form shared by the commands.
@@ -12,32 +14,38 @@ enum class OutputFormat { text, json, csv };
 
 struct ParamsOptions {
   std::string bicycle{"benchmark"};  ///< built-in name or parameter file path
+  bool accept_measured_inertia{false};  ///< ValidationOptions::accept_measured_inertia
   OutputFormat format{OutputFormat::text};
 };
 
 struct MatricesOptions {
   std::string bicycle{"benchmark"};  ///< built-in name or parameter file path
+  bool accept_measured_inertia{false};  ///< ValidationOptions::accept_measured_inertia
   OutputFormat format{OutputFormat::text};
 };
 
 struct EigenOptions {
   std::string bicycle{"benchmark"};  ///< built-in name or parameter file path
+  bool accept_measured_inertia{false};  ///< ValidationOptions::accept_measured_inertia
   std::vector<double> speeds;        ///< forward speeds v [m/s], in order
   OutputFormat format{OutputFormat::text};
+  UncertaintyOptions uncertainty;    ///< --uncertainty, --samples, --figure
 };
 
 struct SpeedsOptions {
   std::string bicycle{"benchmark"};  ///< built-in name or parameter file path
+  bool accept_measured_inertia{false};  ///< ValidationOptions::accept_measured_inertia
   OutputFormat format{OutputFormat::text};
+  UncertaintyOptions uncertainty;    ///< --uncertainty, --samples (no figure)
 };
 
 /// @throws ParameterError for a bicycle that cannot be loaded.
 std::string params_command(const ParamsOptions& options);
 /// @throws ParameterError for a bicycle that cannot be loaded.
 std::string matrices_command(const MatricesOptions& options);
-/// @throws ParameterError for a bicycle that cannot be loaded.
+/// @throws ParameterError for a bicycle that cannot be loaded; as eigen_uncertainty_text.
 std::string eigen_command(const EigenOptions& options);
-/// @throws ParameterError for a bicycle that cannot be loaded.
+/// @throws ParameterError for a bicycle that cannot be loaded; as speeds_uncertainty_text.
 std::string speeds_command(const SpeedsOptions& options);
 
 }  // namespace whipple::app

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <functional>
 #include <iostream>
@@ -55,6 +56,37 @@ void add_bicycle_option(CLI::App* command, std::string& bicycle, bool& accept_me
                     "load a measured bicycle whose inertias break the triangle inequality, with a warning");
 }
 
+/// --uncertainty, --samples, --seed, --threads (and for eigen --figure, --python).
+void add_uncertainty_options(CLI::App* command, UncertaintyOptions& options, bool with_figure) {
+  auto* first_order = command->add_flag("--uncertainty", options.first_order,
+                                        "add first-order standard uncertainties from the parameters' (+/- in files)");
+  auto* samples = command->add_option_function<long>(
+      "--samples", [&options](long n) { options.samples = n; },
+      "Monte Carlo instead: N Gaussian parameter sets; mean, standard deviation, 2.5 and 97.5 % quantiles")
+      ->check(CLI::Range(2L, 100000000L));
+  first_order->excludes(samples);
+  command
+      ->add_option_function<std::string>(
+          "--seed",
+          [&options](const std::string& text) {
+            const char* end = text.data() + text.size();
+            const auto [stop, error] = std::from_chars(text.data(), end, options.seed);  // no sign, no wrap
+            if (error != std::errc() || stop != end)
+              throw UsageError("--seed: '" + text + "' is not an integer in [0, 18446744073709551615]");
+          },
+          "the Monte Carlo draws' seed, an integer in [0, 2^64 - 1] (default 1)")
+      ->needs(samples);
+  command->add_option("--threads", options.threads,
+                      "Monte Carlo threads (default: one per core; the result does not depend on it)")
+      ->needs(samples)
+      ->check(CLI::Range(1, 1024));
+  if (!with_figure) return;
+  auto* figure = command->add_option("--figure", options.figure,
+                                     "draw Figure 3 with the uncertainty bands into DIR (PNG and SVG, with the CSV behind them)")
+                     ->check([](const std::string& text) { return text.empty() ? "DIR is empty" : ""; });
+  command->add_option("--python", options.python, "the Python that draws the figure (as for validate)")->needs(figure);
+}
+
 void add_format_flags(CLI::App* command, OutputFormat& format, bool with_csv) {
   auto* json = command->add_flag_callback("--json", [&format] { format = OutputFormat::json; }, "print JSON");
   if (with_csv) {
@@ -75,7 +107,7 @@ int main(int argc, char** argv) {
   ParamsOptions params;
   {
     auto* command = app.add_subcommand("params", "the validated parameters of a bicycle (text format or JSON)");
-    add_bicycle_option(command, params.bicycle);
+    add_bicycle_option(command, params.bicycle, params.accept_measured_inertia);
     add_format_flags(command, params.format, false);
     command->callback([&] { run = [&] { return params_command(params); }; });
   }
@@ -83,7 +115,7 @@ int main(int argc, char** argv) {
   MatricesOptions matrices;
   {
     auto* command = app.add_subcommand("matrices", "M, C1, K0, K2 of the linearized equations (5.3), from Appendix A");
-    add_bicycle_option(command, matrices.bicycle);
+    add_bicycle_option(command, matrices.bicycle, matrices.accept_measured_inertia);
     add_format_flags(command, matrices.format, false);
     command->callback([&] { run = [&] { return matrices_command(matrices); }; });
   }
@@ -91,7 +123,7 @@ int main(int argc, char** argv) {
   EigenOptions eigen;
   {
     auto* command = app.add_subcommand("eigen", "eigenvalues and their modes at one speed or over a range of speeds");
-    add_bicycle_option(command, eigen.bicycle);
+    add_bicycle_option(command, eigen.bicycle, eigen.accept_measured_inertia);
     std::string range;
     auto* speed = command->add_option_function<double>(
         "--speed", [&](double v) { eigen.speeds = {v}; }, "forward speed v [m/s]")->check(kFinite);
@@ -99,8 +131,11 @@ int main(int argc, char** argv) {
         "--speeds", [&](const std::string& text) { eigen.speeds = parse_speed_range(text); }, "START:STOP:STEP [m/s]");
     speed->excludes(speeds);
     add_format_flags(command, eigen.format, true);
+    add_uncertainty_options(command, eigen.uncertainty, true);
     command->callback([&] {
       if (eigen.speeds.empty()) throw CLI::ValidationError("eigen", "give --speed V or --speeds START:STOP:STEP");
+      if (!eigen.uncertainty.figure.empty() && !eigen.uncertainty.requested())
+        throw CLI::ValidationError("eigen", "--figure draws the uncertainty bands: give --uncertainty or --samples N");
       run = [&] { return eigen_command(eigen); };
     });
   }
@@ -108,8 +143,9 @@ int main(int argc, char** argv) {
   SpeedsOptions speeds;
   {
     auto* command = app.add_subcommand("speeds", "the critical speeds v_d, v_w, v_c and the self-stable range");
-    add_bicycle_option(command, speeds.bicycle);
+    add_bicycle_option(command, speeds.bicycle, speeds.accept_measured_inertia);
     add_format_flags(command, speeds.format, false);
+    add_uncertainty_options(command, speeds.uncertainty, false);
     command->callback([&] { run = [&] { return speeds_command(speeds); }; });
   }
 

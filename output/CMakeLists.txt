@@ -3,7 +3,8 @@
 whipple_add_library(output
   json_text.cpp
   linear_json.cpp
+  uncertainty_json.cpp
   nonlinear_json.cpp
   trajectory_columns.cpp
 )
-target_link_libraries(whipple_output PUBLIC whipple::validation whipple::turns nlohmann_json::nlohmann_json)
+target_link_libraries(whipple_output PUBLIC whipple::validation whipple::turns whipple::uncertainty nlohmann_json::nlohmann_json)

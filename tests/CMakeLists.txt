@@ -41,6 +41,13 @@ target_include_directories(whipple_test_simulation PUBLIC ${CMAKE_CURRENT_SOURCE
 whipple_add_test(test_linear_matrices fast whipple::linear whipple_test_reference)
 whipple_add_test(test_linear_eigenvalues fast whipple::linear whipple_test_reference)
 whipple_add_test(test_linear_critical_speeds fast whipple::linear whipple_test_reference)
+# The parameters' uncertainties propagated: first order against finite differences, Monte
+# Carlo against first order.
+whipple_add_test(test_uncertainty_first_order fast whipple::uncertainty whipple_test_reference)
+whipple_add_test(test_uncertainty_monte_carlo fast whipple::uncertainty whipple_test_reference)
+whipple_add_test(test_cli_uncertainty cli whipple::uncertainty nlohmann_json::nlohmann_json)
+target_compile_definitions(test_cli_uncertainty PRIVATE WHIPPLE_EXECUTABLE="$<TARGET_FILE:whipple>")
+add_dependencies(test_cli_uncertainty whipple)
 whipple_add_test(test_simulation_section8 fast whipple::validation nlohmann_json::nlohmann_json whipple_test_simulation)
 whipple_add_test(test_linear_modes fast whipple::linear whipple_test_reference)
 whipple_add_test(test_linear_state_space fast whipple::linear whipple_test_reference)

@@ -45,9 +45,13 @@ def runs(mask):
 
 
 def eigenvalues(ax, folder, csv, title):
-    """Figure 3: real parts solid, imaginary parts dashed, coloured by mode."""
+    """Figure 3: real parts solid, imaginary parts dashed, coloured by mode. A third CSV
+    (`whipple eigen --figure`) adds the uncertainty band of each curve (Re low 1-4, Re high
+    1-4, Im low 1-4, Im high 1-4), and then the speeds file has two more rows, the low and
+    high ends of v_d, v_w, v_c."""
     _, data = read_csv(os.path.join(folder, csv[0]))
     _, marks = read_csv(os.path.join(folder, csv[1]))
+    bands = read_csv(os.path.join(folder, csv[2]))[1] if len(csv) > 2 else None
     v = data[:, 0]
     re, im, mode = data[:, 1:5], data[:, 5:9], data[:, 9:13].astype(int)
     labelled = set()
@@ -63,6 +67,9 @@ def eigenvalues(ax, folder, csv, title):
         for m in range(3):
             for start, stop in runs(mode[:, k] == m):
                 stop = min(stop + 1, len(v))  # join the run to the next point
+                if bands is not None:
+                    ax.fill_between(v[start:stop], bands[start:stop, 1 + k], bands[start:stop, 5 + k],
+                                    color=MODE_COLOURS[m], alpha=0.25, lw=0)
                 ax.plot(v[start:stop], re[start:stop, k], "-", color=MODE_COLOURS[m], lw=1.6,
                         label=label_once(f"Re {MODE_NAMES[m]}"))
                 # Im > 0 only (the conjugates mirror it); 1e-9 ignores rounding noise of real roots.
@@ -70,16 +77,28 @@ def eigenvalues(ax, folder, csv, title):
                 for a, b in runs(positive):
                     if b - a < 2:
                         continue
+                    if bands is not None:
+                        ax.fill_between(v[start + a:start + b], bands[start + a:start + b, 9 + k],
+                                        bands[start + a:start + b, 13 + k], color=MODE_COLOURS[m], alpha=0.15,
+                                        lw=0)
                     ax.plot(v[start + a:start + b], im[start + a:start + b, k], "--", color=MODE_COLOURS[m],
                             lw=1.4, label=label_once(f"Im {MODE_NAMES[m]}"))
     v_d, v_w, v_c = marks[0]
     if not (math.isnan(v_w) or math.isnan(v_c)) and v_w < v_c:
         ax.axvspan(v_w, v_c, color="0.85", zorder=0, label=f"self-stable {v_w:.3f} < v < {v_c:.3f} m/s")
+        if len(marks) == 3:
+            # The uncertain ends of the self-stable range, lighter.
+            for low, high in ((marks[1][1], marks[2][1]), (marks[1][2], marks[2][2])):
+                ax.axvspan(low, high, facecolor="0.93", zorder=0, hatch="//", edgecolor="0.75", lw=0,
+                           label=label_once("uncertain end of the self-stable range"))
     for name, value in (("v_d", v_d), ("v_w", v_w), ("v_c", v_c)):
         if not math.isnan(value):
             ax.axvline(value, color="0.3", ls=":", lw=1)
             ax.annotate(f"${name[0]}_{name[2]}$ = {value:.3f}", (value, 9.6), rotation=90, va="top",
                         ha="right", fontsize=9, color="0.2")
+    if bands is not None:
+        ax.add_patch(patches.Rectangle((0, 0), 0, 0, color="0.5", alpha=0.25, lw=0,
+                                       label="uncertainty band (95 %)"))
     ax.axhline(0, color="k", lw=0.6)
     ax.set_xlim(v[0], v[-1])
     ax.set_ylim(-10, 10)

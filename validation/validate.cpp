@@ -7,7 +7,7 @@
 #include "whipple/common/build_info.hpp"
 #include "whipple/common/figures.hpp"
 #include "validation/linear_checks.hpp"
-#include "validation/linear_figures.hpp"
+#include "whipple/validation/linear_figures.hpp"
 #include "validation/linearization_checks.hpp"
 #include "validation/nonlinear_checks.hpp"
 #include "validation/nonlinear_figures.hpp"
