@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -113,13 +114,21 @@ void BM_OdeRightHandSide(benchmark::State& state) {
   const TreeState<double> tree = tree_configuration(s.model, Vector8<double>(s.y.segment<8>(dae::kQ)));
   ode::OdeModel ode(s.model,
                     best_partition(constraint_jacobian(tree.pose, tree.Jw, tree.p_CF), PitchRate::dependent),
-                    s.y[dae::kQ + kThetaB]);
-  const ode::Vector x = ode.pack(s.y.segment<8>(dae::kQ), s.y.segment<8>(dae::kU));
+                    s.y[dae::kQ + kThetaB],
+                    [](double, const Vector8<double>&, const Vector8<double>&) { return GeneralizedInputs<double>{}; });
+  // Three states a rounding apart in lean, in turn: the model keeps its last two evaluations,
+  // and a new x each call is what the integrator's stages are.
+  std::array<ode::Vector, 3> x;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    x[k] = ode.pack(s.y.segment<8>(dae::kQ), s.y.segment<8>(dae::kU));
+    x[k][3] += 1e-12 * static_cast<double>(k);  // phi, x's fourth entry (ode_model.hpp)
+  }
   ode::Vector x_dot;
+  std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(x);
-    ode.derivative(x.data(), [](const Vector8<double>&, const Vector8<double>&) { return GeneralizedInputs<double>{}; },
-                   x_dot.data());
+    ode.derivative(0.0, x[i].data(), x_dot.data());
+    i = (i + 1) % x.size();
     benchmark::DoNotOptimize(x_dot);
   }
 }

@@ -51,15 +51,30 @@ std::optional<Vector8<double>> kane_accelerations(const WhippleModel& model, con
   return Vector8<double>(N * reduced_mass.solve(kane.force) + a_0);
 }
 
-std::optional<ConstrainedAccelerations<double>> constrained_accelerations(
-    const WhippleModel& model, const TreeState<double>& state, const ConstraintJacobian<double>& G,
-    const GeneralizedInputs<double>& tau, const SpeedPartition& partition) {
-  const auto u_dot = kane_accelerations(model, state, AllowedMotions(G, partition), tau);
-  if (!u_dot) return std::nullopt;
-  const Eigen::LLT<Eigen::Matrix<double, 5, 5>> GGt(G * G.transpose());
+StateOnConstraints state_on_constraints(const WhippleModel& model, const Vector8<double>& q,
+                                        const Vector8<double>& u, const SpeedPartition& partition) {
+  const TreeState<double> tree = tree_state(model, q, u);
+  const ConstraintJacobian<double> G = constraint_jacobian(tree.pose, tree.Jw, tree.p_CF);
+  return StateOnConstraints{q, u, tree, G, AllowedMotions(G, partition)};
+}
+
+std::optional<ConstraintVector<double>> constraint_multipliers(const WhippleModel& model,
+                                                               const StateOnConstraints& s,
+                                                               const Vector8<double>& u_dot,
+                                                               const GeneralizedInputs<double>& tau) {
+  const Eigen::LLT<Eigen::Matrix<double, 5, 5>> GGt(s.G * s.G.transpose());
   if (GGt.info() != Eigen::Success) return std::nullopt;
-  return ConstrainedAccelerations<double>{*u_dot,
-                                          GGt.solve(G * generalized_residual(model, state, *u_dot, tau))};
+  return ConstraintVector<double>(GGt.solve(s.G * generalized_residual(model, s.tree, u_dot, tau)));
+}
+
+std::optional<ConstrainedAccelerations<double>> constrained_accelerations(const WhippleModel& model,
+                                                                          const StateOnConstraints& s,
+                                                                          const GeneralizedInputs<double>& tau) {
+  const auto u_dot = kane_accelerations(model, s.tree, s.motions, tau);
+  if (!u_dot) return std::nullopt;
+  const auto lambda = constraint_multipliers(model, s, *u_dot, tau);
+  if (!lambda) return std::nullopt;
+  return ConstrainedAccelerations<double>{*u_dot, *lambda};
 }
 
 WHIPPLE_FOR_EACH_SCALAR(WHIPPLE_CONSTRAINED_ACCELERATIONS_INSTANTIATIONS, )

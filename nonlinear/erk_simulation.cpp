@@ -13,36 +13,27 @@ namespace whipple::detail {
 void run_erk(const RunSetup& run, SimulationResult& result) {
   const SimulationOptions& options = run.options;
   SimulationSummary& summary = result.summary;
-  const auto G_of = [&](const ode::FullState& s) {
-    return constraint_jacobian(s.tree.pose, s.tree.Jw, s.tree.p_CF);
-  };
   const TreeState<double> start_tree = tree_configuration(run.model, run.start.q);
   ode::OdeModel ode(run.model,
                     best_partition(constraint_jacobian(start_tree.pose, start_tree.Jw, start_tree.p_CF),
                                    PitchRate::dependent),
-                    run.start.q[kThetaB]);
+                    run.start.q[kThetaB],
+                    [&](double t, const Vector8<double>& q, const Vector8<double>& u) { return run.inputs(t, q, u); });
   const ode::Vector x0 = ode.pack(run.start.q, run.start.u);
 
   ErkSettings settings;
   settings.rtol = options.rtol;
   settings.atol.assign(ode::kSize, options.atol);
-  ErkIntegrator erk(
-      [&](double t, const double* x, double* x_dot) {
-        ode.derivative(x, [&](const Vector8<double>& q, const Vector8<double>& u) { return run.inputs(t, q, u); },
-                       x_dot);
-      },
-      0.0, std::vector<double>(x0.begin(), x0.end()), settings);
+  ErkIntegrator erk([&](double t, const double* x, double* x_dot) { ode.derivative(t, x, x_dot); }, 0.0,
+                    std::vector<double>(x0.begin(), x0.end()), settings);
   erk.set_stop_time(options.duration);
   erk.set_roots(kRootCount, [&](double t, const double* x, double* g) {
-    const ode::FullState s = ode.unpack(x);
-    event_functions(run, t, s.q, s.u, ode.partition(), g);
+    const ode::Evaluation& e = ode.evaluate(t, x);  // at the step's end, kept for the next step
+    event_functions(options, e.state.q[kPhi], state_forces(run.model, e.state, e.u_dot, e.tau).contact, g);
   });
 
   // The samples of x, a state on the constraints by construction (no projection).
-  auto add_sample = [&](double t, const double* x) {
-    const ode::FullState s = ode.unpack(x);
-    append_sample(run, t, s.q, s.u, ode.partition(), result);
-  };
+  auto add_sample = [&](double t, const double* x) { append_sample(run, t, ode.unpack(x), result); };
 
   add_sample(0.0, erk.y());
   long k = 1;
@@ -62,6 +53,8 @@ void run_erk(const RunSetup& run, SimulationResult& result) {
       break;
     }
     const bool at_root = outcome == AdvanceOutcome::root;
+    // The step's end, evaluated for the root functions (kept: the samples solve afresh).
+    const StateOnConstraints& step_state = ode.evaluate(erk.t(), erk.y()).state;
     // The output times this step passed (an event's time ends the samples).
     for (; k <= outputs && summary.status == SimulationStatus::completed; ++k) {
       const double t_out = output_time(options, k);
@@ -73,18 +66,18 @@ void run_erk(const RunSetup& run, SimulationResult& result) {
         add_sample(t_out, x.data());
       }
     }
-    const ode::FullState step_state = ode.unpack(erk.y());
-    record_integrator_residuals(run, step_state.q, step_state.u, summary);
+    record_integrator_residuals(step_state.tree, step_state.G, step_state.u, summary);
     if (at_root) {
-      add_sample(erk.t(), erk.y());
+      append_sample(run, erk.t(), step_state, result);
       record_fall(erk.roots_found(), options.fall_limit, erk.t(), summary);
       break;
     }
     if (k > outputs) break;  // the last output is the duration, where the stop time ends the steps
     SpeedPartition partition = ode.partition();
-    if (update_partition(G_of(step_state), partition, PitchRate::dependent)) {
+    if (update_partition(step_state.G, partition, PitchRate::dependent)) {
+      const Vector8<double> q = step_state.q, u = step_state.u;  // the split forgets the kept state
       ode.set_partition(partition);
-      const ode::Vector x_new = ode.pack(step_state.q, step_state.u);
+      const ode::Vector x_new = ode.pack(q, u);
       erk.reset(x_new.data());
       ++summary.split_changes;
     }

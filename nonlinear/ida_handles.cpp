@@ -27,7 +27,11 @@ SunContext::SunContext() { check_sundials(SUNContext_Create(nullptr, &context_),
 SunContext::~SunContext() { SUNContext_Free(&context_); }
 
 SerialVector::SerialVector(sunindextype length, const SunContext& context)
-    : vector_(check_allocated(N_VNew_Serial(length, context.get()), "N_VNew_Serial")) {}
+    : vector_(check_allocated(N_VNew_Serial(length, context.get()), "N_VNew_Serial")) {
+  // The fused operations do a linear combination of k vectors in one pass instead of k - 1
+  // N_VLinearSum calls (the integrators' stage sums and interpolants); clones inherit them.
+  check_sundials(N_VEnableFusedOps_Serial(vector_.get(), SUNTRUE), "N_VEnableFusedOps_Serial");
+}
 
 DenseLinearSystem::DenseLinearSystem(const SerialVector& template_vector, const SunContext& context)
     : matrix_(check_allocated(

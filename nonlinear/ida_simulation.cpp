@@ -30,7 +30,7 @@ void run_ida(const RunSetup& run, SimulationResult& result) {
   const WhippleModel& model = run.model;
   SimulationSummary& summary = result.summary;
   // The rate split of the residual, re-picked at every output (speed_partition.hpp).
-  SpeedPartition partition = best_partition(dynamics_terms(model, run.start.q, run.start.u, {}).G);
+  SpeedPartition partition = run.start_partition;
   auto residual = [&](double t, const double* y, const double* yp, double* r) {
     const Eigen::Map<const dae::Vector<double>> y_map(y), yp_map(yp);
     Eigen::Map<dae::Vector<double>> r_map(r);
@@ -61,7 +61,8 @@ void run_ida(const RunSetup& run, SimulationResult& result) {
   ida.set_algebraic(algebraic_components(partition));
   ida.set_stop_time(options.duration);
   ida.set_roots(kRootCount, [&](double t, const double* y, const double*, double* g) {
-    event_functions(run, t, part8(y, dae::kQ), part8(y, dae::kU), partition, g);
+    const Vector8<double> q = part8(y, dae::kQ), u = part8(y, dae::kU);
+    event_functions(options, q[kPhi], state_forces(model, q, u, run.inputs(t, q, u), partition).contact, g);
   });
 
   // Appends the output at t, projected onto the constraints (constraint_projection.hpp).
@@ -70,15 +71,16 @@ void run_ida(const RunSetup& run, SimulationResult& result) {
     // iteration (the interpolant at t is not error-controlled in the algebraic components).
     // The rate split is re-picked from the same state's G.
     const double* y_step = ida.step_y();
-    const Vector8<double> q_step = part8(y_step, dae::kQ), u_step = part8(y_step, dae::kU);
-    record_integrator_residuals(run, q_step, u_step, summary);
-    if (update_partition(dynamics_terms(model, q_step, u_step, {}).G, partition)) {
+    const TreeState<double> step_tree = tree_configuration(model, part8(y_step, dae::kQ));
+    const ConstraintJacobian<double> G_step = constraint_jacobian(step_tree.pose, step_tree.Jw, step_tree.p_CF);
+    record_integrator_residuals(step_tree, G_step, part8(y_step, dae::kU), summary);
+    if (update_partition(G_step, partition)) {
       ida.set_algebraic(algebraic_components(partition));
       ++summary.split_changes;
     }
     Vector8<double> q = part8(y, dae::kQ), u = part8(y, dae::kU);
     project_onto_constraints(model, q, u);
-    append_sample(run, t, q, u, partition, result);
+    append_sample(run, t, state_on_constraints(model, q, u, partition), result);
   };
 
   add_sample(0.0, ida.y());

@@ -11,8 +11,13 @@
 // changes it (re-expressing x) when the pivots ask (generalized coordinate partitioning).
 #pragma once
 
+#include <array>
+#include <functional>
+#include <optional>
+
 #include <Eigen/Core>
 
+#include "whipple/nonlinear/constrained_accelerations.hpp"
 #include "whipple/nonlinear/dynamics.hpp"
 #include "whipple/nonlinear/model.hpp"
 #include "whipple/nonlinear/speed_partition.hpp"
@@ -24,50 +29,60 @@ inline constexpr int kSpeeds = 7;  ///< index of the first independent rate in x
 
 using Vector = Eigen::Matrix<double, kSize, 1>;
 
-/// A state of the bicycle on the constraints, with what the right-hand side needs of it.
-struct FullState {
-  Vector8<double> q;        ///< the eight coordinates
-  Vector8<double> u;        ///< the eight rates
-  TreeState<double> tree;   ///< kinematics at (q, u)
-  AllowedMotions motions;   ///< of the split at q: u = N u_I
+/// The right-hand side's work at one (t, x): the state, its inputs and accelerations.
+struct Evaluation {
+  StateOnConstraints state;
+  GeneralizedInputs<double> tau;
+  Vector8<double> u_dot;  ///< the eight accelerations
 };
 
 /// The model with its rate split and the pitch it warm-starts from (mutable workspace: one
-/// per integration, not shared between threads).
+/// per integration, not shared between threads). The last two evaluations are kept: ARKODE
+/// asks again for the step's end (the root functions, then the next step's first stage) and
+/// for the interpolant's inner point (once per output in the step), with one other in between.
 class OdeModel {
  public:
+  /// The generalized inputs at (t, q, u).
+  using Inputs = std::function<GeneralizedInputs<double>(double, const Vector8<double>&, const Vector8<double>&)>;
+
   /// @param partition a split with theta_B dependent; @param theta_B a pitch near the start's.
-  OdeModel(const WhippleModel& model, const SpeedPartition& partition, double theta_B);
+  OdeModel(const WhippleModel& model, const SpeedPartition& partition, double theta_B, Inputs inputs);
 
   const WhippleModel& model() const { return model_; }
   const SpeedPartition& partition() const { return partition_; }
-  void set_partition(const SpeedPartition& partition) { partition_ = partition; }
+  void set_partition(const SpeedPartition& partition);
 
   /// x of the state (q, u) for the current split.
   Vector pack(const Vector8<double>& q, const Vector8<double>& u) const;
 
-  /// The state x stands for. @throws NoConfigurationError where the pitch cannot be solved
-  /// or the split's dependent block is singular.
-  FullState unpack(const double* x);
+  /// The state x stands for, solved afresh. @throws NoConfigurationError where the pitch
+  /// cannot be solved or the split's dependent block is singular.
+  StateOnConstraints unpack(const double* x);
 
-  /// dx/dt at x with the generalized inputs `inputs(q, u)`.
+  /// The evaluation at (t, x), kept until two others have been asked for.
   /// @throws NoConfigurationError as unpack, or where N^T M N is not positive definite.
-  template <class Inputs>
-  void derivative(const double* x, Inputs&& inputs, double* x_dot) {
-    const FullState s = unpack(x);
-    write_derivative(s, inputs(s.q, s.u), x_dot);
-  }
+  const Evaluation& evaluate(double t, const double* x);
+
+  /// dx/dt at (t, x). @throws as evaluate().
+  void derivative(double t, const double* x, double* x_dot);
 
  private:
-  void write_derivative(const FullState& s, const GeneralizedInputs<double>& tau, double* x_dot) const;
-
   const WhippleModel& model_;
   SpeedPartition partition_;
+  Inputs inputs_;
   // Newton's next start: the last pitch solved, moved to first order along the implicit
   // function theta_B(phi, delta) (slopes -Phi_phi / Phi_theta, -Phi_delta / Phi_theta).
   double theta_B_;
   double phi_ = 0.0, delta_ = 0.0;
   double dtheta_dphi_ = 0.0, dtheta_ddelta_ = 0.0;
+  // The kept evaluations with their (t, x); a new one replaces the older.
+  struct Kept {
+    std::optional<Evaluation> evaluation;
+    double t = 0.0;
+    Vector x;
+  };
+  std::array<Kept, 2> kept_;
+  int older_ = 0;
 };
 
 }  // namespace whipple::ode

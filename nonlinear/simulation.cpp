@@ -37,14 +37,12 @@ GeneralizedInputs<double> RunSetup::inputs(double t, const Vector8<double>& q, c
   return tau;
 }
 
-void event_functions(const RunSetup& run, double t, const Vector8<double>& q, const Vector8<double>& u,
-                     const SpeedPartition& partition, double* g) {
-  const double phi = q[kPhi];
-  g[kLeanRight] = run.options.fall_limit - phi;
-  g[kLeanLeft] = run.options.fall_limit + phi;
-  const ContactForces<double> forces = state_forces(run.model, q, u, run.inputs(t, q, u), partition).contact;
-  g[kRearNormal] = forces.rear.normal;
-  g[kFrontNormal] = forces.front.normal;
+void event_functions(const SimulationOptions& options, double phi, const ContactForces<double>& contact,
+                     double* g) {
+  g[kLeanRight] = options.fall_limit - phi;
+  g[kLeanLeft] = options.fall_limit + phi;
+  g[kRearNormal] = contact.rear.normal;
+  g[kFrontNormal] = contact.front.normal;
 }
 
 void record_fall(const std::vector<int>& found, double fall_limit, double t, SimulationSummary& summary) {
@@ -63,10 +61,9 @@ void record_fall(const std::vector<int>& found, double fall_limit, double t, Sim
   }
 }
 
-void append_sample(const RunSetup& run, double t, const Vector8<double>& q, const Vector8<double>& u,
-                   const SpeedPartition& partition, SimulationResult& result) {
+void append_sample(const RunSetup& run, double t, const StateOnConstraints& state, SimulationResult& result) {
   try {
-    result.trajectory.push_back(make_sample(run.model, t, q, u, run.inputs(t, q, u), partition));
+    result.trajectory.push_back(make_sample(run.model, t, state, run.inputs(t, state.q, state.u)));
     if (run.options.interrupt && run.options.interrupt() && result.summary.status == SimulationStatus::completed) {
       result.summary.status = SimulationStatus::failed;
       result.summary.interrupted = true;
@@ -81,12 +78,10 @@ void append_sample(const RunSetup& run, double t, const Vector8<double>& q, cons
   }
 }
 
-void record_integrator_residuals(const RunSetup& run, const Vector8<double>& q, const Vector8<double>& u,
-                                 SimulationSummary& summary) {
-  const TreeState<double> state = tree_configuration(run.model, q);
-  const ConstraintJacobian<double> G = constraint_jacobian(state.pose, state.Jw, state.p_CF);
+void record_integrator_residuals(const TreeState<double>& tree, const ConstraintJacobian<double>& G,
+                                 const Vector8<double>& u, SimulationSummary& summary) {
   summary.max_integrator_holonomic_residual =
-      std::max(summary.max_integrator_holonomic_residual, std::abs(state.p_CF[2]));
+      std::max(summary.max_integrator_holonomic_residual, std::abs(tree.p_CF[2]));
   summary.max_integrator_nonholonomic_residual =
       std::max(summary.max_integrator_nonholonomic_residual, (G * u).cwiseAbs().maxCoeff());
 }
@@ -132,7 +127,11 @@ SimulationResult simulate(const SimulationOptions& options) {
   options.validate();
   const double cpu_start = thread_cpu_seconds();
   const WhippleModel model(options.bicycle);
-  const detail::RunSetup run{options, model, consistent_state(model, options.initial)};
+  const ConsistentState start = consistent_state(model, options.initial);
+  const TreeState<double> start_tree = tree_configuration(model, start.q);
+  const detail::RunSetup run{
+      options, model, start,
+      best_partition(constraint_jacobian(start_tree.pose, start_tree.Jw, start_tree.p_CF))};
   const Vector8<double>& q0 = run.start.q;
   const Vector8<double>& u0 = run.start.u;
 
@@ -145,8 +144,7 @@ SimulationResult simulate(const SimulationOptions& options) {
     summary.cpu_seconds = thread_cpu_seconds() - cpu_start;
     return result;
   }
-  const SpeedPartition partition = best_partition(dynamics_terms(model, q0, u0, {}).G);
-  detail::refuse_lift_off_at_start(state_forces(model, q0, u0, *tau0, partition).contact);
+  detail::refuse_lift_off_at_start(state_forces(model, q0, u0, *tau0, run.start_partition).contact);
 
   if (options.integrator == Integrator::erk) {
     detail::run_erk(run, result);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "whipple/nonlinear/constrained_accelerations.hpp"
 #include "whipple/nonlinear/initial_conditions.hpp"
 #include "whipple/nonlinear/simulation.hpp"
 #include "whipple/nonlinear/speed_partition.hpp"
@@ -18,6 +19,7 @@ struct RunSetup {
   const SimulationOptions& options;
   const WhippleModel& model;
   ConsistentState start;
+  SpeedPartition start_partition;  ///< best_partition of G at the start (pitch rate free)
 
   /// The options' input functions at (t, q, u) (zero where empty).
   GeneralizedInputs<double> inputs(double t, const Vector8<double>& q, const Vector8<double>& u) const;
@@ -30,25 +32,24 @@ std::optional<GeneralizedInputs<double>> inputs_at_start(const RunSetup& run, Si
 /// Root functions: 0, 1: the fall limit on either side; 2, 3: rear and front normal force.
 enum Root : int { kLeanRight, kLeanLeft, kRearNormal, kFrontNormal, kRootCount };
 
-/// The kRootCount event functions at a state on the constraints, the normal forces from the
-/// state's own accelerations (constrained_accelerations.hpp), not from a noisy multiplier.
-/// @throws NoConfigurationError where the constrained solve is singular.
-void event_functions(const RunSetup& run, double t, const Vector8<double>& q, const Vector8<double>& u,
-                     const SpeedPartition& partition, double* g);
+/// The kRootCount event functions at a state with lean phi and the contact forces of its
+/// own accelerations (state_forces in trajectory.hpp), not of a noisy multiplier.
+void event_functions(const SimulationOptions& options, double phi, const ContactForces<double>& contact,
+                     double* g);
 
 /// Ends a run that stopped at a root "fell" (unless it failed already): the event among the
 /// roots found and the message naming it and the time t.
 void record_fall(const std::vector<int>& found, double fall_limit, double t, SimulationSummary& summary);
 
-/// Appends the sample of (q, u), a state on the constraints, at t. An input or a solve that
-/// throws fails the run (the first failure's message is kept) and the sample is left out.
-/// Then asks the options' interrupt whether to stop, and if so ends the run interrupted.
-void append_sample(const RunSetup& run, double t, const Vector8<double>& q, const Vector8<double>& u,
-                   const SpeedPartition& partition, SimulationResult& result);
+/// Appends the sample of a state on the constraints at t. An input or a solve that throws
+/// fails the run (the first failure's message is kept) and the sample is left out. Then asks
+/// the options' interrupt whether to stop, and if so ends the run interrupted.
+void append_sample(const RunSetup& run, double t, const StateOnConstraints& state, SimulationResult& result);
 
-/// Raises the summary's integrator residuals to those of the integrator's own state (q, u).
-void record_integrator_residuals(const RunSetup& run, const Vector8<double>& q, const Vector8<double>& u,
-                                 SimulationSummary& summary);
+/// Raises the summary's integrator residuals to those of the integrator's own state: its tree
+/// configuration, G there and the rates u.
+void record_integrator_residuals(const TreeState<double>& tree, const ConstraintJacobian<double>& G,
+                                 const Vector8<double>& u, SimulationSummary& summary);
 
 /// The output times: k * output_step for k = 1 .. output_count(), the last the duration.
 long output_count(const SimulationOptions& options);

@@ -7,34 +7,44 @@
 
 namespace whipple {
 
-StateForces state_forces(const WhippleModel& model, const TreeState<double>& state,
-                         const ConstraintJacobian<double>& G, const GeneralizedInputs<double>& tau,
-                         const SpeedPartition& partition) {
-  const auto solved = constrained_accelerations(model, state, G, tau, partition);
-  if (!solved) {
+namespace {
+NoConfigurationError degenerate_constraints() {
+  return NoConfigurationError("the contact constraints are degenerate (the front axle is vertical)");
+}
+}  // namespace
+
+StateForces state_forces(const WhippleModel& model, const StateOnConstraints& s,
+                         const GeneralizedInputs<double>& tau) {
+  const auto u_dot = kane_accelerations(model, s.tree, s.motions, tau);
+  if (!u_dot) {
     // With the split's block of G regular, G has full row rank and what failed is N^T M N: an
     // allowed motion without kinetic energy, a property of the bicycle, not of the state.
-    if (AllowedMotions(G, partition).regular()) throw singular_mass_error();
-    throw NoConfigurationError("the contact constraints are degenerate (the front axle is vertical)");
+    if (s.motions.regular()) throw singular_mass_error();
+    throw degenerate_constraints();
   }
-  return {solved->u_dot, contact_forces(model, state, solved->u_dot, solved->lambda)};
+  return state_forces(model, s, *u_dot, tau);
+}
+
+StateForces state_forces(const WhippleModel& model, const StateOnConstraints& s, const Vector8<double>& u_dot,
+                         const GeneralizedInputs<double>& tau) {
+  const auto lambda = constraint_multipliers(model, s, u_dot, tau);
+  if (!lambda) throw degenerate_constraints();
+  return {u_dot, contact_forces(model, s.tree, u_dot, *lambda)};
 }
 
 StateForces state_forces(const WhippleModel& model, const Vector8<double>& q, const Vector8<double>& u,
                          const GeneralizedInputs<double>& tau, const SpeedPartition& partition) {
-  const TreeState<double> state = tree_state(model, q, u);
-  return state_forces(model, state, constraint_jacobian(state.pose, state.Jw, state.p_CF), tau, partition);
+  return state_forces(model, state_on_constraints(model, q, u, partition), tau);
 }
 
-TrajectorySample make_sample(const WhippleModel& model, double t, const Vector8<double>& q,
-                             const Vector8<double>& u, const GeneralizedInputs<double>& tau,
-                             const SpeedPartition& partition) {
-  const TreeState<double> state = tree_state(model, q, u);
-  const ConstraintJacobian<double> G = constraint_jacobian(state.pose, state.Jw, state.p_CF);
-  const Energy<double> e = energy(model, state, u);
-  const ConstraintVector<double> contact_velocity = G * u;
+TrajectorySample make_sample(const WhippleModel& model, double t, const StateOnConstraints& state,
+                             const GeneralizedInputs<double>& tau) {
+  const Vector8<double>& q = state.q;
+  const Vector8<double>& u = state.u;
+  const Energy<double> e = energy(model, state.tree, u);
+  const ConstraintVector<double> contact_velocity = state.G * u;
 
-  const StateForces forces = state_forces(model, state, G, tau, partition);
+  const StateForces forces = state_forces(model, state, tau);
 
   TrajectorySample s;
   s.t = t;
@@ -48,7 +58,7 @@ TrajectorySample make_sample(const WhippleModel& model, double t, const Vector8<
   s.kinetic = e.kinetic;
   s.potential = e.potential;
   s.total = e.total();
-  s.holonomic_residual = std::abs(state.p_CF[2]);  // Phi: the front contact's height
+  s.holonomic_residual = std::abs(state.tree.p_CF[2]);  // Phi: the front contact's height
   s.nonholonomic_residual = contact_velocity.tail<4>().cwiseAbs().maxCoeff();
   s.vertical_velocity_residual = std::abs(contact_velocity[0]);
   return s;

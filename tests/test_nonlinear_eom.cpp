@@ -156,7 +156,8 @@ TEST(NonlinearEom, KanesEquationsForAnyRateSplitAgreeWithTheFullSolve) {
                 1e-12 * terms.f.cwiseAbs().maxCoeff()) << bicycle.name;
       for (const SpeedPartition& split :
            {best_partition(terms.G), best_partition(terms.G, PitchRate::dependent), fixed}) {
-        const auto kane = constrained_accelerations(model, tree, terms.G, inputs(), split);
+        const auto kane = constrained_accelerations(
+            model, StateOnConstraints{eom.q, eom.u, tree, terms.G, AllowedMotions(terms.G, split)}, inputs());
         ASSERT_TRUE(kane.has_value()) << bicycle.name;
         const std::string where = bicycle.name + " at phi = " + std::to_string(state.phi) +
                                   ", delta = " + std::to_string(state.delta);

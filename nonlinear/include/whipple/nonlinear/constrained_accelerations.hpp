@@ -47,16 +47,36 @@ std::optional<Vector8<double>> kane_accelerations(const WhippleModel& model, con
                                                   const AllowedMotions& motions,
                                                   const GeneralizedInputs<double>& tau);
 
-/// The same accelerations and multipliers by Kane's equations for a rate split
-/// (kane_accelerations above), then lambda = (G G^T)^-1 G (M u' - f), both summed body by
-/// body (dynamics.hpp), at G = constraint_jacobian of the state. Three and five unknowns
-/// instead of thirteen: cheaper, for the samples and the lift-off events that the
-/// integrators evaluate at every step. Agrees with the solve above to rounding
-/// (test_nonlinear_eom); std::nullopt where N^T M N or G G^T is not numerically positive
-/// definite.
-std::optional<ConstrainedAccelerations<double>> constrained_accelerations(
-    const WhippleModel& model, const TreeState<double>& state, const ConstraintJacobian<double>& G,
-    const GeneralizedInputs<double>& tau, const SpeedPartition& partition);
+/// A state on the constraints with what the dynamics of a rate split need of it, evaluated
+/// once for all who use it (the right-hand side, the events and the samples).
+struct StateOnConstraints {
+  Vector8<double> q;           ///< the eight coordinates, Phi(q) = 0
+  Vector8<double> u;           ///< the eight rates, G u = 0
+  TreeState<double> tree;      ///< kinematics at (q, u), the motion included
+  ConstraintJacobian<double> G;
+  AllowedMotions motions;      ///< of the split: u = N u_I
+};
+
+/// The state (q, u) with the allowed motions of `partition`.
+StateOnConstraints state_on_constraints(const WhippleModel& model, const Vector8<double>& q,
+                                        const Vector8<double>& u, const SpeedPartition& partition);
+
+/// The multipliers of the accelerations u' (on the constraints) at a state:
+/// lambda = (G G^T)^-1 G (M u' - f), M u' - f summed body by body (dynamics.hpp);
+/// std::nullopt where G G^T is not numerically positive definite.
+std::optional<ConstraintVector<double>> constraint_multipliers(const WhippleModel& model,
+                                                               const StateOnConstraints& s,
+                                                               const Vector8<double>& u_dot,
+                                                               const GeneralizedInputs<double>& tau);
+
+/// The same accelerations and multipliers by Kane's equations for the state's rate split
+/// (kane_accelerations above), then constraint_multipliers. Three and five unknowns instead
+/// of thirteen: cheaper, for the samples and the lift-off events that the integrators
+/// evaluate at every step. Agrees with the solve above to rounding (test_nonlinear_eom);
+/// std::nullopt where N^T M N or G G^T is not numerically positive definite.
+std::optional<ConstrainedAccelerations<double>> constrained_accelerations(const WhippleModel& model,
+                                                                          const StateOnConstraints& s,
+                                                                          const GeneralizedInputs<double>& tau);
 
 #define WHIPPLE_CONSTRAINED_ACCELERATIONS_INSTANTIATIONS(prefix, T)                         \
   prefix template std::optional<Vector8<T>> rates_on_the_constraints(                       \

@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include "whipple/nonlinear/constrained_accelerations.hpp"
 #include "whipple/nonlinear/coordinates.hpp"
 #include "whipple/nonlinear/dynamics.hpp"
 #include "whipple/nonlinear/model.hpp"
@@ -37,23 +38,25 @@ struct StateForces {
   ContactForces<double> contact;   ///< ground forces on the wheels, heading frames [N]
 };
 
-/// At a tree state and its G, with the inputs tau.
+/// At a state on the constraints, with the inputs tau.
 /// @throws NoConfigurationError where the constraints are degenerate (the front axle
 ///   vertical); NonlinearModelError (singular_mass_error) where the mass matrix is singular on
 ///   the allowed motions.
-StateForces state_forces(const WhippleModel& model, const TreeState<double>& state,
-                         const ConstraintJacobian<double>& G, const GeneralizedInputs<double>& tau,
-                         const SpeedPartition& partition);
+StateForces state_forces(const WhippleModel& model, const StateOnConstraints& s,
+                         const GeneralizedInputs<double>& tau);
+
+/// With the state's accelerations u_dot already known (Kane's, for the same inputs).
+/// @throws NoConfigurationError where the constraints are degenerate.
+StateForces state_forces(const WhippleModel& model, const StateOnConstraints& s, const Vector8<double>& u_dot,
+                         const GeneralizedInputs<double>& tau);
 
 /// At (q, u) with the inputs tau. @throws as the state_forces above.
 StateForces state_forces(const WhippleModel& model, const Vector8<double>& q, const Vector8<double>& u,
                          const GeneralizedInputs<double>& tau, const SpeedPartition& partition);
 
-/// The sample at time t of the state (q, u) (on the constraints) with inputs tau. The
-/// accelerations and contact forces are those of the state itself (state_forces).
-/// @throws as state_forces.
-TrajectorySample make_sample(const WhippleModel& model, double t, const Vector8<double>& q,
-                             const Vector8<double>& u, const GeneralizedInputs<double>& tau,
-                             const SpeedPartition& partition);
+/// The sample at time t of a state on the constraints with inputs tau. The accelerations and
+/// contact forces are those of the state itself (state_forces). @throws as state_forces.
+TrajectorySample make_sample(const WhippleModel& model, double t, const StateOnConstraints& s,
+                             const GeneralizedInputs<double>& tau);
 
 }  // namespace whipple
