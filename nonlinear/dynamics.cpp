@@ -46,18 +46,30 @@ DynamicsTerms<T> dynamics_terms(const WhippleModel& model, const TreeState<T>& s
 KaneTerms kane_terms(const WhippleModel& model, const TreeState<double>& s,
                      const Eigen::Matrix<double, kCoordinateCount, 3>& N, const Vector8<double>& a_0,
                      const GeneralizedInputs<double>& tau) {
+  // The bodies' velocities for each allowed motion N e_j (Jv N, Jw N column by column) and
+  // for a_0 (Jv a_0, Jw a_0), by the tree's recursion.
+  std::array<BodyVelocities<double>, 4> motion;
+  for (int j = 0; j < 3; ++j) motion[j] = body_velocities(s.pose, Vector8<double>(N.col(j)));
+  motion[3] = body_velocities(s.pose, a_0);
   KaneTerms k{Eigen::Matrix3d::Zero(), Eigen::Vector3d::Zero()};
-  for (const detail::BodyView<double>& b : detail::body_views(model, s)) {
-    const detail::BodyLoads<double> loads = detail::body_loads(b, model.geometry().g);
-    const double m = b.inertia.m;
-    const Eigen::Matrix3d JvN = b.Jv * N, JwN = b.Jw * N;
-    const Eigen::Matrix3d IJwN = loads.I_N * JwN;
-    k.mass.noalias() += m * (JvN.transpose() * JvN);
-    k.mass.noalias() += JwN.transpose() * IJwN;
+  const std::array<detail::BodyView<double>, 4> bodies = detail::body_views(model, s);
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const detail::BodyLoads<double> loads = detail::body_loads(bodies[b], model.geometry().g);
+    const double m = bodies[b].inertia.m;
+    std::array<Eigen::Vector3d, 4> Iw;
+    for (int j = 0; j < 4; ++j) Iw[j] = loads.I_N * motion[j].omega[b];
     // f - M a_0, body by body: the loads less the inertia of the accelerations a_0.
-    k.force.noalias() += JvN.transpose() * (loads.force - m * (b.Jv * a_0));
-    k.force.noalias() += JwN.transpose() * (loads.torque - loads.I_N * (b.Jw * a_0));
+    const Eigen::Vector3d force = loads.force - m * motion[3].v[b];
+    const Eigen::Vector3d torque = loads.torque - Iw[3];
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector3d& v_i = motion[i].v[b];
+      const Eigen::Vector3d& w_i = motion[i].omega[b];
+      for (int j = i; j < 3; ++j) k.mass(i, j) += m * v_i.dot(motion[j].v[b]) + w_i.dot(Iw[j]);
+      k.force[i] += v_i.dot(force) + w_i.dot(torque);
+    }
   }
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < i; ++j) k.mass(i, j) = k.mass(j, i);
   k.force.noalias() += tau.T_phi * N.row(kPhi).transpose() + tau.T_delta * N.row(kDelta).transpose() +
                        tau.T_thetaR * N.row(kThetaR).transpose();
   return k;

@@ -104,6 +104,22 @@ TreeMotion<T> tree_motion(const TreePose<T>& pose, const Vector8<T>& u) {
   return m;
 }
 
+template <class T>
+BodyVelocities<T> body_velocities(const TreePose<T>& pose, const Vector8<T>& r) {
+  // The columns of angular_jacobians and point_jacobian, summed along the tree: yaw and lean
+  // turn L about P, pitch turns B about Ro, steer turns H about S, the spins move no hub.
+  const Vector3<T> w_L = Vector3<T>(T(0.0), T(0.0), r[kPsi]) + pose.x_Y * r[kPhi];
+  const Vector3<T> w_B = w_L + pose.y_L * r[kThetaB];
+  const Vector3<T> w_H = w_B + pose.e_N * r[kDelta];
+  const Vector3<T> v_Ro = Vector3<T>(r[kXP], r[kYP], T(0.0)) + w_L.cross(pose.p_Ro - pose.p_P);
+  const Vector3<T> v_S = v_Ro + w_B.cross(pose.p_S - pose.p_Ro);
+  BodyVelocities<T> b;
+  b.omega = {w_B + pose.y_L * r[kThetaR], w_B, w_H, w_H + pose.n_F * r[kThetaF]};
+  b.v = {v_Ro, v_Ro + w_B.cross(pose.p_Bo - pose.p_Ro), v_S + w_H.cross(pose.p_Ho - pose.p_S),
+         v_S + w_H.cross(pose.p_Fo - pose.p_S)};
+  return b;
+}
+
 WHIPPLE_FOR_EACH_SCALAR(WHIPPLE_KINEMATICS_INSTANTIATIONS, )
 
 }  // namespace whipple

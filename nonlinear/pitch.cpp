@@ -10,35 +10,55 @@
 #include "whipple/common/number_text.hpp"
 #include "whipple/nonlinear/contact.hpp"
 #include "whipple/nonlinear/kinematics.hpp"
+#include "whipple/nonlinear/rotation.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
 
 namespace whipple {
 namespace {
 
-/// Phi and dPhi/dtheta_B at (phi, theta_B, delta). dPhi/dtheta_B is the z-row of the front
+/// Phi and dPhi/dtheta_B at (phi, theta_B, delta) for fixed lean and steer, with psi, x_P
+/// and y_P at zero (Phi depends on none of them). dPhi/dtheta_B is the z-row of the front
 /// contact point's velocity for a unit pitch rate (the envelope argument of contact.hpp).
-/// Returns std::nullopt where the front axle is vertical (no lowest rim point).
+/// What does not depend on theta_B is computed once: the lean frame and, in B's axes, the
+/// front axle and the hub's offset from Ro (the chain of tree_pose in kinematics.cpp).
 template <class T>
-std::optional<std::pair<T, T>> pitch_residual(const WhippleModel& model, const T& phi,
-                                              const T& theta_B, const T& delta) {
-  Vector8<T> q = Vector8<T>::Zero();
-  q[kPhi] = phi;
-  q[kThetaB] = theta_B;
-  q[kDelta] = delta;
-  const TreePose<T> pose = tree_pose(model, q);
-  if (!(std::abs(value_of(pose.n_F[2])) < 1.0 - 1e-12)) return std::nullopt;
-  const Vector3<T> p_CF = front_contact_point(model, pose, front_contact_direction(pose.n_F));
-  const T dPhi = pose.y_L[0] * (p_CF[1] - pose.p_Ro[1]) - pose.y_L[1] * (p_CF[0] - pose.p_Ro[0]);
-  return std::pair<T, T>{p_CF[2], dPhi};
-}
+class PitchResidual {
+ public:
+  PitchResidual(const WhippleModel& model, const T& phi, const T& delta) : g_(model.geometry()) {
+    using std::cos;
+    using std::sin;
+    R_NL_ = rotation_x<T>(cos(phi), sin(phi));
+    const Matrix3<T> R_BH = rotation_about_axis<T>(cos(delta), sin(delta), g_.e_eT_B, g_.e_cross_B);
+    n_F_B_ = R_BH.col(1);
+    p_RoFo_B_ = g_.p_RoS_B.template cast<T>() + R_BH * g_.p_SFo_H.template cast<T>();
+    p_Ro_ = -T(g_.rR) * R_NL_.col(2);
+  }
+
+  /// std::nullopt where the front axle is vertical (no lowest rim point).
+  std::optional<std::pair<T, T>> operator()(const T& theta_B) const {
+    using std::cos;
+    using std::sin;
+    const Matrix3<T> R_NB = R_NL_ * rotation_y<T>(cos(theta_B), sin(theta_B));
+    const Vector3<T> n_F = R_NB * n_F_B_;
+    if (!(std::abs(value_of(n_F[2])) < 1.0 - 1e-12)) return std::nullopt;
+    const Vector3<T> p_CF = p_Ro_ + R_NB * p_RoFo_B_ + T(g_.rF) * front_contact_direction(n_F).d;
+    const Vector3<T> y_L = R_NL_.col(1);
+    const T dPhi = y_L[0] * (p_CF[1] - p_Ro_[1]) - y_L[1] * (p_CF[0] - p_Ro_[0]);
+    return std::pair<T, T>{p_CF[2], dPhi};
+  }
+
+ private:
+  const ModelGeometry& g_;
+  Matrix3<T> R_NL_;
+  Vector3<T> n_F_B_, p_RoFo_B_, p_Ro_;
+};
 
 /// Safeguarded Newton (bisection fallback) for Phi(theta) = 0 on a bracket [a, b] with
 /// Phi(a) Phi(b) <= 0.
-double newton_in_bracket(const WhippleModel& model, double phi, double delta, double a,
-                         double b, double Phi_a) {
+double newton_in_bracket(const PitchResidual<double>& residual, double a, double b, double Phi_a) {
   double theta = 0.5 * (a + b);
   for (int iteration = 0; iteration < 200; ++iteration) {
-    const auto r = pitch_residual(model, phi, theta, delta);
+    const auto r = residual(theta);
     if (!r) {  // vertical front axle inside the bracket: bisect past it
       theta = 0.5 * (a + b);
       continue;
@@ -68,7 +88,8 @@ double newton_in_bracket(const WhippleModel& model, double phi, double delta, do
 /// The root nearest theta_B = 0, or std::nullopt if the front wheel cannot touch the ground
 /// for any pitch in [-pi, pi].
 std::optional<double> find_pitch(const WhippleModel& model, double phi, double delta) {
-  const auto r0 = pitch_residual(model, phi, 0.0, delta);
+  const PitchResidual<double> residual(model, phi, delta);
+  const auto r0 = residual(0.0);
   if (!r0) return std::nullopt;
   if (r0->first == 0.0) return 0.0;
   const double downhill = (r0->first / r0->second > 0.0) ? -1.0 : 1.0;
@@ -77,10 +98,10 @@ std::optional<double> find_pitch(const WhippleModel& model, double phi, double d
   for (const double direction : {downhill, -downhill}) {
     double a = 0.0, Phi_a = r0->first;
     for (double theta = direction * h; std::abs(theta) <= pi; theta += direction * h) {
-      const auto r = pitch_residual(model, phi, theta, delta);
+      const auto r = residual(theta);
       if (!r) break;
       if ((r->first < 0.0) != (Phi_a < 0.0)) {
-        return newton_in_bracket(model, phi, delta, a, theta, Phi_a);
+        return newton_in_bracket(residual, a, theta, Phi_a);
       }
       a = theta;
       Phi_a = r->first;
@@ -117,8 +138,9 @@ double solve_pitch(const WhippleModel& model, double phi, double delta) {
 
 double solve_pitch_from(const WhippleModel& model, double phi, double delta, double theta_guess) {
   double theta = theta_guess;
+  const PitchResidual<double> residual(model, phi, delta);
   for (int iteration = 0; iteration < 6 && std::isfinite(theta); ++iteration) {
-    const auto r = pitch_residual(model, phi, theta, delta);
+    const auto r = residual(theta);
     if (!r) break;
     const double step = r->first / r->second;
     theta -= step;
@@ -136,7 +158,7 @@ double solve_pitch_from(const WhippleModel& model, double phi, double delta, dou
 template <class T>
 T solve_pitch(const WhippleModel& model, const T& phi, const T& delta) {
   const T theta_0(solve_pitch(model, value_of(phi), value_of(delta)));
-  const auto r = pitch_residual(model, phi, theta_0, delta);  // exists: solved above
+  const auto r = PitchResidual<T>(model, phi, delta)(theta_0);  // exists: solved above
   return theta_0 - (r->first - T(value_of(r->first))) / r->second;
 }
 

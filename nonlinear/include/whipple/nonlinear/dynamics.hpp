@@ -121,9 +121,9 @@ BodyLoads<T> body_loads(const BodyView<T>& b, double g) {
 
 /// Kane's equations for a rate split: with u' = N u_I' + a_0 on the constraints,
 ///   (N^T M N) u_I' = N^T (f - M a_0),
-/// summed body by body from the projected Jacobians Jv N and Jw N (3 x 3 each) without
-/// forming M and f (8 x 8 and 8): the explicit integrator's right-hand side, about half the
-/// work of dynamics_terms and the products with N after it.
+/// summed body by body from each body's velocities for the allowed motions N e_j and for a_0
+/// (body_velocities in kinematics.hpp: the columns of Jv N and Jw N by the tree's recursion)
+/// without forming M and f (8 x 8 and 8): the explicit integrator's right-hand side.
 struct KaneTerms {
   Eigen::Matrix3d mass;   ///< N^T M N
   Eigen::Vector3d force;  ///< N^T (f - M a_0)

@@ -12,6 +12,8 @@
 // the scalars of scalar.hpp.
 #pragma once
 
+#include <array>
+
 #include <Eigen/Core>
 
 #include "whipple/nonlinear/coordinates.hpp"
@@ -80,12 +82,25 @@ struct TreeMotion {
 template <class T>
 TreeMotion<T> tree_motion(const TreePose<T>& pose, const Vector8<T>& u);
 
+/// The four bodies' angular and mass-centre velocities at rates r, in the order R, B, H, F:
+/// Jw r and Jv r of the tree, by its recursion (each body's from its parent's) rather than
+/// the 3 x 8 products.
+template <class T>
+struct BodyVelocities {
+  std::array<Vector3<T>, 4> omega;  ///< angular velocities
+  std::array<Vector3<T>, 4> v;      ///< mass-centre velocities
+};
+
+template <class T>
+BodyVelocities<T> body_velocities(const TreePose<T>& pose, const Vector8<T>& r);
+
 #define WHIPPLE_KINEMATICS_INSTANTIATIONS(prefix, T)                                        \
   prefix template TreePose<T> tree_pose(const WhippleModel&, const Vector8<T>&);            \
   prefix template AngularJacobians<T> angular_jacobians(const TreePose<T>&);                \
   prefix template Jacobian3x8<T> point_jacobian(const Jacobian3x8<T>&, const TreePose<T>&,  \
                                                 const Vector3<T>&);                         \
-  prefix template TreeMotion<T> tree_motion(const TreePose<T>&, const Vector8<T>&);
+  prefix template TreeMotion<T> tree_motion(const TreePose<T>&, const Vector8<T>&);          \
+  prefix template BodyVelocities<T> body_velocities(const TreePose<T>&, const Vector8<T>&);
 WHIPPLE_FOR_EACH_SCALAR(WHIPPLE_KINEMATICS_INSTANTIATIONS, extern)
 
 }  // namespace whipple
