@@ -14,7 +14,7 @@ OdeModel::OdeModel(const WhippleModel& model, const SpeedPartition& partition, d
 
 void OdeModel::set_partition(const SpeedPartition& partition) {
   partition_ = partition;
-  for (Kept& k : kept_) k.evaluation.reset();  // x means other rates now
+  for (Kept& k : kept_) k.valid = false;  // x means other rates now
 }
 
 Vector OdeModel::pack(const Vector8<double>& q, const Vector8<double>& u) const {
@@ -32,39 +32,48 @@ Vector8<double> free_coordinates(const double* x) {
 }
 }  // namespace
 
-StateOnConstraints OdeModel::unpack(const double* x) {
-  Vector8<double> q = free_coordinates(x);
+void OdeModel::unpack_into(const double* x, StateOnConstraints& s) {
+  Vector8<double>& q = s.q;
+  q = free_coordinates(x);
   const double guess = theta_B_ + dtheta_dphi_ * (q[kPhi] - phi_) + dtheta_ddelta_ * (q[kDelta] - delta_);
   theta_B_ = solve_pitch_from(model_, q[kPhi], q[kDelta], guess);  // Phi(q) = 0
   q[kThetaB] = theta_B_;
-  TreeState<double> tree = tree_configuration(model_, q);
-  const ConstraintJacobian<double> G = constraint_jacobian(tree.pose, tree.Jw, tree.p_CF);
+  s.tree = tree_configuration(model_, q);
+  s.G = constraint_jacobian(s.tree.pose, s.tree.Jw, s.tree.p_CF);
   phi_ = q[kPhi];
   delta_ = q[kDelta];
-  dtheta_dphi_ = -G(0, kPhi) / G(0, kThetaB);  // G's row 0 is Phi_q (contact.hpp)
-  dtheta_ddelta_ = -G(0, kDelta) / G(0, kThetaB);
-  AllowedMotions motions(G, partition_);
-  if (!motions.regular()) throw NoConfigurationError("the rate split's dependent block of G is singular");
-  const Vector8<double> u = motions.N() * Eigen::Map<const Eigen::Vector3d>(x + kSpeeds);  // G u = 0
-  tree.motion = tree_motion(tree.pose, u);
-  return StateOnConstraints{q, u, tree, G, motions};
+  dtheta_dphi_ = -s.G(0, kPhi) / s.G(0, kThetaB);  // G's row 0 is Phi_q (contact.hpp)
+  dtheta_ddelta_ = -s.G(0, kDelta) / s.G(0, kThetaB);
+  s.motions = AllowedMotions(s.G, partition_);
+  if (!s.motions.regular()) throw NoConfigurationError("the rate split's dependent block of G is singular");
+  s.u = s.motions.N() * Eigen::Map<const Eigen::Vector3d>(x + kSpeeds);  // G u = 0
+  s.tree.motion = tree_motion(s.tree.pose, s.u);
+}
+
+StateOnConstraints OdeModel::unpack(const double* x) {
+  StateOnConstraints s;
+  unpack_into(x, s);
+  return s;
 }
 
 const Evaluation& OdeModel::evaluate(double t, const double* x) {
   for (const Kept& k : kept_) {
-    if (k.evaluation && k.t == t && std::equal(k.x.begin(), k.x.end(), x)) return *k.evaluation;
+    if (k.valid && k.t == t && std::equal(k.x.begin(), k.x.end(), x)) return k.evaluation;
   }
   Kept& slot = kept_[older_];
   older_ = 1 - older_;
-  slot.evaluation.reset();  // a solve that throws leaves nothing kept
-  StateOnConstraints s = unpack(x);
-  const GeneralizedInputs<double> tau = inputs_(t, s.q, s.u);
-  const auto u_dot = kane_accelerations(model_, s.tree, s.motions, tau);
+  // Built in place (the state is a few kilobytes); a solve that throws leaves the slot invalid.
+  slot.valid = false;
+  Evaluation& e = slot.evaluation;
+  unpack_into(x, e.state);
+  e.tau = inputs_(t, e.state.q, e.state.u);
+  const auto u_dot = kane_accelerations(model_, e.state.tree, e.state.motions, e.tau);
   if (!u_dot) throw NoConfigurationError("the mass matrix is singular on the allowed motions");
-  slot.evaluation = Evaluation{std::move(s), tau, *u_dot};
+  e.u_dot = *u_dot;
   slot.t = t;
   slot.x = Eigen::Map<const Vector>(x);
-  return *slot.evaluation;
+  slot.valid = true;
+  return e;
 }
 
 void OdeModel::derivative(double t, const double* x, double* x_dot) {

@@ -13,7 +13,6 @@
 
 #include <array>
 #include <functional>
-#include <optional>
 
 #include <Eigen/Core>
 
@@ -67,6 +66,8 @@ class OdeModel {
   void derivative(double t, const double* x, double* x_dot);
 
  private:
+  void unpack_into(const double* x, StateOnConstraints& s);
+
   const WhippleModel& model_;
   SpeedPartition partition_;
   Inputs inputs_;
@@ -77,7 +78,8 @@ class OdeModel {
   double dtheta_dphi_ = 0.0, dtheta_ddelta_ = 0.0;
   // The kept evaluations with their (t, x); a new one replaces the older.
   struct Kept {
-    std::optional<Evaluation> evaluation;
+    bool valid = false;
+    Evaluation evaluation;
     double t = 0.0;
     Vector x;
   };

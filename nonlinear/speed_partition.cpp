@@ -59,7 +59,7 @@ bool update_partition(const ConstraintJacobian<double>& G, SpeedPartition& parti
 }
 
 AllowedMotions::AllowedMotions(const ConstraintJacobian<double>& G, const SpeedPartition& partition)
-    : partition_(partition) {
+    : partition_(partition), regular_(true) {
   for (int j = 0; j < 5; ++j) lu_.col(j) = G.col(partition.dependent[j]);
   // Gaussian elimination with partial pivoting, written out for the fixed 5 x 5 block: the
   // explicit integrator factors it at every evaluation, and Eigen's PartialPivLU takes the

@@ -46,6 +46,8 @@ bool update_partition(const ConstraintJacobian<double>& G, SpeedPartition& parti
 /// so that every u' on the constraints is N u_I' + a_0.
 class AllowedMotions {
  public:
+  /// None: regular() is false until one is assigned.
+  AllowedMotions() = default;
   AllowedMotions(const ConstraintJacobian<double>& G, const SpeedPartition& partition);
   /// Whether G_D is regular (no zero pivot); N and a_0 are meaningless otherwise.
   bool regular() const { return regular_; }
@@ -56,10 +58,10 @@ class AllowedMotions {
   /// x with G_D x = b.
   Eigen::Matrix<double, 5, 1> solve(Eigen::Matrix<double, 5, 1> b) const;
 
-  SpeedPartition partition_;
+  SpeedPartition partition_{};
   Eigen::Matrix<double, 5, 5> lu_;  ///< L (unit, below the diagonal) and U of P G_D
   std::array<int, 5> pivot_{};      ///< row swapped into row k at step k
-  bool regular_ = true;
+  bool regular_ = false;
   Eigen::Matrix<double, kCoordinateCount, 3> N_;
 };
 
