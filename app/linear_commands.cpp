@@ -4,6 +4,7 @@
 
 #include "app/bicycle_loading.hpp"
 #include "app/text_format.hpp"
+#include "whipple/common/concat.hpp"
 #include "app/uncertainty_commands.hpp"
 #include "whipple/common/csv.hpp"
 #include "whipple/core/parameters_json.hpp"
@@ -113,9 +114,9 @@ std::string speeds_command(const SpeedsOptions& options) {
   const auto range = speeds.self_stable_range();
   if (options.format == OutputFormat::json) return output::to_json_text(output::speeds_json(bicycle.name, speeds));
   std::string out = "bicycle: " + bicycle.name + "\n";
-  out += "v_d = " + speed_text(speeds.v_d) + "   (two real roots merge into the weave)\n";
-  out += "v_w = " + speed_text(speeds.v_w) + "   (the weave turns stable: Hopf)\n";
-  out += "v_c = " + speed_text(speeds.v_c) + "   (the capsize root crosses 0)\n";
+  const std::optional<double>* values[] = {&speeds.v_d, &speeds.v_w, &speeds.v_c};
+  for (int i = 0; i < 3; ++i)
+    out += concat({kCriticalSpeedNames[i], " = ", speed_text(*values[i]), "   ", kCriticalSpeedMeanings[i], "\n"});
   out += "self-stable range: ";
   if (range) {
     // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string.

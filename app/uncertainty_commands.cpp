@@ -30,10 +30,6 @@ using uncertainty::MonteCarloResult;
 using uncertainty::SampleStatistics;
 
 // What each critical speed is, as the plain `speeds` prints it.
-constexpr const char* kSpeedMeanings[] = {"(two real roots merge into the weave)",
-                                          "(the weave turns stable: Hopf)",
-                                          "(the capsize root crosses 0)"};
-
 MonteCarloOptions monte_carlo_options(const UncertaintyOptions& options, std::vector<double> speeds,
                                       bool accept_measured_inertia) {
   MonteCarloOptions out;
@@ -78,9 +74,9 @@ std::string first_order_speeds_text(const std::string& name, const CriticalSpeed
   std::string out = concat({"bicycle: ", name,
                             "\nfirst-order standard uncertainties from the parameters' (taken as independent)\n"});
   const std::optional<FirstOrderValue>* values[] = {&speeds.v_d, &speeds.v_w, &speeds.v_c};
-  const char* names[] = {"v_d", "v_w", "v_c"};
   for (int i = 0; i < 3; ++i)
-    out += concat({names[i], " = ", value_text(*values[i], " m/s"), "   ", kSpeedMeanings[i], "\n"});
+    out += concat({kCriticalSpeedNames[i], " = ", value_text(*values[i], " m/s"), "   ",
+                   kCriticalSpeedMeanings[i], "\n"});
   out += "self-stable range: ";
   if (speeds.v_w && speeds.v_c && speeds.v_w->value < speeds.v_c->value) {
     out += concat({"(", value_text(speeds.v_w, ""), ", ", value_text(speeds.v_c, ""), ") m/s\n"});
@@ -94,9 +90,9 @@ std::string monte_carlo_speeds_text(const std::string& name, const MonteCarloOpt
                                     const MonteCarloResult& result) {
   std::string out = concat({"bicycle: ", name, "\n"}) + monte_carlo_heading(options, result);
   const SampleStatistics* values[] = {&result.v_d, &result.v_w, &result.v_c};
-  const char* names[] = {"v_d", "v_w", "v_c"};
   for (int i = 0; i < 3; ++i)
-    out += concat({names[i], " = ", statistics_text(*values[i], " m/s"), "   ", kSpeedMeanings[i], "\n"});
+    out += concat({kCriticalSpeedNames[i], " = ", statistics_text(*values[i], " m/s"), "   ",
+                   kCriticalSpeedMeanings[i], "\n"});
   return out;
 }
 

@@ -5,7 +5,6 @@
 #include <utility>
 
 #include "whipple/common/check.hpp"
-#include "whipple/common/number_text.hpp"
 
 namespace whipple {
 
@@ -62,18 +61,8 @@ AdvanceOutcome ErkIntegrator::step() {
   // In ARK_ONE_STEP mode the requested time only gives the direction of integration.
   const int flag = ERKStepEvolve(erk_.get(), t_ + 1.0, y_.get(), &t_reached, ARK_ONE_STEP);
   t_ = t_reached;
-  if (callback_error_.error) {
-    failure_message_ = "the right-hand side or root function threw at t = " + format_exact(t_) + ": " +
-                       exception_text(callback_error_.error);
-    callback_error_.error = nullptr;
-    return AdvanceOutcome::failed;
-  }
-  if (flag == ARK_ROOT_RETURN) return AdvanceOutcome::root;
-  if (flag < 0) {
-    failure_message_ = arkode_flag_name(flag) + ": " + last_arkode_message_;
-    return AdvanceOutcome::failed;
-  }
-  return AdvanceOutcome::reached;  // ARK_SUCCESS or ARK_TSTOP_RETURN
+  return advance_outcome(flag, ARK_ROOT_RETURN, t_, "the right-hand side or root function", callback_error_,
+                         &arkode_flag_name, last_arkode_message_, failure_message_);
 }
 
 void ErkIntegrator::interpolate(double t, double* y) {
