@@ -20,11 +20,6 @@
 namespace whipple::app {
 namespace {
 
-constexpr std::array<std::string_view, 7> kCoordinateNamesInOrder = {
-    "x_P", "y_P", "psi", "phi", "delta", "theta_R", "theta_F"};
-constexpr std::array<std::string_view, 3> kSpeedNamesInOrder = {"phi_dot", "delta_dot",
-                                                               "theta_R_dot"};
-
 /// "a,b,c" with exactly names.size() finite numbers; an error names the option and the value.
 template <std::size_t N>
 Eigen::Matrix<double, static_cast<int>(N), 1> parse_values(std::string_view text, std::string_view option,
@@ -82,8 +77,8 @@ std::string eom_text(const std::string& bicycle, const EquationsOfMotion<double>
 
 std::string eom_command(const EomOptions& options) {
   const EomCoordinates<double> coordinates =
-      parse_values(options.coordinates, "--coordinates", kCoordinateNamesInOrder);
-  const EomSpeeds<double> speeds = parse_values(options.speeds, "--speeds", kSpeedNamesInOrder);
+      parse_values(options.coordinates, "--coordinates", kEomCoordinateNames);
+  const EomSpeeds<double> speeds = parse_values(options.speeds, "--speeds", kEomSpeedNames);
   const ParameterSet bicycle = load_command_bicycle(options.bicycle, options.accept_measured_inertia);
   const WhippleModel model = nonlinear_model(bicycle);
   const EquationsOfMotion<double> eom = [&] {

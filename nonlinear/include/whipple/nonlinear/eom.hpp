@@ -10,6 +10,9 @@
 // there for the scalars of scalar.hpp.
 #pragma once
 
+#include <array>
+#include <string_view>
+
 #include <Eigen/Core>
 
 #include "whipple/nonlinear/contact.hpp"
@@ -30,6 +33,15 @@ static_assert(kFreeCoordinates[kEomXP] == kXP && kFreeCoordinates[kEomYP] == kYP
               kFreeCoordinates[kEomThetaF] == kThetaF);
 /// Index of each independent speed in EomSpeeds.
 enum EomSpeed : int { kEomPhiDot = 0, kEomDeltaDot, kEomThetaRDot };
+
+/// The names of EomCoordinates' entries: kCoordinateNames of kFreeCoordinates.
+inline constexpr std::array<std::string_view, 7> kEomCoordinateNames = [] {
+  std::array<std::string_view, 7> names{};
+  for (std::size_t i = 0; i < names.size(); ++i) names[i] = kCoordinateNames[kFreeCoordinates[i]];
+  return names;
+}();
+/// The names of EomSpeeds' entries, as in the JSON outputs.
+inline constexpr std::array<std::string_view, 3> kEomSpeedNames = {"phi_dot", "delta_dot", "theta_R_dot"};
 
 /// (x_P, y_P, psi, phi, delta, theta_R, theta_F) [m, m, rad, rad, rad, rad, rad].
 template <class T>

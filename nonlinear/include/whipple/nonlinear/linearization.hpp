@@ -20,16 +20,19 @@
 
 namespace whipple {
 
-/// Index of each variable of the linearization: EomCoordinates, then EomSpeeds, then inputs.
+/// Index of each variable of the linearization: EomCoordinates, then EomSpeeds, then inputs
+/// (the indices of eom.hpp, offset).
 enum LinearizationVariable : int {
-  kLinXP = 0, kLinYP, kLinPsi, kLinPhi, kLinDelta, kLinThetaR, kLinThetaF,  // coordinates
-  kLinPhiDot, kLinDeltaDot, kLinThetaRDot,                                 // speeds
-  kLinTPhi, kLinTDelta,                                                    // inputs
+  kLinXP = kEomXP, kLinYP = kEomYP, kLinPsi = kEomPsi, kLinPhi = kEomPhi, kLinDelta = kEomDelta,
+  kLinThetaR = kEomThetaR, kLinThetaF = kEomThetaF,  // coordinates
+  kLinPhiDot = 7 + kEomPhiDot, kLinDeltaDot = 7 + kEomDeltaDot, kLinThetaRDot = 7 + kEomThetaRDot,  // speeds
+  kLinTPhi = 10, kLinTDelta = 11,  // inputs
 };
 inline constexpr int kLinearizationVariableCount = 12;
 
-/// Index of each output: the accelerations of the independent coordinates.
-enum LinearizationOutput : int { kLinPhiDDot = 0, kLinDeltaDDot, kLinThetaRDDot };
+/// Index of each output: the accelerations of the independent coordinates, as EomSpeed.
+enum LinearizationOutput : int {
+  kLinPhiDDot = kEomPhiDot, kLinDeltaDDot = kEomDeltaDot, kLinThetaRDDot = kEomThetaRDot };
 
 /// Where to linearize: coordinates, speeds and inputs (T_thetaR is held at its value).
 struct OperatingPoint {
