@@ -23,12 +23,14 @@ struct ErkSettings {
   double rtol = 1e-10;       ///< relative tolerance (all components)
   std::vector<double> atol;  ///< absolute tolerance per component (size = system size)
   /// The Butcher table (ARKODE_ERKTableID). Fehlberg 13-7-8: order 8, its error estimated
-  /// with order 7. Measured on the section 8 run against ARKODE_VERNER_8_5_6, whose estimate
-  /// is of order 5: 365 against 2,515 steps at rtol 1e-10, with less energy drift.
+  /// with order 7. Measured on the section 8 run when it was chosen, against
+  /// ARKODE_VERNER_8_5_6 (order 6, its estimate of order 5): 365 against 2,515 steps at rtol
+  /// 1e-10, with less energy drift.
   int table = ARKODE_FEHLBERG_13_7_8;
-  /// Degree of ARKODE's Hermite interpolant for outputs between steps: 4 costs one
-  /// right-hand side per output, 5 two, for about the same error in the section 8 run's
-  /// samples (2.6e-9 against 1.9e-9 at rtol 1e-10; 3 gives 1.3e-7).
+  /// Degree of ARKODE's Hermite interpolant for outputs between steps: 4 evaluates the
+  /// right-hand side at one inner point of the step (t_{n+1} - h/3) for each output, 5 at two,
+  /// for about the same error in the section 8 run's samples (2.6e-9 against 1.9e-9 at rtol
+  /// 1e-10; 3 gives 1.3e-7).
   int interpolant_degree = 4;
 };
 

@@ -28,7 +28,7 @@ void run_erk(const RunSetup& run, SimulationResult& result) {
                     std::vector<double>(x0.begin(), x0.end()), settings);
   erk.set_stop_time(options.duration);
   erk.set_roots(kRootCount, [&](double t, const double* x, double* g) {
-    const ode::Evaluation& e = ode.evaluate(t, x);  // at the step's end, kept for the next step
+    const ode::Evaluation& e = ode.evaluate(t, x);  // at the step's end, kept for the run's checks
     event_functions(options, e.state.q[kPhi], state_forces(run.model, e.state, e.u_dot, e.tau).contact, g);
   });
 
@@ -53,33 +53,43 @@ void run_erk(const RunSetup& run, SimulationResult& result) {
       break;
     }
     const bool at_root = outcome == AdvanceOutcome::root;
-    // The step's end, evaluated for the root functions (kept: the samples solve afresh).
-    const StateOnConstraints& step_state = ode.evaluate(erk.t(), erk.y()).state;
-    // The output times this step passed (an event's time ends the samples).
-    for (; k <= outputs && summary.status == SimulationStatus::completed; ++k) {
-      const double t_out = output_time(options, k);
-      if (t_out > erk.t() || (at_root && t_out == erk.t())) break;
-      if (t_out == erk.t()) {
-        add_sample(t_out, erk.y());
-      } else {
-        erk.interpolate(t_out, x.data());
-        add_sample(t_out, x.data());
+    // Outside ARKODE's calls a state the model cannot solve or an input that throws (at the
+    // step's end or an interpolated output) fails the run as it does inside them.
+    double t_now = erk.t();
+    try {
+      // The step's end, evaluated for the root functions; a copy, as the interpolant's inner
+      // points replace the kept evaluations.
+      const StateOnConstraints step_state = ode.evaluate(erk.t(), erk.y()).state;
+      // The output times this step passed (an event's time ends the samples).
+      for (; k <= outputs && summary.status == SimulationStatus::completed; ++k) {
+        const double t_out = output_time(options, k);
+        if (t_out > erk.t() || (at_root && t_out == erk.t())) break;
+        t_now = t_out;
+        if (t_out == erk.t()) {
+          append_sample(run, t_out, step_state, result);
+        } else {
+          erk.interpolate(t_out, x.data());
+          add_sample(t_out, x.data());
+        }
       }
-    }
-    record_integrator_residuals(step_state.tree, step_state.G, step_state.u, summary);
-    if (at_root) {
-      append_sample(run, erk.t(), step_state, result);
-      record_fall(erk.roots_found(), options.fall_limit, erk.t(), summary);
+      t_now = erk.t();
+      record_integrator_residuals(step_state.tree, step_state.G, step_state.u, summary);
+      if (at_root) {
+        append_sample(run, erk.t(), step_state, result);
+        record_fall(erk.roots_found(), options.fall_limit, erk.t(), summary);
+        break;
+      }
+      if (k > outputs) break;  // the last output is the duration, where the stop time ends the steps
+      SpeedPartition partition = ode.partition();
+      if (update_partition(step_state.G, partition, PitchRate::dependent)) {
+        ode.set_partition(partition);
+        const ode::Vector x_new = ode.pack(step_state.q, step_state.u);
+        erk.reset(x_new.data());
+        ++summary.split_changes;
+      }
+    } catch (const std::exception& error) {
+      record_failure(t_now, error, summary);
       break;
-    }
-    if (k > outputs) break;  // the last output is the duration, where the stop time ends the steps
-    SpeedPartition partition = ode.partition();
-    if (update_partition(step_state.G, partition, PitchRate::dependent)) {
-      const Vector8<double> q = step_state.q, u = step_state.u;  // the split forgets the kept state
-      ode.set_partition(partition);
-      const ode::Vector x_new = ode.pack(q, u);
-      erk.reset(x_new.data());
-      ++summary.split_changes;
     }
   }
   summary.steps = erk.steps();

@@ -25,12 +25,12 @@ Pointer check_allocated(Pointer pointer, const char* call) {
 /// the SUNDIALS user guide, section "Fused and vector array operations"), entry by entry:
 /// for the few entries of the bicycle's vectors the serial version's vector-by-vector loops
 /// cost several times the arithmetic (measured: 2,000 instructions a call on ten entries).
-/// The sum is taken in the same order, so the result is the same; z may be one of the X_i,
-/// as each entry is read before it is written.
+/// The sum is taken in the same order, so the result is the same (one and two vectors go to
+/// the serial version, which calls N_VScale and N_VLinearSum as SUNDIALS does); z may be one
+/// of the X_i, as each entry is read before it is written.
 int linear_combination(int nvec, sunrealtype* c, N_Vector* X, N_Vector z) {
-  if (nvec < 1) return -1;
   constexpr int kMaxVectors = 32;
-  if (nvec > kMaxVectors) return N_VLinearCombination_Serial(nvec, c, X, z);
+  if (nvec < 3 || nvec > kMaxVectors) return N_VLinearCombination_Serial(nvec, c, X, z);
   const sunrealtype* x[kMaxVectors];
   for (int i = 0; i < nvec; ++i) x[i] = N_VGetArrayPointer_Serial(X[i]);
   sunrealtype* out = N_VGetArrayPointer_Serial(z);

@@ -57,8 +57,12 @@ StateOnConstraints OdeModel::unpack(const double* x) {
 }
 
 const Evaluation& OdeModel::evaluate(double t, const double* x) {
-  for (const Kept& k : kept_) {
-    if (k.valid && k.t == t && std::equal(k.x.begin(), k.x.end(), x)) return k.evaluation;
+  for (int i = 0; i < 2; ++i) {
+    const Kept& k = kept_[i];
+    if (k.valid && k.t == t && std::equal(k.x.begin(), k.x.end(), x)) {
+      older_ = 1 - i;  // the other one is replaced next
+      return k.evaluation;
+    }
   }
   Kept& slot = kept_[older_];
   older_ = 1 - older_;

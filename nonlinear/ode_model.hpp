@@ -36,9 +36,10 @@ struct Evaluation {
 };
 
 /// The model with its rate split and the pitch it warm-starts from (mutable workspace: one
-/// per integration, not shared between threads). The last two evaluations are kept: ARKODE
-/// asks again for the step's end (the root functions, then the next step's first stage) and
-/// for the interpolant's inner point (once per output in the step), with one other in between.
+/// per integration, not shared between threads). The last two evaluations used are kept:
+/// the step's end is asked for by the root functions and again by the run's residual and
+/// split checks, and the interpolant's inner point once per output in the step, with the
+/// other of the two in between.
 class OdeModel {
  public:
   /// The generalized inputs at (t, q, u).
@@ -58,7 +59,8 @@ class OdeModel {
   /// cannot be solved or the split's dependent block is singular.
   StateOnConstraints unpack(const double* x);
 
-  /// The evaluation at (t, x), kept until two others have been asked for.
+  /// The evaluation at (t, x), valid until another (t, x) that is not kept is asked for
+  /// (a new evaluation replaces the one used less recently).
   /// @throws NoConfigurationError as unpack, or where N^T M N is not positive definite.
   const Evaluation& evaluate(double t, const double* x);
 

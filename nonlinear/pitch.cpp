@@ -9,9 +9,8 @@
 #include "whipple/common/concat.hpp"
 #include "whipple/common/number_text.hpp"
 #include "whipple/nonlinear/contact.hpp"
-#include "whipple/nonlinear/kinematics.hpp"
-#include "whipple/nonlinear/rotation.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
+#include "whipple/nonlinear/rotation.hpp"
 
 namespace whipple {
 namespace {

@@ -70,12 +70,14 @@ void append_sample(const RunSetup& run, double t, const StateOnConstraints& stat
       result.summary.message = "interrupted at t = " + format_exact(t) + " s";
     }
   } catch (const std::exception& error) {
-    SimulationSummary& summary = result.summary;
-    if (summary.status == SimulationStatus::completed) {  // keep the first failure's message
-      summary.status = SimulationStatus::failed;
-      summary.message = "at t = " + format_exact(t) + " s: " + error.what();
-    }
+    record_failure(t, error, result.summary);
   }
+}
+
+void record_failure(double t, const std::exception& error, SimulationSummary& summary) {
+  if (summary.status != SimulationStatus::completed) return;  // keep the first failure's message
+  summary.status = SimulationStatus::failed;
+  summary.message = "at t = " + format_exact(t) + " s: " + error.what();
 }
 
 void record_integrator_residuals(const TreeState<double>& tree, const ConstraintJacobian<double>& G,

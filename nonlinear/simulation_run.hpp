@@ -4,6 +4,7 @@
 // the step count and the integrator's own constraint residuals; simulate() the rest.
 #pragma once
 
+#include <exception>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,6 +46,10 @@ void record_fall(const std::vector<int>& found, double fall_limit, double t, Sim
 /// fails the run (the first failure's message is kept) and the sample is left out. Then asks
 /// the options' interrupt whether to stop, and if so ends the run interrupted.
 void append_sample(const RunSetup& run, double t, const StateOnConstraints& state, SimulationResult& result);
+
+/// Ends the run failed at t with the error's message, unless it has failed already (the first
+/// failure's message is kept).
+void record_failure(double t, const std::exception& error, SimulationSummary& summary);
 
 /// Raises the summary's integrator residuals to those of the integrator's own state: its tree
 /// configuration, G there and the rates u.

@@ -15,14 +15,14 @@ NoConfigurationError degenerate_constraints() {
 
 StateForces state_forces(const WhippleModel& model, const StateOnConstraints& s,
                          const GeneralizedInputs<double>& tau) {
-  const auto u_dot = kane_accelerations(model, s.tree, s.motions, tau);
-  if (!u_dot) {
+  const auto solved = constrained_accelerations(model, s, tau);
+  if (!solved) {
     // With the split's block of G regular, G has full row rank and what failed is N^T M N: an
     // allowed motion without kinetic energy, a property of the bicycle, not of the state.
     if (s.motions.regular()) throw singular_mass_error();
     throw degenerate_constraints();
   }
-  return state_forces(model, s, *u_dot, tau);
+  return {solved->u_dot, contact_forces(model, s.tree, solved->u_dot, solved->lambda)};
 }
 
 StateForces state_forces(const WhippleModel& model, const StateOnConstraints& s, const Vector8<double>& u_dot,
