@@ -1,6 +1,7 @@
 #include "whipple/core/parameters_json.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <istream>
 #include <optional>
@@ -111,6 +112,11 @@ ParameterSet read_parameters_json_file(const std::filesystem::path& path, const 
   return read_parameters_json(in, path.string(), path.stem().string(), options);
 }
 
+namespace {
+/// 17 significant digits; -0 as "-0.0", since the parser reads "-0" as the integer 0.
+std::string json_number(double x) { return x == 0.0 && std::signbit(x) ? "-0.0" : format_exact(x); }
+}  // namespace
+
 void write_parameters_json(std::ostream& out, const ParameterSet& set) {
   // Numbers are written by hand: nlohmann::json prints the shortest round-trip form, and
   // the project's files carry 17 significant digits. json only escapes the name.
@@ -118,9 +124,9 @@ void write_parameters_json(std::ostream& out, const ParameterSet& set) {
   const char* separator = "\n";
   for (const ParameterField& field : kParameterFields) {
     out << separator << "    \"" << field.name << "\": ";
-    const std::string value = format_exact(set.values.*field.member);
+    const std::string value = json_number(set.values.*field.member);
     if (const std::optional<double> sigma = set.uncertainty(field.member))
-      out << "{\"value\": " << value << ", \"uncertainty\": " << format_exact(*sigma) << "}";
+      out << "{\"value\": " << value << ", \"uncertainty\": " << json_number(*sigma) << "}";
     else
       out << value;
     separator = ",\n";

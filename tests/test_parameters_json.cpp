@@ -2,6 +2,7 @@
 // keys, and exact round trips.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <sstream>
 #include <string>
@@ -62,6 +63,15 @@ TEST(parametersJson, RoundTripsRandomSetsExactly) {
   std::mt19937_64 random(2007);
   for (int trial = 0; trial < 200; ++trial)
     expect_round_trip(test::random_parameter_set(random, "random \"quoted\" name"));
+}
+
+TEST(parametersJson, RoundTripsNegativeZero) {
+  // -0 compares equal to 0, so the sign is checked: JSON's "-0" is the integer 0 to the
+  // parser, and the writer must keep the sign (a fuzzed input found it).
+  const ParameterSet set = read(benchmark_with("zB", "\"zB\": {\"value\": -0.0, \"uncertainty\": 0.01}"));
+  ASSERT_TRUE(std::signbit(set.values.zB));
+  const ParameterSet again = read(written(set));
+  EXPECT_TRUE(std::signbit(again.values.zB)) << written(set);
 }
 
 TEST(parametersJson, AcceptsPlainNumbersAndValueObjects) {
