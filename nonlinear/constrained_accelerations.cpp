@@ -54,7 +54,7 @@ std::optional<Vector8<double>> kane_accelerations(const WhippleModel& model, con
 StateOnConstraints state_on_constraints(const WhippleModel& model, const Vector8<double>& q,
                                         const Vector8<double>& u, const SpeedPartition& partition) {
   const TreeState<double> tree = tree_state(model, q, u);
-  const ConstraintJacobian<double> G = constraint_jacobian(tree.pose, tree.Jw, tree.p_CF);
+  const ConstraintJacobian<double> G = constraint_jacobian(tree);
   return StateOnConstraints{q, u, tree, G, AllowedMotions(G, partition)};
 }
 

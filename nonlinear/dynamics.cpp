@@ -38,7 +38,7 @@ DynamicsTerms<T> dynamics_terms(const WhippleModel& model, const TreeState<T>& s
   d.f[kPhi] += tau.T_phi;
   d.f[kDelta] += tau.T_delta;
   d.f[kThetaR] += tau.T_thetaR;
-  d.G = constraint_jacobian(s.pose, s.Jw, s.p_CF);
+  d.G = constraint_jacobian(s);
   d.Phi = s.p_CF[2];
   return d;
 }

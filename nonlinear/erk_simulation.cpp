@@ -13,11 +13,7 @@ namespace whipple::detail {
 void run_erk(const RunSetup& run, SimulationResult& result) {
   const SimulationOptions& options = run.options;
   SimulationSummary& summary = result.summary;
-  const TreeState<double> start_tree = tree_configuration(run.model, run.start.q);
-  ode::OdeModel ode(run.model,
-                    best_partition(constraint_jacobian(start_tree.pose, start_tree.Jw, start_tree.p_CF),
-                                   PitchRate::dependent),
-                    run.start.q[kThetaB],
+  ode::OdeModel ode(run.model, best_partition(run.start_G, PitchRate::dependent), run.start.q[kThetaB],
                     [&](double t, const Vector8<double>& q, const Vector8<double>& u) { return run.inputs(t, q, u); });
   const ode::Vector x0 = ode.pack(run.start.q, run.start.u);
 

@@ -72,7 +72,7 @@ void run_ida(const RunSetup& run, SimulationResult& result) {
     // The rate split is re-picked from the same state's G.
     const double* y_step = ida.step_y();
     const TreeState<double> step_tree = tree_configuration(model, part8(y_step, dae::kQ));
-    const ConstraintJacobian<double> G_step = constraint_jacobian(step_tree.pose, step_tree.Jw, step_tree.p_CF);
+    const ConstraintJacobian<double> G_step = constraint_jacobian(step_tree);
     record_integrator_residuals(step_tree, G_step, part8(y_step, dae::kU), summary);
     if (update_partition(G_step, partition)) {
       ida.set_algebraic(algebraic_components(partition));

@@ -39,7 +39,7 @@ void OdeModel::unpack_into(const double* x, StateOnConstraints& s) {
   theta_B_ = solve_pitch_from(model_, q[kPhi], q[kDelta], guess);  // Phi(q) = 0
   q[kThetaB] = theta_B_;
   s.tree = tree_configuration(model_, q);
-  s.G = constraint_jacobian(s.tree.pose, s.tree.Jw, s.tree.p_CF);
+  s.G = constraint_jacobian(s.tree);
   phi_ = q[kPhi];
   delta_ = q[kDelta];
   dtheta_dphi_ = -s.G(0, kPhi) / s.G(0, kThetaB);  // G's row 0 is Phi_q (contact.hpp)

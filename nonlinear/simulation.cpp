@@ -130,10 +130,8 @@ SimulationResult simulate(const SimulationOptions& options) {
   const double cpu_start = thread_cpu_seconds();
   const WhippleModel model(options.bicycle);
   const ConsistentState start = consistent_state(model, options.initial);
-  const TreeState<double> start_tree = tree_configuration(model, start.q);
-  const detail::RunSetup run{
-      options, model, start,
-      best_partition(constraint_jacobian(start_tree.pose, start_tree.Jw, start_tree.p_CF))};
+  const ConstraintJacobian<double> start_G = constraint_jacobian(tree_configuration(model, start.q));
+  const detail::RunSetup run{options, model, start, start_G, best_partition(start_G)};
   const Vector8<double>& q0 = run.start.q;
   const Vector8<double>& u0 = run.start.u;
 

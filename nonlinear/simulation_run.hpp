@@ -20,7 +20,8 @@ struct RunSetup {
   const SimulationOptions& options;
   const WhippleModel& model;
   ConsistentState start;
-  SpeedPartition start_partition;  ///< best_partition of G at the start (pitch rate free)
+  ConstraintJacobian<double> start_G;  ///< G at the start
+  SpeedPartition start_partition;      ///< best_partition of start_G (pitch rate free)
 
   /// The options' input functions at (t, q, u) (zero where empty).
   GeneralizedInputs<double> inputs(double t, const Vector8<double>& q, const Vector8<double>& u) const;

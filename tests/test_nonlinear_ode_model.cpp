@@ -61,7 +61,7 @@ class OdeModelKept : public ::testing::Test {
     q_[kDelta] = 0.2;
     q_[kThetaB] = solve_pitch(model_, q_[kPhi], q_[kDelta]);
     const TreeState<double> tree = tree_configuration(model_, q_);
-    G_ = constraint_jacobian(tree.pose, tree.Jw, tree.p_CF);
+    G_ = constraint_jacobian(tree);
     split_ = best_partition(G_, PitchRate::dependent);
   }
 

@@ -36,7 +36,7 @@ TurnCoefficients TurnEquations::at(double phi, double delta, bool with_torque,
   // Kane's equations for the split (3 x 3, constrained_accelerations.hpp): the same
   // accelerations as the equations of motion's whole solve, to rounding.
   TreeState<double> state = tree_configuration(model_, q);
-  const AllowedMotions motions(constraint_jacobian(state.pose, state.Jw, state.p_CF), kTurnRates);
+  const AllowedMotions motions(constraint_jacobian(state), kTurnRates);
   if (!motions.regular()) {
     throw NoConfigurationError(concat({"steer delta = ", format_exact(delta),
                                        " rad: the front wheel is crosswise to the line between the contacts, "

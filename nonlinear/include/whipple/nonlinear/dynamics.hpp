@@ -63,6 +63,12 @@ struct TreeState {
 template <class T>
 TreeState<T> tree_configuration(const WhippleModel& model, const Vector8<T>& q);
 
+/// G(q) of a tree state (constraint_jacobian, contact.hpp).
+template <class T>
+ConstraintJacobian<T> constraint_jacobian(const TreeState<T>& s) {
+  return constraint_jacobian(s.pose, s.Jw, s.p_CF);
+}
+
 template <class T>
 TreeState<T> tree_state(const WhippleModel& model, const Vector8<T>& q, const Vector8<T>& u) {
   TreeState<T> s = tree_configuration(model, q);
