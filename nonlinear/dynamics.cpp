@@ -7,17 +7,21 @@
 namespace whipple {
 
 template <class T>
-TreeState<T> tree_configuration(const WhippleModel& model, const Vector8<T>& q) {
+TreeState<T> tree_geometry(const WhippleModel& model, const Vector8<T>& q) {
   TreeState<T> s;
   s.pose = tree_pose(model, q);
   s.Jw = angular_jacobians(s.pose);
   s.front = front_contact_direction(s.pose.n_F);
   s.p_CF = front_contact_point(model, s.pose, s.front);
+  return s;
+}
+
+template <class T>
+void set_mass_centre_jacobians(TreeState<T>& s) {
   s.Jv_R = point_jacobian(s.Jw.R, s.pose, s.pose.p_Ro);
   s.Jv_B = point_jacobian(s.Jw.B, s.pose, s.pose.p_Bo);
   s.Jv_H = point_jacobian(s.Jw.H, s.pose, s.pose.p_Ho);
   s.Jv_F = point_jacobian(s.Jw.F, s.pose, s.pose.p_Fo);
-  return s;
 }
 
 template <class T>

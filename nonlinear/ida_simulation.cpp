@@ -71,7 +71,7 @@ void run_ida(const RunSetup& run, SimulationResult& result) {
     // iteration (the interpolant at t is not error-controlled in the algebraic components).
     // The rate split is re-picked from the same state's G.
     const double* y_step = ida.step_y();
-    const TreeState<double> step_tree = tree_configuration(model, part8(y_step, dae::kQ));
+    const TreeState<double> step_tree = tree_geometry(model, part8(y_step, dae::kQ));
     const ConstraintJacobian<double> G_step = constraint_jacobian(step_tree);
     record_integrator_residuals(step_tree, G_step, part8(y_step, dae::kU), summary);
     if (update_partition(G_step, partition)) {

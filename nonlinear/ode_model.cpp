@@ -38,7 +38,7 @@ void OdeModel::unpack_into(const double* x, StateOnConstraints& s) {
   const double guess = theta_B_ + dtheta_dphi_ * (q[kPhi] - phi_) + dtheta_ddelta_ * (q[kDelta] - delta_);
   theta_B_ = solve_pitch_from(model_, q[kPhi], q[kDelta], guess);  // Phi(q) = 0
   q[kThetaB] = theta_B_;
-  s.tree = tree_configuration(model_, q);
+  s.tree = tree_geometry(model_, q);  // the mass-centre Jacobians where they are asked for
   s.G = constraint_jacobian(s.tree);
   phi_ = q[kPhi];
   delta_ = q[kDelta];
@@ -53,21 +53,32 @@ void OdeModel::unpack_into(const double* x, StateOnConstraints& s) {
 StateOnConstraints OdeModel::unpack(const double* x) {
   StateOnConstraints s;
   unpack_into(x, s);
+  set_mass_centre_jacobians(s.tree);
   return s;
 }
 
 const Evaluation& OdeModel::evaluate(double t, const double* x) {
+  Kept& k = kept_at(t, x);
+  if (!k.mass_centre_jacobians) {
+    set_mass_centre_jacobians(k.evaluation.state.tree);
+    k.mass_centre_jacobians = true;
+  }
+  return k.evaluation;
+}
+
+OdeModel::Kept& OdeModel::kept_at(double t, const double* x) {
   for (int i = 0; i < 2; ++i) {
-    const Kept& k = kept_[i];
+    Kept& k = kept_[i];
     if (k.valid && k.t == t && std::equal(k.x.begin(), k.x.end(), x)) {
       older_ = 1 - i;  // the other one is replaced next
-      return k.evaluation;
+      return k;
     }
   }
   Kept& slot = kept_[older_];
   older_ = 1 - older_;
   // Built in place (the state is a few kilobytes); a solve that throws leaves the slot invalid.
   slot.valid = false;
+  slot.mass_centre_jacobians = false;
   Evaluation& e = slot.evaluation;
   unpack_into(x, e.state);
   e.tau = inputs_(t, e.state.q, e.state.u);
@@ -77,11 +88,11 @@ const Evaluation& OdeModel::evaluate(double t, const double* x) {
   slot.t = t;
   slot.x = Eigen::Map<const Vector>(x);
   slot.valid = true;
-  return e;
+  return slot;
 }
 
 void OdeModel::derivative(double t, const double* x, double* x_dot) {
-  const Evaluation& e = evaluate(t, x);
+  const Evaluation& e = kept_at(t, x).evaluation;  // the Kane terms need no mass-centre Jacobians
   for (int i = 0; i < kSpeeds; ++i) x_dot[i] = e.state.u[kFreeCoordinates[i]];  // q' = u
   for (int j = 0; j < 3; ++j) x_dot[kSpeeds + j] = e.u_dot[partition_.independent[j]];
 }

@@ -59,8 +59,8 @@ class OdeModel {
   /// cannot be solved or the split's dependent block is singular.
   StateOnConstraints unpack(const double* x);
 
-  /// The evaluation at (t, x), valid until another (t, x) that is not kept is asked for
-  /// (a new evaluation replaces the one used less recently).
+  /// The evaluation at (t, x), its tree state complete, valid until another (t, x) that is
+  /// not kept is asked for (a new evaluation replaces the one used less recently).
   /// @throws NoConfigurationError as unpack, or where N^T M N is not positive definite.
   const Evaluation& evaluate(double t, const double* x);
 
@@ -68,6 +68,9 @@ class OdeModel {
   void derivative(double t, const double* x, double* x_dot);
 
  private:
+  struct Kept;
+  /// The state (its tree without the mass-centre Jacobians) and accelerations at (t, x).
+  Kept& kept_at(double t, const double* x);
   void unpack_into(const double* x, StateOnConstraints& s);
 
   const WhippleModel& model_;
@@ -81,6 +84,7 @@ class OdeModel {
   // The kept evaluations with their (t, x); a new one replaces the older.
   struct Kept {
     bool valid = false;
+    bool mass_centre_jacobians = false;  ///< set in evaluation.state.tree
     Evaluation evaluation;
     double t = 0.0;
     Vector x;

@@ -130,7 +130,7 @@ SimulationResult simulate(const SimulationOptions& options) {
   const double cpu_start = thread_cpu_seconds();
   const WhippleModel model(options.bicycle);
   const ConsistentState start = consistent_state(model, options.initial);
-  const ConstraintJacobian<double> start_G = constraint_jacobian(tree_configuration(model, start.q));
+  const ConstraintJacobian<double> start_G = constraint_jacobian(tree_geometry(model, start.q));
   const detail::RunSetup run{options, model, start, start_G, best_partition(start_G)};
   const Vector8<double>& q0 = run.start.q;
   const Vector8<double>& u0 = run.start.u;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <random>
 #include <string>
 
@@ -103,6 +104,27 @@ TEST_F(OdeModelKept, AnEvaluationIsTheStatesOwn) {
   ode.derivative(0.25, x0.data(), x_dot.data());
   for (int i = 0; i < ode::kSpeeds; ++i) EXPECT_EQ(x_dot[i], e.state.u[kFreeCoordinates[i]]);
   for (int j = 0; j < 3; ++j) EXPECT_EQ(x_dot[ode::kSpeeds + j], e.u_dot[split_.independent[j]]);
+}
+
+TEST_F(OdeModelKept, AnEvaluationKeptForTheRightHandSideIsCompletedWhenAskedFor) {
+  // The right-hand side leaves the mass-centre Jacobians out; evaluate() of the same (t, x)
+  // sets them: the state's contact forces (the root functions') are those of a fresh state,
+  // to the rounding of the pitch Newton's last step.
+  ode::OdeModel ode(model_, split_, q_[kThetaB], &steer_torque_t);
+  const ode::Vector x1 = x(ode, 1);
+  ode::Vector x_dot;
+  ode.derivative(0.5, x1.data(), x_dot.data());
+  const ode::Evaluation& e = ode.evaluate(0.5, x1.data());
+  const StateOnConstraints fresh = ode.unpack(x1.data());
+  const TreeState<double>&kept_tree = e.state.tree, &fresh_tree = fresh.tree;
+  EXPECT_LT((kept_tree.Jv_R - fresh_tree.Jv_R).cwiseAbs().maxCoeff(), 1e-14);
+  EXPECT_LT((kept_tree.Jv_B - fresh_tree.Jv_B).cwiseAbs().maxCoeff(), 1e-14);
+  EXPECT_LT((kept_tree.Jv_H - fresh_tree.Jv_H).cwiseAbs().maxCoeff(), 1e-14);
+  EXPECT_LT((kept_tree.Jv_F - fresh_tree.Jv_F).cwiseAbs().maxCoeff(), 1e-14);
+  const ContactForces<double> kept = state_forces(model_, e.state, e.u_dot, e.tau).contact;
+  const ContactForces<double> solved = state_forces(model_, fresh, {0.0, 0.5, 0.0}).contact;
+  EXPECT_NEAR(kept.rear.normal, solved.rear.normal, 1e-11 * std::abs(solved.rear.normal));
+  EXPECT_NEAR(kept.front.normal, solved.front.normal, 1e-11 * std::abs(solved.front.normal));
 }
 
 TEST_F(OdeModelKept, TheTwoUsedLastAreKeptAndTimeIsPartOfTheKey) {

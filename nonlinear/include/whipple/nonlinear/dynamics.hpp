@@ -58,10 +58,24 @@ struct TreeState {
   Jacobian3x8<T> Jv_R, Jv_B, Jv_H, Jv_F;  ///< mass-centre velocity Jacobians
 };
 
+/// The part of a tree state that depends on q alone but the mass-centre velocity Jacobians
+/// (Jv_R, Jv_B, Jv_H, Jv_F are left unset): enough for G and for the Kane terms, which take
+/// the bodies' velocities from the tree's recursion (body_velocities).
+template <class T>
+TreeState<T> tree_geometry(const WhippleModel& model, const Vector8<T>& q);
+
+/// Sets the mass-centre velocity Jacobians of s from its pose and angular Jacobians.
+template <class T>
+void set_mass_centre_jacobians(TreeState<T>& s);
+
 /// The part of a tree state that depends on q alone, for a caller that needs G to find the
 /// rates before it has them; `motion` is left unset until tree_motion(s.pose, u) sets it.
 template <class T>
-TreeState<T> tree_configuration(const WhippleModel& model, const Vector8<T>& q);
+TreeState<T> tree_configuration(const WhippleModel& model, const Vector8<T>& q) {
+  TreeState<T> s = tree_geometry(model, q);
+  set_mass_centre_jacobians(s);
+  return s;
+}
 
 /// G(q) of a tree state (constraint_jacobian, contact.hpp).
 template <class T>
@@ -202,7 +216,8 @@ ContactForces<T> contact_forces(const WhippleModel& model, const Vector8<T>& q,
 }
 
 #define WHIPPLE_DYNAMICS_INSTANTIATIONS(prefix, T)                                          \
-  prefix template TreeState<T> tree_configuration(const WhippleModel&, const Vector8<T>&);  \
+  prefix template TreeState<T> tree_geometry(const WhippleModel&, const Vector8<T>&);       \
+  prefix template void set_mass_centre_jacobians(TreeState<T>&);                            \
   prefix template DynamicsTerms<T> dynamics_terms(const WhippleModel&, const TreeState<T>&, \
                                                   const GeneralizedInputs<T>&);             \
   prefix template Energy<T> energy(const WhippleModel&, const TreeState<T>&,                \
