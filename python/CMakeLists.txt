@@ -9,6 +9,7 @@ pybind11_add_module(whipple_python NO_EXTRAS  # no LTO: the libraries linked in 
   error_bindings.cpp
   bicycle_bindings.cpp
   linear_bindings.cpp
+  uncertainty_bindings.cpp
   nonlinear_bindings.cpp
   simulation_bindings.cpp
   study_bindings.cpp

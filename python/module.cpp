@@ -6,7 +6,8 @@ PYBIND11_MODULE(whipple, m) {
   using namespace whipple::python;
   m.doc() =
       "The Whipple bicycle model of Meijaard, Papadopoulos, Ruina and Schwab (2007): the linearized\n"
-      "benchmark (matrices, state_space, eigen, critical_speeds) and the nonlinear model (eom,\n"
+      "benchmark (matrices, state_space, eigen, critical_speeds), the parameters' uncertainties\n"
+      "(speed_uncertainty, eigen_uncertainty, monte_carlo) and the nonlinear model (eom,\n"
       "linearize, turn, simulate), for any Bicycle; studies read with read_study and run with\n"
       "run_study. SI units throughout; angles in rad. Invalid input raises ValueError with the\n"
       "message of the whipple command; arguments of the wrong type or shape raise TypeError.";
@@ -14,6 +15,7 @@ PYBIND11_MODULE(whipple, m) {
   bind_errors(m);
   bind_bicycle(m);
   bind_linear(m);
+  bind_uncertainty(m);
   bind_nonlinear(m);
   bind_simulation(m);
   bind_study(m);

@@ -1,0 +1,83 @@
+// The parameters' uncertainties propagated to the critical speeds and the eigenvalues, first
+// order and Monte Carlo, as dicts (the documents of `whipple speeds` and `eigen` with
+// --uncertainty or --samples, and --json).
+#include <cstdint>
+#include <vector>
+
+#include "python/arrays.hpp"
+#include "python/bindings.hpp"
+#include "python/python_json.hpp"
+#include "whipple/core/parameter_set.hpp"
+#include "whipple/output/uncertainty_json.hpp"
+
+namespace whipple::python {
+namespace {
+
+py::object speed_uncertainty(const ParameterSet& bicycle) {
+  uncertainty::CriticalSpeedUncertainty speeds;
+  {
+    py::gil_scoped_release release;
+    speeds = uncertainty::critical_speed_uncertainty(bicycle);
+  }
+  return to_python(output::speed_uncertainty_json(bicycle.name, speeds));
+}
+
+py::object eigen_uncertainty(const ParameterSet& bicycle, py::handle speeds) {
+  const std::vector<double> v = numbers_argument(speeds, "speeds");
+  std::vector<uncertainty::EigenUncertaintyAnalysis> sweep;
+  {
+    py::gil_scoped_release release;
+    sweep = uncertainty::eigen_uncertainty(bicycle, v);
+  }
+  return to_python(output::eigen_uncertainty_json(bicycle.name, sweep));
+}
+
+py::object monte_carlo(const ParameterSet& bicycle, long samples, std::uint64_t seed, int threads,
+                       const py::object& speeds, bool accept_measured_inertia) {
+  uncertainty::MonteCarloOptions options;
+  options.samples = samples;
+  options.seed = seed;
+  options.threads = threads;
+  if (!speeds.is_none()) options.speeds = numbers_argument(speeds, "speeds");
+  options.validation.accept_measured_inertia = accept_measured_inertia;
+  options.validate();  // before the nominal sweep, so that a bad option is named first
+  const LinearModel model = linear_model(bicycle.values);
+  CriticalSpeeds nominal;
+  std::vector<EigenAnalysis> nominal_sweep;
+  uncertainty::MonteCarloResult result;
+  {
+    py::gil_scoped_release release;
+    nominal = critical_speeds(model, bicycle.values.g);
+    if (!options.speeds.empty()) nominal_sweep = eigen_sweep(model, options.speeds, bicycle.values.g);
+    result = uncertainty::monte_carlo(bicycle, options);
+  }
+  return to_python(output::monte_carlo_json(bicycle.name, nominal, nominal_sweep, options, result));
+}
+
+}  // namespace
+
+void bind_uncertainty(py::module_& m) {
+  m.def("speed_uncertainty", &speed_uncertainty, py::arg("bicycle"),
+        "The critical speeds with their first-order standard uncertainties from the parameters'\n"
+        "(the +/- of a measured file), as `whipple speeds --uncertainty --json`: {'bicycle', 'method',\n"
+        "'v_d', 'v_w', 'v_c', 'lambda_d', 'omega_w', 'self_stable_range'}, each {'value', 'sigma'}\n"
+        "[m/s, 1/s], None where absent.");
+  m.def("eigen_uncertainty", &eigen_uncertainty, py::arg("bicycle"), py::arg("speeds"),
+        "The eigenvalues at each forward speed of `speeds` [m/s] (a number or a 1-D array) with the\n"
+        "first-order standard uncertainties of their real and imaginary parts, as\n"
+        "`whipple eigen --uncertainty --json`: {'bicycle', 'speeds', 'eigenvalues'}, four slots per\n"
+        "speed in the order of eigen(), each {'re': {'value', 'sigma'}, 'im': {...}, 'mode'}; sigma\n"
+        "None at a double root, where no first-order expansion exists.");
+  m.def("monte_carlo", &monte_carlo, py::arg("bicycle"), py::arg("samples"), py::kw_only(),
+        py::arg("seed") = 1, py::arg("threads") = 1, py::arg("speeds") = py::none(),
+        py::arg("accept_measured_inertia") = false,
+        "Monte Carlo propagation: `samples` Gaussian parameter sets drawn around the bicycle's\n"
+        "values with its sigmas, the impossible ones rejected and counted, as\n"
+        "`whipple speeds --samples N --seed S --json` (and `whipple eigen ... --samples` with\n"
+        "`speeds` [m/s]): mean, standard deviation and 95 % interval of v_d, v_w, v_c and of the\n"
+        "eigenvalues at `speeds`. The result does not depend on `threads` (1 to 1024, the GIL\n"
+        "released); accept_measured_inertia=True lets drawn sets break the triangle inequality of\n"
+        "the inertias as the bicycle may.");
+}
+
+}  // namespace whipple::python
