@@ -1,6 +1,7 @@
 #include "whipple/nonlinear/dynamics.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Geometry>  // cross products
 
@@ -13,6 +14,8 @@ TreeState<T> tree_geometry(const WhippleModel& model, const Vector8<T>& q) {
   s.Jw = angular_jacobians(s.pose);
   s.front = front_contact_direction(s.pose.n_F);
   s.p_CF = front_contact_point(model, s.pose, s.front);
+  const T unset(std::numeric_limits<double>::quiet_NaN());
+  for (Jacobian3x8<T>* Jv : {&s.Jv_R, &s.Jv_B, &s.Jv_H, &s.Jv_F}) Jv->setConstant(unset);
   return s;
 }
 

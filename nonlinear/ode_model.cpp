@@ -59,9 +59,9 @@ StateOnConstraints OdeModel::unpack(const double* x) {
 
 const Evaluation& OdeModel::evaluate(double t, const double* x) {
   Kept& k = kept_at(t, x);
-  if (!k.mass_centre_jacobians) {
+  if (!k.has_mass_centre_jacobians) {
     set_mass_centre_jacobians(k.evaluation.state.tree);
-    k.mass_centre_jacobians = true;
+    k.has_mass_centre_jacobians = true;
   }
   return k.evaluation;
 }
@@ -78,7 +78,7 @@ OdeModel::Kept& OdeModel::kept_at(double t, const double* x) {
   older_ = 1 - older_;
   // Built in place (the state is a few kilobytes); a solve that throws leaves the slot invalid.
   slot.valid = false;
-  slot.mass_centre_jacobians = false;
+  slot.has_mass_centre_jacobians = false;
   Evaluation& e = slot.evaluation;
   unpack_into(x, e.state);
   e.tau = inputs_(t, e.state.q, e.state.u);

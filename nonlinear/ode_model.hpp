@@ -84,7 +84,7 @@ class OdeModel {
   // The kept evaluations with their (t, x); a new one replaces the older.
   struct Kept {
     bool valid = false;
-    bool mass_centre_jacobians = false;  ///< set in evaluation.state.tree
+    bool has_mass_centre_jacobians = false;  ///< set in evaluation.state.tree
     Evaluation evaluation;
     double t = 0.0;
     Vector x;

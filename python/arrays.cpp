@@ -52,6 +52,29 @@ double number_argument(py::handle value, std::string_view what) {
   return numbers_argument(value, what).front();
 }
 
+namespace {
+/// `value` as a Python int in [min, max] (range: "[min, max]" for the message).
+py::int_ integer_in(py::handle value, std::string_view what, const py::int_& min, const py::int_& max) {
+  const std::string name(what);
+  if (py::isinstance<py::bool_>(value) || !py::hasattr(value, "__index__") || py::isinstance<py::float_>(value))
+    throw py::type_error(concat({name, ": expected an integer, got ", type_name(value)}));
+  const py::int_ integer = py::reinterpret_steal<py::int_>(PyNumber_Index(value.ptr()));
+  if (!integer) throw py::error_already_set();
+  const auto text = [](const py::int_& i) { return py::str(py::handle(i)).cast<std::string>(); };
+  if (integer < min || integer > max)
+    throw py::value_error(concat({name, ": ", text(integer), " is not an integer in [", text(min), ", ", text(max), "]"}));
+  return integer;
+}
+}  // namespace
+
+long long integer_argument(py::handle value, std::string_view what, long long min, long long max) {
+  return integer_in(value, what, py::int_(min), py::int_(max)).cast<long long>();
+}
+
+std::uint64_t unsigned_argument(py::handle value, std::string_view what, std::uint64_t max) {
+  return integer_in(value, what, py::int_(0), py::int_(max)).cast<std::uint64_t>();
+}
+
 std::string path_argument(py::handle value, std::string_view what) {
   if (!py::isinstance<py::str>(value) && !py::hasattr(value, "__fspath__"))
     throw py::type_error(concat({std::string(what), ": expected a path (str or os.PathLike), got ", type_name(value)}));

@@ -1,8 +1,10 @@
 // Numbers and arrays from Python arguments, checked (TypeError for a wrong type or shape,
-// ValueError for a number that is not finite), and Eigen matrices as numpy arrays.
+// ValueError for a number that is not finite or an integer out of range), and Eigen matrices
+// as numpy arrays.
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -27,6 +29,14 @@ std::vector<double> numbers_argument(py::handle value, std::string_view what,
 /// @throws py::type_error naming `what` for anything else (a list, a str, an array of one);
 ///   py::value_error naming `what` for a number that is not finite.
 double number_argument(py::handle value, std::string_view what);
+
+/// The value of an int or a numpy integer (not a bool) in [min, max].
+/// @throws py::type_error naming `what` for anything else; py::value_error naming `what` and
+///   the range for an integer outside it.
+long long integer_argument(py::handle value, std::string_view what, long long min, long long max);
+
+/// The same in [0, max] for the unsigned range of a seed.
+std::uint64_t unsigned_argument(py::handle value, std::string_view what, std::uint64_t max);
 
 /// The path of a str or an os.PathLike. @throws py::type_error naming `what` otherwise.
 std::string path_argument(py::handle value, std::string_view what);

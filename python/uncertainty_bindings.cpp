@@ -2,6 +2,7 @@
 // order and Monte Carlo, as dicts (the documents of `whipple speeds` and `eigen` with
 // --uncertainty or --samples, and --json).
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "python/arrays.hpp"
@@ -32,12 +33,13 @@ py::object eigen_uncertainty(const ParameterSet& bicycle, py::handle speeds) {
   return to_python(output::eigen_uncertainty_json(bicycle.name, sweep));
 }
 
-py::object monte_carlo(const ParameterSet& bicycle, long samples, std::uint64_t seed, int threads,
+py::object monte_carlo(const ParameterSet& bicycle, py::handle samples, py::handle seed, py::handle threads,
                        const py::object& speeds, bool accept_measured_inertia) {
+  // The command's ranges for --samples, --seed and --threads; the library adds its own rules.
   uncertainty::MonteCarloOptions options;
-  options.samples = samples;
-  options.seed = seed;
-  options.threads = threads;
+  options.samples = static_cast<long>(integer_argument(samples, "samples", 2, 100000000));
+  options.seed = unsigned_argument(seed, "seed", std::numeric_limits<std::uint64_t>::max());
+  options.threads = static_cast<int>(integer_argument(threads, "threads", 1, 1024));
   if (!speeds.is_none()) options.speeds = numbers_argument(speeds, "speeds");
   options.validation.accept_measured_inertia = accept_measured_inertia;
   options.validate();  // before the nominal sweep, so that a bad option is named first
@@ -60,14 +62,14 @@ void bind_uncertainty(py::module_& m) {
   m.def("speed_uncertainty", &speed_uncertainty, py::arg("bicycle"),
         "The critical speeds with their first-order standard uncertainties from the parameters'\n"
         "(the +/- of a measured file), as `whipple speeds --uncertainty --json`: {'bicycle', 'method',\n"
-        "'v_d', 'v_w', 'v_c', 'lambda_d', 'omega_w', 'self_stable_range'}, each {'value', 'sigma'}\n"
-        "[m/s, 1/s], None where absent.");
+        "'v_d', 'v_w', 'v_c', 'lambda_d', 'omega_w'}, each {'value', 'sigma'} [m/s, 1/s], and\n"
+        "'self_stable_range', [v_w, v_c] as two such dicts; None where absent.");
   m.def("eigen_uncertainty", &eigen_uncertainty, py::arg("bicycle"), py::arg("speeds"),
         "The eigenvalues at each forward speed of `speeds` [m/s] (a number or a 1-D array) with the\n"
         "first-order standard uncertainties of their real and imaginary parts, as\n"
-        "`whipple eigen --uncertainty --json`: {'bicycle', 'speeds', 'eigenvalues'}, four slots per\n"
-        "speed in the order of eigen(), each {'re': {'value', 'sigma'}, 'im': {...}, 'mode'}; sigma\n"
-        "None at a double root, where no first-order expansion exists.");
+        "`whipple eigen --uncertainty --json`: {'bicycle', 'method', 'speeds', 'eigenvalues'}, four\n"
+        "slots per speed in the order of eigen(), each {'re': {'value', 'sigma'}, 'im': {...}, 'mode'};\n"
+        "sigma inf (the command's null) at a double root, where no first-order expansion exists.");
   m.def("monte_carlo", &monte_carlo, py::arg("bicycle"), py::arg("samples"), py::kw_only(),
         py::arg("seed") = 1, py::arg("threads") = 1, py::arg("speeds") = py::none(),
         py::arg("accept_measured_inertia") = false,
@@ -75,9 +77,10 @@ void bind_uncertainty(py::module_& m) {
         "values with its sigmas, the impossible ones rejected and counted, as\n"
         "`whipple speeds --samples N --seed S --json` (and `whipple eigen ... --samples` with\n"
         "`speeds` [m/s]): mean, standard deviation and 95 % interval of v_d, v_w, v_c and of the\n"
-        "eigenvalues at `speeds`. The result does not depend on `threads` (1 to 1024, the GIL\n"
-        "released); accept_measured_inertia=True lets drawn sets break the triangle inequality of\n"
-        "the inertias as the bicycle may.");
+        "eigenvalues at `speeds`. samples in [2, 1e8] (times 1 + the speeds at most 4e6), seed in\n"
+        "[0, 2^64 - 1]; the result does not depend on `threads` (1 to 1024, the GIL released).\n"
+        "accept_measured_inertia=True lets drawn sets break the triangle inequality of the inertias\n"
+        "as the bicycle may.");
 }
 
 }  // namespace whipple::python

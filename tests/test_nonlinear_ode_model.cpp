@@ -125,6 +125,14 @@ TEST_F(OdeModelKept, AnEvaluationKeptForTheRightHandSideIsCompletedWhenAskedFor)
   const ContactForces<double> solved = state_forces(model_, fresh, {0.0, 0.5, 0.0}).contact;
   EXPECT_NEAR(kept.rear.normal, solved.rear.normal, 1e-11 * std::abs(solved.rear.normal));
   EXPECT_NEAR(kept.front.normal, solved.front.normal, 1e-11 * std::abs(solved.front.normal));
+  // A slot that held a completed evaluation and is rebuilt by the right-hand side is
+  // completed again: x1's slot is the older one when x3 comes.
+  const ode::Vector x2 = x(ode, 2), x3 = x(ode, 3);
+  ode.derivative(0.5, x2.data(), x_dot.data());
+  ode.derivative(0.5, x3.data(), x_dot.data());
+  const ode::Evaluation& e3 = ode.evaluate(0.5, x3.data());
+  EXPECT_EQ(&e3, &e);  // the same slot
+  EXPECT_LT((e3.state.tree.Jv_H - ode.unpack(x3.data()).tree.Jv_H).cwiseAbs().maxCoeff(), 1e-14);
 }
 
 TEST_F(OdeModelKept, TheTwoUsedLastAreKeptAndTimeIsPartOfTheKey) {

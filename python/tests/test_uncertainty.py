@@ -2,6 +2,7 @@
 speed_uncertainty, eigen_uncertainty and monte_carlo against `whipple speeds` and `eigen` with
 --uncertainty or --samples and --json (exact: the same code, 17-digit JSON)."""
 
+import json
 import warnings
 
 import numpy as np
@@ -80,12 +81,34 @@ def test_monte_carlo_of_a_bicycle_with_measured_inertias(cli, same):
     assert strict["rejected"] > result["rejected"]
 
 
+def test_monte_carlo_takes_numpy_integers(same):
+    bicycle = whipple.Bicycle(MEASURED[0])
+    result = whipple.monte_carlo(bicycle, np.int64(50), seed=np.uint64(2**64 - 1), threads=np.int32(2))
+    assert result["samples"] == 50 and result["seed"] == 2**64 - 1
+    # The same document as from Python ints (made a plain JSON tree, the form `same` compares with).
+    same(result, json.loads(json.dumps(whipple.monte_carlo(bicycle, 50, seed=2**64 - 1), default=list)))
+
+
+# The command's ranges (--samples, --seed, --threads) in its words, then the library's rules.
 @pytest.mark.parametrize("arguments, message", [
-    ({"samples": 1}, "samples = 1: must be at least 2"),
-    ({"samples": 10, "threads": 0}, "threads = 0: must lie in [1, 1024]"),
-    ({"samples": 10, "speeds": [1.0, float("nan")]}, "speeds"),
+    ({"samples": 1}, "samples: 1 is not an integer in [2, 100000000]"),
+    ({"samples": 2**63}, "samples: 9223372036854775808 is not an integer in [2, 100000000]"),
+    ({"samples": 10, "seed": -1}, "seed: -1 is not an integer in [0, 18446744073709551615]"),
+    ({"samples": 10, "seed": 2**64}, "seed: 18446744073709551616 is not an integer in [0, 18446744073709551615]"),
+    ({"samples": 10, "threads": 0}, "threads: 0 is not an integer in [1, 1024]"),
+    ({"samples": 10, "threads": 2**40}, "threads: 1099511627776 is not an integer in [1, 1024]"),
+    ({"samples": 10, "speeds": [1.0, float("nan")]}, "speeds: nan is not a finite number"),
+    ({"samples": 2000000, "speeds": [1.0, 2.0]}, "samples = 2000000: times (1 + the number of speeds) must not exceed 4e6"),
 ])
 def test_monte_carlo_refuses_bad_options(arguments, message):
     with pytest.raises(ValueError) as error:
         whipple.monte_carlo(whipple.Bicycle(MEASURED[0]), **arguments)
     assert message in str(error.value)
+
+
+@pytest.mark.parametrize("arguments", [{"samples": 10.0}, {"samples": True}, {"samples": 10, "seed": "1"},
+                                       {"samples": 10, "threads": 1.5}])
+def test_monte_carlo_refuses_what_is_not_an_integer(arguments):
+    with pytest.raises(TypeError) as error:
+        whipple.monte_carlo(whipple.Bicycle(MEASURED[0]), **arguments)
+    assert "expected an integer" in str(error.value)

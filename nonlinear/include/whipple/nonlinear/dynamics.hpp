@@ -59,8 +59,10 @@ struct TreeState {
 };
 
 /// The part of a tree state that depends on q alone but the mass-centre velocity Jacobians
-/// (Jv_R, Jv_B, Jv_H, Jv_F are left unset): enough for G and for the Kane terms, which take
-/// the bodies' velocities from the tree's recursion (body_velocities).
+/// (Jv_R, Jv_B, Jv_H, Jv_F are NaN until set_mass_centre_jacobians, so that a sum that reads
+/// them before is NaN, never a plausible number): enough for G and for the Kane terms, which
+/// take the bodies' velocities from the tree's recursion (body_velocities). `motion` is left
+/// unset until tree_motion(s.pose, u) sets it.
 template <class T>
 TreeState<T> tree_geometry(const WhippleModel& model, const Vector8<T>& q);
 
@@ -68,8 +70,8 @@ TreeState<T> tree_geometry(const WhippleModel& model, const Vector8<T>& q);
 template <class T>
 void set_mass_centre_jacobians(TreeState<T>& s);
 
-/// The part of a tree state that depends on q alone, for a caller that needs G to find the
-/// rates before it has them; `motion` is left unset until tree_motion(s.pose, u) sets it.
+/// The part of a tree state that depends on q alone, the mass-centre Jacobians included;
+/// `motion` is left unset until tree_motion(s.pose, u) sets it.
 template <class T>
 TreeState<T> tree_configuration(const WhippleModel& model, const Vector8<T>& q) {
   TreeState<T> s = tree_geometry(model, q);
