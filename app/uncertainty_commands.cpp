@@ -236,10 +236,7 @@ std::string speeds_uncertainty_text(const ParameterSet& bicycle, const Uncertain
   if (options.samples) {
     const MonteCarloOptions mc = monte_carlo_options(options, {}, accept_measured_inertia);
     const MonteCarloResult result = uncertainty::monte_carlo(bicycle, mc);
-    if (format == OutputFormat::json) {
-      const CriticalSpeeds nominal = critical_speeds(linear_model(bicycle.values), bicycle.values.g);
-      return output::to_json_text(output::monte_carlo_json(bicycle.name, nominal, {}, mc, result));
-    }
+    if (format == OutputFormat::json) return output::to_json_text(output::monte_carlo_json(bicycle, mc, result));
     return monte_carlo_speeds_text(bicycle.name, mc, result);
   }
   const CriticalSpeedUncertainty speeds = uncertainty::critical_speed_uncertainty(bicycle);
@@ -275,7 +272,7 @@ std::string eigen_uncertainty_text(const ParameterSet& bicycle, const std::vecto
     }
     switch (format) {
       case OutputFormat::json: {
-        output::Json document = output::monte_carlo_json(bicycle.name, critical, nominal, mc, result);
+        output::Json document = output::monte_carlo_json(bicycle, mc, result);
         if (!options.figure.empty()) document["figures"] = figures;
         return output::to_json_text(document);
       }

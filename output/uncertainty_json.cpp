@@ -52,13 +52,13 @@ Json eigen_uncertainty_json(const std::string& bicycle,
   return {{"bicycle", bicycle}, {"method", "first order"}, {"speeds", speeds}, {"eigenvalues", eigenvalues}};
 }
 
-Json monte_carlo_json(const std::string& bicycle, const CriticalSpeeds& nominal,
-                      const std::vector<EigenAnalysis>& nominal_sweep,
-                      const uncertainty::MonteCarloOptions& options,
+Json monte_carlo_json(const ParameterSet& bicycle, const uncertainty::MonteCarloOptions& options,
                       const uncertainty::MonteCarloResult& result) {
+  const LinearModel model = linear_model(bicycle.values);
+  const CriticalSpeeds nominal = critical_speeds(model, bicycle.values.g);
   Json rejections = Json::object();
   for (const auto& [rule, count] : result.rejections) rejections[rule] = count;
-  Json out = {{"bicycle", bicycle},   {"method", "Monte Carlo"},         {"samples", result.samples},
+  Json out = {{"bicycle", bicycle.name},   {"method", "Monte Carlo"},    {"samples", result.samples},
               {"seed", options.seed}, {"accepted", result.accepted},     {"rejected", result.rejected},
               {"rejections", rejections}, {"failed", result.failed},
               {"first_failure", result.failed > 0 ? Json(result.first_failure) : Json(nullptr)},
@@ -66,6 +66,7 @@ Json monte_carlo_json(const std::string& bicycle, const CriticalSpeeds& nominal,
               {"v_w", statistics_json(nominal.v_w, result.v_w)},
               {"v_c", statistics_json(nominal.v_c, result.v_c)}};
   if (options.speeds.empty()) return out;
+  const std::vector<EigenAnalysis> nominal_sweep = eigen_sweep(model, options.speeds, bicycle.values.g);
   Json eigenvalues = Json::array();
   for (std::size_t i = 0; i < nominal_sweep.size(); ++i) {
     Json list = Json::array();

@@ -56,7 +56,7 @@ namespace {
 /// `value` as a Python int in [min, max] (range: "[min, max]" for the message).
 py::int_ integer_in(py::handle value, std::string_view what, const py::int_& min, const py::int_& max) {
   const std::string name(what);
-  if (py::isinstance<py::bool_>(value) || !py::hasattr(value, "__index__") || py::isinstance<py::float_>(value))
+  if (py::isinstance<py::bool_>(value) || !py::hasattr(value, "__index__"))  // a float has no __index__
     throw py::type_error(concat({name, ": expected an integer, got ", type_name(value)}));
   const py::int_ integer = py::reinterpret_steal<py::int_>(PyNumber_Index(value.ptr()));
   if (!integer) throw py::error_already_set();

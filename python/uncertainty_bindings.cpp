@@ -42,18 +42,12 @@ py::object monte_carlo(const ParameterSet& bicycle, py::handle samples, py::hand
   options.threads = static_cast<int>(integer_argument(threads, "threads", 1, 1024));
   if (!speeds.is_none()) options.speeds = numbers_argument(speeds, "speeds");
   options.validation.accept_measured_inertia = accept_measured_inertia;
-  options.validate();  // before the nominal sweep, so that a bad option is named first
-  const LinearModel model = linear_model(bicycle.values);
-  CriticalSpeeds nominal;
-  std::vector<EigenAnalysis> nominal_sweep;
   uncertainty::MonteCarloResult result;
   {
     py::gil_scoped_release release;
-    nominal = critical_speeds(model, bicycle.values.g);
-    if (!options.speeds.empty()) nominal_sweep = eigen_sweep(model, options.speeds, bicycle.values.g);
     result = uncertainty::monte_carlo(bicycle, options);
   }
-  return to_python(output::monte_carlo_json(bicycle.name, nominal, nominal_sweep, options, result));
+  return to_python(output::monte_carlo_json(bicycle, options, result));
 }
 
 }  // namespace

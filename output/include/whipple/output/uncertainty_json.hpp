@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "whipple/core/parameter_set.hpp"
 #include "whipple/linear/critical_speeds.hpp"
 #include "whipple/linear/eigen_analysis.hpp"
 #include "whipple/output/json_text.hpp"
@@ -27,10 +28,9 @@ Json eigen_uncertainty_json(const std::string& bicycle,
 /// "rejections": {rule: count}, "failed", "first_failure" (its message or null), "v_d", "v_w", "v_c": {"value" (nominal), "count", "mean",
 /// "sigma", "quantiles": [2.5 %, 97.5 %]}, and with speeds "speeds", "eigenvalues":
 /// [[{"value": {"re", "im"} (nominal), "mode" (nominal), "re": {...}, "im": {...},
-/// "modes": {"weave": n, ...}} x 4] per speed]}.
-Json monte_carlo_json(const std::string& bicycle, const CriticalSpeeds& nominal,
-                      const std::vector<EigenAnalysis>& nominal_sweep,
-                      const uncertainty::MonteCarloOptions& options,
+/// "modes": {"weave": n, ...}} x 4] per speed]}; the nominal values are those of `bicycle`'s
+/// own values, the sample `result` was drawn around.
+Json monte_carlo_json(const ParameterSet& bicycle, const uncertainty::MonteCarloOptions& options,
                       const uncertainty::MonteCarloResult& result);
 
 }  // namespace whipple::output
