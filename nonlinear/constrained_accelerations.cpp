@@ -15,9 +15,7 @@ std::optional<Vector8<T>> rates_on_the_constraints(const WhippleModel& model, co
   u[kPhi] = phi_dot;
   u[kDelta] = delta_dot;
   u[kThetaR] = theta_R_dot;
-  const TreePose<T> pose = tree_pose(model, q);
-  const ConstraintJacobian<T> G = constraint_jacobian(
-      pose, angular_jacobians(pose), front_contact_point(model, pose, front_contact_direction(pose.n_F)));
+  const ConstraintJacobian<T> G = constraint_jacobian(tree_geometry(model, q));
   // G_dependent u_dependent = -G_chosen u_chosen.
   Eigen::Matrix<T, 5, 5> G_dependent;
   for (int j = 0; j < 5; ++j) G_dependent.col(j) = G.col(kDependent[j]);

@@ -4,7 +4,7 @@
 
 #include <Eigen/Cholesky>
 
-#include "whipple/nonlinear/contact.hpp"
+#include "whipple/nonlinear/dynamics.hpp"
 
 namespace whipple {
 
@@ -14,11 +14,9 @@ void project_onto_constraints(const WhippleModel& model, Vector8<double>& q, Vec
   // drift of 1e-10 m one Newton step leaves 1e-20 m plus rounding; the second settles the
   // rounding. Both end with G at the final q.
   for (int step = 0; step < 2; ++step) {
-    const TreePose<double> pose = tree_pose(model, q);
-    const Vector3<double> p_CF =
-        front_contact_point(model, pose, front_contact_direction(pose.n_F));
-    G = constraint_jacobian(pose, angular_jacobians(pose), p_CF);
-    const double Phi = p_CF[2];
+    const TreeState<double> geometry = tree_geometry(model, q);
+    G = constraint_jacobian(geometry);
+    const double Phi = geometry.p_CF[2];
     q -= G.row(0).transpose() * (Phi / G.row(0).squaredNorm());
   }
   // The second step moved q by rounding only, so G is that of the final q.
