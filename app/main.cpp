@@ -165,8 +165,8 @@ int main(int argc, char** argv) {
       command->add_option(numbers[i].first, *numbers[i].second, units[i])->check(kFinite)->capture_default_str();
     }
     command->add_option("--integrator", simulate.integrator,
-                        "ida: IDA's BDF on the DAE, the integrator of record; erk: ARKODE's explicit "
-                        "Runge-Kutta of order 8 on the ODE in independent coordinates, faster")
+                        "ida: IDA's BDF on the DAE, the integrator of record; erk: explicit Runge-Kutta "
+                        "of order 8 (DOP853) on the ODE in independent coordinates, faster")
         ->check(CLI::IsMember({"ida", "erk"}))
         ->capture_default_str();
     command->add_option_function<double>("--rtol", [&](double x) { simulate.rtol = x; }, "relative tolerance (default 1e-10)")->check(kFinite);

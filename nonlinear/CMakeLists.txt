@@ -2,7 +2,7 @@
 # kinematics, contact constraints and Newton-Euler dynamics (double and ceres::Jet, compiled
 # once, here, for the scalars of scalar.hpp), the pitch solve, the equations of motion at a
 # state, the index-1 DAE and its IDA integration, the ODE in independent coordinates and its
-# ARKODE integration, input tables of applied torques, the numerical linearization and the
+# explicit integration (DOP853), input tables of applied torques, the numerical linearization and the
 # fit of (5.3).
 # Depends on whipple::core only, never on whipple::linear.
 whipple_add_library(nonlinear
@@ -34,4 +34,4 @@ whipple_add_library(nonlinear
 # SUNDIALS is private: only the integrator's sources (and its private headers) include it.
 target_link_libraries(whipple_nonlinear
   PUBLIC whipple::core Eigen3::Eigen Ceres::ceres
-  PRIVATE SUNDIALS::ida SUNDIALS::arkode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
+  PRIVATE SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)

@@ -1,113 +1,296 @@
 #include "nonlinear/erk_integrator.hpp"
 
 #include <algorithm>
-#include <cstdlib>
+#include <cmath>
+#include <limits>
 #include <utility>
 
+#include "nonlinear/dop853_tableau.hpp"
 #include "whipple/common/check.hpp"
+#include "whipple/common/number_text.hpp"
 
 namespace whipple {
 
-std::string arkode_flag_name(int flag) {
-  // ERKStepGetReturnFlagName returns a malloc'ed string that the caller frees.
-  std::unique_ptr<char, decltype(&std::free)> name(ERKStepGetReturnFlagName(flag), &std::free);
-  return name ? std::string(name.get()) : std::to_string(flag);
-}
-
 namespace {
-void check_arkode(int flag, const char* call) { check_sundials(flag, call, &arkode_flag_name); }
+
+constexpr double kRoundoff = std::numeric_limits<double>::epsilon();
+// Hairer's DOP853 defaults: a new step is 0.9 of the size the error estimate asks for, and
+// between 1/3 and 6 times the last one.
+constexpr double kSafety = 0.9;
+constexpr double kMaxShrink = 3.0;
+constexpr double kMaxGrowth = 6.0;
+constexpr int kOrder = 8;
+
+/// A root function's component that changes sign from a to b (or reaches zero from a nonzero a).
+bool crosses(double a, double b) { return a != 0.0 && (b == 0.0 || (a < 0.0) != (b < 0.0)); }
+
 }  // namespace
 
-ErkIntegrator::ErkIntegrator(RhsFunction rhs, double t0, const std::vector<double>& y0,
-                             const ErkSettings& settings)
+ErkIntegrator::ErkIntegrator(RhsFunction rhs, double t0, const std::vector<double>& y0, const ErkSettings& settings)
     : rhs_(std::move(rhs)),
+      n_(y0.size()),
+      rtol_(settings.rtol),
+      atol_(settings.atol),
       t_(t0),
-      y_(static_cast<sunindextype>(y0.size()), context_),
-      atol_(y_.size(), context_),
-      interpolated_(y_.size(), context_) {
+      y_(y0),
+      f_(n_),
+      y_old_(n_),
+      y_end_(n_),
+      k_(dop853::kExtendedStages * n_),
+      work_(n_),
+      dense_(7 * n_) {
   WHIPPLE_THROW_UNLESS(settings.atol.size() == y0.size(),
                        "ErkIntegrator: y0 (" + std::to_string(y0.size()) + " entries) and atol (" +
                            std::to_string(settings.atol.size()) + ") must have the same size");
-  std::copy(y0.begin(), y0.end(), y_.data());
-  std::copy(settings.atol.begin(), settings.atol.end(), atol_.data());
-  erk_.reset(ERKStepCreate(&ErkIntegrator::rhs_callback, t0, y_.get(), context_.get()));
-  if (!erk_) throw SundialsError("ERKStepCreate returned NULL");
-  void* mem = erk_.get();
-  check_arkode(ERKStepSetErrHandlerFn(mem, &ErkIntegrator::error_callback, this), "ERKStepSetErrHandlerFn");
-  check_arkode(ERKStepSetUserData(mem, this), "ERKStepSetUserData");
-  check_arkode(ERKStepSVtolerances(mem, settings.rtol, atol_.get()), "ERKStepSVtolerances");
-  check_arkode(ERKStepSetTableNum(mem, static_cast<ARKODE_ERKTableID>(settings.table)), "ERKStepSetTableNum");
-  check_arkode(ERKStepSetInterpolantDegree(mem, settings.interpolant_degree), "ERKStepSetInterpolantDegree");
-  // ARKODE's default of 7 error-test failures per step is too few where a large step from
-  // loose tolerances meets a sharp change of the motion: measured on a random start at rtol
-  // 1e-6, 7 failures end the run and 20 let it shrink the step and go on (112 steps).
-  check_arkode(ERKStepSetMaxErrTestFails(mem, 20), "ERKStepSetMaxErrTestFails");
 }
 
 void ErkIntegrator::set_roots(int count, RootFunction roots) {
   roots_ = std::move(roots);
   root_count_ = count;
-  check_arkode(ERKStepRootInit(erk_.get(), count, &ErkIntegrator::root_callback), "ERKStepRootInit");
-  // A root function that starts at zero (e.g. a normal force that is 0) is not an event.
-  check_arkode(ERKStepSetNoInactiveRootWarn(erk_.get()), "ERKStepSetNoInactiveRootWarn");
+  g_old_.assign(static_cast<std::size_t>(count), 0.0);
+  g_new_ = g_mid_ = g_old_;
+  roots_found_.assign(static_cast<std::size_t>(count), 0);
+  roots_started_ = false;
 }
 
 void ErkIntegrator::set_stop_time(double t_stop) {
-  check_arkode(ERKStepSetStopTime(erk_.get(), t_stop), "ERKStepSetStopTime");
+  has_stop_ = true;
+  t_stop_ = t_stop;
 }
 
 AdvanceOutcome ErkIntegrator::step() {
-  sunrealtype t_reached = t_;
-  // In ARK_ONE_STEP mode the requested time only gives the direction of integration.
-  const int flag = ERKStepEvolve(erk_.get(), t_ + 1.0, y_.get(), &t_reached, ARK_ONE_STEP);
-  t_ = t_reached;
-  return advance_outcome(flag, ARK_ROOT_RETURN, t_, "the right-hand side or root function", callback_error_,
-                         &arkode_flag_name, last_arkode_message_, failure_message_);
+  const double t_start = t_;
+  try {
+    if (!f_current_) {
+      rhs_(t_, y_.data(), f_.data());
+      f_current_ = true;
+    }
+    if (root_count_ > 0 && !roots_started_) {
+      roots_(t_, y_.data(), g_old_.data());
+      roots_started_ = true;
+    }
+    if (h_ == 0.0) h_ = initial_step();
+    if (!advance()) return AdvanceOutcome::failed;
+    std::fill(roots_found_.begin(), roots_found_.end(), 0);
+    if (root_count_ > 0 && stop_at_root()) return AdvanceOutcome::root;
+    return AdvanceOutcome::reached;
+  } catch (const std::exception& error) {
+    failure_message_ = "the right-hand side or root function threw in the step from t = " +
+                       format_exact(t_start) + " s: " + error.what();
+    return AdvanceOutcome::failed;
+  }
+}
+
+double ErkIntegrator::initial_step() {
+  // Hairer's starting step size (Solving ODEs I, Section II.4): the step that a first-order
+  // estimate of the local error of order kOrder would allow.
+  const double h_max = has_stop_ ? t_stop_ - t_ : std::numeric_limits<double>::infinity();
+  double dnf = 0.0, dny = 0.0;
+  for (std::size_t i = 0; i < n_; ++i) {
+    const double sk = atol_[i] + rtol_ * std::abs(y_[i]);
+    dnf += (f_[i] / sk) * (f_[i] / sk);
+    dny += (y_[i] / sk) * (y_[i] / sk);
+  }
+  double h = (dnf <= 1e-10 || dny <= 1e-10) ? 1e-6 : 0.01 * std::sqrt(dny / dnf);
+  h = std::min(h, h_max);
+  double* y1 = stage(1);
+  double* f1 = stage(2);
+  for (std::size_t i = 0; i < n_; ++i) y1[i] = y_[i] + h * f_[i];
+  rhs_(t_ + h, y1, f1);
+  double der2 = 0.0;
+  for (std::size_t i = 0; i < n_; ++i) {
+    const double sk = atol_[i] + rtol_ * std::abs(y_[i]);
+    der2 += ((f1[i] - f_[i]) / sk) * ((f1[i] - f_[i]) / sk);
+  }
+  const double der12 = std::max(std::sqrt(der2) / h, std::sqrt(dnf));
+  const double h1 = der12 <= 1e-15 ? std::max(1e-6, h * 1e-3) : std::pow(0.01 / der12, 1.0 / kOrder);
+  return std::min({100.0 * h, h1, h_max});
+}
+
+void ErkIntegrator::stage_state(int i, double h, const double* y_old, double* out) const {
+  for (std::size_t m = 0; m < n_; ++m) {
+    double sum = 0.0;
+    for (int j = 0; j < i; ++j) sum += dop853::a[i][j] * k_[static_cast<std::size_t>(j) * n_ + m];
+    out[m] = y_old[m] + h * sum;
+  }
+}
+
+double ErkIntegrator::error_norm(double h) const {
+  double err5 = 0.0, err3 = 0.0;
+  for (std::size_t m = 0; m < n_; ++m) {
+    double e5 = 0.0, e3 = 0.0;
+    for (int j = 0; j < dop853::kStages; ++j) {
+      const double k = k_[static_cast<std::size_t>(j) * n_ + m];
+      e5 += dop853::e5[j] * k;
+      e3 += dop853::e3[j] * k;
+    }
+    const double sk = atol_[m] + rtol_ * std::max(std::abs(y_[m]), std::abs(y_end_[m]));
+    err5 += (e5 / sk) * (e5 / sk);
+    err3 += (e3 / sk) * (e3 / sk);
+  }
+  // The order-5 estimate, damped where the order-3 one is much larger (Hairer's code).
+  double denominator = err5 + 0.01 * err3;
+  if (denominator <= 0.0) denominator = 1.0;
+  return std::abs(h) * err5 * std::sqrt(1.0 / (static_cast<double>(n_) * denominator));
+}
+
+bool ErkIntegrator::advance() {
+  std::copy(f_.begin(), f_.end(), stage(0));
+  bool rejected = false;
+  for (;;) {
+    double h = h_;
+    bool reaches_stop = false;
+    if (has_stop_ && t_ + 1.01 * h >= t_stop_) {  // a step within 1 % of the stop time ends there
+      h = t_stop_ - t_;
+      reaches_stop = true;
+    }
+    // The smallest step: 16 roundoffs of t, or of the stop time (where t is near 0).
+    if (!(h > 16.0 * kRoundoff * std::max(std::abs(t_), has_stop_ ? std::abs(t_stop_) : 0.0))) {
+      failure_message_ = "the step size fell to h = " + format_exact(h) + " s at t = " + format_exact(t_) +
+                         " s, below the resolution of t";
+      return false;
+    }
+    for (int i = 1; i < dop853::kStages; ++i) {
+      stage_state(i, h, y_.data(), work_.data());
+      rhs_(t_ + dop853::c[i] * h, work_.data(), stage(i));
+    }
+    stage_state(dop853::kStages, h, y_.data(), y_end_.data());
+    const double err = error_norm(h);
+    const double fac11 = std::pow(err, 1.0 / kOrder);
+    if (!(err <= 1.0)) {  // rejected (a NaN estimate too): shrink by at most kMaxShrink
+      h_ = std::isfinite(fac11) ? h / std::min(kMaxShrink, fac11 / kSafety) : h / kMaxShrink;
+      rejected = true;
+      continue;
+    }
+    const double t_new = reaches_stop ? t_stop_ : t_ + h;
+    rhs_(t_new, y_end_.data(), stage(dop853::kStages));
+    double h_new = h / std::clamp(fac11 / kSafety, 1.0 / kMaxGrowth, kMaxShrink);
+    if (rejected) h_new = std::min(h_new, h);  // no growth right after a rejection
+    if (!reaches_stop) h_ = h_new;
+    t_old_ = t_;
+    h_last_ = h;
+    y_old_.swap(y_);
+    y_ = y_end_;
+    t_ = t_new;
+    std::copy(stage(dop853::kStages), stage(dop853::kStages) + n_, f_.begin());
+    has_step_ = true;
+    dense_built_ = false;
+    ++steps_;
+    return true;
+  }
+}
+
+void ErkIntegrator::build_dense_output() {
+  const double h = h_last_;
+  for (int i = dop853::kStages + 1; i < dop853::kExtendedStages; ++i) {
+    stage_state(i, h, y_old_.data(), work_.data());
+    rhs_(t_old_ + dop853::c[i] * h, work_.data(), stage(i));
+  }
+  // Hairer's contd8: the first three terms from the end points and their slopes, the other
+  // four from the stages.
+  const double* f_old = stage(0);
+  const double* f_new = stage(dop853::kStages);
+  for (std::size_t m = 0; m < n_; ++m) {
+    const double delta = y_end_[m] - y_old_[m];
+    dense_[m] = delta;
+    dense_[n_ + m] = h * f_old[m] - delta;
+    dense_[2 * n_ + m] = 2.0 * delta - h * (f_new[m] + f_old[m]);
+    for (int r = 0; r < 4; ++r) {
+      double sum = 0.0;
+      for (int j = 0; j < dop853::kExtendedStages; ++j) sum += dop853::d[r][j] * k_[static_cast<std::size_t>(j) * n_ + m];
+      dense_[static_cast<std::size_t>(3 + r) * n_ + m] = h * sum;
+    }
+  }
+  dense_built_ = true;
 }
 
 void ErkIntegrator::interpolate(double t, double* y) {
-  check_arkode(ERKStepGetDky(erk_.get(), t, 0, interpolated_.get()), "ERKStepGetDky");
-  std::copy(interpolated_.data(), interpolated_.data() + interpolated_.size(), y);
+  const double t_end = t_old_ + h_last_;
+  WHIPPLE_THROW_UNLESS(has_step_ && t >= t_old_ && t <= std::max(t_end, t_),
+                       "ErkIntegrator::interpolate: t = " + format_exact(t) + " s is outside the last step");
+  if (!dense_built_) build_dense_output();
+  // y_old + x (d0 + (1 - x) (d1 + x (d2 + (1 - x) (d3 + x (d4 + (1 - x) (d5 + x d6)))))).
+  const double x = (t - t_old_) / h_last_;
+  for (std::size_t m = 0; m < n_; ++m) {
+    double sum = 0.0;
+    for (int r = 6; r >= 0; --r) sum = (sum + dense_[static_cast<std::size_t>(r) * n_ + m]) * (r % 2 == 0 ? x : 1.0 - x);
+    y[m] = y_old_[m] + sum;
+  }
+}
+
+bool ErkIntegrator::stop_at_root() {
+  roots_(t_, y_.data(), g_new_.data());
+  // Among the components that change sign over [t_lo, t_hi], the one whose root the secant puts
+  // earliest (the largest fraction of the interval after it), or -1 if none changes sign.
+  auto earliest = [&](const std::vector<double>& g_lo, const std::vector<double>& g_hi) {
+    int best = -1;
+    double best_fraction = 0.0;
+    for (int i = 0; i < root_count_; ++i) {
+      if (g_lo[i] == 0.0 || g_hi[i] == 0.0 || (g_lo[i] < 0.0) == (g_hi[i] < 0.0)) continue;
+      const double fraction = std::abs(g_hi[i] / (g_hi[i] - g_lo[i]));
+      if (fraction > best_fraction) best = i, best_fraction = fraction;
+    }
+    return best;
+  };
+  bool any = false;
+  for (int i = 0; i < root_count_; ++i) any = any || crosses(g_old_[i], g_new_[i]);
+  if (!any) {
+    g_old_.swap(g_new_);
+    return false;
+  }
+  // The Illinois variant of the secant method on the earliest root (as SUNDIALS' root finding
+  // does, ARKODE's and IDA's user guides, "Rootfinding"), to 100 roundoffs of t.
+  std::vector<double>& g_lo = g_old_;
+  std::vector<double>& g_hi = g_new_;
+  double t_lo = t_old_, t_hi = t_;
+  const double tolerance = 100.0 * kRoundoff * std::max(std::abs(t_hi), std::abs(h_last_));
+  int component = earliest(g_lo, g_hi);
+  int side = 0, previous_side = -1;
+  double alpha = 1.0;
+  while (component >= 0 && t_hi - t_lo > tolerance) {
+    alpha = previous_side == side ? (side == 2 ? 2.0 * alpha : 0.5 * alpha) : 1.0;
+    const double g_l = g_lo[component], g_h = g_hi[component];
+    double t_mid = t_hi - (t_hi - t_lo) * g_h / (g_h - alpha * g_l);
+    // Keep t_mid at least half the tolerance inside the bracket.
+    const double margin = (t_hi - t_lo) / tolerance > 5.0 ? 0.1 * (t_hi - t_lo) : 0.5 * tolerance;
+    if (t_mid - t_lo < 0.5 * tolerance) t_mid = t_lo + margin;
+    if (t_hi - t_mid < 0.5 * tolerance) t_mid = t_hi - margin;
+    interpolate(t_mid, work_.data());
+    roots_(t_mid, work_.data(), g_mid_.data());
+    previous_side = side;
+    bool zero = false, changes = false;
+    for (int i = 0; i < root_count_; ++i) {
+      if (g_mid_[i] == 0.0 && g_lo[i] != 0.0) zero = true;
+      if (g_lo[i] != 0.0 && g_mid_[i] != 0.0 && (g_lo[i] < 0.0) != (g_mid_[i] < 0.0)) changes = true;
+    }
+    if (changes || zero) {
+      t_hi = t_mid;
+      g_hi = g_mid_;
+      if (!changes) break;  // a component is exactly zero at t_mid, none changes sign before it
+      side = 1;
+    } else {
+      t_lo = t_mid;
+      g_lo = g_mid_;
+      side = 2;
+    }
+    component = earliest(g_lo, g_hi);
+  }
+  for (int i = 0; i < root_count_; ++i)
+    if (crosses(g_lo[i], g_hi[i])) roots_found_[i] = g_hi[i] > g_lo[i] ? 1 : -1;
+  g_old_ = g_hi;  // the values at the new t_, where a step from there starts
+  if (t_hi != t_) {
+    interpolate(t_hi, work_.data());
+    y_ = work_;
+    t_ = t_hi;
+    f_current_ = false;
+  }
+  return true;
 }
 
 void ErkIntegrator::reset(const double* y) {
-  std::copy(y, y + y_.size(), y_.data());
-  check_arkode(ERKStepReset(erk_.get(), t_, y_.get()), "ERKStepReset");
-}
-
-std::vector<int> ErkIntegrator::roots_found() const {
-  std::vector<int> found(static_cast<std::size_t>(root_count_), 0);
-  if (root_count_ > 0) check_arkode(ERKStepGetRootInfo(erk_.get(), found.data()), "ERKStepGetRootInfo");
-  return found;
-}
-
-long ErkIntegrator::steps() const {
-  long count = 0;
-  check_arkode(ERKStepGetNumSteps(erk_.get(), &count), "ERKStepGetNumSteps");
-  return count;
-}
-
-int ErkIntegrator::rhs_callback(sunrealtype t, N_Vector y, N_Vector y_dot, void* self) {
-  auto& integrator = *static_cast<ErkIntegrator*>(self);
-  return guarded_callback(integrator.callback_error_, [&] {
-    integrator.rhs_(t, N_VGetArrayPointer(y), N_VGetArrayPointer(y_dot));
-  });
-}
-
-int ErkIntegrator::root_callback(sunrealtype t, N_Vector y, sunrealtype* g, void* self) {
-  auto& integrator = *static_cast<ErkIntegrator*>(self);
-  return guarded_callback(integrator.callback_error_, [&] { integrator.roots_(t, N_VGetArrayPointer(y), g); });
-}
-
-void ErkIntegrator::error_callback(int code, const char* module, const char* function,
-                                   char* message, void* self) {
-  // Keeps ARKODE's message for the caller instead of printing it (warnings, code > 0, too).
-  auto& integrator = *static_cast<ErkIntegrator*>(self);
-  (void)code;
-  try {
-    integrator.last_arkode_message_ = std::string(function) + " (" + module + "): " + message;
-  } catch (...) {  // bad_alloc: keep the previous message rather than cross into C
-  }
+  std::copy(y, y + n_, y_.begin());
+  f_current_ = false;
+  has_step_ = false;
 }
 
 }  // namespace whipple

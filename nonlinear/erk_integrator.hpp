@@ -1,94 +1,107 @@
-// An ODE integrator y' = f(t, y) on SUNDIALS ARKODE's ERKStep (explicit embedded Runge-Kutta,
-// adaptive steps), stepped one internal step at a time so that the caller can look at each
-// accepted step, with RAII ownership of the SUNDIALS objects and callbacks that never let an
-// exception cross into C (nonlinear/ida_callback.hpp).
+// An ODE integrator y' = f(t, y) by DOP853 (nonlinear/dop853_tableau.hpp): explicit
+// Runge-Kutta of order 8 with adaptive steps (the error estimate and step-size control of
+// Hairer, Norsett, Wanner, Solving Ordinary Differential Equations I, Section II.10), the
+// method's dense output of order 7 between steps, and the times where root functions change
+// sign located on that dense output. Stepped one accepted step at a time, so that the caller
+// can look at each.
 #pragma once
 
 #include <functional>
-#include <memory>
 #include <string>
 #include <vector>
 
-#include <arkode/arkode_erkstep.h>
-
 #include "nonlinear/ida_callback.hpp"
-#include "nonlinear/ida_handles.hpp"
 
 namespace whipple {
 
-/// ARKODE's name of a return flag, e.g. "ARK_TOO_MUCH_WORK".
-std::string arkode_flag_name(int flag);
-
 struct ErkSettings {
-  double rtol = 1e-10;       ///< relative tolerance (all components)
+  /// Relative tolerance (all components): a step is accepted when its error estimate, weighed
+  /// component by component by atol_i + rtol max(|y_i|) over the step, has a norm of 1 or less.
+  double rtol = 1e-10;
   std::vector<double> atol;  ///< absolute tolerance per component (size = system size)
-  /// The Butcher table (ARKODE_ERKTableID). Fehlberg 13-7-8: order 8, its error estimated
-  /// with order 7. Measured on the section 8 run when it was chosen, against
-  /// ARKODE_VERNER_8_5_6 (order 6, its estimate of order 5): 365 against 2,515 steps at rtol
-  /// 1e-10, with less energy drift.
-  int table = ARKODE_FEHLBERG_13_7_8;
-  /// Degree of ARKODE's Hermite interpolant for outputs between steps: 4 evaluates the
-  /// right-hand side at one inner point of the step (t_{n+1} - h/3) for each output, 5 at two,
-  /// for about the same error in the section 8 run's samples (2.6e-9 against 1.9e-9 at rtol
-  /// 1e-10; 3 gives 1.3e-7).
-  int interpolant_degree = 4;
 };
 
 class ErkIntegrator {
  public:
   /// y_dot = f(t, y).
   using RhsFunction = std::function<void(double t, const double* y, double* y_dot)>;
-  /// g(t, y): ARKODE locates the times where a component changes sign.
+  /// g(t, y): the integrator stops where a component changes sign.
   using RootFunction = std::function<void(double t, const double* y, double* g)>;
 
-  /// @throws SundialsError if a setup call fails, ComputationError if y0 and atol differ in size.
+  /// @throws ComputationError if y0 and atol differ in size.
   ErkIntegrator(RhsFunction rhs, double t0, const std::vector<double>& y0, const ErkSettings& settings);
 
-  /// Root functions, `count` components, located by ARKODE (ERKStepRootInit). @throws SundialsError.
+  /// Root functions, `count` components, checked at the end of every step. A component that is
+  /// exactly 0 where a step starts takes no part in that step's check.
   void set_roots(int count, RootFunction roots);
 
-  /// ARKODE never steps past `t_stop` (ERKStepSetStopTime). @throws SundialsError.
+  /// Steps end at `t_stop` at the latest (the step that reaches it ends exactly there).
   void set_stop_time(double t_stop);
 
-  /// One internal step (ARK_ONE_STEP), cut short by the stop time or a root; y() is then the
-  /// solution at t().
+  /// One step, cut short where a root function changes sign (then y() is the dense output's
+  /// solution there, within 100 roundoffs of t of the root). A right-hand side or root
+  /// function that throws, or a step size that falls below the resolution of t, fails the
+  /// step (failure_message() says why); y() and t() are then those of the last step's end.
   AdvanceOutcome step();
 
-  /// The solution at a time inside the last step, from ARKODE's interpolant (ERKStepGetDky).
-  /// @throws SundialsError if t is outside the last step.
+  /// The solution at t inside the last step, from the dense output (its three extra stages
+  /// are evaluated once per step, on the first call). @throws ComputationError if t is outside
+  /// the last step or the state was reset since.
   void interpolate(double t, double* y);
 
-  /// Continues from (t(), y) with the step size history kept (ERKStepReset): for the same
-  /// solution re-expressed in new unknowns. @throws SundialsError.
+  /// Continues from (t(), y) with the step size kept: for the same solution re-expressed in
+  /// new unknowns. The last step can no longer be interpolated.
   void reset(const double* y);
 
   double t() const { return t_; }                ///< time of y()
   const double* y() const { return y_.data(); }  ///< solution at t()
   /// Per root component: +1 / -1 if it crossed upward / downward at the last root stop, 0 if not.
-  std::vector<int> roots_found() const;
-  long steps() const;  ///< internal steps taken so far
-  /// ARKODE's message and flag name (or the callback's exception) of the last failure.
+  const std::vector<int>& roots_found() const { return roots_found_; }
+  long steps() const { return steps_; }  ///< steps accepted so far
+  /// What ended the last failed step.
   const std::string& failure_message() const { return failure_message_; }
 
  private:
-  static int rhs_callback(sunrealtype t, N_Vector y, N_Vector y_dot, void* self);
-  static int root_callback(sunrealtype t, N_Vector y, sunrealtype* g, void* self);
-  static void error_callback(int code, const char* module, const char* function, char* message,
-                             void* self);
-
-  struct MemoryDeleter { void operator()(void* memory) const { ERKStepFree(&memory); } };
+  double* stage(int i) { return k_.data() + static_cast<std::size_t>(i) * n_; }
+  double initial_step();
+  /// Tries steps from t_ until one passes the error test; false if the step size underflows.
+  bool advance();
+  /// The error estimate's norm of the step of size h just computed (Hairer's combination of
+  /// the order-5 and order-3 estimates).
+  double error_norm(double h) const;
+  /// The stage state y_old + h sum_{j<i} a_ij k_j into out.
+  void stage_state(int i, double h, const double* y_old, double* out) const;
+  void build_dense_output();
+  /// Looks for a sign change of the root functions over the last step; if found, moves t_ and
+  /// y_ to it and returns true.
+  bool stop_at_root();
 
   RhsFunction rhs_;
   RootFunction roots_;
   int root_count_ = 0;
-  CallbackErrorSlot callback_error_;
-  std::string last_arkode_message_;
-  std::string failure_message_;
+  std::size_t n_;
+  double rtol_;
+  std::vector<double> atol_;
+  bool has_stop_ = false;
+  double t_stop_ = 0;
+
   double t_;
-  // Declaration order matters: the context first, so that it is destroyed last.
-  SunContext context_;
-  SerialVector y_, atol_, interpolated_;
-  std::unique_ptr<void, MemoryDeleter> erk_;
+  std::vector<double> y_, f_;  // the solution at t_ and its slope (valid when f_current_)
+  bool f_current_ = false;
+  double h_ = 0;  // the next step's size (0: not chosen yet)
+  long steps_ = 0;
+
+  // The last accepted step: [t_old_, t_old_ + h_last_], from y_old_ to y_end_, its stages.
+  bool has_step_ = false;
+  double t_old_ = 0, h_last_ = 0;
+  std::vector<double> y_old_, y_end_, k_, work_;
+  bool dense_built_ = false;
+  std::vector<double> dense_;  // the seven vectors of the dense output's polynomial
+
+  bool roots_started_ = false;  // g_old_ holds the root functions at t_
+  std::vector<double> g_old_, g_new_, g_mid_;
+  std::vector<int> roots_found_;
+  std::string failure_message_;
 };
 
 }  // namespace whipple

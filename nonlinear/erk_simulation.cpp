@@ -1,6 +1,6 @@
-// The run by ARKODE's ERKStep: the ODE in the independent coordinates and speeds
-// (ode_model.hpp), its rate split re-picked after every step (generalized coordinate
-// partitioning), samples from ARKODE's interpolant inside each step.
+// The explicit run (DOP853, erk_integrator.hpp): the ODE in the independent coordinates and
+// speeds (ode_model.hpp), its rate split re-picked after every step (generalized coordinate
+// partitioning), samples from the method's dense output inside each step.
 #include <vector>
 
 #include "nonlinear/erk_integrator.hpp"
@@ -49,12 +49,12 @@ void run_erk(const RunSetup& run, SimulationResult& result) {
       break;
     }
     const bool at_root = outcome == AdvanceOutcome::root;
-    // Outside ARKODE's calls a state the model cannot solve or an input that throws (at the
-    // step's end or an interpolated output) fails the run as it does inside them.
+    // Outside the step a state the model cannot solve or an input that throws (at the step's
+    // end or an interpolated output) fails the run as it does inside it.
     double t_now = erk.t();
     try {
-      // The step's end, evaluated for the root functions; a copy, as the interpolant's inner
-      // points replace the kept evaluations.
+      // The step's end, evaluated for the root functions; a copy, as the dense output's extra
+      // stages replace the kept evaluations.
       const StateOnConstraints step_state = ode.evaluate(erk.t(), erk.y()).state;
       // The output times this step passed (an event's time ends the samples).
       for (; k <= outputs && summary.status == SimulationStatus::completed; ++k) {

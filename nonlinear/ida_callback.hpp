@@ -1,4 +1,4 @@
-// The guard every SUNDIALS callback (IDA's and ARKODE's) runs its C++ body in: no exception
+// The guard every SUNDIALS callback (IDA's) runs its C++ body in: no exception
 // ever crosses into C. SUNDIALS' convention: 0 ok, > 0 recoverable (IDA retries with a
 // smaller step), < 0 stop.
 #pragma once

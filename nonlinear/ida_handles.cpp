@@ -10,8 +10,8 @@ std::string ida_flag_name(int flag) {
   return name ? std::string(name.get()) : std::to_string(flag);
 }
 
-void check_sundials(int flag, const char* call, std::string (*flag_name)(int)) {
-  if (flag < 0) throw SundialsError(std::string(call) + " failed: " + flag_name(flag));
+void check_sundials(int flag, const char* call) {
+  if (flag < 0) throw SundialsError(std::string(call) + " failed: " + ida_flag_name(flag));
 }
 
 namespace {

@@ -28,9 +28,8 @@ class SundialsError : public ComputationError {
 /// IDA's name of a return flag, e.g. "IDA_CONV_FAIL".
 std::string ida_flag_name(int flag);
 
-/// @throws SundialsError if `flag` < 0 (SUNDIALS' convention for failure), naming the flag
-/// by `flag_name` (IDA's names unless an ARKODE call gives ARKODE's).
-void check_sundials(int flag, const char* call, std::string (*flag_name)(int) = &ida_flag_name);
+/// @throws SundialsError if `flag` < 0 (SUNDIALS' convention for failure), naming the flag.
+void check_sundials(int flag, const char* call);
 
 /// Owner of a SUNContext (created with SUNContext_Create(NULL, ...): no MPI communicator).
 class SunContext {

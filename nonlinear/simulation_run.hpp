@@ -63,7 +63,7 @@ double output_time(const SimulationOptions& options, long k);
 
 /// The run by IDA on the index-1 DAE.
 void run_ida(const RunSetup& run, SimulationResult& result);
-/// The run by ARKODE's explicit Runge-Kutta method on the ODE in independent coordinates.
+/// The run by the explicit Runge-Kutta method (DOP853) on the ODE in independent coordinates.
 void run_erk(const RunSetup& run, SimulationResult& result);
 
 }  // namespace whipple::detail

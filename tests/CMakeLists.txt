@@ -27,6 +27,7 @@ whipple_add_test(test_nonlinear_eom_linear fast whipple::nonlinear whipple::line
 whipple_add_test(test_nonlinear_pitch fast whipple::nonlinear)
 whipple_add_test(test_nonlinear_eom fast whipple::nonlinear whipple::linear)
 whipple_add_test(test_nonlinear_ode_model fast whipple::nonlinear)
+whipple_add_test(test_erk_integrator fast whipple::nonlinear)
 whipple_add_test(test_cli_eom cli whipple::nonlinear nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli_eom PRIVATE WHIPPLE_EXECUTABLE="$<TARGET_FILE:whipple>")
 add_dependencies(test_cli_eom whipple)

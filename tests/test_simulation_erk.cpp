@@ -1,4 +1,4 @@
-// The explicit path (ARKODE's ERKStep on the ODE in independent coordinates) checked against
+// The explicit path (DOP853 on the ODE in independent coordinates) checked against
 // IDA on the index-1 DAE, the integrator of record: the same equations integrated two ways
 // must agree within the error their tolerances allow, on the section 8 run and on seeded
 // random starts over the admissible range, with the same events at the same times and the

@@ -1,6 +1,6 @@
 // A simulation run of the nonlinear Whipple bicycle from consistent initial conditions, by
-// IDA on the index-1 DAE (nonlinear/dae_residual.hpp) or by ARKODE's explicit Runge-Kutta
-// method on the ODE in independent coordinates (nonlinear/ode_model.hpp), sampled at fixed
+// IDA on the index-1 DAE (nonlinear/dae_residual.hpp) or by an explicit Runge-Kutta
+// method (DOP853) on the ODE in independent coordinates (nonlinear/ode_model.hpp), sampled at fixed
 // output times, ended by the duration, a fall (root-located) or an integrator failure.
 #pragma once
 

@@ -25,7 +25,8 @@ class SimulationOptionsError : public InputError {
 
 /// The integrator of a run. Both integrate the same equations: IDA, the integrator of
 /// record, the index-1 DAE in all sixteen unknowns by variable-order BDF; ERK, the ODE in
-/// the independent coordinates and speeds by ARKODE's explicit Runge-Kutta method of order 8
+/// the independent coordinates and speeds by Dormand and Prince's explicit Runge-Kutta method
+/// of order 8 (DOP853)
 /// (docs/nonlinear-model.md, "Two integrators"), several times faster on this non-stiff model.
 enum class Integrator { ida, erk };
 
