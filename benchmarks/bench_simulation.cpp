@@ -42,7 +42,7 @@ BENCHMARK(BM_Section8Run)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 /// The section 8 run at rtol 10^-k (atol 10^-(k+2)), k = 4 ... 12: steps, the largest error
 /// of the final coordinates and rates against the explicit run at rtol 1e-13 (which agrees
-/// with IDA's at 1e-12 to 2.2e-10, test_simulation_erk), and the energy drift.
+/// with IDA's at 1e-12 to 5.9e-11, test_simulation_erk), and the energy drift.
 void BM_WorkPrecision(benchmark::State& state) {
   static const TrajectorySample reference = [] {
     SimulationOptions tight;
@@ -66,7 +66,7 @@ void BM_WorkPrecision(benchmark::State& state) {
                                      (summary.final.u - reference.u).cwiseAbs().maxCoeff());
   state.counters["energy_drift"] = summary.energy.max_relative_drift;
 }
-BENCHMARK(BM_WorkPrecision)->ArgsProduct({{0, 1}, {4, 6, 8, 10, 12}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WorkPrecision)->ArgsProduct({{0, 1}, {4, 6, 8, 9, 10, 12}})->Unit(benchmark::kMillisecond);
 
 /// A leaned, steering state of the section 8 bicycle as IDA's y and y'.
 struct DaeState {

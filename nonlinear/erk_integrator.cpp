@@ -60,13 +60,17 @@ void ErkIntegrator::set_stop_time(double t_stop) {
 
 AdvanceOutcome ErkIntegrator::step() {
   const double t_start = t_;
+  if (has_stop_ && t_ >= t_stop_) {
+    failure_message_ = "a step was asked for at the stop time t = " + format_exact(t_stop_) + " s";
+    return AdvanceOutcome::failed;
+  }
   try {
     if (!f_current_) {
       rhs_(t_, y_.data(), f_.data());
       f_current_ = true;
     }
     if (root_count_ > 0 && !roots_started_) {
-      roots_(t_, y_.data(), g_old_.data());
+      evaluate_roots(t_, y_.data(), g_old_);
       roots_started_ = true;
     }
     if (h_ == 0.0) h_ = initial_step();
@@ -75,10 +79,18 @@ AdvanceOutcome ErkIntegrator::step() {
     if (root_count_ > 0 && stop_at_root()) return AdvanceOutcome::root;
     return AdvanceOutcome::reached;
   } catch (const std::exception& error) {
+    roots_started_ = false;  // g_old_ may be of another time now
     failure_message_ = "the right-hand side or root function threw in the step from t = " +
                        format_exact(t_start) + " s: " + error.what();
     return AdvanceOutcome::failed;
   }
+}
+
+void ErkIntegrator::evaluate_roots(double t, const double* y, std::vector<double>& g) {
+  roots_(t, y, g.data());
+  for (int i = 0; i < root_count_; ++i)
+    WHIPPLE_THROW_UNLESS(std::isfinite(g[i]), "root function " + std::to_string(i) + " is " +
+                                                  format_exact(g[i]) + " at t = " + format_exact(t) + " s");
 }
 
 double ErkIntegrator::initial_step() {
@@ -136,6 +148,7 @@ double ErkIntegrator::error_norm(double h) const {
 
 bool ErkIntegrator::advance() {
   std::copy(f_.begin(), f_.end(), stage(0));
+  has_step_ = false;  // the stages are overwritten now
   bool rejected = false;
   for (;;) {
     double h = h_;
@@ -144,8 +157,10 @@ bool ErkIntegrator::advance() {
       h = t_stop_ - t_;
       reaches_stop = true;
     }
-    // The smallest step: 16 roundoffs of t, or of the stop time (where t is near 0).
-    if (!(h > 16.0 * kRoundoff * std::max(std::abs(t_), has_stop_ ? std::abs(t_stop_) : 0.0))) {
+    // The smallest step: 16 roundoffs of t, or of the stop time (where t is near 0); the
+    // remainder to the stop time may be shorter.
+    const double h_min = 16.0 * kRoundoff * std::max(std::abs(t_), has_stop_ ? std::abs(t_stop_) : 0.0);
+    if (!(h > h_min) && !(reaches_stop && h > 0.0)) {
       failure_message_ = "the step size fell to h = " + format_exact(h) + " s at t = " + format_exact(t_) +
                          " s, below the resolution of t";
       return false;
@@ -156,9 +171,14 @@ bool ErkIntegrator::advance() {
     }
     stage_state(dop853::kStages, h, y_.data(), y_end_.data());
     const double err = error_norm(h);
+    if (!std::isfinite(err)) {
+      failure_message_ = "the error estimate of the step from t = " + format_exact(t_) + " s with h = " +
+                         format_exact(h) + " s is " + format_exact(err) + " (a right-hand side that is not finite)";
+      return false;
+    }
     const double fac11 = std::pow(err, 1.0 / kOrder);
-    if (!(err <= 1.0)) {  // rejected (a NaN estimate too): shrink by at most kMaxShrink
-      h_ = std::isfinite(fac11) ? h / std::min(kMaxShrink, fac11 / kSafety) : h / kMaxShrink;
+    if (err > 1.0) {  // rejected: shrink by at most kMaxShrink
+      h_ = h / std::min(kMaxShrink, fac11 / kSafety);
       rejected = true;
       continue;
     }
@@ -219,10 +239,29 @@ void ErkIntegrator::interpolate(double t, double* y) {
 }
 
 bool ErkIntegrator::stop_at_root() {
-  roots_(t_, y_.data(), g_new_.data());
-  // Among the components that change sign over [t_lo, t_hi], the one whose root the secant puts
+  evaluate_roots(t_, y_.data(), g_new_);
+  const double tolerance = 100.0 * kRoundoff * std::max(std::abs(t_), std::abs(h_last_));
+  // The bracket [t_lo, t_hi] with the root functions' values at its ends. A component exactly
+  // 0 where the step starts is read just after it instead (at 0.1 h, or the tolerance if
+  // larger, as SUNDIALS' rootfinding does), so that a crossing later in the step is seen.
+  std::vector<double> g_lo = g_old_, g_hi = g_new_;
+  double t_lo = t_old_, t_hi = t_;
+  if (std::find(g_lo.begin(), g_lo.end(), 0.0) != g_lo.end()) {
+    const double t_plus = t_old_ + std::min(std::max(tolerance, 0.1 * h_last_), t_ - t_old_);
+    interpolate(t_plus, work_.data());
+    evaluate_roots(t_plus, work_.data(), g_mid_);
+    for (int i = 0; i < root_count_; ++i)
+      if (g_lo[i] == 0.0) g_lo[i] = g_mid_[i];
+  }
+  bool any = false;
+  for (int i = 0; i < root_count_; ++i) any = any || crosses(g_lo[i], g_hi[i]);
+  if (!any) {
+    g_old_.swap(g_new_);
+    return false;
+  }
+  // Among the components that change sign over the bracket, the one whose root the secant puts
   // earliest (the largest fraction of the interval after it), or -1 if none changes sign.
-  auto earliest = [&](const std::vector<double>& g_lo, const std::vector<double>& g_hi) {
+  auto earliest = [&] {
     int best = -1;
     double best_fraction = 0.0;
     for (int i = 0; i < root_count_; ++i) {
@@ -232,19 +271,9 @@ bool ErkIntegrator::stop_at_root() {
     }
     return best;
   };
-  bool any = false;
-  for (int i = 0; i < root_count_; ++i) any = any || crosses(g_old_[i], g_new_[i]);
-  if (!any) {
-    g_old_.swap(g_new_);
-    return false;
-  }
-  // The Illinois variant of the secant method on the earliest root (as SUNDIALS' root finding
-  // does, ARKODE's and IDA's user guides, "Rootfinding"), to 100 roundoffs of t.
-  std::vector<double>& g_lo = g_old_;
-  std::vector<double>& g_hi = g_new_;
-  double t_lo = t_old_, t_hi = t_;
-  const double tolerance = 100.0 * kRoundoff * std::max(std::abs(t_hi), std::abs(h_last_));
-  int component = earliest(g_lo, g_hi);
+  // The Illinois variant of the secant method on the earliest root (as SUNDIALS' rootfinding
+  // does: ARKODE's and IDA's user guides, "Rootfinding"), to 100 roundoffs of t.
+  int component = earliest();
   int side = 0, previous_side = -1;
   double alpha = 1.0;
   while (component >= 0 && t_hi - t_lo > tolerance) {
@@ -256,7 +285,7 @@ bool ErkIntegrator::stop_at_root() {
     if (t_mid - t_lo < 0.5 * tolerance) t_mid = t_lo + margin;
     if (t_hi - t_mid < 0.5 * tolerance) t_mid = t_hi - margin;
     interpolate(t_mid, work_.data());
-    roots_(t_mid, work_.data(), g_mid_.data());
+    evaluate_roots(t_mid, work_.data(), g_mid_);
     previous_side = side;
     bool zero = false, changes = false;
     for (int i = 0; i < root_count_; ++i) {
@@ -273,23 +302,24 @@ bool ErkIntegrator::stop_at_root() {
       g_lo = g_mid_;
       side = 2;
     }
-    component = earliest(g_lo, g_hi);
+    component = earliest();
   }
   for (int i = 0; i < root_count_; ++i)
     if (crosses(g_lo[i], g_hi[i])) roots_found_[i] = g_hi[i] > g_lo[i] ? 1 : -1;
-  g_old_ = g_hi;  // the values at the new t_, where a step from there starts
   if (t_hi != t_) {
     interpolate(t_hi, work_.data());
     y_ = work_;
     t_ = t_hi;
     f_current_ = false;
   }
+  g_old_ = g_hi;  // the values at the new t_, where a step from there starts
   return true;
 }
 
 void ErkIntegrator::reset(const double* y) {
   std::copy(y, y + n_, y_.begin());
   f_current_ = false;
+  roots_started_ = false;
   has_step_ = false;
 }
 

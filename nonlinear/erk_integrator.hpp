@@ -32,7 +32,8 @@ class ErkIntegrator {
   ErkIntegrator(RhsFunction rhs, double t0, const std::vector<double>& y0, const ErkSettings& settings);
 
   /// Root functions, `count` components, checked at the end of every step. A component that is
-  /// exactly 0 where a step starts takes no part in that step's check.
+  /// exactly 0 where a step starts is read just after the start for that step's check; one
+  /// that is not finite fails the step.
   void set_roots(int count, RootFunction roots);
 
   /// Steps end at `t_stop` at the latest (the step that reaches it ends exactly there).
@@ -40,8 +41,10 @@ class ErkIntegrator {
 
   /// One step, cut short where a root function changes sign (then y() is the dense output's
   /// solution there, within 100 roundoffs of t of the root). A right-hand side or root
-  /// function that throws, or a step size that falls below the resolution of t, fails the
-  /// step (failure_message() says why); y() and t() are then those of the last step's end.
+  /// function that throws, an error estimate that is not finite, a step size that falls below
+  /// the resolution of t or a step asked for at the stop time fails the step
+  /// (failure_message() says why); t() and y() are then the last accepted step's end, and a
+  /// step that failed before it was accepted leaves nothing to interpolate.
   AdvanceOutcome step();
 
   /// The solution at t inside the last step, from the dense output (its three extra stages
@@ -75,6 +78,8 @@ class ErkIntegrator {
   /// Looks for a sign change of the root functions over the last step; if found, moves t_ and
   /// y_ to it and returns true.
   bool stop_at_root();
+  /// The root functions at (t, y) into g. @throws ComputationError if one is not finite.
+  void evaluate_roots(double t, const double* y, std::vector<double>& g);
 
   RhsFunction rhs_;
   RootFunction roots_;

@@ -123,7 +123,8 @@ TEST(ErkIntegrator, ArenstorfOrbitClosesAfterOnePeriod) {
 
 TEST(ErkIntegrator, StopsAtTheFirstRootWithItsDirection) {
   // g = (cos t, sin t, 1): cos t falls through 0 at pi/2 first; sin t starts at 0, which is no
-  // event. The root is on the dense output, to its error (held near rtol) over the slope 1.
+  // event at t = 0. The root is on the dense output, to its error (held near rtol) over the
+  // slope 1.
   ErkIntegrator erk(&oscillator, 0.0, {1.0, 0.0}, settings(1e-12));
   erk.set_stop_time(10.0);
   erk.set_roots(3, [](double, const double* y, double* g) {
@@ -145,6 +146,28 @@ TEST(ErkIntegrator, StopsAtTheFirstRootWithItsDirection) {
   EXPECT_EQ(erk.roots_found(), (std::vector<int>{0, -1, 0}));
 }
 
+TEST(ErkIntegrator, AComponentThatStartsAtZeroIsWatchedFromJustAfterTheStart) {
+  // y' = 1 from 0, g = y (y - 5e-5): 0 at the start, negative, then rising through 0 at 5e-5,
+  // inside the first step (Hairer's starting step here is 1e-4 or longer).
+  ErkIntegrator erk([](double, const double*, double* y_dot) { y_dot[0] = 1.0; }, 0.0, {0.0},
+                    {.rtol = 1e-10, .atol = {1e-12}});
+  erk.set_stop_time(1.0);
+  erk.set_roots(1, [](double, const double* y, double* g) { g[0] = y[0] * (y[0] - 5e-5); });
+  ASSERT_EQ(erk.step(), AdvanceOutcome::root) << erk.failure_message();
+  EXPECT_NEAR(erk.t(), 5e-5, 1e-15);  // a linear solution: the dense output is exact
+  EXPECT_EQ(erk.roots_found(), std::vector<int>{1});
+}
+
+TEST(ErkIntegrator, ARootFunctionThatIsNotFiniteFailsTheStep) {
+  ErkIntegrator erk(&oscillator, 0.0, {1.0, 0.0}, settings(1e-8));
+  erk.set_stop_time(3.0);
+  erk.set_roots(1, [](double t, const double*, double* g) { g[0] = t < 0.5 ? 1.0 : std::nan(""); });
+  AdvanceOutcome outcome = AdvanceOutcome::reached;
+  while (outcome == AdvanceOutcome::reached) outcome = erk.step();
+  EXPECT_EQ(outcome, AdvanceOutcome::failed);
+  EXPECT_NE(erk.failure_message().find("root function 0 is nan at t = "), std::string::npos) << erk.failure_message();
+}
+
 TEST(ErkIntegrator, ARightHandSideThatThrowsFailsTheStepWithItsMessage) {
   ErkIntegrator erk([](double t, const double* y, double* y_dot) {
                       if (t > 0.5) throw std::runtime_error("no state here");
@@ -156,7 +179,10 @@ TEST(ErkIntegrator, ARightHandSideThatThrowsFailsTheStepWithItsMessage) {
   EXPECT_EQ(outcome, AdvanceOutcome::failed);
   EXPECT_NE(erk.failure_message().find("threw in the step from t = "), std::string::npos) << erk.failure_message();
   EXPECT_NE(erk.failure_message().find("no state here"), std::string::npos);
-  EXPECT_LE(erk.t(), 0.5);  // the state is the last step's end
+  // The state is the last accepted step's end, to the tolerances; its stages are gone.
+  EXPECT_NEAR(erk.y()[0], std::cos(erk.t()), 1e-9);
+  double y[2];
+  EXPECT_THROW(erk.interpolate(erk.t(), y), std::exception);
 }
 
 TEST(ErkIntegrator, ASolutionThatBlowsUpEndsInAFailureNotALoop) {
@@ -167,8 +193,9 @@ TEST(ErkIntegrator, ASolutionThatBlowsUpEndsInAFailureNotALoop) {
   AdvanceOutcome outcome = AdvanceOutcome::reached;
   while (outcome == AdvanceOutcome::reached && erk.steps() < 100000) outcome = erk.step();
   EXPECT_EQ(outcome, AdvanceOutcome::failed);
-  EXPECT_LT(erk.t(), 1.0 + 1e-9);  // where the step size underflows, within the tolerance of the pole
-  EXPECT_FALSE(erk.failure_message().empty());
+  // Where the step size underflows: at the pole, to within the tolerances.
+  EXPECT_NEAR(erk.t(), 1.0, 1e-9);
+  EXPECT_NE(erk.failure_message().find("the step size fell to h = "), std::string::npos) << erk.failure_message();
   std::printf("y' = y^2: %s after %ld steps\n", erk.failure_message().c_str(), erk.steps());
 }
 

@@ -54,17 +54,17 @@ TEST(ErkAgainstIda, Section8RunAgreesWithATightReference) {
   ASSERT_EQ(erk.trajectory.size(), ida.trajectory.size());
 
   // The two tight runs, one per integrator, agree to IDA's error at rtol 1e-12 (measured
-  // 1.9e-10, on theta_R of about 77 rad): the reference is independent of either method.
+  // 5.9e-11, on theta_R of about 77 rad): the reference is independent of either method.
   const double references_gap = largest_difference(ida_tight.summary.final, reference.summary.final);
   EXPECT_LT(references_gap, 1e-9);
   // The explicit run at the default tolerances reaches the final state to better than the
-  // 3e-10 aimed for (measured 7.7e-13); IDA at the same tolerances to 1.1e-8.
+  // 3e-10 aimed for (measured 1.1e-11); IDA at the same tolerances to 1.1e-8.
   const double erk_error = largest_difference(erk.summary.final, reference.summary.final);
   const double ida_error = largest_difference(ida.summary.final, reference.summary.final);
   EXPECT_LT(erk_error, 3e-10);
   EXPECT_LT(ida_error, 1e-7);
-  // Every sample, interpolated between the explicit steps, to IDA's accuracy or better
-  // (measured 2.0e-9 against IDA's 1.1e-8).
+  // Every sample, from the dense output between the explicit steps, to IDA's accuracy or
+  // better (measured 1.5e-9 against IDA's 1.1e-8).
   double erk_samples = 0.0, ida_samples = 0.0;
   for (std::size_t k = 0; k < erk.trajectory.size(); ++k) {
     erk_samples = std::max(erk_samples, largest_difference(erk.trajectory[k], reference.trajectory[k]));
@@ -119,13 +119,14 @@ TEST(ErkAgainstIda, RandomStartsEndAlikeWithinTheTolerances) {
       // The same event, located by each integrator's root finding on its own interpolant.
       EXPECT_EQ(a.message.substr(0, 30), b.message.substr(0, 30));
       worst_event_gap = std::max(worst_event_gap, std::abs(a.t_end - b.t_end));
-      // Measured worst 1.6e-8 s: each root is located on an interpolant of its own.
+      // Measured worst 1.9e-9 s: IDA locates its roots on its interpolant, the explicit path
+      // on its dense output.
       EXPECT_LT(std::abs(a.t_end - b.t_end), 1e-7) << a.message << " / " << b.message;
     } else {
       const double gap = gap_in_tolerances(a.final, b.final, rtol, atol);
       worst_gap = std::max(worst_gap, gap);
       // The global error of a 3 s run, mostly IDA's, in local error bounds: measured worst
-      // 848; a factor 10 above it.
+      // 944; a factor 10 above it.
       EXPECT_LT(gap, 1e4) << "phi " << initial.phi << " delta " << initial.delta << " v " << initial.v;
     }
     // The robustness grid's limits for the IDA path (test_simulation_robustness) hold here too.
