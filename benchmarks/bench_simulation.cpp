@@ -111,9 +111,9 @@ BENCHMARK(BM_DaeJacobian);
 /// One right-hand side of the explicit path's ODE at the same state.
 void BM_OdeRightHandSide(benchmark::State& state) {
   DaeState s;
-  const TreeState<double> tree = tree_configuration(s.model, Vector8<double>(s.y.segment<8>(dae::kQ)));
   ode::OdeModel ode(s.model,
-                    best_partition(constraint_jacobian(tree), PitchRate::dependent),
+                    best_partition(constraint_jacobian(tree_geometry(s.model, Vector8<double>(s.y.segment<8>(dae::kQ)))),
+                                   PitchRate::dependent),
                     s.y[dae::kQ + kThetaB],
                     [](double, const Vector8<double>&, const Vector8<double>&) { return GeneralizedInputs<double>{}; });
   // Three states a rounding apart in lean, in turn: the model keeps its last two evaluations,

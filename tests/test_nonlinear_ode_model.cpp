@@ -61,8 +61,7 @@ class OdeModelKept : public ::testing::Test {
     q_[kPhi] = 0.1;
     q_[kDelta] = 0.2;
     q_[kThetaB] = solve_pitch(model_, q_[kPhi], q_[kDelta]);
-    const TreeState<double> tree = tree_configuration(model_, q_);
-    G_ = constraint_jacobian(tree);
+    G_ = constraint_jacobian(tree_geometry(model_, q_));
     split_ = best_partition(G_, PitchRate::dependent);
   }
 
