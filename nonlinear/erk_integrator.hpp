@@ -16,7 +16,8 @@ namespace whipple {
 
 struct ErkSettings {
   /// Relative tolerance (all components): a step is accepted when its error estimate, weighed
-  /// component by component by atol_i + rtol max(|y_i|) over the step, has a norm of 1 or less.
+  /// component by component by atol_i + rtol max(|y_i|) at the step's two ends, has a norm
+  /// of 1 or less.
   double rtol = 1e-10;
   std::vector<double> atol;  ///< absolute tolerance per component (size = system size)
 };

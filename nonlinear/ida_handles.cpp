@@ -21,10 +21,10 @@ Pointer check_allocated(Pointer pointer, const char* call) {
   return pointer;
 }
 
-/// z = sum_i c_i X_i, the integrators' stage sums and interpolants (N_VLinearCombination in
-/// the SUNDIALS user guide, section "Fused and vector array operations"), entry by entry:
-/// for the few entries of the bicycle's vectors the serial version's vector-by-vector loops
-/// cost several times the arithmetic (measured: 2,000 instructions a call on ten entries).
+/// z = sum_i c_i X_i, IDA's predictor and interpolant sums (N_VLinearCombination in the
+/// SUNDIALS user guide, section "Fused and vector array operations"), entry by entry: for
+/// the few entries of the bicycle's vectors the serial version's vector-by-vector loops cost
+/// several times the arithmetic (measured: 2,000 instructions a call on ten entries).
 /// The sum is taken in the same order, so the result is the same (one and two vectors go to
 /// the serial version, which calls N_VScale and N_VLinearSum as SUNDIALS does); z may be one
 /// of the X_i, as each entry is read before it is written.
@@ -51,7 +51,7 @@ SunContext::~SunContext() { SUNContext_Free(&context_); }
 SerialVector::SerialVector(sunindextype length, const SunContext& context)
     : vector_(check_allocated(N_VNew_Serial(length, context.get()), "N_VNew_Serial")) {
   // The fused operations do a linear combination of k vectors in one pass instead of k - 1
-  // N_VLinearSum calls; clones (the integrators' work vectors) inherit the operations.
+  // N_VLinearSum calls; clones (the integrator's work vectors) inherit the operations.
   check_sundials(N_VEnableFusedOps_Serial(vector_.get(), SUNTRUE), "N_VEnableFusedOps_Serial");
   vector_->ops->nvlinearcombination = &linear_combination;
 }

@@ -37,9 +37,9 @@ struct Evaluation {
 
 /// The model with its rate split and the pitch it warm-starts from (mutable workspace: one
 /// per integration, not shared between threads). The last two evaluations used are kept:
-/// the step's end is asked for by the root functions and again by the run's residual and
-/// split checks, and the interpolant's inner point once per output in the step, with the
-/// other of the two in between.
+/// the step's end is asked for by the integrator (the next step's first slope), the root
+/// functions and the run's residual and split checks, and is solved once; the dense
+/// output's three extra stages, once per step, replace both.
 class OdeModel {
  public:
   /// The generalized inputs at (t, q, u).
