@@ -108,7 +108,11 @@ double ErkIntegrator::initial_step() {
   double* y1 = stage(1);
   double* f1 = stage(2);
   for (std::size_t i = 0; i < n_; ++i) y1[i] = y_[i] + h * f_[i];
-  rhs_(t_ + h, y1, f1);
+  try {
+    rhs_(t_ + h, y1, f1);
+  } catch (const RecoverableCallbackError&) {
+    return 0.01 * h;  // even the trial step went too far; the step control lengthens from here
+  }
   double der2 = 0.0;
   for (std::size_t i = 0; i < n_; ++i) {
     const double sk = atol_[i] + rtol_ * std::abs(y_[i]);
@@ -150,6 +154,7 @@ bool ErkIntegrator::advance() {
   std::copy(f_.begin(), f_.end(), stage(0));
   has_step_ = false;  // the stages are overwritten now
   bool rejected = false;
+  std::string last_refusal;  // what the right-hand side said when it last refused a stage
   for (;;) {
     double h = h_;
     bool reaches_stop = false;
@@ -162,15 +167,26 @@ bool ErkIntegrator::advance() {
     const double h_min = 16.0 * kRoundoff * std::max(std::abs(t_), has_stop_ ? std::abs(t_stop_) : 0.0);
     if (!(h > h_min) && !(reaches_stop && h > 0.0)) {
       failure_message_ = "the step size fell to h = " + format_exact(h) + " s at t = " + format_exact(t_) +
-                         " s, below the resolution of t";
+                         " s, below the resolution of t" +
+                         (last_refusal.empty() ? "" : " (the last step tried: " + last_refusal + ")");
       return false;
     }
-    for (int i = 1; i < dop853::kStages; ++i) {
-      stage_state(i, h, y_.data(), work_.data());
-      rhs_(t_ + dop853::c[i] * h, work_.data(), stage(i));
+    const double t_new = reaches_stop ? t_stop_ : t_ + h;
+    double err = 0.0;
+    try {
+      for (int i = 1; i < dop853::kStages; ++i) {
+        stage_state(i, h, y_.data(), work_.data());
+        rhs_(t_ + dop853::c[i] * h, work_.data(), stage(i));
+      }
+      stage_state(dop853::kStages, h, y_.data(), y_end_.data());
+      err = error_norm(h);
+      if (std::isfinite(err) && err <= 1.0) rhs_(t_new, y_end_.data(), stage(dop853::kStages));
+    } catch (const RecoverableCallbackError& refusal) {  // a state too far out: a shorter step
+      last_refusal = refusal.what();
+      h_ = h / kMaxShrink;
+      rejected = true;
+      continue;
     }
-    stage_state(dop853::kStages, h, y_.data(), y_end_.data());
-    const double err = error_norm(h);
     if (!std::isfinite(err)) {
       failure_message_ = "the error estimate of the step from t = " + format_exact(t_) + " s with h = " +
                          format_exact(h) + " s is " + format_exact(err) + " (a right-hand side that is not finite)";
@@ -182,8 +198,6 @@ bool ErkIntegrator::advance() {
       rejected = true;
       continue;
     }
-    const double t_new = reaches_stop ? t_stop_ : t_ + h;
-    rhs_(t_new, y_end_.data(), stage(dop853::kStages));
     double h_new = h / std::clamp(fac11 / kSafety, 1.0 / kMaxGrowth, kMaxShrink);
     if (rejected) h_new = std::min(h_new, h);  // no growth right after a rejection
     if (!reaches_stop) h_ = h_new;

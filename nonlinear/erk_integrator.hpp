@@ -24,7 +24,8 @@ struct ErkSettings {
 
 class ErkIntegrator {
  public:
-  /// y_dot = f(t, y).
+  /// y_dot = f(t, y). Throwing RecoverableCallbackError refuses the state (one the model
+  /// cannot evaluate, reached by a too-long step): the step is tried again three times shorter.
   using RhsFunction = std::function<void(double t, const double* y, double* y_dot)>;
   /// g(t, y): the integrator stops where a component changes sign.
   using RootFunction = std::function<void(double t, const double* y, double* g)>;
@@ -41,8 +42,8 @@ class ErkIntegrator {
   void set_stop_time(double t_stop);
 
   /// One step, cut short where a root function changes sign (then y() is the dense output's
-  /// solution there, within 100 roundoffs of t of the root). A right-hand side or root
-  /// function that throws, an error estimate that is not finite, a step size that falls below
+  /// solution there, within 100 roundoffs of t of the root). A right-hand side that throws
+  /// anything but RecoverableCallbackError, a root function that throws, an error estimate that is not finite, a step size that falls below
   /// the resolution of t or a step asked for at the stop time fails the step
   /// (failure_message() says why); t() and y() are then the last accepted step's end, and a
   /// step that failed before it was accepted leaves nothing to interpolate.

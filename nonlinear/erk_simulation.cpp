@@ -6,6 +6,7 @@
 #include "nonlinear/erk_integrator.hpp"
 #include "nonlinear/ode_model.hpp"
 #include "nonlinear/simulation_run.hpp"
+#include "whipple/nonlinear/model_errors.hpp"
 #include "whipple/common/number_text.hpp"
 
 namespace whipple::detail {
@@ -20,8 +21,17 @@ void run_erk(const RunSetup& run, SimulationResult& result) {
   ErkSettings settings;
   settings.rtol = options.rtol;
   settings.atol.assign(ode::kSize, options.atol);
-  ErkIntegrator erk([&](double t, const double* x, double* x_dot) { ode.derivative(t, x, x_dot); }, 0.0,
-                    std::vector<double>(x0.begin(), x0.end()), settings);
+  // A stage that leaves the configurations the model can hold (a lean past pi/2, a steer the
+  // front wheel cannot follow) comes from a too-long step, not from the motion, which ends at
+  // the fall limit first: the step is tried again shorter.
+  auto derivative = [&](double t, const double* x, double* x_dot) {
+    try {
+      ode.derivative(t, x, x_dot);
+    } catch (const NoConfigurationError& error) {
+      throw RecoverableCallbackError(error.what());
+    }
+  };
+  ErkIntegrator erk(derivative, 0.0, std::vector<double>(x0.begin(), x0.end()), settings);
   erk.set_stop_time(options.duration);
   erk.set_roots(kRootCount, [&](double t, const double* x, double* g) {
     const ode::Evaluation& e = ode.evaluate(t, x);  // at the step's end, kept for the run's checks

@@ -11,8 +11,9 @@
 
 namespace whipple {
 
-/// Thrown inside a callback to ask IDA for a retry with a smaller step (e.g. a state where
-/// the model cannot be evaluated, reached by a too-long step).
+/// Thrown by a residual or right-hand side to ask its integrator (IDA, or the explicit one of
+/// erk_integrator.hpp) for a retry with a smaller step (e.g. a state where the model cannot
+/// be evaluated, reached by a too-long step).
 class RecoverableCallbackError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

@@ -185,6 +185,44 @@ TEST(ErkIntegrator, ARightHandSideThatThrowsFailsTheStepWithItsMessage) {
   EXPECT_THROW(erk.interpolate(erk.t(), y), std::exception);
 }
 
+TEST(ErkIntegrator, AStateTheRightHandSideRefusesIsTriedAgainWithAShorterStep) {
+  // The first three evaluations past t = 0.5 refuse their state, as the model refuses a stage
+  // beyond the configurations it can hold: the steps there are retried shorter and the run
+  // reaches its end with the accuracy of an undisturbed one (4.7 rtol measured above).
+  int refusals = 3;
+  ErkIntegrator erk([&](double t, const double* y, double* y_dot) {
+                      if (t > 0.5 && refusals > 0) {
+                        --refusals;
+                        throw RecoverableCallbackError("no state here");
+                      }
+                      oscillator(t, y, y_dot);
+                    },
+                    0.0, {1.0, 0.0}, settings(1e-10));
+  erk.set_stop_time(3.0);
+  while (erk.t() < 3.0) ASSERT_EQ(erk.step(), AdvanceOutcome::reached) << erk.failure_message();
+  EXPECT_EQ(refusals, 0);
+  EXPECT_NEAR(erk.y()[0], std::cos(3.0), 1e-8);
+  EXPECT_NEAR(erk.y()[1], -std::sin(3.0), 1e-8);
+}
+
+TEST(ErkIntegrator, AStateRefusedAtEveryStepSizeEndsInAFailureNamingIt) {
+  // Every state at t >= 1 is refused: the steps shrink towards t = 1 until the step size
+  // underflows, and the message says what the right-hand side said.
+  ErkIntegrator erk([](double t, const double* y, double* y_dot) {
+                      if (t >= 1.0) throw RecoverableCallbackError("the wheel left the ground");
+                      oscillator(t, y, y_dot);
+                    },
+                    0.0, {1.0, 0.0}, settings(1e-10));
+  erk.set_stop_time(3.0);
+  AdvanceOutcome outcome = AdvanceOutcome::reached;
+  while (outcome == AdvanceOutcome::reached && erk.steps() < 100000) outcome = erk.step();
+  EXPECT_EQ(outcome, AdvanceOutcome::failed);
+  EXPECT_LT(erk.t(), 1.0);
+  EXPECT_NE(erk.failure_message().find("the step size fell to h = "), std::string::npos) << erk.failure_message();
+  EXPECT_NE(erk.failure_message().find("(the last step tried: the wheel left the ground)"), std::string::npos);
+  std::printf("%s after %ld steps\n", erk.failure_message().c_str(), erk.steps());
+}
+
 TEST(ErkIntegrator, ASolutionThatBlowsUpEndsInAFailureNotALoop) {
   // y' = y^2 from y(0) = 1: y = 1 / (1 - t), infinite at t = 1.
   ErkIntegrator erk([](double, const double* y, double* y_dot) { y_dot[0] = y[0] * y[0]; }, 0.0, {1.0},
