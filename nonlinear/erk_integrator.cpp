@@ -21,8 +21,10 @@ constexpr double kMaxShrink = 3.0;
 constexpr double kMaxGrowth = 6.0;
 constexpr int kOrder = 8;
 
+/// Whether a and b are nonzero with opposite signs.
+bool changes_sign(double a, double b) { return a != 0.0 && b != 0.0 && (a < 0.0) != (b < 0.0); }
 /// A root function's component that changes sign from a to b (or reaches zero from a nonzero a).
-bool crosses(double a, double b) { return a != 0.0 && (b == 0.0 || (a < 0.0) != (b < 0.0)); }
+bool crosses(double a, double b) { return changes_sign(a, b) || (a != 0.0 && b == 0.0); }
 
 }  // namespace
 
@@ -48,7 +50,7 @@ void ErkIntegrator::set_roots(int count, RootFunction roots) {
   roots_ = std::move(roots);
   root_count_ = count;
   g_old_.assign(static_cast<std::size_t>(count), 0.0);
-  g_new_ = g_mid_ = g_old_;
+  g_lo_ = g_hi_ = g_mid_ = g_old_;
   roots_found_.assign(static_cast<std::size_t>(count), 0);
   roots_started_ = false;
 }
@@ -123,23 +125,21 @@ double ErkIntegrator::initial_step() {
   return std::min({100.0 * h, h1, h_max});
 }
 
+double ErkIntegrator::stage_sum(const double* weights, int count, std::size_t m) const {
+  double sum = 0.0;
+  for (int j = 0; j < count; ++j) sum += weights[j] * k_[static_cast<std::size_t>(j) * n_ + m];
+  return sum;
+}
+
 void ErkIntegrator::stage_state(int i, double h, const double* y_old, double* out) const {
-  for (std::size_t m = 0; m < n_; ++m) {
-    double sum = 0.0;
-    for (int j = 0; j < i; ++j) sum += dop853::a[i][j] * k_[static_cast<std::size_t>(j) * n_ + m];
-    out[m] = y_old[m] + h * sum;
-  }
+  for (std::size_t m = 0; m < n_; ++m) out[m] = y_old[m] + h * stage_sum(dop853::a[i], i, m);
 }
 
 double ErkIntegrator::error_norm(double h) const {
   double err5 = 0.0, err3 = 0.0;
   for (std::size_t m = 0; m < n_; ++m) {
-    double e5 = 0.0, e3 = 0.0;
-    for (int j = 0; j < dop853::kStages; ++j) {
-      const double k = k_[static_cast<std::size_t>(j) * n_ + m];
-      e5 += dop853::e5[j] * k;
-      e3 += dop853::e3[j] * k;
-    }
+    const double e5 = stage_sum(dop853::e5, dop853::kStages, m);
+    const double e3 = stage_sum(dop853::e3, dop853::kStages, m);
     const double sk = atol_[m] + rtol_ * std::max(std::abs(y_[m]), std::abs(y_end_[m]));
     err5 += (e5 / sk) * (e5 / sk);
     err3 += (e3 / sk) * (e3 / sk);
@@ -229,11 +229,8 @@ void ErkIntegrator::build_dense_output() {
     dense_[m] = delta;
     dense_[n_ + m] = h * f_old[m] - delta;
     dense_[2 * n_ + m] = 2.0 * delta - h * (f_new[m] + f_old[m]);
-    for (int r = 0; r < 4; ++r) {
-      double sum = 0.0;
-      for (int j = 0; j < dop853::kExtendedStages; ++j) sum += dop853::d[r][j] * k_[static_cast<std::size_t>(j) * n_ + m];
-      dense_[static_cast<std::size_t>(3 + r) * n_ + m] = h * sum;
-    }
+    for (int r = 0; r < 4; ++r)
+      dense_[static_cast<std::size_t>(3 + r) * n_ + m] = h * stage_sum(dop853::d[r], dop853::kExtendedStages, m);
   }
   dense_built_ = true;
 }
@@ -253,12 +250,14 @@ void ErkIntegrator::interpolate(double t, double* y) {
 }
 
 bool ErkIntegrator::stop_at_root() {
-  evaluate_roots(t_, y_.data(), g_new_);
+  evaluate_roots(t_, y_.data(), g_hi_);
   const double tolerance = 100.0 * kRoundoff * std::max(std::abs(t_), std::abs(h_last_));
   // The bracket [t_lo, t_hi] with the root functions' values at its ends. A component exactly
   // 0 where the step starts is read just after it instead (at 0.1 h, or the tolerance if
   // larger, as SUNDIALS' rootfinding does), so that a crossing later in the step is seen.
-  std::vector<double> g_lo = g_old_, g_hi = g_new_;
+  std::vector<double>& g_lo = g_lo_;
+  std::vector<double>& g_hi = g_hi_;
+  g_lo = g_old_;  // same sizes: no allocation
   double t_lo = t_old_, t_hi = t_;
   if (std::find(g_lo.begin(), g_lo.end(), 0.0) != g_lo.end()) {
     const double t_plus = t_old_ + std::min(std::max(tolerance, 0.1 * h_last_), t_ - t_old_);
@@ -270,7 +269,7 @@ bool ErkIntegrator::stop_at_root() {
   bool any = false;
   for (int i = 0; i < root_count_; ++i) any = any || crosses(g_lo[i], g_hi[i]);
   if (!any) {
-    g_old_.swap(g_new_);
+    g_old_.swap(g_hi_);
     return false;
   }
   // Among the components that change sign over the bracket, the one whose root the secant puts
@@ -279,7 +278,7 @@ bool ErkIntegrator::stop_at_root() {
     int best = -1;
     double best_fraction = 0.0;
     for (int i = 0; i < root_count_; ++i) {
-      if (g_lo[i] == 0.0 || g_hi[i] == 0.0 || (g_lo[i] < 0.0) == (g_hi[i] < 0.0)) continue;
+      if (!changes_sign(g_lo[i], g_hi[i])) continue;
       const double fraction = std::abs(g_hi[i] / (g_hi[i] - g_lo[i]));
       if (fraction > best_fraction) best = i, best_fraction = fraction;
     }
@@ -304,7 +303,7 @@ bool ErkIntegrator::stop_at_root() {
     bool zero = false, changes = false;
     for (int i = 0; i < root_count_; ++i) {
       if (g_mid_[i] == 0.0 && g_lo[i] != 0.0) zero = true;
-      if (g_lo[i] != 0.0 && g_mid_[i] != 0.0 && (g_lo[i] < 0.0) != (g_mid_[i] < 0.0)) changes = true;
+      if (changes_sign(g_lo[i], g_mid_[i])) changes = true;
     }
     if (changes || zero) {
       t_hi = t_mid;

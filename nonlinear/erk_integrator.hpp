@@ -74,6 +74,8 @@ class ErkIntegrator {
   /// The error estimate's norm of the step of size h just computed (Hairer's combination of
   /// the order-5 and order-3 estimates).
   double error_norm(double h) const;
+  /// sum_{j < count} weights_j k_j, component m.
+  double stage_sum(const double* weights, int count, std::size_t m) const;
   /// The stage state y_old + h sum_{j<i} a_ij k_j into out.
   void stage_state(int i, double h, const double* y_old, double* out) const;
   void build_dense_output();
@@ -106,7 +108,8 @@ class ErkIntegrator {
   std::vector<double> dense_;  // the seven vectors of the dense output's polynomial
 
   bool roots_started_ = false;  // g_old_ holds the root functions at t_
-  std::vector<double> g_old_, g_new_, g_mid_;
+  // g_old_: at t_; g_lo_, g_hi_: a step's bracket; g_mid_: a point inside it (kept sized).
+  std::vector<double> g_old_, g_lo_, g_hi_, g_mid_;
   std::vector<int> roots_found_;
   std::string failure_message_;
 };
