@@ -37,21 +37,43 @@ std::optional<ConstrainedAccelerations<T>> constrained_accelerations(
   return ConstrainedAccelerations<T>{x->template head<8>(), -x->template tail<5>()};
 }
 
+namespace {
+
 std::optional<Vector8<double>> kane_accelerations(const WhippleModel& model, const TreeState<double>& state,
-                                                  const AllowedMotions& motions,
+                                                  const TreeLoads& loads, const AllowedMotions& motions,
                                                   const GeneralizedInputs<double>& tau) {
   if (!motions.regular()) return std::nullopt;
   const Eigen::Matrix<double, kCoordinateCount, 3>& N = motions.N();
   const Vector8<double> a_0 = motions.a_0(constraint_bias(model, state.pose, state.motion, state.front));
-  const KaneTerms kane = kane_terms(model, state, N, a_0, tau);
+  const KaneTerms kane = kane_terms(model, state, loads, N, a_0, tau);
   const Eigen::LLT<Eigen::Matrix3d> reduced_mass(kane.mass);
   if (reduced_mass.info() != Eigen::Success) return std::nullopt;
   return Vector8<double>(N * reduced_mass.solve(kane.force) + a_0);
 }
 
+/// G^T lambda = M u' - f read on the split's dependent rows, G_D^T lambda = r_D.
+std::optional<ConstraintVector<double>> constraint_multipliers(const WhippleModel& model,
+                                                               const StateOnConstraints& s,
+                                                               const TreeLoads& loads,
+                                                               const Vector8<double>& u_dot,
+                                                               const GeneralizedInputs<double>& tau) {
+  if (!s.motions.regular()) return std::nullopt;
+  return s.motions.solve_transposed(
+      generalized_residual(model, s.tree, loads, u_dot, tau, s.motions.partition().dependent));
+}
+
+}  // namespace
+
+std::optional<Vector8<double>> kane_accelerations(const WhippleModel& model, const TreeState<double>& state,
+                                                  const AllowedMotions& motions,
+                                                  const GeneralizedInputs<double>& tau) {
+  return kane_accelerations(model, state, tree_loads(model, state), motions, tau);
+}
+
 StateOnConstraints state_on_constraints(const WhippleModel& model, const Vector8<double>& q,
                                         const Vector8<double>& u, const SpeedPartition& partition) {
-  const TreeState<double> tree = tree_state(model, q, u);
+  TreeState<double> tree = tree_geometry(model, q);  // no mass-centre Jacobians: none reads them
+  tree.motion = tree_motion(tree.pose, u);
   const ConstraintJacobian<double> G = constraint_jacobian(tree);
   return StateOnConstraints{q, u, tree, G, AllowedMotions(G, partition)};
 }
@@ -60,17 +82,16 @@ std::optional<ConstraintVector<double>> constraint_multipliers(const WhippleMode
                                                                const StateOnConstraints& s,
                                                                const Vector8<double>& u_dot,
                                                                const GeneralizedInputs<double>& tau) {
-  const Eigen::LLT<Eigen::Matrix<double, 5, 5>> GGt(s.G * s.G.transpose());
-  if (GGt.info() != Eigen::Success) return std::nullopt;
-  return ConstraintVector<double>(GGt.solve(s.G * generalized_residual(model, s.tree, u_dot, tau)));
+  return constraint_multipliers(model, s, tree_loads(model, s.tree), u_dot, tau);
 }
 
 std::optional<ConstrainedAccelerations<double>> constrained_accelerations(const WhippleModel& model,
                                                                           const StateOnConstraints& s,
                                                                           const GeneralizedInputs<double>& tau) {
-  const auto u_dot = kane_accelerations(model, s.tree, s.motions, tau);
+  const TreeLoads loads = tree_loads(model, s.tree);  // shared by both solves
+  const auto u_dot = kane_accelerations(model, s.tree, loads, s.motions, tau);
   if (!u_dot) return std::nullopt;
-  const auto lambda = constraint_multipliers(model, s, *u_dot, tau);
+  const auto lambda = constraint_multipliers(model, s, loads, *u_dot, tau);
   if (!lambda) return std::nullopt;
   return ConstrainedAccelerations<double>{*u_dot, *lambda};
 }

@@ -50,7 +50,14 @@ DynamicsTerms<T> dynamics_terms(const WhippleModel& model, const TreeState<T>& s
   return d;
 }
 
-KaneTerms kane_terms(const WhippleModel& model, const TreeState<double>& s,
+TreeLoads tree_loads(const WhippleModel& model, const TreeState<double>& s) {
+  const std::array<detail::BodyView<double>, 4> bodies = detail::body_views(model, s);
+  TreeLoads loads;
+  for (std::size_t b = 0; b < bodies.size(); ++b) loads[b] = detail::body_loads(bodies[b], model.geometry().g);
+  return loads;
+}
+
+KaneTerms kane_terms(const WhippleModel& model, const TreeState<double>& s, const TreeLoads& loads,
                      const Eigen::Matrix<double, kCoordinateCount, 3>& N, const Vector8<double>& a_0,
                      const GeneralizedInputs<double>& tau) {
   // The bodies' velocities for each allowed motion N e_j (Jv N, Jw N column by column) and
@@ -61,13 +68,12 @@ KaneTerms kane_terms(const WhippleModel& model, const TreeState<double>& s,
   KaneTerms k{Eigen::Matrix3d::Zero(), Eigen::Vector3d::Zero()};
   const std::array<detail::BodyView<double>, 4> bodies = detail::body_views(model, s);
   for (std::size_t b = 0; b < bodies.size(); ++b) {
-    const detail::BodyLoads<double> loads = detail::body_loads(bodies[b], model.geometry().g);
     const double m = bodies[b].inertia.m;
     std::array<Eigen::Vector3d, 4> Iw;
-    for (int j = 0; j < 4; ++j) Iw[j] = loads.I_N * motion[j].omega[b];
+    for (int j = 0; j < 4; ++j) Iw[j] = loads[b].I_N * motion[j].omega[b];
     // f - M a_0, body by body: the loads less the inertia of the accelerations a_0.
-    const Eigen::Vector3d force = loads.force - m * motion[3].v[b];
-    const Eigen::Vector3d torque = loads.torque - Iw[3];
+    const Eigen::Vector3d force = loads[b].force - m * motion[3].v[b];
+    const Eigen::Vector3d torque = loads[b].torque - Iw[3];
     for (int i = 0; i < 3; ++i) {
       const Eigen::Vector3d& v_i = motion[i].v[b];
       const Eigen::Vector3d& w_i = motion[i].omega[b];
@@ -82,27 +88,40 @@ KaneTerms kane_terms(const WhippleModel& model, const TreeState<double>& s,
   return k;
 }
 
-Vector8<double> generalized_residual(const WhippleModel& model, const TreeState<double>& s,
-                                     const Vector8<double>& u_dot, const GeneralizedInputs<double>& tau) {
-  Vector8<double> r = Vector8<double>::Zero();
-  for (const detail::BodyView<double>& b : detail::body_views(model, s)) {
-    const detail::BodyLoads<double> loads = detail::body_loads(b, model.geometry().g);
-    r.noalias() += b.Jv.transpose() * (b.inertia.m * (b.Jv * u_dot) - loads.force);
-    r.noalias() += b.Jw.transpose() * (loads.I_N * (b.Jw * u_dot) - loads.torque);
+Eigen::Matrix<double, 5, 1> generalized_residual(const WhippleModel& model, const TreeState<double>& s,
+                                                 const TreeLoads& loads, const Vector8<double>& u_dot,
+                                                 const GeneralizedInputs<double>& tau,
+                                                 const std::array<int, 5>& rows) {
+  // Each body's momentum-balance residual: m Jv u' - force and I Jw u' - torque (the loads
+  // hold the bias accelerations and gravity, body_loads).
+  const std::array<detail::BodyView<double>, 4> bodies = detail::body_views(model, s);
+  const BodyVelocities<double> acceleration = body_velocities(s.pose, u_dot);  // Jv u', Jw u'
+  std::array<Eigen::Vector3d, 4> force, torque;
+  for (std::size_t b = 0; b < loads.size(); ++b) {
+    force[b] = bodies[b].inertia.m * acceleration.v[b] - loads[b].force;
+    torque[b] = loads[b].I_N * acceleration.omega[b] - loads[b].torque;
   }
-  r[kPhi] -= tau.T_phi;
-  r[kDelta] -= tau.T_delta;
-  r[kThetaR] -= tau.T_thetaR;
+  Vector8<double> inputs = Vector8<double>::Zero();
+  inputs[kPhi] = tau.T_phi;
+  inputs[kDelta] = tau.T_delta;
+  inputs[kThetaR] = tau.T_thetaR;
+  Eigen::Matrix<double, 5, 1> r;
+  for (int k = 0; k < 5; ++k) {
+    const BodyVelocities<double> unit = body_velocities(s.pose, Vector8<double>(Vector8<double>::Unit(rows[k])));
+    r[k] = -inputs[rows[k]];
+    for (std::size_t b = 0; b < loads.size(); ++b) r[k] += unit.v[b].dot(force[b]) + unit.omega[b].dot(torque[b]);
+  }
   return r;
 }
 
 template <class T>
 Energy<T> energy(const WhippleModel& model, const TreeState<T>& s, const Vector8<T>& u) {
   const ModelGeometry& g = model.geometry();
+  const BodyVelocities<T> velocity = body_velocities(s.pose, u);  // Jv u of each body
   T twice_kinetic(0.0);
+  int i = 0;
   for (const detail::BodyView<T>& b : detail::body_views(model, s)) {
-    const Vector3<T> v = b.Jv * u;
-    twice_kinetic += T(b.inertia.m) * v.squaredNorm() +
+    twice_kinetic += T(b.inertia.m) * velocity.v[i++].squaredNorm() +
                      b.omega.dot(detail::inertia_in_N(b) * b.omega);
   }
   const T potential = -T(g.g) * (T(g.R.m) * s.pose.p_Ro[2] + T(g.B.m) * s.pose.p_Bo[2] +
@@ -128,9 +147,11 @@ ContactForces<T> contact_forces(const WhippleModel& model, const TreeState<T>& s
                                 const Vector8<T>& u_dot, const ConstraintVector<T>& lambda) {
   const ModelGeometry& g = model.geometry();
   const Vector3<T> F_front(lambda[3], lambda[4], lambda[0]);
+  const BodyVelocities<T> acceleration = body_velocities(s.pose, u_dot);  // Jv u' of each body
   Vector3<T> momentum_rate = Vector3<T>::Zero();
+  int i = 0;
   for (const detail::BodyView<T>& b : detail::body_views(model, s)) {
-    momentum_rate += T(b.inertia.m) * (b.Jv * u_dot + b.a_bias);
+    momentum_rate += T(b.inertia.m) * (acceleration.v[i++] + b.a_bias);
   }
   Vector3<T> F_rear(lambda[1], lambda[2], momentum_rate[2] - T(g.mT * g.g) - F_front[2]);
   return {in_heading_frame(s.pose.y_L, F_rear), in_heading_frame(s.pose.n_F, F_front)};

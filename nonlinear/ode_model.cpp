@@ -38,7 +38,7 @@ void OdeModel::unpack_into(const double* x, StateOnConstraints& s) {
   const double guess = theta_B_ + dtheta_dphi_ * (q[kPhi] - phi_) + dtheta_ddelta_ * (q[kDelta] - delta_);
   theta_B_ = solve_pitch_from(model_, q[kPhi], q[kDelta], guess);  // Phi(q) = 0
   q[kThetaB] = theta_B_;
-  s.tree = tree_geometry(model_, q);  // the mass-centre Jacobians where they are asked for
+  s.tree = tree_geometry(model_, q);  // no mass-centre Jacobians: none of the sums reads them
   s.G = constraint_jacobian(s.tree);
   phi_ = q[kPhi];
   delta_ = q[kDelta];
@@ -53,18 +53,10 @@ void OdeModel::unpack_into(const double* x, StateOnConstraints& s) {
 StateOnConstraints OdeModel::unpack(const double* x) {
   StateOnConstraints s;
   unpack_into(x, s);
-  set_mass_centre_jacobians(s.tree);
   return s;
 }
 
-const Evaluation& OdeModel::evaluate(double t, const double* x) {
-  Kept& k = kept_at(t, x);
-  if (!k.has_mass_centre_jacobians) {
-    set_mass_centre_jacobians(k.evaluation.state.tree);
-    k.has_mass_centre_jacobians = true;
-  }
-  return k.evaluation;
-}
+const Evaluation& OdeModel::evaluate(double t, const double* x) { return kept_at(t, x).evaluation; }
 
 OdeModel::Kept& OdeModel::kept_at(double t, const double* x) {
   for (int i = 0; i < 2; ++i) {
@@ -78,7 +70,6 @@ OdeModel::Kept& OdeModel::kept_at(double t, const double* x) {
   older_ = 1 - older_;
   // Built in place (the state is a few kilobytes); a solve that throws leaves the slot invalid.
   slot.valid = false;
-  slot.has_mass_centre_jacobians = false;
   Evaluation& e = slot.evaluation;
   unpack_into(x, e.state);
   e.tau = inputs_(t, e.state.q, e.state.u);
@@ -92,7 +83,7 @@ OdeModel::Kept& OdeModel::kept_at(double t, const double* x) {
 }
 
 void OdeModel::derivative(double t, const double* x, double* x_dot) {
-  const Evaluation& e = kept_at(t, x).evaluation;  // the Kane terms need no mass-centre Jacobians
+  const Evaluation& e = kept_at(t, x).evaluation;
   for (int i = 0; i < kSpeeds; ++i) x_dot[i] = e.state.u[kFreeCoordinates[i]];  // q' = u
   for (int j = 0; j < 3; ++j) x_dot[kSpeeds + j] = e.u_dot[partition_.independent[j]];
 }

@@ -59,8 +59,7 @@ class OdeModel {
   /// cannot be solved or the split's dependent block is singular.
   StateOnConstraints unpack(const double* x);
 
-  /// The evaluation at (t, x), its tree state complete, valid until another (t, x) that is
-  /// not kept is asked for (a new evaluation replaces the one used less recently).
+  /// The evaluation at (t, x), valid until another (t, x) that is not kept is asked for (a new evaluation replaces the one used less recently).
   /// @throws NoConfigurationError as unpack, or where N^T M N is not positive definite.
   const Evaluation& evaluate(double t, const double* x);
 
@@ -69,7 +68,7 @@ class OdeModel {
 
  private:
   struct Kept;
-  /// The state (its tree without the mass-centre Jacobians) and accelerations at (t, x).
+  /// The state and accelerations at (t, x).
   Kept& kept_at(double t, const double* x);
   void unpack_into(const double* x, StateOnConstraints& s);
 
@@ -84,7 +83,6 @@ class OdeModel {
   // The kept evaluations with their (t, x); a new one replaces the older.
   struct Kept {
     bool valid = false;
-    bool has_mass_centre_jacobians = false;  ///< set in evaluation.state.tree
     Evaluation evaluation;
     double t = 0.0;
     Vector x;

@@ -99,6 +99,20 @@ Eigen::Matrix<double, 5, 1> AllowedMotions::solve(Eigen::Matrix<double, 5, 1> b)
   return b;
 }
 
+ConstraintVector<double> AllowedMotions::solve_transposed(const ConstraintVector<double>& b) const {
+  // P G_D = L U, so G_D^T = U^T L^T P: U^T y = b, L^T z = y, x = P^T z (the swaps undone
+  // in reverse order).
+  ConstraintVector<double> x = b;
+  for (int k = 0; k < 5; ++k) {
+    for (int j = 0; j < k; ++j) x[k] -= lu_(j, k) * x[j];
+    x[k] /= lu_(k, k);
+  }
+  for (int k = 4; k >= 0; --k)
+    for (int i = k + 1; i < 5; ++i) x[k] -= lu_(i, k) * x[i];
+  for (int k = 4; k >= 0; --k) std::swap(x[k], x[pivot_[k]]);
+  return x;
+}
+
 Vector8<double> AllowedMotions::a_0(const ConstraintVector<double>& bias) const {
   Vector8<double> a = Vector8<double>::Zero();
   const Eigen::Matrix<double, 5, 1> dependent = solve(-bias);

@@ -105,33 +105,21 @@ TEST_F(OdeModelKept, AnEvaluationIsTheStatesOwn) {
   for (int j = 0; j < 3; ++j) EXPECT_EQ(x_dot[ode::kSpeeds + j], e.u_dot[split_.independent[j]]);
 }
 
-TEST_F(OdeModelKept, AnEvaluationKeptForTheRightHandSideIsCompletedWhenAskedFor) {
-  // The right-hand side leaves the mass-centre Jacobians out; evaluate() of the same (t, x)
-  // sets them: the state's contact forces (the root functions') are those of a fresh state,
-  // to the rounding of the pitch Newton's last step.
+TEST_F(OdeModelKept, AnEvaluationKeptForTheRightHandSideServesTheRootFunctions) {
+  // evaluate() of a (t, x) the right-hand side has just evaluated is that evaluation, not a
+  // new solve, and its contact forces (the root functions') are those of a fresh state, to
+  // the rounding of the pitch Newton's last step.
   ode::OdeModel ode(model_, split_, q_[kThetaB], &steer_torque_t);
   const ode::Vector x1 = x(ode, 1);
   ode::Vector x_dot;
   ode.derivative(0.5, x1.data(), x_dot.data());
   const ode::Evaluation& e = ode.evaluate(0.5, x1.data());
+  for (int j = 0; j < 3; ++j) EXPECT_EQ(e.u_dot[split_.independent[j]], x_dot[ode::kSpeeds + j]);
   const StateOnConstraints fresh = ode.unpack(x1.data());
-  const TreeState<double>&kept_tree = e.state.tree, &fresh_tree = fresh.tree;
-  EXPECT_LT((kept_tree.Jv_R - fresh_tree.Jv_R).cwiseAbs().maxCoeff(), 1e-14);
-  EXPECT_LT((kept_tree.Jv_B - fresh_tree.Jv_B).cwiseAbs().maxCoeff(), 1e-14);
-  EXPECT_LT((kept_tree.Jv_H - fresh_tree.Jv_H).cwiseAbs().maxCoeff(), 1e-14);
-  EXPECT_LT((kept_tree.Jv_F - fresh_tree.Jv_F).cwiseAbs().maxCoeff(), 1e-14);
   const ContactForces<double> kept = state_forces(model_, e.state, e.u_dot, e.tau).contact;
   const ContactForces<double> solved = state_forces(model_, fresh, {0.0, 0.5, 0.0}).contact;
   EXPECT_NEAR(kept.rear.normal, solved.rear.normal, 1e-11 * std::abs(solved.rear.normal));
   EXPECT_NEAR(kept.front.normal, solved.front.normal, 1e-11 * std::abs(solved.front.normal));
-  // A slot that held a completed evaluation and is rebuilt by the right-hand side is
-  // completed again: x1's slot is the older one when x3 comes.
-  const ode::Vector x2 = x(ode, 2), x3 = x(ode, 3);
-  ode.derivative(0.5, x2.data(), x_dot.data());
-  ode.derivative(0.5, x3.data(), x_dot.data());
-  const ode::Evaluation& e3 = ode.evaluate(0.5, x3.data());
-  EXPECT_EQ(&e3, &e);  // the same slot
-  EXPECT_LT((e3.state.tree.Jv_H - ode.unpack(x3.data()).tree.Jv_H).cwiseAbs().maxCoeff(), 1e-14);
 }
 
 TEST_F(OdeModelKept, TheTwoUsedLastAreKeptAndTimeIsPartOfTheKey) {

@@ -52,7 +52,8 @@ std::optional<Vector8<double>> kane_accelerations(const WhippleModel& model, con
 struct StateOnConstraints {
   Vector8<double> q;           ///< the eight coordinates, Phi(q) = 0
   Vector8<double> u;           ///< the eight rates, G u = 0
-  TreeState<double> tree;      ///< kinematics at (q, u), the motion included
+  TreeState<double> tree;      ///< kinematics at (q, u), the motion included (the mass-centre
+                               ///< Jacobians need not be set: the sums take the tree's recursion)
   ConstraintJacobian<double> G;
   AllowedMotions motions;      ///< of the split: u = N u_I
 };
@@ -61,9 +62,10 @@ struct StateOnConstraints {
 StateOnConstraints state_on_constraints(const WhippleModel& model, const Vector8<double>& q,
                                         const Vector8<double>& u, const SpeedPartition& partition);
 
-/// The multipliers of the accelerations u' (on the constraints) at a state:
-/// lambda = (G G^T)^-1 G (M u' - f), M u' - f summed body by body (dynamics.hpp);
-/// std::nullopt where G G^T is not numerically positive definite.
+/// The multipliers of the accelerations u' (on the constraints) at a state: G^T lambda =
+/// M u' - f on the dependent rows of the state's split, G_D^T lambda = (M u' - f)_D, with
+/// the rows summed body by body (generalized_residual, dynamics.hpp) and the LU of G_D the
+/// allowed motions hold; std::nullopt where the split's block of G is singular.
 std::optional<ConstraintVector<double>> constraint_multipliers(const WhippleModel& model,
                                                                const StateOnConstraints& s,
                                                                const Vector8<double>& u_dot,
@@ -73,7 +75,8 @@ std::optional<ConstraintVector<double>> constraint_multipliers(const WhippleMode
 /// (kane_accelerations above), then constraint_multipliers. Three and five unknowns instead
 /// of thirteen: cheaper, for the samples and the lift-off events that the integrators
 /// evaluate at every step. Agrees with the solve above to rounding (test_nonlinear_eom);
-/// std::nullopt where N^T M N or G G^T is not numerically positive definite.
+/// std::nullopt where the split's block of G is singular or N^T M N is not numerically
+/// positive definite.
 std::optional<ConstrainedAccelerations<double>> constrained_accelerations(const WhippleModel& model,
                                                                           const StateOnConstraints& s,
                                                                           const GeneralizedInputs<double>& tau);

@@ -141,6 +141,11 @@ BodyLoads<T> body_loads(const BodyView<T>& b, double g) {
 
 }  // namespace detail
 
+/// Each body's inertia in N and loads (body_loads), in the order of body_views: computed
+/// once for Kane's terms and the residual rows of the same state.
+using TreeLoads = std::array<detail::BodyLoads<double>, 4>;
+TreeLoads tree_loads(const WhippleModel& model, const TreeState<double>& s);
+
 /// Kane's equations for a rate split: with u' = N u_I' + a_0 on the constraints,
 ///   (N^T M N) u_I' = N^T (f - M a_0),
 /// summed body by body from each body's velocities for the allowed motions N e_j and for a_0
@@ -150,15 +155,18 @@ struct KaneTerms {
   Eigen::Matrix3d mass;   ///< N^T M N
   Eigen::Vector3d force;  ///< N^T (f - M a_0)
 };
-KaneTerms kane_terms(const WhippleModel& model, const TreeState<double>& s,
+KaneTerms kane_terms(const WhippleModel& model, const TreeState<double>& s, const TreeLoads& loads,
                      const Eigen::Matrix<double, kCoordinateCount, 3>& N, const Vector8<double>& a_0,
                      const GeneralizedInputs<double>& tau);
 
-/// M u' - f at a tree state for accelerations u_dot and inputs tau, summed body by body
-/// (the momentum balances' residuals projected on the tree) without forming M: the Kane and
-/// multiplier equations of the simulation need only this product.
-Vector8<double> generalized_residual(const WhippleModel& model, const TreeState<double>& s,
-                                     const Vector8<double>& u_dot, const GeneralizedInputs<double>& tau);
+/// Five rows of M u' - f at a tree state for accelerations u_dot and inputs tau: row k is
+/// the virtual power of the bodies' momentum-balance residuals for a unit rate of coordinate
+/// rows[k], summed body by body with the velocities of the tree's recursion (body_velocities)
+/// without forming M or the mass-centre Jacobians. The multipliers need only these rows.
+Eigen::Matrix<double, 5, 1> generalized_residual(const WhippleModel& model, const TreeState<double>& s,
+                                                 const TreeLoads& loads, const Vector8<double>& u_dot,
+                                                 const GeneralizedInputs<double>& tau,
+                                                 const std::array<int, 5>& rows);
 
 /// M, f, G and Phi from a tree state (see the header comment for the formulation).
 template <class T>

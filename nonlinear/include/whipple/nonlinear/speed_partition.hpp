@@ -51,8 +51,12 @@ class AllowedMotions {
   AllowedMotions(const ConstraintJacobian<double>& G, const SpeedPartition& partition);
   /// Whether G_D is regular (no zero pivot); N and a_0 are meaningless otherwise.
   bool regular() const { return regular_; }
+  const SpeedPartition& partition() const { return partition_; }
   const Eigen::Matrix<double, kCoordinateCount, 3>& N() const { return N_; }
   Vector8<double> a_0(const ConstraintVector<double>& bias) const;
+  /// x with G_D^T x = b: the multipliers lambda from the dependent rows r_D of
+  /// G^T lambda = r (with r in the range of G^T, its other rows follow).
+  ConstraintVector<double> solve_transposed(const ConstraintVector<double>& b) const;
 
  private:
   /// x with G_D x = b.
