@@ -60,30 +60,47 @@ bool update_partition(const ConstraintJacobian<double>& G, SpeedPartition& parti
 
 AllowedMotions::AllowedMotions(const ConstraintJacobian<double>& G, const SpeedPartition& partition)
     : partition_(partition), regular_(true) {
-  for (int j = 0; j < 5; ++j) lu_.col(j) = G.col(partition.dependent[j]);
-  // Gaussian elimination with partial pivoting, written out for the fixed 5 x 5 block: the
-  // explicit integrator factors it at every evaluation, and Eigen's PartialPivLU takes the
-  // general blocked path at this size (measured: about three times the work).
+  // Gaussian elimination with partial pivoting, written out for the fixed 5 x 5 block and
+  // carried along the three columns -G_I of the independent rates, so that N's dependent
+  // rows need only the back substitution: the explicit integrator factors it at every
+  // evaluation, and Eigen's PartialPivLU takes the general blocked path at this size
+  // (measured: about three times the work). Rows are contiguous for the swaps.
+  Eigen::Matrix<double, 5, 8, Eigen::RowMajor> A;  // [G_D | -G_I]
+  for (int j = 0; j < 5; ++j) A.col(j) = G.col(partition.dependent[j]);
+  for (int j = 0; j < 3; ++j) A.col(5 + j) = -G.col(partition.independent[j]);
+#pragma GCC unroll 5
   for (int k = 0; k < 5; ++k) {
     int p = k;
     for (int i = k + 1; i < 5; ++i)
-      if (std::abs(lu_(i, k)) > std::abs(lu_(p, k))) p = i;
+      if (std::abs(A(i, k)) > std::abs(A(p, k))) p = i;
     pivot_[k] = p;
-    if (lu_(p, k) == 0.0) {
+    if (A(p, k) == 0.0) {
       regular_ = false;
       return;
     }
-    if (p != k) lu_.row(k).swap(lu_.row(p));
+    if (p != k) A.row(k).swap(A.row(p));
+#pragma GCC unroll 4
     for (int i = k + 1; i < 5; ++i) {
-      lu_(i, k) /= lu_(k, k);
-      for (int j = k + 1; j < 5; ++j) lu_(i, j) -= lu_(i, k) * lu_(k, j);
+      A(i, k) /= A(k, k);
+#pragma GCC unroll 7
+      for (int j = k + 1; j < 8; ++j) A(i, j) -= A(i, k) * A(k, j);
+    }
+  }
+  lu_ = A.leftCols<5>();
+  // U X = (L^-1 P)(-G_I): the dependent rows of N.
+#pragma GCC unroll 5
+  for (int k = 4; k >= 0; --k) {
+#pragma GCC unroll 3
+    for (int c = 5; c < 8; ++c) {
+#pragma GCC unroll 4
+      for (int j = k + 1; j < 5; ++j) A(k, c) -= A(k, j) * A(j, c);
+      A(k, c) /= A(k, k);
     }
   }
   N_.setZero();
   for (int j = 0; j < 3; ++j) {
     N_(partition.independent[j], j) = 1.0;
-    const Eigen::Matrix<double, 5, 1> dependent = solve(-G.col(partition.independent[j]));
-    for (int i = 0; i < 5; ++i) N_(partition.dependent[i], j) = dependent[i];
+    for (int i = 0; i < 5; ++i) N_(partition.dependent[i], j) = A(i, 5 + j);
   }
 }
 

@@ -63,7 +63,7 @@ class AllowedMotions {
   Eigen::Matrix<double, 5, 1> solve(Eigen::Matrix<double, 5, 1> b) const;
 
   SpeedPartition partition_{};
-  Eigen::Matrix<double, 5, 5> lu_;  ///< L (unit, below the diagonal) and U of P G_D
+  Eigen::Matrix<double, 5, 5, Eigen::RowMajor> lu_;  ///< L (unit, below the diagonal) and U of P G_D
   std::array<int, 5> pivot_{};      ///< row swapped into row k at step k
   bool regular_ = false;
   Eigen::Matrix<double, kCoordinateCount, 3> N_;
