@@ -58,8 +58,10 @@ std::optional<ConstraintVector<double>> constraint_multipliers(const WhippleMode
                                                                const Vector8<double>& u_dot,
                                                                const GeneralizedInputs<double>& tau) {
   if (!s.motions.regular()) return std::nullopt;
-  return s.motions.solve_transposed(
-      generalized_residual(model, s.tree, loads, u_dot, tau, s.motions.partition().dependent));
+  const Vector8<double> r = generalized_residual(model, s.tree, loads, u_dot, tau);
+  ConstraintVector<double> r_D;
+  for (int i = 0; i < 5; ++i) r_D[i] = r[s.motions.partition().dependent[i]];
+  return s.motions.solve_transposed(r_D);
 }
 
 }  // namespace

@@ -88,29 +88,21 @@ KaneTerms kane_terms(const WhippleModel& model, const TreeState<double>& s, cons
   return k;
 }
 
-Eigen::Matrix<double, 5, 1> generalized_residual(const WhippleModel& model, const TreeState<double>& s,
-                                                 const TreeLoads& loads, const Vector8<double>& u_dot,
-                                                 const GeneralizedInputs<double>& tau,
-                                                 const std::array<int, 5>& rows) {
+Vector8<double> generalized_residual(const WhippleModel& model, const TreeState<double>& s, const TreeLoads& loads,
+                                     const Vector8<double>& u_dot, const GeneralizedInputs<double>& tau) {
   // Each body's momentum-balance residual: m Jv u' - force and I Jw u' - torque (the loads
-  // hold the bias accelerations and gravity, body_loads).
+  // hold the bias accelerations and gravity, body_loads), then projected on the joints.
   const std::array<detail::BodyView<double>, 4> bodies = detail::body_views(model, s);
   const BodyVelocities<double> acceleration = body_velocities(s.pose, u_dot);  // Jv u', Jw u'
-  std::array<Eigen::Vector3d, 4> force, torque;
-  for (std::size_t b = 0; b < loads.size(); ++b) {
-    force[b] = bodies[b].inertia.m * acceleration.v[b] - loads[b].force;
-    torque[b] = loads[b].I_N * acceleration.omega[b] - loads[b].torque;
+  BodyWrenches<double> residual;
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    residual.force[b] = bodies[b].inertia.m * acceleration.v[b] - loads[b].force;
+    residual.torque[b] = loads[b].I_N * acceleration.omega[b] - loads[b].torque;
   }
-  Vector8<double> inputs = Vector8<double>::Zero();
-  inputs[kPhi] = tau.T_phi;
-  inputs[kDelta] = tau.T_delta;
-  inputs[kThetaR] = tau.T_thetaR;
-  Eigen::Matrix<double, 5, 1> r;
-  for (int k = 0; k < 5; ++k) {
-    const BodyVelocities<double> unit = body_velocities(s.pose, Vector8<double>(Vector8<double>::Unit(rows[k])));
-    r[k] = -inputs[rows[k]];
-    for (std::size_t b = 0; b < loads.size(); ++b) r[k] += unit.v[b].dot(force[b]) + unit.omega[b].dot(torque[b]);
-  }
+  Vector8<double> r = generalized_forces(s.pose, residual);
+  r[kPhi] -= tau.T_phi;
+  r[kDelta] -= tau.T_delta;
+  r[kThetaR] -= tau.T_thetaR;
   return r;
 }
 

@@ -120,6 +120,29 @@ BodyVelocities<T> body_velocities(const TreePose<T>& pose, const Vector8<T>& r) 
   return b;
 }
 
+template <class T>
+Vector8<T> generalized_forces(const TreePose<T>& pose, const BodyWrenches<T>& w) {
+  const std::array<Vector3<T>, 4>& F = w.force;  // R, B, H, F
+  const std::array<Vector3<T>, 4>& M = w.torque;
+  // The joints of body_velocities from the tip inward: steer about S moves H and F, pitch
+  // about Ro moves all four bodies (R's mass centre is Ro), yaw and lean about P all four.
+  const Vector3<T> F_front = F[2] + F[3];
+  const Vector3<T> M_S = (pose.p_Ho - pose.p_S).cross(F[2]) + (pose.p_Fo - pose.p_S).cross(F[3]) + M[2] + M[3];
+  const Vector3<T> F_all = F[0] + F[1] + F_front;
+  const Vector3<T> M_Ro = M_S + (pose.p_S - pose.p_Ro).cross(F_front) + (pose.p_Bo - pose.p_Ro).cross(F[1]) + M[0] + M[1];
+  const Vector3<T> M_P = M_Ro + (pose.p_Ro - pose.p_P).cross(F_all);
+  Vector8<T> Q;
+  Q[kXP] = F_all[0];
+  Q[kYP] = F_all[1];
+  Q[kPsi] = M_P[2];  // yaw about N z
+  Q[kPhi] = pose.x_Y.dot(M_P);
+  Q[kThetaB] = pose.y_L.dot(M_Ro);
+  Q[kThetaR] = pose.y_L.dot(M[0]);  // the spins turn their wheel alone and move no hub
+  Q[kDelta] = pose.e_N.dot(M_S);
+  Q[kThetaF] = pose.n_F.dot(M[3]);
+  return Q;
+}
+
 WHIPPLE_FOR_EACH_SCALAR(WHIPPLE_KINEMATICS_INSTANTIATIONS, )
 
 }  // namespace whipple

@@ -149,17 +149,11 @@ TEST(NonlinearEom, KanesEquationsForAnyRateSplitAgreeWithTheFullSolve) {
       const TreeState<double> tree = tree_state(model, eom.q, eom.u);
       const DynamicsTerms<double> terms = dynamics_terms(model, tree, inputs());
       const SpeedPartition fixed{{kPhi, kDelta, kThetaR}, {kXP, kYP, kPsi, kThetaB, kThetaF}};
-      // Rows of M u' - f summed body by body, as the multipliers use them, against the
-      // product with the assembled M and f, all eight rows in two overlapping sets: rounding
-      // of terms of the size of f.
-      const Vector8<double> assembled = terms.M * eom.u_dot - terms.f;
-      const TreeLoads loads = tree_loads(model, tree);
-      for (const std::array<int, 5>& rows : {std::array<int, 5>{0, 1, 2, 3, 4}, std::array<int, 5>{3, 4, 5, 6, 7}}) {
-        const Eigen::Matrix<double, 5, 1> residual = generalized_residual(model, tree, loads, eom.u_dot, inputs(), rows);
-        for (int k = 0; k < 5; ++k)
-          EXPECT_NEAR(residual[k], assembled[rows[k]], 1e-12 * terms.f.cwiseAbs().maxCoeff())
-              << bicycle.name << " row " << rows[k];
-      }
+      // M u' - f by the tree's backward recursion, as the multipliers use it, against the
+      // product with the assembled M and f: rounding of terms of the size of f.
+      const Vector8<double> residual = generalized_residual(model, tree, tree_loads(model, tree), eom.u_dot, inputs());
+      EXPECT_LT((residual - (terms.M * eom.u_dot - terms.f)).cwiseAbs().maxCoeff(),
+                1e-12 * terms.f.cwiseAbs().maxCoeff()) << bicycle.name;
       for (const SpeedPartition& split :
            {best_partition(terms.G), best_partition(terms.G, PitchRate::dependent), fixed}) {
         const auto kane = constrained_accelerations(

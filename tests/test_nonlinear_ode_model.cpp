@@ -54,6 +54,33 @@ TEST(BodyVelocities, AreTheJacobiansTimesTheRates) {
   }
 }
 
+TEST(GeneralizedForces, AreTheTransposedJacobiansTimesTheWrenches) {
+  // The backward recursion against sum_i Jv_i^T F_i + Jw_i^T T_i with random wrenches of
+  // size 10 and lever arms of about a metre: rounding of a few 1e-16 of sums of some ten
+  // terms of size 10, so 1e-13.
+  std::mt19937_64 generator(20261218);
+  std::uniform_real_distribution<double> load(-10.0, 10.0);
+  for (const ParameterSet& bicycle : test::nonlinear_bicycles()) {
+    const WhippleModel model(bicycle.values);
+    for (int k = 0; k < 20; ++k) {
+      const DrawnState s = draw(model, generator);
+      const TreeState<double> tree = tree_configuration(model, s.q);
+      BodyWrenches<double> w;
+      for (std::size_t body = 0; body < 4; ++body)
+        for (int i = 0; i < 3; ++i) {
+          w.force[body][i] = load(generator);
+          w.torque[body][i] = load(generator);
+        }
+      const std::array<const Jacobian3x8<double>*, 4> Jw = {&tree.Jw.R, &tree.Jw.B, &tree.Jw.H, &tree.Jw.F};
+      const std::array<const Jacobian3x8<double>*, 4> Jv = {&tree.Jv_R, &tree.Jv_B, &tree.Jv_H, &tree.Jv_F};
+      Vector8<double> Q = Vector8<double>::Zero();
+      for (std::size_t body = 0; body < 4; ++body)
+        Q += Jv[body]->transpose() * w.force[body] + Jw[body]->transpose() * w.torque[body];
+      EXPECT_LT((generalized_forces(tree.pose, w) - Q).cwiseAbs().maxCoeff(), 1e-13) << bicycle.name;
+    }
+  }
+}
+
 class OdeModelKept : public ::testing::Test {
  protected:
   OdeModelKept() : model_(test::nonlinear_bicycles().front().values) {

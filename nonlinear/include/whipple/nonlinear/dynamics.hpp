@@ -159,14 +159,11 @@ KaneTerms kane_terms(const WhippleModel& model, const TreeState<double>& s, cons
                      const Eigen::Matrix<double, kCoordinateCount, 3>& N, const Vector8<double>& a_0,
                      const GeneralizedInputs<double>& tau);
 
-/// Five rows of M u' - f at a tree state for accelerations u_dot and inputs tau: row k is
-/// the virtual power of the bodies' momentum-balance residuals for a unit rate of coordinate
-/// rows[k], summed body by body with the velocities of the tree's recursion (body_velocities)
-/// without forming M or the mass-centre Jacobians. The multipliers need only these rows.
-Eigen::Matrix<double, 5, 1> generalized_residual(const WhippleModel& model, const TreeState<double>& s,
-                                                 const TreeLoads& loads, const Vector8<double>& u_dot,
-                                                 const GeneralizedInputs<double>& tau,
-                                                 const std::array<int, 5>& rows);
+/// M u' - f at a tree state for accelerations u_dot and inputs tau: the bodies'
+/// momentum-balance residuals projected on the joints by the tree's backward recursion
+/// (generalized_forces in kinematics.hpp), without forming M or the mass-centre Jacobians.
+Vector8<double> generalized_residual(const WhippleModel& model, const TreeState<double>& s, const TreeLoads& loads,
+                                     const Vector8<double>& u_dot, const GeneralizedInputs<double>& tau);
 
 /// M, f, G and Phi from a tree state (see the header comment for the formulation).
 template <class T>

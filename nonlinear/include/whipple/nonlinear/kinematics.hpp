@@ -94,13 +94,28 @@ struct BodyVelocities {
 template <class T>
 BodyVelocities<T> body_velocities(const TreePose<T>& pose, const Vector8<T>& r);
 
+/// Forces (at the mass centres) and torques on the four bodies, in the order R, B, H, F.
+template <class T>
+struct BodyWrenches {
+  std::array<Vector3<T>, 4> force;
+  std::array<Vector3<T>, 4> torque;
+};
+
+/// The generalized forces of body wrenches, Q = sum_i Jv_i^T F_i + Jw_i^T T_i: the transpose
+/// of body_velocities (the power sum_i v_i . F_i + omega_i . T_i is r . Q), by the tree's
+/// backward recursion: each joint's axis against the moment, about a point of that axis, of
+/// the wrenches of the bodies beyond it; the translations against their sum.
+template <class T>
+Vector8<T> generalized_forces(const TreePose<T>& pose, const BodyWrenches<T>& w);
+
 #define WHIPPLE_KINEMATICS_INSTANTIATIONS(prefix, T)                                        \
   prefix template TreePose<T> tree_pose(const WhippleModel&, const Vector8<T>&);            \
   prefix template AngularJacobians<T> angular_jacobians(const TreePose<T>&);                \
   prefix template Jacobian3x8<T> point_jacobian(const Jacobian3x8<T>&, const TreePose<T>&,  \
                                                 const Vector3<T>&);                         \
   prefix template TreeMotion<T> tree_motion(const TreePose<T>&, const Vector8<T>&);          \
-  prefix template BodyVelocities<T> body_velocities(const TreePose<T>&, const Vector8<T>&);
+  prefix template BodyVelocities<T> body_velocities(const TreePose<T>&, const Vector8<T>&);    \
+  prefix template Vector8<T> generalized_forces(const TreePose<T>&, const BodyWrenches<T>&);
 WHIPPLE_FOR_EACH_SCALAR(WHIPPLE_KINEMATICS_INSTANTIATIONS, extern)
 
 }  // namespace whipple
