@@ -74,8 +74,7 @@ std::optional<Vector8<double>> kane_accelerations(const WhippleModel& model, con
 
 StateOnConstraints state_on_constraints(const WhippleModel& model, const Vector8<double>& q,
                                         const Vector8<double>& u, const SpeedPartition& partition) {
-  TreeState<double> tree = tree_geometry(model, q);  // no mass-centre Jacobians: none reads them
-  tree.motion = tree_motion(tree.pose, u);
+  const TreeState<double> tree = tree_state(model, q, u);
   const ConstraintJacobian<double> G = constraint_jacobian(tree);
   return StateOnConstraints{q, u, tree, G, AllowedMotions(G, partition)};
 }

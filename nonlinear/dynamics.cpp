@@ -1,7 +1,6 @@
 #include "whipple/nonlinear/dynamics.hpp"
 
 #include <cmath>
-#include <limits>
 
 #include <Eigen/Geometry>  // cross products
 
@@ -14,17 +13,13 @@ TreeState<T> tree_geometry(const WhippleModel& model, const Vector8<T>& q) {
   s.Jw = angular_jacobians(s.pose);
   s.front = front_contact_direction(s.pose.n_F);
   s.p_CF = front_contact_point(model, s.pose, s.front);
-  const T unset(std::numeric_limits<double>::quiet_NaN());
-  for (Jacobian3x8<T>* Jv : {&s.Jv_R, &s.Jv_B, &s.Jv_H, &s.Jv_F}) Jv->setConstant(unset);
   return s;
 }
 
 template <class T>
-void set_mass_centre_jacobians(TreeState<T>& s) {
-  s.Jv_R = point_jacobian(s.Jw.R, s.pose, s.pose.p_Ro);
-  s.Jv_B = point_jacobian(s.Jw.B, s.pose, s.pose.p_Bo);
-  s.Jv_H = point_jacobian(s.Jw.H, s.pose, s.pose.p_Ho);
-  s.Jv_F = point_jacobian(s.Jw.F, s.pose, s.pose.p_Fo);
+std::array<Jacobian3x8<T>, 4> mass_centre_jacobians(const TreeState<T>& s) {
+  return {point_jacobian(s.Jw.R, s.pose, s.pose.p_Ro), point_jacobian(s.Jw.B, s.pose, s.pose.p_Bo),
+          point_jacobian(s.Jw.H, s.pose, s.pose.p_Ho), point_jacobian(s.Jw.F, s.pose, s.pose.p_Fo)};
 }
 
 template <class T>
@@ -34,12 +29,16 @@ DynamicsTerms<T> dynamics_terms(const WhippleModel& model, const TreeState<T>& s
   DynamicsTerms<T> d;
   d.M.setZero();
   d.f.setZero();
-  for (const detail::BodyView<T>& b : detail::body_views(model, s)) {
+  const std::array<Jacobian3x8<T>, 4> Jv_all = mass_centre_jacobians(s);
+  const std::array<detail::BodyView<T>, 4> bodies = detail::body_views(model, s);
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    const detail::BodyView<T>& b = bodies[i];
+    const Jacobian3x8<T>& Jv = Jv_all[i];
     const detail::BodyLoads<T> loads = detail::body_loads(b, g);
     const Eigen::Matrix<T, 3, kCoordinateCount> IJw = loads.I_N * b.Jw;
-    d.M.noalias() += T(b.inertia.m) * (b.Jv.transpose() * b.Jv);
+    d.M.noalias() += T(b.inertia.m) * (Jv.transpose() * Jv);
     d.M.noalias() += b.Jw.transpose() * IJw;
-    d.f.noalias() += b.Jv.transpose() * loads.force;
+    d.f.noalias() += Jv.transpose() * loads.force;
     d.f.noalias() += b.Jw.transpose() * loads.torque;
   }
   d.f[kPhi] += tau.T_phi;

@@ -38,7 +38,7 @@ void OdeModel::unpack_into(const double* x, StateOnConstraints& s) {
   const double guess = theta_B_ + dtheta_dphi_ * (q[kPhi] - phi_) + dtheta_ddelta_ * (q[kDelta] - delta_);
   theta_B_ = solve_pitch_from(model_, q[kPhi], q[kDelta], guess);  // Phi(q) = 0
   q[kThetaB] = theta_B_;
-  s.tree = tree_geometry(model_, q);  // no mass-centre Jacobians: none of the sums reads them
+  s.tree = tree_geometry(model_, q);
   s.G = constraint_jacobian(s.tree);
   phi_ = q[kPhi];
   delta_ = q[kDelta];

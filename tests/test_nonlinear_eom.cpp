@@ -211,9 +211,10 @@ TEST(NonlinearEom, ContactForcesBalanceTheWholeBicyclesMomentum) {
       Vector3<double> momentum_rate = Vector3<double>::Zero(), angular_momentum_rate = momentum_rate;
       Vector3<double> moment = s.pose.p_P.cross(F_rear) + s.p_CF.cross(F_front) + inputs().T_phi * s.pose.x_Y;
       const Vector3<double> mass_centres[4] = {s.pose.p_Ro, s.pose.p_Bo, s.pose.p_Ho, s.pose.p_Fo};
+      const std::array<Jacobian3x8<double>, 4> Jv = mass_centre_jacobians(s);
       int i = 0;
       for (const detail::BodyView<double>& b : detail::body_views(model, s)) {
-        const Vector3<double> a = b.Jv * eom.u_dot + b.a_bias;
+        const Vector3<double> a = Jv[i] * eom.u_dot + b.a_bias;
         const Vector3<double> alpha = b.Jw * eom.u_dot + b.alpha_bias;
         const Eigen::Matrix3d I = detail::inertia_in_N(b);
         momentum_rate += b.inertia.m * a;

@@ -42,13 +42,13 @@ TEST(BodyVelocities, AreTheJacobiansTimesTheRates) {
     const WhippleModel model(bicycle.values);
     for (int k = 0; k < 20; ++k) {
       const DrawnState s = draw(model, generator);
-      const TreeState<double> tree = tree_configuration(model, s.q);
+      const TreeState<double> tree = tree_geometry(model, s.q);
       const BodyVelocities<double> b = body_velocities(tree.pose, s.r);
       const std::array<const Jacobian3x8<double>*, 4> Jw = {&tree.Jw.R, &tree.Jw.B, &tree.Jw.H, &tree.Jw.F};
-      const std::array<const Jacobian3x8<double>*, 4> Jv = {&tree.Jv_R, &tree.Jv_B, &tree.Jv_H, &tree.Jv_F};
+      const std::array<Jacobian3x8<double>, 4> Jv = mass_centre_jacobians(tree);
       for (std::size_t body = 0; body < 4; ++body) {
         EXPECT_LT((b.omega[body] - *Jw[body] * s.r).cwiseAbs().maxCoeff(), 1e-14) << bicycle.name << " body " << body;
-        EXPECT_LT((b.v[body] - *Jv[body] * s.r).cwiseAbs().maxCoeff(), 1e-14) << bicycle.name << " body " << body;
+        EXPECT_LT((b.v[body] - Jv[body] * s.r).cwiseAbs().maxCoeff(), 1e-14) << bicycle.name << " body " << body;
       }
     }
   }
@@ -64,7 +64,7 @@ TEST(GeneralizedForces, AreTheTransposedJacobiansTimesTheWrenches) {
     const WhippleModel model(bicycle.values);
     for (int k = 0; k < 20; ++k) {
       const DrawnState s = draw(model, generator);
-      const TreeState<double> tree = tree_configuration(model, s.q);
+      const TreeState<double> tree = tree_geometry(model, s.q);
       BodyWrenches<double> w;
       for (std::size_t body = 0; body < 4; ++body)
         for (int i = 0; i < 3; ++i) {
@@ -72,10 +72,10 @@ TEST(GeneralizedForces, AreTheTransposedJacobiansTimesTheWrenches) {
           w.torque[body][i] = load(generator);
         }
       const std::array<const Jacobian3x8<double>*, 4> Jw = {&tree.Jw.R, &tree.Jw.B, &tree.Jw.H, &tree.Jw.F};
-      const std::array<const Jacobian3x8<double>*, 4> Jv = {&tree.Jv_R, &tree.Jv_B, &tree.Jv_H, &tree.Jv_F};
+      const std::array<Jacobian3x8<double>, 4> Jv = mass_centre_jacobians(tree);
       Vector8<double> Q = Vector8<double>::Zero();
       for (std::size_t body = 0; body < 4; ++body)
-        Q += Jv[body]->transpose() * w.force[body] + Jw[body]->transpose() * w.torque[body];
+        Q += Jv[body].transpose() * w.force[body] + Jw[body]->transpose() * w.torque[body];
       EXPECT_LT((generalized_forces(tree.pose, w) - Q).cwiseAbs().maxCoeff(), 1e-13) << bicycle.name;
     }
   }

@@ -35,7 +35,7 @@ TurnCoefficients TurnEquations::at(double phi, double delta, bool with_torque,
   // One tree configuration and one factorization of G's dependent block for the three, and
   // Kane's equations for the split (3 x 3, constrained_accelerations.hpp): the same
   // accelerations as the equations of motion's whole solve, to rounding.
-  TreeState<double> state = tree_geometry(model_, q);  // Kane's terms need no mass-centre Jacobians
+  TreeState<double> state = tree_geometry(model_, q);
   const AllowedMotions motions(constraint_jacobian(state), kTurnRates);
   if (!motions.regular()) {
     throw NoConfigurationError(concat({"steer delta = ", format_exact(delta),

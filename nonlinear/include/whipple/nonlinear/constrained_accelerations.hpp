@@ -52,8 +52,7 @@ std::optional<Vector8<double>> kane_accelerations(const WhippleModel& model, con
 struct StateOnConstraints {
   Vector8<double> q;           ///< the eight coordinates, Phi(q) = 0
   Vector8<double> u;           ///< the eight rates, G u = 0
-  TreeState<double> tree;      ///< kinematics at (q, u), the motion included (the mass-centre
-                               ///< Jacobians need not be set: the sums take the tree's recursion)
+  TreeState<double> tree;      ///< kinematics at (q, u), the motion included
   ConstraintJacobian<double> G;
   AllowedMotions motions;      ///< of the split: u = N u_I
 };

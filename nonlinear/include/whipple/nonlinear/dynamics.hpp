@@ -55,29 +55,18 @@ struct TreeState {
   TreeMotion<T> motion;              ///< angular velocities and bias accelerations
   FrontContactDirection<T> front;    ///< front contact direction
   Vector3<T> p_CF;                   ///< front geometric contact point
-  Jacobian3x8<T> Jv_R, Jv_B, Jv_H, Jv_F;  ///< mass-centre velocity Jacobians
 };
 
-/// The part of a tree state that depends on q alone but the mass-centre velocity Jacobians
-/// (Jv_R, Jv_B, Jv_H, Jv_F are NaN until set_mass_centre_jacobians, so that a sum that reads
-/// them before is NaN, never a plausible number): enough for G and for the Kane terms, which
-/// take the bodies' velocities from the tree's recursion (body_velocities). `motion` is left
-/// unset until tree_motion(s.pose, u) sets it.
+/// The part of a tree state that depends on q alone; `motion` is left unset until
+/// tree_motion(s.pose, u) sets it. The bodies' velocities come from the tree's recursion
+/// (body_velocities), so no sum but the assembled M and f needs the 3 x 8 mass-centre
+/// Jacobians (mass_centre_jacobians below).
 template <class T>
 TreeState<T> tree_geometry(const WhippleModel& model, const Vector8<T>& q);
 
-/// Sets the mass-centre velocity Jacobians of s from its pose and angular Jacobians.
+/// The mass-centre velocity Jacobians Jv of the four bodies, in the order R, B, H, F.
 template <class T>
-void set_mass_centre_jacobians(TreeState<T>& s);
-
-/// The part of a tree state that depends on q alone, the mass-centre Jacobians included;
-/// `motion` is left unset until tree_motion(s.pose, u) sets it.
-template <class T>
-TreeState<T> tree_configuration(const WhippleModel& model, const Vector8<T>& q) {
-  TreeState<T> s = tree_geometry(model, q);
-  set_mass_centre_jacobians(s);
-  return s;
-}
+std::array<Jacobian3x8<T>, 4> mass_centre_jacobians(const TreeState<T>& s);
 
 /// G(q) of a tree state (constraint_jacobian, contact.hpp).
 template <class T>
@@ -87,7 +76,7 @@ ConstraintJacobian<T> constraint_jacobian(const TreeState<T>& s) {
 
 template <class T>
 TreeState<T> tree_state(const WhippleModel& model, const Vector8<T>& q, const Vector8<T>& u) {
-  TreeState<T> s = tree_configuration(model, q);
+  TreeState<T> s = tree_geometry(model, q);
   s.motion = tree_motion(s.pose, u);
   return s;
 }
@@ -99,7 +88,6 @@ template <class T>
 struct BodyView {
   const RigidBodyInertia& inertia;  ///< mass and inertia in the body-fixed axes R_N
   const Matrix3<T>& R_N;            ///< axes the inertia is given in (B or H)
-  const Jacobian3x8<T>& Jv;         ///< mass-centre velocity Jacobian
   const Jacobian3x8<T>& Jw;         ///< angular velocity Jacobian
   const Vector3<T>& a_bias;         ///< mass-centre bias acceleration
   const Vector3<T>& alpha_bias;     ///< bias angular acceleration
@@ -110,10 +98,10 @@ template <class T>
 std::array<BodyView<T>, 4> body_views(const WhippleModel& model, const TreeState<T>& s) {
   const ModelGeometry& g = model.geometry();
   const TreeMotion<T>& m = s.motion;
-  return {BodyView<T>{g.R, s.pose.R_NB, s.Jv_R, s.Jw.R, m.a_Ro, m.alpha_R, m.w_R},
-          BodyView<T>{g.B, s.pose.R_NB, s.Jv_B, s.Jw.B, m.a_Bo, m.alpha_B, m.w_B},
-          BodyView<T>{g.H, s.pose.R_NH, s.Jv_H, s.Jw.H, m.a_Ho, m.alpha_H, m.w_H},
-          BodyView<T>{g.F, s.pose.R_NH, s.Jv_F, s.Jw.F, m.a_Fo, m.alpha_F, m.w_F}};
+  return {BodyView<T>{g.R, s.pose.R_NB, s.Jw.R, m.a_Ro, m.alpha_R, m.w_R},
+          BodyView<T>{g.B, s.pose.R_NB, s.Jw.B, m.a_Bo, m.alpha_B, m.w_B},
+          BodyView<T>{g.H, s.pose.R_NH, s.Jw.H, m.a_Ho, m.alpha_H, m.w_H},
+          BodyView<T>{g.F, s.pose.R_NH, s.Jw.F, m.a_Fo, m.alpha_F, m.w_F}};
 }
 
 /// I in N components: R I R^T.
@@ -224,7 +212,7 @@ ContactForces<T> contact_forces(const WhippleModel& model, const Vector8<T>& q,
 
 #define WHIPPLE_DYNAMICS_INSTANTIATIONS(prefix, T)                                          \
   prefix template TreeState<T> tree_geometry(const WhippleModel&, const Vector8<T>&);       \
-  prefix template void set_mass_centre_jacobians(TreeState<T>&);                            \
+  prefix template std::array<Jacobian3x8<T>, 4> mass_centre_jacobians(const TreeState<T>&);  \
   prefix template DynamicsTerms<T> dynamics_terms(const WhippleModel&, const TreeState<T>&, \
                                                   const GeneralizedInputs<T>&);             \
   prefix template Energy<T> energy(const WhippleModel&, const TreeState<T>&,                \
