@@ -40,7 +40,9 @@ void BM_Section8Run(benchmark::State& state) {
 }
 BENCHMARK(BM_Section8Run)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
-/// The section 8 run at rtol 10^-k (atol 10^-(k+2)), k = 4 ... 12: steps, the largest error
+/// The section 8 run at rtol m 10^-k (atol rtol / 100; arguments: integrator, k, m), k = 4 ...
+/// 12 with m = 1, and 2e-9, the explicit path's loosest tolerance of the 1-2-5 sequence with
+/// a final state to 3e-10: steps, the largest error
 /// of the final coordinates and rates against the explicit run at rtol 1e-13 (which agrees
 /// with IDA's at 1e-12 to 5.9e-11, test_simulation_erk), and the energy drift.
 void BM_WorkPrecision(benchmark::State& state) {
@@ -53,7 +55,7 @@ void BM_WorkPrecision(benchmark::State& state) {
   }();
   SimulationOptions options;
   options.integrator = integrator_of(state);
-  options.rtol = std::pow(10.0, -static_cast<double>(state.range(1)));
+  options.rtol = static_cast<double>(state.range(2)) * std::pow(10.0, -static_cast<double>(state.range(1)));
   options.atol = 1e-2 * options.rtol;
   state.SetLabel(to_string(options.integrator));
   SimulationSummary summary;
@@ -66,7 +68,11 @@ void BM_WorkPrecision(benchmark::State& state) {
                                      (summary.final.u - reference.u).cwiseAbs().maxCoeff());
   state.counters["energy_drift"] = summary.energy.max_relative_drift;
 }
-BENCHMARK(BM_WorkPrecision)->ArgsProduct({{0, 1}, {4, 6, 8, 9, 10, 12}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WorkPrecision)
+    ->ArgsProduct({{0, 1}, {4, 6, 8, 9, 10, 12}, {1}})
+    ->Args({0, 9, 2})
+    ->Args({1, 9, 2})
+    ->Unit(benchmark::kMillisecond);
 
 /// A leaned, steering state of the section 8 bicycle as IDA's y and y'.
 struct DaeState {
