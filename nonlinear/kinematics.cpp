@@ -7,16 +7,24 @@
 namespace whipple {
 
 template <class T>
-TreePose<T> tree_pose(const WhippleModel& model, const Vector8<T>& q) {
+LeanSteerRotations<T> lean_steer_rotations(const WhippleModel& model, const T& phi, const T& delta) {
+  using std::cos;
+  using std::sin;
+  const ModelGeometry& g = model.geometry();
+  return {rotation_x<T>(cos(phi), sin(phi)),
+          rotation_about_axis<T>(cos(delta), sin(delta), g.e_eT_B, g.e_cross_B)};
+}
+
+template <class T>
+TreePose<T> tree_pose(const WhippleModel& model, const Vector8<T>& q, const LeanSteerRotations<T>& joints) {
   using std::cos;
   using std::sin;
   const ModelGeometry& g = model.geometry();
   TreePose<T> pose;
   const Matrix3<T> R_NY = rotation_z<T>(cos(q[kPsi]), sin(q[kPsi]));
-  const Matrix3<T> R_NL = R_NY * rotation_x<T>(cos(q[kPhi]), sin(q[kPhi]));
+  const Matrix3<T> R_NL = R_NY * joints.R_YL;
   pose.R_NB = R_NL * rotation_y<T>(cos(q[kThetaB]), sin(q[kThetaB]));
-  pose.R_NH = pose.R_NB * rotation_about_axis<T>(cos(q[kDelta]), sin(q[kDelta]), g.e_eT_B,
-                                                 g.e_cross_B);
+  pose.R_NH = pose.R_NB * joints.R_BH;
   pose.x_Y = R_NY.col(0);
   pose.y_L = R_NL.col(1);
   pose.z_L = R_NL.col(2);

@@ -36,9 +36,10 @@ void OdeModel::unpack_into(const double* x, StateOnConstraints& s) {
   Vector8<double>& q = s.q;
   q = free_coordinates(x);
   const double guess = theta_B_ + dtheta_dphi_ * (q[kPhi] - phi_) + dtheta_ddelta_ * (q[kDelta] - delta_);
-  theta_B_ = solve_pitch_from(model_, q[kPhi], q[kDelta], guess);  // Phi(q) = 0
+  const LeanSteerRotations<double> joints = lean_steer_rotations(model_, q[kPhi], q[kDelta]);
+  theta_B_ = solve_pitch_from(model_, joints, q[kPhi], q[kDelta], guess);  // Phi(q) = 0
   q[kThetaB] = theta_B_;
-  s.tree = tree_geometry(model_, q);
+  s.tree = tree_geometry(model_, q, joints);
   s.G = constraint_jacobian(s.tree);
   phi_ = q[kPhi];
   delta_ = q[kDelta];

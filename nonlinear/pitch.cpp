@@ -23,13 +23,13 @@ namespace {
 template <class T>
 class PitchResidual {
  public:
-  PitchResidual(const WhippleModel& model, const T& phi, const T& delta) : g_(model.geometry()) {
-    using std::cos;
-    using std::sin;
-    R_NL_ = rotation_x<T>(cos(phi), sin(phi));
-    const Matrix3<T> R_BH = rotation_about_axis<T>(cos(delta), sin(delta), g_.e_eT_B, g_.e_cross_B);
-    n_F_B_ = R_BH.col(1);
-    p_RoFo_B_ = g_.p_RoS_B.template cast<T>() + R_BH * g_.p_SFo_H.template cast<T>();
+  PitchResidual(const WhippleModel& model, const T& phi, const T& delta)
+      : PitchResidual(model, lean_steer_rotations(model, phi, delta)) {}
+
+  PitchResidual(const WhippleModel& model, const LeanSteerRotations<T>& joints) : g_(model.geometry()) {
+    R_NL_ = joints.R_YL;  // psi = 0
+    n_F_B_ = joints.R_BH.col(1);
+    p_RoFo_B_ = g_.p_RoS_B.template cast<T>() + joints.R_BH * g_.p_SFo_H.template cast<T>();
     p_Ro_ = -T(g_.rR) * R_NL_.col(2);
   }
 
@@ -136,8 +136,13 @@ double solve_pitch(const WhippleModel& model, double phi, double delta) {
 }
 
 double solve_pitch_from(const WhippleModel& model, double phi, double delta, double theta_guess) {
+  return solve_pitch_from(model, lean_steer_rotations(model, phi, delta), phi, delta, theta_guess);
+}
+
+double solve_pitch_from(const WhippleModel& model, const LeanSteerRotations<double>& joints, double phi,
+                        double delta, double theta_guess) {
   double theta = theta_guess;
-  const PitchResidual<double> residual(model, phi, delta);
+  const PitchResidual<double> residual(model, joints);
   for (int iteration = 0; iteration < 6 && std::isfinite(theta); ++iteration) {
     const auto r = residual(theta);
     if (!r) break;

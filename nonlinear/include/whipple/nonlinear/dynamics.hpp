@@ -62,7 +62,12 @@ struct TreeState {
 /// (body_velocities), so no sum but the assembled M and f needs the 3 x 8 mass-centre
 /// Jacobians (mass_centre_jacobians below).
 template <class T>
-TreeState<T> tree_geometry(const WhippleModel& model, const Vector8<T>& q);
+TreeState<T> tree_geometry(const WhippleModel& model, const Vector8<T>& q, const LeanSteerRotations<T>& joints);
+
+template <class T>
+TreeState<T> tree_geometry(const WhippleModel& model, const Vector8<T>& q) {
+  return tree_geometry(model, q, lean_steer_rotations(model, q[kPhi], q[kDelta]));
+}
 
 /// The mass-centre velocity Jacobians Jv of the four bodies, in the order R, B, H, F.
 template <class T>
@@ -211,7 +216,8 @@ ContactForces<T> contact_forces(const WhippleModel& model, const Vector8<T>& q,
 }
 
 #define WHIPPLE_DYNAMICS_INSTANTIATIONS(prefix, T)                                          \
-  prefix template TreeState<T> tree_geometry(const WhippleModel&, const Vector8<T>&);       \
+  prefix template TreeState<T> tree_geometry(const WhippleModel&, const Vector8<T>&,        \
+                                              const LeanSteerRotations<T>&);                \
   prefix template std::array<Jacobian3x8<T>, 4> mass_centre_jacobians(const TreeState<T>&);  \
   prefix template DynamicsTerms<T> dynamics_terms(const WhippleModel&, const TreeState<T>&, \
                                                   const GeneralizedInputs<T>&);             \

@@ -44,9 +44,27 @@ struct TreePose {
   Vector3<T> p_Fo;  ///< front hub = front wheel mass centre
 };
 
-/// The tree's poses at q (section 3(b)).
+/// The lean and steer joints' rotations, rotation_x by phi (L in the yawed frame) and R_BH
+/// about the steer axis by delta: the pitch solve needs them at every Newton step, and the
+/// pose of the pitch it finds takes them from there.
 template <class T>
-TreePose<T> tree_pose(const WhippleModel& model, const Vector8<T>& q);
+struct LeanSteerRotations {
+  Matrix3<T> R_YL;
+  Matrix3<T> R_BH;
+};
+
+template <class T>
+LeanSteerRotations<T> lean_steer_rotations(const WhippleModel& model, const T& phi, const T& delta);
+
+/// The tree's poses at q (section 3(b)), with the rotations of q's lean and steer.
+template <class T>
+TreePose<T> tree_pose(const WhippleModel& model, const Vector8<T>& q, const LeanSteerRotations<T>& joints);
+
+/// The tree's poses at q.
+template <class T>
+TreePose<T> tree_pose(const WhippleModel& model, const Vector8<T>& q) {
+  return tree_pose(model, q, lean_steer_rotations(model, q[kPhi], q[kDelta]));
+}
 
 /// Angular velocity Jacobians of the four bodies (omega_i = Jw_i u): column k is the unit
 /// rotation of joint k if body i lies beyond it, else zero.
@@ -109,7 +127,10 @@ template <class T>
 Vector8<T> generalized_forces(const TreePose<T>& pose, const BodyWrenches<T>& w);
 
 #define WHIPPLE_KINEMATICS_INSTANTIATIONS(prefix, T)                                        \
-  prefix template TreePose<T> tree_pose(const WhippleModel&, const Vector8<T>&);            \
+  prefix template LeanSteerRotations<T> lean_steer_rotations(const WhippleModel&, const T&,   \
+                                                              const T&);                     \
+  prefix template TreePose<T> tree_pose(const WhippleModel&, const Vector8<T>&,              \
+                                        const LeanSteerRotations<T>&);                       \
   prefix template AngularJacobians<T> angular_jacobians(const TreePose<T>&);                \
   prefix template Jacobian3x8<T> point_jacobian(const Jacobian3x8<T>&, const TreePose<T>&,  \
                                                 const Vector3<T>&);                         \

@@ -11,6 +11,7 @@
 // for the Jets of scalar.hpp.
 #pragma once
 
+#include "whipple/nonlinear/kinematics.hpp"
 #include "whipple/nonlinear/model.hpp"
 #include "whipple/nonlinear/scalar.hpp"
 
@@ -26,6 +27,11 @@ double solve_pitch(const WhippleModel& model, double phi, double delta);
 /// is on; the global solve above where Newton does not converge in a few steps.
 /// @throws NoConfigurationError as the global solve.
 double solve_pitch_from(const WhippleModel& model, double phi, double delta, double theta_guess);
+
+/// The same with the rotations of (phi, delta) already formed (lean_steer_rotations), which
+/// the pose at the root takes too (tree_geometry).
+double solve_pitch_from(const WhippleModel& model, const LeanSteerRotations<double>& joints, double phi,
+                        double delta, double theta_guess);
 
 /// theta_B for any scalar T (double or ceres::Jet): the double root, then one Newton step in
 /// T on the residual's derivative part only, theta_B = theta_0 - (Phi - value(Phi)) / Phi_theta,
