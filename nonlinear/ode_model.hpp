@@ -59,7 +59,8 @@ class OdeModel {
   /// cannot be solved or the split's dependent block is singular.
   StateOnConstraints unpack(const double* x);
 
-  /// The evaluation at (t, x), valid until another (t, x) that is not kept is asked for (a new evaluation replaces the one used less recently).
+  /// The evaluation at (t, x), valid until another (t, x) that is not kept is asked for (a
+  /// new evaluation replaces the one used less recently).
   /// @throws NoConfigurationError as unpack, or where N^T M N is not positive definite.
   const Evaluation& evaluate(double t, const double* x);
 

@@ -74,8 +74,10 @@ AllowedMotions::AllowedMotions(const ConstraintJacobian<double>& G, const SpeedP
     for (int i = k + 1; i < 5; ++i)
       if (std::abs(A(i, k)) > std::abs(A(p, k))) p = i;
     pivot_[k] = p;
-    if (A(p, k) == 0.0) {
+    if (A(p, k) == 0.0) {  // N and a_0 NaN, never a plausible number
       regular_ = false;
+      lu_.setConstant(std::numeric_limits<double>::quiet_NaN());
+      N_.setConstant(std::numeric_limits<double>::quiet_NaN());
       return;
     }
     if (p != k) A.row(k).swap(A.row(p));

@@ -28,7 +28,7 @@ StateForces state_forces(const WhippleModel& model, const StateOnConstraints& s,
 StateForces state_forces(const WhippleModel& model, const StateOnConstraints& s, const Vector8<double>& u_dot,
                          const GeneralizedInputs<double>& tau) {
   const auto lambda = constraint_multipliers(model, s, u_dot, tau);
-  if (!lambda) throw degenerate_constraints();
+  if (!lambda) throw NoConfigurationError("the rate split's dependent block of G is singular");
   return {u_dot, contact_forces(model, s.tree, u_dot, *lambda)};
 }
 

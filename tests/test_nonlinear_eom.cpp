@@ -163,7 +163,7 @@ TEST(NonlinearEom, KanesEquationsForAnyRateSplitAgreeWithTheFullSolve) {
                                   ", delta = " + std::to_string(state.delta);
         // Both are backward stable solves of systems with condition numbers up to about
         // 1e4 here: rounding of 1e-16 amplified, 1e-11 of the largest entry (measured
-        // 9.3e-15 at worst).
+        // 1.4e-14 for u' and 8.9e-15 for lambda at worst).
         EXPECT_LT((kane->u_dot - eom.u_dot).cwiseAbs().maxCoeff(), 1e-11 * eom.u_dot.cwiseAbs().maxCoeff()) << where;
         EXPECT_LT((kane->lambda - eom.lambda).cwiseAbs().maxCoeff(), 1e-11 * eom.lambda.cwiseAbs().maxCoeff()) << where;
       }

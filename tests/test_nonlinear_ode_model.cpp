@@ -134,13 +134,20 @@ TEST_F(OdeModelKept, AnEvaluationIsTheStatesOwn) {
 
 TEST_F(OdeModelKept, AnEvaluationKeptForTheRightHandSideServesTheRootFunctions) {
   // evaluate() of a (t, x) the right-hand side has just evaluated is that evaluation, not a
-  // new solve, and its contact forces (the root functions') are those of a fresh state, to
-  // the rounding of the pitch Newton's last step.
-  ode::OdeModel ode(model_, split_, q_[kThetaB], &steer_torque_t);
+  // new solve (the inputs, asked for once per solve, are not asked for again), and its
+  // contact forces (the root functions') are those of a fresh state, to the rounding of the
+  // pitch Newton's last step.
+  int solves = 0;
+  ode::OdeModel ode(model_, split_, q_[kThetaB],
+                    [&solves](double t, const Vector8<double>& q, const Vector8<double>& u) {
+                      ++solves;
+                      return steer_torque_t(t, q, u);
+                    });
   const ode::Vector x1 = x(ode, 1);
   ode::Vector x_dot;
   ode.derivative(0.5, x1.data(), x_dot.data());
   const ode::Evaluation& e = ode.evaluate(0.5, x1.data());
+  EXPECT_EQ(solves, 1);
   for (int j = 0; j < 3; ++j) EXPECT_EQ(e.u_dot[split_.independent[j]], x_dot[ode::kSpeeds + j]);
   const StateOnConstraints fresh = ode.unpack(x1.data());
   const ContactForces<double> kept = state_forces(model_, e.state, e.u_dot, e.tau).contact;

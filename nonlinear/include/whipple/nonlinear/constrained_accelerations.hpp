@@ -61,10 +61,13 @@ struct StateOnConstraints {
 StateOnConstraints state_on_constraints(const WhippleModel& model, const Vector8<double>& q,
                                         const Vector8<double>& u, const SpeedPartition& partition);
 
-/// The multipliers of the accelerations u' (on the constraints) at a state: G^T lambda =
-/// M u' - f on the dependent rows of the state's split, G_D^T lambda = (M u' - f)_D, with
-/// the rows summed body by body (generalized_residual, dynamics.hpp) and the LU of G_D the
-/// allowed motions hold; std::nullopt where the split's block of G is singular.
+/// The multipliers of the accelerations u' at a state: G^T lambda = M u' - f on the
+/// dependent rows of the state's split, G_D^T lambda = (M u' - f)_D, with M u' - f by the
+/// tree's backward recursion (generalized_residual, dynamics.hpp) and the LU of G_D the
+/// allowed motions hold. u' must satisfy Kane's equations of some split (N^T (M u' - f) = 0,
+/// as kane_accelerations' do): then the other rows hold too and lambda is exact to rounding;
+/// for any other u' it is not the least-squares fit. std::nullopt where the split's block
+/// of G is singular.
 std::optional<ConstraintVector<double>> constraint_multipliers(const WhippleModel& model,
                                                                const StateOnConstraints& s,
                                                                const Vector8<double>& u_dot,

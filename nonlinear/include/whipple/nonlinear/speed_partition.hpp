@@ -49,7 +49,7 @@ class AllowedMotions {
   /// None: regular() is false until one is assigned.
   AllowedMotions() = default;
   AllowedMotions(const ConstraintJacobian<double>& G, const SpeedPartition& partition);
-  /// Whether G_D is regular (no zero pivot); N and a_0 are meaningless otherwise.
+  /// Whether G_D is regular (no zero pivot); N and a_0 are NaN otherwise.
   bool regular() const { return regular_; }
   const SpeedPartition& partition() const { return partition_; }
   const Eigen::Matrix<double, kCoordinateCount, 3>& N() const { return N_; }

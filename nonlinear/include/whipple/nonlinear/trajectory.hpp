@@ -45,8 +45,9 @@ struct StateForces {
 StateForces state_forces(const WhippleModel& model, const StateOnConstraints& s,
                          const GeneralizedInputs<double>& tau);
 
-/// With the state's accelerations u_dot already known (Kane's, for the same inputs).
-/// @throws NoConfigurationError where the constraints are degenerate.
+/// With the state's accelerations u_dot already known (Kane's, for the same inputs: the
+/// multipliers rely on them, constraint_multipliers).
+/// @throws NoConfigurationError where the split's block of G is singular.
 StateForces state_forces(const WhippleModel& model, const StateOnConstraints& s, const Vector8<double>& u_dot,
                          const GeneralizedInputs<double>& tau);
 
