@@ -112,8 +112,9 @@ Energy<T> energy(const WhippleModel& model, const TreeState<T>& s, const Vector8
   T twice_kinetic(0.0);
   int i = 0;
   for (const detail::BodyView<T>& b : detail::body_views(model, s)) {
+    const Vector3<T> omega_body = b.R_N.transpose() * b.omega;  // omega . R I R^T omega, in the body's axes
     twice_kinetic += T(b.inertia.m) * velocity.v[i++].squaredNorm() +
-                     b.omega.dot(detail::inertia_in_N(b) * b.omega);
+                     omega_body.dot(b.inertia.I.template cast<T>() * omega_body);
   }
   const T potential = -T(g.g) * (T(g.R.m) * s.pose.p_Ro[2] + T(g.B.m) * s.pose.p_Bo[2] +
                                  T(g.H.m) * s.pose.p_Ho[2] + T(g.F.m) * s.pose.p_Fo[2]);
