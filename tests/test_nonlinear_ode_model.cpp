@@ -1,11 +1,15 @@
 // The explicit integrator's model (nonlinear/ode_model.hpp) and the tree recursion its
-// right-hand side uses (body_velocities): each against what it replaces or claims.
+// right-hand side uses (body_velocities, generalized_forces, best_partition): each against
+// what it replaces or claims.
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
 #include <random>
 #include <string>
+#include <vector>
+
+#include <Eigen/QR>
 
 #include "nonlinear/ode_model.hpp"
 #include "nonlinear_bicycles.hpp"
@@ -78,6 +82,69 @@ TEST(GeneralizedForces, AreTheTransposedJacobiansTimesTheWrenches) {
         Q += Jv[body].transpose() * w.force[body] + Jw[body]->transpose() * w.torque[body];
       EXPECT_LT((generalized_forces(tree.pose, w) - Q).cwiseAbs().maxCoeff(), 1e-13) << bicycle.name;
     }
+  }
+}
+
+/// The dependent columns as Eigen's general column-pivoted Householder QR picks them, with
+/// theta_B's first for PitchRate::dependent.
+std::array<int, 5> eigen_pivoted_columns(const ConstraintJacobian<double>& G, PitchRate pitch_rate) {
+  std::array<bool, kCoordinateCount> is_dependent{};
+  ConstraintJacobian<double> A = G;
+  if (pitch_rate == PitchRate::dependent) {
+    const Eigen::Matrix<double, 5, 1> g = G.col(kThetaB);
+    A -= g * (g.transpose() * G) / g.squaredNorm();
+    A.col(kThetaB).setZero();
+    is_dependent[kThetaB] = true;
+  }
+  const Eigen::ColPivHouseholderQR<ConstraintJacobian<double>> qr(A);
+  for (int k = 0, picked = is_dependent[kThetaB] ? 1 : 0; picked < 5; ++k) {
+    const int c = qr.colsPermutation().indices()[k];
+    if (is_dependent[c]) continue;
+    is_dependent[c] = true;
+    ++picked;
+  }
+  std::array<int, 5> dependent{};
+  for (int c = 0, d = 0; c < kCoordinateCount; ++c)
+    if (is_dependent[c]) dependent[d++] = c;
+  return dependent;
+}
+
+/// Whether best_partition picks Eigen's columns, or, where a tie of two columns' norms (the
+/// simplified benchmark's identical wheels upright) is broken differently by rounding, a
+/// block of the same condition to 1e-12.
+::testing::AssertionResult picks_as_eigen(const ConstraintJacobian<double>& G, PitchRate pitch_rate) {
+  const SpeedPartition picked = best_partition(G, pitch_rate);
+  SpeedPartition eigen = picked;
+  eigen.dependent = eigen_pivoted_columns(G, pitch_rate);
+  if (picked.dependent == eigen.dependent) return ::testing::AssertionSuccess();
+  const double condition = partition_condition(G, picked), eigen_condition = partition_condition(G, eigen);
+  if (std::abs(condition - eigen_condition) <= 1e-12 * eigen_condition) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "condition " << condition << " where Eigen's columns have "
+                                       << eigen_condition << "\n" << G;
+}
+
+TEST(BestPartition, PicksTheColumnsOfEigensColumnPivotedQr) {
+  // The same greedy choice by another factorization: only a near tie between two columns'
+  // norms could tell them apart. At the upright start x_P's and y_P's columns tie exactly,
+  // and with identical wheels theta_R's and theta_F's.
+  std::mt19937_64 generator(20261219);
+  std::uniform_real_distribution<double> entry(-1.0, 1.0);
+  for (const ParameterSet& bicycle : test::nonlinear_bicycles()) {
+    const WhippleModel model(bicycle.values);
+    std::vector<Vector8<double>> configurations = {Vector8<double>::Zero()};
+    configurations.front()[kThetaB] = solve_pitch(model, 0.0, 0.0);
+    for (int k = 0; k < 50; ++k) configurations.push_back(draw(model, generator).q);
+    for (const Vector8<double>& q : configurations) {
+      const ConstraintJacobian<double> G = constraint_jacobian(tree_geometry(model, q));
+      for (const PitchRate pitch_rate : {PitchRate::free, PitchRate::dependent})
+        EXPECT_TRUE(picks_as_eigen(G, pitch_rate)) << bicycle.name << " at q = " << q.transpose();
+    }
+  }
+  for (int k = 0; k < 1000; ++k) {
+    ConstraintJacobian<double> G;
+    for (int i = 0; i < G.size(); ++i) G.data()[i] = entry(generator);
+    for (const PitchRate pitch_rate : {PitchRate::free, PitchRate::dependent})
+      EXPECT_EQ(best_partition(G, pitch_rate).dependent, eigen_pivoted_columns(G, pitch_rate)) << "draw " << k;
   }
 }
 

@@ -23,8 +23,8 @@ struct SpeedPartition {
 /// the holonomic constraint (Phi_theta_B != 0 wherever it can), so its rate follows too.
 enum class PitchRate { free, dependent };
 
-/// The dependent rates as the five columns a column-pivoted Householder QR of G picks
-/// first, i.e. greedily the best conditioned 5 x 5 block (with theta_B's column taken first
+/// The dependent rates as the five columns column pivoting of G picks first (the picks of a
+/// column-pivoted QR), i.e. greedily the best conditioned 5 x 5 block (with theta_B's column taken first
 /// for PitchRate::dependent).
 SpeedPartition best_partition(const ConstraintJacobian<double>& G,
                               PitchRate pitch_rate = PitchRate::free);
