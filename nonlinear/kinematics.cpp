@@ -21,11 +21,11 @@ TreePose<T> tree_pose(const WhippleModel& model, const Vector8<T>& q, const Lean
   using std::sin;
   const ModelGeometry& g = model.geometry();
   TreePose<T> pose;
-  const Matrix3<T> R_NY = rotation_z<T>(cos(q[kPsi]), sin(q[kPsi]));
-  const Matrix3<T> R_NL = R_NY * joints.R_YL;
-  pose.R_NB = R_NL * rotation_y<T>(cos(q[kThetaB]), sin(q[kThetaB]));
+  const T c_psi = cos(q[kPsi]), s_psi = sin(q[kPsi]);
+  const Matrix3<T> R_NL = rotation_z_times(c_psi, s_psi, joints.R_YL);
+  pose.R_NB = times_rotation_y(R_NL, T(cos(q[kThetaB])), T(sin(q[kThetaB])));
   pose.R_NH = pose.R_NB * joints.R_BH;
-  pose.x_Y = R_NY.col(0);
+  pose.x_Y << c_psi, s_psi, T(0.0);  // R_NY's first column
   pose.y_L = R_NL.col(1);
   pose.z_L = R_NL.col(2);
   pose.e_N = pose.R_NB * g.e_B.template cast<T>();

@@ -37,7 +37,7 @@ class PitchResidual {
   std::optional<std::pair<T, T>> operator()(const T& theta_B) const {
     using std::cos;
     using std::sin;
-    const Matrix3<T> R_NB = R_NL_ * rotation_y<T>(cos(theta_B), sin(theta_B));
+    const Matrix3<T> R_NB = times_rotation_y(R_NL_, T(cos(theta_B)), T(sin(theta_B)));
     const Vector3<T> n_F = R_NB * n_F_B_;
     if (!(std::abs(value_of(n_F[2])) < 1.0 - 1e-12)) return std::nullopt;
     const Vector3<T> p_CF = p_Ro_ + R_NB * p_RoFo_B_ + T(g_.rF) * front_contact_direction(n_F).d;

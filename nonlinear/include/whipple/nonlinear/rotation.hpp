@@ -1,5 +1,5 @@
-// Elementary rotation matrices for the bicycle's coordinate chain (section 3(b), Figure 2),
-// templated on the scalar so that they compile for double and ceres::Jet.
+// Elementary rotations for the bicycle's coordinate chain (section 3(b), Figure 2), as matrices or
+// applied to a frame's axes, templated on the scalar so that they compile for double and ceres::Jet.
 // Convention: R maps components in the rotated frame to components in the parent frame.
 #pragma once
 
@@ -12,11 +12,15 @@ using Vector3 = Eigen::Matrix<T, 3, 1>;
 template <class T>
 using Matrix3 = Eigen::Matrix<T, 3, 3>;
 
-/// Rotation by an angle (given as cosine, sine) about the parent's z axis (yaw).
+/// rotation_z(c, s) M: M's components turned by an angle (given as cosine, sine) about the
+/// parent's z axis (yaw). Only M's first two rows mix, so the product is formed without the
+/// rotation's zeros.
 template <class T>
-Matrix3<T> rotation_z(const T& c, const T& s) {
+Matrix3<T> rotation_z_times(const T& c, const T& s, const Matrix3<T>& M) {
   Matrix3<T> R;
-  R << c, -s, T(0.0), s, c, T(0.0), T(0.0), T(0.0), T(1.0);
+  R.row(0) = c * M.row(0) - s * M.row(1);
+  R.row(1) = s * M.row(0) + c * M.row(1);
+  R.row(2) = M.row(2);
   return R;
 }
 
@@ -28,11 +32,14 @@ Matrix3<T> rotation_x(const T& c, const T& s) {
   return R;
 }
 
-/// Rotation about the parent's y axis (pitch).
+/// M rotation_y(c, s): a frame with axes M turned about its own y axis (pitch). Only M's
+/// first and last columns mix.
 template <class T>
-Matrix3<T> rotation_y(const T& c, const T& s) {
+Matrix3<T> times_rotation_y(const Matrix3<T>& M, const T& c, const T& s) {
   Matrix3<T> R;
-  R << c, T(0.0), s, T(0.0), T(1.0), T(0.0), -s, T(0.0), c;
+  R.col(0) = c * M.col(0) - s * M.col(2);
+  R.col(1) = M.col(1);
+  R.col(2) = s * M.col(0) + c * M.col(2);
   return R;
 }
 
