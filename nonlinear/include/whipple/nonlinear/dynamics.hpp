@@ -135,7 +135,7 @@ BodyLoads<T> body_loads(const BodyView<T>& b, double g) {
 }  // namespace detail
 
 /// Each body's inertia in N and loads (body_loads), in the order of body_views: computed
-/// once for Kane's terms and the residual rows of the same state.
+/// once for Kane's terms and the generalized residual (M u' - f) of the same state.
 using TreeLoads = std::array<detail::BodyLoads<double>, 4>;
 TreeLoads tree_loads(const WhippleModel& model, const TreeState<double>& s);
 
