@@ -16,7 +16,9 @@ namespace {
 /// the one of largest norm after the columns picked before are projected out. The norms are
 /// computed afresh after each projection (modified Gram-Schmidt) where Householder QR downdates
 /// them, and the columns are searched in the order the swaps leave them, as Eigen's
-/// ColPivHouseholderQR does, so that exact ties resolve alike. Written out for the fixed 5 x 8
+/// ColPivHouseholderQR does, so that an exact tie at the first pick resolves alike (later
+/// near ties may break differently: Eigen's downdated norms carry rounding of about the
+/// square root of the machine epsilon, relative). Written out for the fixed 5 x 8
 /// size and without forming Q or R, it costs about a third of Eigen's ColPivHouseholderQR.
 std::array<int, kCoordinateCount> pivot_columns(ConstraintJacobian<double> A) {
   std::array<int, kCoordinateCount> order;

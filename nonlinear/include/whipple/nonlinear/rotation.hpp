@@ -12,9 +12,9 @@ using Vector3 = Eigen::Matrix<T, 3, 1>;
 template <class T>
 using Matrix3 = Eigen::Matrix<T, 3, 3>;
 
-/// rotation_z(c, s) M: M's components turned by an angle (given as cosine, sine) about the
-/// parent's z axis (yaw). Only M's first two rows mix, so the product is formed without the
-/// rotation's zeros.
+/// R_z M with R_z = [c -s 0; s c 0; 0 0 1]: M's components turned by an angle (given as
+/// cosine, sine) about the parent's z axis (yaw). Only M's first two rows mix, so the product
+/// is formed without R_z's zeros.
 template <class T>
 Matrix3<T> rotation_z_times(const T& c, const T& s, const Matrix3<T>& M) {
   Matrix3<T> R;
@@ -32,8 +32,8 @@ Matrix3<T> rotation_x(const T& c, const T& s) {
   return R;
 }
 
-/// M rotation_y(c, s): a frame with axes M turned about its own y axis (pitch). Only M's
-/// first and last columns mix.
+/// M R_y with R_y = [c 0 s; 0 1 0; -s 0 c]: a frame with axes M turned about its own y axis
+/// (pitch). Only M's first and last columns mix.
 template <class T>
 Matrix3<T> times_rotation_y(const Matrix3<T>& M, const T& c, const T& s) {
   Matrix3<T> R;

@@ -2,8 +2,8 @@
 // index-1 DAE (dae_residual.hpp) projects the Newton-Euler equations with. No fixed split
 // is regular everywhere the bicycle can go: with (phi, delta, theta_R) independent, the
 // block of the other five is singular where the front wheel turns crosswise to the line
-// between the contacts. The split is therefore picked from a column-pivoted QR
-// factorization of G and re-picked as the motion goes (docs/nonlinear-model.md).
+// between the contacts. The split is therefore picked by column pivoting of G (the picks of
+// a column-pivoted QR) and re-picked as the motion goes (docs/nonlinear-model.md).
 #pragma once
 
 #include <array>
