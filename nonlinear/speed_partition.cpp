@@ -13,25 +13,27 @@ namespace {
 
 /// A's columns in the order column pivoting puts them, the first kConstraintCount picked as a
 /// column-pivoted QR (Golub and Van Loan, Matrix Computations, 4th ed., section 5.4.2): each
-/// the one of largest norm after the columns picked before are projected out. The norms are
-/// computed afresh after each projection (modified Gram-Schmidt) where Householder QR downdates
-/// them, and the columns are searched in the order the swaps leave them, as Eigen's
-/// ColPivHouseholderQR does, so that an exact tie at the first pick resolves alike (later
-/// near ties may break differently: Eigen's downdated norms carry rounding of about the
-/// square root of the machine epsilon, relative). Written out for the fixed 5 x 8
-/// size and without forming Q or R, it costs about a third of Eigen's ColPivHouseholderQR.
-std::array<int, kCoordinateCount> pivot_columns(ConstraintJacobian<double> A) {
+/// the one of largest norm after the columns picked before are projected out; `first`, if not
+/// negative, is picked first whatever its norm. The norms are computed afresh after each
+/// projection (modified Gram-Schmidt) where Householder QR downdates them, and the columns are
+/// searched in the order the swaps leave them, as Eigen's ColPivHouseholderQR does, so that an
+/// exact tie at the first pick resolves alike (later near ties may break differently: Eigen's
+/// downdated norms carry rounding of about the square root of the machine epsilon, relative).
+/// Written out for the fixed 5 x 8 size and without forming Q or R, it costs about a third of
+/// Eigen's ColPivHouseholderQR.
+std::array<int, kCoordinateCount> pivot_columns(ConstraintJacobian<double> A, int first) {
   std::array<int, kCoordinateCount> order;
   for (int c = 0; c < kCoordinateCount; ++c) order[c] = c;
   for (int k = 0; k < kConstraintCount; ++k) {
-    int pick = k;
-    double largest = A.col(order[k]).squaredNorm();
-    for (int j = k + 1; j < kCoordinateCount; ++j) {
+    const bool forced = k == 0 && first >= 0;
+    int pick = forced ? first : k;
+    double largest = A.col(order[pick]).squaredNorm();
+    for (int j = k + 1; j < kCoordinateCount && !forced; ++j) {
       const double norm = A.col(order[j]).squaredNorm();
       if (norm > largest) largest = norm, pick = j;
     }
     std::swap(order[k], order[pick]);
-    if (largest == 0.0) continue;  // every column left is zero
+    if (largest == 0.0) continue;  // nothing to project out
     const Eigen::Matrix<double, kConstraintCount, 1> e = A.col(order[k]) / std::sqrt(largest);
     for (int j = k + 1; j < kCoordinateCount; ++j) A.col(order[j]) -= e * e.dot(A.col(order[j]));
   }
@@ -41,24 +43,10 @@ std::array<int, kCoordinateCount> pivot_columns(ConstraintJacobian<double> A) {
 }  // namespace
 
 SpeedPartition best_partition(const ConstraintJacobian<double>& G, PitchRate pitch_rate) {
+  const std::array<int, kCoordinateCount> order =
+      pivot_columns(G, pitch_rate == PitchRate::dependent ? kThetaB : -1);
   std::array<bool, kCoordinateCount> is_dependent{};
-  if (pitch_rate == PitchRate::dependent) {
-    // theta_B's column first, then the pivoting of the others projected onto its orthogonal
-    // complement (rank 4 there): what column pivoting does after a first pivot.
-    const Eigen::Matrix<double, kConstraintCount, 1> g = G.col(kThetaB);
-    ConstraintJacobian<double> projected = G - g * (g.transpose() * G) / g.squaredNorm();
-    projected.col(kThetaB).setZero();
-    is_dependent[kThetaB] = true;
-    const std::array<int, kCoordinateCount> order = pivot_columns(projected);
-    for (int k = 0, picked = 0; picked < kConstraintCount - 1; ++k) {
-      if (order[k] == kThetaB) continue;
-      is_dependent[order[k]] = true;
-      ++picked;
-    }
-  } else {
-    const std::array<int, kCoordinateCount> order = pivot_columns(G);
-    for (int k = 0; k < kConstraintCount; ++k) is_dependent[order[k]] = true;
-  }
+  for (int k = 0; k < kConstraintCount; ++k) is_dependent[order[k]] = true;
   SpeedPartition partition{};
   int d = 0, i = 0;
   for (int c = 0; c < kCoordinateCount; ++c) {
