@@ -45,17 +45,18 @@ void BM_EquationsOfMotion(benchmark::State& state) {
 }
 BENCHMARK(BM_EquationsOfMotion);
 
-// The same with exact first derivatives by all 10 inputs (ceres::Jet), as the linearization
-// uses it.
-void BM_EquationsOfMotionJet10(benchmark::State& state) {
-  using Jet = ceres::Jet<double, 10>;
+// The same with exact first derivatives by all 12 variables of the full linearization
+// (ceres::Jet, linearization.hpp): the 7 coordinates, the 3 speeds, T_phi and T_delta.
+void BM_EquationsOfMotionJet12(benchmark::State& state) {
+  using Jet = ceres::Jet<double, 12>;
   EomCoordinates<Jet> c;
   EomSpeeds<Jet> s;
   for (int k = 0; k < 7; ++k) c[k] = Jet(coordinates()[k], k);
   for (int k = 0; k < 3; ++k) s[k] = Jet(speeds()[k], 7 + k);
-  for (auto _ : state) benchmark::DoNotOptimize(equations_of_motion(kModel, c, s));
+  const GeneralizedInputs<Jet> tau{Jet(0.0, 10), Jet(0.0, 11), Jet(0.0)};
+  for (auto _ : state) benchmark::DoNotOptimize(equations_of_motion(kModel, c, s, tau));
 }
-BENCHMARK(BM_EquationsOfMotionJet10);
+BENCHMARK(BM_EquationsOfMotionJet12);
 
 }  // namespace
 }  // namespace whipple

@@ -60,9 +60,11 @@ EquationsOfMotion<double> eom_at(const WhippleModel& model, const GeneralState& 
                              test::speeds(model.parameters(), s.phi_dot, s.delta_dot, s.v), inputs());
 }
 
-/// (q, u) advanced along (u, u') by a first-order Jet: f(q, u) evaluated on them carries df/dt.
+/// (q, u) advanced along (u, u') by a Jet: f(q, u) evaluated on them carries df/dt in its first
+/// derivative. The smallest Jet the library compiles the model for (scalar.hpp); the other
+/// five derivatives stay zero.
 struct StateJets {
-  using Jet = ceres::Jet<double, 1>;
+  using Jet = ceres::Jet<double, 6>;
   Vector8<Jet> q, u;
 };
 
@@ -249,7 +251,9 @@ TEST(NonlinearEom, JetDerivativesAtAGeneralStateMatchCentralDifferences) {
   // output's scale (its value for the round-off, its derivatives for the truncation);
   // third derivatives at these leaned, steered states are up to ~100 times the first,
   // hence 1e-8 of that scale.
-  using Jet = ceres::Jet<double, 10>;
+  // The full linearization's Jet (scalar.hpp), seeded in the 10 coordinates and speeds; its
+  // last two derivatives (the torques there) stay zero.
+  using Jet = ceres::Jet<double, 12>;
   const double h = std::cbrt(std::numeric_limits<double>::epsilon());
   const ParameterSet bicycle = benchmark_bicycle();
   const WhippleModel model(bicycle.values);
