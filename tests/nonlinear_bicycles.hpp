@@ -36,6 +36,12 @@ inline std::vector<ParameterSet> nonlinear_bicycles() {
   return bicycles;
 }
 
+/// The benchmark bicycle's model (Table 1), built once.
+inline const WhippleModel& benchmark_model() {
+  static const WhippleModel model(benchmark_bicycle().values);
+  return model;
+}
+
 /// The free coordinates with only lean and steer set (the others do not change the
 /// dynamics: the ground is flat and level, the wheels axisymmetric).
 inline EomCoordinates<double> lean_steer(double phi, double delta) {

@@ -28,7 +28,7 @@ namespace {
 using test::kPrintedTolerance;  // 13 digits, the required threshold: reason in reference_data.hpp
 using test::scaled_error;
 
-constexpr int kWeave = 0, kCapsize = 2;  // slots at v >= 0 (EigenAnalysis)
+constexpr int kWeaveSlot = 0, kCapsizeSlot = 2;  // slots at v >= 0 (EigenAnalysis)
 
 int weave_count(const EigenAnalysis& e) {
   return static_cast<int>(std::count_if(e.pairs.begin(), e.pairs.end(),
@@ -64,14 +64,14 @@ TEST(linearCriticalSpeeds, BenchmarkTable2a) {
   // v_w and the capsize root at v_c (absolute 1e-13: the printed value is below 1).
   ASSERT_TRUE(speeds.v_w && speeds.v_c);
   const EigenAnalysis at_w = eigen_analysis(model, *speeds.v_w, g);
-  ASSERT_EQ(at_w.pairs[kWeave].mode, Mode::weave);
-  expect_printed("Re lambda_w", printed.lambda_w_re, at_w.pairs[kWeave].value.real(), root_digits);
-  expect_printed("Im lambda_w (eigenvalue)", printed.lambda_w_im, at_w.pairs[kWeave].value.imag(),
+  ASSERT_EQ(at_w.pairs[kWeaveSlot].mode, Mode::weave);
+  expect_printed("Re lambda_w", printed.lambda_w_re, at_w.pairs[kWeaveSlot].value.real(), root_digits);
+  expect_printed("Im lambda_w (eigenvalue)", printed.lambda_w_im, at_w.pairs[kWeaveSlot].value.imag(),
                  root_digits);
   const EigenAnalysis at_c = eigen_analysis(model, *speeds.v_c, g);
-  ASSERT_EQ(at_c.pairs[kCapsize].mode, Mode::capsize);
-  EXPECT_EQ(at_c.pairs[kCapsize].value.imag(), 0.0);
-  expect_printed("lambda_c", printed.lambda_c, at_c.pairs[kCapsize].value.real(), root_digits);
+  ASSERT_EQ(at_c.pairs[kCapsizeSlot].mode, Mode::capsize);
+  EXPECT_EQ(at_c.pairs[kCapsizeSlot].value.imag(), 0.0);
+  expect_printed("lambda_c", printed.lambda_c, at_c.pairs[kCapsizeSlot].value.real(), root_digits);
   root_digits.report();
 
   ASSERT_TRUE(speeds.self_stable_range().has_value());
@@ -103,13 +103,13 @@ TEST_P(linearCriticalSpeedsEveryBicycle, EachSpeedFoundIsItsEvent) {
     EXPECT_GT(std::max(e.pairs[0].value.real(), e.pairs[1].value.real()), *speeds.lambda_d);
   }
   if (speeds.v_w) {
-    EXPECT_GT(below(*speeds.v_w).pairs[kWeave].value.real(), 0.0);
-    EXPECT_LT(above(*speeds.v_w).pairs[kWeave].value.real(), 0.0);
+    EXPECT_GT(below(*speeds.v_w).pairs[kWeaveSlot].value.real(), 0.0);
+    EXPECT_LT(above(*speeds.v_w).pairs[kWeaveSlot].value.real(), 0.0);
     ASSERT_TRUE(speeds.omega_w.has_value());
   }
   if (speeds.v_c) {
-    const double before = below(*speeds.v_c).pairs[kCapsize].value.real();
-    const double after = above(*speeds.v_c).pairs[kCapsize].value.real();
+    const double before = below(*speeds.v_c).pairs[kCapsizeSlot].value.real();
+    const double after = above(*speeds.v_c).pairs[kCapsizeSlot].value.real();
     EXPECT_LT(before * after, 0.0) << before << " -> " << after;
   }
   const auto text = [](std::optional<double> v) {

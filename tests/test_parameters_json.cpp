@@ -18,23 +18,23 @@ namespace {
 
 using test::expect_parameter_error;
 
-constexpr const char* kSource = "bicycle.json";
+constexpr const char* kJsonSource = "bicycle.json";
 
-std::string written(const ParameterSet& set) {
+std::string json_written(const ParameterSet& set) {
   std::ostringstream out;
   write_parameters_json(out, set);
   return out.str();
 }
 
-ParameterSet read(const std::string& text) {
+ParameterSet json_read(const std::string& text) {
   std::istringstream in(text);
-  return read_parameters_json(in, kSource, "unnamed");
+  return read_parameters_json(in, kJsonSource, "unnamed");
 }
 
 // The benchmark as JSON with the entry of `field` replaced by `entry` (a JSON fragment
 // `"key": value`, or "" to drop it). The writer puts one entry per line.
 std::string benchmark_with(const std::string& field, const std::string& entry) {
-  std::string text = written(benchmark_bicycle());
+  std::string text = json_written(benchmark_bicycle());
   const std::size_t start = text.find("\"" + field + "\": ");
   const std::size_t end = text.find('\n', start);
   const bool last = text[end - 1] != ',';
@@ -46,37 +46,37 @@ std::string benchmark_with(const std::string& field, const std::string& entry) {
 }
 
 void expect_json_error(const std::string& text, ParameterRule rule, std::string_view field) {
-  expect_parameter_error([&] { read(text); }, rule, kSource, field);
+  expect_parameter_error([&] { json_read(text); }, rule, kJsonSource, field);
 }
 
 // Exact: 17 significant digits identify a double and the parser rounds correctly.
-void expect_round_trip(const ParameterSet& set) {
-  EXPECT_EQ(read(written(set)), set) << written(set);
+void expect_json_round_trip(const ParameterSet& set) {
+  EXPECT_EQ(json_read(json_written(set)), set) << json_written(set);
 }
 
 TEST(parametersJson, RoundTripsBuiltInsExactly) {
-  expect_round_trip(benchmark_bicycle());
-  expect_round_trip(simplified_benchmark_bicycle());
+  expect_json_round_trip(benchmark_bicycle());
+  expect_json_round_trip(simplified_benchmark_bicycle());
 }
 
 TEST(parametersJson, RoundTripsRandomSetsExactly) {
   std::mt19937_64 random(2007);
   for (int trial = 0; trial < 200; ++trial)
-    expect_round_trip(test::random_parameter_set(random, "random \"quoted\" name"));
+    expect_json_round_trip(test::random_parameter_set(random, "random \"quoted\" name"));
 }
 
 TEST(parametersJson, RoundTripsNegativeZero) {
   // -0 compares equal to 0, so the sign is checked: JSON's "-0" is the integer 0 to the
   // parser, and the writer must keep the sign (a fuzzed input found it).
-  const ParameterSet set = read(benchmark_with("zB", "\"zB\": {\"value\": -0.0, \"uncertainty\": 0.01}"));
+  const ParameterSet set = json_read(benchmark_with("zB", "\"zB\": {\"value\": -0.0, \"uncertainty\": 0.01}"));
   ASSERT_TRUE(std::signbit(set.values.zB));
-  const ParameterSet again = read(written(set));
-  EXPECT_TRUE(std::signbit(again.values.zB)) << written(set);
+  const ParameterSet again = json_read(json_written(set));
+  EXPECT_TRUE(std::signbit(again.values.zB)) << json_written(set);
 }
 
 TEST(parametersJson, AcceptsPlainNumbersAndValueObjects) {
   const std::string text = benchmark_with("w", "\"w\": 1.02");
-  const ParameterSet set = read(text);
+  const ParameterSet set = json_read(text);
   EXPECT_EQ(set.values, benchmark_bicycle().values);
   EXPECT_EQ(set.uncertainty(&BicycleParameters::w), std::nullopt);
   EXPECT_EQ(set.uncertainty(&BicycleParameters::c), 0.0);
@@ -84,9 +84,9 @@ TEST(parametersJson, AcceptsPlainNumbersAndValueObjects) {
 }
 
 TEST(parametersJson, NameDefaultsWhenAbsent) {
-  std::string text = written(benchmark_bicycle());
+  std::string text = json_written(benchmark_bicycle());
   text.erase(text.find("\"name\""), text.find('\n', text.find("\"name\"")) - text.find("\"name\"") + 1);
-  EXPECT_EQ(read(text).name, "unnamed");
+  EXPECT_EQ(json_read(text).name, "unnamed");
 }
 
 TEST(parametersJson, RefusesMalformedJson) {
@@ -121,7 +121,7 @@ TEST(parametersJson, RefusesUnknownNameSuggestingNearest) {
                                     const std::string& suggestion) {
     expect_json_error(text, ParameterRule::unknown_field, field);
     try {
-      read(text);
+      json_read(text);
     } catch (const ParameterError& error) {
       EXPECT_NE(std::string(error.what()).find("did you mean '" + suggestion + "'?"),
                 std::string::npos)
@@ -130,7 +130,7 @@ TEST(parametersJson, RefusesUnknownNameSuggestingNearest) {
   };
   expect_suggestion(benchmark_with("IRxx", "\"IRx\": 0.0603"), "IRx", "IRxx");
   expect_suggestion(benchmark_with("c", "\"c\": {\"valeu\": 0.08}"), "c.valeu", "value");
-  std::string text = written(benchmark_bicycle());
+  std::string text = json_written(benchmark_bicycle());
   text.replace(text.find("\"parameters\""), 12, "\"parameter\"");
   expect_suggestion(text, "parameter", "parameters");
 }
@@ -139,7 +139,7 @@ TEST(parametersJson, SymmetryKeysMustAgree) {
   const BicycleParameters benchmark = benchmark_bicycle().values;
   const std::string agreeing = benchmark_with(
       "w", "\"w\": 1.02, \"IRzz\": " + format_exact(benchmark.IRxx) + ", \"yH\": 0");
-  EXPECT_EQ(read(agreeing).values, benchmark);
+  EXPECT_EQ(json_read(agreeing).values, benchmark);
   expect_json_error(benchmark_with("w", "\"w\": 1.02, \"IFzz\": {\"value\": 0.2}"),
                     ParameterRule::symmetry_mismatch, "IFzz");
   expect_json_error(benchmark_with("w", "\"w\": 1.02, \"yB\": 0.02"),

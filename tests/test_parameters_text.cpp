@@ -20,17 +20,17 @@ namespace {
 
 using test::expect_parameter_error;
 
-constexpr const char* kSource = "bicycle.txt";
+constexpr const char* kTextSource = "bicycle.txt";
 
-std::string written(const ParameterSet& set) {
+std::string text_written(const ParameterSet& set) {
   std::ostringstream out;
   write_parameters_text(out, set);
   return out.str();
 }
 
-ParameterSet read(const std::string& text) {
+ParameterSet text_read(const std::string& text) {
   std::istringstream in(text);
-  return read_parameters_text(in, kSource, "bicycle");
+  return read_parameters_text(in, kTextSource, "bicycle");
 }
 
 std::size_t line_count(const std::string& text) {
@@ -39,7 +39,7 @@ std::size_t line_count(const std::string& text) {
 
 // The benchmark as text, with the line of `field` removed.
 std::string benchmark_without(const std::string& field) {
-  std::istringstream in(written(benchmark_bicycle()));
+  std::istringstream in(text_written(benchmark_bicycle()));
   std::string text, line;
   while (std::getline(in, line))
     if (line.rfind(field + " = ", 0) != 0) text += line + "\n";
@@ -48,42 +48,42 @@ std::string benchmark_without(const std::string& field) {
 
 // The benchmark as text plus `line` at the end; `number` receives that line's number.
 std::string benchmark_plus(const std::string& line, std::size_t& number) {
-  const std::string text = written(benchmark_bicycle());
+  const std::string text = text_written(benchmark_bicycle());
   number = line_count(text) + 1;
   return text + line + "\n";
 }
 
 void expect_text_error(const std::string& text, ParameterRule rule, std::string_view field,
                        std::optional<std::size_t> line) {
-  expect_parameter_error([&] { read(text); }, rule, kSource, field, line);
+  expect_parameter_error([&] { text_read(text); }, rule, kTextSource, field, line);
 }
 
 // Equality is exact in every round trip: 17 significant digits identify a double uniquely
 // and std::from_chars rounds correctly, so nothing may change.
-void expect_round_trip(const ParameterSet& set) {
-  std::istringstream in(written(set));
-  EXPECT_EQ(read_parameters_text(in, kSource, set.name), set) << written(set);
+void expect_text_round_trip(const ParameterSet& set) {
+  std::istringstream in(text_written(set));
+  EXPECT_EQ(read_parameters_text(in, kTextSource, set.name), set) << text_written(set);
 }
 
 TEST(parametersText, RoundTripsBuiltInsExactly) {
-  expect_round_trip(benchmark_bicycle());
-  expect_round_trip(simplified_benchmark_bicycle());
+  expect_text_round_trip(benchmark_bicycle());
+  expect_text_round_trip(simplified_benchmark_bicycle());
 }
 
 TEST(parametersText, RoundTripsRandomSetsExactly) {
   std::mt19937_64 random(1955);
   for (int trial = 0; trial < 200; ++trial)
-    expect_round_trip(test::random_parameter_set(random, "random"));
+    expect_text_round_trip(test::random_parameter_set(random, "random"));
 }
 
 TEST(parametersText, AcceptsCommentsBlankLinesAnyOrderAndSpacing) {
-  const std::string text = written(benchmark_bicycle());
+  const std::string text = text_written(benchmark_bicycle());
   std::istringstream in(text);
   std::string line, reordered = "# a comment\n\n";
   std::vector<std::string> lines;
   while (std::getline(in, line)) lines.push_back(line);
   for (auto it = lines.rbegin(); it != lines.rend(); ++it) reordered += "  " + *it + "  # note\n\n";
-  EXPECT_EQ(read(reordered).values, benchmark_bicycle().values);
+  EXPECT_EQ(text_read(reordered).values, benchmark_bicycle().values);
 }
 
 TEST(parametersText, RefusesMalformedLine) {
@@ -118,7 +118,7 @@ TEST(parametersText, RefusesUnknownNameSuggestingNearest) {
   std::string text = benchmark_without("IRxx") + "IRx = 0.0603\n";
   expect_text_error(text, ParameterRule::unknown_field, "IRx", line_count(text));
   try {
-    read(text);
+    text_read(text);
   } catch (const ParameterError& error) {
     EXPECT_NE(std::string(error.what()).find("did you mean 'IRxx'?"), std::string::npos)
         << error.what();
@@ -133,7 +133,7 @@ TEST(parametersText, AcceptsSymmetryKeysThatAgree) {
       "IRzz = " + format_exact(benchmark.IRxx) + "+/-0.001\nIFzz = " +
           format_exact(benchmark.IFxx * (1 + 5e-13)) + "\nyB = 0.0\nyH = -0.0",
       line);
-  EXPECT_EQ(read(text).values, benchmark);
+  EXPECT_EQ(text_read(text).values, benchmark);
 }
 
 TEST(parametersText, RefusesSymmetryKeysThatDisagree) {
@@ -159,10 +159,10 @@ TEST(parametersText, KeepsUncertaintiesAndTheirAbsence) {
   std::string text = benchmark_without("IBxx") + "IBxx = 9.2+/-0.05\n";
   text = text.substr(0, text.find("g = ")) + "g = 9.81\n" +
          text.substr(text.find('\n', text.find("g = ")) + 1);
-  const ParameterSet set = read(text);
+  const ParameterSet set = text_read(text);
   EXPECT_EQ(set.uncertainty(&BicycleParameters::IBxx), parse_number("0.05"));
   EXPECT_EQ(set.uncertainty(&BicycleParameters::g), std::nullopt);
-  expect_round_trip(set);
+  expect_text_round_trip(set);
 }
 
 }  // namespace

@@ -19,7 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kSource = "inputs.csv";
+constexpr const char* kTableSource = "inputs.csv";
 
 double at(const InputFunction& input, double t) {
   return input(t, Vector8<double>::Zero(), Vector8<double>::Zero());
@@ -37,18 +37,18 @@ std::string refusal(Read read) {
 }
 
 std::string text_refusal(const std::string& text) {
-  return refusal([&] { parse_input_table(text, kSource); });
+  return refusal([&] { parse_input_table(text, kTableSource); });
 }
 
 TEST(InputTable, HeaderNamesMayCarryTheirUnitsAndComeInAnyOrderAfterT) {
-  const InputTable bare = parse_input_table("t,T_thetaR,T_delta,T_phi\n0,1,2,3\n", kSource);
+  const InputTable bare = parse_input_table("t,T_thetaR,T_delta,T_phi\n0,1,2,3\n", kTableSource);
   EXPECT_EQ(bare.t, std::vector<double>{0.0});
   EXPECT_EQ(bare.values[kTPhi], std::vector<double>{3.0});
   EXPECT_EQ(bare.values[kTDelta], std::vector<double>{2.0});
   EXPECT_EQ(bare.values[kTThetaR], std::vector<double>{1.0});
   // whipple's own CSV headers; spaces around fields, CRLF line ends and blank lines ignored.
   const InputTable units =
-      parse_input_table("\n t [s] , T_delta [N m]\r\n-1, 0.5\r\n\r\n 0 ,+2 \r\n\n", kSource);
+      parse_input_table("\n t [s] , T_delta [N m]\r\n-1, 0.5\r\n\r\n 0 ,+2 \r\n\n", kTableSource);
   EXPECT_EQ(units.t, (std::vector<double>{-1.0, 0.0}));
   EXPECT_EQ(units.values[kTDelta], (std::vector<double>{0.5, 2.0}));
   EXPECT_FALSE(units.has(kTPhi));
@@ -57,7 +57,7 @@ TEST(InputTable, HeaderNamesMayCarryTheirUnitsAndComeInAnyOrderAfterT) {
 
 TEST(InputTable, InterpolationIsExactAtAndBetweenRows) {
   // Dyadic times and values: the interpolated values below are doubles, so exact.
-  const InputTable table = parse_input_table("t,T_delta\n-0.5,4\n0,1\n0.5,2\n2,-1\n", kSource);
+  const InputTable table = parse_input_table("t,T_delta\n-0.5,4\n0,1\n0.5,2\n2,-1\n", kTableSource);
   const InputFunction T_delta = interpolated_input(table, kTDelta);
   EXPECT_EQ(at(T_delta, -0.5), 4.0);
   EXPECT_EQ(at(T_delta, 0.0), 1.0);
@@ -71,7 +71,7 @@ TEST(InputTable, InterpolationIsExactAtAndBetweenRows) {
 }
 
 TEST(InputTable, TheLastRowIsHeldAfterItAndTheFirstBeforeIt) {
-  const InputTable table = parse_input_table("t,T_delta,T_phi\n-1,3,0\n1,5,0.1\n", kSource);
+  const InputTable table = parse_input_table("t,T_delta,T_phi\n-1,3,0\n1,5,0.1\n", kTableSource);
   const InputFunction T_delta = interpolated_input(table, kTDelta), T_phi = interpolated_input(table, kTPhi);
   for (const double t : {1.0, 1.5, 10.0, 1e9}) {
     EXPECT_EQ(at(T_delta, t), 5.0) << t;
@@ -81,10 +81,10 @@ TEST(InputTable, TheLastRowIsHeldAfterItAndTheFirstBeforeIt) {
 }
 
 TEST(InputTable, AConstantColumnIsThatConstantBitForBitAndOneRowIsAConstant) {
-  const InputTable table = parse_input_table("t,T_delta\n0,0.1\n0.3,0.1\n0.7,0.1\n", kSource);
+  const InputTable table = parse_input_table("t,T_delta\n0,0.1\n0.3,0.1\n0.7,0.1\n", kTableSource);
   const InputFunction T_delta = interpolated_input(table, kTDelta);
   for (const double t : {0.0, 0.05, 0.3, 0.4142, 0.7, 3.0}) EXPECT_EQ(at(T_delta, t), 0.1) << t;
-  const InputFunction one_row = interpolated_input(parse_input_table("t,T_delta\n0,-0.25\n", kSource), kTDelta);
+  const InputFunction one_row = interpolated_input(parse_input_table("t,T_delta\n0,-0.25\n", kTableSource), kTDelta);
   for (const double t : {-1.0, 0.0, 2.0}) EXPECT_EQ(at(one_row, t), -0.25) << t;
 }
 
@@ -157,7 +157,7 @@ TEST(InputTable, AnInterpolationOfABrokenTableIsRefused) {
 }
 
 TEST(InputTable, EverySampleOfARunRecordsTheTorquesApplied) {
-  const InputTable table = parse_input_table("t,T_delta,T_thetaR\n0,0,1\n0.25,0.5,1\n", kSource);
+  const InputTable table = parse_input_table("t,T_delta,T_thetaR\n0,0,1\n0.25,0.5,1\n", kTableSource);
   for (const Integrator integrator : {Integrator::ida, Integrator::erk}) {
     SimulationOptions options;
     options.duration = 0.5;

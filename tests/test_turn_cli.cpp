@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cli_runner.hpp"
+#include "nonlinear_bicycles.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
 #include "whipple/turns/turn_equations.hpp"
 #include "whipple/turns/turn_search.hpp"
@@ -24,11 +25,6 @@ using test::CommandRun;
 using test::CommandTest;
 using test::parse;
 namespace fs = std::filesystem;
-
-const WhippleModel& benchmark_model() {
-  static const WhippleModel model(benchmark_bicycle().values);
-  return model;
-}
 
 void expect_complex(const nlohmann::json& json, std::complex<double> z) {
   EXPECT_EQ(json.at("re").get<double>(), z.real());
@@ -80,7 +76,7 @@ TEST_F(CommandTest, TurnAtLeanAndSteerIsTheLibrarysTurn) {
   EXPECT_EQ(json.at("bicycle"), "benchmark");
   EXPECT_EQ(json.at("method"), "ad");
   EXPECT_EQ(json.at("given"), (nlohmann::json{{"phi", 0.2}, {"delta", 0.05}}));
-  const TurnSearch search = find_turns(benchmark_model(), {0.2, 0.05, std::nullopt, std::nullopt});
+  const TurnSearch search = find_turns(test::benchmark_model(), {0.2, 0.05, std::nullopt, std::nullopt});
   ASSERT_EQ(search.turns.size(), 1u);
   expect_search(json, search);
   EXPECT_EQ(json.at("no_turn_reason"), "");
@@ -89,8 +85,8 @@ TEST_F(CommandTest, TurnAtLeanAndSteerIsTheLibrarysTurn) {
 TEST_F(CommandTest, TurnByFiniteDifferencesIsSteadyTurnsByThatMethod) {
   const nlohmann::json json = parse(whipple("turn --lean 0.2 --steer 0.05 --method fd --json"));
   EXPECT_EQ(json.at("method"), "fd");
-  const SteadyTurn ad = find_turns(benchmark_model(), {0.2, 0.05, std::nullopt, std::nullopt}).turns.at(0);
-  const SteadyTurn fd = steady_turn(benchmark_model(), ad.phi, ad.delta, ad.v, ad.T_delta,
+  const SteadyTurn ad = find_turns(test::benchmark_model(), {0.2, 0.05, std::nullopt, std::nullopt}).turns.at(0);
+  const SteadyTurn fd = steady_turn(test::benchmark_model(), ad.phi, ad.delta, ad.v, ad.T_delta,
                                     DifferentiationMethod::finite_differences);
   ASSERT_EQ(json.at("turns").size(), 1u);
   expect_turn(json.at("turns")[0], fd);
@@ -103,12 +99,12 @@ TEST_F(CommandTest, TurnWithOneAngleListsEveryTurnTheSearchFinds) {
   const WhippleModel model(simplified_benchmark_bicycle().values);
   expect_search(json, find_turns(model, {0.3, std::nullopt, std::nullopt, 0.0}));
   const nlohmann::json at_speed = parse(whipple("turn --steer 0.1 --speed 4 --json"));
-  expect_search(at_speed, find_turns(benchmark_model(), {std::nullopt, 0.1, 4.0, std::nullopt}));
+  expect_search(at_speed, find_turns(test::benchmark_model(), {std::nullopt, 0.1, 4.0, std::nullopt}));
 }
 
 TEST_F(CommandTest, StraightRunningHasItsInfiniteRadiusWrittenNull) {
   const nlohmann::json json = parse(whipple("turn --steer 0 --speed 5 --json"));
-  const TurnSearch search = find_turns(benchmark_model(), {std::nullopt, 0.0, 5.0, std::nullopt});
+  const TurnSearch search = find_turns(test::benchmark_model(), {std::nullopt, 0.0, 5.0, std::nullopt});
   ASSERT_EQ(search.turns.size(), 1u);
   ASSERT_TRUE(std::isinf(search.turns[0].radius));
   expect_search(json, search);
@@ -126,7 +122,7 @@ TEST_F(CommandTest, TurnTextHasEveryQuantityWithItsUnit) {
 
 TEST_F(CommandTest, NoTurnIsReportedWithItsReason) {
   // Lean and steer of opposite signs: the turn would need v^2 < 0 (turn_search.hpp).
-  const TurnSearch search = find_turns(benchmark_model(), {0.2, -0.05, std::nullopt, std::nullopt});
+  const TurnSearch search = find_turns(test::benchmark_model(), {0.2, -0.05, std::nullopt, std::nullopt});
   ASSERT_TRUE(search.turns.empty());
   const nlohmann::json json = parse(whipple("turn --lean 0.2 --steer -0.05 --json"));
   EXPECT_EQ(json.at("turns"), nlohmann::json::array());
@@ -175,8 +171,8 @@ std::vector<double> numbers_of(const std::string& line) {
 /// The largest of the terms a s, b and c T whose sum is a turn's (phi'', delta'')
 /// (turn_equations.hpp) [rad/s^2].
 double term_size(double phi, double delta, double v, double T_delta) {
-  const TurnCoefficients c = TurnEquations(benchmark_model()).at(phi, delta);
-  const double theta_R_dot = v / benchmark_model().geometry().rR;
+  const TurnCoefficients c = TurnEquations(test::benchmark_model()).at(phi, delta);
+  const double theta_R_dot = v / test::benchmark_model().geometry().rR;
   return std::max({(c.velocity * theta_R_dot * theta_R_dot).cwiseAbs().maxCoeff(), c.gravity.cwiseAbs().maxCoeff(),
                    (c.torque * T_delta).cwiseAbs().maxCoeff()});
 }
@@ -211,7 +207,7 @@ void expect_family_rows(const CommandRun& run, const std::string& csv, const nlo
       EXPECT_EQ(row[5], given.at("T_delta").get<double>()) << line;
     }
     // The row's own numbers, read back exactly (17 digits), are a turn of the model.
-    const SteadyTurn turn = steady_turn(benchmark_model(), row[1], row[2], row[4], row[5]);
+    const SteadyTurn turn = steady_turn(test::benchmark_model(), row[1], row[2], row[4], row[5]);
     // The rounding of the terms that cancel in the accelerations: 1e-12 rad/s^2 where they
     // are below 5 rad/s^2 (measured: 7e-14), else 1e-12 of their size (measured: 1.8e-13 of
     // it; near steer +-pi/2 at a fixed speed the torque reaches millions of N m and the terms

@@ -5,17 +5,13 @@
 
 #include <cmath>
 
+#include "nonlinear_bicycles.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
 #include "whipple/nonlinear/simulation.hpp"
 #include "whipple/turns/turn_search.hpp"
 
 namespace whipple {
 namespace {
-
-const WhippleModel& benchmark() {
-  static const WhippleModel model(benchmark_bicycle().values);
-  return model;
-}
 
 SimulationOptions started_on(const SteadyTurn& turn, double duration, double lean_offset = 0.0) {
   SimulationOptions options;
@@ -29,7 +25,7 @@ SimulationOptions started_on(const SteadyTurn& turn, double duration, double lea
 TEST(TurnSimulation, AStableTurnStaysOnItsLeanAndSteer) {
   // At 5 m/s (inside the self-stable speed range) with a lean of 0.1 rad: the turn near
   // upright, which needs -0.087 N m of steer torque.
-  const TurnSearch found = find_turns(benchmark(), TurnRequest{0.1, std::nullopt, 5.0, std::nullopt});
+  const TurnSearch found = find_turns(test::benchmark_model(), TurnRequest{0.1, std::nullopt, 5.0, std::nullopt});
   const SteadyTurn* turn = nullptr;
   for (const SteadyTurn& t : found.turns) {
     if (std::abs(t.delta) < 0.2) turn = &t;
@@ -51,7 +47,7 @@ TEST(TurnSimulation, AStableTurnStaysOnItsLeanAndSteer) {
 TEST(TurnSimulation, AnUnstableTurnLeavesAtTheRateOfItsUnstableEigenvalue) {
   // The hands-free turn at lean 0.1 rad near steer 1 rad (0.9 m/s): one real eigenvalue of
   // about +3.7 1/s, the others with real parts below -2 1/s.
-  const TurnSearch found = find_turns(benchmark(), TurnRequest{0.1, std::nullopt, std::nullopt, 0.0});
+  const TurnSearch found = find_turns(test::benchmark_model(), TurnRequest{0.1, std::nullopt, std::nullopt, 0.0});
   const SteadyTurn* turn = nullptr;
   for (const SteadyTurn& t : found.turns) {
     if (std::abs(t.delta - 1.0) < 0.1) turn = &t;

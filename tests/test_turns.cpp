@@ -8,6 +8,7 @@
 #include <string>
 
 #include "reference_data.hpp"
+#include "nonlinear_bicycles.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
 #include "whipple/linear/critical_speeds.hpp"
 #include "whipple/linear/eigen_analysis.hpp"
@@ -22,14 +23,9 @@ namespace {
 
 using ::testing::HasSubstr;
 
-const WhippleModel& benchmark() {
-  static const WhippleModel model(benchmark_bicycle().values);
-  return model;
-}
-
 TurnSearch turns_for(std::optional<double> phi, std::optional<double> delta, std::optional<double> v,
                   std::optional<double> T_delta) {
-  return find_turns(benchmark(), TurnRequest{phi, delta, v, T_delta});
+  return find_turns(test::benchmark_model(), TurnRequest{phi, delta, v, T_delta});
 }
 
 /// The largest acceleration of the equations of motion at a turn, in lean, steer, pitch and
@@ -39,7 +35,7 @@ double largest_acceleration(const SteadyTurn& turn) {
   coordinates[kEomPhi] = turn.phi;
   coordinates[kEomDelta] = turn.delta;
   const EquationsOfMotion<double> eom = equations_of_motion(
-      benchmark(), coordinates, EomSpeeds<double>(0.0, 0.0, turn.theta_R_dot), GeneralizedInputs<double>{0.0, turn.T_delta, 0.0});
+      test::benchmark_model(), coordinates, EomSpeeds<double>(0.0, 0.0, turn.theta_R_dot), GeneralizedInputs<double>{0.0, turn.T_delta, 0.0});
   double largest = 0.0;
   for (const int i : {kPhi, kDelta, kThetaB, kThetaR, kThetaF}) largest = std::max(largest, std::abs(eom.u_dot[i]));
   return largest;
@@ -48,7 +44,7 @@ double largest_acceleration(const SteadyTurn& turn) {
 /// The size of the terms that cancel in a turn's accelerations, |b| + |a| s + |c T|
 /// (turn_equations.hpp) [rad/s^2]: a zero is their rounding.
 double term_size(const SteadyTurn& turn) {
-  const TurnCoefficients c = TurnEquations(benchmark()).at(turn.phi, turn.delta);
+  const TurnCoefficients c = TurnEquations(test::benchmark_model()).at(turn.phi, turn.delta);
   return c.gravity.norm() + c.velocity.norm() * turn.theta_R_dot * turn.theta_R_dot +
          c.torque.norm() * std::abs(turn.T_delta);
 }
@@ -165,8 +161,8 @@ TEST(SteadyTurns, AutomaticAndFiniteDifferencesAgreeToEightDigits) {
                                   turns_for(0.4, std::nullopt, 3.0, std::nullopt)}) {
     for (const SteadyTurn& turn : found.turns) {
       if (nearly_crosswise(turn)) continue;  // the differences' error grows there: 2.7e-8 measured
-      const TurnStability ad = turn_stability(benchmark(), turn, DifferentiationMethod::automatic);
-      const TurnStability fd = turn_stability(benchmark(), turn, DifferentiationMethod::finite_differences);
+      const TurnStability ad = turn_stability(test::benchmark_model(), turn, DifferentiationMethod::automatic);
+      const TurnStability fd = turn_stability(test::benchmark_model(), turn, DifferentiationMethod::finite_differences);
       for (int row = 2; row < 5; ++row) {
         // 8 digits relative to the row's largest entry (measured: 2.8e-10; the differences'
         // error is about eps^(4/5) of the scale on which the accelerations vary, which is
@@ -212,7 +208,7 @@ TEST(SteadyTurns, ARequestThatBreaksARuleIsRefusedNamingIt) {
 // The hands-free families of the benchmark bicycle: every point a turn, and one family
 // through upright at v_c.
 TEST(SteadyTurns, HandsFreeFamiliesAreTurnsAndOneLeavesUprightAtTheCapsizeSpeed) {
-  const std::vector<TurnFamily> families = trace_turn_families(benchmark(), FamilyOptions{});
+  const std::vector<TurnFamily> families = trace_turn_families(test::benchmark_model(), FamilyOptions{});
   ASSERT_GE(families.size(), 3u);
   double closest_to_upright = INFINITY, its_speed = 0.0;
   for (const TurnFamily& family : families) {
@@ -250,7 +246,7 @@ double distance_to(const TurnFamily& family, double phi, double delta) {
 // mirror image lies on a traced family, and has the same speed and stability there.
 TEST(SteadyTurns, HandsFreeFamiliesAreMirrorSymmetric) {
   const FamilyOptions options;
-  const std::vector<TurnFamily> families = trace_turn_families(benchmark(), options);
+  const std::vector<TurnFamily> families = trace_turn_families(test::benchmark_model(), options);
   double worst_inside = 0.0, worst_end = 0.0;
   int points = 0;
   for (const TurnFamily& family : families) {
