@@ -42,16 +42,15 @@ Complex polish(const LinearModel& m, const Eigen::Matrix2d& K, double v, Complex
 // The four roots of (6.5) at v: real ones with imaginary part exactly 0, complex ones in
 // exact conjugate pairs.
 Roots roots(const LinearModel& m, double v, double g) {
-  const Eigen::EigenSolver<Eigen::Matrix4d> solver(state_matrix(m, v, g), false);
-  // The real Schur iteration fails to converge on a matrix with a NaN or infinite entry
-  // (a model or speed that is not finite), which a caller can pass.
-  WHIPPLE_THROW_UNLESS(solver.info() == Eigen::Success,
+  const std::optional<Eigen::Vector4cd> values = eigenvalues_4x4(state_matrix(m, v, g));
+  // A model or speed that is not finite, which a caller can pass.
+  WHIPPLE_THROW_UNLESS(values.has_value(),
                        "eigen_analysis: Eigen's EigenSolver did not converge on the state matrix "
                        "A(v, g) at v = " + format_exact(v) + " m/s, g = " + format_exact(g) +
                            " N/kg (is every entry of the model finite?)");
   const Eigen::Matrix2d K = g * m.K0 + v * v * m.K2;
   Roots r;
-  for (int k = 0; k < 4; ++k) r[k] = solver.eigenvalues()[k];
+  for (int k = 0; k < 4; ++k) r[k] = (*values)[k];
   for (int k = 0; k < 4; ++k) {
     if (r[k].imag() < 0.0) continue;  // set from its partner below
     const bool pair = r[k].imag() > 0.0;
@@ -187,6 +186,12 @@ Slots track(const LinearModel& m, double g, const EigenAnalysis& a, const EigenA
 }
 
 }  // namespace
+
+std::optional<Eigen::Vector4cd> eigenvalues_4x4(const Eigen::Matrix4d& A) {
+  const Eigen::EigenSolver<Eigen::Matrix4d> solver(A, false);
+  if (solver.info() != Eigen::Success) return std::nullopt;
+  return solver.eigenvalues();
+}
 
 EigenAnalysis eigen_analysis(const LinearModel& model, double v, double g) {
   const Roots r = roots(model, v, g);

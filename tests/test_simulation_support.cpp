@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
 #include <Eigen/Dense>
 
 #include "whipple/common/installation.hpp"
+#include "whipple/linear/eigen_analysis.hpp"
 
 namespace whipple::test {
 
@@ -49,7 +51,9 @@ double prony_weave_frequency(const Trajectory& trajectory, std::size_t stride) {
   companion.bottomLeftCorner<3, 3>().setIdentity();
   const double h = x[1]->t - x[0]->t;
   double omega = 0.0;
-  for (const std::complex<double>& z : Eigen::EigenSolver<Eigen::Matrix4d>(companion).eigenvalues()) {
+  const std::optional<Eigen::Vector4cd> roots = eigenvalues_4x4(companion);
+  if (!roots) throw std::runtime_error("Prony's method: no eigenvalues of the companion matrix");
+  for (const std::complex<double>& z : *roots) {
     omega = std::max(omega, std::arg(z) / h);
   }
   return omega;

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
-#include <Eigen/Eigenvalues>
-
+#include "whipple/common/check.hpp"
 #include "whipple/linear/eigen_analysis.hpp"
 
 namespace whipple::validation {
@@ -23,7 +23,12 @@ double matrix_digits(const Eigen::Matrix2d& numerical, const Eigen::Matrix2d& an
 
 std::array<std::complex<double>, 4> matched_eigenvalues(
     const Eigen::Matrix4d& A, const std::array<std::complex<double>, 4>& reference) {
-  const Eigen::Vector4cd values = Eigen::EigenSolver<Eigen::Matrix4d>(A, false).eigenvalues();
+  const std::optional<Eigen::Vector4cd> found = eigenvalues_4x4(A);
+  // A numerical linearization with a NaN or infinite entry.
+  WHIPPLE_THROW_UNLESS(found.has_value(),
+                       "linearization check: Eigen's EigenSolver did not converge on the numerical state matrix "
+                       "(is every entry finite?)");
+  const Eigen::Vector4cd& values = *found;
   std::array<int, 4> order = {0, 1, 2, 3}, best = order;
   double best_distance = std::numeric_limits<double>::infinity();
   do {  // 24 assignments: try them all

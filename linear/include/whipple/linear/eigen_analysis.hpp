@@ -4,6 +4,7 @@
 
 #include <array>
 #include <complex>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -35,6 +36,12 @@ struct EigenAnalysis {
   double v{};                         ///< forward speed [m/s]
   std::array<Eigenpair, 4> pairs;     ///< the eigenpairs in slot order
 };
+
+/// The eigenvalues of a real 4 x 4 matrix from Eigen's real Schur form (EigenSolver), a
+/// conjugate pair in neighbouring entries; nullopt where the iteration does not converge (a
+/// matrix with a NaN or infinite entry). The one instantiation of the solver, which is among
+/// the slowest templates to compile, for every 4 x 4 state matrix whipple analyses.
+std::optional<Eigen::Vector4cd> eigenvalues_4x4(const Eigen::Matrix4d& A);
 
 /// Eigen-analysis of A(v, g) (state_matrix) at one speed: eigenvalues from Eigen's real
 /// Schur form of the fixed-size 4x4 matrix, each polished by a Newton step on (6.5);

@@ -32,6 +32,7 @@ double matrix_digits(const Eigen::Matrix2d& numerical, const Eigen::Matrix2d& an
 double eigenvalue_digits(const Eigen::Matrix4d& A, const std::array<std::complex<double>, 4>& reference);
 
 /// The eigenvalues of the numerical A, in the order that best matches `reference`.
+/// @throws ComputationError where they cannot be computed (an entry of A not finite).
 std::array<std::complex<double>, 4> matched_eigenvalues(
     const Eigen::Matrix4d& A, const std::array<std::complex<double>, 4>& reference);
 
