@@ -45,6 +45,18 @@ if(WHIPPLE_MPI)
   find_package(MPI COMPONENTS CXX REQUIRED)
 endif()
 
+# Unity builds, batches of 16 sources, unless the configure sets CMAKE_UNITY_BUILD or
+# CMAKE_UNITY_BUILD_BATCH_SIZE: most sources spend their compile time in the same headers
+# (Eigen, nlohmann-json, GoogleTest, pybind11) and their templates, which a batch parses and
+# instantiates once. So names local to a source (its anonymous namespace) must differ from
+# those of the other sources of its target.
+if(NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+endif()
+if(NOT DEFINED CMAKE_UNITY_BUILD_BATCH_SIZE)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 16)
+endif()
+
 include(GNUInstallDirs)
 include(cmake/WhippleLibrary.cmake)
 

@@ -70,7 +70,7 @@ namespace {
 /// contains itself would otherwise recurse without end).
 constexpr int kMaxDepth = 100;
 
-output::Json to_json(py::handle value, std::string_view what, int depth) {
+output::Json json_at_depth(py::handle value, std::string_view what, int depth) {
   if (depth > kMaxDepth)
     throw py::value_error(std::string(what) + ": nested more than " + std::to_string(kMaxDepth) + " levels deep");
   if (value.is_none()) return nullptr;
@@ -94,23 +94,23 @@ output::Json to_json(py::handle value, std::string_view what, int depth) {
       if (!py::isinstance<py::str>(key))
         throw py::type_error(std::string(what) + ": a key is not a str: " + py::repr(key).cast<std::string>());
       const std::string name = key.cast<std::string>();
-      object[name] = to_json(item, std::string(what) + "[" + name + "]", depth + 1);
+      object[name] = json_at_depth(item, std::string(what) + "[" + name + "]", depth + 1);
     }
     return object;
   }
   if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value) || py::isinstance<py::array>(value)) {
     output::Json array = output::Json::array();
-    for (const py::handle item : value) array.push_back(to_json(item, what, depth + 1));
+    for (const py::handle item : value) array.push_back(json_at_depth(item, what, depth + 1));
     return array;
   }
   // numpy scalars (numpy.float64 is a float; numpy.int64 is not an int)
-  if (py::hasattr(value, "dtype") && py::hasattr(value, "item")) return to_json(value.attr("item")(), what, depth + 1);
+  if (py::hasattr(value, "dtype") && py::hasattr(value, "item")) return json_at_depth(value.attr("item")(), what, depth + 1);
   throw py::type_error(std::string(what) + ": " + py::str(value.get_type().attr("__name__")).cast<std::string>() +
                        " is not a JSON value (dict, list, float, int, bool, str or None)");
 }
 
 }  // namespace
 
-output::Json to_json(py::handle value, std::string_view what) { return to_json(value, what, 0); }
+output::Json to_json(py::handle value, std::string_view what) { return json_at_depth(value, what, 0); }
 
 }  // namespace whipple::python

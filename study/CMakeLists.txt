@@ -27,3 +27,6 @@ if(WHIPPLE_MPI)
   target_link_libraries(whipple_study PRIVATE MPI::MPI_CXX)
   target_compile_definitions(whipple_study PRIVATE WHIPPLE_HAVE_MPI)
 endif()
+# StudyDatabase::Connection derives from a type of the source's anonymous namespace, which GCC
+# refuses outside the main file of a translation unit (-Wsubobject-linkage): not in a batch.
+set_source_files_properties(study_database.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

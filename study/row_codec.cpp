@@ -8,29 +8,30 @@
 namespace whipple::study {
 namespace {
 
-using Json = nlohmann::json;
+// Named apart from the descriptions' ordered Json (description_text.hpp), beside it in a unity batch.
+using RowJson = nlohmann::json;
 
 // JSON has no infinities or NaN: those travel as text.
-Json number(double x) {
+RowJson number(double x) {
   if (std::isfinite(x)) return x;
   return std::isnan(x) ? "nan" : (x > 0 ? "inf" : "-inf");
 }
-double number(const Json& j) {
+double number(const RowJson& j) {
   if (!j.is_string()) return j.get<double>();
   const std::string text = j.get<std::string>();
   if (text == "nan") return std::numeric_limits<double>::quiet_NaN();
   return text == "inf" ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
 }
 
-Json optional_number(const std::optional<double>& x) {
-  return x ? Json::array({number(*x)}) : Json::array();
+RowJson optional_number(const std::optional<double>& x) {
+  return x ? RowJson::array({number(*x)}) : RowJson::array();
 }
-std::optional<double> optional_number(const Json& j) {
+std::optional<double> optional_number(const RowJson& j) {
   if (j.empty()) return std::nullopt;
   return number(j.at(0));
 }
 
-Json encode(const RunRecord& r) {
+RowJson encode(const RunRecord& r) {
   const InitialConditions& s = r.start;
   return {{"run", r.run},
           {"hash", r.hash},
@@ -46,12 +47,12 @@ Json encode(const RunRecord& r) {
           {"steps", r.steps}};
 }
 
-RunRecord decode_run(const Json& j) {
+RunRecord decode_run(const RowJson& j) {
   RunRecord r;
   r.run = j.at("run").get<long>();
   r.hash = j.at("hash").get<std::string>();
   r.bicycle = j.at("bicycle").get<std::string>();
-  const Json& s = j.at("start");
+  const RowJson& s = j.at("start");
   r.start.v = number(s.at(0));
   r.start.phi = number(s.at(1));
   r.start.delta = number(s.at(2));
@@ -60,7 +61,7 @@ RunRecord decode_run(const Json& j) {
   r.start.psi = number(s.at(5));
   r.outcome = static_cast<Outcome>(j.at("outcome").get<int>());
   r.message = j.at("message").get<std::string>();
-  const Json& n = j.at("numbers");
+  const RowJson& n = j.at("numbers");
   double* fields[] = {&r.end_time,     &r.final_speed,  &r.final_lean,         &r.final_steer,          &r.max_abs_lean,
                       &r.energy_drift, &r.holonomic_residual, &r.nonholonomic_residual, &r.cpu_seconds};
   for (std::size_t i = 0; i < std::size(fields); ++i) *fields[i] = number(n.at(i));
@@ -70,7 +71,7 @@ RunRecord decode_run(const Json& j) {
   return r;
 }
 
-Json encode(const BoundaryRecord& b) {
+RowJson encode(const BoundaryRecord& b) {
   return {{"task", b.task},
           {"hash", b.hash},
           {"bicycle", b.bicycle},
@@ -78,12 +79,12 @@ Json encode(const BoundaryRecord& b) {
           {"push", static_cast<int>(b.push)},
           {"recovers", optional_number(b.recovers)},
           {"does_not_recover", optional_number(b.does_not_recover)},
-          {"outcome_above", b.outcome_above ? Json::array({static_cast<int>(*b.outcome_above)}) : Json::array()},
+          {"outcome_above", b.outcome_above ? RowJson::array({static_cast<int>(*b.outcome_above)}) : RowJson::array()},
           {"runs", b.runs},
           {"cpu_seconds", number(b.cpu_seconds)}};
 }
 
-BoundaryRecord decode_boundary(const Json& j) {
+BoundaryRecord decode_boundary(const RowJson& j) {
   BoundaryRecord b;
   b.task = j.at("task").get<long>();
   b.hash = j.at("hash").get<std::string>();
@@ -92,7 +93,7 @@ BoundaryRecord decode_boundary(const Json& j) {
   b.push = static_cast<StartQuantity>(j.at("push").get<int>());
   b.recovers = optional_number(j.at("recovers"));
   b.does_not_recover = optional_number(j.at("does_not_recover"));
-  if (const Json& above = j.at("outcome_above"); !above.empty()) b.outcome_above = static_cast<Outcome>(above.at(0).get<int>());
+  if (const RowJson& above = j.at("outcome_above"); !above.empty()) b.outcome_above = static_cast<Outcome>(above.at(0).get<int>());
   b.runs = j.at("runs").get<long>();
   b.cpu_seconds = number(j.at("cpu_seconds"));
   return b;
@@ -101,16 +102,16 @@ BoundaryRecord decode_boundary(const Json& j) {
 }  // namespace
 
 std::string encode_row(const Row& row) {
-  if (const auto* run = std::get_if<RunRecord>(&row)) return Json{{"run", encode(*run)}}.dump();
-  return Json{{"boundary", encode(std::get<BoundaryRecord>(row))}}.dump();
+  if (const auto* run = std::get_if<RunRecord>(&row)) return RowJson{{"run", encode(*run)}}.dump();
+  return RowJson{{"boundary", encode(std::get<BoundaryRecord>(row))}}.dump();
 }
 
 Row decode_row(const std::string& text) {
   try {
-    const Json j = Json::parse(text);
+    const RowJson j = RowJson::parse(text);
     if (j.contains("run")) return decode_run(j.at("run"));
     return decode_boundary(j.at("boundary"));
-  } catch (const Json::exception& error) {
+  } catch (const RowJson::exception& error) {
     throw ComputationError(std::string("a study row received from another rank is malformed: ") + error.what());
   }
 }

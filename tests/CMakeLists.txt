@@ -6,15 +6,14 @@ include(GoogleTest)
 # data/ as the programs do (whipple::data_directory) and may include the private headers beside
 # the sources.
 #
-# Each program is a unity build (CMake's UNITY_BUILD) in batches of 12 sources: a test source
-# spends most of its compile time in GoogleTest's, Eigen's and nlohmann-json's headers and
-# templates, which a batch parses and instantiates once (measured: the ten sources of the cli
-# program compile in 18.6 s as one batch, against 69 s one by one). So names local to a source
-# (its anonymous namespace) must differ from those of the other sources of its program.
+# The programs are unity builds as every target is (CMakeLists.txt), in batches of 12 sources
+# (the fast program's 34 in three even batches): GoogleTest's headers and templates are common
+# to all of them (the nine sources of the cli program and test_validate.cpp compile in 18.6 s
+# as one batch, against 69 s one by one).
 function(whipple_add_test_program name label)
   cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "SOURCES;LIBRARIES")
   add_executable(${name} ${arg_SOURCES})
-  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 12)
+  set_target_properties(${name} PROPERTIES UNITY_BUILD_BATCH_SIZE 12)
   target_link_libraries(${name} PRIVATE ${arg_LIBRARIES} GTest::gtest_main GTest::gmock whipple_options)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})

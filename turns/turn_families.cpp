@@ -15,7 +15,6 @@
 namespace whipple {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// A point of the (phi, delta) plane; delta unwrapped along a curve (the functions are
@@ -29,8 +28,8 @@ PlanePoint operator*(double s, PlanePoint p) { return {s * p.phi, s * p.delta}; 
 double distance(PlanePoint p, PlanePoint q) { return std::hypot(p.phi - q.phi, p.delta - q.delta); }
 
 double wrapped_steer(double delta) {
-  const double d = std::remainder(delta, 2.0 * kPi);  // in [-pi, pi]
-  return d == -kPi ? kPi : d;
+  const double d = std::remainder(delta, 2.0 * std::numbers::pi);  // in [-pi, pi]
+  return d == -std::numbers::pi ? std::numbers::pi : d;
 }
 
 /// The scalar whose zero curves are the families, and the turn at a point of them.
@@ -40,7 +39,7 @@ class FamilyEquation {
       : equations_(model), path_(equations_), options_(options) {}
 
   double operator()(PlanePoint p) const {
-    if (!(std::abs(p.phi) < kPi / 2.0)) return kNaN;
+    if (!(std::abs(p.phi) < std::numbers::pi / 2.0)) return kNaN;
     try {
       const TurnCoefficients c = path_.at(p.phi, p.delta, options_.speed.has_value());
       return options_.speed ? speed_turn_residual(c, rear_rate_squared()) : torque_turn_residual(c, p.delta, 0.0);
@@ -85,8 +84,8 @@ class SeedGrid {
   enum class Edge { along_row, along_column };
 
   SeedGrid(const FamilyEquation& F, const FamilyOptions& options)
-      : rows_(options.lean_lines), columns_(options.steer_lines), dphi_(kPi / rows_),
-        ddelta_(2.0 * kPi / columns_), values_(rows_ * columns_), crossed_(2 * rows_ * columns_),
+      : rows_(options.lean_lines), columns_(options.steer_lines), dphi_(std::numbers::pi / rows_),
+        ddelta_(2.0 * std::numbers::pi / columns_), values_(rows_ * columns_), crossed_(2 * rows_ * columns_),
         segments_(rows_ * columns_) {
     for (int i = 0; i < rows_; ++i) {
       for (int j = 0; j < columns_; ++j) values_[i * columns_ + j] = F(node(i, j));
@@ -95,7 +94,7 @@ class SeedGrid {
 
   int rows() const { return rows_; }
   int columns() const { return columns_; }
-  PlanePoint node(int i, int j) const { return {-kPi / 2.0 + (i + 0.5) * dphi_, -kPi + (j + 0.5) * ddelta_}; }
+  PlanePoint node(int i, int j) const { return {-std::numbers::pi / 2.0 + (i + 0.5) * dphi_, -std::numbers::pi + (j + 0.5) * ddelta_}; }
   double value(int i, int j) const { return values_[i * columns_ + column(j)]; }
 
   bool crossed(Edge edge, int i, int j) const { return crossed_[edge_index(edge, i, j)]; }
@@ -108,13 +107,13 @@ class SeedGrid {
       const double phi_i = node(i, 0).phi;
       if ((p.phi < phi_i) == (q.phi < phi_i)) continue;
       const double delta = p.delta + (phi_i - p.phi) / (q.phi - p.phi) * (q.delta - p.delta);
-      mark(Edge::along_row, i, static_cast<int>(std::floor((wrapped_steer(delta) + kPi) / ddelta_ - 0.5)));
+      mark(Edge::along_row, i, static_cast<int>(std::floor((wrapped_steer(delta) + std::numbers::pi) / ddelta_ - 0.5)));
     }
     const double lo = std::min(p.delta, q.delta), hi = std::max(p.delta, q.delta);
-    for (double k = std::ceil((lo + kPi) / ddelta_ - 0.5); -kPi + (k + 0.5) * ddelta_ < hi; ++k) {
-      const double delta_k = -kPi + (k + 0.5) * ddelta_;  // a column of nodes, unwrapped
+    for (double k = std::ceil((lo + std::numbers::pi) / ddelta_ - 0.5); -std::numbers::pi + (k + 0.5) * ddelta_ < hi; ++k) {
+      const double delta_k = -std::numbers::pi + (k + 0.5) * ddelta_;  // a column of nodes, unwrapped
       const double phi = p.phi + (delta_k - p.delta) / (q.delta - p.delta) * (q.phi - p.phi);
-      const int i = static_cast<int>(std::floor((phi + kPi / 2.0) / dphi_ - 0.5));
+      const int i = static_cast<int>(std::floor((phi + std::numbers::pi / 2.0) / dphi_ - 0.5));
       if (i >= 0 && i + 1 < rows_) mark(Edge::along_column, i, static_cast<int>(k));
     }
     for (const PlanePoint end : {p, q}) {
@@ -143,7 +142,7 @@ class SeedGrid {
     int curve;
 
     bool passes_near(PlanePoint x, PlanePoint t, double r) const {
-      const double shift = std::round((x.delta - p.delta) / (2.0 * kPi)) * 2.0 * kPi;  // the same turn of delta
+      const double shift = std::round((x.delta - p.delta) / (2.0 * std::numbers::pi)) * 2.0 * std::numbers::pi;  // the same turn of delta
       const double dx = x.phi - p.phi, dy = x.delta - shift - p.delta;
       const double ex = q.phi - p.phi, ey = q.delta - p.delta, length2 = ex * ex + ey * ey;
       const double along = std::clamp((dx * ex + dy * ey) / length2, 0.0, 1.0);
@@ -157,8 +156,8 @@ class SeedGrid {
     return (edge == Edge::along_row ? 0 : rows_ * columns_) + i * columns_ + column(j);
   }
   std::optional<int> cell(PlanePoint p) const {
-    const int i = static_cast<int>(std::floor((p.phi + kPi / 2.0) / dphi_));
-    const int j = static_cast<int>(std::floor((wrapped_steer(p.delta) + kPi) / ddelta_));
+    const int i = static_cast<int>(std::floor((p.phi + std::numbers::pi / 2.0) / dphi_));
+    const int j = static_cast<int>(std::floor((wrapped_steer(p.delta) + std::numbers::pi) / ddelta_));
     if (i < 0 || i >= rows_) return std::nullopt;
     return i * columns_ + column(j);
   }
@@ -238,7 +237,7 @@ std::vector<PlanePoint> trace_one_way(const FamilyEquation& F, SeedGrid& grid, i
     grid.record(p, *q, curve);
     p = *q;
     arc += length;
-    if (arc > 2.0 * step && std::hypot(p.phi - seed.phi, std::remainder(p.delta - seed.delta, 2.0 * kPi)) < step) {
+    if (arc > 2.0 * step && std::hypot(p.phi - seed.phi, std::remainder(p.delta - seed.delta, 2.0 * std::numbers::pi)) < step) {
       closed = true;
       break;
     }

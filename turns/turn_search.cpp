@@ -14,8 +14,6 @@
 namespace whipple {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 /// Straight running: steer within 1e-6 rad of 0 or +-pi, where the velocity terms vanish
 /// (a = 0). Closer than that a is below 1e-6 of its size and keeps fewer than 10 of its
 /// digits (the rounding of the terms that cancel in it: measured 3e-17 at delta = 0), and a
@@ -102,7 +100,7 @@ double value_or_nan(F&& f, double x) {
 template <class F>
 std::vector<double> scan_zeros(F&& f, bool periodic) {
   const int n = periodic ? kSteerScanSamples : kLeanScanSamples;
-  const double lower = periodic ? -kPi : -kPi / 2.0, h = (periodic ? 2.0 * kPi : kPi) / n;
+  const double lower = periodic ? -std::numbers::pi : -std::numbers::pi / 2.0, h = (periodic ? 2.0 * std::numbers::pi : std::numbers::pi) / n;
   std::vector<double> x(n), y(n);
   for (int k = 0; k < n; ++k) {
     x[k] = lower + (k + 0.5) * h;
@@ -112,7 +110,7 @@ std::vector<double> scan_zeros(F&& f, bool periodic) {
   const int intervals = periodic ? n : n - 1;
   for (int k = 0; k < intervals; ++k) {
     const int next = (k + 1) % n;
-    const double a = x[k], b = next == 0 ? x[0] + 2.0 * kPi : x[next];
+    const double a = x[k], b = next == 0 ? x[0] + 2.0 * std::numbers::pi : x[next];
     if (std::isnan(y[k]) || std::isnan(y[next]) || (y[k] > 0.0) == (y[next] > 0.0)) continue;
     if (y[k] == 0.0) {
       zeros.push_back(a);
@@ -120,7 +118,7 @@ std::vector<double> scan_zeros(F&& f, bool periodic) {
     }
     try {
       double root = brent_root(f, a, b);
-      if (root > kPi) root -= 2.0 * kPi;
+      if (root > std::numbers::pi) root -= 2.0 * std::numbers::pi;
       zeros.push_back(root);
     } catch (const NoConfigurationError&) {
       // the bracket crosses a region with no configuration: no turn there
@@ -214,10 +212,10 @@ void TurnRequest::validate() const {
     throw TurnRequestError("a turn is fixed by its lean or its steer with one other quantity: speed and steer "
                            "torque alone leave a family of turns");
   }
-  if (phi && !(std::abs(*phi) < kPi / 2.0)) {
+  if (phi && !(std::abs(*phi) < std::numbers::pi / 2.0)) {
     throw TurnRequestError(concat({"lean phi = ", format_exact(*phi), " rad: a turn's lean is below pi/2 in size"}));
   }
-  if (delta && !(std::abs(*delta) <= kPi)) {
+  if (delta && !(std::abs(*delta) <= std::numbers::pi)) {
     throw TurnRequestError(concat({"steer delta = ", format_exact(*delta), " rad: a steer lies in [-pi, pi]"}));
   }
 }
