@@ -16,7 +16,9 @@ function(whipple_add_test_program name label)
   set_target_properties(${name} PROPERTIES UNITY_BUILD_BATCH_SIZE 12)
   target_link_libraries(${name} PRIVATE ${arg_LIBRARIES} GTest::gtest_main GTest::gmock whipple_options)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
+  # NO_PRETTY_VALUES: a test's name is GoogleTest's own, never the printout of its parameter
+  # (for a struct, bytes that hold addresses, which differ from build to build).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS ${label})
 endfunction()
 
 # The paper's printed values from data/reference, read by whipple::validation (reference_data),
