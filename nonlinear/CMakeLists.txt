@@ -35,7 +35,8 @@ whipple_add_library(nonlinear
 target_link_libraries(whipple_nonlinear
   PUBLIC whipple::core Eigen3::Eigen Ceres::ceres
   PRIVATE SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
-# The sources that compile the model's templates for every scalar of scalar.hpp are the slowest
-# of the build; they compile side by side, outside the unity batches.
+# The sources that compile the model's templates for the scalars of scalar.hpp (double and the
+# Jets; pitch.cpp the Jets only) are the slowest of the build; they compile side by side,
+# outside the unity batches.
 set_source_files_properties(kinematics.cpp contact.cpp dynamics.cpp pitch.cpp constrained_accelerations.cpp eom.cpp
                             PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
