@@ -42,16 +42,12 @@ const CLI::Validator kFinite(
     },
     "FINITE");
 
-/// --bicycle alone: `study` validates its bicycles without waivers (whipple/study).
-void add_bicycle_option(CLI::App* command, std::string& bicycle) {
+/// --bicycle and --accept-measured-inertia (app/bicycle_loading.hpp; `study` writes the
+/// waiver into its description).
+void add_bicycle_option(CLI::App* command, std::string& bicycle, bool& accept_measured_inertia) {
   command->add_option("--bicycle", bicycle,
                       "'benchmark' (Table 1), 'simplified' (supplementary section 5), or a .json or .txt parameter file")
       ->default_val("benchmark");
-}
-
-/// --bicycle and --accept-measured-inertia (app/bicycle_loading.hpp).
-void add_bicycle_option(CLI::App* command, std::string& bicycle, bool& accept_measured_inertia) {
-  add_bicycle_option(command, bicycle);
   command->add_flag("--accept-measured-inertia", accept_measured_inertia,
                     "load a measured bicycle whose inertias break the triangle inequality, with a warning");
 }
@@ -205,7 +201,7 @@ int main(int argc, char** argv) {
     command->add_option("--python", study.python, "the Python that draws the figures (as for validate)");
     command->add_flag_callback("--example", [&] { run = [] { return whipple::study::example_description(); }; },
                                "print a commented description with every field and its default");
-    add_bicycle_option(command, study.bicycle);
+    add_bicycle_option(command, study.bicycle, study.accept_measured_inertia);
     const std::pair<const char*, const char*> quantities[] = {
         {"speed", "forward speed [m/s]"}, {"lean", "lean phi [rad]"}, {"steer", "steer delta [rad]"},
         {"lean-rate", "lean rate [rad/s]"}, {"steer-rate", "steer rate [rad/s]"}, {"yaw", "yaw psi [rad]"}};

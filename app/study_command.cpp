@@ -41,6 +41,7 @@ OrderedJson values_json(const std::string& text, const std::string& option) {
 /// the start's value; "boundary.x" numbers go into the boundary search.
 OrderedJson description_from_options(const StudyOptions& options) {
   OrderedJson description = {{"bicycle", options.bicycle}};
+  if (options.accept_measured_inertia) description["accept_measured_inertia"] = true;
   OrderedJson start = OrderedJson::object(), grid = OrderedJson::object();
   for (const auto& [name, text] : options.quantities) {
     std::string option = "--" + name;  // lean_rate: --lean-rate
@@ -71,7 +72,15 @@ OrderedJson description_from_options(const StudyOptions& options) {
 
 bool describes_a_study(const StudyOptions& options) {
   return !options.quantities.empty() || !options.numbers.empty() || !options.integrator.empty() ||
-         !options.boundary.empty() || options.bicycle != "benchmark";
+         !options.boundary.empty() || options.bicycle != "benchmark" || options.accept_measured_inertia;
+}
+
+/// One warning line on stderr for each body of a bicycle that breaks the triangle inequality
+/// of principal moments: what "accept_measured_inertia" let through (stdout carries the report).
+void warn_of_waived_inertias(const StudyDescription& description, const StudyOptions& options) {
+  const char* waiver = options.accept_measured_inertia ? "--accept-measured-inertia" : "\"accept_measured_inertia\"";
+  for (const std::string& warning : study::waived_inertia_warnings(description, waiver))
+    std::fprintf(stderr, "whipple: warning: %s\n", printable(warning).c_str());
 }
 
 StudyDescription description_of(const StudyOptions& options) {
@@ -137,6 +146,7 @@ Prepared prepare(const StudyOptions& options, const study::MpiWorld& world) {
     if (options.jobs < 0 || options.jobs > kMaxJobs)
     throw UsageError(concat({"--jobs must be 0 (one per core) to ", std::to_string(kMaxJobs)}));
     Prepared prepared{description_of(options), {}};
+    warn_of_waived_inertias(prepared.description, options);
     if (options.plot && study::has_study_figures(prepared.description)) prepared.python = find_python(options.python);
     world.share_description(study::canonical_json(prepared.description));
     return prepared;

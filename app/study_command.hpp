@@ -24,6 +24,7 @@ struct StudyOptions {
   std::string python;       ///< the Python for the figures; empty: found at run time
 
   std::string bicycle{"benchmark"};
+  bool accept_measured_inertia = false;  ///< the description's "accept_measured_inertia"
   std::vector<std::pair<std::string, std::string>> quantities;  ///< (name, value text) given
   std::vector<std::pair<std::string, double>> numbers;         ///< (description field, value) given
   std::string integrator;     ///< empty: the studies' default

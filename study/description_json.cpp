@@ -56,6 +56,7 @@ std::string canonical_json(const StudyDescription& description) {
   Json document = Json::object();
   Json& bicycles = document["bicycles"] = Json::array();
   for (const ParameterSet& bicycle : description.bicycles) bicycles.push_back(bicycle_json(bicycle));
+  if (description.accept_measured_inertia) document["accept_measured_inertia"] = true;
   document["start"] = start_json(description.start);
   if (description.random) document["random"] = random_json(*description.random);
   else if (!description.grid.empty()) document["grid"] = grid_json(description.grid);
@@ -80,6 +81,10 @@ std::string example_description() {
   // "benchmark", "simplified", a parameter file (.txt or .json, relative to this file's
   // folder), an inline {"name": ..., "parameters": {...}}, or a list of these.
   "bicycle": "benchmark",
+  // true lets through a measured bicycle whose principal moments break the triangle
+  // inequality (as --accept-measured-inertia does for the other commands), with a warning
+  // for each such body.
+  "accept_measured_inertia": false,
   // Copies of the one bicycle with one parameter set to each value, named "<name> c=<value>".
   // "vary": {"parameter": "c", "values": "0.04:0.12:0.02"},
   // The start of every run; the grid's or sample's values replace the quantities they vary.

@@ -75,9 +75,9 @@ struct Checker {
       require(d.bicycles[j].name != name, member_path(field, "name"),
               concat({"'", name, "' is already the name of ", element_path("bicycle", j)}));
     try {
-      whipple::validate(d.bicycles[i], concat({source, ": ", field}));
+      whipple::validate(d.bicycles[i], concat({source, ": ", field}), bicycle_validation(d));
     } catch (const ParameterError& error) {
-      throw StudyDescriptionError(error.what());
+      throw StudyDescriptionError(with_waiver_hint(error).what());
     }
     try {  // a bicycle the linear model takes but the nonlinear one cannot (zero-radius wheels)
       const WhippleModel model(d.bicycles[i].values);
@@ -220,6 +220,14 @@ long StudyDescription::run_count() const {
 long StudyDescription::boundary_count() const {
   if (!boundary) return 0;
   return saturating_product(saturated(bicycles.size()), saturated(boundary->speeds.size()));
+}
+
+std::vector<std::string> waived_inertia_warnings(const StudyDescription& description, std::string_view waiver) {
+  std::vector<std::string> warnings;
+  for (const ParameterSet& bicycle : description.bicycles)
+    for (const InertiaViolation& violation : inertia_violations(bicycle))
+      warnings.push_back(concat({violation.message(bicycle.name), "; accepted by ", waiver}));
+  return warnings;
 }
 
 void validate(const StudyDescription& description, const std::string& source) {

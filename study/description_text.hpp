@@ -11,7 +11,9 @@
 #include <nlohmann/json.hpp>
 
 #include "whipple/common/concat.hpp"
+#include "whipple/core/parameter_error.hpp"
 #include "whipple/core/parameter_fields.hpp"
+#include "whipple/core/validate_parameters.hpp"
 #include "whipple/study/study_description.hpp"
 
 namespace whipple::study::detail {
@@ -31,6 +33,17 @@ inline constexpr std::array kPushes{StartQuantity::lean, StartQuantity::steer, S
 [[noreturn]] inline void fail(const std::string& source, std::string_view field, std::string_view rule) {
   if (field.empty()) throw StudyDescriptionError(concat({source, ": ", rule}));
   throw StudyDescriptionError(concat({source, ": ", field, ": ", rule}));
+}
+
+/// What the description's bicycles are validated with: the triangle inequality of principal
+/// moments waived by "accept_measured_inertia".
+inline ValidationOptions bicycle_validation(const StudyDescription& description) {
+  return {.accept_measured_inertia = description.accept_measured_inertia};
+}
+
+/// `error` naming the description's waiver if it waives the error's rule.
+inline ParameterError with_waiver_hint(const ParameterError& error) {
+  return with_measured_inertia_hint(error, "\"accept_measured_inertia\": true (whipple study --accept-measured-inertia)");
 }
 
 inline std::string member_path(std::string_view parent, std::string_view key) {

@@ -113,6 +113,11 @@ struct Reader {
     return static_cast<Integer>(real);
   }
 
+  bool boolean(const Json& value, std::string_view field) const {
+    if (!value.is_boolean()) wrong_type(value, field, "true or false");
+    return value.get<bool>();
+  }
+
   std::string text(const Json& value, std::string_view field) const {
     if (!value.is_string()) wrong_type(value, field, "a string");
     return value.get<std::string>();
@@ -163,7 +168,8 @@ struct Reader {
 // Parsing: the sections
 
 /// "benchmark", "simplified", or a parameter file (relative to the description's folder).
-ParameterSet load_named_bicycle(const Reader& reader, const std::string& spec, const std::string& field) {
+ParameterSet load_named_bicycle(const Reader& reader, const std::string& spec, const std::string& field,
+                                const ValidationOptions& options) {
   if (spec == "benchmark" || spec == "simplified") return load_bicycle(spec);
   std::filesystem::path path(spec);
   if (path.extension() != ".json" && path.extension() != ".txt")
@@ -171,53 +177,64 @@ ParameterSet load_named_bicycle(const Reader& reader, const std::string& spec, c
                                "' is not 'benchmark', 'simplified' or the path of a .json or .txt "
                                "parameter file"}));
   if (path.is_relative()) path = reader.base_dir / path;
-  return load_bicycle(path.string());
+  try {
+    return load_bicycle(path.string(), options);
+  } catch (const ParameterError& error) {
+    throw with_waiver_hint(error);
+  }
 }
 
 /// {"name": ..., "parameters": {...}} in the parameter JSON format.
-ParameterSet inline_bicycle(const Reader& reader, const Json& entry, const std::string& field) {
+ParameterSet inline_bicycle(const Reader& reader, const Json& entry, const std::string& field,
+                            const ValidationOptions& options) {
   if (!entry.contains("name")) reader.fail(member_path(field, "name"), "missing; an inline bicycle needs a name");
   std::istringstream in(entry.dump());
-  return read_parameters_json(in, concat({reader.source, ": ", field}), "");
+  try {
+    return read_parameters_json(in, concat({reader.source, ": ", field}), "", options);
+  } catch (const ParameterError& error) {
+    throw with_waiver_hint(error);
+  }
 }
 
-ParameterSet bicycle_entry(const Reader& reader, const Json& entry, const std::string& field) {
-  if (entry.is_string()) return load_named_bicycle(reader, entry.get<std::string>(), field);
-  if (entry.is_object()) return inline_bicycle(reader, entry, field);
+ParameterSet bicycle_entry(const Reader& reader, const Json& entry, const std::string& field,
+                           const ValidationOptions& options) {
+  if (entry.is_string()) return load_named_bicycle(reader, entry.get<std::string>(), field, options);
+  if (entry.is_object()) return inline_bicycle(reader, entry, field, options);
   reader.wrong_type(entry, field, "a bicycle name, a parameter file or an inline bicycle object");
 }
 
 /// "bicycle", or its canonical spelling "bicycles": one entry or a list of them.
-std::vector<ParameterSet> read_bicycles(const Reader& reader, const Json& document) {
+std::vector<ParameterSet> read_bicycles(const Reader& reader, const Json& document, const ValidationOptions& options) {
   const Json* singular = Reader::find(document, "bicycle");
   const Json* plural = Reader::find(document, "bicycles");
   if (singular && plural) reader.fail("bicycles", "give \"bicycle\" or \"bicycles\", not both");
   const std::string field = plural ? "bicycles" : "bicycle";
   const Json* value = plural ? plural : singular;
   if (!value) return {load_bicycle("benchmark")};
-  if (!value->is_array()) return {bicycle_entry(reader, *value, field)};
+  if (!value->is_array()) return {bicycle_entry(reader, *value, field, options)};
   std::vector<ParameterSet> bicycles;
   for (std::size_t i = 0; i < value->size(); ++i)
-    bicycles.push_back(bicycle_entry(reader, (*value)[i], element_path(field, i)));
+    bicycles.push_back(bicycle_entry(reader, (*value)[i], element_path(field, i), options));
   return bicycles;
 }
 
 /// A copy of `base` with `field` set to `value`, named "<name> <field>=<value>".
 ParameterSet varied_copy(const Reader& reader, const ParameterSet& base, const ParameterField& field,
-                         double value, const std::string& path) {
+                         double value, const std::string& path, const ValidationOptions& options) {
   ParameterSet copy = base;
   copy.values.*field.member = value;
   copy.name = concat({base.name, " ", field.name, "=", format_short(value)});
   try {
-    whipple::validate(copy, concat({reader.source, ": ", path}));
+    whipple::validate(copy, concat({reader.source, ": ", path}), options);
   } catch (const ParameterError& error) {
-    throw StudyDescriptionError(error.what());
+    throw StudyDescriptionError(with_waiver_hint(error).what());
   }
   return copy;
 }
 
 /// "vary": the one bicycle replaced by its copies with one parameter set to each value.
-void apply_vary(const Reader& reader, const Json& document, std::vector<ParameterSet>& bicycles) {
+void apply_vary(const Reader& reader, const Json& document, const ValidationOptions& options,
+                std::vector<ParameterSet>& bicycles) {
   const Json* vary = Reader::find(document, "vary");
   if (!vary) return;
   reader.require_object(*vary, "vary");
@@ -237,7 +254,7 @@ void apply_vary(const Reader& reader, const Json& document, std::vector<Paramete
     if (std::find(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(i), values[i]) !=
         values.begin() + static_cast<std::ptrdiff_t>(i))
       reader.fail(path, concat({"repeats the value ", format_short(values[i])}));
-    copies.push_back(varied_copy(reader, bicycles.front(), *field, values[i], path));
+    copies.push_back(varied_copy(reader, bicycles.front(), *field, values[i], path, options));
   }
   bicycles = std::move(copies);
 }
@@ -367,11 +384,15 @@ StudyDescription parse_study_description(std::string_view text, const std::strin
   const Json document = parse_document(text, source);
   const Reader reader{source, base_dir};
   reader.check_keys(document, "",
-                    {"bicycle", "bicycles", "vary", "start", "grid", "random", "duration", "output_step",
-                     "fall_limit", "integrator", "rtol", "atol", "max_steps", "outcome", "boundary"});
+                    {"bicycle", "bicycles", "accept_measured_inertia", "vary", "start", "grid", "random",
+                     "duration", "output_step", "fall_limit", "integrator", "rtol", "atol", "max_steps", "outcome",
+                     "boundary"});
   StudyDescription description;
-  description.bicycles = read_bicycles(reader, document);
-  apply_vary(reader, document, description.bicycles);
+  reader.optional(document, "", "accept_measured_inertia", description.accept_measured_inertia,
+                  [&](const Json& v, const std::string& f) { return reader.boolean(v, f); });
+  const ValidationOptions options = bicycle_validation(description);
+  description.bicycles = read_bicycles(reader, document, options);
+  apply_vary(reader, document, options, description.bicycles);
   description.start = read_start(reader, document);
   description.grid = read_grid(reader, document);
   description.random = read_random(reader, document);

@@ -1,7 +1,8 @@
 // --accept-measured-inertia (app/bicycle_loading.hpp): the measured bicycles whose inertias
 // break the triangle inequality (data/bicycles/README.md) are refused by default with the
 // option named, and load with it: one warning line on stderr per body, the output on stdout
-// unchanged in form, and the nonlinear model runs on them.
+// unchanged in form, and the nonlinear model runs on them; a study keeps the waiver in its
+// description.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -59,6 +60,39 @@ TEST_F(CommandTest, MeasuredInertiaAcceptedWithOneWarningPerBody) {
   }
 }
 
+TEST_F(CommandTest, MeasuredInertiaStudyRefusedWithoutTheWaiverAndRunWithIt) {
+  const std::string runs = " --speed 4,5 --lean-rate 0.5 --duration 1 --no-plot --output ";
+  const std::string refused = "study --bicycle " + kBrowser + runs + (dir_ / "refused").string();
+  expect_bad_input(refused);
+  const std::string refusal = whipple(refused).err;
+  EXPECT_NE(refusal.find("no principal moment of inertia may exceed the sum of the other two"), std::string::npos)
+      << refusal;
+  EXPECT_NE(refusal.find("--accept-measured-inertia"), std::string::npos) << refusal;
+
+  // The progress meter shares stderr: the warning is its first line, and the only warning.
+  const std::string warning = "whipple: warning: BrowserBenchmark: rear frame B (IBxx, IByy, IBzz, IBxz): principal moments ";
+  const std::string folder = (dir_ / "study").string();
+  const CommandRun run = whipple("study --accept-measured-inertia --bicycle " + kBrowser + runs + folder);
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("failed 0"), std::string::npos) << run.out;
+  EXPECT_EQ(run.err.rfind(warning, 0), 0u) << run.err;
+  EXPECT_NE(run.err.find("; accepted by --accept-measured-inertia\n"), std::string::npos) << run.err;
+  EXPECT_EQ(run.err.find("whipple: warning:", 1), std::string::npos) << run.err;
+
+  // The waiver is part of the stored description: resuming needs no option, and says why the
+  // bicycle is let through.
+  const CommandRun resumed = whipple("study --resume --no-plot --output " + folder);
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("0 rows"), std::string::npos) << resumed.out;
+  EXPECT_NE(resumed.err.find("; accepted by \"accept_measured_inertia\"\n"), std::string::npos) << resumed.err;
+
+  const std::string description = write("study.json", "{\"bicycle\": \"" + kBrowser + "\"}").string();
+  expect_bad_input("study " + description + " --accept-measured-inertia --output " + (dir_ / "file").string());
+  EXPECT_NE(whipple("study " + description + " --accept-measured-inertia --output " + (dir_ / "file").string())
+                .err.find("exclude each other"),
+            std::string::npos);
+}
+
 TEST_F(CommandTest, MeasuredInertiaOptionIsSilentForARigidBicycle) {
   const CommandRun run = whipple("eom --accept-measured-inertia" + kEomState);
   EXPECT_EQ(run.status, 0) << run.err;
@@ -112,7 +146,8 @@ TEST_F(CommandTest, MassMatrixSingularOnTheAllowedMotionsIsRefusedNamingTheBicyc
 }
 
 TEST_F(CommandTest, MeasuredInertiaOptionInTheHelp) {
-  for (const std::string command : {"params", "matrices", "eigen", "speeds", "simulate", "eom", "linearize", "turn", "turns"}) {
+  for (const std::string command :
+       {"params", "matrices", "eigen", "speeds", "simulate", "eom", "linearize", "turn", "turns", "study"}) {
     const CommandRun run = whipple(command + " --help");
     EXPECT_EQ(run.status, 0);
     EXPECT_NE(run.out.find("--accept-measured-inertia"), std::string::npos) << command << ": " << run.out;

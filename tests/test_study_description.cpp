@@ -14,7 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "whipple/common/installation.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/core/load_bicycle.hpp"
 #include "whipple/core/parameter_error.hpp"
 #include "whipple/study/study_description.hpp"
 #include "whipple/common/value_range.hpp"
@@ -125,6 +127,7 @@ TEST(StudyDescription, ExampleShowsTheDefaults) {
   EXPECT_EQ(d.rtol, defaults.rtol);
   EXPECT_EQ(d.atol, defaults.atol);
   EXPECT_EQ(d.max_steps, defaults.max_steps);
+  EXPECT_EQ(d.accept_measured_inertia, defaults.accept_measured_inertia);
   EXPECT_EQ(d.rules.hold, defaults.rules.hold);
   EXPECT_EQ(d.rules.lean, defaults.rules.lean);
   EXPECT_EQ(d.boundary->max, BoundarySearch{}.max);
@@ -265,7 +268,8 @@ TEST(StudyDescription, CanonicalWritesEveryField) {
                           "\"output_step\"", "\"fall_limit\"", "\"integrator\"", "\"rtol\"", "\"atol\"",
                           "\"max_steps\"", "\"outcome\"", "\"hold\"", "\"boundary\":null"})
     EXPECT_NE(canonical.find(key), std::string::npos) << key << " in " << canonical;
-  for (const char* key : {"\"vary\"", "\"grid\"", "\"random\"", "\"bicycle\":"})
+  // accept_measured_inertia is written only when true.
+  for (const char* key : {"\"vary\"", "\"grid\"", "\"random\"", "\"bicycle\":", "\"accept_measured_inertia\""})
     EXPECT_EQ(canonical.find(key), std::string::npos) << key << " in " << canonical;
   EXPECT_NE(canonical.find("\"benchmark c=0.07\""), std::string::npos) << canonical;
 }
@@ -285,6 +289,52 @@ TEST(StudyDescription, CanonicalKeepsEveryBitOfItsNumbers) {
   EXPECT_EQ(again.rtol, d.rtol);
   EXPECT_EQ(again.bicycles.front().values.c, d.bicycles.front().values.c);
   EXPECT_EQ(canonical_json(again), canonical_json(d));
+}
+
+// ---------------------------------------------------------------------------------------
+// Measured bicycles whose inertias break the triangle inequality (data/bicycles/README.md)
+
+const std::string kBrowser = (data_directory() / "bicycles" / "BrowserBenchmark.txt").string();
+
+std::string browser_description(const std::string& more) {
+  return R"({"bicycle": ")" + kBrowser + R"(", "grid": {"speed": [4, 5]})" + more + "}";
+}
+
+TEST(StudyDescription, MeasuredInertiaIsRefusedNamingTheWaiver) {
+  try {
+    parse(browser_description(""));
+    ADD_FAILURE() << "Browser was accepted without the waiver";
+  } catch (const ParameterError& error) {
+    EXPECT_EQ(error.rule(), ParameterRule::inertia_triangle);
+    EXPECT_NE(std::string(error.what()).find("\"accept_measured_inertia\": true"), std::string::npos) << error.what();
+  }
+  StudyDescription built;  // the same bicycle in a description built in code
+  built.bicycles = {load_bicycle(kBrowser, {.accept_measured_inertia = true})};
+  const std::string message = validation_refusal(built);
+  EXPECT_EQ(message.rfind("built: bicycle[0]: IBxx, IByy, IBzz, IBxz: ", 0), 0u) << message;
+  EXPECT_NE(message.find("\"accept_measured_inertia\": true"), std::string::npos) << message;
+  built.accept_measured_inertia = true;
+  EXPECT_EQ(validation_refusal(built), "");
+}
+
+TEST(StudyDescription, MeasuredInertiaWithTheWaiverIsKeptInTheCanonicalJson) {
+  const StudyDescription d = parse(browser_description(R"(, "accept_measured_inertia": true)"));
+  ASSERT_EQ(d.bicycles.size(), 1u);
+  EXPECT_EQ(d.bicycles.front(), load_bicycle(kBrowser, {.accept_measured_inertia = true}));
+  EXPECT_TRUE(d.accept_measured_inertia);
+  EXPECT_NE(canonical_json(d).find("\"accept_measured_inertia\":true"), std::string::npos);
+  expect_round_trip(d);  // the bicycle written inline is let through again
+  const std::vector<std::string> warnings = waived_inertia_warnings(d, "the waiver");
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0].rfind("BrowserBenchmark: rear frame B (IBxx, IByy, IBzz, IBxz): principal moments ", 0), 0u)
+      << warnings[0];
+  EXPECT_TRUE(warnings[0].ends_with("; accepted by the waiver")) << warnings[0];
+  EXPECT_TRUE(waived_inertia_warnings(parse("{}"), "the waiver").empty());
+
+  const StudyDescription varied = parse(
+      browser_description(R"(, "accept_measured_inertia": true, "vary": {"parameter": "c", "values": [0.06, 0.08]})"));
+  EXPECT_EQ(varied.bicycles.size(), 2u);
+  EXPECT_EQ(waived_inertia_warnings(varied, "the waiver").size(), 2u);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -363,7 +413,8 @@ TEST_P(StudyDescriptionRefusal, NamesTheField) {
 INSTANTIATE_TEST_SUITE_P(
     studyDescription, StudyDescriptionRefusal,
     ::testing::Values(
-        Refusal{R"({"grd": {}})", "grd", "unknown key; expected one of: bicycle, bicycles, vary, start, grid"},
+        Refusal{R"({"grd": {}})", "grd", "unknown key; expected one of: bicycle, bicycles, accept_measured_inertia, vary"},
+        Refusal{R"({"accept_measured_inertia": 1})", "accept_measured_inertia", "must be true or false, not number"},
         Refusal{R"({"outcome": {"hlod": 1}})", "outcome.hlod", "expected one of: lean, steer, lean_rate, steer_rate, hold"},
         Refusal{R"({"grid": {"sped": 1}})", "grid.sped", "expected one of: speed, lean, steer, lean_rate, steer_rate, yaw"},
         Refusal{R"({"start": {"v": 1}})", "start.v", "unknown key"},

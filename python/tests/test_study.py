@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 import whipple
 
-from conftest import cli_message, run_cli
+from conftest import BICYCLES_DIR, cli_message, run_cli
 
 # 3 speeds x 2 lean rates, 2 s each (erk, the studies' default integrator).
 DESCRIPTION = {
@@ -124,6 +124,26 @@ def test_resume_runs_nothing_more(study):
     folder, _, _ = study
     report = whipple.run_study(DESCRIPTION, str(folder), resume=True)
     assert report["total"] == 6 and report["done_before"] == 6 and report["done_now"] == 0
+
+
+def test_measured_inertia_study_warns_as_the_command(tmp_path):
+    # BrowserBenchmark.txt breaks the triangle inequality (data/bicycles/README.md): refused
+    # without the description's waiver, run with it, and warned of as `whipple study --resume`
+    # of the same study warns (the waiver read from the stored description).
+    description = dict(DESCRIPTION, bicycle=str(BICYCLES_DIR / "BrowserBenchmark.txt"))
+    with pytest.raises(ValueError) as raised:
+        whipple.run_study(description, str(tmp_path / "refused"))
+    assert '"accept_measured_inertia": true' in str(raised.value)
+    folder = tmp_path / "measured"
+    with pytest.warns(UserWarning) as warned:
+        report = whipple.run_study(dict(description, accept_measured_inertia=True), str(folder))
+    assert report["outcomes"]["failed"] == 0
+    command = run_cli("study", "--resume", "--no-plot", "--output", str(folder))
+    assert command.returncode == 0, command.stderr
+    prefix = "whipple: warning: "
+    lines = [line[len(prefix):] for line in command.stderr.splitlines() if line.startswith(prefix)]
+    assert [str(w.message) for w in warned] == lines
+    assert lines[0].startswith("BrowserBenchmark: rear frame B (IBxx, IByy, IBzz, IBxz): principal moments ")
 
 
 def test_study_with_a_boundary(tmp_path):

@@ -67,6 +67,11 @@ struct BoundarySearch {
 /// the order given, the last fastest) or of the random sample.
 struct StudyDescription {
   std::vector<ParameterSet> bicycles;  ///< each with its name; names unique
+  /// Lets through bicycles whose principal moments break the triangle inequality, as
+  /// --accept-measured-inertia does for the other commands (ValidationOptions): measured
+  /// bicycles such as Browser and Yellow break it within their uncertainties
+  /// (data/bicycles/README.md).
+  bool accept_measured_inertia = false;
   /// The start every run begins from before the grid's or sample's values replace the
   /// quantities they vary (speed, lean, steer, lean_rate, steer_rate, yaw).
   InitialConditions start{.v = 4.6};
@@ -99,7 +104,7 @@ SimulationOptions shared_simulation_options(const StudyDescription& description)
 /// Reads a description from JSON text (comments allowed). Bicycle file paths are relative
 /// to `base_dir` (the folder of the description file). `source` names the text in errors.
 /// @throws StudyDescriptionError naming the field and the rule; ParameterError from a
-///   bicycle file.
+///   bicycle file. A refusal for the triangle inequality names the waiver.
 StudyDescription parse_study_description(std::string_view text, const std::string& source,
                                          const std::filesystem::path& base_dir);
 
@@ -108,7 +113,8 @@ StudyDescription parse_study_description(std::string_view text, const std::strin
 StudyDescription read_study_description(const std::filesystem::path& path);
 
 /// Checks the rules a description must keep whatever its source (parse_study_description
-/// calls it): 1 to 10,000 valid bicycles, their names unique, non-empty, one line of UTF-8; a
+/// calls it): 1 to 10,000 valid bicycles (the triangle inequality of their principal moments
+/// waived by accept_measured_inertia), their names unique, non-empty, one line of UTF-8; a
 /// grid or a sample, not both, or only a boundary; every axis or range of a distinct quantity
 /// with finite values (speeds of either sign, |lean| below fall_limit), none empty, min <= max;
 /// count >= 1; at most 100,000,000 runs and as many boundary searches; the start finite and
@@ -118,7 +124,16 @@ StudyDescription read_study_description(const std::filesystem::path& path);
 /// @throws StudyDescriptionError naming `source` and the field.
 void validate(const StudyDescription& description, const std::string& source);
 
-/// The canonical JSON of a valid description: one line, every field present, the bicycles
+/// One line for each body of the description's bicycles whose principal moments break the
+/// triangle inequality, as accept_measured_inertia lets through: "<bicycle>: <body>
+/// (<fields>): principal moments ... break the triangle inequality by ...; accepted by
+/// <waiver>" (InertiaViolation::message), `waiver` as the caller spells it. Empty without
+/// such a body.
+std::vector<std::string> waived_inertia_warnings(const StudyDescription& description, std::string_view waiver);
+
+/// The canonical JSON of a valid description: one line, every field present (but
+/// accept_measured_inertia, written only when true, so that the text of a study without the
+/// waiver does not depend on it), the bicycles
 /// written out with every parameter under "bicycles" ("vary" already expanded), each number
 /// in the shortest form that reads back exactly. What the database stores and the hashes
 /// cover; parse_study_description of it gives the same description, and the same text.
