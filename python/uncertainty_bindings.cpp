@@ -3,10 +3,12 @@
 // --uncertainty or --samples, and --json).
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "python/arrays.hpp"
 #include "python/bindings.hpp"
+#include "python/python_error.hpp"
 #include "python/python_json.hpp"
 #include "whipple/core/parameter_set.hpp"
 #include "whipple/output/uncertainty_json.hpp"
@@ -42,12 +44,17 @@ py::object monte_carlo(const ParameterSet& bicycle, py::handle samples, py::hand
   options.threads = static_cast<int>(integer_argument(threads, "threads", 1, 1024));
   if (!speeds.is_none()) options.speeds = numbers_argument(speeds, "speeds");
   options.validation.accept_measured_inertia = accept_measured_inertia;
-  uncertainty::MonteCarloResult result;
-  {
+  const auto error = std::make_shared<PythonError>();
+  options.interrupt = InterruptPoll{error};
+  output::Json document;  // with the nominal speeds and sweep, computed without the GIL too
+  try {
     py::gil_scoped_release release;
-    result = uncertainty::monte_carlo(bicycle, options);
+    document = output::monte_carlo_json(bicycle, options, uncertainty::monte_carlo(bicycle, options));
+  } catch (const uncertainty::MonteCarloInterrupted&) {
+    error->raise();  // Ctrl-C: KeyboardInterrupt
+    throw;           // the interpreter is shutting down
   }
-  return to_python(output::monte_carlo_json(bicycle, options, result));
+  return to_python(document);
 }
 
 }  // namespace
@@ -72,7 +79,8 @@ void bind_uncertainty(py::module_& m) {
         "`whipple speeds --samples N --seed S --json` (and `whipple eigen ... --samples` with\n"
         "`speeds` [m/s]): mean, standard deviation and 95 % interval of v_d, v_w, v_c and of the\n"
         "eigenvalues at `speeds`. samples in [2, 1e8] (times 1 + the speeds at most 4e6), seed in\n"
-        "[0, 2^64 - 1]; the result does not depend on `threads` (1 to 1024, the GIL released).\n"
+        "[0, 2^64 - 1]; the result does not depend on `threads` (1 to 1024, the GIL released; Ctrl-C\n"
+        "raises KeyboardInterrupt).\n"
         "accept_measured_inertia=True lets drawn sets break the triangle inequality of the inertias\n"
         "as the bicycle may.");
 }

@@ -1,12 +1,13 @@
 // Monte Carlo propagation: against the first-order propagation on a bicycle with small sigmas
 // (agreement within the Monte Carlo error), the same numbers for any number of threads, the
-// rejected sets counted by rule, the draws and the statistics.
+// rejected sets counted by rule, the draws and the statistics, the interrupt.
 #include <gtest/gtest.h>
 
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -108,6 +109,31 @@ TEST(MonteCarlo, SameSeedSameNumbersForAnyNumberOfThreads) {
   }
   options.seed = 43;  // another seed draws other sets
   EXPECT_FALSE(same(monte_carlo(test::test_bicycle("PistaBenchmark"), options).v_w.mean, results[0].v_w.mean));
+}
+
+TEST(MonteCarlo, AnInterruptStopsTheDrawsAndOneThatNeverAsksChangesNothing) {
+  MonteCarloOptions options;
+  options.samples = 200;
+  options.threads = 2;
+  const MonteCarloResult plain = monte_carlo(test::test_bicycle("PistaBenchmark"), options);
+  options.interrupt = [] { return false; };
+  const MonteCarloResult asked = monte_carlo(test::test_bicycle("PistaBenchmark"), options);
+  EXPECT_EQ(asked.accepted, plain.accepted);
+  expect_same(asked.v_w, plain.v_w, "v_w");
+
+  // Four million sets would take minutes: the first answer true ends the run within a set.
+  options.samples = 4000000;
+  options.interrupt = [] { return true; };
+  try {
+    monte_carlo(test::test_bicycle("PistaBenchmark"), options);
+    ADD_FAILURE() << "not interrupted";
+  } catch (const MonteCarloInterrupted& error) {
+    const std::string message = error.what();
+    EXPECT_EQ(message.rfind("Monte Carlo interrupted after ", 0), 0u) << message;
+    EXPECT_TRUE(message.ends_with(" of 4000000 parameter sets")) << message;
+  }
+  options.interrupt = []() -> bool { throw std::runtime_error("from the poll"); };
+  EXPECT_THROW(monte_carlo(test::test_bicycle("PistaBenchmark"), options), std::runtime_error);
 }
 
 // Monte Carlo on two threads of the benchmark with a sigma on one field alone.

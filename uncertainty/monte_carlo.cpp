@@ -1,10 +1,14 @@
 #include "whipple/uncertainty/monte_carlo.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <complex>
 #include <exception>
 #include <limits>
+#include <mutex>
 #include <optional>
 #include <random>
 #include <string>
@@ -183,6 +187,11 @@ MonteCarloResult monte_carlo(const ParameterSet& set, const MonteCarloOptions& o
   Samples samples(static_cast<std::size_t>(options.samples), options.speeds.size());
   std::vector<std::optional<Failure>> first_failures(static_cast<std::size_t>(options.threads));
   std::vector<std::exception_ptr> errors(static_cast<std::size_t>(options.threads));
+  std::atomic<bool> stop{false};
+  std::atomic<long> analysed{0};
+  std::mutex mutex;
+  std::condition_variable finished;
+  int running = options.threads;  // guarded by mutex
   {
     std::vector<std::jthread> workers;
     for (int t = 0; t < options.threads; ++t) {
@@ -190,18 +199,39 @@ MonteCarloResult monte_carlo(const ParameterSet& set, const MonteCarloOptions& o
         const auto slot = static_cast<std::size_t>(t);
         try {
           // Each worker takes the indices t, t + threads, ...: its first failure is its lowest.
-          for (long i = t; i < options.samples; i += options.threads) {
+          for (long i = t; i < options.samples && !stop.load(std::memory_order_relaxed); i += options.threads) {
             std::optional<std::string> failure = analyse(set, options, i, samples);
             if (failure && !first_failures[slot]) first_failures[slot] = Failure{i, std::move(*failure)};
+            analysed.fetch_add(1, std::memory_order_relaxed);
           }
         } catch (...) {  // e.g. std::bad_alloc: raised again on the calling thread
           errors[slot] = std::current_exception();
         }
+        const std::lock_guard lock(mutex);
+        --running;
+        finished.notify_one();
       });
+    }
+    if (options.interrupt) {
+      try {
+        std::unique_lock lock(mutex);
+        while (!finished.wait_for(lock, std::chrono::milliseconds(50), [&] { return running == 0; })) {
+          lock.unlock();
+          if (options.interrupt()) stop = true;
+          lock.lock();
+          if (stop) break;
+        }
+      } catch (...) {  // the workers stop before the exception leaves (the jthreads join)
+        stop = true;
+        throw;
+      }
     }
   }
   for (const std::exception_ptr& error : errors)
     if (error) std::rethrow_exception(error);
+  if (stop)
+    throw MonteCarloInterrupted("Monte Carlo interrupted after " + std::to_string(analysed.load()) + " of " +
+                                std::to_string(options.samples) + " parameter sets");
 
   MonteCarloResult out;
   out.samples = options.samples;

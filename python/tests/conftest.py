@@ -15,8 +15,10 @@ import math
 import numbers
 import os
 import pathlib
+import signal
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pytest
@@ -132,6 +134,36 @@ def run_python(code, timeout=60):
     environment = dict(os.environ, PYTHONPATH=os.pathsep.join(p for p in sys.path if p))
     return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                           timeout=timeout, env=environment, check=False)
+
+
+def assert_ctrl_c_interrupts(setup, call):
+    """Runs `setup` and then the statement `call` (one that takes minutes) in a child of this
+    interpreter, sends it SIGINT a second into the call, and asserts that the call raised
+    KeyboardInterrupt within the 10 s allowed."""
+    code = (
+        f"import sys, whipple\n{setup}\n"
+        "print('ready', flush=True)\n"
+        "try:\n"
+        f"    {call}\n"
+        "    print('completed', flush=True)\n"
+        "except KeyboardInterrupt:\n"
+        "    print('interrupted', flush=True)\n"
+        "    sys.exit(0)\n"
+    )
+    environment = dict(os.environ, PYTHONPATH=os.pathsep.join(p for p in sys.path if p))
+    child = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, text=True, env=environment)
+    try:
+        assert child.stdout.readline().strip() == "ready"
+        time.sleep(1.0)
+        child.send_signal(signal.SIGINT)
+        out, err = child.communicate(timeout=10)
+    finally:
+        if child.poll() is None:
+            child.kill()
+            child.communicate()
+    assert out.strip() == "interrupted", (out, err)
+    assert child.returncode == 0, err
 
 
 def read_trajectory_csv(path):

@@ -2,10 +2,6 @@
 the CSV (17 significant digits: float() gives back the very doubles) and the summary."""
 
 import math
-import os
-import signal
-import subprocess
-import sys
 import threading
 import time
 
@@ -13,7 +9,7 @@ import numpy as np
 import pytest
 import whipple
 
-from conftest import BICYCLES_DIR, assert_same, cli_message, read_trajectory_csv, run_cli_json
+from conftest import BICYCLES_DIR, assert_ctrl_c_interrupts, assert_same, cli_message, read_trajectory_csv, run_cli_json
 
 FISHER = str(BICYCLES_DIR / "FisherBenchmark.txt")
 
@@ -377,30 +373,8 @@ def test_wrong_argument_types_are_type_errors():
 
 
 def test_ctrl_c_stops_a_run_with_keyboard_interrupt():
-    code = (
-        "import sys, whipple\n"
-        "print('ready', flush=True)\n"
-        "try:\n"
-        "    whipple.simulate(duration=500, output_step=0.001, integrator='ida')\n"
-        "    print('completed', flush=True)\n"
-        "except KeyboardInterrupt:\n"
-        "    print('interrupted', flush=True)\n"
-        "    sys.exit(0)\n"
-    )
-    environment = dict(os.environ, PYTHONPATH=os.pathsep.join(p for p in sys.path if p))
-    child = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE,
-                             stderr=subprocess.PIPE, text=True, env=environment)
-    try:
-        assert child.stdout.readline().strip() == "ready"
-        time.sleep(1.0)  # into the run (5 s of processor time here)
-        child.send_signal(signal.SIGINT)
-        out, err = child.communicate(timeout=10)
-    finally:
-        if child.poll() is None:
-            child.kill()
-            child.communicate()
-    assert out.strip() == "interrupted", (out, err)
-    assert child.returncode == 0, err
+    # 500 s of simulated time at 1 ms samples: 5 s of processor time here.
+    assert_ctrl_c_interrupts("", "whipple.simulate(duration=500, output_step=0.001, integrator='ida')")
 
 
 def test_simulations_run_with_the_gil_released():

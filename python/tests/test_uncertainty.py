@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import whipple
 
-from conftest import BICYCLES_DIR
+from conftest import BICYCLES_DIR, assert_ctrl_c_interrupts
 
 # Measured bicycles whose files give the parameters' standard uncertainties (+/-).
 MEASURED = [str(BICYCLES_DIR / name) for name in
@@ -112,3 +112,10 @@ def test_monte_carlo_refuses_what_is_not_an_integer(arguments):
     with pytest.raises(TypeError) as error:
         whipple.monte_carlo(whipple.Bicycle(MEASURED[0]), **arguments)
     assert "expected an integer" in str(error.value)
+
+
+def test_ctrl_c_stops_a_monte_carlo_with_keyboard_interrupt():
+    # 4e6 sets take about two minutes on one thread; the workers stop after the set in hand
+    # and the calling thread asks Python every 50 ms.
+    assert_ctrl_c_interrupts(f"bicycle = whipple.Bicycle({MEASURED[0]!r})",
+                             "whipple.monte_carlo(bicycle, 4000000, threads=2)")

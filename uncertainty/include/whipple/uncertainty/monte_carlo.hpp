@@ -9,10 +9,12 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "whipple/common/error.hpp"
 #include "whipple/core/parameter_set.hpp"
 #include "whipple/core/validate_parameters.hpp"
 #include "whipple/linear/critical_speeds.hpp"
@@ -29,6 +31,9 @@ struct MonteCarloOptions {
   std::vector<double> speeds;   ///< speeds [m/s] for the eigenvalues (may be empty), finite
   ValidationOptions validation; ///< the rules a drawn set must pass (as the nominal set did)
   CriticalSpeedSearch search;   ///< as critical_speeds
+  /// Asked by the calling thread while the workers draw, about every 50 ms (empty: never);
+  /// true stops the draws after the sets in hand (Python's Ctrl-C).
+  std::function<bool()> interrupt;
 
   /// @throws InputError naming "samples", "threads" or "speeds" and the rule broken.
   void validate() const;
@@ -62,8 +67,16 @@ struct MonteCarloResult {
   std::vector<std::array<EigenvalueStatistics, 4>> eigenvalues;  ///< one per options.speeds
 };
 
+/// options.interrupt stopped a Monte Carlo run before all its sets were drawn: there is no
+/// result. The message says how many sets were analysed.
+class MonteCarloInterrupted : public ComputationError {
+ public:
+  using ComputationError::ComputationError;
+};
+
 /// Draws options.samples parameter sets around `set` and analyses each.
-/// @throws InputError from options.validate()
+/// @throws InputError from options.validate(); MonteCarloInterrupted; what options.interrupt
+///   throws (after the workers have stopped)
 MonteCarloResult monte_carlo(const ParameterSet& set, const MonteCarloOptions& options);
 
 /// The parameter set sample `index` of `seed` draws around `set` (not validated).
