@@ -16,8 +16,8 @@ ParameterSet load_command_bicycle(std::string_view spec, bool accept_measured_in
       throw with_measured_inertia_hint(error, "--accept-measured-inertia");
     }
   }();
-  for (const InertiaViolation& violation : inertia_violations(bicycle))
-    std::cerr << "whipple: warning: " << violation.message(spec) << "; accepted by --accept-measured-inertia\n";
+  for (const std::string& warning : waived_inertia_warnings(bicycle, spec, "--accept-measured-inertia"))
+    std::cerr << "whipple: warning: " << warning << "\n";
   return bicycle;
 }
 

@@ -114,4 +114,12 @@ std::vector<InertiaViolation> inertia_violations(const ParameterSet& set) {
   return violations;
 }
 
+std::vector<std::string> waived_inertia_warnings(const ParameterSet& set, std::string_view source,
+                                                 std::string_view waiver) {
+  std::vector<std::string> warnings;
+  for (const InertiaViolation& violation : inertia_violations(set))
+    warnings.push_back(concat({violation.message(source), "; accepted by ", waiver}));
+  return warnings;
+}
+
 }  // namespace whipple

@@ -36,8 +36,8 @@ ParameterSet measured(Read&& read, const std::string& source, bool accept_measur
       throw with_measured_inertia_hint(error, kArgument);
     }
   }();
-  for (const InertiaViolation& violation : inertia_violations(bicycle))
-    py::module_::import("warnings").attr("warn")(violation.message(source) + "; accepted by " + std::string(kArgument));
+  for (const std::string& warning : waived_inertia_warnings(bicycle, source, kArgument))
+    py::module_::import("warnings").attr("warn")(warning);
   return bicycle;
 }
 

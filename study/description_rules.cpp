@@ -225,8 +225,8 @@ long StudyDescription::boundary_count() const {
 std::vector<std::string> waived_inertia_warnings(const StudyDescription& description, std::string_view waiver) {
   std::vector<std::string> warnings;
   for (const ParameterSet& bicycle : description.bicycles)
-    for (const InertiaViolation& violation : inertia_violations(bicycle))
-      warnings.push_back(concat({violation.message(bicycle.name), "; accepted by ", waiver}));
+    for (std::string& warning : whipple::waived_inertia_warnings(bicycle, bicycle.name, waiver))
+      warnings.push_back(std::move(warning));
   return warnings;
 }
 

@@ -67,4 +67,9 @@ struct InertiaViolation {
 /// passes it without options.
 std::vector<InertiaViolation> inertia_violations(const ParameterSet& set);
 
+/// The warning for each of inertia_violations(set), one line each: "<message(source)>;
+/// accepted by <waiver>", `waiver` as the caller spells accept_measured_inertia.
+std::vector<std::string> waived_inertia_warnings(const ParameterSet& set, std::string_view source,
+                                                 std::string_view waiver);
+
 }  // namespace whipple
