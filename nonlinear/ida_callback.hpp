@@ -7,7 +7,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "whipple/common/number_text.hpp"
 
 namespace whipple {
 
@@ -41,26 +40,6 @@ enum class AdvanceOutcome {
   root,     ///< stopped at a root of the root function (roots_found() says which)
   failed,   ///< the integrator gave up (failure_message() has its message)
 };
-
-/// How an integrator's call that reached t with `flag` ended: a callback's exception first
-/// (`callbacks` names what ran them; the slot is cleared), then `root_return`, then a failing
-/// flag (negative) with its name and the integrator's last message; the failures' text goes
-/// to `failure_message`.
-inline AdvanceOutcome advance_outcome(int flag, int root_return, double t, const char* callbacks,
-                                      CallbackErrorSlot& slot, std::string (*flag_name)(int),
-                                      const std::string& last_message, std::string& failure_message) {
-  if (slot.error) {
-    failure_message = std::string(callbacks) + " threw at t = " + format_exact(t) + ": " + exception_text(slot.error);
-    slot.error = nullptr;
-    return AdvanceOutcome::failed;
-  }
-  if (flag == root_return) return AdvanceOutcome::root;
-  if (flag < 0) {
-    failure_message = flag_name(flag) + ": " + last_message;
-    return AdvanceOutcome::failed;
-  }
-  return AdvanceOutcome::reached;  // success or the stop time
-}
 
 /// Runs `body` (returning void) and maps its outcome to a SUNDIALS return code:
 /// 0 on success, 1 on RecoverableCallbackError, -1 on any other exception (stored in `slot`).

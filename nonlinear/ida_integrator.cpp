@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "whipple/common/check.hpp"
+#include "whipple/common/number_text.hpp"
 
 namespace whipple {
 
@@ -74,8 +75,20 @@ AdvanceOutcome IdaIntegrator::advance(double t_out) {
   sunrealtype t_reached = t_;
   const int flag = IDASolve(ida_.get(), t_out, &t_reached, y_.get(), yp_.get(), IDA_NORMAL);
   t_ = t_reached;
-  return advance_outcome(flag, IDA_ROOT_RETURN, t_, "the residual or root function", callback_error_,
-                         &ida_flag_name, last_ida_message_, failure_message_);
+  // A callback's exception first (its slot cleared for the next call), then a root, then a
+  // failing flag with its name and IDA's last message.
+  if (callback_error_.error) {
+    failure_message_ = "the residual or root function threw at t = " + format_exact(t_) + ": " +
+                       exception_text(callback_error_.error);
+    callback_error_.error = nullptr;
+    return AdvanceOutcome::failed;
+  }
+  if (flag == IDA_ROOT_RETURN) return AdvanceOutcome::root;
+  if (flag < 0) {
+    failure_message_ = ida_flag_name(flag) + ": " + last_ida_message_;
+    return AdvanceOutcome::failed;
+  }
+  return AdvanceOutcome::reached;  // success or the stop time
 }
 
 std::vector<int> IdaIntegrator::roots_found() const {
