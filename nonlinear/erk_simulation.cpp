@@ -47,9 +47,7 @@ void run_erk(const RunSetup& run, SimulationResult& result) {
   ode::Vector x;
   while (summary.status == SimulationStatus::completed) {
     if (erk.steps() >= options.max_steps) {
-      summary.status = SimulationStatus::failed;
-      summary.message = "took max_steps = " + std::to_string(options.max_steps) + " steps before t = " +
-                        format_exact(options.duration) + " s";
+      record_step_budget_spent(options, summary);
       break;
     }
     const AdvanceOutcome outcome = erk.step();

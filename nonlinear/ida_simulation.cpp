@@ -88,8 +88,12 @@ void run_ida(const RunSetup& run, SimulationResult& result) {
     ida.set_max_steps(options.max_steps - ida.steps());  // the run's budget, not each interval's
     const AdvanceOutcome outcome = ida.advance(output_time(options, k));
     if (outcome == AdvanceOutcome::failed) {
-      summary.status = SimulationStatus::failed;
-      summary.message = ida.failure_message();
+      if (ida.used_up_max_steps()) {
+        record_step_budget_spent(options, summary);
+      } else {
+        summary.status = SimulationStatus::failed;
+        summary.message = ida.failure_message();
+      }
       break;
     }
     add_sample(ida.t(), ida.y());

@@ -74,6 +74,12 @@ void append_sample(const RunSetup& run, double t, const StateOnConstraints& stat
   }
 }
 
+void record_step_budget_spent(const SimulationOptions& options, SimulationSummary& summary) {
+  summary.status = SimulationStatus::failed;
+  summary.message = "took max_steps = " + std::to_string(options.max_steps) + " steps before t = " +
+                    format_exact(options.duration) + " s";
+}
+
 void record_failure(double t, const std::exception& error, SimulationSummary& summary) {
   if (summary.status != SimulationStatus::completed) return;  // keep the first failure's message
   summary.status = SimulationStatus::failed;

@@ -48,6 +48,10 @@ void record_fall(const std::vector<int>& found, double fall_limit, double t, Sim
 /// the options' interrupt whether to stop, and if so ends the run interrupted.
 void append_sample(const RunSetup& run, double t, const StateOnConstraints& state, SimulationResult& result);
 
+/// Ends the run failed for having taken options.max_steps steps before the duration, in the
+/// same words for both integrators.
+void record_step_budget_spent(const SimulationOptions& options, SimulationSummary& summary);
+
 /// Ends the run failed at t with the error's message, unless it has failed already (the first
 /// failure's message is kept).
 void record_failure(double t, const std::exception& error, SimulationSummary& summary);

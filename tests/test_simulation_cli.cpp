@@ -108,9 +108,15 @@ TEST_F(CommandTest, SimulateExitStatusIsZeroForPhysicalOutcomesAndThreeForAFailu
   EXPECT_EQ(failed.status, 3) << failed.err;
   const nlohmann::json summary = nlohmann::json::parse(failed.out);
   EXPECT_EQ(summary.at("status"), "failed");
-  EXPECT_NE(summary.at("message").get<std::string>().find("IDA_TOO_MUCH_WORK"), std::string::npos);
+  EXPECT_EQ(summary.at("message"), "took max_steps = 50 steps before t = 5 s");
   EXPECT_EQ(summary.at("steps"), 50);
   EXPECT_TRUE(fs::exists(csv));
+  // The explicit path words the same failure alike (and IDA does not repeat it).
+  const CommandRun erk = whipple("simulate --integrator erk --max-steps 5 --json");
+  EXPECT_EQ(erk.status, 3) << erk.err;
+  const nlohmann::json erk_summary = nlohmann::json::parse(erk.out);
+  EXPECT_EQ(erk_summary.at("message"), "took max_steps = 5 steps before t = 5 s");
+  EXPECT_EQ(erk_summary.at("integrator"), "erk");
 }
 
 TEST_F(CommandTest, SimulateRefusesAZeroWheelRadiusAndWritesNoCsv) {
