@@ -14,7 +14,6 @@ whipple_add_library(nonlinear
   constrained_accelerations.cpp
   eom.cpp
   dae_residual.cpp
-  constraint_projection.cpp
   ida_handles.cpp
   ida_integrator.cpp
   initial_conditions.cpp
@@ -29,6 +28,7 @@ whipple_add_library(nonlinear
   erk_integrator.cpp
   ode_model.cpp
   speed_partition.cpp
+  state_from_independent.cpp
   trajectory.cpp
 )
 # SUNDIALS is private: only the integrator's sources (and its private headers) include it.

@@ -6,7 +6,7 @@
 #include "nonlinear/dae_residual.hpp"
 #include "nonlinear/ida_integrator.hpp"
 #include "nonlinear/simulation_run.hpp"
-#include "whipple/nonlinear/constraint_projection.hpp"
+#include "whipple/nonlinear/constrained_accelerations.hpp"
 
 namespace whipple::detail {
 
@@ -65,11 +65,22 @@ void run_ida(const RunSetup& run, SimulationResult& result) {
     event_functions(options, q[kPhi], state_forces(model, q, u, run.inputs(t, q, u), partition).contact, g);
   });
 
-  // Appends the output at t, projected onto the constraints (constraint_projection.hpp).
+  // Appends the output at t: the interpolant's differential unknowns, with theta_B and the
+  // dependent rates solved from them. The interpolant is error-controlled in the differential
+  // unknowns only (docs/nonlinear-model.md, "How constraint drift is prevented").
+  StateOnConstraints sample;
   auto add_sample = [&](double t, const double* y) {
+    Eigen::Vector3d u_I;
+    for (int j = 0; j < 3; ++j) u_I[j] = y[dae::kU + partition.independent[j]];
+    try {
+      state_from_independent(model, part8(y, dae::kQ), u_I, partition, sample);
+    } catch (const std::exception& error) {  // a state the model cannot hold between two steps
+      record_failure(t, error, summary);
+      return;
+    }
+    append_sample(run, t, sample, result);
     // IDA's constraint residuals at its last step, where they are those of its Newton
-    // iteration (the interpolant at t is not error-controlled in the algebraic components).
-    // The rate split is re-picked from the same state's G.
+    // iteration. The rate split of the steps to come is re-picked from the same state's G.
     const double* y_step = ida.step_y();
     const TreeState<double> step_tree = tree_geometry(model, part8(y_step, dae::kQ));
     const ConstraintJacobian<double> G_step = constraint_jacobian(step_tree);
@@ -78,9 +89,6 @@ void run_ida(const RunSetup& run, SimulationResult& result) {
       ida.set_algebraic(algebraic_components(partition));
       ++summary.split_changes;
     }
-    Vector8<double> q = part8(y, dae::kQ), u = part8(y, dae::kU);
-    project_onto_constraints(model, q, u);
-    append_sample(run, t, state_on_constraints(model, q, u, partition), result);
   };
 
   add_sample(0.0, ida.y());

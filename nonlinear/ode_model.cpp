@@ -33,22 +33,15 @@ Vector8<double> free_coordinates(const double* x) {
 }  // namespace
 
 void OdeModel::unpack_into(const double* x, StateOnConstraints& s) {
-  Vector8<double>& q = s.q;
-  q = free_coordinates(x);
-  const double guess = theta_B_ + dtheta_dphi_ * (q[kPhi] - phi_) + dtheta_ddelta_ * (q[kDelta] - delta_);
-  const LeanSteerRotations<double> joints = lean_steer_rotations(model_, q[kPhi], q[kDelta]);
-  theta_B_ = solve_pitch_from(model_, joints, q[kPhi], q[kDelta], guess);  // Phi(q) = 0
-  q[kThetaB] = theta_B_;
-  s.tree = tree_geometry(model_, q, joints);
-  s.G = constraint_jacobian(s.tree);
-  phi_ = q[kPhi];
-  delta_ = q[kDelta];
+  Vector8<double> q = free_coordinates(x);
+  // Newton's start: the last pitch solved, carried to this (phi, delta) to first order.
+  q[kThetaB] = theta_B_ + dtheta_dphi_ * (q[kPhi] - phi_) + dtheta_ddelta_ * (q[kDelta] - delta_);
+  state_from_independent(model_, q, Eigen::Map<const Eigen::Vector3d>(x + kSpeeds), partition_, s);
+  theta_B_ = s.q[kThetaB];
+  phi_ = s.q[kPhi];
+  delta_ = s.q[kDelta];
   dtheta_dphi_ = -s.G(0, kPhi) / s.G(0, kThetaB);  // G's row 0 is Phi_q (contact.hpp)
   dtheta_ddelta_ = -s.G(0, kDelta) / s.G(0, kThetaB);
-  s.motions = AllowedMotions(s.G, partition_);
-  if (!s.motions.regular()) throw NoConfigurationError("the rate split's dependent block of G is singular");
-  s.u = s.motions.N() * Eigen::Map<const Eigen::Vector3d>(x + kSpeeds);  // G u = 0
-  s.tree.motion = tree_motion(s.tree.pose, s.u);
 }
 
 StateOnConstraints OdeModel::unpack(const double* x) {

@@ -85,6 +85,33 @@ TEST(ErkAgainstIda, Section8RunAgreesWithATightReference) {
               erk_error, erk.summary.steps, ida_error, ida.summary.steps, erk_samples, ida_samples, references_gap);
 }
 
+TEST(ErkAgainstIda, IdaSamplesBetweenStepsHoldTheAccuracyOfItsSteps) {
+  // A violent start of a seeded grid (a steer of 0.75 rad at 8.3 m/s, steering back at
+  // 2.4 rad/s): IDA's interpolant between steps is error-controlled in the differential
+  // unknowns only. Its samples, which solve theta_B and the dependent rates from them, are
+  // within 1.4e-8 of the explicit path at rtol 1e-13 and keep the energy to 8.2e-10
+  // (measured); a projection of the whole interpolant onto the constraints gave 1.7e-7 and
+  // 9.2e-9. The limits sit between the two.
+  SimulationOptions options;
+  options.initial.v = 8.326474613955938;
+  options.initial.phi = 0.2832737593920738;
+  options.initial.delta = 0.7545248004486733;
+  options.initial.phi_dot = 1.0224016820928292;
+  options.initial.delta_dot = -2.356990825010299;
+  options.duration = 3.0;
+  const SimulationResult ida = run(options, Integrator::ida);
+  options.rtol = 1e-13;
+  options.atol = 1e-15;
+  const SimulationResult reference = run(options, Integrator::erk);
+  ASSERT_EQ(ida.summary.status, SimulationStatus::completed) << ida.summary.message;
+  ASSERT_EQ(reference.trajectory.size(), ida.trajectory.size());
+  double samples = 0.0;
+  for (std::size_t k = 0; k < ida.trajectory.size(); ++k)
+    samples = std::max(samples, largest_difference(ida.trajectory[k], reference.trajectory[k]));
+  EXPECT_LT(samples, 5e-8);
+  EXPECT_LT(ida.summary.energy.max_relative_drift, 3e-9);
+}
+
 TEST(ErkAgainstIda, RandomStartsEndAlikeWithinTheTolerances) {
   constexpr double rtol = 1e-10, atol = 1e-12;  // the defaults
   int compared = 0, refused = 0, fell = 0;

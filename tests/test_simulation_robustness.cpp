@@ -65,8 +65,9 @@ GridOutcome run_grid(unsigned seed, int count, double rtol, double atol, double 
     if (s.status == SimulationStatus::completed) ++outcome.completed;
     EXPECT_NE(s.status, SimulationStatus::failed) << start << ": " << s.message;
     EXPECT_EQ(s.note, "") << start;  // the explicit path ran by itself, no repeat by IDA
-    // The outputs are projected onto the constraints (constraint_projection.hpp): rounding
-    // of terms of order 1 m and 10 m/s, far below the required 1e-12.
+    // The outputs solve theta_B and the dependent rates from the other unknowns
+    // (state_from_independent): rounding of terms of order 1 m and 10 m/s, far below the
+    // required 1e-12.
     EXPECT_LT(s.max_holonomic_residual, 1e-12) << start;
     EXPECT_LT(s.max_nonholonomic_residual, 1e-12) << start;
     if (s.status == SimulationStatus::completed) {

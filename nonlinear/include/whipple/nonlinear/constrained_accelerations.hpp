@@ -61,6 +61,16 @@ struct StateOnConstraints {
 StateOnConstraints state_on_constraints(const WhippleModel& model, const Vector8<double>& q,
                                         const Vector8<double>& u, const SpeedPartition& partition);
 
+/// The state on the constraints with q's coordinates but theta_B and with the independent
+/// rates u_I of `partition`: theta_B from Phi(q) = 0 by Newton's method started at q's
+/// (solve_pitch_from), the other rates from G u = 0, u = N u_I. These are the unknowns of the
+/// explicit path's ODE, and the ones IDA's interpolant is accurate in at its samples
+/// (docs/nonlinear-model.md). Into `s` in place, which is a few kilobytes.
+/// @throws NoConfigurationError where no pitch puts the front wheel on the ground or the
+///   split's block of G is singular
+void state_from_independent(const WhippleModel& model, const Vector8<double>& q, const Eigen::Vector3d& u_I,
+                            const SpeedPartition& partition, StateOnConstraints& s);
+
 /// The multipliers of the accelerations u' at a state: G^T lambda = M u' - f on the
 /// dependent rows of the state's split, G_D^T lambda = (M u' - f)_D, with M u' - f by the
 /// tree's backward recursion (generalized_residual, dynamics.hpp) and the LU of G_D the

@@ -56,8 +56,8 @@ struct SimulationSummary {
   double max_holonomic_residual{};     ///< max |Phi| over the samples [m]
   double max_nonholonomic_residual{};  ///< max contact-velocity residual over the samples [m/s]
   /// The same two maxima for the integrator's own states at its steps (IDA: the last step
-  /// before each output time), which the IDA samples' projection (constraint_projection.hpp)
-  /// does not touch: what the integrator itself holds.
+  /// before each output time), from which the IDA samples take only the differential
+  /// unknowns (docs/nonlinear-model.md): what the integrator itself holds.
   double max_integrator_holonomic_residual{};     ///< [m]
   double max_integrator_nonholonomic_residual{};  ///< [m/s]
   double cpu_seconds{};      ///< processor time of the run, in the thread that ran it [s]
