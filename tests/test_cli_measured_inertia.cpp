@@ -103,7 +103,7 @@ TEST_F(CommandTest, MeasuredInertiaSimulates) {
   // A second of the section 8 start on Browser: the command's run is the library's to every
   // digit (17 significant digits in the JSON), and energy is conserved as for any bicycle (the
   // whole 5 s run by IDA at the default tolerances drifts by 3.0e-10 relative on the benchmark,
-  // 3.8e-10 on Fisher, 6.8e-10 on Browser): 1e-8 leaves room for rounding on other machines,
+  // 3.7e-10 on Fisher, 4.2e-10 on Browser): 1e-8 leaves room for rounding on other machines,
   // while a model broken by the inertia would drift by orders more.
   const CommandRun run = whipple("simulate --json --duration 1 --accept-measured-inertia --bicycle " + kBrowser);
   const nlohmann::json json = test::parse(run);
