@@ -67,13 +67,18 @@ void run_ida(const RunSetup& run, SimulationResult& result) {
 
   // Appends the output at t: the interpolant's differential unknowns, with theta_B and the
   // dependent rates solved from them. The interpolant is error-controlled in the differential
-  // unknowns only (docs/nonlinear-model.md, "How constraint drift is prevented").
+  // unknowns only (docs/nonlinear-model.md, "How constraint drift is prevented"): those of the
+  // split IDA took its last step in, which a re-pick at an earlier output inside the same step
+  // has not changed yet.
   StateOnConstraints sample;
+  SpeedPartition step_partition = partition;
+  long repicked_after_step = -1;
   auto add_sample = [&](double t, const double* y) {
+    if (ida.steps() > repicked_after_step) step_partition = partition;
     Eigen::Vector3d u_I;
-    for (int j = 0; j < 3; ++j) u_I[j] = y[dae::kU + partition.independent[j]];
+    for (int j = 0; j < 3; ++j) u_I[j] = y[dae::kU + step_partition.independent[j]];
     try {
-      state_from_independent(model, part8(y, dae::kQ), u_I, partition, sample);
+      state_from_independent(model, part8(y, dae::kQ), u_I, step_partition, sample);
     } catch (const std::exception& error) {  // a state the model cannot hold between two steps
       record_failure(t, error, summary);
       return;
@@ -88,11 +93,16 @@ void run_ida(const RunSetup& run, SimulationResult& result) {
     if (update_partition(G_step, partition)) {
       ida.set_algebraic(algebraic_components(partition));
       ++summary.split_changes;
+      repicked_after_step = ida.steps();
     }
   };
 
   add_sample(0.0, ida.y());
   for (long k = 1; k <= output_count(options) && summary.status == SimulationStatus::completed; ++k) {
+    if (ida.steps() >= options.max_steps) {  // IDASetMaxNumSteps(0) would mean IDA's default
+      record_step_budget_spent(options, summary);
+      break;
+    }
     ida.set_max_steps(options.max_steps - ida.steps());  // the run's budget, not each interval's
     const AdvanceOutcome outcome = ida.advance(output_time(options, k));
     if (outcome == AdvanceOutcome::failed) {
