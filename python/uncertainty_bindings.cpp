@@ -50,9 +50,9 @@ py::object monte_carlo(const ParameterSet& bicycle, py::handle samples, py::hand
   try {
     py::gil_scoped_release release;
     document = output::monte_carlo_json(bicycle, options, uncertainty::monte_carlo(bicycle, options));
-  } catch (const uncertainty::MonteCarloInterrupted&) {
-    error->raise();  // Ctrl-C: KeyboardInterrupt
-    throw;           // the interpreter is shutting down
+  } catch (...) {
+    error->raise();  // a Ctrl-C kept by the poll comes first: KeyboardInterrupt
+    throw;
   }
   return to_python(document);
 }

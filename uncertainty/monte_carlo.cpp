@@ -194,26 +194,26 @@ MonteCarloResult monte_carlo(const ParameterSet& set, const MonteCarloOptions& o
   int running = options.threads;  // guarded by mutex
   {
     std::vector<std::jthread> workers;
-    for (int t = 0; t < options.threads; ++t) {
-      workers.emplace_back([&, t] {
-        const auto slot = static_cast<std::size_t>(t);
-        try {
-          // Each worker takes the indices t, t + threads, ...: its first failure is its lowest.
-          for (long i = t; i < options.samples && !stop.load(std::memory_order_relaxed); i += options.threads) {
-            std::optional<std::string> failure = analyse(set, options, i, samples);
-            if (failure && !first_failures[slot]) first_failures[slot] = Failure{i, std::move(*failure)};
-            analysed.fetch_add(1, std::memory_order_relaxed);
+    try {
+      for (int t = 0; t < options.threads; ++t) {
+        workers.emplace_back([&, t] {
+          const auto slot = static_cast<std::size_t>(t);
+          try {
+            // Each worker takes the indices t, t + threads, ...: its first failure is its lowest.
+            for (long i = t; i < options.samples && !stop.load(std::memory_order_relaxed); i += options.threads) {
+              std::optional<std::string> failure = analyse(set, options, i, samples);
+              if (failure && !first_failures[slot]) first_failures[slot] = Failure{i, std::move(*failure)};
+              analysed.fetch_add(1, std::memory_order_relaxed);
+            }
+          } catch (...) {  // e.g. std::bad_alloc: raised again on the calling thread
+            errors[slot] = std::current_exception();
           }
-        } catch (...) {  // e.g. std::bad_alloc: raised again on the calling thread
-          errors[slot] = std::current_exception();
-        }
-        const std::lock_guard lock(mutex);
-        --running;
-        finished.notify_one();
-      });
-    }
-    if (options.interrupt) {
-      try {
+          const std::lock_guard lock(mutex);
+          --running;
+          finished.notify_one();
+        });
+      }
+      if (options.interrupt) {
         std::unique_lock lock(mutex);
         while (!finished.wait_for(lock, std::chrono::milliseconds(50), [&] { return running == 0; })) {
           lock.unlock();
@@ -221,10 +221,10 @@ MonteCarloResult monte_carlo(const ParameterSet& set, const MonteCarloOptions& o
           lock.lock();
           if (stop) break;
         }
-      } catch (...) {  // the workers stop before the exception leaves (the jthreads join)
-        stop = true;
-        throw;
       }
+    } catch (...) {  // a thread the system would not start, or the poll's exception: the
+      stop = true;   // workers started stop before it leaves (the jthreads join)
+      throw;
     }
   }
   for (const std::exception_ptr& error : errors)
