@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "whipple/common/printable_text.hpp"
 #include "whipple/core/load_bicycle.hpp"
 #include "whipple/core/parameter_error.hpp"
 #include "whipple/core/validate_parameters.hpp"
@@ -17,7 +18,7 @@ ParameterSet load_command_bicycle(std::string_view spec, bool accept_measured_in
     }
   }();
   for (const std::string& warning : waived_inertia_warnings(bicycle, spec, "--accept-measured-inertia"))
-    std::cerr << "whipple: warning: " << warning << "\n";
+    std::cerr << "whipple: warning: " << printable(warning) << "\n";
   return bicycle;
 }
 

@@ -7,7 +7,6 @@
 #include <stdexcept>
 #include <string>
 
-
 namespace whipple {
 
 /// Thrown by a residual or right-hand side to ask its integrator (IDA, or the explicit one of

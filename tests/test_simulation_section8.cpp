@@ -44,10 +44,11 @@ TEST(SimulationSection8, EnergyIsConservedAndTheConstraintsHoldAtEveryOutputTime
   EXPECT_EQ(run.summary.energy.max_relative_drift, drift);
   EXPECT_EQ(run.summary.max_holonomic_residual, holonomic);
   EXPECT_EQ(run.summary.max_nonholonomic_residual, contact_velocity);
-  // The samples are projected onto the constraints; IDA's own states at its steps hold
-  // Phi = 0 and G u = 0 to its Newton tolerance, a tenth of rtol |y| + atol
-  // (docs/nonlinear-model.md): below atol 1e-12 m (measured 2e-13 m) and below rtol 1e-10
-  // times the speed scale 4.6 m/s (measured 1.5e-10 m/s).
+  // The samples solve theta_B and the dependent rates from the other unknowns
+  // (state_from_independent); IDA's own states at its steps hold Phi = 0 and G u = 0 to its
+  // Newton tolerance, a tenth of rtol |y| + atol (docs/nonlinear-model.md): below atol
+  // 1e-12 m (measured 2e-13 m) and below rtol 1e-10 times the speed scale 4.6 m/s (measured
+  // 1.5e-10 m/s).
   EXPECT_LT(run.summary.max_integrator_holonomic_residual, 1e-12);
   EXPECT_LT(run.summary.max_integrator_nonholonomic_residual, 1e-10 * 4.6);
   std::printf("section 8 run: max relative energy drift %.3e, max |Phi| %.3e m, max contact "

@@ -25,8 +25,8 @@ constexpr double kUprightDuration = 1.0;
 // Limits, each from the simulator's accuracy (whipple/nonlinear/simulation_options.hpp):
 // rtol 1e-10 keeps the section 8 energy within 1e-9 relative, as documented there;
 constexpr double kEnergyLimit = 1e-9;
-// the outputs are projected onto Phi = 0 and G u = 0, so the residuals are round-off of
-// quantities of order 1 m and 1 m/s; 1e-12 leaves a factor 1e4 for it;
+// the outputs solve theta_B from Phi = 0 and the dependent rates from G u = 0, so the
+// residuals are round-off of quantities of order 1 m and 1 m/s; 1e-12 leaves a factor 1e4 for it;
 constexpr double kConstraintLimit = 1e-12;
 // the mirrored run takes its own steps, each run accurate to about 1e-9 (global error of a
 // few rtol over 5 s): the two agree to 1e-8 in lean, steer [rad] and speed [m/s];
@@ -83,9 +83,10 @@ Section section8_section(const PaperSection8& paper, const NonlinearRuns& runs) 
   section.checks.push_back(bound_check("largest relative energy error |E - E(0)| / |E(0)|", s.energy.max_relative_drift, kEnergyLimit));
   section.checks.push_back(bound_check("largest holonomic residual |Phi| [m]", s.max_holonomic_residual, kConstraintLimit));
   section.checks.push_back(bound_check("largest nonholonomic residual |G u| [m/s]", s.max_nonholonomic_residual, kConstraintLimit));
-  // The rows above are the reported samples, projected onto the constraints; IDA's own
-  // states at its steps hold Phi and G u to its Newton tolerance, a tenth of rtol |y| + atol
-  // (docs/nonlinear-model.md; the runs use the default tolerances).
+  // The rows above are the reported samples, which solve theta_B and the dependent rates
+  // from the other unknowns (state_from_independent); IDA's own states at its steps hold
+  // Phi and G u to its Newton tolerance, a tenth of rtol |y| + atol (docs/nonlinear-model.md;
+  // the runs use the default tolerances).
   section.checks.push_back(bound_check("IDA's own states at its steps: largest |Phi| [m]",
                                        s.max_integrator_holonomic_residual, kConstraintLimit));
   section.checks.push_back(bound_check("IDA's own states at its steps: largest |G u| [m/s] (limit rtol v)",
