@@ -75,7 +75,6 @@ AdvanceOutcome IdaIntegrator::advance(double t_out) {
   sunrealtype t_reached = t_;
   const int flag = IDASolve(ida_.get(), t_out, &t_reached, y_.get(), yp_.get(), IDA_NORMAL);
   t_ = t_reached;
-  used_up_max_steps_ = false;
   // A callback's exception first (its slot cleared for the next call), then a root, then a
   // failing flag with its name and IDA's last message.
   if (callback_error_.error) {
@@ -86,7 +85,6 @@ AdvanceOutcome IdaIntegrator::advance(double t_out) {
   }
   if (flag == IDA_ROOT_RETURN) return AdvanceOutcome::root;
   if (flag < 0) {
-    used_up_max_steps_ = flag == IDA_TOO_MUCH_WORK;
     failure_message_ = ida_flag_name(flag) + ": " + last_ida_message_;
     return AdvanceOutcome::failed;
   }

@@ -80,8 +80,6 @@ class IdaIntegrator {
   long steps() const;  ///< internal steps taken so far
   /// IDA's message and flag name (or the callback's exception) of the last failure.
   const std::string& failure_message() const { return failure_message_; }
-  /// Whether the last advance failed for the step budget of set_max_steps (IDA_TOO_MUCH_WORK).
-  bool used_up_max_steps() const { return used_up_max_steps_; }
 
  private:
   static int residual_callback(sunrealtype t, N_Vector y, N_Vector yp, N_Vector r, void* self);
@@ -98,7 +96,6 @@ class IdaIntegrator {
   CallbackErrorSlot callback_error_;
   std::string last_ida_message_;
   std::string failure_message_;
-  bool used_up_max_steps_ = false;
   double t_;
   // Declaration order matters: the context first, so that it is destroyed last.
   SunContext context_;

@@ -106,7 +106,9 @@ void run_ida(const RunSetup& run, SimulationResult& result) {
     ida.set_max_steps(options.max_steps - ida.steps());  // the run's budget, not each interval's
     const AdvanceOutcome outcome = ida.advance(output_time(options, k));
     if (outcome == AdvanceOutcome::failed) {
-      if (ida.used_up_max_steps()) {
+      // IDA checks its budget before each step, so a failure at the whole budget is that
+      // (IDA_TOO_MUCH_WORK); any other fails an attempt within it.
+      if (ida.steps() >= options.max_steps) {
         record_step_budget_spent(options, summary);
       } else {
         summary.status = SimulationStatus::failed;
