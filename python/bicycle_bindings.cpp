@@ -9,6 +9,7 @@
 
 #include "python/arrays.hpp"
 #include "python/bindings.hpp"
+#include "python/python_error.hpp"
 #include "python/python_json.hpp"
 #include "whipple/common/number_text.hpp"
 #include "whipple/core/load_bicycle.hpp"
@@ -36,8 +37,7 @@ ParameterSet measured(Read&& read, const std::string& source, bool accept_measur
       throw with_measured_inertia_hint(error, kArgument);
     }
   }();
-  for (const std::string& warning : waived_inertia_warnings(bicycle, source, kArgument))
-    py::module_::import("warnings").attr("warn")(warning);
+  warn_each(waived_inertia_warnings(bicycle, source, kArgument));
   return bicycle;
 }
 

@@ -30,4 +30,10 @@ bool InterruptPoll::operator()() {
   return true;
 }
 
+void warn_each(const std::vector<std::string>& warnings) {
+  if (warnings.empty()) return;
+  const py::object warn = py::module_::import("warnings").attr("warn");
+  for (const std::string& warning : warnings) warn(warning);
+}
+
 }  // namespace whipple::python

@@ -1,11 +1,14 @@
 // What a long computation run with the GIL released needs from Python: the first Python
 // exception raised in its callbacks (an inputs function, Ctrl-C), kept and raised again when
-// the computation returns, and the poll that turns Ctrl-C into that exception.
+// the computation returns, and the poll that turns Ctrl-C into that exception; and the
+// library's warning lines as Python warnings.
 #pragma once
 
 #include <chrono>
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include <pybind11/pybind11.h>
 
@@ -36,5 +39,9 @@ struct InterruptPoll {
 
   bool operator()();
 };
+
+/// One UserWarning (warnings.warn) for each line, with the GIL held.
+/// @throws py::error_already_set if the warnings filter turns one into an error
+void warn_each(const std::vector<std::string>& warnings);
 
 }  // namespace whipple::python

@@ -122,8 +122,7 @@ py::dict run_study_folder(const py::object& description, const py::object& outpu
           : read_study_description(path_argument(description, "description (a dict or the path of a description file)"));
   if (jobs < 0) throw py::value_error("jobs: " + std::to_string(jobs) + " must be 0 (one per core) or more");
   // As the command warns: one UserWarning for each body the description's waiver let through.
-  for (const std::string& warning : waived_inertia_warnings(parsed, "\"accept_measured_inertia\""))
-    py::module_::import("warnings").attr("warn")(warning);
+  warn_each(waived_inertia_warnings(parsed, "\"accept_measured_inertia\""));
   StudyRunOptions options;
   options.jobs = jobs;
   options.resume = resume;
