@@ -17,6 +17,7 @@ const char* to_string(SimulationStatus status) {
     case SimulationStatus::completed: return "completed";
     case SimulationStatus::fell: return "fell";
     case SimulationStatus::failed: return "failed";
+    case SimulationStatus::stopped: return "stopped";
   }
   return "unknown";
 }
@@ -68,6 +69,10 @@ void append_sample(const RunSetup& run, double t, const StateOnConstraints& stat
       result.summary.status = SimulationStatus::failed;
       result.summary.interrupted = true;
       result.summary.message = "interrupted at t = " + format_exact(t) + " s";
+    } else if (run.options.stop_when && result.summary.status == SimulationStatus::completed &&
+               run.options.stop_when(result.trajectory.back())) {
+      result.summary.status = SimulationStatus::stopped;
+      result.summary.message = "stopped at t = " + format_exact(t) + " s";
     }
   } catch (const std::exception& error) {
     record_failure(t, error, result.summary);

@@ -15,9 +15,10 @@ enum class SimulationStatus {
   completed,  ///< reached the duration
   fell,       ///< |phi| passed the fall limit, or a wheel's normal force turned negative
   failed,     ///< the integrator stopped (message has its message)
+  stopped,    ///< SimulationOptions::stop_when ended it at a sample before the duration
 };
 
-/// "completed", "fell", "failed".
+/// "completed", "fell", "failed", "stopped".
 const char* to_string(SimulationStatus status);
 
 /// The event that ended a run "fell".

@@ -10,6 +10,7 @@
 #include "whipple/core/parameters.hpp"
 #include "whipple/nonlinear/coordinates.hpp"
 #include "whipple/nonlinear/initial_conditions.hpp"
+#include "whipple/nonlinear/trajectory.hpp"
 
 namespace whipple {
 
@@ -60,6 +61,10 @@ struct SimulationOptions {
   /// "failed" there, interrupted (SimulationSummary::interrupted), with the samples so far.
   /// Empty: never. For a caller that lets its user stop a long run (Ctrl-C in Python).
   std::function<bool()> interrupt;
+  /// Asked after every output sample, t = 0 included, with that sample: a run for which it
+  /// returns true ends "stopped" there. Empty: never. For a caller that decides the fate of
+  /// a run as it goes (the studies' outcome rules) and needs no samples past the decision.
+  std::function<bool(const TrajectorySample&)> stop_when;
 
   /// @throws InitialConditionError for a non-finite initial condition.
   /// @throws SimulationOptionsError naming the field: a non-finite number; duration <= 0;
