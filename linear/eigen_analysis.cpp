@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 
 #include "whipple/common/check.hpp"
 #include "whipple/common/number_text.hpp"
@@ -191,6 +192,16 @@ std::optional<Eigen::Vector4cd> eigenvalues_4x4(const Eigen::Matrix4d& A) {
   const Eigen::EigenSolver<Eigen::Matrix4d> solver(A, false);
   if (solver.info() != Eigen::Success) return std::nullopt;
   return solver.eigenvalues();
+}
+
+std::optional<EigenDecomposition4x4> eigen_decomposition_4x4(const Eigen::Matrix4d& A) {
+  const Eigen::EigenSolver<Eigen::Matrix4d> solver(A, true);
+  if (solver.info() != Eigen::Success) return std::nullopt;
+  EigenDecomposition4x4 d{solver.eigenvalues(), solver.eigenvectors(), {}};
+  const Eigen::PartialPivLU<Eigen::Matrix4cd> lu(d.V);
+  if (!(lu.rcond() > 1e-12)) return std::nullopt;
+  d.V_inverse = lu.inverse();
+  return d;
 }
 
 EigenAnalysis eigen_analysis(const LinearModel& model, double v, double g) {

@@ -43,6 +43,18 @@ struct EigenAnalysis {
 /// the slowest templates to compile, for every 4 x 4 state matrix whipple analyses.
 std::optional<Eigen::Vector4cd> eigenvalues_4x4(const Eigen::Matrix4d& A);
 
+/// A = V diag(lambda) V^-1, from the same solver.
+struct EigenDecomposition4x4 {
+  Eigen::Vector4cd lambda;  ///< the eigenvalues, as eigenvalues_4x4 orders them
+  Eigen::Matrix4cd V;       ///< the eigenvectors, column k for lambda[k] (unit length)
+  Eigen::Matrix4cd V_inverse;
+};
+
+/// The eigen-decomposition of a real 4 x 4 matrix; nullopt where the iteration does not
+/// converge or the eigenvectors are not independent (a defective matrix: V singular to
+/// rounding, its reciprocal condition number below 1e-12).
+std::optional<EigenDecomposition4x4> eigen_decomposition_4x4(const Eigen::Matrix4d& A);
+
 /// Eigen-analysis of A(v, g) (state_matrix) at one speed: eigenvalues from Eigen's real
 /// Schur form of the fixed-size 4x4 matrix, each polished by a Newton step on (6.5);
 /// eigenvectors from the null space of M lambda^2 + v C1 lambda + g K0 + v^2 K2.
