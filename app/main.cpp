@@ -213,10 +213,12 @@ int main(int argc, char** argv) {
           std::string("start ") + what + ": one value, or START:STOP:STEP or V1,V2,... for an axis of the grid");
     }
     const std::pair<const char*, const char*> numbers[] = {
-        {"duration", "each run's length [s] (default 10)"}, {"output-step", "between the samples judged [s] (default 0.01)"},
+        {"max-duration", "each run goes on until its outcome is decided, up to this [s] (default 60)"},
+        {"output-step", "between the samples judged [s] (default 0.01)"},
         {"fall-limit", "|phi| that ends a run fallen [rad] (default 1.2)"}, {"rtol", "relative tolerance (default 1e-8)"},
         {"atol", "absolute tolerance (default 1e-10)"}, {"boundary-max", "the largest push tried (default 4)"},
-        {"boundary-tolerance", "the boundary's bracket at the end (default 1e-3)"}};
+        {"boundary-tolerance", "the boundary's bracket at the end (default 1e-3)"},
+        {"boundary-scan", "intervals of the scan of [0, max] before bisecting (default 40)"}};
     for (const auto& [name, what] : numbers) {
       std::string field = name;
       std::replace(field.begin(), field.end(), '-', '_');
@@ -225,6 +227,9 @@ int main(int argc, char** argv) {
           std::string("--") + name, [&study, field](double x) { study.numbers.emplace_back(field, x); }, what)
           ->check(kFinite);
     }
+    // Hidden: the fixed-duration rules' option, refused by the description's reader, which says why.
+    command->add_option_function<double>("--duration", [&study](double x) { study.numbers.emplace_back("duration", x); })
+        ->group("");
     command->add_option("--integrator", study.integrator, "erk (the studies' default) or ida")
         ->check(CLI::IsMember({"ida", "erk"}));
     command->add_option("--boundary", study.boundary, "search the largest push that recovers: lean_rate, steer_rate, lean or steer");

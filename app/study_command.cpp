@@ -122,13 +122,18 @@ std::string report_text(const std::string& dir, const StudyDescription& descript
   if (!description.boundary) return out;
   const study::StartQuantity push = description.boundary->push;
   out += concat({"boundary of the ", to_string(push), " push:\n", cell("bicycle", 12), cell("speed [m/s]", 14),
-                 cell(concat({"recovers [", unit_of(push), "]"}), 24), "does not recover\n"});
+                 cell(concat({"recovers [", unit_of(push), "]"}), 24), cell("does not recover", 30),
+                 "converged  other edges\n"});
   for (const study::BoundaryRecord& row : database.boundaries()) {
     const std::string above = row.does_not_recover ? concat({format_short(*row.does_not_recover), " (",
                                                              to_string(*row.outcome_above), ")"})
                                                    : "none up to the maximum";
+    std::string others;  // the edges below the top one, where the recovering pushes are no interval
+    for (std::size_t i = 0; i + 1 < row.edges.size(); ++i)
+      others += concat({i == 0 ? "" : ", ", format_short(row.edges[i].low), "..", format_short(row.edges[i].high)});
     out += concat({cell(row.bicycle, 12), cell(format_short(row.speed), 14),
-                   cell(row.recovers ? format_short(*row.recovers) : "none", 24), above, "\n"});
+                   cell(row.recovers ? format_short(*row.recovers) : "none", 24), cell(above, 30),
+                   cell(row.converged ? "yes" : "NO", 11), others.empty() ? "-" : others, "\n"});
   }
   return out;
 }

@@ -1,6 +1,7 @@
-// Speed of studies: runs per second of 5 s runs (the studies' default integration, ERK at
-// rtol 1e-8), with one worker and with two, written into a fresh database each time; the
-// ratio of the two per-worker rates is the parallel efficiency.
+// Speed of studies: runs per second of runs that go on until their outcome is decided (at most
+// the default 60 s; the studies' default integration, ERK at rtol 1e-8), with one worker and
+// with two, written into a fresh database each time; the ratio of the two per-worker rates is
+// the parallel efficiency.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -16,8 +17,8 @@ namespace {
 using namespace whipple;
 using namespace whipple::study;
 
-/// 400 runs of 5 s over speed 0.5 ... 10 m/s and lean-rate push 0 ... 1.9 rad/s:
-/// recoveries, weaves, turns and falls, as a study meets them.
+/// 400 runs over speed 0.5 ... 10 m/s and lean-rate push 0 ... 1.9 rad/s: recoveries,
+/// capsizes, bounded weaves and falls, as a study meets them.
 StudyDescription study_of_400() {
   StudyDescription description;
   description.bicycles = {benchmark_bicycle()};
@@ -25,7 +26,6 @@ StudyDescription study_of_400() {
   for (int k = 1; k <= 20; ++k) speed.values.push_back(0.5 * k);
   for (int k = 0; k < 20; ++k) push.values.push_back(0.1 * k);
   description.grid = {speed, push};
-  description.duration = 5.0;
   return description;
 }
 

@@ -67,6 +67,18 @@ py::list boundaries_list(const std::vector<BoundaryRecord>& boundaries) {
     row["recovers"] = optional_float(b.recovers);
     row["does_not_recover"] = optional_float(b.does_not_recover);
     row["outcome_above"] = b.outcome_above ? py::object(py::str(to_string(*b.outcome_above))) : py::object(py::none());
+    py::list edges;
+    for (const BoundaryEdge& e : b.edges) {
+      py::dict edge;
+      edge["low"] = e.low;
+      edge["high"] = e.high;
+      edge["at_low"] = to_string(e.at_low);
+      edge["at_high"] = to_string(e.at_high);
+      edges.append(edge);
+    }
+    row["edges"] = edges;
+    row["converged"] = b.converged;
+    row["linear_push"] = optional_float(b.linear_push);
     row["runs"] = b.runs;
     row["cpu_seconds"] = b.cpu_seconds;
     list.append(row);
@@ -155,7 +167,8 @@ void bind_study(py::module_& m) {
         "creation date and the bicycles' linear critical speeds; 'runs': each column of `whipple study\n"
         "export` as a numpy array (int64 or float64, NaN where a value is absent) or a list of str,\n"
         "ordered by run; 'units': the unit of each column ('' for none); 'boundaries': one dict per\n"
-        "speed of the boundary search (recovers, does_not_recover, outcome_above, None where absent)}.");
+        "speed of the boundary search (recovers, does_not_recover, outcome_above, linear_push, None where\n"
+        "absent; edges, a list of dicts low, high, at_low, at_high; converged)}.");
   m.def("run_study", &run_study_folder, py::arg("description"), py::arg("output"), py::kw_only(), py::arg("jobs") = 0,
         py::arg("resume") = false,
         "Runs a study, as `whipple study DESCRIPTION --output OUTPUT --no-plot`: `description` a dict in\n"

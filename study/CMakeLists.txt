@@ -7,7 +7,9 @@ whipple_add_library(study
   study_description.cpp
   description_rules.cpp
   description_json.cpp
+  fate.cpp
   outcome.cpp
+  edges_json.cpp
   study_runs.cpp
   study_database.cpp
   runs_csv.cpp

@@ -37,9 +37,11 @@ Json random_json(const RandomSample& sample) {
   return {{"seed", sample.seed}, {"count", sample.count}, {"ranges", ranges}};
 }
 
-Json outcome_json(const OutcomeRules& rules) {
-  return {{"lean", rules.lean},           {"steer", rules.steer}, {"lean_rate", rules.lean_rate},
-          {"steer_rate", rules.steer_rate}, {"hold", rules.hold}};
+Json outcome_json(const FateRules& rules) {
+  return {{"safety", rules.safety},
+          {"weave_tolerance", rules.weave_tolerance},
+          {"steady_rate", rules.steady_rate},
+          {"steady_hold", rules.steady_hold}};
 }
 
 Json boundary_json(const std::optional<BoundarySearch>& search) {
@@ -47,7 +49,8 @@ Json boundary_json(const std::optional<BoundarySearch>& search) {
   return {{"push", to_string(search->push)},
           {"speeds", search->speeds},
           {"max", search->max},
-          {"tolerance", search->tolerance}};
+          {"tolerance", search->tolerance},
+          {"scan", search->scan}};
 }
 
 }  // namespace
@@ -60,7 +63,7 @@ std::string canonical_json(const StudyDescription& description) {
   document["start"] = start_json(description.start);
   if (description.random) document["random"] = random_json(*description.random);
   else if (!description.grid.empty()) document["grid"] = grid_json(description.grid);
-  document["duration"] = description.duration;
+  document["max_duration"] = description.max_duration;
   document["output_step"] = description.output_step;
   document["fall_limit"] = description.fall_limit;
   document["integrator"] = to_string(description.integrator);
@@ -101,28 +104,33 @@ std::string example_description() {
   "grid": {"speed": "1:10:0.5", "lean_rate": "0:3:0.25"},
   // Instead of "grid": count starts drawn uniformly from the ranges [min, max], seeded.
   // "random": {"seed": 1, "count": 1000, "ranges": {"speed": [0.5, 10], "lean": [-0.6, 0.6]}},
-  "duration": 10,        // each run's length [s]
+  "max_duration": 60,    // each run goes on until its outcome is decided, up to this [s]
   "output_step": 0.01,   // between the samples the outcome rules read [s]
   "fall_limit": 1.2,     // |lean| that ends a run "fell" [rad], in (0, pi/2)
   "integrator": "erk",   // "erk" (explicit Runge-Kutta, faster) or "ida" (BDF on the DAE)
   "rtol": 1e-8,          // relative tolerance, in [1e-14, 0.1]
   "atol": 1e-10,         // absolute tolerance [m, rad, m/s, rad/s], > 0
   "max_steps": 1000000,  // integrator steps after which a run ends "failed"
-  // A run is upright when all four stay below their thresholds for the last `hold` seconds.
+  // The constants of the outcome rules (docs/studies.md, "Outcomes"): near upright the
+  // linear model decides once its slowest rate is `safety` times the neglected terms' rate;
+  // a weave is bounded once its half amplitude and mean change by less than
+  // `weave_tolerance` of it over a cycle; a turn is steady once both rates stay below
+  // `steady_rate` for `steady_hold`, falling.
   "outcome": {
-    "lean": 0.01,        // [rad]
-    "steer": 0.01,       // [rad]
-    "lean_rate": 0.01,   // [rad/s]
-    "steer_rate": 0.01,  // [rad/s]
-    "hold": 1            // [s], in (0, duration]
+    "safety": 10,            // at least 1
+    "weave_tolerance": 1e-2, // in (0, 0.1]
+    "steady_rate": 1e-4,     // [rad/s]
+    "steady_hold": 2         // [s], > 0
   },
-  // At each speed, the largest push of "push" (replacing the start's value) that still comes
-  // back upright, by bisection on [0, max] down to tolerance. Leave out for no search.
+  // At each speed, the pushes of "push" (replacing the start's value) that recover: 0,
+  // max/scan, ..., max tried, then every change between recovered and not bisected down to
+  // tolerance. Leave out for no search.
   "boundary": {
     "push": "lean_rate",  // lean, steer, lean_rate or steer_rate
     "speeds": "1:10:0.5", // [m/s]
     "max": 4,             // the largest push tried [unit of push]
-    "tolerance": 1e-3     // the bracket's width at the end [unit of push], in [1e-12 max, max)
+    "tolerance": 1e-3,    // the bracket's width at the end [unit of push], in [1e-12 max, max)
+    "scan": 40            // intervals of the scan of [0, max], 1 to 10,000
   }
 }
 )";

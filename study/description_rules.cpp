@@ -89,7 +89,7 @@ struct Checker {
   /// The options as SimulationOptions::validate sees them; its message names its field as
   /// the description does ("simulation option rtol = ...: must lie in ...").
   void simulation() const {
-    for (auto [key, value] : {std::pair{"duration", d.duration}, std::pair{"output_step", d.output_step},
+    for (auto [key, value] : {std::pair{"max_duration", d.max_duration}, std::pair{"output_step", d.output_step},
                               std::pair{"fall_limit", d.fall_limit}, std::pair{"rtol", d.rtol},
                               std::pair{"atol", d.atol}})
       require_finite(value, key);
@@ -111,6 +111,7 @@ struct Checker {
     if (!message.starts_with(prefix) || colon == std::string::npos) fail(source, "simulation options", message);
     std::string field = message.substr(prefix.size(), equals - prefix.size());
     if (field == "initial lean phi") field = "start.lean";
+    if (field == "duration") field = "max_duration";  // each run's, which the description bounds
     fail(source, field, std::string_view(message).substr(colon + 2));
   }
 
@@ -163,13 +164,14 @@ struct Checker {
   }
 
   void outcome() const {
-    for (auto [key, value] : {std::pair{"outcome.lean", d.rules.lean}, std::pair{"outcome.steer", d.rules.steer},
-                              std::pair{"outcome.lean_rate", d.rules.lean_rate},
-                              std::pair{"outcome.steer_rate", d.rules.steer_rate}})
-      require_positive(value, key);
-    require_finite(d.rules.hold, "outcome.hold");
-    require(d.rules.hold > 0.0 && d.rules.hold <= d.duration, "outcome.hold",
-            concat({"must be in (0, duration = ", format_short(d.duration), "], not ", format_short(d.rules.hold)}));
+    const FateRules& rules = d.rules;
+    require_finite(rules.safety, "outcome.safety");
+    require(rules.safety >= 1.0, "outcome.safety", concat({"must be at least 1, not ", format_short(rules.safety)}));
+    require_finite(rules.weave_tolerance, "outcome.weave_tolerance");
+    require(rules.weave_tolerance > 0.0 && rules.weave_tolerance <= 0.1, "outcome.weave_tolerance",
+            concat({"must be in (0, 0.1], not ", format_short(rules.weave_tolerance)}));
+    require_positive(rules.steady_rate, "outcome.steady_rate");
+    require_positive(rules.steady_hold, "outcome.steady_hold");
   }
 
   void boundary() const {
@@ -188,6 +190,8 @@ struct Checker {
     require(search.tolerance >= 1e-12 * search.max && search.tolerance < search.max, "boundary.tolerance",
             concat({"must be in [1e-12 max, max) with max = ", format_short(search.max), ", not ",
                     format_short(search.tolerance)}));
+    require(search.scan >= 1 && search.scan <= 10000, "boundary.scan",
+            concat({"must be 1 to 10,000, not ", std::to_string(search.scan)}));
   }
 };
 
@@ -195,7 +199,7 @@ struct Checker {
 
 SimulationOptions shared_simulation_options(const StudyDescription& description) {
   SimulationOptions options;
-  options.duration = description.duration;
+  options.duration = description.max_duration;
   options.output_step = description.output_step;
   options.fall_limit = description.fall_limit;
   options.integrator = description.integrator;

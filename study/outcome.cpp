@@ -2,46 +2,32 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
+
+#include "whipple/common/number_text.hpp"
 
 namespace whipple::study {
-namespace {
 
-bool rates_steady(const TrajectorySample& s, const OutcomeRules& rules) {
-  return std::abs(s.u[kPhi]) < rules.lean_rate && std::abs(s.u[kDelta]) < rules.steer_rate;
+Outcome outcome_of(Fate fate) {
+  switch (fate) {
+    case Fate::recovered: return Outcome::recovered;
+    case Fate::capsizes: return Outcome::capsizes;
+    case Fate::weave_grows: return Outcome::weave_grows;
+    case Fate::bounded_weave: return Outcome::bounded_weave;
+    case Fate::steady_turn: return Outcome::steady_turn;
+  }
+  return Outcome::undecided;  // unreachable for a value of the enumeration
 }
 
-bool upright(const TrajectorySample& s, const OutcomeRules& rules) {
-  return std::abs(s.q[kPhi]) < rules.lean && std::abs(s.q[kDelta]) < rules.steer && rates_steady(s, rules);
-}
-
-/// The time from which every sample to the end keeps `holds`, if that lasts rules.hold.
-template <class Holds>
-std::optional<double> settled_since(const Trajectory& samples, const OutcomeRules& rules, Holds holds) {
-  auto first_held = samples.end();
-  while (first_held != samples.begin() && holds(*(first_held - 1), rules)) --first_held;
-  if (first_held == samples.end()) return std::nullopt;
-  const double since = first_held->t;
-  if (samples.back().t - since < rules.hold) return std::nullopt;
-  return since;
-}
-
-Outcome fall_outcome(FallEvent event) {
-  return event == FallEvent::lean_limit ? Outcome::fell : Outcome::lifted;
-}
-
-}  // namespace
-
-RunRecord judge_run(const SimulationResult& result, const OutcomeRules& rules) {
+RunRecord judge_run(const SimulationResult& result, const FateWatch& watch) {
   const SimulationSummary& summary = result.summary;
-  const Trajectory& samples = result.trajectory;
   RunRecord record;
   record.message = summary.message;
   record.end_time = summary.t_end;
   record.final_speed = summary.final.v;
   record.final_lean = summary.final.q[kPhi];
   record.final_steer = summary.final.q[kDelta];
-  for (const TrajectorySample& s : samples) record.max_abs_lean = std::max(record.max_abs_lean, std::abs(s.q[kPhi]));
+  for (const TrajectorySample& s : result.trajectory)
+    record.max_abs_lean = std::max(record.max_abs_lean, std::abs(s.q[kPhi]));
   record.energy_drift = summary.energy.max_relative_drift;
   record.holonomic_residual = summary.max_holonomic_residual;
   record.nonholonomic_residual = summary.max_nonholonomic_residual;
@@ -50,20 +36,20 @@ RunRecord judge_run(const SimulationResult& result, const OutcomeRules& rules) {
   switch (summary.status) {
     case SimulationStatus::failed:
       record.outcome = Outcome::failed;
-      return record;
-    case SimulationStatus::fell:
-      record.outcome = fall_outcome(summary.fall_event);
-      record.fall_time = summary.t_end;
-      return record;
-    case SimulationStatus::completed:
       break;
-  }
-  if ((record.settling_time = settled_since(samples, rules, upright))) {
-    record.outcome = Outcome::upright;
-  } else if ((record.settling_time = settled_since(samples, rules, rates_steady))) {
-    record.outcome = Outcome::turning;
-  } else {
-    record.outcome = Outcome::weaving;
+    case SimulationStatus::fell:
+      record.outcome = summary.fall_event == FallEvent::lean_limit ? Outcome::fell : Outcome::lifted;
+      record.fall_time = summary.t_end;
+      break;
+    case SimulationStatus::stopped:
+      record.outcome = outcome_of(*watch.fate());
+      record.decided_time = watch.decided_at();
+      record.final_speed = watch.final_speed();
+      record.message = std::string(to_string(record.outcome)) + ": decided at t = " + format_exact(watch.decided_at()) + " s";
+      break;
+    case SimulationStatus::completed:
+      record.outcome = Outcome::undecided;
+      break;
   }
   return record;
 }

@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "study/edges_json.hpp"
+
 #include <cmath>
 #include <limits>
 
@@ -42,7 +44,7 @@ RowJson encode(const RunRecord& r) {
           {"numbers", {number(r.end_time), number(r.final_speed), number(r.final_lean), number(r.final_steer),
                        number(r.max_abs_lean), number(r.energy_drift), number(r.holonomic_residual),
                        number(r.nonholonomic_residual), number(r.cpu_seconds)}},
-          {"settling_time", optional_number(r.settling_time)},
+          {"decided_time", optional_number(r.decided_time)},
           {"fall_time", optional_number(r.fall_time)},
           {"steps", r.steps}};
 }
@@ -65,7 +67,7 @@ RunRecord decode_run(const RowJson& j) {
   double* fields[] = {&r.end_time,     &r.final_speed,  &r.final_lean,         &r.final_steer,          &r.max_abs_lean,
                       &r.energy_drift, &r.holonomic_residual, &r.nonholonomic_residual, &r.cpu_seconds};
   for (std::size_t i = 0; i < std::size(fields); ++i) *fields[i] = number(n.at(i));
-  r.settling_time = optional_number(j.at("settling_time"));
+  r.decided_time = optional_number(j.at("decided_time"));
   r.fall_time = optional_number(j.at("fall_time"));
   r.steps = j.at("steps").get<long>();
   return r;
@@ -80,6 +82,9 @@ RowJson encode(const BoundaryRecord& b) {
           {"recovers", optional_number(b.recovers)},
           {"does_not_recover", optional_number(b.does_not_recover)},
           {"outcome_above", b.outcome_above ? RowJson::array({static_cast<int>(*b.outcome_above)}) : RowJson::array()},
+          {"edges", edges_json(b.edges)},
+          {"converged", b.converged},
+          {"linear_push", optional_number(b.linear_push)},
           {"runs", b.runs},
           {"cpu_seconds", number(b.cpu_seconds)}};
 }
@@ -94,6 +99,13 @@ BoundaryRecord decode_boundary(const RowJson& j) {
   b.recovers = optional_number(j.at("recovers"));
   b.does_not_recover = optional_number(j.at("does_not_recover"));
   if (const RowJson& above = j.at("outcome_above"); !above.empty()) b.outcome_above = static_cast<Outcome>(above.at(0).get<int>());
+  try {
+    b.edges = edges_from_json(j.at("edges").get<std::string>());
+  } catch (const std::invalid_argument& error) {
+    throw ComputationError(std::string("a study row received from another rank is malformed: ") + error.what());
+  }
+  b.converged = j.at("converged").get<bool>();
+  b.linear_push = optional_number(j.at("linear_push"));
   b.runs = j.at("runs").get<long>();
   b.cpu_seconds = number(j.at("cpu_seconds"));
   return b;

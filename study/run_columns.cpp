@@ -29,7 +29,7 @@ std::vector<RunColumn> make_columns() {
       {"final_lean", "rad", [](R r) { return RunCell(r.final_lean); }},
       {"final_steer", "rad", [](R r) { return RunCell(r.final_steer); }},
       {"max_abs_lean", "rad", [](R r) { return RunCell(r.max_abs_lean); }},
-      {"settling_time", "s", [](R r) { return RunCell(r.settling_time); }},
+      {"decided_time", "s", [](R r) { return RunCell(r.decided_time); }},
       {"fall_time", "s", [](R r) { return RunCell(r.fall_time); }},
       {"energy_drift", "", [](R r) { return RunCell(r.energy_drift); }},
       {"holonomic_residual", "m", [](R r) { return RunCell(r.holonomic_residual); }},

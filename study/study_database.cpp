@@ -1,16 +1,17 @@
 // The study database, one SQLite file (docs/studies.md, "The database", has the schema with units):
 //
-//   study           key TEXT PRIMARY KEY, value TEXT: "whipple-study" = "1" marks the file
+//   study           key TEXT PRIMARY KEY, value TEXT: "whipple-study" = "2" marks the file
 //                   as ours (the format); description, description_hash, version, commit,
 //                   created, run_count, boundary_count.
 //   bicycles        position INTEGER PRIMARY KEY, name, v_d, v_w, v_c (NULL: no such speed).
 //   runs            run INTEGER PRIMARY KEY, hash, bicycle, the start (speed, lean, steer,
 //                   lean_rate, steer_rate, yaw), outcome, message, end_time, final_speed,
-//                   final_lean, final_steer, max_abs_lean, settling_time, fall_time,
+//                   final_lean, final_steer, max_abs_lean, decided_time, fall_time,
 //                   energy_drift, holonomic_residual, nonholonomic_residual, steps.
 //   run_costs       run INTEGER PRIMARY KEY, cpu_seconds.
 //   boundary        task INTEGER PRIMARY KEY, hash, bicycle, speed, push, recovers,
-//                   does_not_recover, outcome_above, runs.
+//                   does_not_recover, outcome_above, edges (JSON), converged, linear_push,
+//                   runs.
 //   boundary_costs  task INTEGER PRIMARY KEY, cpu_seconds.
 //
 // The processor times live in tables of their own: they differ between repetitions, while
@@ -44,13 +45,16 @@
 
 #include "whipple/common/concat.hpp"
 #include "whipple/common/build_info.hpp"  // utc_now
+#include "study/edges_json.hpp"
 
 namespace whipple::study {
 
 namespace {
 
 constexpr const char* kMarkerKey = "whipple-study";
-constexpr const char* kFormat = "1";  // the schema's version, in the marker
+constexpr const char* kFormat = "2";  // the schema's version, in the marker
+// Format 1 judged runs of a fixed duration by thresholds at their end (docs/studies.md, "Outcomes").
+constexpr const char* kFormat1 = "1";
 constexpr int kBusyMilliseconds = 5000;  // another process's write transaction: wait, then fail
 
 // SQLite keeps the text of each CREATE statement, comments included: `.schema` shows units.
@@ -83,7 +87,7 @@ CREATE TABLE runs (              -- REAL columns untyped: REAL affinity would st
   final_lean,                    -- REAL [rad]
   final_steer,                   -- REAL [rad]
   max_abs_lean,                  -- REAL [rad]
-  settling_time,                 -- REAL [s]; NULL: not upright or turning
+  decided_time,                 -- REAL [s]; NULL: not decided (undecided, fell, lifted, failed, refused)
   fall_time,                     -- REAL [s]; NULL: did not fall or lift
   energy_drift,                  -- REAL, relative
   holonomic_residual,            -- REAL [m]
@@ -103,6 +107,9 @@ CREATE TABLE boundary (
   recovers,                      -- REAL [unit of push]
   does_not_recover,              -- REAL [unit of push]; NULL: the search's maximum recovers
   outcome_above TEXT,            -- the outcome at does_not_recover; NULL with it
+  edges TEXT NOT NULL,           -- JSON: [{"low", "high", "at_low", "at_high"}, ...], every edge found
+  converged INTEGER NOT NULL,    -- 1: the edges hold at twice the maximum duration
+  linear_push,                   -- REAL [unit of push]: linear model within 10 % up to it; NULL: none
   runs INTEGER NOT NULL
 );
 CREATE TABLE boundary_costs (
@@ -114,19 +121,19 @@ CREATE TABLE boundary_costs (
 constexpr const char* kInsertRun =
     "INSERT INTO runs (run, hash, bicycle, speed, lean, steer, lean_rate, steer_rate, yaw, "
     "outcome, message, end_time, final_speed, final_lean, final_steer, max_abs_lean, "
-    "settling_time, fall_time, energy_drift, holonomic_residual, nonholonomic_residual, steps) "
+    "decided_time, fall_time, energy_drift, holonomic_residual, nonholonomic_residual, steps) "
     "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)";
 constexpr const char* kInsertRunCost = "INSERT INTO run_costs (run, cpu_seconds) VALUES (?, ?)";
 constexpr const char* kSelectRuns =
     "SELECT r.run, r.hash, r.bicycle, r.speed, r.lean, r.steer, r.lean_rate, r.steer_rate, "
     "r.yaw, r.outcome, r.message, r.end_time, r.final_speed, r.final_lean, r.final_steer, "
-    "r.max_abs_lean, r.settling_time, r.fall_time, r.energy_drift, r.holonomic_residual, "
+    "r.max_abs_lean, r.decided_time, r.fall_time, r.energy_drift, r.holonomic_residual, "
     "r.nonholonomic_residual, r.steps, c.cpu_seconds "
     "FROM runs r LEFT JOIN run_costs c ON c.run = r.run ORDER BY r.run";
 
 constexpr const char* kInsertBoundary =
     "INSERT INTO boundary (task, hash, bicycle, speed, push, recovers, does_not_recover, "
-    "outcome_above, runs) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)";
+    "outcome_above, edges, converged, linear_push, runs) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)";
 constexpr const char* kInsertBoundaryCost =
     "INSERT INTO boundary_costs (task, cpu_seconds) VALUES (?, ?)";
 constexpr const char* kSelectRunKeys = "SELECT run, hash, outcome FROM runs ORDER BY run";
@@ -134,7 +141,7 @@ constexpr const char* kSelectBoundaryKeys = "SELECT task, hash FROM boundary ORD
 
 constexpr const char* kSelectBoundaries =
     "SELECT b.task, b.hash, b.bicycle, b.speed, b.push, b.recovers, b.does_not_recover, "
-    "b.outcome_above, b.runs, c.cpu_seconds "
+    "b.outcome_above, b.edges, b.converged, b.linear_push, b.runs, c.cpu_seconds "
     "FROM boundary b LEFT JOIN boundary_costs c ON c.task = b.task ORDER BY b.task";
 
 struct CloseDatabase {
@@ -363,6 +370,11 @@ void check_marker(const DatabaseHandle& connection) {
   use.text(kMarkerKey);
   if (!use.row(what)) fail(connection.file, what);
   const std::string format = use.text();
+  if (format == kFormat1)
+    fail(connection.file,
+         "a study of format 1, whose runs had a fixed duration and were judged by thresholds at its end; this "
+         "whipple decides each run's fate as it goes (docs/studies.md, \"Outcomes\"): run the study again in a "
+         "new folder");
   if (format != kFormat)
     fail(connection.file,
          concat({"a study database of format ", format, "; this whipple reads format ", kFormat}));
@@ -464,7 +476,7 @@ RunRecord read_run(const DatabaseHandle& connection, Use& use) {
   record.final_lean = use.real();
   record.final_steer = use.real();
   record.max_abs_lean = use.real();
-  record.settling_time = use.optional_real();
+  record.decided_time = use.optional_real();
   record.fall_time = use.optional_real();
   record.energy_drift = use.real();
   record.holonomic_residual = use.real();
@@ -472,6 +484,14 @@ RunRecord read_run(const DatabaseHandle& connection, Use& use) {
   record.steps = use.integer();
   record.cpu_seconds = use.real();
   return record;
+}
+
+std::vector<BoundaryEdge> read_edges(const DatabaseHandle& connection, std::string_view row, const std::string& text) {
+  try {
+    return edges_from_json(text);
+  } catch (const std::invalid_argument& error) {
+    fail(connection.file, concat({row, ": ", error.what()}));
+  }
 }
 
 BoundaryRecord read_boundary(const DatabaseHandle& connection, Use& use) {
@@ -488,6 +508,9 @@ BoundaryRecord read_boundary(const DatabaseHandle& connection, Use& use) {
   record.recovers = use.optional_real();
   record.does_not_recover = use.optional_real();
   record.outcome_above = outcome_named(connection, row, use.optional_text());
+  record.edges = read_edges(connection, row, use.text());
+  record.converged = use.integer() != 0;
+  record.linear_push = use.optional_real();
   record.runs = use.integer();
   record.cpu_seconds = use.real();
   return record;
@@ -564,7 +587,7 @@ void StudyDatabase::insert(const RunRecord& record) {
       .real(record.final_lean)
       .real(record.final_steer)
       .real(record.max_abs_lean)
-      .real(record.settling_time)
+      .real(record.decided_time)
       .real(record.fall_time)
       .real(record.energy_drift)
       .real(record.holonomic_residual)
@@ -591,7 +614,11 @@ void StudyDatabase::insert(const BoundaryRecord& record) {
     use.text(to_string(*record.outcome_above));
   else
     use.null();
-  use.integer(record.runs).done(what);
+  use.text(edges_json(record.edges))
+      .integer(record.converged ? 1 : 0)
+      .real(record.linear_push)
+      .integer(record.runs)
+      .done(what);
   Use(connection, connection.insert_boundary_cost).integer(record.task).real(record.cpu_seconds).done(what);
   transaction.commit();
 }

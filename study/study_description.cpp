@@ -316,7 +316,7 @@ Integrator read_integrator(const Reader& reader, const Json& value, const std::s
 }
 
 void read_simulation(const Reader& reader, const Json& document, StudyDescription& d) {
-  for (auto [key, target] : {std::pair{"duration", &d.duration}, std::pair{"output_step", &d.output_step},
+  for (auto [key, target] : {std::pair{"max_duration", &d.max_duration}, std::pair{"output_step", &d.output_step},
                              std::pair{"fall_limit", &d.fall_limit}, std::pair{"rtol", &d.rtol},
                              std::pair{"atol", &d.atol}})
     reader.optional_number(document, "", key, *target);
@@ -326,15 +326,23 @@ void read_simulation(const Reader& reader, const Json& document, StudyDescriptio
                   [&](const Json& v, const std::string& f) { return reader.integer<long>(v, f); });
 }
 
-OutcomeRules read_outcome(const Reader& reader, const Json& document) {
-  OutcomeRules rules;
+// The rules before runs were decided as they went: thresholds held at the end of a run of a
+// fixed duration, which measured the duration as much as the bicycle (docs/studies.md,
+// "Outcomes"). A description written for them is refused, saying why.
+constexpr const char* kFixedDurationRules =
+    "belongs to the fixed-duration outcome rules, which are gone: a run now goes on until its outcome is "
+    "decided, up to max_duration (docs/studies.md, \"Outcomes\")";
+
+FateRules read_outcome(const Reader& reader, const Json& document) {
+  FateRules rules;
   const Json* object = Reader::find(document, "outcome");
   if (!object) return rules;
   reader.require_object(*object, "outcome");
-  reader.check_keys(*object, "outcome", {"lean", "steer", "lean_rate", "steer_rate", "hold"});
-  for (auto [key, target] : {std::pair{"lean", &rules.lean}, std::pair{"steer", &rules.steer},
-                             std::pair{"lean_rate", &rules.lean_rate}, std::pair{"steer_rate", &rules.steer_rate},
-                             std::pair{"hold", &rules.hold}})
+  for (const char* old : {"lean", "steer", "lean_rate", "steer_rate", "hold"})
+    if (object->contains(old)) reader.fail(member_path("outcome", old), kFixedDurationRules);
+  reader.check_keys(*object, "outcome", {"safety", "weave_tolerance", "steady_rate", "steady_hold"});
+  for (auto [key, target] : {std::pair{"safety", &rules.safety}, std::pair{"weave_tolerance", &rules.weave_tolerance},
+                             std::pair{"steady_rate", &rules.steady_rate}, std::pair{"steady_hold", &rules.steady_hold}})
     reader.optional_number(*object, "outcome", key, *target);
   return rules;
 }
@@ -351,13 +359,15 @@ std::optional<BoundarySearch> read_boundary(const Reader& reader, const Json& do
   const Json* object = Reader::find(document, "boundary");
   if (!object) return std::nullopt;
   reader.require_object(*object, "boundary");
-  reader.check_keys(*object, "boundary", {"push", "speeds", "max", "tolerance"});
+  reader.check_keys(*object, "boundary", {"push", "speeds", "max", "tolerance", "scan"});
   BoundarySearch search;
   reader.optional(*object, "boundary", "push", search.push,
                   [&](const Json& v, const std::string& f) { return read_push(reader, v, f); });
   search.speeds = reader.values(reader.required(*object, "boundary", "speeds"), "boundary.speeds");
   reader.optional_number(*object, "boundary", "max", search.max);
   reader.optional_number(*object, "boundary", "tolerance", search.tolerance);
+  reader.optional(*object, "boundary", "scan", search.scan,
+                  [&](const Json& v, const std::string& f) { return reader.integer<long>(v, f); });
   return search;
 }
 
@@ -383,9 +393,10 @@ StudyDescription parse_study_description(std::string_view text, const std::strin
                                          const std::filesystem::path& base_dir) {
   const Json document = parse_document(text, source);
   const Reader reader{source, base_dir};
+  if (Reader::find(document, "duration")) reader.fail("duration", kFixedDurationRules);
   reader.check_keys(document, "",
                     {"bicycle", "bicycles", "accept_measured_inertia", "vary", "start", "grid", "random",
-                     "duration", "output_step", "fall_limit", "integrator", "rtol", "atol", "max_steps", "outcome",
+                     "max_duration", "output_step", "fall_limit", "integrator", "rtol", "atol", "max_steps", "outcome",
                      "boundary"});
   StudyDescription description;
   reader.optional(document, "", "accept_measured_inertia", description.accept_measured_inertia,

@@ -60,7 +60,7 @@ std::vector<std::string> draw_study_figures(const std::filesystem::path& dir, co
       CsvTable outcomes{{header_of(varied[0]), header_of(varied[1]), "outcome", "time [s]", "final_speed [m/s]"}, {}};
       for (const RunRecord& run : runs) {
         if (run.bicycle != name || !on_map(description, run)) continue;
-        const std::optional<double> time = run.settling_time ? run.settling_time : run.fall_time;
+        const std::optional<double> time = run.decided_time ? run.decided_time : run.fall_time;
         outcomes.rows.push_back({value_of(run.start, varied[0]), value_of(run.start, varied[1]),
                                  static_cast<double>(run.outcome), time.value_or(kNaN), run.final_speed});
       }
@@ -68,20 +68,34 @@ std::vector<std::string> draw_study_figures(const std::filesystem::path& dir, co
       write_csv(dir / outcomes_csv, outcomes);
       figures.push_back({"outcome_map", concat({"outcome_map", suffix}), concat({"Outcomes: ", name}),
                          {outcomes_csv, speeds_csv}, ""});
-      figures.push_back({"time_map", concat({"time_map", suffix}), concat({"Settling or fall time: ", name}),
+      figures.push_back({"time_map", concat({"time_map", suffix}), concat({"Time to the outcome: ", name}),
                          {outcomes_csv, speeds_csv}, ""});
     }
     if (description.boundary) {
-      const StartQuantity push = description.boundary->push;
-      CsvTable curve{{"speed [m/s]", concat({"recovers [", unit_of(push), "]"}),
-                      concat({"does_not_recover [", unit_of(push), "]"})}, {}};
-      for (const BoundaryRecord& row : boundaries)
-        if (row.bicycle == name)
-          curve.rows.push_back({row.speed, row.recovers.value_or(kNaN), row.does_not_recover.value_or(kNaN)});
+      const BoundarySearch& search = *description.boundary;
+      const std::string unit = concat({" [", unit_of(search.push), "]"});
+      CsvTable curve{{"speed [m/s]", "recovers" + unit, "does_not_recover" + unit, "linear_push" + unit, "converged"}, {}};
+      // Every interval of recovering pushes, from the edges: one row per interval.
+      CsvTable intervals{{"speed [m/s]", "from" + unit, "to" + unit}, {}};
+      for (const BoundaryRecord& row : boundaries) {
+        if (row.bicycle != name) continue;
+        curve.rows.push_back({row.speed, row.recovers.value_or(kNaN), row.does_not_recover.value_or(kNaN),
+                              row.linear_push.value_or(kNaN), row.converged ? 1.0 : 0.0});
+        double from = 0.0;
+        bool recovering = !row.edges.empty() ? row.edges.front().at_low == Outcome::recovered : row.recovers.has_value();
+        for (const BoundaryEdge& edge : row.edges) {
+          if (recovering) intervals.rows.push_back({row.speed, from, edge.low});
+          from = edge.high;
+          recovering = edge.at_high == Outcome::recovered;
+        }
+        if (recovering) intervals.rows.push_back({row.speed, from, search.max});
+      }
       const std::string boundary_csv = concat({"boundary", suffix, ".csv"});
+      const std::string intervals_csv = concat({"recovering", suffix, ".csv"});
       write_csv(dir / boundary_csv, curve);
+      write_csv(dir / intervals_csv, intervals);
       figures.push_back({"boundary", concat({"boundary", suffix}), concat({"Recoverable push: ", name}),
-                         {boundary_csv, speeds_csv}, header_of(push)});
+                         {boundary_csv, speeds_csv, intervals_csv}, header_of(search.push)});
     }
   }
   if (figures.empty()) return {};

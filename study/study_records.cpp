@@ -22,9 +22,12 @@ std::optional<Enum> from_name(const std::string& text) {
 
 const char* to_string(Outcome outcome) {
   switch (outcome) {
-    case Outcome::upright: return "upright";
-    case Outcome::turning: return "turning";
-    case Outcome::weaving: return "weaving";
+    case Outcome::recovered: return "recovered";
+    case Outcome::capsizes: return "capsizes";
+    case Outcome::weave_grows: return "weave_grows";
+    case Outcome::bounded_weave: return "bounded_weave";
+    case Outcome::steady_turn: return "steady_turn";
+    case Outcome::undecided: return "undecided";
     case Outcome::fell: return "fell";
     case Outcome::lifted: return "lifted";
     case Outcome::failed: return "failed";

@@ -8,6 +8,8 @@
 #include "whipple/common/number_text.hpp"
 #include "whipple/common/version.hpp"
 #include "whipple/core/parameter_fields.hpp"
+#include "whipple/linear/eigen_analysis.hpp"
+#include "whipple/linear/linear_model.hpp"
 #include "whipple/nonlinear/simulation.hpp"
 #include "whipple/study/outcome.hpp"
 
@@ -50,11 +52,15 @@ std::string text_hash(const std::string& text) {
 
 namespace {
 
-/// The judged run from `start`; a start the model cannot hold (the options are valid) is
-/// "refused" with the reason.
-RunRecord judged_run(const StudyDescription& description, const RunStart& start) {
+/// The judged run from `start`, stopped once its fate is decided; a start the model cannot
+/// hold (the options are valid) is "refused" with the reason.
+RunRecord judged_run(const StudyDescription& description, const RunStart& start, double max_duration) {
   try {
-    return judge_run(simulate(simulation_options(description, start)), description.rules);
+    SimulationOptions options = simulation_options(description, start);
+    options.duration = max_duration;
+    FateWatch watch(options.bicycle, description.rules);
+    options.stop_when = [&watch](const TrajectorySample& s) { return watch.observe(s); };
+    return judge_run(simulate(options), watch);
   } catch (const InputError& refused) {
     RunRecord record;
     record.outcome = Outcome::refused;
@@ -88,19 +94,19 @@ std::string run_hash(const StudyDescription& description, const RunStart& start,
   auto add = [&text](double value) { text += ' ' + format_exact(value); };
   for (const ParameterField& field : kParameterFields) add(description.bicycles[start.bicycle].values.*field.member);
   for (StartQuantity quantity : kStartQuantities) add(value_of(start.initial, quantity));
-  for (double x : {description.duration, description.output_step, description.fall_limit, description.rtol,
+  for (double x : {description.max_duration, description.output_step, description.fall_limit, description.rtol,
                    description.atol, static_cast<double>(description.max_steps)})
     add(x);
   text += ' ';
   text += to_string(description.integrator);
-  const OutcomeRules& rules = description.rules;
-  for (double x : {rules.lean, rules.steer, rules.lean_rate, rules.steer_rate, rules.hold}) add(x);
+  const FateRules& rules = description.rules;
+  for (double x : {rules.safety, rules.weave_tolerance, rules.steady_rate, rules.steady_hold}) add(x);
   return text_hash(text + ' ' + what);
 }
 
 RunRecord simulate_run(const StudyDescription& description, long run) {
   const RunStart start = run_start(description, run);
-  RunRecord record = judged_run(description, start);
+  RunRecord record = judged_run(description, start, description.max_duration);
   record.run = run;
   record.hash = run_hash(description, start);
   record.bicycle = description.bicycles[start.bicycle].name;
@@ -123,8 +129,123 @@ std::string boundary_hash(const StudyDescription& description, long task) {
   const BoundarySearch& search = *description.boundary;
   return run_hash(description, boundary_start(description, task),
                   std::string("boundary ") + to_string(search.push) + ' ' + format_exact(search.max) + ' ' +
-                      format_exact(search.tolerance));
+                      format_exact(search.tolerance) + ' ' + std::to_string(search.scan));
 }
+
+namespace {
+
+/// Where the linear model is compared with the runs (linear_push): the first 5 s, about
+/// three weave cycles, within 10 % of the linear lean.
+constexpr double kLinearHorizon = 5.0;
+constexpr double kLinearFraction = 0.1;
+
+/// The edges of the recovering pushes at one maximum duration, and whether any run was
+/// undecided (only then can a longer run change them).
+struct Edges {
+  std::vector<BoundaryEdge> edges;
+  Outcome at_zero = Outcome::failed;  ///< the outcome without a push
+  bool undecided = false;
+  long runs = 0;
+};
+
+Edges find_edges(const StudyDescription& description, const RunStart& start, double max_duration) {
+  const BoundarySearch& search = *description.boundary;
+  Edges found;
+  auto outcome_at = [&](double push) {
+    RunStart pushed = start;
+    value_of(pushed.initial, search.push) = push;
+    ++found.runs;
+    const Outcome outcome = judged_run(description, pushed, max_duration).outcome;
+    if (outcome == Outcome::undecided) found.undecided = true;
+    return outcome;
+  };
+  const auto scan = static_cast<double>(search.scan);
+  double low = 0.0;
+  Outcome at_low = found.at_zero = outcome_at(low);
+  for (long i = 1; i <= search.scan; ++i) {
+    const double high = i == search.scan ? search.max : search.max * (static_cast<double>(i) / scan);
+    const Outcome at_high = outcome_at(high);
+    if ((at_low == Outcome::recovered) != (at_high == Outcome::recovered)) {
+      BoundaryEdge edge{low, high, at_low, at_high};
+      // Bisection keeps the two sides apart until they are closer than the tolerance (or
+      // adjacent doubles).
+      for (double middle = 0.5 * (edge.low + edge.high);
+           edge.high - edge.low > search.tolerance && middle != edge.low && middle != edge.high;
+           middle = 0.5 * (edge.low + edge.high)) {
+        const Outcome at_middle = outcome_at(middle);
+        if ((at_middle == Outcome::recovered) == (edge.at_low == Outcome::recovered)) {
+          edge.low = middle;
+          edge.at_low = at_middle;
+        } else {
+          edge.high = middle;
+          edge.at_high = at_middle;
+        }
+      }
+      found.edges.push_back(edge);
+    }
+    low = high;
+    at_low = at_high;
+  }
+  return found;
+}
+
+/// The largest |phi| difference between the run from `start` and the linear model (5.3) at
+/// its speed from the same lateral state, over the first kLinearHorizon seconds (or to the
+/// run's fall), relative to the linear model's largest |phi| there.
+double linear_error(const StudyDescription& description, const RunStart& start) {
+  SimulationOptions options = simulation_options(description, start);
+  options.duration = kLinearHorizon;
+  const SimulationResult run = simulate(options);
+  const BicycleParameters& p = options.bicycle;
+  const auto modes = eigen_decomposition_4x4(state_matrix(linear_model(p), start.initial.v, p.g));
+  if (!modes) return INFINITY;
+  const InitialConditions& i = start.initial;
+  const Eigen::Vector4cd z0 = modes->V_inverse * Eigen::Vector4cd(i.phi, i.delta, i.phi_dot, i.delta_dot);
+  double difference = 0.0, largest = 0.0;
+  for (const TrajectorySample& s : run.trajectory) {
+    const Eigen::Vector4cd z = ((modes->lambda * s.t).array().exp() * z0.array()).matrix();
+    const double phi_linear = (modes->V.row(0) * z).value().real();
+    difference = std::max(difference, std::abs(s.q[kPhi] - phi_linear));
+    largest = std::max(largest, std::abs(phi_linear));
+  }
+  return largest > 0.0 ? difference / largest : INFINITY;
+}
+
+/// The largest push for which linear_error stays within kLinearFraction, by bisection on
+/// [0, max] to the search's tolerance (the error grows with the push); nullopt when even the
+/// smallest push tried exceeds it.
+std::optional<double> linear_push(const StudyDescription& description, const RunStart& start, long& runs) {
+  const BoundarySearch& search = *description.boundary;
+  auto within = [&](double push) {
+    RunStart pushed = start;
+    value_of(pushed.initial, search.push) = push;
+    ++runs;
+    try {
+      return linear_error(description, pushed) <= kLinearFraction;
+    } catch (const InputError&) {
+      return false;  // a start the model cannot hold
+    }
+  };
+  if (within(search.max)) return search.max;
+  double low = 0.0, high = search.max;
+  for (double middle = 0.5 * (low + high); high - low > search.tolerance && middle != low && middle != high;
+       middle = 0.5 * (low + high))
+    (within(middle) ? low : high) = middle;
+  if (low == 0.0) return std::nullopt;
+  return low;
+}
+
+bool same_edges(const std::vector<BoundaryEdge>& a, const std::vector<BoundaryEdge>& b, double tolerance) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    // Two brackets of width <= tolerance around the same change overlap or nearly touch.
+    if (std::abs(a[i].low - b[i].low) > tolerance || std::abs(a[i].high - b[i].high) > tolerance) return false;
+    if ((a[i].at_low == Outcome::recovered) != (b[i].at_low == Outcome::recovered)) return false;
+  }
+  return true;
+}
+
+}  // namespace
 
 BoundaryRecord search_boundary(const StudyDescription& description, long task) {
   const BoundarySearch& search = *description.boundary;
@@ -136,34 +257,31 @@ BoundaryRecord search_boundary(const StudyDescription& description, long task) {
   record.speed = start.initial.v;
   record.push = search.push;
   const double cpu_start = thread_cpu_seconds();
-  Outcome outcome = Outcome::failed;
-  auto recovers_at = [&](double push) {
-    RunStart pushed = start;
-    value_of(pushed.initial, search.push) = push;
-    ++record.runs;
-    outcome = judged_run(description, pushed).outcome;
-    return outcome == Outcome::upright;
-  };
-  double low = 0.0, high = search.max;
-  if (recovers_at(high)) {
-    record.recovers = high;
-  } else if (Outcome at_high = outcome; !recovers_at(low)) {
-    record.does_not_recover = low;
-    record.outcome_above = outcome;
-  } else {
-    Outcome above = at_high;
-    for (double middle = 0.5 * (low + high); high - low > search.tolerance && middle != low && middle != high;
-         middle = 0.5 * (low + high)) {  // the bracket cannot shrink below adjacent doubles
-      if (recovers_at(middle)) {
-        low = middle;
-      } else {
-        high = middle;
-        above = outcome;
-      }
+  const Edges found = find_edges(description, start, description.max_duration);
+  record.edges = found.edges;
+  record.runs = found.runs;
+  record.converged = !found.undecided;
+  if (found.undecided) {  // a longer run may decide what this one did not: look at twice the length
+    const Edges longer = find_edges(description, start, 2.0 * description.max_duration);
+    record.runs += longer.runs;
+    record.converged = same_edges(found.edges, longer.edges, search.tolerance);
+  }
+  record.linear_push = linear_push(description, start, record.runs);
+  // The largest recovering push: the top edge's recovering side, or the maximum itself.
+  const bool zero_recovers = found.at_zero == Outcome::recovered;
+  if (found.edges.empty()) {
+    if (zero_recovers) {
+      record.recovers = search.max;
+    } else {  // not even the start without a push
+      record.does_not_recover = 0.0;
+      record.outcome_above = found.at_zero;
     }
-    record.recovers = low;
-    record.does_not_recover = high;
-    record.outcome_above = above;
+  } else if (const BoundaryEdge& top = found.edges.back(); top.at_high == Outcome::recovered) {
+    record.recovers = search.max;
+  } else {
+    record.recovers = top.low;
+    record.does_not_recover = top.high;
+    record.outcome_above = top.at_high;
   }
   record.cpu_seconds = thread_cpu_seconds() - cpu_start;
   return record;

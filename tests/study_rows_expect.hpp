@@ -25,7 +25,7 @@ inline void expect_same_rows(const StudyDatabase& a, const StudyDatabase& b) {
                        &RunRecord::max_abs_lean, &RunRecord::energy_drift, &RunRecord::holonomic_residual,
                        &RunRecord::nonholonomic_residual})
       EXPECT_EQ(std::memcmp(&(r.*field), &(s.*field), sizeof(double)), 0) << "run " << r.run;
-    EXPECT_EQ(r.settling_time, s.settling_time) << "run " << r.run;
+    EXPECT_EQ(r.decided_time, s.decided_time) << "run " << r.run;
     EXPECT_EQ(r.fall_time, s.fall_time) << "run " << r.run;
     EXPECT_EQ(r.steps, s.steps) << "run " << r.run;
   }
@@ -35,6 +35,13 @@ inline void expect_same_rows(const StudyDatabase& a, const StudyDatabase& b) {
     EXPECT_EQ(p[i].hash, q[i].hash);
     EXPECT_EQ(p[i].recovers, q[i].recovers);
     EXPECT_EQ(p[i].does_not_recover, q[i].does_not_recover);
+    EXPECT_EQ(p[i].converged, q[i].converged);
+    EXPECT_EQ(p[i].linear_push, q[i].linear_push);
+    ASSERT_EQ(p[i].edges.size(), q[i].edges.size());
+    for (std::size_t e = 0; e < p[i].edges.size(); ++e) {
+      EXPECT_EQ(p[i].edges[e].low, q[i].edges[e].low);
+      EXPECT_EQ(p[i].edges[e].high, q[i].edges[e].high);
+    }
     EXPECT_EQ(p[i].runs, q[i].runs);
   }
 }

@@ -61,7 +61,7 @@ TEST_F(CommandTest, MeasuredInertiaAcceptedWithOneWarningPerBody) {
 }
 
 TEST_F(CommandTest, MeasuredInertiaStudyRefusedWithoutTheWaiverAndRunWithIt) {
-  const std::string runs = " --speed 4,5 --lean-rate 0.5 --duration 1 --no-plot --output ";
+  const std::string runs = " --speed 4,5 --lean-rate 0.5 --max-duration 1 --no-plot --output ";
   const std::string refused = "study --bicycle " + kBrowser + runs + (dir_ / "refused").string();
   expect_bad_input(refused);
   const std::string refusal = whipple(refused).err;

@@ -14,9 +14,11 @@ namespace {
 
 using study::StudyDatabase;
 
-/// 36 runs of 3 s and a boundary of 2 speeds: lift-offs, weaves, recoveries among them.
+/// 36 runs of at most 3 s and a boundary of 2 speeds scanned coarsely: lift-offs, capsizes,
+/// recoveries, undecided runs among them.
 const std::string kSmallStudy =
-    "--speed 1:6:1 --lean-rate 0,0.3,1,2,2.5,3 --duration 3 --boundary lean_rate --boundary-speeds 4.6,5.5 --no-plot";
+    "--speed 1:6:1 --lean-rate 0,0.3,1,2,2.5,3 --max-duration 3 --boundary lean_rate --boundary-speeds 4.6,5.5 "
+    "--boundary-scan 4 --no-plot";
 
 class StudyCli : public CommandTest {
  protected:
@@ -62,8 +64,8 @@ TEST_F(StudyCli, MpiRanksOneAndTwoGiveTheRowsOfThreads) {
 #endif
 
 TEST_F(StudyCli, KilledStudyResumesToTheRowsOfAnUninterruptedOne) {
-  // 190 runs of 5 s, one worker: about 1.5 s, long enough to be killed in the middle.
-  const std::string study = "--speed 1:10:0.5 --lean-rate 0:2.25:0.25 --duration 5 --jobs 1 --no-plot";
+  // 190 runs of at most 20 s, one worker: about 1.6 s, long enough to be killed in the middle.
+  const std::string study = "--speed 1:10:0.5 --lean-rate 0:2.25:0.25 --max-duration 20 --jobs 1 --no-plot";
   const std::string killed = folder("killed");
   const std::string start = std::string(WHIPPLE_EXECUTABLE) + " study " + study + " --output " + killed +
                             " >/dev/null 2>&1 & echo $! >" + folder("pid");
@@ -95,14 +97,14 @@ TEST_F(StudyCli, KilledStudyResumesToTheRowsOfAnUninterruptedOne) {
 }
 
 TEST_F(StudyCli, ExportWritesEveryRunWithUnitsInTheHeader) {
-  ASSERT_EQ(whipple("study --speed 4:5:0.5 --lean-rate 0,0.5 --duration 2 --no-plot --output " + folder("s")).status, 0);
+  ASSERT_EQ(whipple("study --speed 4:5:0.5 --lean-rate 0,0.5 --max-duration 2 --no-plot --output " + folder("s")).status, 0);
   const CommandRun exported = whipple("study export " + folder("s") + " --csv " + folder("runs.csv"));
   ASSERT_EQ(exported.status, 0) << exported.err;
   const std::string csv = read_file(folder("runs.csv"));
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "run,hash,bicycle,speed [m/s],lean [rad],steer [rad],lean_rate [rad/s],steer_rate [rad/s],yaw [rad],"
             "outcome,message,end_time [s],final_speed [m/s],final_lean [rad],final_steer [rad],max_abs_lean [rad],"
-            "settling_time [s],fall_time [s],energy_drift,holonomic_residual [m],nonholonomic_residual [m/s],steps,"
+            "decided_time [s],fall_time [s],energy_drift,holonomic_residual [m],nonholonomic_residual [m/s],steps,"
             "cpu_seconds [s]");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 6);
 }
@@ -120,13 +122,17 @@ TEST_F(StudyCli, RefusalsExitWithStatusTwoAndOneLine) {
   expect_bad_input("study --output " + folder("d"));           // nothing described
   expect_bad_input("study --speed 1:2:1 --rtol 1 --output " + folder("e"));
   expect_bad_input("study --boundary lean_rate --output " + folder("f"));  // no speeds
+  // The fixed-duration rules' option, refused saying why.
+  expect_bad_input("study --speed 1:2:1 --duration 3 --output " + folder("g"));
+  EXPECT_NE(read_file(dir_ / "err").find("the command line: duration: belongs to the fixed-duration outcome rules"),
+            std::string::npos);
   expect_bad_input("study export " + folder("none") + " --csv " + folder("x.csv"));
 
   // A folder that holds a study: refused without --resume, and refused when it differs.
-  ASSERT_EQ(whipple("study --speed 4.6 --lean-rate 0,0.5 --duration 1 --no-plot --output " + folder("s")).status, 0);
-  expect_bad_input("study --speed 4.6 --lean-rate 0,0.5 --duration 1 --no-plot --output " + folder("s"));
+  ASSERT_EQ(whipple("study --speed 4.6 --lean-rate 0,0.5 --max-duration 1 --no-plot --output " + folder("s")).status, 0);
+  expect_bad_input("study --speed 4.6 --lean-rate 0,0.5 --max-duration 1 --no-plot --output " + folder("s"));
   EXPECT_NE(read_file(dir_ / "err").find("--resume"), std::string::npos);
-  expect_bad_input("study --speed 4.6 --lean-rate 0,0.5 --duration 2 --no-plot --resume --output " + folder("s"));
+  expect_bad_input("study --speed 4.6 --lean-rate 0,0.5 --max-duration 2 --no-plot --resume --output " + folder("s"));
   EXPECT_NE(read_file(dir_ / "err").find("another study"), std::string::npos);
 }
 

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "whipple/study/runs_csv.hpp"
+#include "study/edges_json.hpp"
 #include "whipple/study/study_database.hpp"
 
 namespace {
@@ -88,14 +89,14 @@ RunRecord full_run(long index) {
   run.start.phi_dot = 5e-324;
   run.start.delta_dot = -0.5;
   run.start.psi = 3.0;
-  run.outcome = Outcome::upright;
-  run.message = "completed";
+  run.outcome = Outcome::recovered;
+  run.message = "recovered: decided at t = 3.75 s";
   run.end_time = 10.0;
   run.final_speed = 4.600000000000001;
   run.final_lean = -1.2345678901234567e-9;
   run.final_steer = 2.2250738585072014e-308;
   run.max_abs_lean = 0.25;
-  run.settling_time = 3.75;
+  run.decided_time = 3.75;
   run.fall_time = std::nullopt;
   run.energy_drift = 1.1102230246251565e-16;
   run.holonomic_residual = std::numeric_limits<double>::infinity();
@@ -112,7 +113,7 @@ RunRecord failed_run(long index) {
   run.bicycle = "a, b";
   run.outcome = Outcome::failed;
   run.message = "IDA: \"too much work\", at t = 1.5\nsecond line, Äpfel";
-  run.settling_time = std::nullopt;
+  run.decided_time = std::nullopt;
   run.fall_time = 1.5;
   run.energy_drift = kNaN;
   run.holonomic_residual = -kNaN;
@@ -131,7 +132,10 @@ BoundaryRecord boundary(long task, bool bracketed) {
   if (bracketed) {
     record.does_not_recover = 1e-300;
     record.outcome_above = Outcome::fell;
+    record.edges = {{0.1, 0.2, Outcome::weave_grows, Outcome::recovered}, {0.8, 0.8000000000000002, Outcome::recovered, Outcome::fell}};
   }
+  record.converged = bracketed;
+  if (bracketed) record.linear_push = 0.25;
   record.runs = 17;
   record.cpu_seconds = 1.5;
   return record;
@@ -156,7 +160,7 @@ void expect_same(const RunRecord& a, const RunRecord& b) {
   EXPECT_TRUE(same(a.final_lean, b.final_lean));
   EXPECT_TRUE(same(a.final_steer, b.final_steer));
   EXPECT_TRUE(same(a.max_abs_lean, b.max_abs_lean));
-  EXPECT_TRUE(same(a.settling_time, b.settling_time));
+  EXPECT_TRUE(same(a.decided_time, b.decided_time));
   EXPECT_TRUE(same(a.fall_time, b.fall_time));
   EXPECT_TRUE(same(a.energy_drift, b.energy_drift));
   EXPECT_TRUE(same(a.holonomic_residual, b.holonomic_residual));
@@ -175,6 +179,15 @@ void expect_same(const BoundaryRecord& a, const BoundaryRecord& b) {
   EXPECT_TRUE(same(a.recovers, b.recovers));
   EXPECT_TRUE(same(a.does_not_recover, b.does_not_recover));
   EXPECT_EQ(a.outcome_above, b.outcome_above);
+  ASSERT_EQ(a.edges.size(), b.edges.size());
+  for (std::size_t i = 0; i < a.edges.size(); ++i) {
+    EXPECT_TRUE(same(a.edges[i].low, b.edges[i].low));
+    EXPECT_TRUE(same(a.edges[i].high, b.edges[i].high));
+    EXPECT_EQ(a.edges[i].at_low, b.edges[i].at_low);
+    EXPECT_EQ(a.edges[i].at_high, b.edges[i].at_high);
+  }
+  EXPECT_EQ(a.converged, b.converged);
+  EXPECT_TRUE(same(a.linear_push, b.linear_push));
   EXPECT_EQ(a.runs, b.runs);
   EXPECT_TRUE(same(a.cpu_seconds, b.cpu_seconds));
 }
@@ -274,14 +287,14 @@ TEST_F(StudyDatabaseTest, NanIsStoredAsNull) {
   const fs::path file = StudyDatabase::file_in(dir_);
   EXPECT_EQ(query_text(file, "SELECT typeof(energy_drift) FROM runs"), "null");
   EXPECT_EQ(query_text(file, "SELECT typeof(speed) FROM runs"), "real");
-  EXPECT_EQ(query_text(file, "SELECT typeof(settling_time) FROM runs"), "null");
+  EXPECT_EQ(query_text(file, "SELECT typeof(decided_time) FROM runs"), "null");
   EXPECT_EQ(query_text(file, "SELECT cpu_seconds FROM run_costs WHERE run = 4"), "0.0123");
 }
 
 TEST_F(StudyDatabaseTest, JournalModeIsWriteAheadLog) {
   const StudyDatabase database = StudyDatabase::create(dir_, sample_identity());
   EXPECT_EQ(query_text(StudyDatabase::file_in(dir_), "PRAGMA journal_mode"), "wal");
-  EXPECT_EQ(query_text(StudyDatabase::file_in(dir_), "SELECT value FROM study WHERE key = 'whipple-study'"), "1");
+  EXPECT_EQ(query_text(StudyDatabase::file_in(dir_), "SELECT value FROM study WHERE key = 'whipple-study'"), "2");
 }
 
 TEST_F(StudyDatabaseTest, CreateRefusesAnExistingDatabase) {
@@ -330,8 +343,28 @@ TEST_F(StudyDatabaseTest, OpenRefusesAFileThatIsNotSqlite) {
 
 TEST_F(StudyDatabaseTest, OpenRefusesAnotherFormat) {
   StudyDatabase::create(dir_, sample_identity());
-  execute(StudyDatabase::file_in(dir_), "UPDATE study SET value = '2' WHERE key = 'whipple-study';");
-  EXPECT_TRUE(contains(error_of([&] { StudyDatabase::open(dir_); }), "format 2")) << "format 2";
+  execute(StudyDatabase::file_in(dir_), "UPDATE study SET value = '3' WHERE key = 'whipple-study';");
+  EXPECT_TRUE(contains(error_of([&] { StudyDatabase::open(dir_); }), "format 3")) << "format 3";
+}
+
+TEST_F(StudyDatabaseTest, OpenRefusesAStudyOfTheFixedDurationRulesSayingWhy) {
+  StudyDatabase::create(dir_, sample_identity());
+  execute(StudyDatabase::file_in(dir_), "UPDATE study SET value = '1' WHERE key = 'whipple-study';");
+  const std::string message = error_of([&] { StudyDatabase::open(dir_); });
+  EXPECT_TRUE(contains(message, "a study of format 1, whose runs had a fixed duration")) << message;
+  EXPECT_TRUE(contains(message, "run the study again in a new folder")) << message;
+}
+
+TEST(StudyEdges, ReadBackBitForBitAndRefuseWhatIsNotTheirs) {
+  const std::vector<BoundaryEdge> edges = {{0.1 + 0.2, 1e-300, Outcome::lifted, Outcome::recovered}};
+  const std::vector<BoundaryEdge> back = edges_from_json(edges_json(edges));
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].low, 0.1 + 0.2);
+  EXPECT_EQ(back[0].high, 1e-300);
+  EXPECT_EQ(back[0].at_low, Outcome::lifted);
+  EXPECT_TRUE(edges_from_json("[]").empty());
+  EXPECT_THROW(edges_from_json(R"([{"low": 0, "high": 1, "at_low": "upright", "at_high": "fell"}])"), std::invalid_argument);
+  EXPECT_THROW(edges_from_json("{"), std::invalid_argument);
 }
 
 TEST_F(StudyDatabaseTest, DuplicateRunIsRefusedAndTheDatabaseStaysUsable) {
@@ -392,7 +425,7 @@ TEST(StudyRunsCsv, HeaderWithUnitsAndRowsWithSeventeenDigits) {
   const std::string header =
       "run,hash,bicycle,speed [m/s],lean [rad],steer [rad],lean_rate [rad/s],steer_rate [rad/s],"
       "yaw [rad],outcome,message,end_time [s],final_speed [m/s],final_lean [rad],"
-      "final_steer [rad],max_abs_lean [rad],settling_time [s],fall_time [s],energy_drift,"
+      "final_steer [rad],max_abs_lean [rad],decided_time [s],fall_time [s],energy_drift,"
       "holonomic_residual [m],nonholonomic_residual [m/s],steps,cpu_seconds [s]\n";
   const std::string row =
       "7,fedcba9876543210,\"a, b\",0.30000000000000004,1e-300,0,"
@@ -406,10 +439,12 @@ TEST(StudyRunsCsv, HeaderWithUnitsAndRowsWithSeventeenDigits) {
 }
 
 TEST(StudyRecords, NamesReadBack) {
-  for (Outcome outcome : {Outcome::upright, Outcome::turning, Outcome::weaving, Outcome::fell,
-                          Outcome::lifted, Outcome::failed, Outcome::refused})
+  for (std::size_t o = 0; o < kOutcomeCount; ++o) {
+    const auto outcome = static_cast<Outcome>(o);
     EXPECT_EQ(outcome_from_string(to_string(outcome)), outcome) << to_string(outcome);
-  EXPECT_EQ(outcome_from_string("Upright"), std::nullopt);
+  }
+  EXPECT_EQ(outcome_from_string("Recovered"), std::nullopt);
+  EXPECT_EQ(outcome_from_string("upright"), std::nullopt);  // a name of the fixed-duration rules
   EXPECT_EQ(outcome_from_string("unknown"), std::nullopt);
   EXPECT_EQ(start_quantity_from_string("lean_rate"), StartQuantity::lean_rate);
   EXPECT_EQ(start_quantity_from_string(""), std::nullopt);

@@ -120,7 +120,7 @@ TEST(StudyDescription, ExampleShowsTheDefaults) {
   const StudyDescription d = parse(example_description());
   const StudyDescription defaults;
   EXPECT_EQ(d.start.v, defaults.start.v);
-  EXPECT_EQ(d.duration, defaults.duration);
+  EXPECT_EQ(d.max_duration, defaults.max_duration);
   EXPECT_EQ(d.output_step, defaults.output_step);
   EXPECT_EQ(d.fall_limit, defaults.fall_limit);
   EXPECT_EQ(d.integrator, defaults.integrator);
@@ -128,8 +128,11 @@ TEST(StudyDescription, ExampleShowsTheDefaults) {
   EXPECT_EQ(d.atol, defaults.atol);
   EXPECT_EQ(d.max_steps, defaults.max_steps);
   EXPECT_EQ(d.accept_measured_inertia, defaults.accept_measured_inertia);
-  EXPECT_EQ(d.rules.hold, defaults.rules.hold);
-  EXPECT_EQ(d.rules.lean, defaults.rules.lean);
+  EXPECT_EQ(d.rules.safety, defaults.rules.safety);
+  EXPECT_EQ(d.rules.weave_tolerance, defaults.rules.weave_tolerance);
+  EXPECT_EQ(d.rules.steady_rate, defaults.rules.steady_rate);
+  EXPECT_EQ(d.rules.steady_hold, defaults.rules.steady_hold);
+  EXPECT_EQ(d.boundary->scan, BoundarySearch{}.scan);
   EXPECT_EQ(d.boundary->max, BoundarySearch{}.max);
   EXPECT_EQ(d.boundary->tolerance, BoundarySearch{}.tolerance);
 }
@@ -264,9 +267,9 @@ TEST(StudyDescription, CanonicalRoundTrips) {
 
 TEST(StudyDescription, CanonicalWritesEveryField) {
   const std::string canonical = canonical_json(parse(R"({"vary": {"parameter": "c", "values": [0.07]}})"));
-  for (const char* key : {"\"bicycles\"", "\"parameters\"", "\"start\"", "\"yaw\"", "\"duration\"",
+  for (const char* key : {"\"bicycles\"", "\"parameters\"", "\"start\"", "\"yaw\"", "\"max_duration\"",
                           "\"output_step\"", "\"fall_limit\"", "\"integrator\"", "\"rtol\"", "\"atol\"",
-                          "\"max_steps\"", "\"outcome\"", "\"hold\"", "\"boundary\":null"})
+                          "\"max_steps\"", "\"outcome\"", "\"steady_hold\"", "\"boundary\":null"})
     EXPECT_NE(canonical.find(key), std::string::npos) << key << " in " << canonical;
   // accept_measured_inertia is written only when true.
   for (const char* key : {"\"vary\"", "\"grid\"", "\"random\"", "\"bicycle\":", "\"accept_measured_inertia\""})
@@ -346,8 +349,8 @@ TEST(StudyDescription, FileBicyclesAreRelativeToTheDescription) {
   EXPECT_EQ(d.bicycles[1].name, "light");
   EXPECT_EQ(d.bicycles[1].values.mB, 60.0);
   EXPECT_EQ(d.run_count(), 2 * 3 * 3);
-  EXPECT_EQ(d.duration, 5.0);
-  EXPECT_EQ(d.rules.hold, 0.5);
+  EXPECT_EQ(d.max_duration, 5.0);
+  EXPECT_EQ(d.rules.steady_hold, 0.5);
 }
 
 TEST(StudyDescription, MissingBicycleFileIsAParameterError) {
@@ -415,11 +418,11 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         Refusal{R"({"grd": {}})", "grd", "unknown key; expected one of: bicycle, bicycles, accept_measured_inertia, vary"},
         Refusal{R"({"accept_measured_inertia": 1})", "accept_measured_inertia", "must be true or false, not number"},
-        Refusal{R"({"outcome": {"hlod": 1}})", "outcome.hlod", "expected one of: lean, steer, lean_rate, steer_rate, hold"},
+        Refusal{R"({"outcome": {"safty": 1}})", "outcome.safty", "expected one of: safety, weave_tolerance, steady_rate, steady_hold"},
         Refusal{R"({"grid": {"sped": 1}})", "grid.sped", "expected one of: speed, lean, steer, lean_rate, steer_rate, yaw"},
         Refusal{R"({"start": {"v": 1}})", "start.v", "unknown key"},
         Refusal{R"({"boundary": {"speeds": 1, "push": "lean_rate", "steps": 3}})", "boundary.steps", "unknown key"},
-        Refusal{R"({"duration": "10"})", "duration", "must be a number, not string"},
+        Refusal{R"({"max_duration": "10"})", "max_duration", "must be a number, not string"},
         Refusal{R"({"grid": {"speed": [1, 2, "3"]}})", "grid.speed[2]", "must be a number, not string"},
         Refusal{R"({"grid": {"speed": {"from": 1}}})", "grid.speed", "must be a number, an array of numbers or"},
         Refusal{R"({"grid": [1, 2]})", "grid", "must be an object, not array"},
@@ -437,13 +440,19 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{R"({"start": {"lean": 1.3}})", "start.lean", "fall limit"},
         Refusal{R"({"grid": {"speed": 1}, "random": {"count": 5, "ranges": {"speed": [1, 2]}}})", "random", "a grid or a random sample, not both"},
         Refusal{R"({"bicycle": ["benchmark", "simplified", "benchmark"]})", "bicycle[2].name", "'benchmark' is already the name of bicycle[0]"},
-        Refusal{R"({"duration": 2, "outcome": {"hold": 3}})", "outcome.hold", "must be in (0, duration = 2]"},
-        Refusal{R"({"outcome": {"hold": 0}})", "outcome.hold", "must be in (0, duration = 10]"},
-        Refusal{R"({"outcome": {"steer": -0.01}})", "outcome.steer", "must be positive"},
+        Refusal{R"({"outcome": {"steady_hold": 0}})", "outcome.steady_hold", "must be positive"},
+        Refusal{R"({"outcome": {"steady_rate": -0.01}})", "outcome.steady_rate", "must be positive"},
+        Refusal{R"({"outcome": {"safety": 0.5}})", "outcome.safety", "must be at least 1, not 0.5"},
+        Refusal{R"({"outcome": {"weave_tolerance": 0.5}})", "outcome.weave_tolerance", "must be in (0, 0.1], not 0.5"},
+        Refusal{R"({"boundary": {"speeds": 5, "scan": 0}})", "boundary.scan", "must be 1 to 10,000, not 0"},
+        // A description of the fixed-duration rules is refused, saying why.
+        Refusal{R"({"duration": 5})", "duration", "fixed-duration outcome rules, which are gone: a run now goes on until its outcome is decided, up to max_duration"},
+        Refusal{R"({"outcome": {"hold": 1}})", "outcome.hold", "fixed-duration outcome rules, which are gone"},
+        Refusal{R"({"outcome": {"lean": 0.01}})", "outcome.lean", "fixed-duration outcome rules, which are gone"},
         Refusal{R"({"rtol": 1})", "rtol", "must lie in [1e-14, 0.1]"},
         Refusal{R"({"atol": 0})", "atol", "must be positive"},
-        Refusal{R"({"duration": -1})", "duration", "must be positive"},
-        Refusal{R"({"duration": 1e6, "output_step": 0.01})", "output_step", "more than 1e7 samples"},
+        Refusal{R"({"max_duration": -1})", "max_duration", "must be positive"},
+        Refusal{R"({"max_duration": 1e6, "output_step": 0.01})", "output_step", "more than 1e7 samples"},
         Refusal{R"({"fall_limit": 2})", "fall_limit", "must lie in (0, pi/2)"},
         Refusal{R"({"max_steps": 0})", "max_steps", "must be at least 1"},
         Refusal{R"({"max_steps": 1.5})", "max_steps", "must be a whole number, not 1.5"},
@@ -476,11 +485,11 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{R"({"vary": {"parameter": "c", "values": []}})", "vary.values", "has no values"},
         Refusal{R"({"vary": {"parameter": "c", "values": "0:1:1e-5"}})", "vary.values", "more than 10,000 bicycles"},
         Refusal{R"({"grid": {"speed": 1, "speed": 2}})", "grid.speed", "repeated key"},
-        Refusal{R"({"duration": 5, "start": {}, "duration": 6})", "duration", "repeated key"},
+        Refusal{R"({"max_duration": 5, "start": {}, "max_duration": 6})", "max_duration", "repeated key"},
         Refusal{R"({"grid": {"speed": [1, 1e999]}})", "grid.speed[1]", "number outside the range of a double"},
         Refusal{R"({"bicycle": [{"name": "a", "parameters": {"w": 1e999}}]})", "bicycle[0].parameters.w", "outside the range"},
-        Refusal{R"({"duration": })", "", "not valid JSON: [json.exception.parse_error"},
-        Refusal{"{\"duration\": 10", "", "not valid JSON: "},
+        Refusal{R"({"max_duration": })", "", "not valid JSON: [json.exception.parse_error"},
+        Refusal{"{\"max_duration\": 10", "", "not valid JSON: "},
         Refusal{"", "", "not valid JSON: "},
         Refusal{R"([1, 2])", "", "the description must be a JSON object, not array"}));
 

@@ -41,8 +41,7 @@ StudyDescription small_study() {
                       {StartQuantity::lean_rate, {0.0, 0.5, 3.0}},
                       {StartQuantity::steer, {0.0, 1.6}}};
   description.boundary = BoundarySearch{StartQuantity::lean_rate, {4.6, 5.5}, 2.0, 0.05};
-  description.duration = 3.0;
-  description.rules.hold = 0.5;
+  description.max_duration = 3.0;
   return description;
 }
 
@@ -63,7 +62,7 @@ TEST(StudyRunner, OneAndTwoWorkersGiveTheSameRows) {
   EXPECT_EQ(one.outcomes, two.outcomes);
   EXPECT_EQ(one.outcomes[static_cast<std::size_t>(Outcome::failed)], 0);
   EXPECT_EQ(one.outcomes[static_cast<std::size_t>(Outcome::refused)], 12);  // every steer 1.6 start
-  EXPECT_GT(one.outcomes[static_cast<std::size_t>(Outcome::upright)], 0);
+  EXPECT_GT(one.outcomes[static_cast<std::size_t>(Outcome::recovered)], 0);
   EXPECT_GT(one.outcomes[static_cast<std::size_t>(Outcome::lifted)], 0);
   expect_same_rows(StudyDatabase::open(scratch / "one"), StudyDatabase::open(scratch / "two"));
 }

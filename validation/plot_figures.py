@@ -24,8 +24,10 @@ MODE_NAMES = ["weave", "capsize", "castering"]
 MODE_COLOURS = ["tab:blue", "tab:red", "tab:green"]
 
 # The outcome codes of a parameter study's runs (the "outcome" column), with their colours.
-OUTCOME_NAMES = ["upright", "turning", "weaving", "fell", "lifted", "failed", "refused"]
-OUTCOME_COLOURS = ["tab:green", "tab:blue", "tab:orange", "tab:red", "tab:purple", "black", "0.65"]
+OUTCOME_NAMES = ["recovered", "capsizes", "weave_grows", "bounded_weave", "steady_turn", "undecided",
+                 "fell", "lifted", "failed", "refused"]
+OUTCOME_COLOURS = ["tab:green", "tab:pink", "tab:olive", "tab:orange", "tab:blue", "white", "tab:red",
+                   "tab:purple", "black", "0.65"]
 # The critical speeds of the linear model: name, line style; v_d dotted, v_w and v_c dashed.
 CRITICAL_SPEEDS = [("d", ":"), ("w", "--"), ("c", "--")]
 
@@ -34,6 +36,8 @@ def read_csv(path):
     """Returns (header, columns as numpy arrays)."""
     with open(path, encoding="utf-8") as f:
         header = f.readline().rstrip("\n").split(",")
+        if not f.readline():  # a table without rows (a study none of whose pushes recover)
+            return header, np.empty((0, len(header)))
     data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
     return header, data
 
@@ -231,7 +235,7 @@ def study_points(folder, csv):
 
 
 def outcome_map(ax, folder, csv, title):
-    """A parameter study's outcome (upright, turning, weaving, fell, ...) over its two start
+    """A parameter study's outcome (recovered, capsizes, bounded_weave, fell, ...) over its two start
     quantities: a categorical map when the runs form a full grid, else a scatter; the legend,
     beside the axes, lists only the outcomes that occur."""
     header, x, y, outcome, _, grid, marks = study_points(folder, csv)
@@ -242,7 +246,7 @@ def outcome_map(ax, folder, csv, title):
     cmap = colors.ListedColormap(OUTCOME_COLOURS)
     norm = colors.BoundaryNorm(np.arange(-0.5, count + 0.5), count)
     point_layer(ax, x, y, values, grid, cmap, norm)
-    handles = [patches.Patch(color=OUTCOME_COLOURS[k], label=OUTCOME_NAMES[k])
+    handles = [patches.Patch(facecolor=OUTCOME_COLOURS[k], edgecolor="0.5", label=OUTCOME_NAMES[k])
                for k in range(count) if (codes == k).any()]
     if not known.all():
         handles.append(patches.Patch(facecolor="white", edgecolor="0.5", label="unknown code"))
@@ -254,7 +258,7 @@ def outcome_map(ax, folder, csv, title):
 
 
 def time_map(ax, folder, csv, title):
-    """A parameter study's settling time (upright, turning) or fall time (fell, lifted) over
+    """A parameter study's time to the outcome (when it was decided, or fell or lifted) over
     its two start quantities, on a continuous colour scale; runs without a time are blank
     (grid) or open grey circles (scatter)."""
     header, x, y, _, time, grid, marks = study_points(folder, csv)
@@ -263,7 +267,7 @@ def time_map(ax, folder, csv, title):
     finite = time[np.isfinite(time)]
     norm = colors.Normalize(*(finite.min(), finite.max()) if len(finite) else (0, 1))
     artist = point_layer(ax, x, y, time, grid, cmap, norm)
-    ax.figure.colorbar(artist, ax=ax, label="settling or fall time [s]")
+    ax.figure.colorbar(artist, ax=ax, label="time to the outcome [s]")
     handles = critical_speed_lines(ax, marks)
     if len(finite) < len(time):
         handles.append(patches.Patch(facecolor="white", edgecolor="0.5", label="no time")
@@ -278,38 +282,48 @@ def time_map(ax, folder, csv, title):
 
 
 def boundary(ax, folder, csv, title, push=None):
-    """The recovery boundary against forward speed: the largest push that still recovers,
-    the smallest that does not, the band between them (where the boundary lies) shaded, and
-    the linear critical speeds with the self-stable range v_w < v < v_c. `push` names the
-    pushed quantity with its unit, e.g. "lean_rate [rad/s]"."""
+    """The recovery boundary against forward speed: every interval of pushes that recover
+    (green bars), the largest push that recovers and the smallest above it that does not, the
+    push below which the linear model predicts the run to 10 % (dashed), speeds whose search
+    did not converge in the maximum duration (hollow), and the linear critical speeds with the
+    self-stable range v_w < v < v_c. `push` names the pushed quantity with its unit, e.g.
+    "lean_rate [rad/s]"."""
     header, data = read_csv(os.path.join(folder, csv[0]))
     _, marks = read_csv(os.path.join(folder, csv[1]))
-    v, recovers, fails = data[:, 0], data[:, 1], data[:, 2]
+    _, intervals = read_csv(os.path.join(folder, csv[2]))
+    v, recovers, fails, linear, converged = (data[:, k] for k in range(5))
     name = f"{quantity(push)} push [{unit(push)}]" if push else f"push [{unit(header[1])}]"
-    both = np.isfinite(recovers) & np.isfinite(fails)
-    ax.fill_between(v, recovers, fails, where=both, color="tab:orange", alpha=0.25, lw=0,
-                    label="boundary lies here")
-    ax.plot(v, recovers, "o-", color="tab:green", ms=4, lw=1.6, label="largest push that recovers")
-    ax.plot(v, fails, "x-", color="tab:red", ms=4, lw=0.8, label="smallest push that does not")
+    width = 0.6 * (np.min(np.diff(np.unique(v))) if len(np.unique(v)) > 1 else 1.0)
+    for k, (speed, low, high) in enumerate(intervals):
+        ax.bar(speed, high - low, width, bottom=low, color="tab:green", alpha=0.3, lw=0,
+               label="pushes that recover" if k == 0 else None)
+    solid = converged > 0.5
+    ax.plot(v, recovers, "-", color="tab:green", lw=1.4)
+    ax.plot(v[solid], recovers[solid], "o", color="tab:green", ms=4, label="largest push that recovers")
+    ax.plot(v, fails, "-", color="tab:red", lw=0.6)
+    ax.plot(v[solid], fails[solid], "x", color="tab:red", ms=4, label="smallest push above it that does not")
+    if (~solid).any():
+        ax.plot(v[~solid], recovers[~solid], "o", mfc="none", mec="tab:green", ms=6, ls="none",
+                label="not converged in the maximum duration")
+        ax.plot(v[~solid], fails[~solid], "o", mfc="none", mec="tab:red", ms=6, ls="none")
+    ax.plot(v, linear, "--", color="tab:blue", lw=1.2, label="linear model within 10 % below this")
     never = ~np.isfinite(recovers)
     if never.any():
         ax.plot(v[never], np.zeros(never.sum()), "v", color="tab:red", ms=6, ls="none", clip_on=False,
-                label="not even zero push recovers")
+                label="no push recovers")
     always = np.isfinite(recovers) & ~np.isfinite(fails)
     if always.any():
         ax.plot(v[always], recovers[always], "^", color="tab:green", ms=7, ls="none",
                 label="largest push tried recovers")
     ax.margins(x=0.02)
-    finite = np.concatenate((recovers[np.isfinite(recovers)], fails[np.isfinite(fails)]))
-    if len(finite) == 0 or finite.min() >= 0:
-        ax.set_ylim(bottom=0)
+    ax.set_ylim(bottom=0)
     v_w, v_c = marks[0][1], marks[0][2]
     low, high = ax.get_xlim()
     if not (math.isnan(v_w) or math.isnan(v_c)) and v_w < v_c and v_w < high and v_c > low:
         ax.axvspan(v_w, v_c, color="0.9", zorder=0, label="self-stable (linear) $v_w < v < v_c$")
     critical_speed_lines(ax, marks[0])
     ax.set_xlabel("forward speed v [m/s]")
-    ax.set_ylabel(f"largest recovering {name}")
+    ax.set_ylabel(name)
     ax.set_title(title)
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
 

@@ -10,11 +10,11 @@ import whipple
 
 from conftest import BICYCLES_DIR, cli_message, run_cli
 
-# 3 speeds x 2 lean rates, 2 s each (erk, the studies' default integrator).
+# 3 speeds x 2 lean rates, at most 2 s each (erk, the studies' default integrator).
 DESCRIPTION = {
     "grid": {"speed": [2.0, 4.6, 6.0], "lean_rate": [0.0, 0.5]},
-    "duration": 2,
-    "outcome": {"hold": 0.5},
+    "max_duration": 2,
+    "outcome": {"steady_hold": 0.5},
 }
 
 
@@ -87,7 +87,7 @@ def test_study_grid_and_identity(study):
     assert runs["bicycle"] == ["benchmark"] * 6
     described = identity["description"]
     assert list(described["grid"]["speed"]) == DESCRIPTION["grid"]["speed"]
-    assert described["duration"] == 2
+    assert described["max_duration"] == 2
     # The linear critical speeds recorded are those of critical_speeds (the same code).
     [speeds] = identity["bicycles"]
     linear = whipple.critical_speeds(whipple.Bicycle())
@@ -148,9 +148,9 @@ def test_measured_inertia_study_warns_as_the_command(tmp_path):
 
 def test_study_with_a_boundary(tmp_path):
     description = {
-        "duration": 2,
-        "outcome": {"hold": 0.5},
-        "boundary": {"push": "lean_rate", "speeds": [5.0], "max": 2, "tolerance": 0.25},
+        "max_duration": 2,
+        "outcome": {"steady_hold": 0.5},
+        "boundary": {"push": "lean_rate", "speeds": [5.0], "max": 2, "tolerance": 0.25, "scan": 2},
     }
     folder = tmp_path / "boundary"
     whipple.run_study(description, str(folder), jobs=1)
@@ -162,6 +162,11 @@ def test_study_with_a_boundary(tmp_path):
     low, high = boundary["recovers"], boundary["does_not_recover"]
     if low is not None and high is not None:
         assert 0 <= low < high <= 2 and high - low <= 0.25
+    for edge in boundary["edges"]:
+        assert edge["high"] - edge["low"] <= 0.25
+        assert "recovered" in (edge["at_low"], edge["at_high"])
+    assert isinstance(boundary["converged"], bool)
+    assert boundary["linear_push"] is None or 0 < boundary["linear_push"] <= 2
     headers, rows = export(folder, tmp_path)
     check_runs_against_export(result, headers, rows)
     assert result["identity"]["boundary_count"] == 1
@@ -171,12 +176,13 @@ def test_study_with_a_boundary(tmp_path):
     "description",
     [
         {**DESCRIPTION, "durration": 2},
+        {"grid": {"speed": [1, 2]}, "duration": 2},
         {"grid": {"spead": [1, 2]}},
         {"grid": {"speed": [1, "2"]}},
         {"grid": {"speed": [1, 2]}, "rtol": 1},
         {"grid": {"speed": [1, 2]}, "random": {"count": 3, "ranges": {"lean": [0, 0.1]}}},
     ],
-    ids=["unknown field", "unknown axis", "a string speed", "rtol out of range", "grid and random"],
+    ids=["unknown field", "the fixed-duration rules", "unknown axis", "a string speed", "rtol out of range", "grid and random"],
 )
 def test_refused_description_gives_the_command_message(tmp_path, description):
     path = tmp_path / "bad.json"
@@ -198,7 +204,7 @@ def test_refused_description_gives_the_command_message(tmp_path, description):
 
 def test_folder_of_another_study_is_refused_with_the_command_message(study, tmp_path):
     folder, _, _ = study
-    other = {**DESCRIPTION, "duration": 1}
+    other = {**DESCRIPTION, "max_duration": 1}
     path = tmp_path / "other.json"
     path.write_text(json.dumps(other))
     done = run_cli("study", str(path), "--output", str(folder), "--no-plot")
@@ -220,7 +226,7 @@ def test_run_study_refuses_wrong_arguments(tmp_path):
     with pytest.raises(ValueError, match="jobs: -1 must be 0"):
         whipple.run_study(DESCRIPTION, str(tmp_path / "out"), jobs=-1)
     with pytest.raises(TypeError):
-        whipple.run_study({**DESCRIPTION, "duration": object()}, str(tmp_path / "out"))
+        whipple.run_study({**DESCRIPTION, "max_duration": object()}, str(tmp_path / "out"))
     with pytest.raises(TypeError):
         whipple.run_study(DESCRIPTION, str(tmp_path / "out"), 2)  # jobs by keyword only
 

@@ -12,7 +12,7 @@
 
 namespace whipple::study {
 
-/// A cell: an integer (run, steps), a number (absent: nullopt; settling_time, fall_time), or text.
+/// A cell: an integer (run, steps), a number (absent: nullopt; decided_time, fall_time), or text.
 using RunCell = std::variant<long, std::optional<double>, std::string>;
 
 struct RunColumn {

@@ -13,6 +13,7 @@
 #include "whipple/common/error.hpp"
 #include "whipple/core/parameter_set.hpp"
 #include "whipple/nonlinear/simulation_options.hpp"
+#include "whipple/study/fate.hpp"
 #include "whipple/study/study_records.hpp"
 
 namespace whipple::study {
@@ -45,22 +46,15 @@ struct RandomSample {
   std::vector<SampleRange> ranges;
 };
 
-/// The thresholds of the outcome rules (docs/studies.md, "Outcomes").
-struct OutcomeRules {
-  double lean = 0.01;        ///< |phi| below this is upright [rad]
-  double steer = 0.01;       ///< |delta| below this is straight [rad]
-  double lean_rate = 0.01;   ///< |phi_dot| below this is steady [rad/s]
-  double steer_rate = 0.01;  ///< |delta_dot| below this is steady [rad/s]
-  double hold = 1.0;         ///< the thresholds must hold at least this long before the end [s]
-};
-
-/// The boundary search: at each speed, the largest push of `push` (from the study's start)
-/// that still comes back upright, by bisection on [0, max] down to `tolerance`.
+/// The boundary search: at each speed, the pushes of `push` (from the study's start) that
+/// recover: the pushes 0, max / scan, ..., max scanned, then every change between recovered
+/// and not bisected down to `tolerance`.
 struct BoundarySearch {
   StartQuantity push = StartQuantity::lean_rate;
   std::vector<double> speeds;  ///< [m/s]
   double max = 4.0;            ///< the largest push tried [unit of push]
   double tolerance = 1e-3;     ///< the bracket's width at the end [unit of push]
+  long scan = 40;              ///< intervals of the scan of [0, max]
 };
 
 /// A study. Its runs: every bicycle (slowest) times every start of the grid (the axes in
@@ -78,7 +72,8 @@ struct StudyDescription {
   std::vector<GridAxis> grid;          ///< the grid's axes (none with a random sample)
   std::optional<RandomSample> random;  ///< the random sample (instead of a grid)
   std::optional<BoundarySearch> boundary;
-  double duration = 10.0;    ///< each run's length [s]
+  /// Each run goes on until its outcome is decided, up to this long [s].
+  double max_duration = 60.0;
   double output_step = 0.01; ///< between the samples the outcome rules read [s]
   double fall_limit = 1.2;   ///< |phi| that ends a run "fell" [rad]
   /// Studies integrate with the explicit path by default: several times faster than IDA
@@ -87,7 +82,7 @@ struct StudyDescription {
   double rtol = 1e-8;
   double atol = 1e-10;
   long max_steps = 1000000;
-  OutcomeRules rules;
+  FateRules rules;  ///< the constants of the outcome rules (fate.hpp)
 
   /// Starts of the grid or sample for each bicycle (0 with neither: a boundary-only study).
   long starts_per_bicycle() const;
@@ -97,8 +92,9 @@ struct StudyDescription {
   long boundary_count() const;
 };
 
-/// The options every run of `description` shares (duration, output step, fall limit,
-/// integrator, tolerances, step limit); the bicycle and the start are each run's own.
+/// The options every run of `description` shares (the maximum duration, output step, fall
+/// limit, integrator, tolerances, step limit); the bicycle, the start and the fate watch
+/// that stops the run are each run's own.
 SimulationOptions shared_simulation_options(const StudyDescription& description);
 
 /// Reads a description from JSON text (comments allowed). Bicycle file paths are relative
@@ -118,9 +114,10 @@ StudyDescription read_study_description(const std::filesystem::path& path);
 /// grid or a sample, not both, or only a boundary; every axis or range of a distinct quantity
 /// with finite values (speeds of either sign, |lean| below fall_limit), none empty, min <= max;
 /// count >= 1; at most 100,000,000 runs and as many boundary searches; the start finite and
-/// the simulation options valid (SimulationOptions::validate); thresholds > 0, hold in
-/// (0, duration]; boundary: push one of lean, steer, lean_rate, steer_rate, speeds non-empty,
-/// max > 0 (below fall_limit when the push is lean), 0 < tolerance < max.
+/// the simulation options valid (SimulationOptions::validate); the outcome rules' safety >= 1,
+/// weave_tolerance in (0, 0.1], steady_rate > 0, steady_hold > 0; boundary:
+/// push one of lean, steer, lean_rate, steer_rate, speeds non-empty, max > 0 (below
+/// fall_limit when the push is lean), tolerance in [1e-12 max, max), scan 1 to 10,000.
 /// @throws StudyDescriptionError naming `source` and the field.
 void validate(const StudyDescription& description, const std::string& source);
 

@@ -38,7 +38,7 @@ struct StudyRunReport {
   long total{};           ///< rows of the whole study
   long done_before{};     ///< rows present when it started
   long done_now{};        ///< rows it added
-  std::array<long, 7> outcomes{};  ///< runs of the whole study per Outcome (by its value)
+  std::array<long, kOutcomeCount> outcomes{};  ///< runs of the whole study per Outcome (by its value)
   double seconds{};       ///< wall time [s]
   double cpu_seconds{};   ///< processor time of the rows it added [s]
   bool interrupted{};     ///< stopped by StudyRunOptions::interrupt before the last row

@@ -37,15 +37,18 @@ std::string run_hash(const StudyDescription& description, const RunStart& start,
 /// tolerance included.
 std::string boundary_hash(const StudyDescription& description, long task);
 
-/// Simulates run `run` and judges it (outcome.hpp). A start the model cannot hold is
-/// recorded "refused" with the reason, never thrown.
+/// Simulates run `run` until its fate is decided or the maximum duration passes, and judges
+/// it (outcome.hpp). A start the model cannot hold is recorded "refused" with the reason,
+/// never thrown.
 RunRecord simulate_run(const StudyDescription& description, long run);
 
 /// The boundary at task `task` (0 <= task < boundary_count(): the bicycle slowest, then the
-/// speeds): the start of the study at that speed, pushed by p in [0, max]. p = max is tried
-/// first, then 0, then bisection keeps a push that comes back upright below one that does
-/// not until they are closer than the tolerance. Bisection finds one edge of the
-/// recovering set; where that set is not an interval it need not be the largest.
+/// speeds): the start of the study at that speed, pushed by p in [0, max]. The pushes
+/// 0, max / scan, ..., max are run, and between each two neighbours of which one recovers
+/// and the other not, bisection narrows the change to an edge narrower than the tolerance:
+/// every edge of the recovering set that the scan sees. Where a run was undecided the search
+/// is repeated at twice the maximum duration, and the row is converged when both found the
+/// same edges.
 BoundaryRecord search_boundary(const StudyDescription& description, long task);
 
 }  // namespace whipple::study
