@@ -300,7 +300,6 @@ def boundary(ax, folder, csv, title, push=None):
     solid = converged > 0.5
     ax.plot(v, recovers, "-", color="tab:green", lw=1.4)
     ax.plot(v[solid], recovers[solid], "o", color="tab:green", ms=4, label="largest push that recovers")
-    ax.plot(v, fails, "-", color="tab:red", lw=0.6)
     ax.plot(v[solid], fails[solid], "x", color="tab:red", ms=4, label="smallest push above it that does not")
     if (~solid).any():
         ax.plot(v[~solid], recovers[~solid], "o", mfc="none", mec="tab:green", ms=6, ls="none",
