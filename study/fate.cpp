@@ -87,7 +87,8 @@ LinearLook FateWatch::look(const TrajectorySample& s) {
   const double D = (m.V_inverse * (A - A_ref).cast<std::complex<double>>() * m.V).norm();
   const double D_E = (m.V_inverse * (A_E - A_ref).cast<std::complex<double>>() * m.V).norm();
   look.z_norm = z.norm();
-  look.neglected_rate = std::max(D, D_E) + (look.z_norm > 0.0 ? e.norm() / look.z_norm : 0.0);
+  look.remainder_rate = look.z_norm > 0.0 ? e.norm() / look.z_norm : 0.0;
+  look.neglected_rate = std::max(D, D_E) + look.remainder_rate;
   look.max_real = m.lambda.real().maxCoeff();
   double unstable2 = 0.0;
   for (int k = 0; k < 4; ++k) {
@@ -102,7 +103,8 @@ LinearLook FateWatch::look(const TrajectorySample& s) {
 }
 
 std::optional<Fate> FateWatch::linear_fate(const TrajectorySample& s) {
-  const auto verdict = [&](const LinearLook& l) -> std::optional<Fate> {
+  // The verdict at a look with the neglected terms' rate eta.
+  const auto verdict = [&](const LinearLook& l, double eta) -> std::optional<Fate> {
     if (l.max_real == 0.0) return std::nullopt;  // neutral (or no look): the linear model cannot say
     const bool stable = l.max_real < 0.0;
     if (l.z_norm == 0.0) return stable ? Fate::recovered : (l.real_unstable ? Fate::capsizes : Fate::weave_grows);
@@ -110,18 +112,20 @@ std::optional<Fate> FateWatch::linear_fate(const TrajectorySample& s) {
     // d|z_u|/dt >= min_u Re lambda |z_u| - eta |z|, and as |z| grows so does eta, as |z|^2
     // (the lateral equations are odd in the lateral state: the bicycle's mirror symmetry), so
     // the margin is asked of eta at the amplitude of an e-fold growth: e^2 eta.
-    const bool decided = stable ? rules_.safety * l.neglected_rate <= -l.max_real
-                                : rules_.safety * kEFoldSquared * l.neglected_rate * l.z_norm <=
-                                      l.min_unstable_real * l.z_unstable_norm;
+    const bool decided = stable ? rules_.safety * eta <= -l.max_real
+                                : rules_.safety * kEFoldSquared * eta * l.z_norm <= l.min_unstable_real * l.z_unstable_norm;
     if (!decided) return std::nullopt;
     if (stable) return Fate::recovered;
     return l.real_unstable ? Fate::capsizes : Fate::weave_grows;
   };
-  if (std::optional<Fate> fate = verdict(look(s))) return fate;
-  // The decomposition is of an earlier speed; at the sample's own the perturbation D is smaller.
-  if (v_ref_ == s.v) return std::nullopt;
+  const LinearLook l = look(s);
+  if (std::optional<Fate> fate = verdict(l, l.neglected_rate)) return fate;
+  // The decomposition is of an earlier speed. Where the verdict would hold without the
+  // perturbation D that this brings, decompose at the sample's own speed and look again.
+  if (v_ref_ == s.v || !verdict(l, l.remainder_rate)) return std::nullopt;
   decompose(s.v);
-  return verdict(look(s));
+  const LinearLook anew = look(s);
+  return verdict(anew, anew.neglected_rate);
 }
 
 bool FateWatch::weave_settled() {

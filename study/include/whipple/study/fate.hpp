@@ -54,6 +54,7 @@ struct LinearLook {
   /// eta = ||D||_F (the larger of the sample's speed and the energy's upright speed) +
   /// |V^-1 r| / |z|: what the neglected terms add to every modal rate [1/s].
   double neglected_rate{};
+  double remainder_rate{};  ///< |V^-1 r| / |z| alone [1/s]
 };
 
 class FateWatch {
