@@ -190,7 +190,7 @@ int main(int argc, char** argv) {
   }
 
   StudyOptions study;
-  std::string study_export_dir, study_export_csv;
+  std::string study_export_dir, study_export_csv, study_export_where;
   {
     auto* command = app.add_subcommand("study", "a nonlinear initial-condition study: outcome maps and the recoverable push, in a SQLite database");
     command->add_option("description", study.description, "the study's description (JSON; --example prints one)");
@@ -247,7 +247,12 @@ int main(int argc, char** argv) {
     auto* export_command = command->add_subcommand("export", "write a study's runs as CSV, units in the header");
     export_command->add_option("dir", study_export_dir, "the study's folder")->required();
     export_command->add_option("--csv", study_export_csv, "the CSV file to write")->required();
-    export_command->callback([&] { run = [&] { return study_export_command(study_export_dir, study_export_csv); }; });
+    export_command->add_option("--where", study_export_where,
+                               "only the runs for which this SQL expression on the columns holds, e.g. "
+                               "\"outcome = 'recovered' AND speed BETWEEN 4 AND 6\"");
+    export_command->callback([&] {
+      run = [&] { return study_export_command(study_export_dir, study_export_csv, study_export_where); };
+    });
   }
 
   ValidateCommandOptions validate;

@@ -204,12 +204,21 @@ StudyResult study_command(const StudyOptions& options) {
   return result;
 }
 
-std::string study_export_command(const std::string& dir, const std::string& file) {
+std::string study_export_command(const std::string& dir, const std::string& file, const std::string& where) {
   const study::StudyDatabase database = study::StudyDatabase::open(dir);
-  const std::vector<study::RunRecord> runs = database.runs();
-  write_file_atomically(file, study::runs_csv(runs));
-  return "wrote " + std::to_string(runs.size()) + " runs of " + std::to_string(database.identity().run_count) +
-         " to " + file + "\n";
+  // Row by row from the database's cursor to the file: constant memory whatever the study's size.
+  AtomicFileWriter csv(file);
+  csv.write(study::runs_csv_header());
+  long rows = 0;
+  database.for_each_run(
+      [&](const study::RunRecord& run) {
+        csv.write(study::runs_csv_row(run));
+        ++rows;
+      },
+      where);
+  csv.commit();
+  return concat({"wrote ", std::to_string(rows), " runs of ", std::to_string(database.identity().run_count),
+                 where.empty() ? "" : concat({" (those with ", where, ")"}), " to ", file, "\n"});
 }
 
 }  // namespace whipple::app

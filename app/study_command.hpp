@@ -44,8 +44,9 @@ struct StudyResult {
 ///   StudyDatabaseError, ParameterError, OutputError as the library does.
 StudyResult study_command(const StudyOptions& options);
 
-/// `whipple study export DIR --csv FILE`: the runs of the study in `dir` as CSV in `file`
-/// (whole, through a temporary file and a rename); returns a one-line report.
-std::string study_export_command(const std::string& dir, const std::string& file);
+/// `whipple study export DIR --csv FILE [--where EXPR]`: the runs of the study in `dir` (those
+/// for which the SQL expression `where` holds, if given) as CSV in `file`, streamed row by row
+/// in constant memory through a temporary file and a rename; returns a one-line report.
+std::string study_export_command(const std::string& dir, const std::string& file, const std::string& where = {});
 
 }  // namespace whipple::app

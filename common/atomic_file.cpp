@@ -1,6 +1,5 @@
 #include "whipple/common/atomic_file.hpp"
 
-#include <fstream>
 #include <system_error>
 
 #include <unistd.h>
@@ -9,26 +8,35 @@
 
 namespace whipple {
 
-void write_file_atomically(const std::filesystem::path& path, std::string_view text) {
-  std::filesystem::path temporary = path;
-  temporary += ".tmp-";
-  temporary += std::to_string(::getpid());
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(temporary, ignored);
-      throw OutputError(concat({"cannot write ", temporary.string()}));
-    }
-  }
+AtomicFileWriter::AtomicFileWriter(const std::filesystem::path& path) : path_(path), temporary_(path) {
+  temporary_ += ".tmp-";
+  temporary_ += std::to_string(::getpid());
+  out_.open(temporary_, std::ios::binary | std::ios::trunc);
+  if (!out_) throw OutputError(concat({"cannot write ", temporary_.string()}));
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (committed_) return;
+  out_.close();
+  std::error_code ignored;
+  std::filesystem::remove(temporary_, ignored);
+}
+
+void AtomicFileWriter::write(std::string_view text) { out_.write(text.data(), static_cast<std::streamsize>(text.size())); }
+
+void AtomicFileWriter::commit() {
+  out_.close();
+  if (!out_) throw OutputError(concat({"cannot write ", temporary_.string()}));
   std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) {
-    std::filesystem::remove(temporary, error);
-    throw OutputError(concat({"cannot rename ", temporary.string(), " to ", path.string()}));
-  }
+  std::filesystem::rename(temporary_, path_, error);
+  if (error) throw OutputError(concat({"cannot rename ", temporary_.string(), " to ", path_.string()}));
+  committed_ = true;
+}
+
+void write_file_atomically(const std::filesystem::path& path, std::string_view text) {
+  AtomicFileWriter file(path);
+  file.write(text);
+  file.commit();
 }
 
 }  // namespace whipple

@@ -14,17 +14,21 @@ std::string cell_text(const RunCell& cell) {
 
 }  // namespace
 
-std::string runs_csv(const std::vector<RunRecord>& runs) {
-  const std::vector<RunColumn>& columns = run_columns();
-  std::string csv;
+std::string runs_csv_header() {
   std::vector<std::string> cells;
-  for (const RunColumn& column : columns) cells.push_back(column.header());
-  csv += csv_row(cells);
-  for (const RunRecord& r : runs) {
-    cells.clear();
-    for (const RunColumn& column : columns) cells.push_back(cell_text(column.value(r)));
-    csv += csv_row(cells);
-  }
+  for (const RunColumn& column : run_columns()) cells.push_back(column.header());
+  return csv_row(cells);
+}
+
+std::string runs_csv_row(const RunRecord& run) {
+  std::vector<std::string> cells;
+  for (const RunColumn& column : run_columns()) cells.push_back(cell_text(column.value(run)));
+  return csv_row(cells);
+}
+
+std::string runs_csv(const std::vector<RunRecord>& runs) {
+  std::string csv = runs_csv_header();
+  for (const RunRecord& run : runs) csv += runs_csv_row(run);
   return csv;
 }
 

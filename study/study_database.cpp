@@ -38,6 +38,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <functional>
 #include <map>
 #include <string_view>
 #include <system_error>
@@ -124,12 +125,14 @@ constexpr const char* kInsertRun =
     "decided_time, fall_time, energy_drift, holonomic_residual, nonholonomic_residual, steps) "
     "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)";
 constexpr const char* kInsertRunCost = "INSERT INTO run_costs (run, cpu_seconds) VALUES (?, ?)";
-constexpr const char* kSelectRuns =
-    "SELECT r.run, r.hash, r.bicycle, r.speed, r.lean, r.steer, r.lean_rate, r.steer_rate, "
-    "r.yaw, r.outcome, r.message, r.end_time, r.final_speed, r.final_lean, r.final_steer, "
-    "r.max_abs_lean, r.decided_time, r.fall_time, r.energy_drift, r.holonomic_residual, "
-    "r.nonholonomic_residual, r.steps, c.cpu_seconds "
-    "FROM runs r LEFT JOIN run_costs c ON c.run = r.run ORDER BY r.run";
+// The runs with their processor times, as one table whose columns a filter names plainly
+// (run_costs' run is not a second "run").
+constexpr const char* kSelectRunsFrom =
+    "SELECT run, hash, bicycle, speed, lean, steer, lean_rate, steer_rate, yaw, outcome, message, end_time, "
+    "final_speed, final_lean, final_steer, max_abs_lean, decided_time, fall_time, energy_drift, "
+    "holonomic_residual, nonholonomic_residual, steps, cpu_seconds "
+    "FROM (SELECT r.*, c.cpu_seconds FROM runs r LEFT JOIN run_costs c ON c.run = r.run)";
+constexpr const char* kSelectRunsInOrder = " ORDER BY run";
 
 constexpr const char* kInsertBoundary =
     "INSERT INTO boundary (task, hash, bicycle, speed, push, recovers, does_not_recover, "
@@ -300,7 +303,7 @@ void DatabaseHandle::prepare_statements() {
   constexpr std::string_view what = "not a whipple study database";
   insert_run = prepare(kInsertRun, what);
   insert_run_cost = prepare(kInsertRunCost, what);
-  select_runs = prepare(kSelectRuns, what);
+  select_runs = prepare(concat({kSelectRunsFrom, kSelectRunsInOrder}).c_str(), what);
   insert_boundary = prepare(kInsertBoundary, what);
   insert_boundary_cost = prepare(kInsertBoundaryCost, what);
   select_boundaries = prepare(kSelectBoundaries, what);
@@ -625,9 +628,27 @@ void StudyDatabase::insert(const BoundaryRecord& record) {
 
 std::vector<RunRecord> StudyDatabase::runs() const {
   std::vector<RunRecord> records;
-  Use use(*connection_, connection_->select_runs);
-  while (use.row("cannot read the runs")) records.push_back(read_run(*connection_, use));
+  for_each_run([&records](const RunRecord& record) { records.push_back(record); });
   return records;
+}
+
+void StudyDatabase::for_each_run(const std::function<void(const RunRecord&)>& visit, const std::string& where) const {
+  const DatabaseHandle& connection = *connection_;
+  Statement filtered;
+  if (!where.empty()) {
+    const std::string what = concat({"the filter \"", where, "\" is not an SQL expression on the runs' columns"});
+    const std::string sql = concat({kSelectRunsFrom, " WHERE (", where, ")", kSelectRunsInOrder});
+    sqlite3_stmt* statement = nullptr;
+    const char* tail = nullptr;
+    const int status = sqlite3_prepare_v2(connection.db.get(), sql.c_str(), -1, &statement, &tail);
+    filtered.reset(statement);
+    if (status != SQLITE_OK) connection.fail(what);
+    // One read-only statement: nothing after the expression, nothing it could change.
+    if (std::string_view(tail).find_first_not_of(" \t\n") != std::string_view::npos || !sqlite3_stmt_readonly(statement))
+      fail(connection.file, what);
+  }
+  Use use(connection, where.empty() ? connection.select_runs : filtered);
+  while (use.row("cannot read the runs")) visit(read_run(connection, use));
 }
 
 std::vector<RowKey> StudyDatabase::run_keys() const {

@@ -3,7 +3,9 @@
 #include <limits>
 #include <optional>
 
+#include "whipple/common/atomic_file.hpp"
 #include "whipple/common/concat.hpp"
+#include "whipple/common/csv.hpp"
 #include "whipple/common/figures.hpp"
 #include "whipple/study/study_runs.hpp"
 
@@ -28,6 +30,17 @@ std::vector<StartQuantity> varied_quantities(const StudyDescription& description
 }
 
 /// On a grid, a run is on the map when every axis after the first two is at its first value.
+/// `text` as an SQL string literal: quoted, its quotes doubled.
+std::string sql_text(const std::string& text) {
+  std::string quoted = "'";
+  for (char c : text) {
+    quoted += c;
+    if (c == '\'') quoted += c;
+  }
+  quoted += '\'';
+  return quoted;
+}
+
 bool on_map(const StudyDescription& description, const RunRecord& run) {
   for (std::size_t a = 2; !description.random && a < description.grid.size(); ++a)
     if (value_of(run.start, description.grid[a].quantity) != description.grid[a].values.front()) return false;
@@ -48,7 +61,6 @@ bool has_study_figures(const StudyDescription& description) {
 std::vector<std::string> draw_study_figures(const std::filesystem::path& dir, const StudyDescription& description,
                                             const StudyDatabase& database, const std::filesystem::path& python) {
   const std::vector<StartQuantity> varied = varied_quantities(description);
-  const std::vector<RunRecord> runs = database.runs();
   const std::vector<BoundaryRecord> boundaries = database.boundaries();
   std::vector<FigureSpec> figures;
   for (std::size_t b = 0; b < description.bicycles.size(); ++b) {
@@ -57,15 +69,26 @@ std::vector<std::string> draw_study_figures(const std::filesystem::path& dir, co
     const std::string speeds_csv = concat({"critical_speeds", suffix, ".csv"});
     write_csv(dir / speeds_csv, critical_speeds_table(database.identity().bicycles[b]));
     if (varied.size() >= 2) {
-      CsvTable outcomes{{header_of(varied[0]), header_of(varied[1]), "outcome", "time [s]", "final_speed [m/s]"}, {}};
-      for (const RunRecord& run : runs) {
-        if (run.bicycle != name || !on_map(description, run)) continue;
-        const std::optional<double> time = run.decided_time ? run.decided_time : run.fall_time;
-        outcomes.rows.push_back({value_of(run.start, varied[0]), value_of(run.start, varied[1]),
-                                 static_cast<double>(run.outcome), time.value_or(kNaN), run.final_speed});
-      }
+      // Streamed from the database's cursor, the bicycle's runs alone: constant memory.
       const std::string outcomes_csv = concat({"outcomes", suffix, ".csv"});
-      write_csv(dir / outcomes_csv, outcomes);
+      AtomicFileWriter outcomes(dir / outcomes_csv);
+      outcomes.write(concat({header_of(varied[0]), ",", header_of(varied[1]), ",outcome,time [s],final_speed [m/s]\n"}));
+      database.for_each_run(
+          [&](const RunRecord& run) {
+            if (!on_map(description, run)) return;
+            const std::optional<double> time = run.decided_time ? run.decided_time : run.fall_time;
+            const double row[] = {value_of(run.start, varied[0]), value_of(run.start, varied[1]),
+                                  static_cast<double>(run.outcome), time.value_or(kNaN), run.final_speed};
+            std::string line;
+            for (double x : row) {
+              if (!line.empty()) line += ',';
+              line += csv_number(x);
+            }
+            line += '\n';
+            outcomes.write(line);
+          },
+          concat({"bicycle = ", sql_text(name)}));
+      outcomes.commit();
       figures.push_back({"outcome_map", concat({"outcome_map", suffix}), concat({"Outcomes: ", name}),
                          {outcomes_csv, speeds_csv}, ""});
       figures.push_back({"time_map", concat({"time_map", suffix}), concat({"Time to the outcome: ", name}),

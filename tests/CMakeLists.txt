@@ -61,7 +61,7 @@ whipple_add_test_program(whipple_tests_cli cli
           test_linearization_cli.cpp test_simulation_cli.cpp test_simulation_torques_cli.cpp
           test_turn_cli.cpp test_study_cli.cpp
   LIBRARIES whipple::validation whipple::uncertainty whipple::turns whipple::study
-            nlohmann_json::nlohmann_json)
+            nlohmann_json::nlohmann_json SQLite::SQLite3)
 target_compile_definitions(whipple_tests_cli PRIVATE WHIPPLE_EXECUTABLE="$<TARGET_FILE:whipple>"
                            $<$<BOOL:${WHIPPLE_MPI}>:WHIPPLE_MPIEXEC="${MPIEXEC_EXECUTABLE}">)
 add_dependencies(whipple_tests_cli whipple)

@@ -1,12 +1,16 @@
 // `whipple study` as a user runs it: options and description files, refusals with exit
 // status 2 and one line, the same rows with 1 and 2 threads and with 1 and 2 MPI ranks, a
-// study killed by SIGKILL and resumed, export as CSV.
+// study killed by SIGKILL and resumed, export as CSV in constant memory and filtered.
+#include <sqlite3.h>
+#include <sys/resource.h>
+
 #include <chrono>
 #include <csignal>
 #include <thread>
 
 #include "cli_runner.hpp"
 #include "study_rows_expect.hpp"
+#include "whipple/study/runs_csv.hpp"
 #include "whipple/study/study_database.hpp"
 
 namespace whipple::test {
@@ -107,6 +111,88 @@ TEST_F(StudyCli, ExportWritesEveryRunWithUnitsInTheHeader) {
             "decided_time [s],fall_time [s],energy_drift,holonomic_residual [m],nonholonomic_residual [m/s],steps,"
             "cpu_seconds [s]");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 6);
+}
+
+/// Runs `command` (its last word an `exec`, so that the shell becomes the program) and
+/// returns its exit status and its peak resident memory [KiB] (getrusage of the child).
+std::pair<int, long> run_measuring_memory(const std::string& command) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int status = 0;
+  struct rusage usage {};
+  ::wait4(pid, &status, 0, &usage);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, usage.ru_maxrss};
+}
+
+/// Copies the two runs of a study into `rows` runs (speeds shifted, so that every row is
+/// its own) in one SQL transaction: a large study without simulating it.
+void grow_study(const fs::path& file, long rows) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+  const std::string last = std::to_string(rows - 1);
+  const std::string sql =
+      "BEGIN; "
+      "CREATE TEMP TABLE k AS WITH RECURSIVE n(i) AS (SELECT 2 UNION ALL SELECT i + 1 FROM n WHERE i < " + last +
+      ") SELECT i FROM n; "
+      "INSERT INTO runs SELECT i, hash, bicycle, speed + i * 1e-5, lean, steer, lean_rate, steer_rate, yaw, outcome, "
+      "message, end_time, final_speed, final_lean, final_steer, max_abs_lean, decided_time, fall_time, energy_drift, "
+      "holonomic_residual, nonholonomic_residual, steps FROM runs, k WHERE runs.run = k.i % 2; "
+      "INSERT INTO run_costs SELECT i, 0.001 * (i % 7) FROM k; "
+      "UPDATE study SET value = '" + std::to_string(rows) + "' WHERE key = 'run_count'; COMMIT;";
+  EXPECT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
+  sqlite3_close(db);
+}
+
+TEST_F(StudyCli, ExportStreamsInConstantMemoryAndFilters) {
+  // Two studies of 30,000 and 300,000 rows: their exports' peak memory differs by no more
+  // than the noise of the allocator (1 MiB for 270,000 more rows; reading every row first,
+  // as export once did, held about 930 bytes a row: 250 MiB more).
+  long peak[2] = {};
+  const long sizes[2] = {30000, 300000};
+  for (int k = 0; k < 2; ++k) {
+    const std::string name = "s" + std::to_string(k);
+    ASSERT_EQ(whipple("study --speed 4,5 --lean-rate 0.5 --max-duration 5 --no-plot --output " + folder(name)).status, 0);
+    grow_study(StudyDatabase::file_in(folder(name)), sizes[k]);
+    const auto [status, kib] = run_measuring_memory(std::string("exec ") + WHIPPLE_EXECUTABLE + " study export " +
+                                                    folder(name) + " --csv " + folder(name + ".csv") + " >/dev/null");
+    ASSERT_EQ(status, 0);
+    peak[k] = kib;
+  }
+#ifndef __SANITIZE_ADDRESS__  // AddressSanitizer keeps freed memory in quarantine: its peak grows with the work
+  EXPECT_LT(peak[1] - peak[0], 1024) << peak[0] << " KiB, " << peak[1] << " KiB";
+  EXPECT_LT(peak[1], 60 * 1024);
+#endif
+  // The same text as the whole table formatted at once.
+  const StudyDatabase database = StudyDatabase::open(folder("s1"));
+  const std::vector<study::RunRecord> runs = database.runs();
+  ASSERT_EQ(runs.size(), 300000u);
+  EXPECT_TRUE(read_file(folder("s1.csv")) == study::runs_csv(runs));
+
+  // --where: the rows for which it holds, in the same format.
+  const std::string where = "outcome = 'recovered' AND speed < 6 AND run % 3 = 0";
+  const CommandRun filtered =
+      whipple("study export " + folder("s1") + " --csv " + folder("f.csv") + " --where \"" + where + "\"");
+  ASSERT_EQ(filtered.status, 0) << filtered.err;
+  std::vector<study::RunRecord> expected;
+  for (const study::RunRecord& run : runs)
+    if (run.outcome == study::Outcome::recovered && run.start.v < 6.0 && run.run % 3 == 0) expected.push_back(run);
+  ASSERT_FALSE(expected.empty());
+  EXPECT_TRUE(read_file(folder("f.csv")) == study::runs_csv(expected));
+  EXPECT_NE(filtered.out.find("wrote " + std::to_string(expected.size()) + " runs of 300000 (those with "),
+            std::string::npos)
+      << filtered.out;
+
+  // A filter that is no expression, or more than one, is refused naming it; nothing is written.
+  for (const char* bad : {"speed >", "1); DELETE FROM runs; SELECT (1", "nonsense_column = 1"}) {
+    expect_bad_input("study export " + folder("s1") + " --csv " + folder("bad.csv") + " --where \"" + bad + "\"");
+    EXPECT_NE(read_file(dir_ / "err").find(std::string("the filter \"") + bad + "\""), std::string::npos)
+        << read_file(dir_ / "err");
+    EXPECT_FALSE(fs::exists(folder("bad.csv")));
+  }
+  EXPECT_EQ(StudyDatabase::open(folder("s1")).run_keys().size(), 300000u);
 }
 
 TEST_F(StudyCli, RefusalsExitWithStatusTwoAndOneLine) {

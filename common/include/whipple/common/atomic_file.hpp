@@ -1,8 +1,9 @@
-// Output files are never left half-written: each is written whole to a temporary file in
-// the same directory and renamed over its final name (rename is atomic on POSIX).
+// Output files are never left half-written: each is written to a temporary file in the same
+// directory and renamed over its final name (rename is atomic on POSIX).
 #pragma once
 
 #include <filesystem>
+#include <fstream>
 #include <string_view>
 
 #include "whipple/common/error.hpp"
@@ -13,6 +14,27 @@ namespace whipple {
 class OutputError : public InputError {
  public:
   using InputError::InputError;
+};
+
+/// A file written piece by piece, in constant memory, that appears under its name only
+/// whole: commit() renames the temporary file over it; a writer destroyed uncommitted
+/// (an exception on the way) removes its temporary file.
+class AtomicFileWriter {
+ public:
+  /// @throws OutputError naming the temporary file when it cannot be opened.
+  explicit AtomicFileWriter(const std::filesystem::path& path);
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+  ~AtomicFileWriter();
+
+  void write(std::string_view text);
+  /// @throws OutputError naming the path when writing or renaming failed.
+  void commit();
+
+ private:
+  std::filesystem::path path_, temporary_;
+  std::ofstream out_;
+  bool committed_ = false;
 };
 
 /// Writes `text` to `path` through a temporary file and a rename.

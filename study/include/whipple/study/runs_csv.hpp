@@ -8,10 +8,15 @@
 
 namespace whipple::study {
 
-/// The run rows as CSV: a header naming each column with its unit (for example
-/// "speed [m/s]"), then one row per run in index order, numbers with 17 significant digits,
-/// empty fields for absent values, "nan" for a NaN, text fields quoted (RFC 4180) where they
-/// hold a comma, a quote or a line break.
+/// The header: each column of the runs named with its unit (for example "speed [m/s]").
+std::string runs_csv_header();
+
+/// One run's line: numbers with 17 significant digits, empty fields for absent values,
+/// "nan" for a NaN, text fields quoted (RFC 4180) where they hold a comma, a quote or a line
+/// break.
+std::string runs_csv_row(const RunRecord& run);
+
+/// The header, then one line per run in the order given.
 std::string runs_csv(const std::vector<RunRecord>& runs);
 
 }  // namespace whipple::study

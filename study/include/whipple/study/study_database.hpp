@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -84,6 +85,13 @@ class StudyDatabase {
   /// absent in an optional field.
   /// @throws StudyDatabaseError if the rows cannot be read.
   std::vector<RunRecord> runs() const;
+  /// Each run row present, ordered by run index, read one at a time from a cursor (constant
+  /// memory whatever the study's size), as runs() reads them; with `where`, only the rows
+  /// for which that SQL expression over the columns of `runs` and `cpu_seconds` holds, for
+  /// example "outcome = 'recovered' AND speed BETWEEN 4 AND 6".
+  /// @throws StudyDatabaseError as runs(), and naming `where` when it is not one read-only
+  ///   SQL expression on those columns.
+  void for_each_run(const std::function<void(const RunRecord&)>& visit, const std::string& where = {}) const;
   /// The boundary rows present, ordered by task index. @throws StudyDatabaseError as runs().
   std::vector<BoundaryRecord> boundaries() const;
 
