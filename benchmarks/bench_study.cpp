@@ -6,10 +6,12 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
 #include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/study/study_database.hpp"
 #include "whipple/study/study_runner.hpp"
 
 namespace {
@@ -47,5 +49,31 @@ void BM_StudyRuns(benchmark::State& state) {
       benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_StudyRuns)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(4.0);
+
+/// The writer alone: synthetic run rows committed in batches of the argument's size (the
+/// runner's batches hold 1,000), without simulating anything.
+void BM_StudyWriter(benchmark::State& state) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("whipple-bench-writer-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  StudyDatabase database = StudyDatabase::create(dir, study_identity(study_of_400()));
+  std::vector<RunRecord> batch(static_cast<std::size_t>(state.range(0)));
+  long next = 0;
+  for (auto _ : state) {
+    for (RunRecord& run : batch) {
+      run.run = next++;
+      run.hash = "0123456789abcdef";
+      run.bicycle = "benchmark";
+      run.start.v = 0.001 * static_cast<double>(run.run);
+      run.outcome = Outcome::recovered;
+      run.message = "recovered: decided at t = 3.46 s";
+      run.decided_time = 3.46;
+    }
+    database.insert(batch, {});
+  }
+  std::filesystem::remove_all(dir);
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_StudyWriter)->Arg(1)->Arg(1000)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 }  // namespace

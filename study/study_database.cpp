@@ -569,10 +569,11 @@ StudyDatabase::StudyDatabase(StudyDatabase&&) noexcept = default;
 StudyDatabase& StudyDatabase::operator=(StudyDatabase&&) noexcept = default;
 StudyDatabase::~StudyDatabase() = default;
 
-void StudyDatabase::insert(const RunRecord& record) {
-  const DatabaseHandle& connection = *connection_;
+namespace {
+
+// One row and its processor time, inside the caller's transaction.
+void write_row(const DatabaseHandle& connection, const RunRecord& record) {
   const std::string what = concat({"cannot insert run ", std::to_string(record.run)});
-  Transaction transaction(connection, what);
   Use(connection, connection.insert_run)
       .integer(record.run)
       .text(record.hash)
@@ -598,13 +599,10 @@ void StudyDatabase::insert(const RunRecord& record) {
       .integer(record.steps)
       .done(what);
   Use(connection, connection.insert_run_cost).integer(record.run).real(record.cpu_seconds).done(what);
-  transaction.commit();
 }
 
-void StudyDatabase::insert(const BoundaryRecord& record) {
-  const DatabaseHandle& connection = *connection_;
+void write_row(const DatabaseHandle& connection, const BoundaryRecord& record) {
   const std::string what = concat({"cannot insert boundary task ", std::to_string(record.task)});
-  Transaction transaction(connection, what);
   Use use(connection, connection.insert_boundary);
   use.integer(record.task)
       .text(record.hash)
@@ -623,6 +621,24 @@ void StudyDatabase::insert(const BoundaryRecord& record) {
       .integer(record.runs)
       .done(what);
   Use(connection, connection.insert_boundary_cost).integer(record.task).real(record.cpu_seconds).done(what);
+}
+
+}  // namespace
+
+void StudyDatabase::insert(const RunRecord& record) {
+  insert(std::span<const RunRecord>(&record, 1), {});
+}
+
+void StudyDatabase::insert(const BoundaryRecord& record) {
+  insert({}, std::span<const BoundaryRecord>(&record, 1));
+}
+
+void StudyDatabase::insert(std::span<const RunRecord> runs, std::span<const BoundaryRecord> boundaries) {
+  const DatabaseHandle& connection = *connection_;
+  constexpr std::string_view what = "cannot insert the rows";
+  Transaction transaction(connection, what);
+  for (const RunRecord& record : runs) write_row(connection, record);
+  for (const BoundaryRecord& record : boundaries) write_row(connection, record);
   transaction.commit();
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <thread>
 #include <vector>
 
@@ -66,12 +67,14 @@ std::vector<Task> missing_tasks(const StudyDescription& description, const std::
   return tasks;
 }
 
-/// The next row of the local workers or the remote ones, nullopt when all are done.
-std::optional<Row> next_row(WorkerPool& pool, RemoteWorkers* remote) {
+/// The next row of the local workers or the remote ones, nullopt when all are done; `idle`
+/// is called whenever none is ready yet.
+std::optional<Row> next_row(WorkerPool& pool, RemoteWorkers* remote, const std::function<void()>& idle) {
   using std::chrono::milliseconds;
   for (;;) {
     // Without remote workers the local ones can be waited for; with them, only briefly.
-    if (std::optional<Row> row = pool.next_within(milliseconds(remote != nullptr ? 1 : 100))) return row;
+    if (std::optional<Row> row = pool.next_within(milliseconds(remote != nullptr ? 1 : 20))) return row;
+    idle();
     const bool local_done = pool.finished();
     if (remote == nullptr || remote->finished()) {
       if (local_done) return std::nullopt;
@@ -80,6 +83,43 @@ std::optional<Row> next_row(WorkerPool& pool, RemoteWorkers* remote) {
     }
   }
 }
+
+/// The rows received and not yet committed: committed together, every kBatchRows rows or
+/// kBatchAge after the oldest of them, whichever comes first (a study killed at any moment
+/// loses at most one batch and the rows in flight).
+class Batch {
+ public:
+  explicit Batch(StudyDatabase& database) : database_(database) {}
+  void add(Row row) {
+    if (runs_.empty() && boundaries_.empty()) oldest_ = std::chrono::steady_clock::now();
+    if (auto* run = std::get_if<RunRecord>(&row))
+      runs_.push_back(std::move(*run));
+    else
+      boundaries_.push_back(std::move(std::get<BoundaryRecord>(row)));
+    if (runs_.size() + boundaries_.size() >= kBatchRows) commit();
+  }
+  /// Commits the batch if its oldest row has waited kBatchAge.
+  long committed() const { return committed_; }
+  void commit_if_due() {
+    if (!(runs_.empty() && boundaries_.empty()) && std::chrono::steady_clock::now() - oldest_ >= kBatchAge) commit();
+  }
+  void commit() {
+    if (runs_.empty() && boundaries_.empty()) return;
+    database_.insert(runs_, boundaries_);
+    committed_ += static_cast<long>(runs_.size() + boundaries_.size());
+    runs_.clear();
+    boundaries_.clear();
+  }
+
+ private:
+  static constexpr std::size_t kBatchRows = 1000;
+  static constexpr std::chrono::milliseconds kBatchAge{100};
+  StudyDatabase& database_;
+  std::vector<RunRecord> runs_;
+  std::vector<BoundaryRecord> boundaries_;
+  std::chrono::steady_clock::time_point oldest_;
+  long committed_ = 0;
+};
 
 }  // namespace
 
@@ -116,24 +156,27 @@ StudyRunReport run_study(const StudyDescription& description, const std::filesys
   const int jobs = static_cast<int>(
       std::min<std::size_t>(options.jobs > 0 ? options.jobs : cores, std::max<std::size_t>(1, tasks.size())));
   WorkerPool pool(description, tasks, jobs);
-  while (std::optional<Row> row = next_row(pool, remote)) {
+  Batch batch(database);
+  while (std::optional<Row> row = next_row(pool, remote, [&batch] { batch.commit_if_due(); })) {
     if (const auto* run = std::get_if<RunRecord>(&*row)) {
-      database.insert(*run);
       ++report.outcomes[static_cast<std::size_t>(run->outcome)];
       report.cpu_seconds += run->cpu_seconds;
     } else {
-      const auto& boundary = std::get<BoundaryRecord>(*row);
-      database.insert(boundary);
-      report.cpu_seconds += boundary.cpu_seconds;
+      report.cpu_seconds += std::get<BoundaryRecord>(*row).cpu_seconds;
     }
+    batch.add(std::move(*row));
+    batch.commit_if_due();
     ++report.done_now;
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (options.progress) options.progress({report.done_before + report.done_now, report.total, report.done_now, report.seconds});
+    if (options.progress)
+      options.progress({report.done_before + report.done_now, report.total, report.done_now, batch.committed(),
+                        report.seconds});
     if (options.interrupt && options.interrupt()) {
       report.interrupted = true;
       break;
     }
   }
+  batch.commit();
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }

@@ -5,6 +5,7 @@
 
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <string>
 
@@ -71,13 +72,16 @@ TEST(StudyRunner, KilledStudyResumedHasTheRowsOfAnUninterruptedOne) {
   const ScratchFolder scratch;
   const StudyDescription description = small_study();
   const fs::path killed = scratch / "killed";
+  const fs::path committed_file = scratch / "committed";
   const pid_t child = ::fork();
   ASSERT_NE(child, -1);
-  if (child == 0) {  // dies by SIGKILL in the middle of the study, with rows in flight
+  if (child == 0) {  // dies by SIGKILL in the middle of the study, with rows in flight and uncommitted
     StudyRunOptions options;
     options.jobs = 2;
-    options.progress = [](const StudyProgress& progress) {
-      if (progress.done_now == 9) ::raise(SIGKILL);
+    options.progress = [&](const StudyProgress& progress) {
+      if (progress.done_now < 9 || progress.committed_now == 0) return;
+      std::ofstream(committed_file) << progress.committed_now;
+      ::raise(SIGKILL);
     };
     try {
       run_study(description, killed, options);
@@ -89,11 +93,17 @@ TEST(StudyRunner, KilledStudyResumedHasTheRowsOfAnUninterruptedOne) {
   int status = 0;
   ASSERT_EQ(::waitpid(child, &status, 0), child);
   ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
-  EXPECT_EQ(StudyDatabase::open(killed).runs().size() + StudyDatabase::open(killed).boundaries().size(), 9u);
+  // Exactly the rows committed survive (a batch: every 1000 rows or 100 ms).
+  long committed = 0;
+  std::ifstream(committed_file) >> committed;
+  ASSERT_GT(committed, 0);
+  const long kept = static_cast<long>(StudyDatabase::open(killed).runs().size() + StudyDatabase::open(killed).boundaries().size());
+  EXPECT_EQ(kept, committed);
+  ASSERT_LT(kept, 26);
 
   const StudyRunReport resumed = run_with(description, killed, 2, true);
-  EXPECT_EQ(resumed.done_before, 9);
-  EXPECT_EQ(resumed.done_now, 26 - 9);
+  EXPECT_EQ(resumed.done_before, kept);
+  EXPECT_EQ(resumed.done_now, 26 - kept);
   run_with(description, scratch / "whole", 1);
   expect_same_rows(StudyDatabase::open(killed), StudyDatabase::open(scratch / "whole"));
 

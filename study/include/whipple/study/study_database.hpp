@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -79,6 +80,9 @@ class StudyDatabase {
   void insert(const RunRecord& record);
   /// Commits one boundary speed's row. @throws StudyDatabaseError as insert(RunRecord).
   void insert(const BoundaryRecord& record);
+  /// Commits the rows in one transaction: all of them, or (on an error) none.
+  /// @throws StudyDatabaseError naming the first row that cannot be written.
+  void insert(std::span<const RunRecord> runs, std::span<const BoundaryRecord> boundaries);
 
   /// The run rows present, ordered by run index. Every double comes back with the bits it
   /// was inserted with, except that a NaN (stored as NULL) comes back as a quiet NaN, or as

@@ -19,17 +19,21 @@ struct StudyProgress {
   long done{};            ///< rows present (runs and boundary speeds), earlier ones included
   long total{};           ///< rows of the whole study
   long done_now{};        ///< rows finished by this invocation
+  /// Of those, the rows committed: rows are committed in batches, every 1000 rows or 100 ms
+  /// after the oldest uncommitted one, whichever comes first; a study killed now keeps these.
+  long committed_now{};
   double seconds{};       ///< wall time since this invocation started [s]
 };
 
 struct StudyRunOptions {
   int jobs = 0;           ///< worker threads; 0: one per core (std::thread::hardware_concurrency)
   bool resume = false;    ///< continue the study the folder holds (refused if it differs)
-  /// Called on the calling thread after each committed row.
+  /// Called on the calling thread after each row received.
   std::function<void(const StudyProgress&)> progress;
-  /// Asked on the calling thread after each committed row whether to stop; true stops the
-  /// study there (the rows in flight are dropped; those committed stay, and resume goes on
-  /// from them). Empty: never. For a caller that lets its user stop a study (Ctrl-C in Python).
+  /// Asked on the calling thread after each row received whether to stop; true commits the
+  /// rows received and stops the study there (the rows in flight are dropped; resume goes on
+  /// from those committed). Empty: never. For a caller that lets its user stop a study
+  /// (Ctrl-C in Python).
   std::function<bool()> interrupt;
 };
 
