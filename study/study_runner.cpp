@@ -84,19 +84,19 @@ std::optional<Row> next_row(WorkerPool& pool, RemoteWorkers* remote, const std::
   }
 }
 
-/// The rows received and not yet committed: committed together, every kBatchRows rows or
+/// The rows received and not yet committed: committed together, every `rows` rows or
 /// kBatchAge after the oldest of them, whichever comes first (a study killed at any moment
 /// loses at most one batch and the rows in flight).
 class Batch {
  public:
-  explicit Batch(StudyDatabase& database) : database_(database) {}
+  Batch(StudyDatabase& database, std::size_t rows) : database_(database), rows_(std::max<std::size_t>(rows, 1)) {}
   void add(Row row) {
     if (runs_.empty() && boundaries_.empty()) oldest_ = std::chrono::steady_clock::now();
     if (auto* run = std::get_if<RunRecord>(&row))
       runs_.push_back(std::move(*run));
     else
       boundaries_.push_back(std::move(std::get<BoundaryRecord>(row)));
-    if (runs_.size() + boundaries_.size() >= kBatchRows) commit();
+    if (runs_.size() + boundaries_.size() >= rows_) commit();
   }
   /// Commits the batch if its oldest row has waited kBatchAge.
   long committed() const { return committed_; }
@@ -112,9 +112,9 @@ class Batch {
   }
 
  private:
-  static constexpr std::size_t kBatchRows = 1000;
   static constexpr std::chrono::milliseconds kBatchAge{100};
   StudyDatabase& database_;
+  std::size_t rows_;
   std::vector<RunRecord> runs_;
   std::vector<BoundaryRecord> boundaries_;
   std::chrono::steady_clock::time_point oldest_;
@@ -156,7 +156,7 @@ StudyRunReport run_study(const StudyDescription& description, const std::filesys
   const int jobs = static_cast<int>(
       std::min<std::size_t>(options.jobs > 0 ? options.jobs : cores, std::max<std::size_t>(1, tasks.size())));
   WorkerPool pool(description, tasks, jobs);
-  Batch batch(database);
+  Batch batch(database, options.batch_rows);
   while (std::optional<Row> row = next_row(pool, remote, [&batch] { batch.commit_if_due(); })) {
     if (const auto* run = std::get_if<RunRecord>(&*row)) {
       ++report.outcomes[static_cast<std::size_t>(run->outcome)];

@@ -78,8 +78,9 @@ TEST(StudyRunner, KilledStudyResumedHasTheRowsOfAnUninterruptedOne) {
   if (child == 0) {  // dies by SIGKILL in the middle of the study, with rows in flight and uncommitted
     StudyRunOptions options;
     options.jobs = 2;
+    options.batch_rows = 4;  // batches within the 26 rows: committed at 4, 8, ...
     options.progress = [&](const StudyProgress& progress) {
-      if (progress.done_now < 9 || progress.committed_now == 0) return;
+      if (progress.done_now < 9) return;
       std::ofstream(committed_file) << progress.committed_now;
       ::raise(SIGKILL);
     };
@@ -93,10 +94,10 @@ TEST(StudyRunner, KilledStudyResumedHasTheRowsOfAnUninterruptedOne) {
   int status = 0;
   ASSERT_EQ(::waitpid(child, &status, 0), child);
   ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
-  // Exactly the rows committed survive (a batch: every 1000 rows or 100 ms).
+  // Exactly the rows committed survive: the last batch gathered is lost.
   long committed = 0;
   std::ifstream(committed_file) >> committed;
-  ASSERT_GT(committed, 0);
+  ASSERT_GE(committed, 8);
   const long kept = static_cast<long>(StudyDatabase::open(killed).runs().size() + StudyDatabase::open(killed).boundaries().size());
   EXPECT_EQ(kept, committed);
   ASSERT_LT(kept, 26);

@@ -19,8 +19,9 @@ struct StudyProgress {
   long done{};            ///< rows present (runs and boundary speeds), earlier ones included
   long total{};           ///< rows of the whole study
   long done_now{};        ///< rows finished by this invocation
-  /// Of those, the rows committed: rows are committed in batches, every 1000 rows or 100 ms
-  /// after the oldest uncommitted one, whichever comes first; a study killed now keeps these.
+  /// Of those, the rows committed: rows are committed in batches, every batch_rows rows or
+  /// 100 ms after the oldest uncommitted one, whichever comes first; a study killed now keeps
+  /// these.
   long committed_now{};
   double seconds{};       ///< wall time since this invocation started [s]
 };
@@ -28,6 +29,9 @@ struct StudyProgress {
 struct StudyRunOptions {
   int jobs = 0;           ///< worker threads; 0: one per core (std::thread::hardware_concurrency)
   bool resume = false;    ///< continue the study the folder holds (refused if it differs)
+  /// The most rows committed together; a batch is also committed 100 ms after its oldest row
+  /// arrived. 0 counts as 1.
+  std::size_t batch_rows = 1000;
   /// Called on the calling thread after each row received.
   std::function<void(const StudyProgress&)> progress;
   /// Asked on the calling thread after each row received whether to stop; true commits the
