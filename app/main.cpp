@@ -190,7 +190,7 @@ int main(int argc, char** argv) {
   }
 
   StudyOptions study;
-  std::string study_export_dir, study_export_csv, study_export_where;
+  std::string study_export_dir, study_export_csv, study_export_where, study_status_dir;
   {
     auto* command = app.add_subcommand("study", "a nonlinear initial-condition study: outcome maps and the recoverable push, in a SQLite database");
     command->add_option("description", study.description, "the study's description (JSON; --example prints one)");
@@ -244,6 +244,10 @@ int main(int argc, char** argv) {
         return result.output;
       };
     });
+    auto* status_command = command->add_subcommand("status", "rows done, outcomes so far and the writer of a study, "
+                                                             "while it runs or after it stopped");
+    status_command->add_option("dir", study_status_dir, "the study's folder")->required();
+    status_command->callback([&] { run = [&] { return study_status_command(study_status_dir); }; });
     auto* export_command = command->add_subcommand("export", "write a study's runs as CSV, units in the header");
     export_command->add_option("dir", study_export_dir, "the study's folder")->required();
     export_command->add_option("--csv", study_export_csv, "the CSV file to write")->required();

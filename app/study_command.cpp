@@ -20,6 +20,7 @@
 #include "whipple/study/study_figures.hpp"
 #include "whipple/study/study_mpi.hpp"
 #include "whipple/study/study_runner.hpp"
+#include "whipple/study/study_status.hpp"
 
 namespace whipple::app {
 namespace {
@@ -202,6 +203,28 @@ StudyResult study_command(const StudyOptions& options) {
   }
   if (report.outcomes[static_cast<std::size_t>(study::Outcome::failed)] > 0) result.status = kSimulationFailedStatus;
   return result;
+}
+
+std::string study_status_command(const std::string& dir) {
+  const study::StudyStatus status = study::study_status(dir);
+  const study::StudyIdentity& identity = status.identity;
+  std::string out = concat({"study: ", dir, ": ", std::to_string(status.runs_done), " of ",
+                            std::to_string(identity.run_count), " runs, ", std::to_string(status.boundaries_done), " of ",
+                            std::to_string(identity.boundary_count), " boundary speeds\noutcomes:"});
+  for (std::size_t o = 0; o < study::kOutcomeCount; ++o)
+    out += concat({" ", to_string(static_cast<study::Outcome>(o)), " ", std::to_string(status.outcomes[o])});
+  out += "\n";
+  const long runs_left = identity.run_count - status.runs_done;
+  const long boundaries_left = identity.boundary_count - status.boundaries_done;
+  if (status.writer_active) {
+    out += "writer: active (a whipple process is writing the study)\n";
+  } else if (runs_left > 0 || boundaries_left > 0) {
+    out += concat({"writer: none; --resume would run ", std::to_string(runs_left), " runs and ",
+                   std::to_string(boundaries_left), " boundary speeds\n"});
+  } else {
+    out += "writer: none; the study is complete\n";
+  }
+  return out;
 }
 
 std::string study_export_command(const std::string& dir, const std::string& file, const std::string& where) {

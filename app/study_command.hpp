@@ -44,6 +44,10 @@ struct StudyResult {
 ///   StudyDatabaseError, ParameterError, OutputError as the library does.
 StudyResult study_command(const StudyOptions& options);
 
+/// `whipple study status DIR`: the rows done of the total, the outcomes so far and whether a
+/// process is writing the study, or what --resume would run; readable while the study runs.
+std::string study_status_command(const std::string& dir);
+
 /// `whipple study export DIR --csv FILE [--where EXPR]`: the runs of the study in `dir` (those
 /// for which the SQL expression `where` holds, if given) as CSV in `file`, streamed row by row
 /// in constant memory through a temporary file and a rename; returns a one-line report.

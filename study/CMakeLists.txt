@@ -15,6 +15,7 @@ whipple_add_library(study
   runs_csv.cpp
   run_columns.cpp
   study_runner.cpp
+  study_status.cpp
   study_figures.cpp
   worker_pool.cpp
   row_codec.cpp

@@ -667,6 +667,28 @@ void StudyDatabase::for_each_run(const std::function<void(const RunRecord&)>& vi
   while (use.row("cannot read the runs")) visit(read_run(connection, use));
 }
 
+long StudyDatabase::row_counts(std::array<long, kOutcomeCount>& outcomes, long& boundaries) const {
+  const DatabaseHandle& connection = *connection_;
+  constexpr std::string_view what = "cannot count the rows";
+  long total = 0;
+  outcomes.fill(0);
+  {
+    const Statement count = connection.prepare("SELECT outcome, COUNT(*) FROM runs GROUP BY outcome", what);
+    Use use(connection, count);
+    while (use.row(what)) {
+      const std::string name = use.text();
+      const long n = use.integer();
+      const std::optional<Outcome> outcome = outcome_named(connection, "runs", name);
+      outcomes[static_cast<std::size_t>(*outcome)] = n;
+      total += n;
+    }
+  }
+  const Statement count = connection.prepare("SELECT COUNT(*) FROM boundary", what);
+  Use use(connection, count);
+  boundaries = use.row(what) ? use.integer() : 0;
+  return total;
+}
+
 std::vector<RowKey> StudyDatabase::run_keys() const {
   std::vector<RowKey> keys;
   Use use(*connection_, connection_->select_run_keys);

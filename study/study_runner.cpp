@@ -15,6 +15,7 @@
 #include "whipple/linear/critical_speeds.hpp"
 #include "whipple/linear/linear_model.hpp"
 #include "whipple/study/study_runs.hpp"
+#include "whipple/study/study_status.hpp"
 
 namespace whipple::study {
 namespace {
@@ -146,6 +147,9 @@ StudyRunReport run_study(const StudyDescription& description, const std::filesys
 StudyRunReport run_study(const StudyDescription& description, const std::filesystem::path& dir,
                          const StudyRunOptions& options, RemoteWorkers* remote) {
   const auto start = std::chrono::steady_clock::now();
+  std::error_code ignored;
+  std::filesystem::create_directories(dir, ignored);  // for the lock; create() says what fails
+  const StudyWriterLock writer(dir);
   StudyDatabase database = open_or_create(description, dir, options);
   StudyRunReport report;
   report.total = description.run_count() + description.boundary_count();

@@ -83,11 +83,26 @@ TEST_F(StudyCli, KilledStudyResumesToTheRowsOfAnUninterruptedOne) {
     } catch (const study::StudyDatabaseError&) {  // not created yet
     }
   }
+  // While it runs: its status from another process, and a second writer refused.
+  const CommandRun running = whipple("study status " + killed);
+  ASSERT_EQ(running.status, 0) << running.err;
+  EXPECT_NE(running.out.find("writer: active"), std::string::npos) << running.out;
+  EXPECT_NE(running.out.find(" of 190 runs"), std::string::npos) << running.out;
+  expect_bad_input("study --resume --no-plot --output " + killed);
+  EXPECT_NE(read_file(dir_ / "err").find("another whipple process is writing this study"), std::string::npos)
+      << read_file(dir_ / "err");
   ASSERT_EQ(::kill(pid, SIGKILL), 0);
   ::waitpid(pid, nullptr, 0);
   const std::size_t kept = StudyDatabase::open(killed).runs().size();
   ASSERT_GE(kept, 20u);
   ASSERT_LT(kept, 190u) << "the study ended before it was killed";
+  // Killed: no writer, and what --resume would run.
+  const CommandRun stopped = whipple("study status " + killed);
+  ASSERT_EQ(stopped.status, 0) << stopped.err;
+  EXPECT_NE(stopped.out.find(std::to_string(kept) + " of 190 runs"), std::string::npos) << stopped.out;
+  EXPECT_NE(stopped.out.find("writer: none; --resume would run " + std::to_string(190 - kept) + " runs and 0 boundary speeds"),
+            std::string::npos)
+      << stopped.out;
 
   const CommandRun resumed = whipple("study --resume --output " + killed + " --jobs 2 --no-plot");
   ASSERT_EQ(resumed.status, 0) << resumed.err;
@@ -98,6 +113,7 @@ TEST_F(StudyCli, KilledStudyResumesToTheRowsOfAnUninterruptedOne) {
   const CommandRun again = whipple("study --resume --output " + killed + " --no-plot");
   ASSERT_EQ(again.status, 0) << again.err;
   EXPECT_NE(again.out.find("0 rows"), std::string::npos) << again.out;
+  EXPECT_NE(whipple("study status " + killed).out.find("writer: none; the study is complete"), std::string::npos);
 }
 
 TEST_F(StudyCli, ExportWritesEveryRunWithUnitsInTheHeader) {

@@ -5,6 +5,7 @@
 // most the rows not yet handed to insert(). Schema and units: docs/studies.md, "The database".
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -98,6 +99,11 @@ class StudyDatabase {
   void for_each_run(const std::function<void(const RunRecord&)>& visit, const std::string& where = {}) const;
   /// The boundary rows present, ordered by task index. @throws StudyDatabaseError as runs().
   std::vector<BoundaryRecord> boundaries() const;
+
+  /// The run rows present, counted by SQL without reading them: the total returned, each
+  /// outcome's count in `outcomes` (by its value), the boundary rows in `boundaries`.
+  /// @throws StudyDatabaseError as runs().
+  long row_counts(std::array<long, kOutcomeCount>& outcomes, long& boundaries) const;
 
   /// The keys of the run rows present, ordered by run index (without reading whole rows).
   std::vector<RowKey> run_keys() const;
