@@ -14,6 +14,7 @@ IdaIntegrator::IdaIntegrator(ResidualFunction residual, double t0, const std::ve
       t_(t0),
       y_(static_cast<sunindextype>(y0.size()), context_),
       yp_(y_.size(), context_),
+      y_scratch_(y_.size(), context_),
       id_(y_.size(), context_),
       atol_(y_.size(), context_),
       linear_system_(y_, context_),
@@ -35,7 +36,6 @@ IdaIntegrator::IdaIntegrator(ResidualFunction residual, double t0, const std::ve
   check_sundials(IDASVtolerances(mem, settings.rtol, atol_.get()), "IDASVtolerances");
   check_sundials(IDASetLinearSolver(mem, linear_system_.solver(), linear_system_.matrix()),
                  "IDASetLinearSolver");
-  check_sundials(IDASetMaxNumSteps(mem, settings.max_steps), "IDASetMaxNumSteps");
   check_sundials(IDASetNonlinConvCoef(mem, settings.newton_convergence_coefficient),
                  "IDASetNonlinConvCoef");
 }
@@ -63,24 +63,22 @@ void IdaIntegrator::set_roots(int count, RootFunction roots) {
   check_sundials(IDASetNoInactiveRootWarn(ida_.get()), "IDASetNoInactiveRootWarn");
 }
 
-void IdaIntegrator::set_max_steps(long max_steps) {
-  check_sundials(IDASetMaxNumSteps(ida_.get(), max_steps), "IDASetMaxNumSteps");
-}
-
 void IdaIntegrator::set_stop_time(double t_stop) {
   check_sundials(IDASetStopTime(ida_.get(), t_stop), "IDASetStopTime");
 }
 
-AdvanceOutcome IdaIntegrator::advance(double t_out) {
+AdvanceOutcome IdaIntegrator::step(double t_toward) {
   sunrealtype t_reached = t_;
-  const int flag = IDASolve(ida_.get(), t_out, &t_reached, y_.get(), yp_.get(), IDA_NORMAL);
+  const int flag = IDASolve(ida_.get(), t_toward, &t_reached, y_.get(), yp_.get(), IDA_ONE_STEP);
   t_ = t_reached;
+  failure_flag_ = flag < 0 ? flag : 0;
   // A callback's exception first (its slot cleared for the next call), then a root, then a
   // failing flag with its name and IDA's last message.
   if (callback_error_.error) {
     failure_message_ = "the residual or root function threw at t = " + format_exact(t_) + ": " +
                        exception_text(callback_error_.error);
     callback_error_.error = nullptr;
+    failure_flag_ = 0;
     return AdvanceOutcome::failed;
   }
   if (flag == IDA_ROOT_RETURN) return AdvanceOutcome::root;
@@ -88,7 +86,26 @@ AdvanceOutcome IdaIntegrator::advance(double t_out) {
     failure_message_ = ida_flag_name(flag) + ": " + last_ida_message_;
     return AdvanceOutcome::failed;
   }
-  return AdvanceOutcome::reached;  // success or the stop time
+  return AdvanceOutcome::reached;  // a step, or the stop time
+}
+
+void IdaIntegrator::interpolate(double t, double* y) const {
+  check_sundials(IDAGetDky(ida_.get(), t, 0, y_scratch_.get()), "IDAGetDky");
+  std::copy(y_scratch_.data(), y_scratch_.data() + y_scratch_.size(), y);
+}
+
+double IdaIntegrator::step_time() const {
+  sunrealtype t = t_;
+  check_sundials(IDAGetCurrentTime(ida_.get(), &t), "IDAGetCurrentTime");
+  return t;
+}
+
+void IdaIntegrator::restart(double t, const double* y, const double* yp) {
+  steps_before_restart_ = steps();
+  t_ = t;
+  std::copy(y, y + y_.size(), y_.data());
+  std::copy(yp, yp + yp_.size(), yp_.data());
+  check_sundials(IDAReInit(ida_.get(), t, y_.get(), yp_.get()), "IDAReInit");
 }
 
 std::vector<int> IdaIntegrator::roots_found() const {
@@ -97,17 +114,10 @@ std::vector<int> IdaIntegrator::roots_found() const {
   return found;
 }
 
-const double* IdaIntegrator::step_y() const {
-  if (steps() == 0) return y_.data();  // IDA has no current vector before its first step
-  N_Vector current = nullptr;
-  check_sundials(IDAGetCurrentY(ida_.get(), &current), "IDAGetCurrentY");
-  return N_VGetArrayPointer(current);
-}
-
 long IdaIntegrator::steps() const {
   long count = 0;
   check_sundials(IDAGetNumSteps(ida_.get(), &count), "IDAGetNumSteps");
-  return count;
+  return steps_before_restart_ + count;
 }
 
 int IdaIntegrator::residual_callback(sunrealtype t, N_Vector y, N_Vector yp, N_Vector r, void* self) {

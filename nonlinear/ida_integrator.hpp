@@ -16,7 +16,6 @@ namespace whipple {
 struct IdaSettings {
   double rtol = 1e-10;               ///< relative tolerance (all components)
   std::vector<double> atol;          ///< absolute tolerance per component (size = system size)
-  long max_steps = 100000;           ///< IDASetMaxNumSteps: steps per call to advance()
   /// IDASetNonlinConvCoef: the Newton iteration stops when its estimated error is below this
   /// fraction of the tolerances. IDA's default 0.33 leaves the algebraic unknowns, which the
   /// error test does not see, at a third of their tolerance; 0.1 holds the section 8 run's
@@ -45,7 +44,7 @@ class IdaIntegrator {
 
   /// Marks the components with `algebraic[i]` true as algebraic (IDASetId 0) and leaves them
   /// out of the local error test (IDASetSuppressAlg); may be called again between calls to
-  /// advance() as the split changes. @throws SundialsError, ComputationError (size).
+  /// step() as the split changes. @throws SundialsError, ComputationError (size).
   void set_algebraic(const std::vector<bool>& algebraic);
 
   /// Replaces IDA's difference-quotient Jacobian by `jacobian` (IDASetJacFn).
@@ -56,28 +55,39 @@ class IdaIntegrator {
   /// @throws SundialsError.
   void set_roots(int count, RootFunction roots);
 
-  /// The most steps the next calls to advance() may take, each (IDASetMaxNumSteps).
-  /// @throws SundialsError.
-  void set_max_steps(long max_steps);
-
   /// IDA never steps past `t_stop` (IDASetStopTime): for the end of a run, past which the
   /// residual need not be defined. @throws SundialsError.
   void set_stop_time(double t_stop);
 
-  /// Integrates to `t_out` or to an earlier root; y(), yp() are then IDA's interpolant there
-  /// (IDA_NORMAL: IDA's steps are not cut at every output time, which would double them).
-  AdvanceOutcome advance(double t_out);
+  /// Takes one internal step towards `t_toward` (IDA_ONE_STEP; `t_toward` sets the direction
+  /// and the first step's size, IDA's heuristic of 0.001 |t_toward - t|): y(), yp() are then
+  /// IDA's solution at the step's end, or its interpolant at a root inside the step. After a
+  /// failure, t(), y() and yp() are those of the last accepted step (IDASolve returns them).
+  AdvanceOutcome step(double t_toward);
+
+  /// y(t) from IDA's interpolating polynomial of the last step (IDAGetDky, k = 0), for t in
+  /// that step; at its end t_n the history's first column, the solution Newton converged to.
+  /// @throws SundialsError if t is outside the last step.
+  void interpolate(double t, double* y) const;
+
+  /// IDA's time t_n of the last internal step (IDAGetCurrentTime); t() is that of a root
+  /// inside the step when step() returned one.
+  double step_time() const;
+
+  /// Starts IDA afresh at a consistent (t, y, yp) (IDAReInit): order one, a new first step,
+  /// the root functions, stop time and algebraic components kept. steps() goes on counting.
+  /// @throws SundialsError.
+  void restart(double t, const double* y, const double* yp);
 
   double t() const { return t_; }                ///< time of y() and yp()
   const double* y() const { return y_.data(); }  ///< solution at t()
   const double* yp() const { return yp_.data(); }  ///< its derivative at t()
-  /// IDA's own solution at its last internal step (IDAGetCurrentY), where its Newton
-  /// iteration converged (y0 before the first step); y() at an output time is the
-  /// interpolant between steps.
-  const double* step_y() const;
   /// Per root component: +1 / -1 if it crossed upward / downward at the last root stop, 0 if not.
   std::vector<int> roots_found() const;
-  long steps() const;  ///< internal steps taken so far
+  long steps() const;  ///< internal steps taken so far, restarts included
+  /// Whether the last failure was one step's repeated Newton or error-test failures
+  /// (IDA_CONV_FAIL, IDA_ERR_FAIL), which a fresh start in another residual may avoid.
+  bool failed_to_converge() const { return failure_flag_ == IDA_CONV_FAIL || failure_flag_ == IDA_ERR_FAIL; }
   /// IDA's message and flag name (or the callback's exception) of the last failure.
   const std::string& failure_message() const { return failure_message_; }
 
@@ -96,10 +106,12 @@ class IdaIntegrator {
   CallbackErrorSlot callback_error_;
   std::string last_ida_message_;
   std::string failure_message_;
+  int failure_flag_ = 0;
+  long steps_before_restart_ = 0;
   double t_;
   // Declaration order matters: the context first, so that it is destroyed last.
   SunContext context_;
-  SerialVector y_, yp_, id_, atol_;
+  SerialVector y_, yp_, y_scratch_, id_, atol_;  // y_scratch_: interpolate()'s IDAGetDky
   DenseLinearSystem linear_system_;
   IdaMemory ida_;
 };
