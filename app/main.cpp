@@ -91,6 +91,12 @@ void add_format_flags(CLI::App* command, OutputFormat& format, bool with_csv) {
   }
 }
 
+/// A failed run's reason (simulate, study: exit status 3) on stderr as well as in the
+/// summary on stdout, for scripts that read stderr; nothing when `failure` is empty.
+void print_failure(const std::string& failure) {
+  if (!failure.empty()) std::cerr << "whipple: " << whipple::printable(failure) << "\n";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -184,6 +190,7 @@ int main(int argc, char** argv) {
       run = [&] {
         SimulateResult result = simulate_command(simulate);
         exit_status = result.status;
+        print_failure(result.failure);
         return result.output;
       };
     });

@@ -90,9 +90,10 @@ SimulateResult simulate_command(const SimulateOptions& options) {
     }
   }();
   if (!options.csv.empty()) write_file_atomically(options.csv, output::trajectory_csv(result.trajectory));
+  const bool failed = result.summary.status == SimulationStatus::failed;
   return {options.format == OutputFormat::json ? output::to_json_text(output::simulation_json(bicycle.name, result.summary))
                                                : summary_text(bicycle.name, inputs.summary, result.summary),
-          result.summary.status == SimulationStatus::failed ? kSimulationFailedStatus : 0};
+          failed ? kSimulationFailedStatus : 0, failed ? "simulate: the run failed: " + result.summary.message : ""};
 }
 
 }  // namespace whipple::app

@@ -40,10 +40,13 @@ struct SimulateOptions {
 /// refused input is status 2.
 inline constexpr int kSimulationFailedStatus = 3;
 
-/// The summary to print and the exit status (0, or kSimulationFailedStatus).
+/// The summary to print, the exit status (0, or kSimulationFailedStatus) and, for a failed
+/// run, the line for stderr that says why (empty otherwise), so that a script reading stderr
+/// sees the reason too.
 struct SimulateResult {
   std::string output;
   int status = 0;
+  std::string failure;
 };
 
 /// Runs the simulation; writes the CSV (whole, through a temporary file and a rename) and

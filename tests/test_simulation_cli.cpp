@@ -111,12 +111,18 @@ TEST_F(CommandTest, SimulateExitStatusIsZeroForPhysicalOutcomesAndThreeForAFailu
   EXPECT_EQ(summary.at("message"), "took max_steps = 50 steps before t = 5 s");
   EXPECT_EQ(summary.at("steps"), 50);
   EXPECT_TRUE(fs::exists(csv));
+  // The reason on stderr too, in one line, for scripts that read stderr.
+  EXPECT_EQ(failed.err, "whipple: simulate: the run failed: took max_steps = 50 steps before t = 5 s\n");
   // The explicit path words the same failure alike (and IDA does not repeat it).
   const CommandRun erk = whipple("simulate --integrator erk --max-steps 5 --json");
   EXPECT_EQ(erk.status, 3) << erk.err;
   const nlohmann::json erk_summary = nlohmann::json::parse(erk.out);
   EXPECT_EQ(erk_summary.at("message"), "took max_steps = 5 steps before t = 5 s");
   EXPECT_EQ(erk_summary.at("integrator"), "erk");
+  EXPECT_EQ(erk.err, "whipple: simulate: the run failed: took max_steps = 5 steps before t = 5 s\n");
+  // A run that completed or fell writes nothing on stderr.
+  EXPECT_EQ(completed.err, "");
+  EXPECT_EQ(fell.err, "");
 }
 
 TEST_F(CommandTest, SimulateRefusesAZeroWheelRadiusAndWritesNoCsv) {
