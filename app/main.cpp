@@ -243,6 +243,7 @@ int main(int argc, char** argv) {
       run = [&] {
         StudyResult result = study_command(study);
         exit_status = result.status;
+        print_failure(result.failure);
         return result.output;
       };
     });

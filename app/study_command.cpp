@@ -195,7 +195,16 @@ StudyResult study_command(const StudyOptions& options) {
     for (const std::string& figure : figures) result.output += " " + figure;
     result.output += "\n";
   }
-  if (report.outcomes[static_cast<std::size_t>(study::Outcome::failed)] > 0) result.status = kSimulationFailedStatus;
+  const long failed = report.outcomes[static_cast<std::size_t>(study::Outcome::failed)];
+  if (failed > 0) {
+    result.status = kSimulationFailedStatus;
+    const std::vector<study::RunRecord> runs = database.runs();
+    const auto first = std::find_if(runs.begin(), runs.end(),
+                                    [](const study::RunRecord& run) { return run.outcome == study::Outcome::failed; });
+    result.failure = concat({"study: ", std::to_string(failed), failed == 1 ? " run" : " runs", " ended failed"});
+    if (first != runs.end())
+      result.failure += concat({"; the first, run ", std::to_string(first->run), ": ", first->message});
+  }
   return result;
 }
 

@@ -32,11 +32,13 @@ struct StudyOptions {
   std::string boundary_speeds;  ///< its speeds, START:STOP:STEP or V1,V2,...
 };
 
-/// The command's output on stdout and its exit status (0, or kSimulationFailedStatus when a
-/// run of the study ended "failed").
+/// The command's output on stdout, its exit status (0, or kSimulationFailedStatus when a
+/// run of the study ended "failed") and then the line for stderr that says how many failed
+/// and why the first did (empty otherwise).
 struct StudyResult {
   std::string output;
   int status = 0;
+  std::string failure;
 };
 
 /// Runs (or resumes) the study; progress on stderr.

@@ -1,6 +1,7 @@
 // `whipple study` as a user runs it: options and description files, refusals with exit
-// status 2 and one line, the same rows with 1 and 2 threads and with 1 and 2 MPI ranks, a
-// study killed by SIGKILL and resumed, export as CSV.
+// status 2 and one line, a failed run's exit status 3 with its line on stderr, the same rows
+// with 1 and 2 threads and with 1 and 2 MPI ranks, a study killed by SIGKILL and resumed,
+// export as CSV.
 #include <chrono>
 #include <csignal>
 #include <thread>
@@ -105,6 +106,18 @@ TEST_F(StudyCli, ExportWritesEveryRunWithUnitsInTheHeader) {
             "settling_time [s],fall_time [s],energy_drift,holonomic_residual [m],nonholonomic_residual [m/s],steps,"
             "cpu_seconds [s]");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 6);
+}
+
+TEST_F(StudyCli, AFailedRunExitsWithStatusThreeAndSaysWhyOnStderr) {
+  // Five steps cannot reach 1 s: both runs end "failed".
+  write("budget.json", R"({"grid": {"speed": [4, 5]}, "duration": 1, "max_steps": 5})");
+  const CommandRun run = whipple("study " + (dir_ / "budget.json").string() + " --no-plot --output " + folder("s"));
+  EXPECT_EQ(run.status, 3) << run.err;
+  EXPECT_NE(run.out.find("failed 2"), std::string::npos) << run.out;
+  // The last line on stderr, after the progress lines.
+  const std::string line = "whipple: study: 2 runs ended failed; the first, run 0: took max_steps = 5 steps before t = 1 s\n";
+  ASSERT_GE(run.err.size(), line.size()) << run.err;
+  EXPECT_EQ(run.err.substr(run.err.size() - line.size()), line) << run.err;
 }
 
 TEST_F(StudyCli, RefusalsExitWithStatusTwoAndOneLine) {
