@@ -43,7 +43,7 @@ whipple_add_test_program(whipple_tests_fast fast
     test_uncertainty_first_order.cpp test_uncertainty_monte_carlo.cpp
     # The nonlinear model, its integrators and its numerical linearization.
     test_nonlinear_eom_linear.cpp test_nonlinear_pitch.cpp test_nonlinear_eom.cpp
-    test_nonlinear_ode_model.cpp test_erk_integrator.cpp test_linearization_benchmark.cpp
+    test_nonlinear_ode_model.cpp test_erk_integrator.cpp test_ida_integrator.cpp test_linearization_benchmark.cpp
     test_linearization_state.cpp
     # Simulations: section 8, the mirror image, the linear limit, input, convergence.
     test_simulation_section8.cpp test_simulation_symmetry.cpp test_simulation_linear.cpp
