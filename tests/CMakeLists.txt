@@ -70,7 +70,7 @@ add_dependencies(whipple_tests_cli whipple)
 # random starts of both integrators, the study runner.
 whipple_add_test_program(whipple_tests_slow slow
   SOURCES test_validate.cpp test_linearization_bicycles.cpp test_simulation_robustness.cpp
-          test_simulation_erk.cpp test_study_runner.cpp
+          test_simulation_erk.cpp test_simulation_crosswise.cpp test_study_runner.cpp
   LIBRARIES whipple::validation whipple::study nlohmann_json::nlohmann_json whipple_test_reference
             whipple_test_simulation)
 target_compile_definitions(whipple_tests_slow PRIVATE WHIPPLE_EXECUTABLE="$<TARGET_FILE:whipple>")

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "test_simulation_support.hpp"
 #include "whipple/nonlinear/initial_conditions.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
 #include "whipple/nonlinear/random_starts.hpp"
@@ -40,12 +41,7 @@ GridOutcome run_grid(unsigned seed, int count, double rtol, double atol, double 
                      Integrator integrator = Integrator::ida) {
   GridOutcome outcome;
   for (const InitialConditions& initial : random_starts(seed, count)) {  
-    SimulationOptions options;
-    options.initial = initial;
-    options.duration = 3.0;
-    options.rtol = rtol;
-    options.atol = atol;
-    options.integrator = integrator;
+    const SimulationOptions options = test::three_second_run(initial, rtol, atol, integrator);
     const std::string start = command_line(options.initial, rtol, atol, integrator);
     ++outcome.runs;
     SimulationResult result;

@@ -31,6 +31,16 @@ SimulationOptions section8_options() {
   return options;
 }
 
+SimulationOptions three_second_run(const InitialConditions& start, double rtol, double atol, Integrator integrator) {
+  SimulationOptions options;
+  options.initial = start;
+  options.duration = 3.0;
+  options.rtol = rtol;
+  options.atol = atol;
+  options.integrator = integrator;
+  return options;
+}
+
 double prony_weave_frequency(const Trajectory& trajectory, std::size_t stride) {
   std::vector<const TrajectorySample*> x;
   for (std::size_t k = 0; k < trajectory.size(); k += stride) x.push_back(&trajectory[k]);

@@ -1,6 +1,6 @@
 // Shared by the simulation tests: the paper's section 8 run read from
-// data/reference/benchmark_section8.json, its options, and the weave frequency measured on
-// a trajectory (the lean period is validation/oscillation.hpp's).
+// data/reference/benchmark_section8.json, its options, the random starts' runs, and the weave
+// frequency measured on a trajectory (the lean period is validation/oscillation.hpp's).
 #pragma once
 
 #include <cstddef>
@@ -15,6 +15,9 @@ validation::PaperSection8 section8_reference();
 
 /// The section 8 run at the default tolerances (the benchmark bicycle is the default).
 SimulationOptions section8_options();
+
+/// A run of 3 s from `start` at (rtol, atol) by `integrator`: the random starts' runs.
+SimulationOptions three_second_run(const InitialConditions& start, double rtol, double atol, Integrator integrator);
 
 /// The damped weave frequency Im(lambda) [rad/s] fitted to the lean and steer samples by
 /// Prony's method: near upright the motion is a sum of the four modes exp(lambda t), so the

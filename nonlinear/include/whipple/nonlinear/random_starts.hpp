@@ -39,4 +39,29 @@ inline std::vector<InitialConditions> random_starts(unsigned long seed, int coun
   return starts;
 }
 
+/// `count` starts drawn with std::mt19937_64(seed) to swing the steer through crosswise
+/// (|delta| passing pi/2, where the split of the rates picked at the start turns singular,
+/// speed_partition.hpp): slow (0.5-1 m/s), the steer 0-0.4 rad to one side and turning that
+/// way at 5-15 rad/s, lean +-0.3 rad, lean rate +-0.3 rad/s. Drawn in the order side, steer,
+/// steer rate, lean, lean rate, speed for each start. A few the simulator refuses (a wheel's
+/// normal force negative at t = 0), a few lift a wheel before crosswise.
+inline std::vector<InitialConditions> crosswise_starts(unsigned long seed, int count) {
+  std::mt19937_64 random(seed);
+  std::bernoulli_distribution left(0.5);
+  std::uniform_real_distribution<double> v(0.5, 1.0), delta(0.0, 0.4), delta_dot(5.0, 30.0), phi(-0.3, 0.3),
+      phi_dot(-0.3, 0.3);
+  std::vector<InitialConditions> starts;
+  for (int k = 0; k < count; ++k) {
+    const double side = left(random) ? 1.0 : -1.0;
+    InitialConditions i;
+    i.delta = side * delta(random);
+    i.delta_dot = side * delta_dot(random);
+    i.phi = phi(random);
+    i.phi_dot = phi_dot(random);
+    i.v = v(random);
+    starts.push_back(i);
+  }
+  return starts;
+}
+
 }  // namespace whipple
