@@ -13,3 +13,8 @@ whipple_add_benchmark(bench_linearization whipple::nonlinear)
 whipple_add_benchmark(bench_study whipple::study)
 whipple_add_benchmark(bench_turns whipple::turns)
 whipple_add_benchmark(bench_uncertainty whipple::uncertainty)
+
+# Not a Google Benchmark: the count of failed runs and event differences over random starts
+# (stress_simulation.cpp), run by hand.
+add_executable(stress_simulation stress_simulation.cpp)
+target_link_libraries(stress_simulation PRIVATE whipple::nonlinear whipple_options)
