@@ -27,8 +27,8 @@ dae::Vector<T> dae_residual(const WhippleModel& model, const dae::Vector<T>& y,
   r.template segment<5>(kU) = G * u;  // contact velocities [m/s]
   // With the assembled M and f. A product without M (body by body, as generalized_residual
   // is) is cheaper and agrees to rounding, but IDA's run follows its rounding: the section 8
-  // run's own |G u| measured 2.5e-10 m/s with this form and 5.8e-10 m/s with a body-by-body
-  // one, against validate's limit rtol v = 4.6e-10.
+  // run's |G u| of IDA's interpolant at the output times measured 2.5e-10 m/s with this form
+  // and 5.8e-10 m/s with a body-by-body one, against validate's limit rtol v = 4.6e-10.
   r.template segment<3>(kU + 5) = motions.N().transpose() * (terms.M * a - terms.f);  // [N m]
   return r;
 }

@@ -42,9 +42,10 @@ inline std::vector<InitialConditions> random_starts(unsigned long seed, int coun
 /// `count` starts drawn with std::mt19937_64(seed) to swing the steer through crosswise
 /// (|delta| passing pi/2, where the split of the rates picked at the start turns singular,
 /// speed_partition.hpp): slow (0.5-1 m/s), the steer 0-0.4 rad to one side and turning that
-/// way at 5-15 rad/s, lean +-0.3 rad, lean rate +-0.3 rad/s. Drawn in the order side, steer,
-/// steer rate, lean, lean rate, speed for each start. A few the simulator refuses (a wheel's
-/// normal force negative at t = 0), a few lift a wheel before crosswise.
+/// way at 5-30 rad/s, lean +-0.3 rad, lean rate +-0.3 rad/s. Drawn in the order side, steer,
+/// steer rate, lean, lean rate, speed for each start. About a fifth the simulator refuses (a
+/// wheel's normal force negative at t = 0); of the rest, some lift a wheel before crosswise
+/// or pass it slower than 5 rad/s (tests/test_simulation_crosswise.cpp counts them).
 inline std::vector<InitialConditions> crosswise_starts(unsigned long seed, int count) {
   std::mt19937_64 random(seed);
   std::bernoulli_distribution left(0.5);
