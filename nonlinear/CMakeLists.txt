@@ -16,6 +16,7 @@ whipple_add_library(nonlinear
   dae_residual.cpp
   ida_handles.cpp
   ida_integrator.cpp
+  ida_lu_solver.cpp
   initial_conditions.cpp
   linearization.cpp
   linearization_fit.cpp

@@ -56,12 +56,9 @@ SerialVector::SerialVector(sunindextype length, const SunContext& context)
   vector_->ops->nvlinearcombination = &linear_combination;
 }
 
-DenseLinearSystem::DenseLinearSystem(const SerialVector& template_vector, const SunContext& context)
-    : matrix_(check_allocated(
-          SUNDenseMatrix(template_vector.size(), template_vector.size(), context.get()),
-          "SUNDenseMatrix")),
-      solver_(check_allocated(SUNLinSol_Dense(template_vector.get(), matrix_.get(), context.get()),
-                              "SUNLinSol_Dense")) {}
+DenseMatrix::DenseMatrix(const SerialVector& template_vector, const SunContext& context)
+    : matrix_(check_allocated(SUNDenseMatrix(template_vector.size(), template_vector.size(), context.get()),
+                              "SUNDenseMatrix")) {}
 
 IdaMemory::IdaMemory(const SunContext& context)
     : memory_(check_allocated(IDACreate(context.get()), "IDACreate")) {}

@@ -1,5 +1,5 @@
 // RAII owners of the SUNDIALS objects the integrator uses (SUNDIALS 6.4): the context, serial
-// N_Vectors, the dense matrix, the dense linear solver and the IDA memory. Each owner frees
+// N_Vectors, the dense matrix and the IDA memory (the linear solver: ida_lu_solver.hpp). Each owner frees
 // its object exactly once; the context is declared first wherever these are members, so it
 // is destroyed last (every other object was created with it).
 #pragma once
@@ -11,7 +11,6 @@
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sundials/sundials_types.h>
-#include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "whipple/common/error.hpp"
@@ -60,20 +59,16 @@ class SerialVector {
   std::unique_ptr<std::remove_pointer_t<N_Vector>, Deleter> vector_;
 };
 
-/// Owner of a dense SUNMatrix and the dense direct SUNLinearSolver that factors it.
-class DenseLinearSystem {
+/// Owner of a square dense SUNMatrix of the vector's size (IDA's iteration matrix).
+class DenseMatrix {
  public:
-  /// @throws SundialsError if either object cannot be created.
-  DenseLinearSystem(const SerialVector& template_vector, const SunContext& context);
-  SUNMatrix matrix() const { return matrix_.get(); }
-  SUNLinearSolver solver() const { return solver_.get(); }
+  /// @throws SundialsError if the matrix cannot be created.
+  DenseMatrix(const SerialVector& template_vector, const SunContext& context);
+  SUNMatrix get() const { return matrix_.get(); }
 
  private:
   struct MatrixDeleter { void operator()(SUNMatrix m) const { SUNMatDestroy(m); } };
-  struct SolverDeleter { void operator()(SUNLinearSolver s) const { SUNLinSolFree(s); } };
-  // Declaration order: the solver is destroyed before the matrix it refers to.
   std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter> matrix_;
-  std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, SolverDeleter> solver_;
 };
 
 /// Owner of an IDA integrator memory block (IDACreate / IDAFree).

@@ -17,7 +17,8 @@ IdaIntegrator::IdaIntegrator(ResidualFunction residual, double t0, const std::ve
       y_scratch_(y_.size(), context_),
       id_(y_.size(), context_),
       atol_(y_.size(), context_),
-      linear_system_(y_, context_),
+      matrix_(y_, context_),
+      linear_solver_(y_.size(), context_),
       ida_(context_) {
   const auto n = static_cast<std::size_t>(y_.size());
   // The copies below write n entries into each vector.
@@ -34,8 +35,7 @@ IdaIntegrator::IdaIntegrator(ResidualFunction residual, double t0, const std::ve
   check_sundials(IDAInit(mem, &IdaIntegrator::residual_callback, t0, y_.get(), yp_.get()), "IDAInit");
   check_sundials(IDASetUserData(mem, this), "IDASetUserData");
   check_sundials(IDASVtolerances(mem, settings.rtol, atol_.get()), "IDASVtolerances");
-  check_sundials(IDASetLinearSolver(mem, linear_system_.solver(), linear_system_.matrix()),
-                 "IDASetLinearSolver");
+  check_sundials(IDASetLinearSolver(mem, linear_solver_.get(), matrix_.get()), "IDASetLinearSolver");
   check_sundials(IDASetNonlinConvCoef(mem, settings.newton_convergence_coefficient),
                  "IDASetNonlinConvCoef");
 }

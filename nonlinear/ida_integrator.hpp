@@ -9,6 +9,7 @@
 
 #include "nonlinear/ida_callback.hpp"
 #include "nonlinear/ida_handles.hpp"
+#include "nonlinear/ida_lu_solver.hpp"
 
 namespace whipple {
 
@@ -112,7 +113,8 @@ class IdaIntegrator {
   // Declaration order matters: the context first, so that it is destroyed last.
   SunContext context_;
   SerialVector y_, yp_, y_scratch_, id_, atol_;  // y_scratch_: interpolate()'s IDAGetDky
-  DenseLinearSystem linear_system_;
+  DenseMatrix matrix_;
+  LuLinearSolver linear_solver_;  // destroyed before the matrix it factors
   IdaMemory ida_;
 };
 
