@@ -1,7 +1,8 @@
 // The rate split re-picked as the motion needs it (docs/nonlinear-model.md, "The split of the
-// rates"): a start whose steer swings through crosswise (|delta| passing pi/2, where a split
-// fixed for a while turns singular) at up to 13.6 rad/s, and a family of starts built to
-// swing it through crosswise at 5 to 30 rad/s, at the default, loose and tight tolerances:
+// rates"): two starts whose steer swings through crosswise (|delta| passing pi/2, where a
+// split fixed for a while turns singular) at up to 13.6 and 14.8 rad/s, and a family started
+// turning the steer at 5 to 30 rad/s to swing it through crosswise, at the default, loose and
+// tight tolerances:
 // IDA never fails, and both integrators end each run by the same event at the same time.
 #include <gtest/gtest.h>
 
@@ -47,6 +48,26 @@ TEST(SimulationCrosswise, ASteerSwingingThroughCrosswiseEndsAtTheFrontLiftOffOfT
   // The explicit path and IDA at rtol 1e-8, 1e-9, 1e-11 and 1e-12 put the lift-off at
   // 0.4917035 s, to the 1e-7 s of that figure's last digit.
   EXPECT_NEAR(ida.summary.t_end, 0.4917035, 1e-7);
+}
+
+TEST(SimulationCrosswise, ASteerSwingingThroughCrosswiseAtTightTolerancesEndsAtTheFrontLiftOff) {
+  // A random start of benchmarks/stress_simulation.cpp whose steer reaches -1.77 rad at up to
+  // 14.8 rad/s; with the split re-picked at the output times only, IDA failed at t = 0.2496 s
+  // (IDA_CONV_FAIL) at these tolerances.
+  const InitialConditions start{.phi = -0.2218865233267629, .delta = -0.27875876632664498,
+                                .phi_dot = -1.0834459960100844, .delta_dot = -2.7651079049089295,
+                                .v = 1.5858176778000102};
+  const SimulationResult ida = simulate(test::three_second_run(start, 1e-12, 1e-14, Integrator::ida));
+  const SimulationResult erk = simulate(test::three_second_run(start, 1e-12, 1e-14, Integrator::erk));
+  ASSERT_EQ(ida.summary.status, SimulationStatus::fell) << ida.summary.message;
+  EXPECT_EQ(ida.summary.fall_event, FallEvent::front_lift_off) << ida.summary.message;
+  ASSERT_EQ(erk.summary.integrator, Integrator::erk) << erk.summary.note;
+  EXPECT_EQ(erk.summary.fall_event, FallEvent::front_lift_off) << erk.summary.message;
+  EXPECT_NE(past_crosswise(ida.trajectory), nullptr);
+  // 1e-7 s, the bound of the start above; at these tolerances the two integrators' events
+  // agree to 3.8e-10 s over the 1,000 random starts of the stress program (measured here:
+  // 7.8e-12 s).
+  EXPECT_NEAR(ida.summary.t_end, erk.summary.t_end, 1e-7);
 }
 
 TEST(SimulationCrosswise, StartsSwingingThroughCrosswiseNeverFailAndBothIntegratorsEndAlike) {
