@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "app/progress_meter.hpp"
 #include "app/simulate_command.hpp"  // kSimulationFailedStatus
@@ -122,13 +123,18 @@ std::string report_text(const std::string& dir, const StudyDescription& descript
   if (!description.boundary) return out;
   const study::StartQuantity push = description.boundary->push;
   out += concat({"boundary of the ", to_string(push), " push:\n", cell("bicycle", 12), cell("speed [m/s]", 14),
-                 cell(concat({"recovers [", unit_of(push), "]"}), 24), "does not recover\n"});
+                 cell(concat({"recovers [", unit_of(push), "]"}), 24), cell("does not recover", 30),
+                 "converged  other edges\n"});
   for (const study::BoundaryRecord& row : database.boundaries()) {
     const std::string above = row.does_not_recover ? concat({format_short(*row.does_not_recover), " (",
                                                              to_string(*row.outcome_above), ")"})
                                                    : "none up to the maximum";
+    std::string others;  // the edges below the top one, where the recovering pushes are no interval
+    for (std::size_t i = 0; i + 1 < row.edges.size(); ++i)
+      others += concat({i == 0 ? "" : ", ", format_short(row.edges[i].low), "..", format_short(row.edges[i].high)});
     out += concat({cell(row.bicycle, 12), cell(format_short(row.speed), 14),
-                   cell(row.recovers ? format_short(*row.recovers) : "none", 24), above, "\n"});
+                   cell(row.recovers ? format_short(*row.recovers) : "none", 24), cell(above, 30),
+                   cell(row.converged ? "yes" : "NO", 11), others.empty() ? "-" : others, "\n"});
   }
   return out;
 }
@@ -198,22 +204,30 @@ StudyResult study_command(const StudyOptions& options) {
   const long failed = report.outcomes[static_cast<std::size_t>(study::Outcome::failed)];
   if (failed > 0) {
     result.status = kSimulationFailedStatus;
-    const std::vector<study::RunRecord> runs = database.runs();
-    const auto first = std::find_if(runs.begin(), runs.end(),
-                                    [](const study::RunRecord& run) { return run.outcome == study::Outcome::failed; });
+    // The first failed run, read from the cursor in constant memory (for_each_run).
+    std::optional<study::RunRecord> first;
+    database.for_each_run([&first](const study::RunRecord& run) { if (!first) first = run; }, "outcome = 'failed'");
     result.failure = concat({"study: ", std::to_string(failed), failed == 1 ? " run" : " runs", " ended failed"});
-    if (first != runs.end())
-      result.failure += concat({"; the first, run ", std::to_string(first->run), ": ", first->message});
+    if (first) result.failure += concat({"; the first, run ", std::to_string(first->run), ": ", first->message});
   }
   return result;
 }
 
-std::string study_export_command(const std::string& dir, const std::string& file) {
+std::string study_export_command(const std::string& dir, const std::string& file, const std::string& where) {
   const study::StudyDatabase database = study::StudyDatabase::open(dir);
-  const std::vector<study::RunRecord> runs = database.runs();
-  write_file_atomically(file, study::runs_csv(runs));
-  return "wrote " + std::to_string(runs.size()) + " runs of " + std::to_string(database.identity().run_count) +
-         " to " + file + "\n";
+  // Row by row from the database's cursor to the file: constant memory whatever the study's size.
+  AtomicFileWriter csv(file);
+  csv.write(study::runs_csv_header());
+  long rows = 0;
+  database.for_each_run(
+      [&](const study::RunRecord& run) {
+        csv.write(study::runs_csv_row(run));
+        ++rows;
+      },
+      where);
+  csv.commit();
+  return concat({"wrote ", std::to_string(rows), " runs of ", std::to_string(database.identity().run_count),
+                 where.empty() ? "" : concat({" (those with ", where, ")"}), " to ", file, "\n"});
 }
 
 }  // namespace whipple::app
