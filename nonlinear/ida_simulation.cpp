@@ -156,6 +156,7 @@ void run_ida(const RunSetup& run, SimulationResult& result) {
         add_sample(t_out, y_out.data());
       }
       t_now = ida.t();
+      if (summary.status != SimulationStatus::completed) break;  // a sample ended the run
       if (at_root) {
         add_sample(ida.t(), ida.y());
         ida.interpolate(ida.step_time(), y_out.data());
