@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "app/progress_meter.hpp"
 #include "app/simulate_command.hpp"  // kSimulationFailedStatus
@@ -201,7 +202,15 @@ StudyResult study_command(const StudyOptions& options) {
     for (const std::string& figure : figures) result.output += " " + figure;
     result.output += "\n";
   }
-  if (report.outcomes[static_cast<std::size_t>(study::Outcome::failed)] > 0) result.status = kSimulationFailedStatus;
+  const long failed = report.outcomes[static_cast<std::size_t>(study::Outcome::failed)];
+  if (failed > 0) {
+    result.status = kSimulationFailedStatus;
+    // The first failed run, read from the cursor in constant memory (for_each_run).
+    std::optional<study::RunRecord> first;
+    database.for_each_run([&first](const study::RunRecord& run) { if (!first) first = run; }, "outcome = 'failed'");
+    result.failure = concat({"study: ", std::to_string(failed), failed == 1 ? " run" : " runs", " ended failed"});
+    if (first) result.failure += concat({"; the first, run ", std::to_string(first->run), ": ", first->message});
+  }
   return result;
 }
 

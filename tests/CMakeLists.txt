@@ -43,7 +43,7 @@ whipple_add_test_program(whipple_tests_fast fast
     test_uncertainty_first_order.cpp test_uncertainty_monte_carlo.cpp
     # The nonlinear model, its integrators and its numerical linearization.
     test_nonlinear_eom_linear.cpp test_nonlinear_pitch.cpp test_nonlinear_eom.cpp
-    test_nonlinear_ode_model.cpp test_erk_integrator.cpp test_linearization_benchmark.cpp
+    test_nonlinear_ode_model.cpp test_erk_integrator.cpp test_ida_integrator.cpp test_linearization_benchmark.cpp
     test_linearization_state.cpp
     # Simulations: section 8, the mirror image, the linear limit, input, convergence.
     test_simulation_section8.cpp test_simulation_symmetry.cpp test_simulation_linear.cpp
@@ -70,7 +70,8 @@ add_dependencies(whipple_tests_cli whipple)
 # random starts of both integrators, the study runner.
 whipple_add_test_program(whipple_tests_slow slow
   SOURCES test_validate.cpp test_linearization_bicycles.cpp test_simulation_robustness.cpp
-          test_simulation_erk.cpp test_study_runner.cpp test_study_outcomes.cpp test_study_fate.cpp
+          test_simulation_erk.cpp test_simulation_crosswise.cpp test_study_runner.cpp test_study_outcomes.cpp
+          test_study_fate.cpp
   LIBRARIES whipple::validation whipple::study nlohmann_json::nlohmann_json whipple_test_reference
             whipple_test_simulation)
 target_compile_definitions(whipple_tests_slow PRIVATE WHIPPLE_EXECUTABLE="$<TARGET_FILE:whipple>")
