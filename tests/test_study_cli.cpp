@@ -142,7 +142,13 @@ TEST_F(StudyCli, AFailedRunExitsWithStatusThreeAndSaysWhyOnStderr) {
   EXPECT_EQ(run.err.substr(run.err.size() - line.size()), line) << run.err;
 }
 
-/// Runs `command` (its last word an `exec`, so that the shell becomes the program) and
+#ifdef __SANITIZE_ADDRESS__
+constexpr bool kPeakMemoryMeasures = false;  // AddressSanitizer keeps freed memory in quarantine
+#else
+constexpr bool kPeakMemoryMeasures = true;
+#endif
+
+/// Runs `command` (beginning with `exec`, so that the shell becomes the program) and
 /// returns its exit status and its peak resident memory [KiB] (getrusage of the child).
 std::pair<int, long> run_measuring_memory(const std::string& command) {
   const pid_t pid = ::fork();
@@ -190,10 +196,10 @@ TEST_F(StudyCli, ExportStreamsInConstantMemoryAndFilters) {
     ASSERT_EQ(status, 0);
     peak[k] = kib;
   }
-#ifndef __SANITIZE_ADDRESS__  // AddressSanitizer keeps freed memory in quarantine: its peak grows with the work
-  EXPECT_LT(peak[1] - peak[0], 1024) << peak[0] << " KiB, " << peak[1] << " KiB";
-  EXPECT_LT(peak[1], 60 * 1024);
-#endif
+  if (kPeakMemoryMeasures) {
+    EXPECT_LT(peak[1] - peak[0], 1024) << peak[0] << " KiB, " << peak[1] << " KiB";
+    EXPECT_LT(peak[1], 60 * 1024);
+  }
   // The same text as the whole table formatted at once.
   const StudyDatabase database = StudyDatabase::open(folder("s1"));
   const std::vector<study::RunRecord> runs = database.runs();
