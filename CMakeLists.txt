@@ -114,6 +114,8 @@ endif()
 add_subdirectory(linear)
 add_subdirectory(uncertainty)
 add_subdirectory(nonlinear)
+add_subdirectory(integrators)
+add_subdirectory(simulation)
 add_subdirectory(validation)
 add_subdirectory(study)
 add_subdirectory(turns)
@@ -124,8 +126,8 @@ if(WHIPPLE_PYTHON)
 endif()
 
 # The CMake package: find_package(whipple) gives whipple::common, ::core, ::linear,
-# ::nonlinear, ::validation, ::study, ::turns and ::output, with their dependencies found by
-# find_dependency.
+# ::uncertainty, ::nonlinear, ::integrators, ::simulation, ::validation, ::study, ::turns and
+# ::output, with their dependencies found by find_dependency.
 include(CMakePackageConfigHelpers)
 set(WHIPPLE_CMAKE_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/whipple)
 install(EXPORT whipple_targets NAMESPACE whipple:: FILE whipple-targets.cmake DESTINATION ${WHIPPLE_CMAKE_DESTINATION})

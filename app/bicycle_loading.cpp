@@ -1,4 +1,4 @@
-#include "app/bicycle_loading.hpp"
+#include "bicycle_loading.hpp"
 
 #include <iostream>
 

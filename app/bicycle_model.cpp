@@ -1,4 +1,4 @@
-#include "app/bicycle_model.hpp"
+#include "bicycle_model.hpp"
 
 #include "whipple/common/concat.hpp"
 #include "whipple/nonlinear/model_errors.hpp"

@@ -1,9 +1,9 @@
-#include "app/contact_forces_output.hpp"
+#include "contact_forces_output.hpp"
 
 #include <cstdio>
 #include <utility>
 
-#include "app/text_format.hpp"
+#include "text_format.hpp"
 
 namespace whipple::app {
 

@@ -1,15 +1,15 @@
-#include "app/eom_command.hpp"
+#include "eom_command.hpp"
 
 #include <array>
 #include <cstdio>
 #include <string_view>
 
-#include "app/bicycle_loading.hpp"
-#include "app/bicycle_model.hpp"
-#include "app/contact_forces_output.hpp"
-#include "app/speed_list.hpp"
-#include "app/text_format.hpp"
-#include "app/usage_error.hpp"
+#include "bicycle_loading.hpp"
+#include "bicycle_model.hpp"
+#include "contact_forces_output.hpp"
+#include "speed_list.hpp"
+#include "text_format.hpp"
+#include "usage_error.hpp"
 #include "whipple/common/concat.hpp"
 #include "whipple/nonlinear/coordinates.hpp"
 #include "whipple/nonlinear/eom.hpp"

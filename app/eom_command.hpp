@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "app/linear_commands.hpp"  // OutputFormat
+#include "linear_commands.hpp"  // OutputFormat
 
 namespace whipple::app {
 

@@ -1,11 +1,11 @@
-#include "app/linear_commands.hpp"
+#include "linear_commands.hpp"
 
 #include <sstream>
 
-#include "app/bicycle_loading.hpp"
-#include "app/text_format.hpp"
+#include "bicycle_loading.hpp"
+#include "text_format.hpp"
 #include "whipple/common/concat.hpp"
-#include "app/uncertainty_commands.hpp"
+#include "uncertainty_commands.hpp"
 #include "whipple/common/csv.hpp"
 #include "whipple/core/parameters_json.hpp"
 #include "whipple/core/parameters_text.hpp"

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "app/uncertainty_options.hpp"
+#include "uncertainty_options.hpp"
 
 namespace whipple::app {
 

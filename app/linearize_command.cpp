@@ -1,12 +1,12 @@
-#include "app/linearize_command.hpp"
+#include "linearize_command.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <utility>
 
-#include "app/bicycle_loading.hpp"
-#include "app/text_format.hpp"
-#include "app/usage_error.hpp"
+#include "bicycle_loading.hpp"
+#include "text_format.hpp"
+#include "usage_error.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
 #include "whipple/output/linear_json.hpp"
 #include "whipple/output/nonlinear_json.hpp"

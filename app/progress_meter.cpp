@@ -1,4 +1,4 @@
-#include "app/progress_meter.hpp"
+#include "progress_meter.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,15 +1,15 @@
-#include "app/simulate_command.hpp"
+#include "simulate_command.hpp"
 
 #include <cstdio>
 #include <utility>
 
-#include "app/bicycle_loading.hpp"
-#include "app/simulate_inputs.hpp"
-#include "app/text_format.hpp"
-#include "app/usage_error.hpp"
+#include "bicycle_loading.hpp"
+#include "simulate_inputs.hpp"
+#include "text_format.hpp"
+#include "usage_error.hpp"
 #include "whipple/common/atomic_file.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
-#include "whipple/nonlinear/simulation.hpp"
+#include "whipple/simulation/simulation.hpp"
 #include "whipple/output/nonlinear_json.hpp"
 #include "whipple/output/trajectory_columns.hpp"
 

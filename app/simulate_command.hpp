@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "app/linear_commands.hpp"  // OutputFormat
+#include "linear_commands.hpp"  // OutputFormat
 
 namespace whipple::app {
 

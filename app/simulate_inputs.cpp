@@ -1,13 +1,13 @@
-#include "app/simulate_inputs.hpp"
+#include "simulate_inputs.hpp"
 
 #include <array>
 #include <optional>
 #include <utility>
 
-#include "app/usage_error.hpp"
+#include "usage_error.hpp"
 #include "whipple/common/concat.hpp"
 #include "whipple/common/number_text.hpp"
-#include "whipple/nonlinear/input_table.hpp"
+#include "whipple/simulation/input_table.hpp"
 
 namespace whipple::app {
 

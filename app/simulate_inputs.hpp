@@ -1,12 +1,12 @@
 // The applied torques of `whipple simulate`: the constants of --lean-torque and --steer-torque
-// and the columns of an --inputs table (whipple/nonlinear/input_table.hpp), each torque from
+// and the columns of an --inputs table (whipple/simulation/input_table.hpp), each torque from
 // one of them at the most.
 #pragma once
 
 #include <string>
 
-#include "app/simulate_command.hpp"
-#include "whipple/nonlinear/simulation_options.hpp"
+#include "simulate_command.hpp"
+#include "whipple/simulation/simulation_options.hpp"
 
 namespace whipple::app {
 

@@ -1,6 +1,6 @@
-#include "app/speed_list.hpp"
+#include "speed_list.hpp"
 
-#include "app/usage_error.hpp"
+#include "usage_error.hpp"
 #include "whipple/common/concat.hpp"
 #include "whipple/common/number_text.hpp"
 #include "whipple/common/value_range.hpp"

@@ -1,4 +1,4 @@
-#include "app/study_command.hpp"
+#include "study_command.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -7,10 +7,10 @@
 #include <filesystem>
 #include <optional>
 
-#include "app/progress_meter.hpp"
-#include "app/simulate_command.hpp"  // kSimulationFailedStatus
-#include "app/speed_list.hpp"
-#include "app/usage_error.hpp"
+#include "progress_meter.hpp"
+#include "simulate_command.hpp"  // kSimulationFailedStatus
+#include "speed_list.hpp"
+#include "usage_error.hpp"
 #include "whipple/common/atomic_file.hpp"
 #include "whipple/common/concat.hpp"
 #include "whipple/common/figures.hpp"

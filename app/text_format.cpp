@@ -1,4 +1,4 @@
-#include "app/text_format.hpp"
+#include "text_format.hpp"
 
 #include <algorithm>
 #include <cmath>

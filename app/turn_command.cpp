@@ -1,16 +1,16 @@
-#include "app/turn_command.hpp"
+#include "turn_command.hpp"
 
 #include <cstdio>
 #include <optional>
 #include <utility>
 #include <vector>
 
-#include "app/bicycle_loading.hpp"
-#include "app/bicycle_model.hpp"
-#include "app/contact_forces_output.hpp"
-#include "app/text_format.hpp"
-#include "app/turn_output.hpp"
-#include "app/usage_error.hpp"
+#include "bicycle_loading.hpp"
+#include "bicycle_model.hpp"
+#include "contact_forces_output.hpp"
+#include "text_format.hpp"
+#include "turn_output.hpp"
+#include "usage_error.hpp"
 #include "whipple/common/concat.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
 #include "whipple/output/nonlinear_json.hpp"

@@ -1,4 +1,4 @@
-#include "app/turn_figures.hpp"
+#include "turn_figures.hpp"
 
 #include "whipple/common/concat.hpp"
 #include "whipple/common/figures.hpp"

@@ -1,10 +1,10 @@
-#include "app/turn_output.hpp"
+#include "turn_output.hpp"
 
 #include <cmath>
 #include <string>
 
-#include "app/text_format.hpp"
-#include "app/usage_error.hpp"
+#include "text_format.hpp"
+#include "usage_error.hpp"
 #include "whipple/common/concat.hpp"
 
 namespace whipple::app {

@@ -1,4 +1,4 @@
-#include "app/turns_command.hpp"
+#include "turns_command.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -6,12 +6,12 @@
 #include <system_error>
 #include <utility>
 
-#include "app/bicycle_loading.hpp"
-#include "app/bicycle_model.hpp"
-#include "app/text_format.hpp"
-#include "app/turn_figures.hpp"
-#include "app/turn_output.hpp"
-#include "app/usage_error.hpp"
+#include "bicycle_loading.hpp"
+#include "bicycle_model.hpp"
+#include "text_format.hpp"
+#include "turn_figures.hpp"
+#include "turn_output.hpp"
+#include "usage_error.hpp"
 #include "whipple/common/concat.hpp"
 #include "whipple/common/figures.hpp"
 #include "whipple/nonlinear/model_errors.hpp"

@@ -1,4 +1,4 @@
-#include "app/uncertainty_commands.hpp"
+#include "uncertainty_commands.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <system_error>
 #include <thread>
 
-#include "app/text_format.hpp"
+#include "text_format.hpp"
 #include "whipple/common/atomic_file.hpp"
 #include "whipple/common/concat.hpp"
 #include "whipple/common/csv.hpp"

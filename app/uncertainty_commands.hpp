@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "app/linear_commands.hpp"
-#include "app/uncertainty_options.hpp"
+#include "linear_commands.hpp"
+#include "uncertainty_options.hpp"
 #include "whipple/core/parameter_set.hpp"
 
 namespace whipple::app {

@@ -1,4 +1,4 @@
-#include "app/validate_command.hpp"
+#include "validate_command.hpp"
 
 #include <iostream>
 

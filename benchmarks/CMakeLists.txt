@@ -7,7 +7,7 @@ endfunction()
 
 # Each area adds its benchmark programs below, one line each.
 whipple_add_benchmark(bench_linear whipple::linear)
-whipple_add_benchmark(bench_simulation whipple::nonlinear)
+whipple_add_benchmark(bench_simulation whipple::simulation)
 whipple_add_benchmark(bench_nonlinear_eom whipple::nonlinear)
 whipple_add_benchmark(bench_linearization whipple::nonlinear)
 whipple_add_benchmark(bench_study whipple::study)
@@ -17,4 +17,4 @@ whipple_add_benchmark(bench_uncertainty whipple::uncertainty)
 # Not a Google Benchmark: the count of failed runs and event differences over random starts
 # (stress_simulation.cpp), run by hand.
 add_executable(stress_simulation stress_simulation.cpp)
-target_link_libraries(stress_simulation PRIVATE whipple::nonlinear whipple_options)
+target_link_libraries(stress_simulation PRIVATE whipple::simulation whipple_options)

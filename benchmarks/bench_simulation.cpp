@@ -9,13 +9,13 @@
 #include <cmath>
 #include <vector>
 
-#include "nonlinear/dae_jacobian.hpp"
-#include "nonlinear/dae_residual.hpp"
-#include "nonlinear/ode_model.hpp"
+#include "simulation/dae_jacobian.hpp"
+#include "simulation/dae_residual.hpp"
+#include "simulation/ode_model.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
-#include "whipple/nonlinear/initial_conditions.hpp"
-#include "whipple/nonlinear/random_starts.hpp"
-#include "whipple/nonlinear/simulation.hpp"
+#include "whipple/simulation/initial_conditions.hpp"
+#include "whipple/simulation/random_starts.hpp"
+#include "whipple/simulation/simulation.hpp"
 
 namespace {
 

@@ -6,7 +6,7 @@
 #include <initializer_list>
 #include <utility>
 
-#include "core/principal_moments.hpp"
+#include "principal_moments.hpp"
 #include "whipple/common/concat.hpp"
 #include "whipple/core/parameter_fields.hpp"
 #include "whipple/core/validate_parameters.hpp"

@@ -1,4 +1,4 @@
-#include "core/nearest_name.hpp"
+#include "nearest_name.hpp"
 
 #include <algorithm>
 #include <cassert>

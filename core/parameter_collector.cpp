@@ -1,10 +1,10 @@
-#include "core/parameter_collector.hpp"
+#include "parameter_collector.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <utility>
 
-#include "core/nearest_name.hpp"
+#include "nearest_name.hpp"
 #include "whipple/common/number_text.hpp"
 #include "whipple/core/parameter_error.hpp"
 #include "whipple/core/validate_parameters.hpp"

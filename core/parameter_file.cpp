@@ -1,4 +1,4 @@
-#include "core/parameter_file.hpp"
+#include "whipple/core/parameter_file.hpp"
 
 #include <cerrno>
 #include <cstring>

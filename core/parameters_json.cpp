@@ -10,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/json_path_watch.hpp"
-#include "core/parameter_collector.hpp"
-#include "core/parameter_file.hpp"
+#include "whipple/common/json_path_watch.hpp"
+#include "parameter_collector.hpp"
+#include "whipple/core/parameter_file.hpp"
 #include "whipple/common/number_text.hpp"
 #include "whipple/common/printable_text.hpp"
 #include "whipple/core/parameter_error.hpp"

@@ -6,8 +6,8 @@
 #include <ostream>
 #include <sstream>
 
-#include "core/parameter_collector.hpp"
-#include "core/parameter_file.hpp"
+#include "parameter_collector.hpp"
+#include "whipple/core/parameter_file.hpp"
 #include "whipple/common/number_text.hpp"
 #include "whipple/core/parameter_error.hpp"
 

@@ -1,4 +1,4 @@
-#include "core/principal_moments.hpp"
+#include "principal_moments.hpp"
 
 #include <algorithm>
 #include <cmath>

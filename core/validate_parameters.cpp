@@ -6,7 +6,7 @@
 #include <numbers>
 #include <string>
 
-#include "core/principal_moments.hpp"
+#include "principal_moments.hpp"
 #include "whipple/common/concat.hpp"
 #include "whipple/common/number_text.hpp"
 #include "whipple/core/parameter_error.hpp"

@@ -6,4 +6,4 @@ project(whipple_example LANGUAGES CXX)
 find_package(whipple 0.1 REQUIRED)
 
 add_executable(benchmark_bicycle benchmark_bicycle.cpp)
-target_link_libraries(benchmark_bicycle PRIVATE whipple::linear whipple::nonlinear)
+target_link_libraries(benchmark_bicycle PRIVATE whipple::linear whipple::simulation)

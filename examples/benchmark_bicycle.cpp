@@ -4,7 +4,7 @@
 #include <whipple/core/builtin_bicycles.hpp>
 #include <whipple/linear/critical_speeds.hpp>
 #include <whipple/linear/linear_model.hpp>
-#include <whipple/nonlinear/simulation.hpp>
+#include <whipple/simulation/simulation.hpp>
 
 #include <cmath>
 #include <cstdio>

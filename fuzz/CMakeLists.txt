@@ -19,8 +19,9 @@ target_include_directories(fuzz_reference_json PRIVATE ${PROJECT_SOURCE_DIR}/val
 target_link_libraries(fuzz_reference_json PRIVATE nlohmann_json::nlohmann_json)
 
 # The input tables' reader, compiled here from its two source files: the rest of
-# whipple::nonlinear (the model and its integrators) is not part of this build.
+# whipple::simulation (the runs, the model and its integrators) is not part of this build.
 whipple_add_fuzzer(fuzz_input_table)
-target_sources(fuzz_input_table PRIVATE ${PROJECT_SOURCE_DIR}/nonlinear/input_table.cpp
-                                        ${PROJECT_SOURCE_DIR}/nonlinear/input_interpolation.cpp)
-target_include_directories(fuzz_input_table PRIVATE ${PROJECT_SOURCE_DIR}/nonlinear/include ${PROJECT_SOURCE_DIR})
+target_sources(fuzz_input_table PRIVATE ${PROJECT_SOURCE_DIR}/simulation/input_table.cpp
+                                        ${PROJECT_SOURCE_DIR}/simulation/input_interpolation.cpp)
+target_include_directories(fuzz_input_table PRIVATE ${PROJECT_SOURCE_DIR}/simulation/include
+                                                    ${PROJECT_SOURCE_DIR}/nonlinear/include)

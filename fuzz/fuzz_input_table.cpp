@@ -1,4 +1,4 @@
-// libFuzzer target: the input tables' reader (whipple/nonlinear/input_table.hpp, what
+// libFuzzer target: the input tables' reader (whipple/simulation/input_table.hpp, what
 // `whipple simulate --inputs FILE` reads) on any bytes. Each input must be refused with an
 // InputTableError in one line or read into a table that keeps the documented rules; the
 // table written back as CSV (every digit) must read as the same table, bit for bit, and its
@@ -11,7 +11,7 @@
 
 #include "fuzz_checks.hpp"
 #include "whipple/common/csv.hpp"
-#include "whipple/nonlinear/input_table.hpp"
+#include "whipple/simulation/input_table.hpp"
 
 namespace {
 

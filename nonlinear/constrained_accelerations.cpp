@@ -2,7 +2,7 @@
 
 #include <Eigen/Cholesky>
 
-#include "nonlinear/eom_linear_solve.hpp"
+#include "eom_linear_solve.hpp"
 
 namespace whipple {
 

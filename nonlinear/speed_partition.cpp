@@ -19,7 +19,7 @@ namespace {
 /// searched in the order the swaps leave them, as Eigen's ColPivHouseholderQR does, so that an
 /// exact tie at the first pick resolves alike (later near ties may break differently: Eigen's
 /// downdated norms carry rounding of about the square root of the machine epsilon, relative).
-/// Written out for the fixed 5 x 8 size and without forming Q or R, it costs about a third of
+/// Written out for the fixed 5 x 8 size and without forming Q or R, it costs a fraction of
 /// Eigen's ColPivHouseholderQR.
 std::array<int, kCoordinateCount> pivot_columns(ConstraintJacobian<double> A, int first) {
   std::array<int, kCoordinateCount> order;
@@ -79,8 +79,8 @@ AllowedMotions::AllowedMotions(const ConstraintJacobian<double>& G, const SpeedP
   // Gaussian elimination with partial pivoting, written out for the fixed 5 x 5 block and
   // carried along the three columns -G_I of the independent rates, so that N's dependent
   // rows need only the back substitution: the explicit integrator factors it at every
-  // evaluation, and Eigen's PartialPivLU takes the general blocked path at this size
-  // (measured: about three times the work). Rows are contiguous for the swaps.
+  // evaluation, and Eigen's PartialPivLU takes the general blocked path at this size, several
+  // times the work. Rows are contiguous for the swaps.
   Eigen::Matrix<double, 5, 8, Eigen::RowMajor> A;  // [G_D | -G_I]
   for (int j = 0; j < 5; ++j) A.col(j) = G.col(partition.dependent[j]);
   for (int j = 0; j < 3; ++j) A.col(5 + j) = -G.col(partition.independent[j]);

@@ -1,4 +1,4 @@
-#include "python/arrays.hpp"
+#include "arrays.hpp"
 
 #include <cmath>
 #include <string>

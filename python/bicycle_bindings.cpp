@@ -7,10 +7,10 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
-#include "python/arrays.hpp"
-#include "python/bindings.hpp"
-#include "python/python_error.hpp"
-#include "python/python_json.hpp"
+#include "arrays.hpp"
+#include "bindings.hpp"
+#include "python_error.hpp"
+#include "python_json.hpp"
 #include "whipple/common/number_text.hpp"
 #include "whipple/core/load_bicycle.hpp"
 #include "whipple/core/parameter_error.hpp"

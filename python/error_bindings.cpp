@@ -1,7 +1,7 @@
 // whipple's exceptions as Python's: refused input (ErrorKind::input: a bad parameter, option,
 // file) is ValueError, a computation that could not be completed is RuntimeError; the message
 // is the one the whipple command prints.
-#include "python/bindings.hpp"
+#include "bindings.hpp"
 #include "whipple/common/error.hpp"
 
 namespace whipple::python {

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "python/arrays.hpp"
-#include "python/bindings.hpp"
-#include "python/python_json.hpp"
+#include "arrays.hpp"
+#include "bindings.hpp"
+#include "python_json.hpp"
 #include "whipple/core/parameter_set.hpp"
 #include "whipple/output/linear_json.hpp"
 

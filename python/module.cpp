@@ -1,5 +1,5 @@
 // The Python module `whipple`: the library with numpy arrays (docs/python.md).
-#include "python/bindings.hpp"
+#include "bindings.hpp"
 #include "whipple/common/version.hpp"
 
 PYBIND11_MODULE(whipple, m) {

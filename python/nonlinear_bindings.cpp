@@ -7,9 +7,9 @@
 
 #include <pybind11/stl.h>
 
-#include "python/arrays.hpp"
-#include "python/bindings.hpp"
-#include "python/python_json.hpp"
+#include "arrays.hpp"
+#include "bindings.hpp"
+#include "python_json.hpp"
 #include "whipple/common/concat.hpp"
 #include "whipple/core/parameter_set.hpp"
 #include "whipple/nonlinear/model_errors.hpp"

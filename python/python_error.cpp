@@ -1,4 +1,4 @@
-#include "python/python_error.hpp"
+#include "python_error.hpp"
 
 #include <utility>
 

@@ -1,4 +1,4 @@
-#include "python/python_json.hpp"
+#include "python_json.hpp"
 
 #include <string>
 #include <vector>

@@ -1,4 +1,4 @@
-// whipple.simulate: a run of the nonlinear bicycle (whipple/nonlinear/simulation.hpp) with the
+// whipple.simulate: a run of the nonlinear bicycle (whipple/simulation/simulation.hpp) with the
 // GIL released, Ctrl-C honoured at every output sample, torques given as constants, by a
 // table (the rules of `whipple simulate --inputs`) or by a Python function of (t, q, u); the
 // result's columns those of `simulate --csv`, its summary that of `simulate --json`.
@@ -11,16 +11,16 @@
 
 #include <pybind11/stl.h>
 
-#include "python/arrays.hpp"
-#include "python/bindings.hpp"
-#include "python/python_error.hpp"
-#include "python/python_json.hpp"
+#include "arrays.hpp"
+#include "bindings.hpp"
+#include "python_error.hpp"
+#include "python_json.hpp"
 #include "whipple/common/concat.hpp"
 #include "whipple/common/number_text.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
-#include "whipple/nonlinear/input_table.hpp"
+#include "whipple/simulation/input_table.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
-#include "whipple/nonlinear/simulation.hpp"
+#include "whipple/simulation/simulation.hpp"
 #include "whipple/output/nonlinear_json.hpp"
 #include "whipple/output/trajectory_columns.hpp"
 

@@ -7,10 +7,10 @@
 
 #include <pybind11/numpy.h>
 
-#include "python/arrays.hpp"
-#include "python/bindings.hpp"
-#include "python/python_error.hpp"
-#include "python/python_json.hpp"
+#include "arrays.hpp"
+#include "bindings.hpp"
+#include "python_error.hpp"
+#include "python_json.hpp"
 #include "whipple/common/concat.hpp"
 #include "whipple/study/run_columns.hpp"
 #include "whipple/study/study_database.hpp"

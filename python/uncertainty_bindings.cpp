@@ -6,10 +6,10 @@
 #include <memory>
 #include <vector>
 
-#include "python/arrays.hpp"
-#include "python/bindings.hpp"
-#include "python/python_error.hpp"
-#include "python/python_json.hpp"
+#include "arrays.hpp"
+#include "bindings.hpp"
+#include "python_error.hpp"
+#include "python_json.hpp"
 #include "whipple/core/parameter_set.hpp"
 #include "whipple/output/uncertainty_json.hpp"
 

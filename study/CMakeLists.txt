@@ -1,7 +1,7 @@
 # whipple::study: nonlinear initial-condition studies: the description (JSON), the runs of a
 # grid or a seeded random sample judged by the outcome rules, the recoverable-push boundary
 # by bisection, the SQLite database a study lives in and the worker threads that fill it.
-# Depends on whipple::nonlinear and whipple::linear (the critical speeds drawn on the maps).
+# Depends on whipple::simulation and whipple::linear (the critical speeds drawn on the maps).
 whipple_add_library(study
   study_records.cpp
   study_description.cpp
@@ -22,7 +22,7 @@ whipple_add_library(study
   study_mpi.cpp
 )
 target_link_libraries(whipple_study
-  PUBLIC whipple::nonlinear whipple::linear
+  PUBLIC whipple::simulation whipple::linear
   PRIVATE SQLite::SQLite3 Threads::Threads $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 # MPI (Open MPI, which Debian's SUNDIALS brings along) spreads a study over ranks; without it
 # the rest builds and a multi-rank launch is refused.

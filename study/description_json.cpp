@@ -4,7 +4,7 @@
 
 #include <sstream>
 
-#include "study/description_text.hpp"
+#include "description_text.hpp"
 #include "whipple/core/parameters_json.hpp"
 
 namespace whipple::study {

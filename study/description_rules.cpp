@@ -7,7 +7,7 @@
 #include <limits>
 #include <utility>
 
-#include "study/description_text.hpp"
+#include "description_text.hpp"
 #include "whipple/common/number_text.hpp"
 #include "whipple/common/printable_text.hpp"
 #include "whipple/core/parameter_error.hpp"

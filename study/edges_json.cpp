@@ -1,4 +1,4 @@
-#include "study/edges_json.hpp"
+#include "edges_json.hpp"
 
 #include <nlohmann/json.hpp>
 

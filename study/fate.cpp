@@ -5,7 +5,7 @@
 #include <numbers>
 
 #include "whipple/nonlinear/dynamics.hpp"
-#include "whipple/nonlinear/initial_conditions.hpp"
+#include "whipple/simulation/initial_conditions.hpp"
 
 namespace whipple::study {
 namespace {

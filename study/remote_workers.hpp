@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <optional>
 
-#include "study/worker_pool.hpp"
+#include "worker_pool.hpp"
 #include "whipple/study/study_runner.hpp"
 
 namespace whipple::study {

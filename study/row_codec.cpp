@@ -1,8 +1,8 @@
-#include "study/row_codec.hpp"
+#include "row_codec.hpp"
 
 #include <nlohmann/json.hpp>
 
-#include "study/edges_json.hpp"
+#include "edges_json.hpp"
 
 #include <cmath>
 #include <limits>

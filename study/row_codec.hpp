@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "study/worker_pool.hpp"
+#include "worker_pool.hpp"
 
 namespace whipple::study {
 

@@ -46,7 +46,7 @@
 
 #include "whipple/common/concat.hpp"
 #include "whipple/common/build_info.hpp"  // utc_now
-#include "study/edges_json.hpp"
+#include "edges_json.hpp"
 
 namespace whipple::study {
 

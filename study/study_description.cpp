@@ -12,8 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/json_path_watch.hpp"
-#include "study/description_text.hpp"
+#include "whipple/common/json_path_watch.hpp"
+#include "description_text.hpp"
 #include "whipple/common/concat.hpp"
 #include "whipple/common/number_text.hpp"
 #include "whipple/core/load_bicycle.hpp"

@@ -3,8 +3,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "study/remote_workers.hpp"
-#include "study/row_codec.hpp"
+#include "remote_workers.hpp"
+#include "row_codec.hpp"
 #include "whipple/study/study_description.hpp"
 
 #ifdef WHIPPLE_HAVE_MPI

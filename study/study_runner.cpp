@@ -6,8 +6,8 @@
 #include <thread>
 #include <vector>
 
-#include "study/remote_workers.hpp"
-#include "study/worker_pool.hpp"
+#include "remote_workers.hpp"
+#include "worker_pool.hpp"
 #include "whipple/common/concat.hpp"
 
 #include "whipple/common/build_info.hpp"

@@ -10,7 +10,7 @@
 #include "whipple/core/parameter_fields.hpp"
 #include "whipple/linear/eigen_analysis.hpp"
 #include "whipple/linear/linear_model.hpp"
-#include "whipple/nonlinear/simulation.hpp"
+#include "whipple/simulation/simulation.hpp"
 #include "whipple/study/outcome.hpp"
 
 namespace whipple::study {

@@ -1,4 +1,4 @@
-#include "study/worker_pool.hpp"
+#include "worker_pool.hpp"
 
 #include "whipple/study/study_runs.hpp"
 

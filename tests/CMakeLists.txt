@@ -8,8 +8,7 @@ include(GoogleTest)
 #
 # The programs are unity builds as every target is (CMakeLists.txt), in batches of 12 sources
 # (the fast program's 34 in three even batches): GoogleTest's headers and templates are common
-# to all of them (the nine sources of the cli program and test_validate.cpp compile in 18.6 s
-# as one batch, against 69 s one by one).
+# to all of them, and a batch compiles them once (docs/performance.md, "Build and CI times").
 function(whipple_add_test_program name label)
   cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "SOURCES;LIBRARIES")
   add_executable(${name} ${arg_SOURCES})
@@ -51,7 +50,7 @@ whipple_add_test_program(whipple_tests_fast fast
     # Steady turns; the report model of `whipple validate`; studies.
     test_turns.cpp test_turn_simulation.cpp test_validate_report.cpp test_validate_oscillation.cpp
     test_study_description.cpp test_study_database.cpp
-  LIBRARIES whipple::validation whipple::uncertainty whipple::turns whipple::study SQLite::SQLite3
+  LIBRARIES whipple::validation whipple::uncertainty whipple::turns whipple::study whipple::integrators SQLite::SQLite3
             nlohmann_json::nlohmann_json whipple_test_reference whipple_test_simulation)
 target_compile_definitions(whipple_tests_fast PRIVATE WHIPPLE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 

@@ -15,7 +15,7 @@ prefix=$work/prefix
 unset WHIPPLE_SHARE_DIR
 
 cmake --install "$build" --prefix "$prefix" >"$work/install.log"
-for layout in bin/whipple include/whipple/nonlinear/simulation.hpp lib/cmake/whipple/whipple-config.cmake \
+for layout in bin/whipple include/whipple/simulation/simulation.hpp lib/cmake/whipple/whipple-config.cmake \
               share/whipple/plot_figures.py share/whipple/data/reference share/whipple/data/bicycles; do
   [ -e "$prefix/$layout" ] || { echo "install_test: $layout is not installed" >&2; exit 1; }
 done

@@ -13,7 +13,7 @@
 #include "cli_runner.hpp"
 #include "whipple/common/installation.hpp"
 #include "whipple/core/load_bicycle.hpp"
-#include "whipple/nonlinear/simulation.hpp"
+#include "whipple/simulation/simulation.hpp"
 
 namespace whipple {
 namespace {

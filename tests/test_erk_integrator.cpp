@@ -1,4 +1,4 @@
-// The explicit integrator (nonlinear/erk_integrator.hpp) on problems with known solutions: its
+// The explicit integrator (whipple/integrators/erk_integrator.hpp) on problems with known solutions: its
 // constants against the order conditions, steps and dense output against exact solutions,
 // roots, the stop time and the ways a step fails.
 #include <gtest/gtest.h>
@@ -10,8 +10,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "nonlinear/dop853_tableau.hpp"
-#include "nonlinear/erk_integrator.hpp"
+#include "integrators/dop853_tableau.hpp"
+#include "whipple/integrators/erk_integrator.hpp"
 
 namespace whipple {
 namespace {

@@ -1,4 +1,4 @@
-// The IDA wrapper (nonlinear/ida_integrator.hpp) on a DAE with a known solution: one step at
+// The IDA wrapper (whipple/integrators/ida_integrator.hpp) on a DAE with a known solution: one step at
 // a time, the interpolant between steps, a start afresh in the middle, the step count across
 // it.
 #include <gtest/gtest.h>
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include "nonlinear/ida_integrator.hpp"
+#include "whipple/integrators/ida_integrator.hpp"
 
 namespace whipple {
 namespace {

@@ -1,4 +1,4 @@
-// The explicit integrator's model (nonlinear/ode_model.hpp) and the tree recursion its
+// The explicit integrator's model (simulation/ode_model.hpp) and the tree recursion its
 // right-hand side uses (body_velocities, generalized_forces, best_partition): each against
 // what it replaces or claims.
 #include <gtest/gtest.h>
@@ -11,13 +11,13 @@
 
 #include <Eigen/QR>
 
-#include "nonlinear/ode_model.hpp"
+#include "simulation/ode_model.hpp"
 #include "nonlinear_bicycles.hpp"
 #include "whipple/nonlinear/constrained_accelerations.hpp"
 #include "whipple/nonlinear/dynamics.hpp"
 #include "whipple/nonlinear/kinematics.hpp"
 #include "whipple/nonlinear/pitch.hpp"
-#include "whipple/nonlinear/trajectory.hpp"
+#include "whipple/simulation/trajectory.hpp"
 
 namespace whipple {
 namespace {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "cli_runner.hpp"
-#include "whipple/nonlinear/simulation.hpp"
+#include "whipple/simulation/simulation.hpp"
 
 namespace whipple {
 namespace {

@@ -11,7 +11,7 @@
 
 #include "test_simulation_support.hpp"
 #include "whipple/nonlinear/model.hpp"
-#include "whipple/nonlinear/simulation.hpp"
+#include "whipple/simulation/simulation.hpp"
 
 namespace whipple {
 namespace {

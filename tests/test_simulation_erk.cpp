@@ -11,7 +11,7 @@
 
 #include "test_simulation_support.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
-#include "whipple/nonlinear/random_starts.hpp"
+#include "whipple/simulation/random_starts.hpp"
 
 namespace whipple {
 namespace {

@@ -1,4 +1,4 @@
-// Input tables of applied torques (whipple/nonlinear/input_table.hpp): the header's forms, the
+// Input tables of applied torques (whipple/simulation/input_table.hpp): the header's forms, the
 // interpolation exact at and between rows and held after the last, every rule of the text
 // refused with its one line, the file reader's errors, and the samples of a run recording the
 // torques applied.
@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "whipple/nonlinear/input_table.hpp"
-#include "whipple/nonlinear/simulation.hpp"
+#include "whipple/simulation/input_table.hpp"
+#include "whipple/simulation/simulation.hpp"
 
 namespace whipple {
 namespace {

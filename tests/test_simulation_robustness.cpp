@@ -13,10 +13,10 @@
 #include <vector>
 
 #include "test_simulation_support.hpp"
-#include "whipple/nonlinear/initial_conditions.hpp"
+#include "whipple/simulation/initial_conditions.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
-#include "whipple/nonlinear/random_starts.hpp"
-#include "whipple/nonlinear/simulation.hpp"
+#include "whipple/simulation/random_starts.hpp"
+#include "whipple/simulation/simulation.hpp"
 
 namespace whipple {
 namespace {

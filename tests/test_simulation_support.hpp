@@ -5,7 +5,7 @@
 
 #include <cstddef>
 
-#include "whipple/nonlinear/simulation.hpp"
+#include "whipple/simulation/simulation.hpp"
 #include "whipple/validation/paper_values.hpp"
 
 namespace whipple::test {

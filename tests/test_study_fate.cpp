@@ -8,7 +8,7 @@
 
 #include "whipple/core/builtin_bicycles.hpp"
 #include "whipple/linear/eigen_analysis.hpp"
-#include "whipple/nonlinear/simulation.hpp"
+#include "whipple/simulation/simulation.hpp"
 #include "whipple/study/fate.hpp"
 
 namespace whipple::study {

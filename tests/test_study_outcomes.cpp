@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "whipple/core/builtin_bicycles.hpp"
-#include "whipple/nonlinear/simulation.hpp"
+#include "whipple/simulation/simulation.hpp"
 #include "whipple/study/outcome.hpp"
 #include "whipple/study/study_runs.hpp"
 

@@ -7,7 +7,7 @@
 
 #include "nonlinear_bicycles.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
-#include "whipple/nonlinear/simulation.hpp"
+#include "whipple/simulation/simulation.hpp"
 #include "whipple/turns/turn_search.hpp"
 
 namespace whipple {

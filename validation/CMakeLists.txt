@@ -17,5 +17,5 @@ whipple_add_library(validation
   validate.cpp
 )
 target_link_libraries(whipple_validation
-  PUBLIC whipple::linear whipple::nonlinear
+  PUBLIC whipple::linear whipple::simulation
   PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)

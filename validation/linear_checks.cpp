@@ -1,4 +1,4 @@
-#include "validation/linear_checks.hpp"
+#include "linear_checks.hpp"
 
 #include <algorithm>
 #include <array>

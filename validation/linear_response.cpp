@@ -1,4 +1,4 @@
-#include "validation/linear_response.hpp"
+#include "linear_response.hpp"
 
 #include <unsupported/Eigen/MatrixFunctions>
 

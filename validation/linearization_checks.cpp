@@ -1,4 +1,4 @@
-#include "validation/linearization_checks.hpp"
+#include "linearization_checks.hpp"
 
 #include <array>
 #include <complex>

@@ -1,11 +1,11 @@
-#include "validation/nonlinear_checks.hpp"
+#include "nonlinear_checks.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "validation/linear_checks.hpp"
-#include "validation/oscillation.hpp"
+#include "linear_checks.hpp"
+#include "oscillation.hpp"
 #include "whipple/common/concat.hpp"
 #include "whipple/common/number_text.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
@@ -22,7 +22,7 @@ constexpr double kSmallDuration = 30.0;
 constexpr double kSmallPeriodFrom = 15.0;
 constexpr double kUprightDuration = 1.0;
 
-// Limits, each from the simulator's accuracy (whipple/nonlinear/simulation_options.hpp):
+// Limits, each from the simulator's accuracy (whipple/simulation/simulation_options.hpp):
 // rtol 1e-10 keeps the section 8 energy within 1e-9 relative, as documented there;
 constexpr double kEnergyLimit = 1e-9;
 // the outputs solve theta_B from Phi = 0 and the dependent rates from G u = 0, so the
@@ -59,7 +59,7 @@ Section section8_section(const PaperSection8& paper, const NonlinearRuns& runs) 
   Section section{
       "Section 8: the energy run (nonlinear, IDA), benchmark",
       concat({"The paper's values: ", paper.source,
-              ". whipple's: the index-1 DAE of docs/nonlinear-model.md integrated by IDA (whipple/nonlinear/simulation.hpp) from the "
+              ". whipple's: the index-1 DAE of docs/nonlinear-model.md integrated by IDA (whipple/simulation/simulation.hpp) from the "
               "printed initial state; run status: ",
               to_string(s.status),
               ". Printed values qualified 'about' or 'approximately' must agree to one unit of their last "

@@ -1,10 +1,10 @@
-// The sections on the nonlinear simulation (whipple/nonlinear/simulation.hpp): the section 8 energy
+// The sections on the nonlinear simulation (whipple/simulation/simulation.hpp): the section 8 energy
 // run, its small-amplitude twin, the upright normal forces and the mirrored run.
 #pragma once
 
 #include <vector>
 
-#include "whipple/nonlinear/simulation.hpp"
+#include "whipple/simulation/simulation.hpp"
 #include "whipple/validation/paper_values.hpp"
 #include "whipple/validation/report.hpp"
 

@@ -1,8 +1,8 @@
-#include "validation/nonlinear_figures.hpp"
+#include "nonlinear_figures.hpp"
 
 #include <cmath>
 
-#include "validation/linear_response.hpp"
+#include "linear_response.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
 #include "whipple/linear/linear_model.hpp"
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "whipple/common/figures.hpp"
-#include "whipple/nonlinear/simulation.hpp"
+#include "whipple/simulation/simulation.hpp"
 
 namespace whipple::validation {
 

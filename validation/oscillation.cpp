@@ -1,4 +1,4 @@
-#include "validation/oscillation.hpp"
+#include "oscillation.hpp"
 
 #include "whipple/common/concat.hpp"
 #include "whipple/common/error.hpp"

@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "whipple/nonlinear/trajectory.hpp"
+#include "whipple/simulation/trajectory.hpp"
 
 namespace whipple::validation {
 

@@ -1,4 +1,4 @@
-#include "validation/report_cells.hpp"
+#include "report_cells.hpp"
 
 #include <cmath>
 #include <cstdio>

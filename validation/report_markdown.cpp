@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "validation/report_cells.hpp"
+#include "report_cells.hpp"
 #include "whipple/common/concat.hpp"
 
 namespace whipple::validation {

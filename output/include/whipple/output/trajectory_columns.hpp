@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "whipple/nonlinear/trajectory.hpp"
+#include "whipple/simulation/trajectory.hpp"
 
 namespace whipple::output {
 

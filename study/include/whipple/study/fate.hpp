@@ -14,7 +14,7 @@
 #include "whipple/core/parameters.hpp"
 #include "whipple/linear/eigen_analysis.hpp"
 #include "whipple/linear/linear_model.hpp"
-#include "whipple/nonlinear/trajectory.hpp"
+#include "whipple/simulation/trajectory.hpp"
 
 namespace whipple::study {
 

@@ -4,7 +4,7 @@
 // run that recovers does not return to its start: the push's energy goes into forward speed.
 #pragma once
 
-#include "whipple/nonlinear/simulation.hpp"
+#include "whipple/simulation/simulation.hpp"
 #include "whipple/study/fate.hpp"
 #include "whipple/study/study_records.hpp"
 

@@ -12,7 +12,7 @@
 
 #include "whipple/common/error.hpp"
 #include "whipple/core/parameter_set.hpp"
-#include "whipple/nonlinear/simulation_options.hpp"
+#include "whipple/simulation/simulation_options.hpp"
 #include "whipple/study/fate.hpp"
 #include "whipple/study/study_records.hpp"
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "whipple/nonlinear/initial_conditions.hpp"
+#include "whipple/simulation/initial_conditions.hpp"
 
 namespace whipple::study {
 

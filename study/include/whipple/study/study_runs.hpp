@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "whipple/nonlinear/simulation_options.hpp"
+#include "whipple/simulation/simulation_options.hpp"
 #include "whipple/study/study_description.hpp"
 #include "whipple/study/study_records.hpp"
 

@@ -1,4 +1,4 @@
-// An ODE integrator y' = f(t, y) by DOP853 (nonlinear/dop853_tableau.hpp): explicit
+// An ODE integrator y' = f(t, y) by DOP853 (integrators/dop853_tableau.hpp): explicit
 // Runge-Kutta of order 8 with adaptive steps (the error estimate and step-size control of
 // Hairer, Norsett, Wanner, Solving Ordinary Differential Equations I, Section II.10), the
 // method's dense output of order 7 between steps, and the times where root functions change
@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "nonlinear/ida_callback.hpp"
+#include "whipple/integrators/callback.hpp"
 
 namespace whipple {
 

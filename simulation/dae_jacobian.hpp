@@ -5,7 +5,8 @@
 // negated) gets a Jacobian that is not the mirror image of the original, and the two runs
 // part at the level of the local error; central differences with h_j depending on |y_j| only
 // are exactly mirror-symmetric (F is, to the last bit), and more accurate (O(h^2)).
-// Forward-mode Jets would be exact too but cost 150 residuals here (44 for this).
+// Forward-mode Jets would be exact too but cost over three times as much (docs/performance.md,
+// "Settings chosen by measurement").
 #pragma once
 
 #include <algorithm>

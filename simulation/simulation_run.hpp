@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "whipple/nonlinear/constrained_accelerations.hpp"
-#include "whipple/nonlinear/initial_conditions.hpp"
-#include "whipple/nonlinear/simulation.hpp"
+#include "whipple/simulation/initial_conditions.hpp"
+#include "whipple/simulation/simulation.hpp"
 #include "whipple/nonlinear/speed_partition.hpp"
 
 namespace whipple::detail {

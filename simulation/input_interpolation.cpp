@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "whipple/common/concat.hpp"
-#include "whipple/nonlinear/input_table.hpp"
+#include "whipple/simulation/input_table.hpp"
 
 namespace whipple {
 

@@ -1,13 +1,13 @@
 // A simulation run of the nonlinear Whipple bicycle from consistent initial conditions, by
-// IDA on the index-1 DAE (nonlinear/dae_residual.hpp) or by an explicit Runge-Kutta
-// method (DOP853) on the ODE in independent coordinates (nonlinear/ode_model.hpp), sampled at fixed
+// IDA on the index-1 DAE (simulation/dae_residual.hpp) or by an explicit Runge-Kutta
+// method (DOP853) on the ODE in independent coordinates (simulation/ode_model.hpp), sampled at fixed
 // output times, ended by the duration, a fall (root-located) or an integrator failure.
 #pragma once
 
 #include <string>
 
-#include "whipple/nonlinear/simulation_options.hpp"
-#include "whipple/nonlinear/trajectory.hpp"
+#include "whipple/simulation/simulation_options.hpp"
+#include "whipple/simulation/trajectory.hpp"
 
 namespace whipple {
 

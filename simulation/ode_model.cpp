@@ -1,4 +1,4 @@
-#include "nonlinear/ode_model.hpp"
+#include "ode_model.hpp"
 
 #include <algorithm>
 #include <utility>

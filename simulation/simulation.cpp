@@ -1,11 +1,11 @@
-#include "whipple/nonlinear/simulation.hpp"
+#include "whipple/simulation/simulation.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
 
-#include "nonlinear/simulation_run.hpp"
+#include "simulation_run.hpp"
 #include "whipple/common/cpu_time.hpp"
 #include "whipple/common/number_text.hpp"
 #include "whipple/nonlinear/model_errors.hpp"

@@ -5,16 +5,15 @@
 // with partial pivoting by columns, the multipliers scaled by the pivot's reciprocal, then the
 // forward and back substitutions by columns) in the same order, so its results are the same
 // to the bit, on contiguous columns whose loops the compiler unrolls and vectorizes: SUNDIALS'
-// version reaches each entry through a pointer per column and spends 7,400 instructions a
-// solve on the DAE's 16 unknowns (callgrind, docs/nonlinear-model.md, "What a run by IDA
-// costs").
+// version reaches each entry through a pointer per column, several times the work on the
+// DAE's 16 unknowns (docs/nonlinear-model.md, "What a run by IDA costs").
 #pragma once
 
 #include <vector>
 
 #include <sundials/sundials_linearsolver.h>
 
-#include "nonlinear/ida_handles.hpp"
+#include "ida_handles.hpp"
 
 namespace whipple {
 

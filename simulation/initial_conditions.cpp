@@ -1,4 +1,4 @@
-#include "whipple/nonlinear/initial_conditions.hpp"
+#include "whipple/simulation/initial_conditions.hpp"
 
 #include <cmath>
 #include <string>

@@ -9,8 +9,8 @@
 #include "whipple/core/builtin_bicycles.hpp"
 #include "whipple/core/parameters.hpp"
 #include "whipple/nonlinear/coordinates.hpp"
-#include "whipple/nonlinear/initial_conditions.hpp"
-#include "whipple/nonlinear/trajectory.hpp"
+#include "whipple/simulation/initial_conditions.hpp"
+#include "whipple/simulation/trajectory.hpp"
 
 namespace whipple {
 
@@ -47,12 +47,12 @@ struct SimulationOptions {
   double rtol = 1e-10;
   /// The absolute tolerance for coordinates [m, rad] and rates [m/s, rad/s]: governs
   /// those near 0 (lean, steer and their rates in a dying oscillation). These defaults keep
-  /// the section 8 run's energy within 1e-9 relative (measured: 2.7e-10) in about 1200
-  /// steps (test_simulation_section8); docs/nonlinear-model.md says which unknowns they weigh.
+  /// the section 8 run's energy within 1e-9 relative (test_simulation_section8);
+  /// docs/nonlinear-model.md says which unknowns they weigh.
   double atol = 1e-12;
   /// The most integrator steps the whole run may take; past it the run ends "failed" (a bound on
-  /// the cost of any one run in a study). The measured worst of 600 random starts over the
-  /// admissible range is under 3,300 steps for 3 s at any tolerance (test_simulation_robustness).
+  /// the cost of any one run in a study), far above what the random starts over the admissible
+  /// range take (test_simulation_robustness counts their steps).
   long max_steps = 1000000;
   InputFunction T_phi;     ///< lean torque [N m] (generalized force on phi), zero if empty
   InputFunction T_delta;   ///< steer torque between H and B [N m], zero if empty

@@ -1,11 +1,11 @@
-#include "nonlinear/erk_integrator.hpp"
+#include "whipple/integrators/erk_integrator.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
 
-#include "nonlinear/dop853_tableau.hpp"
+#include "dop853_tableau.hpp"
 #include "whipple/common/check.hpp"
 #include "whipple/common/number_text.hpp"
 

@@ -5,7 +5,7 @@
 #include <random>
 #include <vector>
 
-#include "whipple/nonlinear/initial_conditions.hpp"
+#include "whipple/simulation/initial_conditions.hpp"
 
 namespace whipple {
 

@@ -1,4 +1,4 @@
-#include "nonlinear/ida_handles.hpp"
+#include "ida_handles.hpp"
 
 #include <cstdlib>
 
@@ -24,7 +24,7 @@ Pointer check_allocated(Pointer pointer, const char* call) {
 /// z = sum_i c_i X_i, IDA's predictor and interpolant sums (N_VLinearCombination in the
 /// SUNDIALS user guide, section "Fused and vector array operations"), entry by entry: for
 /// the few entries of the bicycle's vectors the serial version's vector-by-vector loops cost
-/// several times the arithmetic (measured: 2,000 instructions a call on ten entries).
+/// several times the arithmetic (docs/performance.md, "Settings chosen by measurement").
 /// The sum is taken in the same order, so the result is the same (one and two vectors go to
 /// the serial version, which calls N_VScale and N_VLinearSum as SUNDIALS does); z may be one
 /// of the X_i, as each entry is read before it is written.

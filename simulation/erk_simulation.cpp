@@ -3,9 +3,9 @@
 // partitioning), samples from the method's dense output inside each step.
 #include <vector>
 
-#include "nonlinear/erk_integrator.hpp"
-#include "nonlinear/ode_model.hpp"
-#include "nonlinear/simulation_run.hpp"
+#include "whipple/integrators/erk_integrator.hpp"
+#include "ode_model.hpp"
+#include "simulation_run.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
 #include "whipple/common/number_text.hpp"
 

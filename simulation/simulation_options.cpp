@@ -1,4 +1,4 @@
-#include "whipple/nonlinear/simulation_options.hpp"
+#include "whipple/simulation/simulation_options.hpp"
 
 #include <cmath>
 #include <numbers>

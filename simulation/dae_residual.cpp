@@ -1,4 +1,4 @@
-#include "nonlinear/dae_residual.hpp"
+#include "dae_residual.hpp"
 
 namespace whipple {
 
@@ -26,9 +26,9 @@ dae::Vector<T> dae_residual(const WhippleModel& model, const dae::Vector<T>& y,
   r(kQ + kThetaB) = state.p_CF[2];  // Phi: front contact height [m]
   r.template segment<5>(kU) = G * u;  // contact velocities [m/s]
   // With the assembled M and f. A product without M (body by body, as generalized_residual
-  // is) is cheaper and agrees to rounding, but IDA's run follows its rounding: the section 8
-  // run's |G u| of IDA's interpolant at the output times measured 2.5e-10 m/s with this form
-  // and 5.8e-10 m/s with a body-by-body one, against validate's limit rtol v = 4.6e-10.
+  // is) is cheaper and agrees to rounding, but IDA's run follows its rounding: with this form
+  // the section 8 run's |G u| at the output times stays within validate's limit rtol v, with a
+  // body-by-body one it does not (docs/performance.md, "Settings chosen by measurement").
   r.template segment<3>(kU + 5) = motions.N().transpose() * (terms.M * a - terms.f);  // [N m]
   return r;
 }

@@ -17,7 +17,7 @@
 // index-1 solve of constrained_accelerations.hpp.
 #pragma once
 
-#include "nonlinear/dae_layout.hpp"
+#include "dae_layout.hpp"
 #include "whipple/nonlinear/dynamics.hpp"
 #include "whipple/nonlinear/speed_partition.hpp"
 

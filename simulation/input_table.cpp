@@ -1,5 +1,5 @@
 // The text of an input table: its header, its rows and their rules (input_table.hpp).
-#include "whipple/nonlinear/input_table.hpp"
+#include "whipple/simulation/input_table.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "core/parameter_file.hpp"
+#include "whipple/core/parameter_file.hpp"
 #include "whipple/common/concat.hpp"
 #include "whipple/common/number_text.hpp"
 #include "whipple/core/parameter_error.hpp"

@@ -1,4 +1,4 @@
-#include "nonlinear/ida_lu_solver.hpp"
+#include "ida_lu_solver.hpp"
 
 #include <cmath>
 #include <utility>

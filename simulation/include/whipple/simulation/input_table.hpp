@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "whipple/common/error.hpp"
-#include "whipple/nonlinear/simulation_options.hpp"
+#include "whipple/simulation/simulation_options.hpp"
 
 namespace whipple {
 

@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
-#include "nonlinear/dae_jacobian.hpp"
-#include "nonlinear/dae_residual.hpp"
-#include "nonlinear/ida_integrator.hpp"
-#include "nonlinear/simulation_run.hpp"
+#include "dae_jacobian.hpp"
+#include "dae_residual.hpp"
+#include "whipple/integrators/ida_integrator.hpp"
+#include "simulation_run.hpp"
 #include "whipple/common/number_text.hpp"
 #include "whipple/nonlinear/constrained_accelerations.hpp"
 

@@ -1,4 +1,4 @@
-#include "whipple/nonlinear/trajectory.hpp"
+#include "whipple/simulation/trajectory.hpp"
 
 #include <cmath>
 

@@ -1,15 +1,15 @@
 // A DAE integrator F(t, y, y') = 0 on SUNDIALS IDA (variable-order BDF, dense direct linear
 // solver), with RAII ownership of every SUNDIALS object and C++ callbacks that never let an
-// exception cross into C (see nonlinear/ida_callback.hpp).
+// exception cross into C (see whipple/integrators/callback.hpp). SUNDIALS stays behind this
+// header: its objects live in ida_integrator.cpp.
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include "nonlinear/ida_callback.hpp"
-#include "nonlinear/ida_handles.hpp"
-#include "nonlinear/ida_lu_solver.hpp"
+#include "whipple/integrators/callback.hpp"
 
 namespace whipple {
 
@@ -20,8 +20,8 @@ struct IdaSettings {
   /// IDASetNonlinConvCoef: the Newton iteration stops when its estimated error is below this
   /// fraction of the tolerances. IDA's default 0.33 leaves the algebraic unknowns, which the
   /// error test does not see, at a third of their tolerance; 0.1 holds the section 8 run's
-  /// own constraints to 2e-13 m and 1.5e-10 m/s (0.33: 1.2e-12 m, 8.7e-10 m/s) at no
-  /// measurable cost (1243 steps against 1229).
+  /// own constraints several times tighter for about 1 % more steps (docs/performance.md,
+  /// "Settings chosen by measurement").
   double newton_convergence_coefficient = 0.1;
 };
 
@@ -42,6 +42,9 @@ class IdaIntegrator {
   /// ComputationError if the sizes of y0, yp0 and atol differ (the caller's layout is wrong).
   IdaIntegrator(ResidualFunction residual, double t0, const std::vector<double>& y0,
                 const std::vector<double>& yp0, const IdaSettings& settings);
+  ~IdaIntegrator();
+  IdaIntegrator(const IdaIntegrator&) = delete;
+  IdaIntegrator& operator=(const IdaIntegrator&) = delete;
 
   /// Marks the components with `algebraic[i]` true as algebraic (IDASetId 0) and leaves them
   /// out of the local error test (IDASetSuppressAlg); may be called again between calls to
@@ -81,24 +84,19 @@ class IdaIntegrator {
   void restart(double t, const double* y, const double* yp);
 
   double t() const { return t_; }                ///< time of y() and yp()
-  const double* y() const { return y_.data(); }  ///< solution at t()
-  const double* yp() const { return yp_.data(); }  ///< its derivative at t()
+  const double* y() const { return y_; }    ///< solution at t()
+  const double* yp() const { return yp_; }  ///< its derivative at t()
   /// Per root component: +1 / -1 if it crossed upward / downward at the last root stop, 0 if not.
   std::vector<int> roots_found() const;
   long steps() const;  ///< internal steps taken so far, restarts included
   /// Whether the last failure was one step's repeated Newton or error-test failures
   /// (IDA_CONV_FAIL, IDA_ERR_FAIL), which a fresh start in another residual may avoid.
-  bool failed_to_converge() const { return failure_flag_ == IDA_CONV_FAIL || failure_flag_ == IDA_ERR_FAIL; }
+  bool failed_to_converge() const;
   /// IDA's message and flag name (or the callback's exception) of the last failure.
   const std::string& failure_message() const { return failure_message_; }
 
  private:
-  static int residual_callback(sunrealtype t, N_Vector y, N_Vector yp, N_Vector r, void* self);
-  static int jacobian_callback(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_Vector r,
-                               SUNMatrix J, void* self, N_Vector, N_Vector, N_Vector);
-  static int root_callback(sunrealtype t, N_Vector y, N_Vector yp, sunrealtype* g, void* self);
-  static void error_callback(int code, const char* module, const char* function, char* message,
-                             void* self);
+  struct Sundials;  // the SUNDIALS objects and the C callbacks into this integrator
 
   ResidualFunction residual_;
   JacobianFunction jacobian_;
@@ -110,12 +108,9 @@ class IdaIntegrator {
   int failure_flag_ = 0;
   long steps_before_restart_ = 0;
   double t_;
-  // Declaration order matters: the context first, so that it is destroyed last.
-  SunContext context_;
-  SerialVector y_, yp_, y_scratch_, id_, atol_;  // y_scratch_: interpolate()'s IDAGetDky
-  DenseMatrix matrix_;
-  LuLinearSolver linear_solver_;  // destroyed before the matrix it factors
-  IdaMemory ida_;
+  std::unique_ptr<Sundials> sundials_;
+  double* y_;   // the storage of sundials_' y and yp vectors
+  double* yp_;
 };
 
 }  // namespace whipple
