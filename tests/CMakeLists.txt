@@ -8,7 +8,7 @@ include(GoogleTest)
 #
 # The programs are unity builds as every target is (CMakeLists.txt), in batches of 12 sources
 # (the fast program's 34 in three even batches): GoogleTest's headers and templates are common
-# to all of them, and a batch compiles them once (docs/performance.md, "Build and CI times").
+# to all of them, and a batch compiles them once (docs/performance.md, "Build times").
 function(whipple_add_test_program name label)
   cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "SOURCES;LIBRARIES")
   add_executable(${name} ${arg_SOURCES})
