@@ -20,7 +20,7 @@ namespace whipple::app {
 namespace {
 
 /// The options by the library's names of their quantities (TurnRequest::validate).
-constexpr OptionName kOptionNames[] = {
+constexpr OptionName kTurnOptionNames[] = {
     {"lean phi", "--lean"}, {"steer delta", "--steer"}, {"speed v", "--speed"}, {"steer torque", "--steer-torque"}};
 
 /// The given quantities by their keys in the turn's JSON, with their text names and units.
@@ -104,7 +104,7 @@ std::string turn_command(const TurnOptions& options) {
     try {
       return find_turns(model, request, options.method);
     } catch (const TurnRequestError& error) {
-      throw_usage_error("turn", error, kOptionNames);
+      throw_usage_error("turn", error, kTurnOptionNames);
     } catch (const NoConfigurationError& error) {
       std::string options_given = "turn";
       for (const Given& g : given) options_given += concat({" ", g.option});

@@ -24,7 +24,7 @@ namespace {
 using output::Json;
 
 /// The options by the library's names of the fields they set (FamilyOptions::validate).
-constexpr OptionName kOptionNames[] = {{"speed", "--speed"}, {"step", "--step"}, {"max_speed", "--max-speed"}};
+constexpr OptionName kFamilyOptionNames[] = {{"speed", "--speed"}, {"step", "--step"}, {"max_speed", "--max-speed"}};
 
 /// What varies along a family besides the angles: the speed of hands-free turns, the steer
 /// torque of turns at one speed.
@@ -184,7 +184,7 @@ FamilyOptions family_options(const TurnsOptions& options) {
   try {
     family.validate();
   } catch (const TurnRequestError& error) {
-    throw_usage_error("turns", error, kOptionNames);
+    throw_usage_error("turns", error, kFamilyOptionNames);
   }
   return family;
 }
