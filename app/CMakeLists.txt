@@ -2,6 +2,7 @@
 # alone (it is the slowest header to compile); each subcommand's work is in its own file.
 add_executable(whipple
   main.cpp
+  cli_options.cpp
   speed_list.cpp
   text_format.cpp
   linear_commands.cpp

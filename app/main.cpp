@@ -4,13 +4,14 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <functional>
 #include <iostream>
 #include <optional>
 #include <string>
+#include <utility>
 
+#include "app/cli_options.hpp"
 #include "app/eom_command.hpp"
 #include "app/linear_commands.hpp"
 #include "app/linearize_command.hpp"
@@ -26,92 +27,19 @@
 #include "whipple/common/version.hpp"
 #include "whipple/study/study_description.hpp"
 
-namespace {
-
-using namespace whipple::app;
-
-/// Rejects what CLI11 would accept as a double but the physics cannot use: inf, nan.
-const CLI::Validator kFinite(
-    [](std::string& text) {
-      try {
-        parse_number(text, "value");
-      } catch (const UsageError&) {
-        return "'" + text + "' is not a finite number";
-      }
-      return std::string();
-    },
-    "FINITE");
-
-/// --bicycle and --accept-measured-inertia (app/bicycle_loading.hpp; `study` writes the
-/// waiver into its description).
-void add_bicycle_option(CLI::App* command, std::string& bicycle, bool& accept_measured_inertia) {
-  command->add_option("--bicycle", bicycle,
-                      "'benchmark' (Table 1), 'simplified' (supplementary section 5), or a .json or .txt parameter file")
-      ->default_val("benchmark");
-  command->add_flag("--accept-measured-inertia", accept_measured_inertia,
-                    "load a measured bicycle whose inertias break the triangle inequality, with a warning");
-}
-
-/// --uncertainty, --samples, --seed, --threads (and for eigen --figure, --python).
-void add_uncertainty_options(CLI::App* command, UncertaintyOptions& options, bool with_figure) {
-  auto* first_order = command->add_flag("--uncertainty", options.first_order,
-                                        "add first-order standard uncertainties from the parameters' (+/- in files)");
-  auto* samples = command->add_option_function<long>(
-      "--samples", [&options](long n) { options.samples = n; },
-      "Monte Carlo instead: N Gaussian parameter sets; mean, standard deviation, 2.5 and 97.5 % quantiles")
-      ->check(CLI::Range(2L, 100000000L));
-  first_order->excludes(samples);
-  command
-      ->add_option_function<std::string>(
-          "--seed",
-          [&options](const std::string& text) {
-            const char* end = text.data() + text.size();
-            const auto [stop, error] = std::from_chars(text.data(), end, options.seed);  // no sign, no wrap
-            if (error != std::errc() || stop != end)
-              throw UsageError("--seed: '" + text + "' is not an integer in [0, 18446744073709551615]");
-          },
-          "the Monte Carlo draws' seed, an integer in [0, 2^64 - 1] (default 1)")
-      ->needs(samples);
-  command->add_option("--threads", options.threads,
-                      "Monte Carlo threads (default: one per core; the result does not depend on it)")
-      ->needs(samples)
-      ->check(CLI::Range(1, 1024));
-  if (!with_figure) return;
-  auto* figure = command->add_option("--figure", options.figure,
-                                     "draw Figure 3 with the uncertainty bands into DIR (PNG and SVG, with the CSV behind them)")
-                     ->check([](const std::string& text) { return text.empty() ? "DIR is empty" : ""; });
-  command->add_option("--python", options.python, "the Python that draws the figure (as for validate)")->needs(figure);
-}
-
-void add_format_flags(CLI::App* command, OutputFormat& format, bool with_csv) {
-  auto* json = command->add_flag_callback("--json", [&format] { format = OutputFormat::json; }, "print JSON");
-  if (with_csv) {
-    auto* csv = command->add_flag_callback("--csv", [&format] { format = OutputFormat::csv; }, "print CSV, one row per speed");
-    json->excludes(csv);
-  }
-}
-
-/// A failed run's reason (simulate, study: exit status 3) on stderr as well as in the
-/// summary on stdout, for scripts that read stderr; nothing when `failure` is empty.
-void print_failure(const std::string& failure) {
-  if (!failure.empty()) std::cerr << "whipple: " << whipple::printable(failure) << "\n";
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
+  using namespace whipple::app;
   CLI::App app{"whipple: the Whipple bicycle model of Meijaard, Papadopoulos, Ruina and Schwab (2007)"};
   app.set_version_flag("--version", WHIPPLE_VERSION);
   app.require_subcommand(1);
-  std::function<std::string()> run;  // the chosen subcommand's work
-  int exit_status = 0;                // validate: 1 when a check fails; simulate: 3 when it failed
+  ChosenCommand chosen;
 
   ParamsOptions params;
   {
     auto* command = app.add_subcommand("params", "the validated parameters of a bicycle (text format or JSON)");
     add_bicycle_option(command, params.bicycle, params.accept_measured_inertia);
     add_format_flags(command, params.format, false);
-    command->callback([&] { run = [&] { return params_command(params); }; });
+    command->callback([&] { chosen.run = [&] { return CommandOutput(params_command(params)); }; });
   }
 
   MatricesOptions matrices;
@@ -119,7 +47,7 @@ int main(int argc, char** argv) {
     auto* command = app.add_subcommand("matrices", "M, C1, K0, K2 of the linearized equations (5.3), from Appendix A");
     add_bicycle_option(command, matrices.bicycle, matrices.accept_measured_inertia);
     add_format_flags(command, matrices.format, false);
-    command->callback([&] { run = [&] { return matrices_command(matrices); }; });
+    command->callback([&] { chosen.run = [&] { return CommandOutput(matrices_command(matrices)); }; });
   }
 
   EigenOptions eigen;
@@ -138,7 +66,7 @@ int main(int argc, char** argv) {
       if (eigen.speeds.empty()) throw CLI::ValidationError("eigen", "give --speed V or --speeds START:STOP:STEP");
       if (!eigen.uncertainty.figure.empty() && !eigen.uncertainty.requested())
         throw CLI::ValidationError("eigen", "--figure draws the uncertainty bands: give --uncertainty or --samples N");
-      run = [&] { return eigen_command(eigen); };
+      chosen.run = [&] { return CommandOutput(eigen_command(eigen)); };
     });
   }
 
@@ -148,7 +76,7 @@ int main(int argc, char** argv) {
     add_bicycle_option(command, speeds.bicycle, speeds.accept_measured_inertia);
     add_format_flags(command, speeds.format, false);
     add_uncertainty_options(command, speeds.uncertainty, false);
-    command->callback([&] { run = [&] { return speeds_command(speeds); }; });
+    command->callback([&] { chosen.run = [&] { return CommandOutput(speeds_command(speeds)); }; });
   }
 
   SimulateOptions simulate;
@@ -187,11 +115,9 @@ int main(int argc, char** argv) {
     command->footer("Exit status: 0 when the run completed or fell (physical outcomes), 2 for refused "
                     "input, 3 when the integrator failed (the summary is printed and the CSV written).");
     command->callback([&] {
-      run = [&] {
+      chosen.run = [&] {
         SimulateResult result = simulate_command(simulate);
-        exit_status = result.status;
-        print_failure(result.failure);
-        return result.output;
+        return CommandOutput(std::move(result.output), result.status, std::move(result.failure));
       };
     });
   }
@@ -206,7 +132,7 @@ int main(int argc, char** argv) {
     command->add_option("--jobs", study.jobs, "worker threads (default: one per core)");
     command->add_flag_callback("--no-plot", [&] { study.plot = false; }, "do not draw the figures");
     command->add_option("--python", study.python, "the Python that draws the figures (as for validate)");
-    command->add_flag_callback("--example", [&] { run = [] { return whipple::study::example_description(); }; },
+    command->add_flag_callback("--example", [&] { chosen.run = [] { return CommandOutput(whipple::study::example_description()); }; },
                                "print a commented description with every field and its default");
     add_bicycle_option(command, study.bicycle, study.accept_measured_inertia);
     const std::pair<const char*, const char*> quantities[] = {
@@ -244,18 +170,16 @@ int main(int argc, char** argv) {
     command->footer("Exit status: 0 when the study ran (whatever its outcomes), 2 for refused input or a "
                     "folder that holds another study, 3 when a run ended failed.");
     command->callback([&] {
-      if (run) return;  // --example
-      run = [&] {
+      if (chosen.run) return;  // --example, or study status or export
+      chosen.run = [&] {
         StudyResult result = study_command(study);
-        exit_status = result.status;
-        print_failure(result.failure);
-        return result.output;
+        return CommandOutput(std::move(result.output), result.status, std::move(result.failure));
       };
     });
     auto* status_command = command->add_subcommand("status", "rows done, outcomes so far and the writer of a study, "
                                                              "while it runs or after it stopped");
     status_command->add_option("dir", study_status_dir, "the study's folder")->required();
-    status_command->callback([&] { run = [&] { return study_status_command(study_status_dir); }; });
+    status_command->callback([&] { chosen.run = [&] { return CommandOutput(study_status_command(study_status_dir)); }; });
     auto* export_command = command->add_subcommand("export", "write a study's runs as CSV, units in the header");
     export_command->add_option("dir", study_export_dir, "the study's folder")->required();
     export_command->add_option("--csv", study_export_csv, "the CSV file to write")->required();
@@ -263,7 +187,7 @@ int main(int argc, char** argv) {
                                "only the runs for which this SQL expression on the columns holds, e.g. "
                                "\"outcome = 'recovered' AND speed BETWEEN 4 AND 6\"");
     export_command->callback([&] {
-      run = [&] { return study_export_command(study_export_dir, study_export_csv, study_export_where); };
+      chosen.run = [&] { return CommandOutput(study_export_command(study_export_dir, study_export_csv, study_export_where)); };
     });
   }
 
@@ -277,10 +201,9 @@ int main(int argc, char** argv) {
     command->add_option("--python", validate.python,
                         "the Python that draws the figures (default: $WHIPPLE_PYTHON, else the first python3 on PATH with matplotlib)");
     command->callback([&] {
-      run = [&] {
+      chosen.run = [&] {
         ValidateResult result = validate_command(validate);
-        exit_status = result.status;
-        return result.output;
+        return CommandOutput(std::move(result.output), result.status);
       };
     });
   }
@@ -294,7 +217,7 @@ int main(int argc, char** argv) {
     command->add_option("--speeds", eom.speeds, "phi_dot,delta_dot,theta_R_dot [rad/s] (forward: theta_R_dot = -v / rR)")
         ->required();
     add_format_flags(command, eom.format, false);
-    command->callback([&] { run = [&] { return eom_command(eom); }; });
+    command->callback([&] { chosen.run = [&] { return CommandOutput(eom_command(eom)); }; });
   }
 
   LinearizeOptions linearize;
@@ -308,7 +231,7 @@ int main(int argc, char** argv) {
         "--method", [&](const std::string& text) { linearize.method = parse_linearize_method(text); },
         "fd (central differences), ad (automatic differentiation) or both (default)");
     add_format_flags(command, linearize.format, false);
-    command->callback([&] { run = [&] { return linearize_command(linearize); }; });
+    command->callback([&] { chosen.run = [&] { return CommandOutput(linearize_command(linearize)); }; });
   }
 
   TurnOptions turn;
@@ -328,7 +251,7 @@ int main(int argc, char** argv) {
     add_format_flags(command, turn.format, false);
     command->footer("Give two of --lean, --steer, --speed, --steer-torque, --lean or --steer among them. "
                     "No turn is not an error: exit status 0 with the reason.");
-    command->callback([&] { run = [&] { return turn_command(turn); }; });
+    command->callback([&] { chosen.run = [&] { return CommandOutput(turn_command(turn)); }; });
   }
 
   TurnsOptions turns;
@@ -350,7 +273,7 @@ int main(int argc, char** argv) {
     command->add_option("--python", turns.python, "the Python that draws the figures (as for validate)");
     add_format_flags(command, turns.format, false);
     command->footer("Give exactly one of --hands-free and --speed V.");
-    command->callback([&] { run = [&] { return turns_command(turns); }; });
+    command->callback([&] { chosen.run = [&] { return CommandOutput(turns_command(turns)); }; });
   }
 
   try {
@@ -365,9 +288,11 @@ int main(int argc, char** argv) {
   }
 
   try {
-    const std::string output = run();
-    std::cout << output << std::flush;
-    return exit_status;
+    const CommandOutput result = chosen.run();
+    // A failed run's reason on stderr as well as in the summary on stdout, for scripts that read stderr.
+    if (!result.failure.empty()) std::cerr << "whipple: " << whipple::printable(result.failure) << "\n";
+    std::cout << result.output << std::flush;
+    return result.status;
   } catch (const whipple::Error& error) {
     std::cerr << "whipple: " << error.what() << "\n";
     return error.kind() == whipple::ErrorKind::input ? 2 : 1;
