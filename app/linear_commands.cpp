@@ -1,8 +1,13 @@
 #include "app/linear_commands.hpp"
 
+#include <CLI/CLI.hpp>
+
+#include <memory>
 #include <sstream>
 
 #include "app/bicycle_loading.hpp"
+#include "app/cli_options.hpp"
+#include "app/speed_list.hpp"
 #include "app/text_format.hpp"
 #include "whipple/common/concat.hpp"
 #include "app/uncertainty_commands.hpp"
@@ -129,6 +134,55 @@ std::string speeds_command(const SpeedsOptions& options) {
     out += "absent\n";
   }
   return out;
+}
+
+void add_params_command(CLI::App& app, ChosenCommand& chosen) {
+  auto options = std::make_shared<ParamsOptions>();
+  auto* command = app.add_subcommand("params", "the validated parameters of a bicycle (text format or JSON)");
+  add_bicycle_option(command, options->bicycle, options->accept_measured_inertia);
+  add_format_flags(command, options->format, false);
+  command->callback([options, &chosen] { chosen.run = [options] { return CommandOutput(params_command(*options)); }; });
+}
+
+void add_matrices_command(CLI::App& app, ChosenCommand& chosen) {
+  auto options = std::make_shared<MatricesOptions>();
+  auto* command = app.add_subcommand("matrices", "M, C1, K0, K2 of the linearized equations (5.3), from Appendix A");
+  add_bicycle_option(command, options->bicycle, options->accept_measured_inertia);
+  add_format_flags(command, options->format, false);
+  command->callback(
+      [options, &chosen] { chosen.run = [options] { return CommandOutput(matrices_command(*options)); }; });
+}
+
+void add_eigen_command(CLI::App& app, ChosenCommand& chosen) {
+  auto options = std::make_shared<EigenOptions>();
+  EigenOptions& eigen = *options;
+  auto* command = app.add_subcommand("eigen", "eigenvalues and their modes at one speed or over a range of speeds");
+  add_bicycle_option(command, eigen.bicycle, eigen.accept_measured_inertia);
+  auto* speed = command
+                    ->add_option_function<double>(
+                        "--speed", [&eigen](double v) { eigen.speeds = {v}; }, "forward speed v [m/s]")
+                    ->check(kFinite);
+  auto* speeds = command->add_option_function<std::string>(
+      "--speeds", [&eigen](const std::string& text) { eigen.speeds = parse_speed_range(text); },
+      "START:STOP:STEP [m/s]");
+  speed->excludes(speeds);
+  add_format_flags(command, eigen.format, true);
+  add_uncertainty_options(command, eigen.uncertainty, true);
+  command->callback([options, &chosen] {
+    if (options->speeds.empty()) throw CLI::ValidationError("eigen", "give --speed V or --speeds START:STOP:STEP");
+    if (!options->uncertainty.figure.empty() && !options->uncertainty.requested())
+      throw CLI::ValidationError("eigen", "--figure draws the uncertainty bands: give --uncertainty or --samples N");
+    chosen.run = [options] { return CommandOutput(eigen_command(*options)); };
+  });
+}
+
+void add_speeds_command(CLI::App& app, ChosenCommand& chosen) {
+  auto options = std::make_shared<SpeedsOptions>();
+  auto* command = app.add_subcommand("speeds", "the critical speeds v_d, v_w, v_c and the self-stable range");
+  add_bicycle_option(command, options->bicycle, options->accept_measured_inertia);
+  add_format_flags(command, options->format, false);
+  add_uncertainty_options(command, options->uncertainty, false);
+  command->callback([options, &chosen] { chosen.run = [options] { return CommandOutput(speeds_command(*options)); }; });
 }
 
 }  // namespace whipple::app

@@ -1,5 +1,6 @@
-// The subcommands of the linearized model: params, matrices, eigen, speeds. Each returns the
-// whole text for stdout, so that nothing is half-printed when an error stops it.
+// The subcommands of the linearized model: params, matrices, eigen, speeds, and their
+// registration on the command line. Each returns the whole text for stdout, so that nothing
+// is half-printed when an error stops it.
 #pragma once
 
 #include <string>
@@ -7,7 +8,13 @@
 
 #include "app/uncertainty_options.hpp"
 
+namespace CLI {
+class App;
+}  // namespace CLI
+
 namespace whipple::app {
+
+struct ChosenCommand;  // app/cli_options.hpp
 
 /// Output form shared by the commands.
 enum class OutputFormat { text, json, csv };
@@ -47,5 +54,12 @@ std::string matrices_command(const MatricesOptions& options);
 std::string eigen_command(const EigenOptions& options);
 /// @throws ParameterError for a bicycle that cannot be loaded; as speeds_uncertainty_text.
 std::string speeds_command(const SpeedsOptions& options);
+
+/// `whipple params`, `matrices`, `eigen` and `speeds` registered on `app`, their options
+/// read into the commands' options; the callback of the one given leaves its work in `chosen`.
+void add_params_command(CLI::App& app, ChosenCommand& chosen);
+void add_matrices_command(CLI::App& app, ChosenCommand& chosen);
+void add_eigen_command(CLI::App& app, ChosenCommand& chosen);
+void add_speeds_command(CLI::App& app, ChosenCommand& chosen);
 
 }  // namespace whipple::app

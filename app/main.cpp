@@ -34,50 +34,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   ChosenCommand chosen;
 
-  ParamsOptions params;
-  {
-    auto* command = app.add_subcommand("params", "the validated parameters of a bicycle (text format or JSON)");
-    add_bicycle_option(command, params.bicycle, params.accept_measured_inertia);
-    add_format_flags(command, params.format, false);
-    command->callback([&] { chosen.run = [&] { return CommandOutput(params_command(params)); }; });
-  }
-
-  MatricesOptions matrices;
-  {
-    auto* command = app.add_subcommand("matrices", "M, C1, K0, K2 of the linearized equations (5.3), from Appendix A");
-    add_bicycle_option(command, matrices.bicycle, matrices.accept_measured_inertia);
-    add_format_flags(command, matrices.format, false);
-    command->callback([&] { chosen.run = [&] { return CommandOutput(matrices_command(matrices)); }; });
-  }
-
-  EigenOptions eigen;
-  {
-    auto* command = app.add_subcommand("eigen", "eigenvalues and their modes at one speed or over a range of speeds");
-    add_bicycle_option(command, eigen.bicycle, eigen.accept_measured_inertia);
-    std::string range;
-    auto* speed = command->add_option_function<double>(
-        "--speed", [&](double v) { eigen.speeds = {v}; }, "forward speed v [m/s]")->check(kFinite);
-    auto* speeds = command->add_option_function<std::string>(
-        "--speeds", [&](const std::string& text) { eigen.speeds = parse_speed_range(text); }, "START:STOP:STEP [m/s]");
-    speed->excludes(speeds);
-    add_format_flags(command, eigen.format, true);
-    add_uncertainty_options(command, eigen.uncertainty, true);
-    command->callback([&] {
-      if (eigen.speeds.empty()) throw CLI::ValidationError("eigen", "give --speed V or --speeds START:STOP:STEP");
-      if (!eigen.uncertainty.figure.empty() && !eigen.uncertainty.requested())
-        throw CLI::ValidationError("eigen", "--figure draws the uncertainty bands: give --uncertainty or --samples N");
-      chosen.run = [&] { return CommandOutput(eigen_command(eigen)); };
-    });
-  }
-
-  SpeedsOptions speeds;
-  {
-    auto* command = app.add_subcommand("speeds", "the critical speeds v_d, v_w, v_c and the self-stable range");
-    add_bicycle_option(command, speeds.bicycle, speeds.accept_measured_inertia);
-    add_format_flags(command, speeds.format, false);
-    add_uncertainty_options(command, speeds.uncertainty, false);
-    command->callback([&] { chosen.run = [&] { return CommandOutput(speeds_command(speeds)); }; });
-  }
+  add_params_command(app, chosen);
+  add_matrices_command(app, chosen);
+  add_eigen_command(app, chosen);
+  add_speeds_command(app, chosen);
 
   SimulateOptions simulate;
   {
