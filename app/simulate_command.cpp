@@ -1,9 +1,14 @@
 #include "app/simulate_command.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <cstdio>
+#include <iterator>
+#include <memory>
 #include <utility>
 
 #include "app/bicycle_loading.hpp"
+#include "app/cli_options.hpp"
 #include "app/simulate_inputs.hpp"
 #include "app/text_format.hpp"
 #include "app/usage_error.hpp"
@@ -94,6 +99,66 @@ SimulateResult simulate_command(const SimulateOptions& options) {
   return {options.format == OutputFormat::json ? output::to_json_text(output::simulation_json(bicycle.name, result.summary))
                                                : summary_text(bicycle.name, inputs.summary, result.summary),
           failed ? kSimulationFailedStatus : 0, failed ? "simulate: the run failed: " + result.summary.message : ""};
+}
+
+void add_simulate_command(CLI::App& app, ChosenCommand& chosen) {
+  auto options = std::make_shared<SimulateOptions>();
+  SimulateOptions& simulate = *options;
+  auto* command =
+      app.add_subcommand("simulate", "a run of the nonlinear bicycle (defaults: the paper's section 8 run)");
+  add_bicycle_option(command, simulate.bicycle, simulate.accept_measured_inertia);
+  const std::pair<const char*, double*> numbers[] = {
+      {"--speed", &simulate.speed}, {"--lean", &simulate.lean}, {"--steer", &simulate.steer},
+      {"--lean-rate", &simulate.lean_rate}, {"--steer-rate", &simulate.steer_rate}, {"--yaw", &simulate.yaw},
+      {"--duration", &simulate.duration}, {"--output-step", &simulate.output_step},
+      {"--fall-limit", &simulate.fall_limit}};
+  const char* units[] = {"forward speed v [m/s]", "initial lean phi [rad]", "initial steer delta [rad]",
+                         "initial lean rate [rad/s]", "initial steer rate [rad/s]", "initial yaw psi [rad]",
+                         "length of the run [s]", "time between output samples [s]",
+                         "|phi| that ends the run as fallen [rad]"};
+  for (std::size_t i = 0; i < std::size(numbers); ++i) {
+    command->add_option(numbers[i].first, *numbers[i].second, units[i])->check(kFinite)->capture_default_str();
+  }
+  command
+      ->add_option("--integrator", simulate.integrator,
+                   "ida: IDA's BDF on the DAE, the integrator of record; erk: explicit Runge-Kutta "
+                   "of order 8 (DOP853) on the ODE in independent coordinates, faster")
+      ->check(CLI::IsMember({"ida", "erk"}))
+      ->capture_default_str();
+  command
+      ->add_option_function<double>(
+          "--rtol", [&simulate](double x) { simulate.rtol = x; }, "relative tolerance (default 1e-10)")
+      ->check(kFinite);
+  command
+      ->add_option_function<double>(
+          "--atol", [&simulate](double x) { simulate.atol = x; }, "absolute tolerance (default 1e-12)")
+      ->check(kFinite);
+  command->add_option_function<long>(
+      "--max-steps", [&simulate](long n) { simulate.max_steps = n; },
+      "integrator steps the run may take before it ends failed (default 1000000)");
+  command
+      ->add_option_function<double>(
+          "--lean-torque", [&simulate](double x) { simulate.lean_torque = x; },
+          "constant lean torque T_phi [N m] (default 0)")
+      ->check(kFinite);
+  command
+      ->add_option_function<double>(
+          "--steer-torque", [&simulate](double x) { simulate.steer_torque = x; },
+          "constant steer torque T_delta [N m] (default 0)")
+      ->check(kFinite);
+  command->add_option("--inputs", simulate.inputs,
+                      "torques against time from FILE (CSV: t, T_delta, optional T_phi, T_thetaR; linear "
+                      "between rows, the last held after)");
+  command->add_option("--csv", simulate.csv, "write every output sample to FILE (CSV, header with units)");
+  add_format_flags(command, simulate.format, false);
+  command->footer("Exit status: 0 when the run completed or fell (physical outcomes), 2 for refused "
+                  "input, 3 when the integrator failed (the summary is printed and the CSV written).");
+  command->callback([options, &chosen] {
+    chosen.run = [options] {
+      SimulateResult result = simulate_command(*options);
+      return CommandOutput(std::move(result.output), result.status, std::move(result.failure));
+    };
+  });
 }
 
 }  // namespace whipple::app

@@ -8,7 +8,13 @@
 
 #include "app/linear_commands.hpp"  // OutputFormat
 
+namespace CLI {
+class App;
+}  // namespace CLI
+
 namespace whipple::app {
+
+struct ChosenCommand;  // app/cli_options.hpp
 
 /// The command's options; the defaults are the paper's section 8 run.
 struct SimulateOptions {
@@ -58,5 +64,9 @@ struct SimulateResult {
 ///   bicycle the nonlinear model cannot represent or an initial state with no configuration;
 ///   OutputError if the CSV cannot be written.
 SimulateResult simulate_command(const SimulateOptions& options);
+
+/// `whipple simulate` registered on `app`, its options read into a SimulateOptions (their
+/// defaults shown in the help); its callback leaves simulate_command's run in `chosen`.
+void add_simulate_command(CLI::App& app, ChosenCommand& chosen);
 
 }  // namespace whipple::app
