@@ -1,12 +1,15 @@
 #include "app/study_command.hpp"
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <optional>
 
+#include "app/cli_options.hpp"
 #include "app/progress_meter.hpp"
 #include "app/simulate_command.hpp"  // kSimulationFailedStatus
 #include "app/speed_list.hpp"
@@ -17,6 +20,7 @@
 #include "whipple/common/number_text.hpp"
 #include "whipple/common/printable_text.hpp"
 #include "whipple/study/study_database.hpp"
+#include "whipple/study/study_description.hpp"
 #include "whipple/study/runs_csv.hpp"
 #include "whipple/study/study_figures.hpp"
 #include "whipple/study/study_mpi.hpp"
@@ -251,6 +255,98 @@ std::string study_export_command(const std::string& dir, const std::string& file
   csv.commit();
   return concat({"wrote ", std::to_string(rows), " runs of ", std::to_string(database.identity().run_count),
                  where.empty() ? "" : concat({" (those with ", where, ")"}), " to ", file, "\n"});
+}
+
+namespace {
+
+/// What `whipple study` and its subcommands read from the command line.
+struct StudyCommandLine {
+  StudyOptions study;
+  std::string status_dir;    ///< study status DIR
+  std::string export_dir;    ///< study export DIR
+  std::string export_csv;    ///< study export --csv FILE
+  std::string export_where;  ///< study export --where EXPR
+};
+
+}  // namespace
+
+void add_study_command(CLI::App& app, ChosenCommand& chosen) {
+  auto line = std::make_shared<StudyCommandLine>();
+  StudyOptions& study = line->study;
+  auto* command = app.add_subcommand(
+      "study", "a nonlinear initial-condition study: outcome maps and the recoverable push, in a SQLite database");
+  command->add_option("description", study.description, "the study's description (JSON; --example prints one)");
+  command->add_option("--output", study.output, "the study's folder: study.sqlite, figures, CSV");
+  command->add_flag("--resume", study.resume, "continue the study in --output, running only what it lacks");
+  command->add_option("--jobs", study.jobs, "worker threads (default: one per core)");
+  command->add_flag_callback("--no-plot", [&study] { study.plot = false; }, "do not draw the figures");
+  command->add_option("--python", study.python, "the Python that draws the figures (as for validate)");
+  command->add_flag_callback(
+      "--example", [&chosen] { chosen.run = [] { return CommandOutput(whipple::study::example_description()); }; },
+      "print a commented description with every field and its default");
+  add_bicycle_option(command, study.bicycle, study.accept_measured_inertia);
+  const std::pair<const char*, const char*> quantities[] = {
+      {"speed", "forward speed [m/s]"}, {"lean", "lean phi [rad]"}, {"steer", "steer delta [rad]"},
+      {"lean-rate", "lean rate [rad/s]"}, {"steer-rate", "steer rate [rad/s]"}, {"yaw", "yaw psi [rad]"}};
+  for (const auto& [name, what] : quantities) {
+    std::string field = name;
+    std::replace(field.begin(), field.end(), '-', '_');
+    command->add_option_function<std::string>(
+        concat({"--", name}), [&study, field](const std::string& text) { study.quantities.emplace_back(field, text); },
+        concat({"start ", what, ": one value, or START:STOP:STEP or V1,V2,... for an axis of the grid"}));
+  }
+  const std::pair<const char*, const char*> numbers[] = {
+      {"max-duration", "each run goes on until its outcome is decided, up to this [s] (default 60)"},
+      {"output-step", "between the samples judged [s] (default 0.01)"},
+      {"fall-limit", "|phi| that ends a run fallen [rad] (default 1.2)"},
+      {"rtol", "relative tolerance (default 1e-8)"},
+      {"atol", "absolute tolerance (default 1e-10)"},
+      {"boundary-max", "the largest push tried (default 4)"},
+      {"boundary-tolerance", "the boundary's bracket at the end (default 1e-3)"},
+      {"boundary-scan", "intervals of the scan of [0, max] before bisecting (default 40)"}};
+  for (const auto& [name, what] : numbers) {
+    std::string field = name;
+    std::replace(field.begin(), field.end(), '-', '_');
+    if (field.rfind("boundary_", 0) == 0) field = "boundary." + field.substr(9);
+    command
+        ->add_option_function<double>(
+            concat({"--", name}), [&study, field](double x) { study.numbers.emplace_back(field, x); }, what)
+        ->check(kFinite);
+  }
+  // Hidden: the fixed-duration rules' option, refused by the description's reader, which says why.
+  command->add_option_function<double>("--duration", [&study](double x) { study.numbers.emplace_back("duration", x); })
+      ->group("");
+  command->add_option("--integrator", study.integrator, "erk (the studies' default) or ida")
+      ->check(CLI::IsMember({"ida", "erk"}));
+  command->add_option("--boundary", study.boundary,
+                      "search the largest push that recovers: lean_rate, steer_rate, lean or steer");
+  command->add_option("--boundary-speeds", study.boundary_speeds,
+                      "the boundary's speeds, START:STOP:STEP or V1,V2,... [m/s]");
+  command->footer("Exit status: 0 when the study ran (whatever its outcomes), 2 for refused input or a "
+                  "folder that holds another study, 3 when a run ended failed.");
+  command->callback([line, &chosen] {
+    if (chosen.run) return;  // --example, or study status or export (their callbacks run first)
+    chosen.run = [line] {
+      StudyResult result = study_command(line->study);
+      return CommandOutput(std::move(result.output), result.status, std::move(result.failure));
+    };
+  });
+  auto* status_command = command->add_subcommand("status", "rows done, outcomes so far and the writer of a study, "
+                                                           "while it runs or after it stopped");
+  status_command->add_option("dir", line->status_dir, "the study's folder")->required();
+  status_command->callback(
+      [line, &chosen] { chosen.run = [line] { return CommandOutput(study_status_command(line->status_dir)); }; });
+  auto* export_command = command->add_subcommand("export", "write a study's runs as CSV, units in the header");
+  export_command->add_option("dir", line->export_dir, "the study's folder")->required();
+  export_command->add_option("--csv", line->export_csv, "the CSV file to write")->required();
+  export_command->add_option("--where", line->export_where,
+                             "only the runs for which this SQL expression on the columns holds, e.g. "
+                             "\"outcome = 'recovered' AND speed BETWEEN 4 AND 6\"");
+  export_command->callback([line, &chosen] {
+    chosen.run = [line] {
+      return CommandOutput(study_export_command(line->export_dir, line->export_csv, line->export_where));
+    };
+  });
 }
 
 }  // namespace whipple::app

@@ -1,7 +1,7 @@
 // `whipple study`: runs a nonlinear initial-condition study into its folder (the SQLite
 // database, the figures), resumes one, exports its rows as CSV, prints an example
-// description. The work is whipple::study's; this file turns options into a description
-// and reports.
+// description. The work is whipple::study's; this file turns options into a description,
+// reports, and registers the subcommand and its own subcommands on the command line.
 #pragma once
 
 #include <optional>
@@ -9,7 +9,13 @@
 #include <utility>
 #include <vector>
 
+namespace CLI {
+class App;
+}  // namespace CLI
+
 namespace whipple::app {
+
+struct ChosenCommand;  // app/cli_options.hpp
 
 /// The command's options. Without a description file, the options describe a study on one
 /// bicycle: each start quantity given as START:STOP:STEP or V1,V2,... is an axis of the grid
@@ -54,5 +60,10 @@ std::string study_status_command(const std::string& dir);
 /// for which the SQL expression `where` holds, if given) as CSV in `file`, streamed row by row
 /// in constant memory through a temporary file and a rename; returns a one-line report.
 std::string study_export_command(const std::string& dir, const std::string& file, const std::string& where = {});
+
+/// `whipple study` registered on `app` with its subcommands `status` and `export`, their
+/// options read into a StudyOptions and the subcommands' arguments; the callback of the one
+/// given (or --example) leaves its work in `chosen`.
+void add_study_command(CLI::App& app, ChosenCommand& chosen);
 
 }  // namespace whipple::app
