@@ -1,10 +1,14 @@
 #include "app/eom_command.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <array>
 #include <cstdio>
+#include <memory>
 #include <string_view>
 
 #include "app/bicycle_loading.hpp"
+#include "app/cli_options.hpp"
 #include "app/bicycle_model.hpp"
 #include "app/contact_forces_output.hpp"
 #include "app/speed_list.hpp"
@@ -92,6 +96,23 @@ std::string eom_command(const EomOptions& options) {
   }();
   if (options.format != OutputFormat::json) return eom_text(bicycle.name, eom);
   return output::to_json_text(output::eom_json(eom));
+}
+
+void add_eom_command(CLI::App& app, ChosenCommand& chosen) {
+  auto options = std::make_shared<EomOptions>();
+  auto* command = app.add_subcommand(
+      "eom", "the nonlinear equations of motion at one state: pitch, rates, accelerations, contact forces");
+  add_bicycle_option(command, options->bicycle, options->accept_measured_inertia);
+  command
+      ->add_option("--coordinates", options->coordinates,
+                   "x_P,y_P,psi,phi,delta,theta_R,theta_F [m, m, rad, rad, rad, rad, rad]")
+      ->required();
+  command
+      ->add_option("--speeds", options->speeds,
+                   "phi_dot,delta_dot,theta_R_dot [rad/s] (forward: theta_R_dot = -v / rR)")
+      ->required();
+  add_format_flags(command, options->format, false);
+  command->callback([options, &chosen] { chosen.run = [options] { return CommandOutput(eom_command(*options)); }; });
 }
 
 }  // namespace whipple::app

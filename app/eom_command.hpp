@@ -6,7 +6,13 @@
 
 #include "app/linear_commands.hpp"  // OutputFormat
 
+namespace CLI {
+class App;
+}  // namespace CLI
+
 namespace whipple::app {
+
+struct ChosenCommand;  // app/cli_options.hpp
 
 struct EomOptions {
   std::string bicycle{"benchmark"};  ///< built-in name or parameter file path
@@ -22,5 +28,9 @@ struct EomOptions {
 ///   NoConfigurationError where the front wheel cannot
 ///   touch the ground. Each message names its source (the bicycle, or the option).
 std::string eom_command(const EomOptions& options);
+
+/// `whipple eom` registered on `app`, its options read into an EomOptions; its callback
+/// leaves eom_command's run in `chosen`.
+void add_eom_command(CLI::App& app, ChosenCommand& chosen);
 
 }  // namespace whipple::app

@@ -1,10 +1,15 @@
 #include "app/linearize_command.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <cstdio>
+#include <memory>
 #include <utility>
 
 #include "app/bicycle_loading.hpp"
+#include "app/cli_options.hpp"
+#include "app/speed_list.hpp"
 #include "app/text_format.hpp"
 #include "app/usage_error.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
@@ -87,6 +92,23 @@ std::string linearize_command(const LinearizeOptions& options) {
                        {"speeds", options.speeds},
                        {"analytic", output::matrices_json(analytic)},
                        {"methods", methods_json}});
+}
+
+void add_linearize_command(CLI::App& app, ChosenCommand& chosen) {
+  auto options = std::make_shared<LinearizeOptions>();
+  LinearizeOptions& linearize = *options;
+  auto* command = app.add_subcommand(
+      "linearize", "the nonlinear model linearized numerically (fd, ad) and checked against Appendix A");
+  add_bicycle_option(command, linearize.bicycle, linearize.accept_measured_inertia);
+  command->add_option_function<std::string>(
+      "--speeds", [&linearize](const std::string& text) { linearize.speeds = parse_speed_list(text); },
+      "V1,V2,... [m/s] (default 0,1,...,10; one at least nonzero)");
+  command->add_option_function<std::string>(
+      "--method", [&linearize](const std::string& text) { linearize.method = parse_linearize_method(text); },
+      "fd (central differences), ad (automatic differentiation) or both (default)");
+  add_format_flags(command, linearize.format, false);
+  command->callback(
+      [options, &chosen] { chosen.run = [options] { return CommandOutput(linearize_command(*options)); }; });
 }
 
 }  // namespace whipple::app

@@ -8,7 +8,13 @@
 
 #include "app/linear_commands.hpp"  // OutputFormat
 
+namespace CLI {
+class App;
+}  // namespace CLI
+
 namespace whipple::app {
+
+struct ChosenCommand;  // app/cli_options.hpp
 
 /// Which differentiation the command runs.
 enum class LinearizeMethod { fd, ad, both };
@@ -29,5 +35,9 @@ LinearizeMethod parse_linearize_method(const std::string& text);
 ///   nonzero (C1 and K2 cannot be separated then) or for a bicycle the nonlinear model
 ///   cannot represent (zero wheel radius), naming it.
 std::string linearize_command(const LinearizeOptions& options);
+
+/// `whipple linearize` registered on `app`, its options read into a LinearizeOptions; its
+/// callback leaves linearize_command's run in `chosen`.
+void add_linearize_command(CLI::App& app, ChosenCommand& chosen);
 
 }  // namespace whipple::app

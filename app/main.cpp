@@ -43,48 +43,9 @@ int main(int argc, char** argv) {
 
   add_study_command(app, chosen);
 
-  ValidateCommandOptions validate;
-  {
-    auto* command = app.add_subcommand("validate", "the paper reproduced: every check, report.md, report.json and the figures");
-    command->add_option("--output", validate.output, "the folder for the report files and figures")
-        ->default_val("validation-output");
-    command->add_option("--reference", validate.reference,
-                        "the folder of the paper's values (default: data/reference of the installed data)");
-    command->add_option("--python", validate.python,
-                        "the Python that draws the figures (default: $WHIPPLE_PYTHON, else the first python3 on PATH with matplotlib)");
-    command->callback([&] {
-      chosen.run = [&] {
-        ValidateResult result = validate_command(validate);
-        return CommandOutput(std::move(result.output), result.status);
-      };
-    });
-  }
-
-  EomOptions eom;
-  {
-    auto* command = app.add_subcommand("eom", "the nonlinear equations of motion at one state: pitch, rates, accelerations, contact forces");
-    add_bicycle_option(command, eom.bicycle, eom.accept_measured_inertia);
-    command->add_option("--coordinates", eom.coordinates, "x_P,y_P,psi,phi,delta,theta_R,theta_F [m, m, rad, rad, rad, rad, rad]")
-        ->required();
-    command->add_option("--speeds", eom.speeds, "phi_dot,delta_dot,theta_R_dot [rad/s] (forward: theta_R_dot = -v / rR)")
-        ->required();
-    add_format_flags(command, eom.format, false);
-    command->callback([&] { chosen.run = [&] { return CommandOutput(eom_command(eom)); }; });
-  }
-
-  LinearizeOptions linearize;
-  {
-    auto* command = app.add_subcommand("linearize", "the nonlinear model linearized numerically (fd, ad) and checked against Appendix A");
-    add_bicycle_option(command, linearize.bicycle, linearize.accept_measured_inertia);
-    command->add_option_function<std::string>(
-        "--speeds", [&](const std::string& text) { linearize.speeds = parse_speed_list(text); },
-        "V1,V2,... [m/s] (default 0,1,...,10; one at least nonzero)");
-    command->add_option_function<std::string>(
-        "--method", [&](const std::string& text) { linearize.method = parse_linearize_method(text); },
-        "fd (central differences), ad (automatic differentiation) or both (default)");
-    add_format_flags(command, linearize.format, false);
-    command->callback([&] { chosen.run = [&] { return CommandOutput(linearize_command(linearize)); }; });
-  }
+  add_validate_command(app, chosen);
+  add_eom_command(app, chosen);
+  add_linearize_command(app, chosen);
 
   TurnOptions turn;
   {

@@ -3,7 +3,13 @@
 
 #include <string>
 
+namespace CLI {
+class App;
+}  // namespace CLI
+
 namespace whipple::app {
+
+struct ChosenCommand;  // app/cli_options.hpp
 
 struct ValidateCommandOptions {
   std::string output{"validation-output"};  ///< the folder the report files go to
@@ -19,5 +25,9 @@ struct ValidateResult {
 /// Runs the validation with a progress line per step on stderr and writes the report files.
 /// @throws validation::ReferenceDataError, OutputError.
 ValidateResult validate_command(const ValidateCommandOptions& options);
+
+/// `whipple validate` registered on `app`, its options read into a ValidateCommandOptions;
+/// its callback leaves validate_command's run in `chosen`.
+void add_validate_command(CLI::App& app, ChosenCommand& chosen);
 
 }  // namespace whipple::app
