@@ -1,12 +1,17 @@
 #include "app/turn_command.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <cstdio>
+#include <iterator>
+#include <memory>
 #include <optional>
 #include <utility>
 #include <vector>
 
 #include "app/bicycle_loading.hpp"
 #include "app/bicycle_model.hpp"
+#include "app/cli_options.hpp"
 #include "app/contact_forces_output.hpp"
 #include "app/text_format.hpp"
 #include "app/turn_output.hpp"
@@ -116,6 +121,29 @@ std::string turn_command(const TurnOptions& options) {
   return options.format == OutputFormat::json
              ? output::to_json_text(output::turn_search_json(bicycle.name, options.method, request, search))
                                               : search_text(bicycle.name, given, search);
+}
+
+void add_turn_command(CLI::App& app, ChosenCommand& chosen) {
+  auto options = std::make_shared<TurnOptions>();
+  TurnOptions& turn = *options;
+  auto* command = app.add_subcommand(
+      "turn", "the steady turns of the nonlinear model fixed by two of lean, steer, speed, steer torque");
+  add_bicycle_option(command, turn.bicycle, turn.accept_measured_inertia);
+  const std::pair<const char*, std::optional<double>*> given[] = {
+      {"--lean", &turn.lean}, {"--steer", &turn.steer}, {"--speed", &turn.speed},
+      {"--steer-torque", &turn.steer_torque}};
+  const char* units[] = {"lean phi [rad]", "steer delta [rad]", "forward speed v [m/s]", "steer torque T_delta [N m]"};
+  for (std::size_t i = 0; i < std::size(given); ++i) {
+    std::optional<double>* value = given[i].second;
+    command->add_option_function<double>(given[i].first, [value](double x) { *value = x; }, units[i])->check(kFinite);
+  }
+  command->add_option_function<std::string>(
+      "--method", [&turn](const std::string& text) { turn.method = parse_turn_method(text); },
+      "the linearization about each turn: ad (automatic differentiation, default) or fd (central differences)");
+  add_format_flags(command, turn.format, false);
+  command->footer("Give two of --lean, --steer, --speed, --steer-torque, --lean or --steer among them. "
+                  "No turn is not an error: exit status 0 with the reason.");
+  command->callback([options, &chosen] { chosen.run = [options] { return CommandOutput(turn_command(*options)); }; });
 }
 
 }  // namespace whipple::app

@@ -9,7 +9,13 @@
 #include "app/linear_commands.hpp"  // OutputFormat
 #include "whipple/nonlinear/linearization.hpp"
 
+namespace CLI {
+class App;
+}  // namespace CLI
+
 namespace whipple::app {
+
+struct ChosenCommand;  // app/cli_options.hpp
 
 struct TurnOptions {
   std::string bicycle{"benchmark"};  ///< built-in name or parameter file path
@@ -32,5 +38,9 @@ DifferentiationMethod parse_turn_method(const std::string& text);
 ///   request the search refuses (not two given, neither angle, lean or steer out of range)
 ///   and for given angles that put the front wheel off the ground.
 std::string turn_command(const TurnOptions& options);
+
+/// `whipple turn` registered on `app`, its options read into a TurnOptions; its callback
+/// leaves turn_command's run in `chosen`.
+void add_turn_command(CLI::App& app, ChosenCommand& chosen);
 
 }  // namespace whipple::app

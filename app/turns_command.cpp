@@ -1,13 +1,17 @@
 #include "app/turns_command.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <system_error>
 #include <utility>
 
 #include "app/bicycle_loading.hpp"
 #include "app/bicycle_model.hpp"
+#include "app/cli_options.hpp"
 #include "app/text_format.hpp"
 #include "app/turn_figures.hpp"
 #include "app/turn_output.hpp"
@@ -215,6 +219,37 @@ std::string turns_command(const TurnsOptions& options) {
   }
   return options.format == OutputFormat::json ? families_json(bicycle.name, family, families, figures)
                                               : families_text(bicycle.name, family, families, figures);
+}
+
+void add_turns_command(CLI::App& app, ChosenCommand& chosen) {
+  auto options = std::make_shared<TurnsOptions>();
+  TurnsOptions& turns = *options;
+  auto* command = app.add_subcommand(
+      "turns", "the families of steady turns, hands-free or at one speed, and their stable parts");
+  add_bicycle_option(command, turns.bicycle, turns.accept_measured_inertia);
+  command->add_flag("--hands-free", turns.hands_free, "the turns without steer torque, each at the speed it needs");
+  command
+      ->add_option_function<double>(
+          "--speed", [&turns](double v) { turns.speed = v; },
+          "the turns at forward speed v [m/s], each with the torque it needs")
+      ->check(kFinite);
+  command
+      ->add_option_function<double>(
+          "--step", [&turns](double h) { turns.step = h; },
+          "between a family's points in the lean-steer plane [rad] (default 0.01)")
+      ->check(kFinite);
+  command
+      ->add_option_function<double>(
+          "--max-speed", [&turns](double v) { turns.max_speed = v; },
+          "hands-free turns faster than this are left out [m/s] (default 20)")
+      ->check(kFinite);
+  command->add_option("--csv", turns.csv, "write every point to FILE (CSV, header with units)");
+  command->add_option("--figures", turns.figures,
+                      "draw the families into DIR (PNG and SVG, with the CSV behind them)");
+  command->add_option("--python", turns.python, "the Python that draws the figures (as for validate)");
+  add_format_flags(command, turns.format, false);
+  command->footer("Give exactly one of --hands-free and --speed V.");
+  command->callback([options, &chosen] { chosen.run = [options] { return CommandOutput(turns_command(*options)); }; });
 }
 
 }  // namespace whipple::app

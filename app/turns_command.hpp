@@ -9,7 +9,13 @@
 
 #include "app/linear_commands.hpp"  // OutputFormat
 
+namespace CLI {
+class App;
+}  // namespace CLI
+
 namespace whipple::app {
+
+struct ChosenCommand;  // app/cli_options.hpp
 
 struct TurnsOptions {
   std::string bicycle{"benchmark"};  ///< built-in name or parameter file path
@@ -31,5 +37,9 @@ struct TurnsOptions {
 ///   tracing refuses (FamilyOptions::validate); OutputError when a file cannot be written or
 ///   the figures cannot be drawn.
 std::string turns_command(const TurnsOptions& options);
+
+/// `whipple turns` registered on `app`, its options read into a TurnsOptions; its callback
+/// leaves turns_command's run in `chosen`.
+void add_turns_command(CLI::App& app, ChosenCommand& chosen);
 
 }  // namespace whipple::app
