@@ -1,5 +1,6 @@
-# The `whipple` command: a thin front end over the libraries. CLI11 is included by main.cpp
-# alone (it is the slowest header to compile); each subcommand's work is in its own file.
+# The `whipple` command: a thin front end over the libraries. Each subcommand's work and its
+# registration with CLI11 are in its own file (the option helpers they share in
+# cli_options.cpp); main.cpp assembles them.
 add_executable(whipple
   main.cpp
   cli_options.cpp

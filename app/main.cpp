@@ -1,31 +1,24 @@
-// The `whipple` command: parses the command line (CLI11 lives in this file alone), runs one
-// subcommand and prints its output whole. Bad input, from the command line or from a file,
-// exits with status 2 and one line on stderr; stdout then stays empty.
+// The `whipple` command: assembles the subcommands (each command's file registers its own,
+// app/cli_options.hpp), parses the command line, runs the chosen subcommand and prints its
+// output whole. Bad input, from the command line or from a file, exits with status 2 and one
+// line on stderr; stdout then stays empty.
 #include <CLI/CLI.hpp>
 
-#include <algorithm>
-#include <cmath>
-#include <functional>
+#include <exception>
 #include <iostream>
-#include <optional>
-#include <string>
-#include <utility>
 
 #include "app/cli_options.hpp"
 #include "app/eom_command.hpp"
 #include "app/linear_commands.hpp"
 #include "app/linearize_command.hpp"
 #include "app/simulate_command.hpp"
-#include "app/speed_list.hpp"
 #include "app/study_command.hpp"
 #include "app/turn_command.hpp"
 #include "app/turns_command.hpp"
-#include "app/usage_error.hpp"
 #include "app/validate_command.hpp"
 #include "whipple/common/error.hpp"
 #include "whipple/common/printable_text.hpp"
 #include "whipple/common/version.hpp"
-#include "whipple/study/study_description.hpp"
 
 int main(int argc, char** argv) {
   using namespace whipple::app;
@@ -33,20 +26,16 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", WHIPPLE_VERSION);
   app.require_subcommand(1);
   ChosenCommand chosen;
-
+  // The order of whipple --help.
   add_params_command(app, chosen);
   add_matrices_command(app, chosen);
   add_eigen_command(app, chosen);
   add_speeds_command(app, chosen);
-
   add_simulate_command(app, chosen);
-
   add_study_command(app, chosen);
-
   add_validate_command(app, chosen);
   add_eom_command(app, chosen);
   add_linearize_command(app, chosen);
-
   add_turn_command(app, chosen);
   add_turns_command(app, chosen);
 
