@@ -27,7 +27,8 @@ struct CommandOutput {
 
 /// The subcommand the command line chose. Its callback, called by CLI11 during the parse,
 /// leaves its work in `run`; main runs it after the parse, mapping its errors to exit statuses
-/// by their kind.
+/// by their kind. Each registration keeps its command's options in a std::shared_ptr that the
+/// subcommand's callback and the work hold, so that they live as long as the CLI::App.
 struct ChosenCommand {
   std::function<CommandOutput()> run;
 };
