@@ -1,357 +1,43 @@
-// The `whipple` command: parses the command line (CLI11 lives in this file alone), runs one
-// subcommand and prints its output whole. Bad input, from the command line or from a file,
-// exits with status 2 and one line on stderr; stdout then stays empty.
+// The `whipple` command: assembles the subcommands (each command's file registers its own,
+// app/cli_options.hpp), parses the command line, runs the chosen subcommand and prints its
+// output whole. Bad input, from the command line or from a file, exits with status 2 and one
+// line on stderr; stdout then stays empty.
 #include <CLI/CLI.hpp>
 
-#include <algorithm>
-#include <charconv>
-#include <cmath>
-#include <functional>
+#include <exception>
 #include <iostream>
-#include <optional>
-#include <string>
 
+#include "cli_options.hpp"
 #include "eom_command.hpp"
 #include "linear_commands.hpp"
 #include "linearize_command.hpp"
 #include "simulate_command.hpp"
-#include "speed_list.hpp"
 #include "study_command.hpp"
 #include "turn_command.hpp"
 #include "turns_command.hpp"
-#include "usage_error.hpp"
 #include "validate_command.hpp"
 #include "whipple/common/error.hpp"
 #include "whipple/common/printable_text.hpp"
 #include "whipple/common/version.hpp"
-#include "whipple/study/study_description.hpp"
-
-namespace {
-
-using namespace whipple::app;
-
-/// Rejects what CLI11 would accept as a double but the physics cannot use: inf, nan.
-const CLI::Validator kFinite(
-    [](std::string& text) {
-      try {
-        parse_number(text, "value");
-      } catch (const UsageError&) {
-        return "'" + text + "' is not a finite number";
-      }
-      return std::string();
-    },
-    "FINITE");
-
-/// --bicycle and --accept-measured-inertia (app/bicycle_loading.hpp; `study` writes the
-/// waiver into its description).
-void add_bicycle_option(CLI::App* command, std::string& bicycle, bool& accept_measured_inertia) {
-  command->add_option("--bicycle", bicycle,
-                      "'benchmark' (Table 1), 'simplified' (supplementary section 5), or a .json or .txt parameter file")
-      ->default_val("benchmark");
-  command->add_flag("--accept-measured-inertia", accept_measured_inertia,
-                    "load a measured bicycle whose inertias break the triangle inequality, with a warning");
-}
-
-/// --uncertainty, --samples, --seed, --threads (and for eigen --figure, --python).
-void add_uncertainty_options(CLI::App* command, UncertaintyOptions& options, bool with_figure) {
-  auto* first_order = command->add_flag("--uncertainty", options.first_order,
-                                        "add first-order standard uncertainties from the parameters' (+/- in files)");
-  auto* samples = command->add_option_function<long>(
-      "--samples", [&options](long n) { options.samples = n; },
-      "Monte Carlo instead: N Gaussian parameter sets; mean, standard deviation, 2.5 and 97.5 % quantiles")
-      ->check(CLI::Range(2L, 100000000L));
-  first_order->excludes(samples);
-  command
-      ->add_option_function<std::string>(
-          "--seed",
-          [&options](const std::string& text) {
-            const char* end = text.data() + text.size();
-            const auto [stop, error] = std::from_chars(text.data(), end, options.seed);  // no sign, no wrap
-            if (error != std::errc() || stop != end)
-              throw UsageError("--seed: '" + text + "' is not an integer in [0, 18446744073709551615]");
-          },
-          "the Monte Carlo draws' seed, an integer in [0, 2^64 - 1] (default 1)")
-      ->needs(samples);
-  command->add_option("--threads", options.threads,
-                      "Monte Carlo threads (default: one per core; the result does not depend on it)")
-      ->needs(samples)
-      ->check(CLI::Range(1, 1024));
-  if (!with_figure) return;
-  auto* figure = command->add_option("--figure", options.figure,
-                                     "draw Figure 3 with the uncertainty bands into DIR (PNG and SVG, with the CSV behind them)")
-                     ->check([](const std::string& text) { return text.empty() ? "DIR is empty" : ""; });
-  command->add_option("--python", options.python, "the Python that draws the figure (as for validate)")->needs(figure);
-}
-
-void add_format_flags(CLI::App* command, OutputFormat& format, bool with_csv) {
-  auto* json = command->add_flag_callback("--json", [&format] { format = OutputFormat::json; }, "print JSON");
-  if (with_csv) {
-    auto* csv = command->add_flag_callback("--csv", [&format] { format = OutputFormat::csv; }, "print CSV, one row per speed");
-    json->excludes(csv);
-  }
-}
-
-/// A failed run's reason (simulate, study: exit status 3) on stderr as well as in the
-/// summary on stdout, for scripts that read stderr; nothing when `failure` is empty.
-void print_failure(const std::string& failure) {
-  if (!failure.empty()) std::cerr << "whipple: " << whipple::printable(failure) << "\n";
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
+  using namespace whipple::app;
   CLI::App app{"whipple: the Whipple bicycle model of Meijaard, Papadopoulos, Ruina and Schwab (2007)"};
   app.set_version_flag("--version", WHIPPLE_VERSION);
   app.require_subcommand(1);
-  std::function<std::string()> run;  // the chosen subcommand's work
-  int exit_status = 0;                // validate: 1 when a check fails; simulate: 3 when it failed
-
-  ParamsOptions params;
-  {
-    auto* command = app.add_subcommand("params", "the validated parameters of a bicycle (text format or JSON)");
-    add_bicycle_option(command, params.bicycle, params.accept_measured_inertia);
-    add_format_flags(command, params.format, false);
-    command->callback([&] { run = [&] { return params_command(params); }; });
-  }
-
-  MatricesOptions matrices;
-  {
-    auto* command = app.add_subcommand("matrices", "M, C1, K0, K2 of the linearized equations (5.3), from Appendix A");
-    add_bicycle_option(command, matrices.bicycle, matrices.accept_measured_inertia);
-    add_format_flags(command, matrices.format, false);
-    command->callback([&] { run = [&] { return matrices_command(matrices); }; });
-  }
-
-  EigenOptions eigen;
-  {
-    auto* command = app.add_subcommand("eigen", "eigenvalues and their modes at one speed or over a range of speeds");
-    add_bicycle_option(command, eigen.bicycle, eigen.accept_measured_inertia);
-    std::string range;
-    auto* speed = command->add_option_function<double>(
-        "--speed", [&](double v) { eigen.speeds = {v}; }, "forward speed v [m/s]")->check(kFinite);
-    auto* speeds = command->add_option_function<std::string>(
-        "--speeds", [&](const std::string& text) { eigen.speeds = parse_speed_range(text); }, "START:STOP:STEP [m/s]");
-    speed->excludes(speeds);
-    add_format_flags(command, eigen.format, true);
-    add_uncertainty_options(command, eigen.uncertainty, true);
-    command->callback([&] {
-      if (eigen.speeds.empty()) throw CLI::ValidationError("eigen", "give --speed V or --speeds START:STOP:STEP");
-      if (!eigen.uncertainty.figure.empty() && !eigen.uncertainty.requested())
-        throw CLI::ValidationError("eigen", "--figure draws the uncertainty bands: give --uncertainty or --samples N");
-      run = [&] { return eigen_command(eigen); };
-    });
-  }
-
-  SpeedsOptions speeds;
-  {
-    auto* command = app.add_subcommand("speeds", "the critical speeds v_d, v_w, v_c and the self-stable range");
-    add_bicycle_option(command, speeds.bicycle, speeds.accept_measured_inertia);
-    add_format_flags(command, speeds.format, false);
-    add_uncertainty_options(command, speeds.uncertainty, false);
-    command->callback([&] { run = [&] { return speeds_command(speeds); }; });
-  }
-
-  SimulateOptions simulate;
-  {
-    auto* command = app.add_subcommand("simulate", "a run of the nonlinear bicycle (defaults: the paper's section 8 run)");
-    add_bicycle_option(command, simulate.bicycle, simulate.accept_measured_inertia);
-    const std::pair<const char*, double*> numbers[] = {
-        {"--speed", &simulate.speed}, {"--lean", &simulate.lean}, {"--steer", &simulate.steer},
-        {"--lean-rate", &simulate.lean_rate}, {"--steer-rate", &simulate.steer_rate}, {"--yaw", &simulate.yaw},
-        {"--duration", &simulate.duration}, {"--output-step", &simulate.output_step},
-        {"--fall-limit", &simulate.fall_limit}};
-    const char* units[] = {"forward speed v [m/s]", "initial lean phi [rad]", "initial steer delta [rad]",
-                           "initial lean rate [rad/s]", "initial steer rate [rad/s]", "initial yaw psi [rad]",
-                           "length of the run [s]", "time between output samples [s]", "|phi| that ends the run as fallen [rad]"};
-    for (std::size_t i = 0; i < std::size(numbers); ++i) {
-      command->add_option(numbers[i].first, *numbers[i].second, units[i])->check(kFinite)->capture_default_str();
-    }
-    command->add_option("--integrator", simulate.integrator,
-                        "ida: IDA's BDF on the DAE, the integrator of record; erk: explicit Runge-Kutta "
-                        "of order 8 (DOP853) on the ODE in independent coordinates, faster")
-        ->check(CLI::IsMember({"ida", "erk"}))
-        ->capture_default_str();
-    command->add_option_function<double>("--rtol", [&](double x) { simulate.rtol = x; }, "relative tolerance (default 1e-10)")->check(kFinite);
-    command->add_option_function<double>("--atol", [&](double x) { simulate.atol = x; }, "absolute tolerance (default 1e-12)")->check(kFinite);
-    command->add_option_function<long>("--max-steps", [&](long n) { simulate.max_steps = n; },
-                                       "integrator steps the run may take before it ends failed (default 1000000)");
-    command->add_option_function<double>("--lean-torque", [&](double x) { simulate.lean_torque = x; },
-                                         "constant lean torque T_phi [N m] (default 0)")->check(kFinite);
-    command->add_option_function<double>("--steer-torque", [&](double x) { simulate.steer_torque = x; },
-                                         "constant steer torque T_delta [N m] (default 0)")->check(kFinite);
-    command->add_option("--inputs", simulate.inputs,
-                        "torques against time from FILE (CSV: t, T_delta, optional T_phi, T_thetaR; linear "
-                        "between rows, the last held after)");
-    command->add_option("--csv", simulate.csv, "write every output sample to FILE (CSV, header with units)");
-    add_format_flags(command, simulate.format, false);
-    command->footer("Exit status: 0 when the run completed or fell (physical outcomes), 2 for refused "
-                    "input, 3 when the integrator failed (the summary is printed and the CSV written).");
-    command->callback([&] {
-      run = [&] {
-        SimulateResult result = simulate_command(simulate);
-        exit_status = result.status;
-        print_failure(result.failure);
-        return result.output;
-      };
-    });
-  }
-
-  StudyOptions study;
-  std::string study_export_dir, study_export_csv, study_export_where, study_status_dir;
-  {
-    auto* command = app.add_subcommand("study", "a nonlinear initial-condition study: outcome maps and the recoverable push, in a SQLite database");
-    command->add_option("description", study.description, "the study's description (JSON; --example prints one)");
-    command->add_option("--output", study.output, "the study's folder: study.sqlite, figures, CSV");
-    command->add_flag("--resume", study.resume, "continue the study in --output, running only what it lacks");
-    command->add_option("--jobs", study.jobs, "worker threads (default: one per core)");
-    command->add_flag_callback("--no-plot", [&] { study.plot = false; }, "do not draw the figures");
-    command->add_option("--python", study.python, "the Python that draws the figures (as for validate)");
-    command->add_flag_callback("--example", [&] { run = [] { return whipple::study::example_description(); }; },
-                               "print a commented description with every field and its default");
-    add_bicycle_option(command, study.bicycle, study.accept_measured_inertia);
-    const std::pair<const char*, const char*> quantities[] = {
-        {"speed", "forward speed [m/s]"}, {"lean", "lean phi [rad]"}, {"steer", "steer delta [rad]"},
-        {"lean-rate", "lean rate [rad/s]"}, {"steer-rate", "steer rate [rad/s]"}, {"yaw", "yaw psi [rad]"}};
-    for (const auto& [name, what] : quantities) {
-      std::string field = name;
-      std::replace(field.begin(), field.end(), '-', '_');
-      command->add_option_function<std::string>(
-          std::string("--") + name, [&study, field](const std::string& text) { study.quantities.emplace_back(field, text); },
-          std::string("start ") + what + ": one value, or START:STOP:STEP or V1,V2,... for an axis of the grid");
-    }
-    const std::pair<const char*, const char*> numbers[] = {
-        {"max-duration", "each run goes on until its outcome is decided, up to this [s] (default 60)"},
-        {"output-step", "between the samples judged [s] (default 0.01)"},
-        {"fall-limit", "|phi| that ends a run fallen [rad] (default 1.2)"}, {"rtol", "relative tolerance (default 1e-8)"},
-        {"atol", "absolute tolerance (default 1e-10)"}, {"boundary-max", "the largest push tried (default 4)"},
-        {"boundary-tolerance", "the boundary's bracket at the end (default 1e-3)"},
-        {"boundary-scan", "intervals of the scan of [0, max] before bisecting (default 40)"}};
-    for (const auto& [name, what] : numbers) {
-      std::string field = name;
-      std::replace(field.begin(), field.end(), '-', '_');
-      if (field.rfind("boundary_", 0) == 0) field = "boundary." + field.substr(9);
-      command->add_option_function<double>(
-          std::string("--") + name, [&study, field](double x) { study.numbers.emplace_back(field, x); }, what)
-          ->check(kFinite);
-    }
-    // Hidden: the fixed-duration rules' option, refused by the description's reader, which says why.
-    command->add_option_function<double>("--duration", [&study](double x) { study.numbers.emplace_back("duration", x); })
-        ->group("");
-    command->add_option("--integrator", study.integrator, "erk (the studies' default) or ida")
-        ->check(CLI::IsMember({"ida", "erk"}));
-    command->add_option("--boundary", study.boundary, "search the largest push that recovers: lean_rate, steer_rate, lean or steer");
-    command->add_option("--boundary-speeds", study.boundary_speeds, "the boundary's speeds, START:STOP:STEP or V1,V2,... [m/s]");
-    command->footer("Exit status: 0 when the study ran (whatever its outcomes), 2 for refused input or a "
-                    "folder that holds another study, 3 when a run ended failed.");
-    command->callback([&] {
-      if (run) return;  // --example
-      run = [&] {
-        StudyResult result = study_command(study);
-        exit_status = result.status;
-        print_failure(result.failure);
-        return result.output;
-      };
-    });
-    auto* status_command = command->add_subcommand("status", "rows done, outcomes so far and the writer of a study, "
-                                                             "while it runs or after it stopped");
-    status_command->add_option("dir", study_status_dir, "the study's folder")->required();
-    status_command->callback([&] { run = [&] { return study_status_command(study_status_dir); }; });
-    auto* export_command = command->add_subcommand("export", "write a study's runs as CSV, units in the header");
-    export_command->add_option("dir", study_export_dir, "the study's folder")->required();
-    export_command->add_option("--csv", study_export_csv, "the CSV file to write")->required();
-    export_command->add_option("--where", study_export_where,
-                               "only the runs for which this SQL expression on the columns holds, e.g. "
-                               "\"outcome = 'recovered' AND speed BETWEEN 4 AND 6\"");
-    export_command->callback([&] {
-      run = [&] { return study_export_command(study_export_dir, study_export_csv, study_export_where); };
-    });
-  }
-
-  ValidateCommandOptions validate;
-  {
-    auto* command = app.add_subcommand("validate", "the paper reproduced: every check, report.md, report.json and the figures");
-    command->add_option("--output", validate.output, "the folder for the report files and figures")
-        ->default_val("validation-output");
-    command->add_option("--reference", validate.reference,
-                        "the folder of the paper's values (default: data/reference of the installed data)");
-    command->add_option("--python", validate.python,
-                        "the Python that draws the figures (default: $WHIPPLE_PYTHON, else the first python3 on PATH with matplotlib)");
-    command->callback([&] {
-      run = [&] {
-        ValidateResult result = validate_command(validate);
-        exit_status = result.status;
-        return result.output;
-      };
-    });
-  }
-
-  EomOptions eom;
-  {
-    auto* command = app.add_subcommand("eom", "the nonlinear equations of motion at one state: pitch, rates, accelerations, contact forces");
-    add_bicycle_option(command, eom.bicycle, eom.accept_measured_inertia);
-    command->add_option("--coordinates", eom.coordinates, "x_P,y_P,psi,phi,delta,theta_R,theta_F [m, m, rad, rad, rad, rad, rad]")
-        ->required();
-    command->add_option("--speeds", eom.speeds, "phi_dot,delta_dot,theta_R_dot [rad/s] (forward: theta_R_dot = -v / rR)")
-        ->required();
-    add_format_flags(command, eom.format, false);
-    command->callback([&] { run = [&] { return eom_command(eom); }; });
-  }
-
-  LinearizeOptions linearize;
-  {
-    auto* command = app.add_subcommand("linearize", "the nonlinear model linearized numerically (fd, ad) and checked against Appendix A");
-    add_bicycle_option(command, linearize.bicycle, linearize.accept_measured_inertia);
-    command->add_option_function<std::string>(
-        "--speeds", [&](const std::string& text) { linearize.speeds = parse_speed_list(text); },
-        "V1,V2,... [m/s] (default 0,1,...,10; one at least nonzero)");
-    command->add_option_function<std::string>(
-        "--method", [&](const std::string& text) { linearize.method = parse_linearize_method(text); },
-        "fd (central differences), ad (automatic differentiation) or both (default)");
-    add_format_flags(command, linearize.format, false);
-    command->callback([&] { run = [&] { return linearize_command(linearize); }; });
-  }
-
-  TurnOptions turn;
-  {
-    auto* command = app.add_subcommand("turn", "the steady turns of the nonlinear model fixed by two of lean, steer, speed, steer torque");
-    add_bicycle_option(command, turn.bicycle, turn.accept_measured_inertia);
-    const std::pair<const char*, std::optional<double>*> given[] = {
-        {"--lean", &turn.lean}, {"--steer", &turn.steer}, {"--speed", &turn.speed}, {"--steer-torque", &turn.steer_torque}};
-    const char* units[] = {"lean phi [rad]", "steer delta [rad]", "forward speed v [m/s]", "steer torque T_delta [N m]"};
-    for (std::size_t i = 0; i < std::size(given); ++i) {
-      std::optional<double>* value = given[i].second;
-      command->add_option_function<double>(given[i].first, [value](double x) { *value = x; }, units[i])->check(kFinite);
-    }
-    command->add_option_function<std::string>(
-        "--method", [&](const std::string& text) { turn.method = parse_turn_method(text); },
-        "the linearization about each turn: ad (automatic differentiation, default) or fd (central differences)");
-    add_format_flags(command, turn.format, false);
-    command->footer("Give two of --lean, --steer, --speed, --steer-torque, --lean or --steer among them. "
-                    "No turn is not an error: exit status 0 with the reason.");
-    command->callback([&] { run = [&] { return turn_command(turn); }; });
-  }
-
-  TurnsOptions turns;
-  {
-    auto* command = app.add_subcommand("turns", "the families of steady turns, hands-free or at one speed, and their stable parts");
-    add_bicycle_option(command, turns.bicycle, turns.accept_measured_inertia);
-    command->add_flag("--hands-free", turns.hands_free, "the turns without steer torque, each at the speed it needs");
-    command->add_option_function<double>(
-        "--speed", [&](double v) { turns.speed = v; }, "the turns at forward speed v [m/s], each with the torque it needs")
-        ->check(kFinite);
-    command->add_option_function<double>(
-        "--step", [&](double h) { turns.step = h; }, "between a family's points in the lean-steer plane [rad] (default 0.01)")
-        ->check(kFinite);
-    command->add_option_function<double>(
-        "--max-speed", [&](double v) { turns.max_speed = v; }, "hands-free turns faster than this are left out [m/s] (default 20)")
-        ->check(kFinite);
-    command->add_option("--csv", turns.csv, "write every point to FILE (CSV, header with units)");
-    command->add_option("--figures", turns.figures, "draw the families into DIR (PNG and SVG, with the CSV behind them)");
-    command->add_option("--python", turns.python, "the Python that draws the figures (as for validate)");
-    add_format_flags(command, turns.format, false);
-    command->footer("Give exactly one of --hands-free and --speed V.");
-    command->callback([&] { run = [&] { return turns_command(turns); }; });
-  }
+  ChosenCommand chosen;
+  // The order of whipple --help.
+  add_params_command(app, chosen);
+  add_matrices_command(app, chosen);
+  add_eigen_command(app, chosen);
+  add_speeds_command(app, chosen);
+  add_simulate_command(app, chosen);
+  add_study_command(app, chosen);
+  add_validate_command(app, chosen);
+  add_eom_command(app, chosen);
+  add_linearize_command(app, chosen);
+  add_turn_command(app, chosen);
+  add_turns_command(app, chosen);
 
   try {
     app.parse(argc, argv);
@@ -365,9 +51,11 @@ int main(int argc, char** argv) {
   }
 
   try {
-    const std::string output = run();
-    std::cout << output << std::flush;
-    return exit_status;
+    const CommandOutput result = chosen.run();
+    // A failed run's reason on stderr as well as in the summary on stdout, for scripts that read stderr.
+    if (!result.failure.empty()) std::cerr << "whipple: " << whipple::printable(result.failure) << "\n";
+    std::cout << result.output << std::flush;
+    return result.status;
   } catch (const whipple::Error& error) {
     std::cerr << "whipple: " << error.what() << "\n";
     return error.kind() == whipple::ErrorKind::input ? 2 : 1;
