@@ -59,12 +59,12 @@ void add_uncertainty_options(CLI::App* command, UncertaintyOptions& options, boo
           ->add_option("--figure", options.figure,
                        "draw Figure 3 with the uncertainty bands into DIR (PNG and SVG, with the CSV behind them)")
           ->check([](const std::string& text) { return text.empty() ? "DIR is empty" : ""; });
-  command->add_option("--python", options.python, "the Python that draws the figure (as for validate)")
-      ->needs(figure);
+  command->add_option("--python", options.python, "the Python that draws the figure (as for validate)")->needs(figure);
 }
 
 void add_format_flags(CLI::App* command, OutputFormat& format, bool with_csv) {
-  auto* json = command->add_flag_callback("--json", [&format] { format = OutputFormat::json; }, "print JSON");
+  auto* json = command->add_flag_callback(
+      "--json", [&format] { format = OutputFormat::json; }, "print JSON");
   if (with_csv) {
     auto* csv = command->add_flag_callback(
         "--csv", [&format] { format = OutputFormat::csv; }, "print CSV, one row per speed");

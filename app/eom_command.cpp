@@ -8,8 +8,8 @@
 #include <string_view>
 
 #include "bicycle_loading.hpp"
-#include "cli_options.hpp"
 #include "bicycle_model.hpp"
+#include "cli_options.hpp"
 #include "contact_forces_output.hpp"
 #include "speed_list.hpp"
 #include "text_format.hpp"
@@ -80,8 +80,7 @@ std::string eom_text(const std::string& bicycle, const EquationsOfMotion<double>
 }  // namespace
 
 std::string eom_command(const EomOptions& options) {
-  const EomCoordinates<double> coordinates =
-      parse_values(options.coordinates, "--coordinates", kEomCoordinateNames);
+  const EomCoordinates<double> coordinates = parse_values(options.coordinates, "--coordinates", kEomCoordinateNames);
   const EomSpeeds<double> speeds = parse_values(options.speeds, "--speeds", kEomSpeedNames);
   const ParameterSet bicycle = load_command_bicycle(options.bicycle, options.accept_measured_inertia);
   const WhippleModel model = nonlinear_model(bicycle);

@@ -15,10 +15,10 @@ namespace whipple::app {
 struct ChosenCommand;  // app/cli_options.hpp
 
 struct EomOptions {
-  std::string bicycle{"benchmark"};  ///< built-in name or parameter file path
+  std::string bicycle{"benchmark"};      ///< built-in name or parameter file path
   bool accept_measured_inertia = false;  ///< --accept-measured-inertia (bicycle_loading.hpp)
-  std::string coordinates;           ///< "x_P,y_P,psi,phi,delta,theta_R,theta_F" [m, m, rad...]
-  std::string speeds;                ///< "phi_dot,delta_dot,theta_R_dot" [rad/s]
+  std::string coordinates;               ///< "x_P,y_P,psi,phi,delta,theta_R,theta_F" [m, m, rad...]
+  std::string speeds;                    ///< "phi_dot,delta_dot,theta_R_dot" [rad/s]
   OutputFormat format{OutputFormat::text};
 };
 

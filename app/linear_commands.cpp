@@ -9,8 +9,8 @@
 #include "cli_options.hpp"
 #include "speed_list.hpp"
 #include "text_format.hpp"
-#include "whipple/common/concat.hpp"
 #include "uncertainty_commands.hpp"
+#include "whipple/common/concat.hpp"
 #include "whipple/common/csv.hpp"
 #include "whipple/core/parameters_json.hpp"
 #include "whipple/core/parameters_text.hpp"
@@ -36,8 +36,8 @@ std::string eigen_csv(const std::vector<EigenAnalysis>& sweep) {
     out += csv_number(analysis.v);
     for (const Eigenpair& pair : analysis.pairs) {
       // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on long operator+ chains.
-      for (const std::string& cell : {csv_number(pair.value.real()), csv_number(pair.value.imag()),
-                                      std::string(to_string(pair.mode))}) {
+      for (const std::string& cell :
+           {csv_number(pair.value.real()), csv_number(pair.value.imag()), std::string(to_string(pair.mode))}) {
         out += ',';
         out += cell;
       }
@@ -92,8 +92,8 @@ std::string matrices_command(const MatricesOptions& options) {
     return output::to_json_text(document);
   }
   return "bicycle: " + bicycle.name + "\nM q'' + v C1 q' + [g K0 + v^2 K2] q = f   (5.3), q = (phi, delta)\n" +
-         text_matrix("M [kg m^2]", model.M) + text_matrix("C1 [kg m]", model.C1) +
-         text_matrix("K0 [kg m]", model.K0) + text_matrix("K2 [kg]", model.K2);
+         text_matrix("M [kg m^2]", model.M) + text_matrix("C1 [kg m]", model.C1) + text_matrix("K0 [kg m]", model.K0) +
+         text_matrix("K2 [kg]", model.K2);
 }
 
 std::string eigen_command(const EigenOptions& options) {
@@ -104,9 +104,12 @@ std::string eigen_command(const EigenOptions& options) {
   const LinearModel model = linear_model(bicycle.values);
   const std::vector<EigenAnalysis> sweep = eigen_sweep(model, options.speeds, bicycle.values.g);
   switch (options.format) {
-    case OutputFormat::json: return output::to_json_text(output::eigen_json(bicycle.name, sweep));
-    case OutputFormat::csv: return eigen_csv(sweep);
-    case OutputFormat::text: break;
+    case OutputFormat::json:
+      return output::to_json_text(output::eigen_json(bicycle.name, sweep));
+    case OutputFormat::csv:
+      return eigen_csv(sweep);
+    case OutputFormat::text:
+      break;
   }
   return eigen_text(bicycle, sweep);
 }

@@ -20,30 +20,30 @@ struct ChosenCommand;  // app/cli_options.hpp
 enum class OutputFormat { text, json, csv };
 
 struct ParamsOptions {
-  std::string bicycle{"benchmark"};  ///< built-in name or parameter file path
+  std::string bicycle{"benchmark"};     ///< built-in name or parameter file path
   bool accept_measured_inertia{false};  ///< ValidationOptions::accept_measured_inertia
   OutputFormat format{OutputFormat::text};
 };
 
 struct MatricesOptions {
-  std::string bicycle{"benchmark"};  ///< built-in name or parameter file path
+  std::string bicycle{"benchmark"};     ///< built-in name or parameter file path
   bool accept_measured_inertia{false};  ///< ValidationOptions::accept_measured_inertia
   OutputFormat format{OutputFormat::text};
 };
 
 struct EigenOptions {
-  std::string bicycle{"benchmark"};  ///< built-in name or parameter file path
+  std::string bicycle{"benchmark"};     ///< built-in name or parameter file path
   bool accept_measured_inertia{false};  ///< ValidationOptions::accept_measured_inertia
-  std::vector<double> speeds;        ///< forward speeds v [m/s], in order
+  std::vector<double> speeds;           ///< forward speeds v [m/s], in order
   OutputFormat format{OutputFormat::text};
-  UncertaintyOptions uncertainty;    ///< --uncertainty, --samples, --figure
+  UncertaintyOptions uncertainty;  ///< --uncertainty, --samples, --figure
 };
 
 struct SpeedsOptions {
-  std::string bicycle{"benchmark"};  ///< built-in name or parameter file path
+  std::string bicycle{"benchmark"};     ///< built-in name or parameter file path
   bool accept_measured_inertia{false};  ///< ValidationOptions::accept_measured_inertia
   OutputFormat format{OutputFormat::text};
-  UncertaintyOptions uncertainty;    ///< --uncertainty, --samples (no figure)
+  UncertaintyOptions uncertainty;  ///< --uncertainty, --samples (no figure)
 };
 
 /// @throws ParameterError for a bicycle that cannot be loaded.

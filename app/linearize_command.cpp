@@ -25,8 +25,8 @@ std::string method_text(const char* title, const validation::LinearizationCheck&
   const validation::LinearizationDigits& d = check.digits;
   std::string out = title;
   out += "\n";
-  out += text_matrix("M [kg m^2]", n.fit.M) + text_matrix("C1 [kg m]", n.fit.C1) +
-         text_matrix("K0 [kg m]", n.fit.K0) + text_matrix("K2 [kg]", n.fit.K2);
+  out += text_matrix("M [kg m^2]", n.fit.M) + text_matrix("C1 [kg m]", n.fit.C1) + text_matrix("K0 [kg m]", n.fit.K0) +
+         text_matrix("K2 [kg]", n.fit.K2);
   out += "digits agreeing with Appendix A (least over the entries; eigenvalues over the speeds):\n";
   for (const auto& [name, digits] : {std::pair{"M", d.M}, std::pair{"C1", d.C1}, std::pair{"K0", d.K0},
                                      std::pair{"K2", d.K2}, std::pair{"eigenvalues", d.eigenvalues}}) {
@@ -75,23 +75,25 @@ std::string linearize_command(const LinearizeOptions& options) {
 
   output::Json methods_json = output::Json::object();
   const LinearModel analytic = linear_model(bicycle.values);
-  std::string text = "bicycle: " + bicycle.name +
-                     "\nnumerical linearization of the nonlinear model about upright straight running, (5.3) "
-                     "fitted over the speeds and two values of g\n" +
-                     text_matrix("Appendix A: M [kg m^2]", analytic.M) + text_matrix("Appendix A: C1 [kg m]", analytic.C1) +
-                     text_matrix("Appendix A: K0 [kg m]", analytic.K0) + text_matrix("Appendix A: K2 [kg]", analytic.K2);
+  std::string text =
+      "bicycle: " + bicycle.name +
+      "\nnumerical linearization of the nonlinear model about upright straight running, (5.3) "
+      "fitted over the speeds and two values of g\n" +
+      text_matrix("Appendix A: M [kg m^2]", analytic.M) + text_matrix("Appendix A: C1 [kg m]", analytic.C1) +
+      text_matrix("Appendix A: K0 [kg m]", analytic.K0) + text_matrix("Appendix A: K2 [kg]", analytic.K2);
   for (const auto& [key, method] : methods) {
     const validation::LinearizationCheck check = checked(bicycle, options.speeds, method);
     methods_json[key] = output::linearization_json(check);
-    text += method_text(method == DifferentiationMethod::automatic ? "automatic differentiation (ceres::Jet):"
-                                                                    : "central differences with Richardson extrapolation:",
-                        check);
+    text +=
+        method_text(method == DifferentiationMethod::automatic ? "automatic differentiation (ceres::Jet):"
+                                                               : "central differences with Richardson extrapolation:",
+                    check);
   }
   if (options.format != OutputFormat::json) return text;
   return output::to_json_text({{"bicycle", bicycle.name},
-                       {"speeds", options.speeds},
-                       {"analytic", output::matrices_json(analytic)},
-                       {"methods", methods_json}});
+                               {"speeds", options.speeds},
+                               {"analytic", output::matrices_json(analytic)},
+                               {"methods", methods_json}});
 }
 
 void add_linearize_command(CLI::App& app, ChosenCommand& chosen) {

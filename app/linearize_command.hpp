@@ -20,7 +20,7 @@ struct ChosenCommand;  // app/cli_options.hpp
 enum class LinearizeMethod { fd, ad, both };
 
 struct LinearizeOptions {
-  std::string bicycle{"benchmark"};  ///< built-in name or parameter file path
+  std::string bicycle{"benchmark"};      ///< built-in name or parameter file path
   bool accept_measured_inertia = false;  ///< --accept-measured-inertia (bicycle_loading.hpp)
   /// Forward speeds v [m/s]: those of Table 2 by default, which separate K0, K2 and C1.
   std::vector<double> speeds{0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10};

@@ -53,8 +53,8 @@ void ProgressMeter::show(const study::StudyProgress& p) {
     std::fprintf(stderr, "\r[%s%s] %ld/%ld rows  %.1f/s  %s left ", std::string(filled, '#').c_str(),
                  std::string(kWidth - filled, '.').c_str(), p.done, p.total, rate, left.c_str());
   } else {
-    std::fprintf(stderr, "study: %ld/%ld rows (%.0f %%), %.1f rows/s, %s left\n", p.done, p.total, 100 * fraction,
-                 rate, left.c_str());
+    std::fprintf(stderr, "study: %ld/%ld rows (%.0f %%), %.1f rows/s, %s left\n", p.done, p.total, 100 * fraction, rate,
+                 left.c_str());
   }
   std::fflush(stderr);
 }

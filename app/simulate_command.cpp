@@ -14,9 +14,9 @@
 #include "usage_error.hpp"
 #include "whipple/common/atomic_file.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
-#include "whipple/simulation/simulation.hpp"
 #include "whipple/output/nonlinear_json.hpp"
 #include "whipple/output/trajectory_columns.hpp"
+#include "whipple/simulation/simulation.hpp"
 
 namespace whipple::app {
 namespace {
@@ -63,8 +63,12 @@ SimulationOptions simulation_options(const SimulateOptions& options, const Bicyc
                                      const SimulateInputs& inputs) {
   SimulationOptions simulation;
   simulation.bicycle = bicycle;
-  simulation.initial = {.psi = options.yaw, .phi = options.lean, .delta = options.steer,
-                        .phi_dot = options.lean_rate, .delta_dot = options.steer_rate, .v = options.speed};
+  simulation.initial = {.psi = options.yaw,
+                        .phi = options.lean,
+                        .delta = options.steer,
+                        .phi_dot = options.lean_rate,
+                        .delta_dot = options.steer_rate,
+                        .v = options.speed};
   simulation.duration = options.duration;
   simulation.output_step = options.output_step;
   simulation.fall_limit = options.fall_limit;
@@ -96,8 +100,9 @@ SimulateResult simulate_command(const SimulateOptions& options) {
   }();
   if (!options.csv.empty()) write_file_atomically(options.csv, output::trajectory_csv(result.trajectory));
   const bool failed = result.summary.status == SimulationStatus::failed;
-  return {options.format == OutputFormat::json ? output::to_json_text(output::simulation_json(bicycle.name, result.summary))
-                                               : summary_text(bicycle.name, inputs.summary, result.summary),
+  return {options.format == OutputFormat::json
+              ? output::to_json_text(output::simulation_json(bicycle.name, result.summary))
+              : summary_text(bicycle.name, inputs.summary, result.summary),
           failed ? kSimulationFailedStatus : 0, failed ? "simulate: the run failed: " + result.summary.message : ""};
 }
 
@@ -108,14 +113,15 @@ void add_simulate_command(CLI::App& app, ChosenCommand& chosen) {
       app.add_subcommand("simulate", "a run of the nonlinear bicycle (defaults: the paper's section 8 run)");
   add_bicycle_option(command, simulate.bicycle, simulate.accept_measured_inertia);
   const std::pair<const char*, double*> numbers[] = {
-      {"--speed", &simulate.speed}, {"--lean", &simulate.lean}, {"--steer", &simulate.steer},
-      {"--lean-rate", &simulate.lean_rate}, {"--steer-rate", &simulate.steer_rate}, {"--yaw", &simulate.yaw},
-      {"--duration", &simulate.duration}, {"--output-step", &simulate.output_step},
+      {"--speed", &simulate.speed},           {"--lean", &simulate.lean},
+      {"--steer", &simulate.steer},           {"--lean-rate", &simulate.lean_rate},
+      {"--steer-rate", &simulate.steer_rate}, {"--yaw", &simulate.yaw},
+      {"--duration", &simulate.duration},     {"--output-step", &simulate.output_step},
       {"--fall-limit", &simulate.fall_limit}};
-  const char* units[] = {"forward speed v [m/s]", "initial lean phi [rad]", "initial steer delta [rad]",
-                         "initial lean rate [rad/s]", "initial steer rate [rad/s]", "initial yaw psi [rad]",
-                         "length of the run [s]", "time between output samples [s]",
-                         "|phi| that ends the run as fallen [rad]"};
+  const char* units[] = {
+      "forward speed v [m/s]",     "initial lean phi [rad]",          "initial steer delta [rad]",
+      "initial lean rate [rad/s]", "initial steer rate [rad/s]",      "initial yaw psi [rad]",
+      "length of the run [s]",     "time between output samples [s]", "|phi| that ends the run as fallen [rad]"};
   for (std::size_t i = 0; i < std::size(numbers); ++i) {
     command->add_option(numbers[i].first, *numbers[i].second, units[i])->check(kFinite)->capture_default_str();
   }
@@ -151,8 +157,9 @@ void add_simulate_command(CLI::App& app, ChosenCommand& chosen) {
                       "between rows, the last held after)");
   command->add_option("--csv", simulate.csv, "write every output sample to FILE (CSV, header with units)");
   add_format_flags(command, simulate.format, false);
-  command->footer("Exit status: 0 when the run completed or fell (physical outcomes), 2 for refused "
-                  "input, 3 when the integrator failed (the summary is printed and the CSV written).");
+  command->footer(
+      "Exit status: 0 when the run completed or fell (physical outcomes), 2 for refused "
+      "input, 3 when the integrator failed (the summary is printed and the CSV written).");
   command->callback([options, &chosen] {
     chosen.run = [options] {
       SimulateResult result = simulate_command(*options);

@@ -18,26 +18,26 @@ struct ChosenCommand;  // app/cli_options.hpp
 
 /// The command's options; the defaults are the paper's section 8 run.
 struct SimulateOptions {
-  std::string bicycle{"benchmark"};  ///< built-in name or parameter file path
+  std::string bicycle{"benchmark"};      ///< built-in name or parameter file path
   bool accept_measured_inertia = false;  ///< --accept-measured-inertia (bicycle_loading.hpp)
-  double speed = 4.6;                ///< v = -rR dtheta_R/dt [m/s]
-  double lean = 0.0;                 ///< phi(0) [rad]
-  double steer = 0.0;                ///< delta(0) [rad]
-  double lean_rate = 0.5;            ///< phi_dot(0) [rad/s]
-  double steer_rate = 0.0;           ///< delta_dot(0) [rad/s]
-  double yaw = 0.0;                  ///< psi(0) [rad]
-  double duration = 5.0;             ///< [s]
-  std::optional<double> rtol;        ///< relative tolerance (library default if unset)
-  std::optional<double> atol;        ///< absolute tolerance (library default if unset)
-  double output_step = 0.01;         ///< time between samples [s]
-  double fall_limit = 1.2;           ///< |phi| that ends the run as "fell" [rad]
-  std::optional<long> max_steps;     ///< integrator steps the run may take (library default if unset)
-  std::string integrator{"ida"};     ///< "ida" or "erk"
-  std::optional<double> lean_torque;   ///< constant T_phi [N m] (zero if unset)
-  std::optional<double> steer_torque;  ///< constant T_delta [N m] (zero if unset)
-  std::string inputs;                ///< CSV table of torques against time (input_table.hpp); none if empty
+  double speed = 4.6;                    ///< v = -rR dtheta_R/dt [m/s]
+  double lean = 0.0;                     ///< phi(0) [rad]
+  double steer = 0.0;                    ///< delta(0) [rad]
+  double lean_rate = 0.5;                ///< phi_dot(0) [rad/s]
+  double steer_rate = 0.0;               ///< delta_dot(0) [rad/s]
+  double yaw = 0.0;                      ///< psi(0) [rad]
+  double duration = 5.0;                 ///< [s]
+  std::optional<double> rtol;            ///< relative tolerance (library default if unset)
+  std::optional<double> atol;            ///< absolute tolerance (library default if unset)
+  double output_step = 0.01;             ///< time between samples [s]
+  double fall_limit = 1.2;               ///< |phi| that ends the run as "fell" [rad]
+  std::optional<long> max_steps;         ///< integrator steps the run may take (library default if unset)
+  std::string integrator{"ida"};         ///< "ida" or "erk"
+  std::optional<double> lean_torque;     ///< constant T_phi [N m] (zero if unset)
+  std::optional<double> steer_torque;    ///< constant T_delta [N m] (zero if unset)
+  std::string inputs;                    ///< CSV table of torques against time (input_table.hpp); none if empty
 
-  std::string csv;                   ///< file for the samples; none if empty
+  std::string csv;                          ///< file for the samples; none if empty
   OutputFormat format{OutputFormat::text};  ///< text or json summary
 };
 

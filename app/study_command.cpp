@@ -19,9 +19,9 @@
 #include "whipple/common/figures.hpp"
 #include "whipple/common/number_text.hpp"
 #include "whipple/common/printable_text.hpp"
+#include "whipple/study/runs_csv.hpp"
 #include "whipple/study/study_database.hpp"
 #include "whipple/study/study_description.hpp"
-#include "whipple/study/runs_csv.hpp"
 #include "whipple/study/study_figures.hpp"
 #include "whipple/study/study_mpi.hpp"
 #include "whipple/study/study_runner.hpp"
@@ -61,7 +61,8 @@ OrderedJson description_from_options(const StudyOptions& options) {
   if (!options.integrator.empty()) description["integrator"] = options.integrator;
   if (!options.boundary.empty()) {
     if (options.boundary_speeds.empty()) throw UsageError("--boundary needs --boundary-speeds");
-    description["boundary"] = {{"push", options.boundary}, {"speeds", values_json(options.boundary_speeds, "--boundary-speeds")}};
+    description["boundary"] = {{"push", options.boundary},
+                               {"speeds", values_json(options.boundary_speeds, "--boundary-speeds")}};
   }
   constexpr std::string_view kBoundary = "boundary.";
   for (const auto& [field, value] : options.numbers) {
@@ -116,7 +117,8 @@ std::string report_text(const std::string& dir, const StudyDescription& descript
   char line[256];
   std::string out = concat({"study: ", dir, " (", std::to_string(description.run_count()), " runs, ",
                             std::to_string(description.boundary_count()), " boundary speeds)\n"});
-  std::snprintf(line, sizeof line, "this invocation: %ld rows in %.1f s (%ld present before); %.3g s of processor time per row\n",
+  std::snprintf(line, sizeof line,
+                "this invocation: %ld rows in %.1f s (%ld present before); %.3g s of processor time per row\n",
                 report.done_now, report.seconds, report.done_before,
                 report.done_now > 0 ? report.cpu_seconds / static_cast<double>(report.done_now) : 0.0);
   out += line;
@@ -131,9 +133,9 @@ std::string report_text(const std::string& dir, const StudyDescription& descript
                  cell(concat({"recovers [", unit_of(push), "]"}), 24), cell("does not recover", 30),
                  "converged  other edges\n"});
   for (const study::BoundaryRecord& row : database.boundaries()) {
-    const std::string above = row.does_not_recover ? concat({format_short(*row.does_not_recover), " (",
-                                                             to_string(*row.outcome_above), ")"})
-                                                   : "none up to the maximum";
+    const std::string above =
+        row.does_not_recover ? concat({format_short(*row.does_not_recover), " (", to_string(*row.outcome_above), ")"})
+                             : "none up to the maximum";
     std::string others;  // the edges below the top one, where the recovering pushes are no interval
     for (std::size_t i = 0; i + 1 < row.edges.size(); ++i)
       others += concat({i == 0 ? "" : ", ", format_short(row.edges[i].low), "..", format_short(row.edges[i].high)});
@@ -155,7 +157,7 @@ Prepared prepare(const StudyOptions& options, const study::MpiWorld& world) {
   try {
     if (options.output.empty()) throw UsageError("--output DIR is required: the study's folder");
     if (options.jobs < 0 || options.jobs > kMaxJobs)
-    throw UsageError(concat({"--jobs must be 0 (one per core) to ", std::to_string(kMaxJobs)}));
+      throw UsageError(concat({"--jobs must be 0 (one per core) to ", std::to_string(kMaxJobs)}));
     Prepared prepared{description_of(options), {}};
     warn_of_waived_inertias(prepared.description, options);
     if (options.plot && study::has_study_figures(prepared.description)) prepared.python = find_python(options.python);
@@ -172,8 +174,7 @@ Prepared prepare(const StudyOptions& options, const study::MpiWorld& world) {
 StudyResult study_command(const StudyOptions& options) {
   const study::MpiWorld world;
   if (world.rank() > 0) {  // a worker of rank 0, which reports
-    if (const std::optional<std::string> canonical = world.receive_description())
-      study::serve_study(*canonical, world);
+    if (const std::optional<std::string> canonical = world.receive_description()) study::serve_study(*canonical, world);
     return {};
   }
   const Prepared prepared = prepare(options, world);
@@ -211,7 +212,11 @@ StudyResult study_command(const StudyOptions& options) {
     result.status = kSimulationFailedStatus;
     // The first failed run, read from the cursor in constant memory (for_each_run).
     std::optional<study::RunRecord> first;
-    database.for_each_run([&first](const study::RunRecord& run) { if (!first) first = run; }, "outcome = 'failed'");
+    database.for_each_run(
+        [&first](const study::RunRecord& run) {
+          if (!first) first = run;
+        },
+        "outcome = 'failed'");
     result.failure = concat({"study: ", std::to_string(failed), failed == 1 ? " run" : " runs", " ended failed"});
     if (first) result.failure += concat({"; the first, run ", std::to_string(first->run), ": ", first->message});
   }
@@ -222,8 +227,8 @@ std::string study_status_command(const std::string& dir) {
   const study::StudyStatus status = study::study_status(dir);
   const study::StudyIdentity& identity = status.identity;
   std::string out = concat({"study: ", dir, ": ", std::to_string(status.runs_done), " of ",
-                            std::to_string(identity.run_count), " runs, ", std::to_string(status.boundaries_done), " of ",
-                            std::to_string(identity.boundary_count), " boundary speeds\noutcomes:"});
+                            std::to_string(identity.run_count), " runs, ", std::to_string(status.boundaries_done),
+                            " of ", std::to_string(identity.boundary_count), " boundary speeds\noutcomes:"});
   for (std::size_t o = 0; o < study::kOutcomeCount; ++o)
     out += concat({" ", to_string(static_cast<study::Outcome>(o)), " ", std::to_string(status.outcomes[o])});
   out += "\n";
@@ -279,14 +284,15 @@ void add_study_command(CLI::App& app, ChosenCommand& chosen) {
   command->add_option("--output", study.output, "the study's folder: study.sqlite, figures, CSV");
   command->add_flag("--resume", study.resume, "continue the study in --output, running only what it lacks");
   command->add_option("--jobs", study.jobs, "worker threads (default: one per core)");
-  command->add_flag_callback("--no-plot", [&study] { study.plot = false; }, "do not draw the figures");
+  command->add_flag_callback(
+      "--no-plot", [&study] { study.plot = false; }, "do not draw the figures");
   command->add_option("--python", study.python, "the Python that draws the figures (as for validate)");
   command->add_flag_callback(
       "--example", [&chosen] { chosen.run = [] { return CommandOutput(whipple::study::example_description()); }; },
       "print a commented description with every field and its default");
   add_bicycle_option(command, study.bicycle, study.accept_measured_inertia);
   const std::pair<const char*, const char*> quantities[] = {
-      {"speed", "forward speed [m/s]"}, {"lean", "lean phi [rad]"}, {"steer", "steer delta [rad]"},
+      {"speed", "forward speed [m/s]"},   {"lean", "lean phi [rad]"},           {"steer", "steer delta [rad]"},
       {"lean-rate", "lean rate [rad/s]"}, {"steer-rate", "steer rate [rad/s]"}, {"yaw", "yaw psi [rad]"}};
   for (const auto& [name, what] : quantities) {
     std::string field = name;
@@ -322,8 +328,9 @@ void add_study_command(CLI::App& app, ChosenCommand& chosen) {
                       "search the largest push that recovers: lean_rate, steer_rate, lean or steer");
   command->add_option("--boundary-speeds", study.boundary_speeds,
                       "the boundary's speeds, START:STOP:STEP or V1,V2,... [m/s]");
-  command->footer("Exit status: 0 when the study ran (whatever its outcomes), 2 for refused input or a "
-                  "folder that holds another study, 3 when a run ended failed.");
+  command->footer(
+      "Exit status: 0 when the study ran (whatever its outcomes), 2 for refused input or a "
+      "folder that holds another study, 3 when a run ended failed.");
   command->callback([line, &chosen] {
     if (chosen.run) return;  // --example, or study status or export (their callbacks run first)
     chosen.run = [line] {
@@ -331,8 +338,9 @@ void add_study_command(CLI::App& app, ChosenCommand& chosen) {
       return CommandOutput(std::move(result.output), result.status, std::move(result.failure));
     };
   });
-  auto* status_command = command->add_subcommand("status", "rows done, outcomes so far and the writer of a study, "
-                                                           "while it runs or after it stopped");
+  auto* status_command = command->add_subcommand("status",
+                                                 "rows done, outcomes so far and the writer of a study, "
+                                                 "while it runs or after it stopped");
   status_command->add_option("dir", line->status_dir, "the study's folder")->required();
   status_command->callback(
       [line, &chosen] { chosen.run = [line] { return CommandOutput(study_status_command(line->status_dir)); }; });

@@ -30,11 +30,11 @@ struct StudyOptions {
   std::string python;       ///< the Python for the figures; empty: found at run time
 
   std::string bicycle{"benchmark"};
-  bool accept_measured_inertia = false;  ///< the description's "accept_measured_inertia"
+  bool accept_measured_inertia = false;                         ///< the description's "accept_measured_inertia"
   std::vector<std::pair<std::string, std::string>> quantities;  ///< (name, value text) given
-  std::vector<std::pair<std::string, double>> numbers;         ///< (description field, value) given
-  std::string integrator;     ///< empty: the studies' default
-  std::string boundary;       ///< the pushed quantity of a boundary search; empty: none
+  std::vector<std::pair<std::string, double>> numbers;          ///< (description field, value) given
+  std::string integrator;                                       ///< empty: the studies' default
+  std::string boundary;         ///< the pushed quantity of a boundary search; empty: none
   std::string boundary_speeds;  ///< its speeds, START:STOP:STEP or V1,V2,...
 };
 

@@ -11,9 +11,8 @@ namespace whipple::app {
 /// The critical speeds' names and what happens at each, in the order v_d, v_w, v_c, for the
 /// text of `whipple speeds` with or without uncertainties.
 inline constexpr const char* kCriticalSpeedNames[3] = {"v_d", "v_w", "v_c"};
-inline constexpr const char* kCriticalSpeedMeanings[3] = {"(two real roots merge into the weave)",
-                                                          "(the weave turns stable: Hopf)",
-                                                          "(the capsize root crosses 0)"};
+inline constexpr const char* kCriticalSpeedMeanings[3] = {
+    "(two real roots merge into the weave)", "(the weave turns stable: Hopf)", "(the capsize root crosses 0)"};
 
 /// 15 significant digits: the paper prints 14 decimals, and 15 digits of a double are exact.
 std::string text_number(double x);

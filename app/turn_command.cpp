@@ -69,11 +69,11 @@ std::string turn_text(const SteadyTurn& turn) {
   row("theta_R_ddot", turn.accelerations[2], "rad/s^2");
   out += contact_forces_text(turn.contact_forces, "  ");
   out += "  eigenvalues [1/s] of the linearization about the turn:\n";
-  for (const std::complex<double>& lambda : turn.stability.eigenvalues) out += concat({"    ", complex_text(lambda), "\n"});
+  for (const std::complex<double>& lambda : turn.stability.eigenvalues)
+    out += concat({"    ", complex_text(lambda), "\n"});
   out += concat({"  family eigenvalue [1/s]: ", complex_text(turn.stability.family_eigenvalue), " (alignment ",
                  text_number(turn.stability.family_alignment), ")\n"});
-  out += turn.stability.stable ? "  stable: yes (every eigenvalue has a negative real part)\n"
-                               : "  stable: no\n";
+  out += turn.stability.stable ? "  stable: yes (every eigenvalue has a negative real part)\n" : "  stable: no\n";
   if (!turn.on_the_ground) {
     out += "  on the ground: no (a normal force is negative: that wheel would lift; the model's contacts also pull)\n";
   }
@@ -120,7 +120,7 @@ std::string turn_command(const TurnOptions& options) {
   }();
   return options.format == OutputFormat::json
              ? output::to_json_text(output::turn_search_json(bicycle.name, options.method, request, search))
-                                              : search_text(bicycle.name, given, search);
+             : search_text(bicycle.name, given, search);
 }
 
 void add_turn_command(CLI::App& app, ChosenCommand& chosen) {
@@ -129,20 +129,25 @@ void add_turn_command(CLI::App& app, ChosenCommand& chosen) {
   auto* command = app.add_subcommand(
       "turn", "the steady turns of the nonlinear model fixed by two of lean, steer, speed, steer torque");
   add_bicycle_option(command, turn.bicycle, turn.accept_measured_inertia);
-  const std::pair<const char*, std::optional<double>*> given[] = {
-      {"--lean", &turn.lean}, {"--steer", &turn.steer}, {"--speed", &turn.speed},
-      {"--steer-torque", &turn.steer_torque}};
+  const std::pair<const char*, std::optional<double>*> given[] = {{"--lean", &turn.lean},
+                                                                  {"--steer", &turn.steer},
+                                                                  {"--speed", &turn.speed},
+                                                                  {"--steer-torque", &turn.steer_torque}};
   const char* units[] = {"lean phi [rad]", "steer delta [rad]", "forward speed v [m/s]", "steer torque T_delta [N m]"};
   for (std::size_t i = 0; i < std::size(given); ++i) {
     std::optional<double>* value = given[i].second;
-    command->add_option_function<double>(given[i].first, [value](double x) { *value = x; }, units[i])->check(kFinite);
+    command
+        ->add_option_function<double>(
+            given[i].first, [value](double x) { *value = x; }, units[i])
+        ->check(kFinite);
   }
   command->add_option_function<std::string>(
       "--method", [&turn](const std::string& text) { turn.method = parse_turn_method(text); },
       "the linearization about each turn: ad (automatic differentiation, default) or fd (central differences)");
   add_format_flags(command, turn.format, false);
-  command->footer("Give two of --lean, --steer, --speed, --steer-torque, --lean or --steer among them. "
-                  "No turn is not an error: exit status 0 with the reason.");
+  command->footer(
+      "Give two of --lean, --steer, --speed, --steer-torque, --lean or --steer among them. "
+      "No turn is not an error: exit status 0 with the reason.");
   command->callback([options, &chosen] { chosen.run = [options] { return CommandOutput(turn_command(*options)); }; });
 }
 

@@ -18,12 +18,12 @@ namespace whipple::app {
 struct ChosenCommand;  // app/cli_options.hpp
 
 struct TurnOptions {
-  std::string bicycle{"benchmark"};  ///< built-in name or parameter file path
+  std::string bicycle{"benchmark"};      ///< built-in name or parameter file path
   bool accept_measured_inertia = false;  ///< --accept-measured-inertia (bicycle_loading.hpp)
-  std::optional<double> lean;          ///< phi [rad]
-  std::optional<double> steer;         ///< delta [rad]
-  std::optional<double> speed;         ///< v [m/s]
-  std::optional<double> steer_torque;  ///< T_delta [N m]
+  std::optional<double> lean;            ///< phi [rad]
+  std::optional<double> steer;           ///< delta [rad]
+  std::optional<double> speed;           ///< v [m/s]
+  std::optional<double> steer_torque;    ///< T_delta [N m]
   /// How the linearization about each turn is differentiated (its eigenvalues, "stable").
   DifferentiationMethod method{DifferentiationMethod::automatic};
   OutputFormat format{OutputFormat::text};

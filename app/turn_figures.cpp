@@ -15,7 +15,8 @@ std::vector<std::string> draw_turn_figures(const std::filesystem::path& dir, con
   CsvTable table{{"family", "phi [rad]", "delta [rad]", hands_free ? "v [m/s]" : "T_delta [N m]", "stable"}, {}};
   for (std::size_t k = 0; k < families.size(); ++k) {
     for (const SteadyTurn& t : families[k].turns) {
-      table.rows.push_back({double(k + 1), t.phi, t.delta, hands_free ? t.v : t.T_delta, t.stability.stable ? 1.0 : 0.0});
+      table.rows.push_back(
+          {double(k + 1), t.phi, t.delta, hands_free ? t.v : t.T_delta, t.stability.stable ? 1.0 : 0.0});
     }
   }
   const std::string csv = "turn_families.csv";
@@ -23,7 +24,8 @@ std::vector<std::string> draw_turn_figures(const std::filesystem::path& dir, con
   const std::string which = hands_free ? "hands-free" : concat({"at v = ", format_short(*speed), " m/s"});
   return draw_figures(dir,
                       {{"turn_plane", "turn_families", concat({"Steady turns ", which, ": ", bicycle}), {csv}, ""},
-                       {"turn_curve", hands_free ? "turn_speeds" : "turn_torques",
+                       {"turn_curve",
+                        hands_free ? "turn_speeds" : "turn_torques",
                         hands_free ? concat({"Speed of hands-free turns: ", bicycle})
                                    : concat({"Steer torque of turns ", which, ": ", bicycle}),
                         {csv},

@@ -13,7 +13,8 @@
 namespace whipple::app {
 
 /// Writes turn_families.csv (family, phi, delta, v or T_delta, stable) in `dir` and draws
-/// both figures from it; `speed` is that of the families, none for hands-free ones; returns the figure files written, relative to `dir`.
+/// both figures from it; `speed` is that of the families, none for hands-free ones; returns the figure files written,
+/// relative to `dir`.
 /// @throws OutputError as write_csv and draw_figures.
 std::vector<std::string> draw_turn_figures(const std::filesystem::path& dir, const std::vector<TurnFamily>& families,
                                            const std::optional<double>& speed, const std::string& bicycle,

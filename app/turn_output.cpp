@@ -9,8 +9,7 @@
 
 namespace whipple::app {
 
-void throw_usage_error(std::string_view command, const TurnRequestError& error,
-                       std::span<const OptionName> options) {
+void throw_usage_error(std::string_view command, const TurnRequestError& error, std::span<const OptionName> options) {
   const std::string_view message = error.what();
   for (const auto& [quantity, option] : options) {
     if (message.starts_with(quantity)) throw UsageError(concat({command, " ", option, ": ", message}));

@@ -103,10 +103,10 @@ std::string families_json(const std::string& bicycle, const FamilyOptions& famil
   Json options = {{"step", family_options.step}};
   if (!family_options.speed) options["max_speed"] = family_options.max_speed;
   return output::to_json_text({{"bicycle", bicycle},
-                       {"given", given},
-                       {"options", std::move(options)},
-                       {"families", std::move(list)},
-                       {"figures", figures}});
+                               {"given", given},
+                               {"options", std::move(options)},
+                               {"families", std::move(list)},
+                               {"figures", figures}});
 }
 
 std::string families_text(const std::string& bicycle, const FamilyOptions& family_options,
@@ -115,7 +115,8 @@ std::string families_text(const std::string& bicycle, const FamilyOptions& famil
   std::string out = concat({"bicycle: ", bicycle, "\n"});
   out += family_options.speed
              ? concat({"steady turns at forward speed v = ", text_number(*family_options.speed), " m/s"})
-             : concat({"hands-free steady turns (steer torque 0) up to v = ", text_number(family_options.max_speed), " m/s"});
+             : concat({"hands-free steady turns (steer torque 0) up to v = ", text_number(family_options.max_speed),
+                       " m/s"});
   out += concat({", ", text_number(family_options.step), " rad between points\n"});
   out += families.empty()       ? std::string("no family of turns found\n")
          : families.size() == 1 ? std::string("1 family\n")
@@ -134,8 +135,8 @@ std::string families_text(const std::string& bicycle, const FamilyOptions& famil
     const auto parts = stable_parts(turns);
     out += concat({"  stable parts: ", parts.empty() ? "none" : std::to_string(parts.size()), "\n"});
     for (const auto& [begin, end] : parts) {
-      out += concat({"    lean ", range_text(range_of(turns, begin, end, &SteadyTurn::phi), "rad"), ", ", varying.key, " ",
-                     range_text(range_of(turns, begin, end, varying.member), varying.unit), " (",
+      out += concat({"    lean ", range_text(range_of(turns, begin, end, &SteadyTurn::phi), "rad"), ", ", varying.key,
+                     " ", range_text(range_of(turns, begin, end, varying.member), varying.unit), " (",
                      std::to_string(end - begin), " points)\n"});
     }
   }
@@ -224,8 +225,8 @@ std::string turns_command(const TurnsOptions& options) {
 void add_turns_command(CLI::App& app, ChosenCommand& chosen) {
   auto options = std::make_shared<TurnsOptions>();
   TurnsOptions& turns = *options;
-  auto* command = app.add_subcommand(
-      "turns", "the families of steady turns, hands-free or at one speed, and their stable parts");
+  auto* command =
+      app.add_subcommand("turns", "the families of steady turns, hands-free or at one speed, and their stable parts");
   add_bicycle_option(command, turns.bicycle, turns.accept_measured_inertia);
   command->add_flag("--hands-free", turns.hands_free, "the turns without steer torque, each at the speed it needs");
   command
@@ -244,8 +245,7 @@ void add_turns_command(CLI::App& app, ChosenCommand& chosen) {
           "hands-free turns faster than this are left out [m/s] (default 20)")
       ->check(kFinite);
   command->add_option("--csv", turns.csv, "write every point to FILE (CSV, header with units)");
-  command->add_option("--figures", turns.figures,
-                      "draw the families into DIR (PNG and SVG, with the CSV behind them)");
+  command->add_option("--figures", turns.figures, "draw the families into DIR (PNG and SVG, with the CSV behind them)");
   command->add_option("--python", turns.python, "the Python that draws the figures (as for validate)");
   add_format_flags(command, turns.format, false);
   command->footer("Give exactly one of --hands-free and --speed V.");

@@ -18,15 +18,15 @@ namespace whipple::app {
 struct ChosenCommand;  // app/cli_options.hpp
 
 struct TurnsOptions {
-  std::string bicycle{"benchmark"};  ///< built-in name or parameter file path
+  std::string bicycle{"benchmark"};      ///< built-in name or parameter file path
   bool accept_measured_inertia = false;  ///< --accept-measured-inertia (bicycle_loading.hpp)
-  bool hands_free = false;           ///< the turns without steer torque, each at the speed it needs
-  std::optional<double> speed;       ///< or the turns at this speed [m/s], each with the torque it needs
-  std::optional<double> step;        ///< between a family's points [rad] (library default if unset)
-  std::optional<double> max_speed;   ///< hands-free turns above it left out [m/s] (library default if unset)
-  std::string csv;                   ///< file for every point; none if empty
-  std::string figures;               ///< folder for the two figures and their data; none if empty
-  std::string python;                ///< the Python that draws them (find_python when empty)
+  bool hands_free = false;               ///< the turns without steer torque, each at the speed it needs
+  std::optional<double> speed;           ///< or the turns at this speed [m/s], each with the torque it needs
+  std::optional<double> step;            ///< between a family's points [rad] (library default if unset)
+  std::optional<double> max_speed;       ///< hands-free turns above it left out [m/s] (library default if unset)
+  std::string csv;                       ///< file for every point; none if empty
+  std::string figures;                   ///< folder for the two figures and their data; none if empty
+  std::string python;                    ///< the Python that draws them (find_python when empty)
   OutputFormat format{OutputFormat::text};
 };
 

@@ -35,9 +35,8 @@ MonteCarloOptions monte_carlo_options(const UncertaintyOptions& options, std::ve
   MonteCarloOptions out;
   out.samples = *options.samples;
   out.seed = options.seed;
-  out.threads = options.threads > 0
-                    ? options.threads
-                    : std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 1024);
+  out.threads = options.threads > 0 ? options.threads
+                                    : std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 1024);
   out.speeds = std::move(speeds);
   out.validation.accept_measured_inertia = accept_measured_inertia;
   return out;
@@ -61,8 +60,8 @@ std::string statistics_text(const SampleStatistics& s, const char* unit) {
 
 std::string monte_carlo_heading(const MonteCarloOptions& options, const MonteCarloResult& result) {
   std::string out = concat({"Monte Carlo: ", std::to_string(result.samples), " Gaussian parameter sets (seed ",
-                            std::to_string(options.seed), "): ", std::to_string(result.accepted),
-                            " accepted, ", std::to_string(result.rejected), " rejected"});
+                            std::to_string(options.seed), "): ", std::to_string(result.accepted), " accepted, ",
+                            std::to_string(result.rejected), " rejected"});
   for (const auto& [rule, count] : result.rejections) out += concat({"; ", std::to_string(count), ": ", rule});
   if (result.failed > 0)
     out += concat({"; ", std::to_string(result.failed), " could not be analysed (the first, set ",
@@ -71,12 +70,12 @@ std::string monte_carlo_heading(const MonteCarloOptions& options, const MonteCar
 }
 
 std::string first_order_speeds_text(const std::string& name, const CriticalSpeedUncertainty& speeds) {
-  std::string out = concat({"bicycle: ", name,
-                            "\nfirst-order standard uncertainties from the parameters' (taken as independent)\n"});
+  std::string out =
+      concat({"bicycle: ", name, "\nfirst-order standard uncertainties from the parameters' (taken as independent)\n"});
   const std::optional<FirstOrderValue>* values[] = {&speeds.v_d, &speeds.v_w, &speeds.v_c};
   for (int i = 0; i < 3; ++i)
-    out += concat({kCriticalSpeedNames[i], " = ", value_text(*values[i], " m/s"), "   ",
-                   kCriticalSpeedMeanings[i], "\n"});
+    out +=
+        concat({kCriticalSpeedNames[i], " = ", value_text(*values[i], " m/s"), "   ", kCriticalSpeedMeanings[i], "\n"});
   out += "self-stable range: ";
   if (speeds.v_w && speeds.v_c && speeds.v_w->value < speeds.v_c->value) {
     out += concat({"(", value_text(speeds.v_w, ""), ", ", value_text(speeds.v_c, ""), ") m/s\n"});
@@ -91,8 +90,8 @@ std::string monte_carlo_speeds_text(const std::string& name, const MonteCarloOpt
   std::string out = concat({"bicycle: ", name, "\n"}) + monte_carlo_heading(options, result);
   const SampleStatistics* values[] = {&result.v_d, &result.v_w, &result.v_c};
   for (int i = 0; i < 3; ++i)
-    out += concat({kCriticalSpeedNames[i], " = ", statistics_text(*values[i], " m/s"), "   ",
-                   kCriticalSpeedMeanings[i], "\n"});
+    out += concat(
+        {kCriticalSpeedNames[i], " = ", statistics_text(*values[i], " m/s"), "   ", kCriticalSpeedMeanings[i], "\n"});
   return out;
 }
 
@@ -106,9 +105,8 @@ std::string first_order_eigen_csv(const std::vector<EigenUncertaintyAnalysis>& s
   for (const EigenUncertaintyAnalysis& analysis : sweep) {
     out += csv_number(analysis.v);
     for (const uncertainty::EigenvalueUncertainty& e : analysis.pairs)
-      out += concat({",", csv_number(e.value.real()), ",", csv_number(e.sigma_real), ",",
-                     csv_number(e.value.imag()), ",", csv_number(e.sigma_imag), ",",
-                     std::string(to_string(e.mode))});
+      out += concat({",", csv_number(e.value.real()), ",", csv_number(e.sigma_real), ",", csv_number(e.value.imag()),
+                     ",", csv_number(e.sigma_imag), ",", std::string(to_string(e.mode))});
     out += "\n";
   }
   return out;
@@ -130,8 +128,8 @@ std::string monte_carlo_eigen_csv(const std::vector<EigenAnalysis>& nominal, con
       const std::complex<double> value = nominal[i].pairs[slot].value;
       const uncertainty::EigenvalueStatistics& s = result.eigenvalues[i][slot];
       for (const auto& [x, stats] : {std::pair{value.real(), s.real}, std::pair{value.imag(), s.imag}})
-        out += concat({",", csv_number(x), ",", csv_number(stats.mean), ",", csv_number(stats.standard_deviation),
-                       ",", csv_number(stats.low), ",", csv_number(stats.high)});
+        out += concat({",", csv_number(x), ",", csv_number(stats.mean), ",", csv_number(stats.standard_deviation), ",",
+                       csv_number(stats.low), ",", csv_number(stats.high)});
       out += concat({",", std::string(to_string(nominal[i].pairs[slot].mode))});
     }
     out += "\n";
@@ -186,8 +184,8 @@ Band first_order_band(double value, double sigma) { return {value - 2.0 * sigma,
 // and the critical speeds with their bands (NaN where absent).
 std::vector<std::string> draw_band_figure(const UncertaintyOptions& options, const std::string& title,
                                           const std::vector<EigenAnalysis>& nominal,
-                                          const std::vector<std::array<Band, 8>>& bands,
-                                          const CriticalSpeeds& speeds, const std::array<Band, 3>& speed_bands) {
+                                          const std::vector<std::array<Band, 8>>& bands, const CriticalSpeeds& speeds,
+                                          const std::array<Band, 3>& speed_bands) {
   const std::filesystem::path python = find_python(options.python);
   const std::filesystem::path directory(options.figure);
   std::error_code error;
@@ -214,8 +212,7 @@ std::vector<std::string> draw_band_figure(const UncertaintyOptions& options, con
     band_table.rows.push_back(std::move(row));
   }
   write_csv(directory / (stem + "_bands.csv"), band_table);
-  const FigureSpec figure{"eigenvalues", stem, title,
-                          {stem + ".csv", stem + "_speeds.csv", stem + "_bands.csv"}, ""};
+  const FigureSpec figure{"eigenvalues", stem, title, {stem + ".csv", stem + "_speeds.csv", stem + "_bands.csv"}, ""};
   std::vector<std::string> files;
   for (const std::string& file : draw_figures(directory, {figure}, python))
     files.push_back((directory / file).string());
@@ -231,8 +228,8 @@ std::string figures_text(const std::vector<std::string>& files) {
 
 }  // namespace
 
-std::string speeds_uncertainty_text(const ParameterSet& bicycle, const UncertaintyOptions& options,
-                                    OutputFormat format, bool accept_measured_inertia) {
+std::string speeds_uncertainty_text(const ParameterSet& bicycle, const UncertaintyOptions& options, OutputFormat format,
+                                    bool accept_measured_inertia) {
   if (options.samples) {
     const MonteCarloOptions mc = monte_carlo_options(options, {}, accept_measured_inertia);
     const MonteCarloResult result = uncertainty::monte_carlo(bicycle, mc);
@@ -264,11 +261,12 @@ std::string eigen_uncertainty_text(const ParameterSet& bicycle, const std::vecto
         }
         bands.push_back(row);
       }
-      const std::array<Band, 3> speed_bands{Band{result.v_d.low, result.v_d.high}, Band{result.v_w.low, result.v_w.high},
+      const std::array<Band, 3> speed_bands{Band{result.v_d.low, result.v_d.high},
+                                            Band{result.v_w.low, result.v_w.high},
                                             Band{result.v_c.low, result.v_c.high}};
-      figures = draw_band_figure(options, concat({bicycle.name, ": 95 % bands of ", std::to_string(result.accepted),
-                                                  " Monte Carlo sets"}),
-                                 nominal, bands, critical, speed_bands);
+      figures = draw_band_figure(
+          options, concat({bicycle.name, ": 95 % bands of ", std::to_string(result.accepted), " Monte Carlo sets"}),
+          nominal, bands, critical, speed_bands);
     }
     switch (format) {
       case OutputFormat::json: {
@@ -276,8 +274,10 @@ std::string eigen_uncertainty_text(const ParameterSet& bicycle, const std::vecto
         if (!options.figure.empty()) document["figures"] = figures;
         return output::to_json_text(document);
       }
-      case OutputFormat::csv: return monte_carlo_eigen_csv(nominal, result);
-      case OutputFormat::text: break;
+      case OutputFormat::csv:
+        return monte_carlo_eigen_csv(nominal, result);
+      case OutputFormat::text:
+        break;
     }
     return monte_carlo_eigen_text(bicycle.name, nominal, mc, result) + figures_text(figures);
   }
@@ -296,9 +296,8 @@ std::string eigen_uncertainty_text(const ParameterSet& bicycle, const std::vecto
     const auto band = [](const std::optional<FirstOrderValue>& x) {
       return x ? first_order_band(x->value, x->sigma) : Band{std::nan(""), std::nan("")};
     };
-    figures = draw_band_figure(options,
-                               concat({bicycle.name, ": bands of +-2 first-order sigmas"}),
-                               nominal, bands, critical, {band(u.v_d), band(u.v_w), band(u.v_c)});
+    figures = draw_band_figure(options, concat({bicycle.name, ": bands of +-2 first-order sigmas"}), nominal, bands,
+                               critical, {band(u.v_d), band(u.v_w), band(u.v_c)});
   }
   switch (format) {
     case OutputFormat::json: {
@@ -306,8 +305,10 @@ std::string eigen_uncertainty_text(const ParameterSet& bicycle, const std::vecto
       if (!options.figure.empty()) document["figures"] = figures;
       return output::to_json_text(document);
     }
-    case OutputFormat::csv: return first_order_eigen_csv(sweep);
-    case OutputFormat::text: break;
+    case OutputFormat::csv:
+      return first_order_eigen_csv(sweep);
+    case OutputFormat::text:
+      break;
   }
   return first_order_eigen_text(bicycle.name, sweep) + figures_text(figures);
 }

@@ -16,8 +16,8 @@ namespace whipple::app {
 /// are validated as the bicycle was (`accept_measured_inertia`: ValidationOptions).
 /// @throws InputError for Monte Carlo options out of range; ComputationError as
 ///   critical_speed_uncertainty or monte_carlo
-std::string speeds_uncertainty_text(const ParameterSet& bicycle, const UncertaintyOptions& options,
-                                    OutputFormat format, bool accept_measured_inertia);
+std::string speeds_uncertainty_text(const ParameterSet& bicycle, const UncertaintyOptions& options, OutputFormat format,
+                                    bool accept_measured_inertia);
 
 /// The eigenvalues of `bicycle` at `speeds` with their uncertainties, as `format`; with
 /// options.figure also Figure 3 with the bands (first order: value +- 2 sigma; Monte Carlo:

@@ -18,7 +18,9 @@ ValidateResult validate_command(const ValidateCommandOptions& options) {
   run.reference_dir = options.reference;
   run.python = options.python;
   int step = 0;
-  run.progress = [&step](const std::string& line) { std::cerr << "whipple validate [" << ++step << "] " << line << std::endl; };
+  run.progress = [&step](const std::string& line) {
+    std::cerr << "whipple validate [" << ++step << "] " << line << std::endl;
+  };
   const validation::Report report = validation::validate(run);
   std::string out = validation::report_text(report);
   out += "report: " + (run.output_dir / "report.md").string() + ", " + (run.output_dir / "report.json").string() + "\n";

@@ -13,8 +13,8 @@ struct ChosenCommand;  // app/cli_options.hpp
 
 struct ValidateCommandOptions {
   std::string output{"validation-output"};  ///< the folder the report files go to
-  std::string reference;  ///< the folder of the paper's values; empty: the installed data/reference
-  std::string python;     ///< the Python for the figures; empty: found at run time
+  std::string reference;                    ///< the folder of the paper's values; empty: the installed data/reference
+  std::string python;                       ///< the Python for the figures; empty: found at run time
 };
 
 struct ValidateResult {

@@ -30,8 +30,7 @@ void BM_AccelerationJacobian(benchmark::State& state, DifferentiationMethod meth
   const OperatingPoint point = upright_straight_running(model, 4.6);
   for (auto _ : state) benchmark::DoNotOptimize(acceleration_jacobian(model, point, method));
 }
-BENCHMARK_CAPTURE(BM_AccelerationJacobian, automatic, DifferentiationMethod::automatic)
-    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_AccelerationJacobian, automatic, DifferentiationMethod::automatic)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_AccelerationJacobian, finite_differences, DifferentiationMethod::finite_differences)
     ->Unit(benchmark::kMicrosecond);
 

@@ -117,11 +117,12 @@ BENCHMARK(BM_DaeJacobian);
 /// One right-hand side of the explicit path's ODE at the same state.
 void BM_OdeRightHandSide(benchmark::State& state) {
   DaeState s;
-  ode::OdeModel ode(s.model,
-                    best_partition(constraint_jacobian(tree_geometry(s.model, Vector8<double>(s.y.segment<8>(dae::kQ)))),
-                                   PitchRate::dependent),
-                    s.y[dae::kQ + kThetaB],
-                    [](double, const Vector8<double>&, const Vector8<double>&) { return GeneralizedInputs<double>{}; });
+  ode::OdeModel ode(
+      s.model,
+      best_partition(constraint_jacobian(tree_geometry(s.model, Vector8<double>(s.y.segment<8>(dae::kQ)))),
+                     PitchRate::dependent),
+      s.y[dae::kQ + kThetaB],
+      [](double, const Vector8<double>&, const Vector8<double>&) { return GeneralizedInputs<double>{}; });
   // Three states a rounding apart in lean, in turn: the model keeps its last two evaluations,
   // and a new x each call is what the integrator's stages are.
   std::array<ode::Vector, 3> x;

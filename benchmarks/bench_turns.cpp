@@ -17,19 +17,22 @@ const WhippleModel& benchmark_model() {
 
 // Lean and steer given: one 2 x 2 solve and one linearization.
 void BM_TurnAtLeanAndSteer(benchmark::State& state) {
-  for (auto _ : state) benchmark::DoNotOptimize(find_turns(benchmark_model(), TurnRequest{0.2, 0.05, std::nullopt, std::nullopt}));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(find_turns(benchmark_model(), TurnRequest{0.2, 0.05, std::nullopt, std::nullopt}));
 }
 BENCHMARK(BM_TurnAtLeanAndSteer)->Unit(benchmark::kMicrosecond);
 
 // Lean given, hands-free: the scan of the steer's whole range (6 turns, each linearized).
 void BM_HandsFreeTurnsAtLean(benchmark::State& state) {
-  for (auto _ : state) benchmark::DoNotOptimize(find_turns(benchmark_model(), TurnRequest{0.1, std::nullopt, std::nullopt, 0.0}));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(find_turns(benchmark_model(), TurnRequest{0.1, std::nullopt, std::nullopt, 0.0}));
 }
 BENCHMARK(BM_HandsFreeTurnsAtLean)->Unit(benchmark::kMicrosecond);
 
 // Lean and speed given: the scan with the torque (4 turns).
 void BM_TurnsAtLeanAndSpeed(benchmark::State& state) {
-  for (auto _ : state) benchmark::DoNotOptimize(find_turns(benchmark_model(), TurnRequest{0.1, std::nullopt, 5.0, std::nullopt}));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(find_turns(benchmark_model(), TurnRequest{0.1, std::nullopt, 5.0, std::nullopt}));
 }
 BENCHMARK(BM_TurnsAtLeanAndSpeed)->Unit(benchmark::kMicrosecond);
 

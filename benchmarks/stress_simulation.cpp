@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "whipple/simulation/initial_conditions.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
+#include "whipple/simulation/initial_conditions.hpp"
 #include "whipple/simulation/random_starts.hpp"
 #include "whipple/simulation/simulation.hpp"
 
@@ -88,12 +88,13 @@ void run_set(const char* name, const std::vector<InitialConditions>& starts, dou
     const double difference = std::abs(ida.t_end - erk.t_end);
     if (difference > worst) worst = difference, worst_start = command_line(start, rtol, atol, Integrator::ida);
   }
-  std::printf("%s, rtol %g atol %g: %zu starts, %ld refused; ida %ld completed, %ld fell, %ld failed, %ld noted; "
-              "erk %ld completed, %ld fell, %ld failed, %ld noted; %ld with different events; largest event time "
-              "difference %.2e s (%s); %.1f s of CPU\n",
-              name, rtol, atol, starts.size(), ida_counts.refused, ida_counts.completed, ida_counts.fell,
-              ida_counts.failed, ida_counts.noted, erk_counts.completed, erk_counts.fell, erk_counts.failed,
-              erk_counts.noted, different_events, worst, worst_start.empty() ? "none" : worst_start.c_str(), cpu);
+  std::printf(
+      "%s, rtol %g atol %g: %zu starts, %ld refused; ida %ld completed, %ld fell, %ld failed, %ld noted; "
+      "erk %ld completed, %ld fell, %ld failed, %ld noted; %ld with different events; largest event time "
+      "difference %.2e s (%s); %.1f s of CPU\n",
+      name, rtol, atol, starts.size(), ida_counts.refused, ida_counts.completed, ida_counts.fell, ida_counts.failed,
+      ida_counts.noted, erk_counts.completed, erk_counts.fell, erk_counts.failed, erk_counts.noted, different_events,
+      worst, worst_start.empty() ? "none" : worst_start.c_str(), cpu);
   for (const std::string& problem : problems) std::printf("  %s\n", problem.c_str());
   std::fflush(stdout);
 }

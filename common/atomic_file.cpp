@@ -22,7 +22,9 @@ AtomicFileWriter::~AtomicFileWriter() {
   std::filesystem::remove(temporary_, ignored);
 }
 
-void AtomicFileWriter::write(std::string_view text) { out_.write(text.data(), static_cast<std::streamsize>(text.size())); }
+void AtomicFileWriter::write(std::string_view text) {
+  out_.write(text.data(), static_cast<std::streamsize>(text.size()));
+}
 
 void AtomicFileWriter::commit() {
   out_.close();

@@ -80,8 +80,7 @@ void write_csv(const std::filesystem::path& path, const CsvTable& table) {
   write_file_atomically(path, text);
 }
 
-std::vector<std::string> draw_figures(const std::filesystem::path& directory,
-                                      const std::vector<FigureSpec>& figures,
+std::vector<std::string> draw_figures(const std::filesystem::path& directory, const std::vector<FigureSpec>& figures,
                                       const std::filesystem::path& python) {
   nlohmann::json jobs = nlohmann::json::array();
   for (const FigureSpec& f : figures) {
@@ -98,7 +97,8 @@ std::vector<std::string> draw_figures(const std::filesystem::path& directory,
   for (const FigureSpec& f : figures) {
     for (const char* extension : {".png", ".svg"}) {
       const std::string name = concat({f.stem, extension});
-      if (!std::filesystem::exists(directory / name)) throw OutputError(concat({"plot_figures.py did not write ", name}));
+      if (!std::filesystem::exists(directory / name))
+        throw OutputError(concat({"plot_figures.py did not write ", name}));
       written.push_back(name);
     }
   }

@@ -13,8 +13,7 @@ namespace {
 template <typename... Format>
 std::string to_text(double value, Format... format) {
   std::array<char, 64> buffer{};  // ample: 17 digits, sign, point and exponent
-  const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value,
-                                          format...);
+  const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value, format...);
   assert(error == std::errc{});  // the buffer fits every double, so to_chars cannot fail
   return std::string(buffer.data(), end);
 }
@@ -37,8 +36,7 @@ struct Parsed {
 
 Parsed parse(std::string_view token) {
   // from_chars refuses a leading '+'; accept one if a digit or point follows it.
-  if (token.size() > 1 && token.front() == '+' && token[1] != '+' && token[1] != '-')
-    token.remove_prefix(1);
+  if (token.size() > 1 && token.front() == '+' && token[1] != '+' && token[1] != '-') token.remove_prefix(1);
   Parsed parsed;
   const char* const end = token.data() + token.size();
   const auto [stop, error] = std::from_chars(token.data(), end, parsed.value);

@@ -11,7 +11,8 @@ std::size_t sequence_length(std::string_view text, std::size_t i) {
   if (lead < 0x80) return 1;
   std::size_t length = 0;
   unsigned char low = 0x80, high = 0xBF;  // the range of the second byte (Table 3-7)
-  if (lead >= 0xC2 && lead <= 0xDF) length = 2;
+  if (lead >= 0xC2 && lead <= 0xDF)
+    length = 2;
   else if (lead >= 0xE0 && lead <= 0xEF) {
     length = 3;
     if (lead == 0xE0) low = 0xA0;   // no overlong forms
@@ -58,10 +59,14 @@ std::string printable(std::string_view text) {
       append_hex(out, byte);
       ++i;
     } else if (byte < 0x20 || byte == 0x7F) {
-      if (byte == '\n') out += "\\n";
-      else if (byte == '\r') out += "\\r";
-      else if (byte == '\t') out += "\\t";
-      else append_hex(out, byte);
+      if (byte == '\n')
+        out += "\\n";
+      else if (byte == '\r')
+        out += "\\r";
+      else if (byte == '\t')
+        out += "\\t";
+      else
+        append_hex(out, byte);
       ++i;
     } else {
       out.append(text.substr(i, length));

@@ -23,8 +23,7 @@ std::vector<std::string_view> split(std::string_view text, char separator) {
 
 double finite_number(std::string_view text, std::string_view what) {
   const std::optional<double> value = parse_number(text);
-  if (!value || !std::isfinite(*value))
-    throw ValueRangeError(concat({what, " '", text, "' is not a finite number"}));
+  if (!value || !std::isfinite(*value)) throw ValueRangeError(concat({what, " '", text, "' is not a finite number"}));
   return *value;
 }
 
@@ -32,15 +31,13 @@ double finite_number(std::string_view text, std::string_view what) {
 
 std::vector<double> parse_value_range(std::string_view text) {
   const auto parts = split(text, ':');
-  if (parts.size() != 3)
-    throw ValueRangeError(concat({"'", text, "' is not of the form START:STOP:STEP"}));
+  if (parts.size() != 3) throw ValueRangeError(concat({"'", text, "' is not of the form START:STOP:STEP"}));
   const double start = finite_number(parts[0], "START");
   const double stop = finite_number(parts[1], "STOP");
   const double step = finite_number(parts[2], "STEP");
   // Signs compared, not the product (stop - start) * step, which can underflow to zero.
   if (step == 0.0 || (stop > start && step < 0.0) || (stop < start && step > 0.0))
-    throw ValueRangeError(
-        concat({"the step ", parts[2], " does not lead from ", parts[0], " to ", parts[1]}));
+    throw ValueRangeError(concat({"the step ", parts[2], " does not lead from ", parts[0], " to ", parts[1]}));
   // At least 0 by the sign test; +inf when stop - start overflows or the step is tiny.
   const double intervals = (stop - start) / step;
   if (!(intervals + 1 <= static_cast<double>(kMaxRangeValues)))

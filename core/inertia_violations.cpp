@@ -51,8 +51,8 @@ std::string field_list(std::initializer_list<double P::*> members) {
 //   r = sqrt(((xx - zz)/2)^2 + xz^2): e = 2 r - yy, and with dr/dxx = (xx - zz)/(4 r) =
 //   -dr/dzz, dr/dxz = xz/r the gradient is ((xx - zz)/(2 r), -1, -(xx - zz)/(2 r), 2 xz/r).
 //   r > 0 there: e > 0 and yy >= 0 give 2 r > 0.
-void add_frame(const ParameterSet& set, std::string body, double P::*xx, double P::*yy, double P::*zz,
-               double P::*xz, std::vector<InertiaViolation>& violations) {
+void add_frame(const ParameterSet& set, std::string body, double P::*xx, double P::*yy, double P::*zz, double P::*xz,
+               std::vector<InertiaViolation>& violations) {
   const P& p = set.values;
   const detail::PrincipalMoments moments = detail::principal_moments(p.*xx, p.*yy, p.*zz, p.*xz);
   if (!moments.breaks_triangle()) return;
@@ -60,13 +60,12 @@ void add_frame(const ParameterSet& set, std::string body, double P::*xx, double 
   const double excess = m[2] - m[0] - m[1];
   const double mean = 0.5 * (p.*xx + p.*zz);
   const double radius = std::hypot(0.5 * (p.*xx - p.*zz), p.*xz);
-  const std::optional<double> sigma =
-      p.*yy >= mean + radius
-          ? excess_sigma(set, {{xx, -1.0}, {yy, 1.0}, {zz, -1.0}, {xz, 0.0}})
-          : excess_sigma(set, {{xx, (p.*xx - p.*zz) / (2.0 * radius)},
-                               {yy, -1.0},
-                               {zz, -(p.*xx - p.*zz) / (2.0 * radius)},
-                               {xz, 2.0 * p.*xz / radius}});
+  const std::optional<double> sigma = p.*yy >= mean + radius
+                                          ? excess_sigma(set, {{xx, -1.0}, {yy, 1.0}, {zz, -1.0}, {xz, 0.0}})
+                                          : excess_sigma(set, {{xx, (p.*xx - p.*zz) / (2.0 * radius)},
+                                                               {yy, -1.0},
+                                                               {zz, -(p.*xx - p.*zz) / (2.0 * radius)},
+                                                               {xz, 2.0 * p.*xz / radius}});
   violations.push_back({std::move(body), field_list({xx, yy, zz, xz}), m, excess, sigma});
 }
 
@@ -76,8 +75,11 @@ void add_wheel(const ParameterSet& set, std::string body, double P::*Ixx, double
                std::vector<InertiaViolation>& violations) {
   const double diametral = set.values.*Ixx, axial = set.values.*Iyy;
   if (!detail::wheel_breaks_triangle(diametral, axial)) return;
-  violations.push_back({std::move(body), field_list({Ixx, Iyy}), {diametral, diametral, axial},
-                        axial - 2.0 * diametral, excess_sigma(set, {{Ixx, -2.0}, {Iyy, 1.0}})});
+  violations.push_back({std::move(body),
+                        field_list({Ixx, Iyy}),
+                        {diametral, diametral, axial},
+                        axial - 2.0 * diametral,
+                        excess_sigma(set, {{Ixx, -2.0}, {Iyy, 1.0}})});
 }
 
 // printf-style formatting of one number for the message.
@@ -92,10 +94,10 @@ std::string formatted(const char* format, double value) {
 std::string InertiaViolation::message(std::string_view source) const {
   // Five significant digits for the moments, two (trailing zeros kept: "0.030") for the excess,
   // which is a measurement's error of a few standard deviations.
-  std::string out = concat({source, ": ", body, " (", fields, "): principal moments ",
-                            formatted("%.5g", principal_moments[0]), ", ", formatted("%.5g", principal_moments[1]),
-                            ", ", formatted("%.5g", principal_moments[2]), " break the triangle inequality by ",
-                            formatted("%#.2g", excess), " kg m^2"});
+  std::string out =
+      concat({source, ": ", body, " (", fields, "): principal moments ", formatted("%.5g", principal_moments[0]), ", ",
+              formatted("%.5g", principal_moments[1]), ", ", formatted("%.5g", principal_moments[2]),
+              " break the triangle inequality by ", formatted("%#.2g", excess), " kg m^2"});
   if (!sigma)
     out += " (no uncertainties known)";
   else if (*sigma > 0.0)

@@ -31,23 +31,19 @@ std::size_t edit_distance(std::string_view a, std::string_view b, Equal equal) {
 }
 
 bool same_letter(char x, char y) {
-  return std::tolower(static_cast<unsigned char>(x)) ==
-         std::tolower(static_cast<unsigned char>(y));
+  return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
 }
 
 }  // namespace
 
-std::string_view nearest_name(std::string_view name,
-                              std::span<const std::string_view> candidates) {
+std::string_view nearest_name(std::string_view name, std::span<const std::string_view> candidates) {
   assert(!candidates.empty());  // the callers pass fixed tables of accepted names
   const auto cost = [&](std::string_view candidate) {
     return std::pair{edit_distance(name, candidate, same_letter),
                      edit_distance(name, candidate, std::equal_to<char>{})};
   };
   return *std::min_element(candidates.begin(), candidates.end(),
-                           [&](std::string_view x, std::string_view y) {
-                             return cost(x) < cost(y);
-                           });
+                           [&](std::string_view x, std::string_view y) { return cost(x) < cost(y); });
 }
 
 }  // namespace whipple

@@ -52,8 +52,7 @@ std::vector<std::string_view> ParameterCollector::accepted_names() {
   return names;
 }
 
-std::string ParameterCollector::suggestion(std::string_view name,
-                                           const std::vector<std::string_view>& candidates) {
+std::string ParameterCollector::suggestion(std::string_view name, const std::vector<std::string_view>& candidates) {
   return "did you mean '" + std::string(nearest_name(name, candidates)) + "'?";
 }
 
@@ -67,8 +66,7 @@ void ParameterCollector::add(std::string_view name, double value, std::optional<
   }
   const auto repeated = [&](std::optional<std::size_t> first) {
     return ParameterError(source_, std::string(name), ParameterRule::repeated_field,
-                          first ? "first given on line " + std::to_string(*first) : "",
-                          line);
+                          first ? "first given on line " + std::to_string(*first) : "", line);
   };
   if (const ParameterField* field = find_field(name)) {
     const std::size_t i = field_index(field->member);
@@ -81,14 +79,13 @@ void ParameterCollector::add(std::string_view name, double value, std::optional<
   }
   if (find_symmetry_key(name) != nullptr) {
     const auto same = [&](const auto& entry) { return entry.first == name; };
-    if (const auto it = std::find_if(symmetric_.begin(), symmetric_.end(), same);
-        it != symmetric_.end())
+    if (const auto it = std::find_if(symmetric_.begin(), symmetric_.end(), same); it != symmetric_.end())
       throw repeated(it->second.line);
     symmetric_.emplace_back(find_symmetry_key(name)->name, Symmetric{value, line});
     return;
   }
-  throw ParameterError(source_, std::string(name), ParameterRule::unknown_field,
-                       suggestion(name, accepted_names()), line);
+  throw ParameterError(source_, std::string(name), ParameterRule::unknown_field, suggestion(name, accepted_names()),
+                       line);
 }
 
 ParameterSet ParameterCollector::finish(std::string name) const {
@@ -105,11 +102,10 @@ ParameterSet ParameterCollector::finish(std::string name) const {
     const double scale = key.partner ? std::abs(model) : set_.values.w;
     if (std::abs(given.value - model) <= kSymmetryTolerance * scale) continue;
     const std::string required =
-        key.partner ? std::string(field_of(key.partner).name) + " = " + format_short(model)
-                    : "0";
+        key.partner ? std::string(field_of(key.partner).name) + " = " + format_short(model) : "0";
     throw ParameterError(source_, std::string(key.name), ParameterRule::symmetry_mismatch,
-                         std::string(key.name) + " = " + format_short(given.value) +
-                             " must equal " + required + ": " + std::string(key.reason),
+                         std::string(key.name) + " = " + format_short(given.value) + " must equal " + required + ": " +
+                             std::string(key.reason),
                          given.line);
   }
 

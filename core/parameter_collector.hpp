@@ -25,8 +25,7 @@ class ParameterCollector {
 
   /// Records `name = value[+/-sigma]`, given on `line` if the format has lines.
   /// @throws ParameterError for an unknown name (suggesting the nearest) or a repeated one
-  void add(std::string_view name, double value, std::optional<double> sigma,
-           std::optional<std::size_t> line);
+  void add(std::string_view name, double value, std::optional<double> sigma, std::optional<std::size_t> line);
 
   /// The complete, validated set named `name`.
   /// @throws ParameterError for a missing field, a symmetry key that disagrees with the
@@ -37,8 +36,7 @@ class ParameterCollector {
   static std::vector<std::string_view> accepted_names();
 
   /// "did you mean 'X'?" for an unknown `name`, X the nearest of `candidates`.
-  static std::string suggestion(std::string_view name,
-                                const std::vector<std::string_view>& candidates);
+  static std::string suggestion(std::string_view name, const std::vector<std::string_view>& candidates);
 
  private:
   struct Symmetric {

@@ -24,8 +24,7 @@ std::ifstream open_for_reading(const std::filesystem::path& path) {
     throw ParameterError(path.string(), "", ParameterRule::unreadable_file, "a directory");
   errno = 0;
   std::ifstream in(path);
-  if (!in.is_open())
-    throw ParameterError(path.string(), "", ParameterRule::unreadable_file, reason());
+  if (!in.is_open()) throw ParameterError(path.string(), "", ParameterRule::unreadable_file, reason());
   return in;
 }
 
@@ -43,16 +42,13 @@ std::string read_parameter_text(std::istream& in, const std::string& source) {
   return text;
 }
 
-void write_file(const std::filesystem::path& path,
-                const std::function<void(std::ostream&)>& write) {
+void write_file(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write) {
   errno = 0;
   std::ofstream out(path);
-  if (!out.is_open())
-    throw ParameterError(path.string(), "", ParameterRule::unwritable_file, reason());
+  if (!out.is_open()) throw ParameterError(path.string(), "", ParameterRule::unwritable_file, reason());
   write(out);
   out.flush();
-  if (!out)
-    throw ParameterError(path.string(), "", ParameterRule::unwritable_file, "write error");
+  if (!out) throw ParameterError(path.string(), "", ParameterRule::unwritable_file, "write error");
 }
 
 }  // namespace whipple

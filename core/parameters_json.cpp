@@ -10,12 +10,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "whipple/common/json_path_watch.hpp"
 #include "parameter_collector.hpp"
-#include "whipple/core/parameter_file.hpp"
+#include "whipple/common/json_path_watch.hpp"
 #include "whipple/common/number_text.hpp"
 #include "whipple/common/printable_text.hpp"
 #include "whipple/core/parameter_error.hpp"
+#include "whipple/core/parameter_file.hpp"
 
 namespace whipple {
 
@@ -31,18 +31,16 @@ std::string field_of(std::string path) {
 
 std::string_view type_of(const json& value) { return value.type_name(); }
 
-double number(const json& value, const std::string& source, const std::string& field,
-              std::string_view what) {
+double number(const json& value, const std::string& source, const std::string& field, std::string_view what) {
   if (!value.is_number())
     throw ParameterError(source, field, ParameterRule::wrong_type,
-                         std::string(what) + " must be a number, not " +
-                             std::string(type_of(value)));
+                         std::string(what) + " must be a number, not " + std::string(type_of(value)));
   return value.get<double>();
 }
 
 // The keys of `object` must be among `allowed`.
-void check_keys(const json& object, const std::vector<std::string_view>& allowed,
-                const std::string& source, std::string_view where) {
+void check_keys(const json& object, const std::vector<std::string_view>& allowed, const std::string& source,
+                std::string_view where) {
   for (const auto& [key, value] : object.items())
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
       throw ParameterError(source, std::string(where) + key, ParameterRule::unknown_field,
@@ -56,8 +54,7 @@ void add_parameter(ParameterCollector& collector, const std::string& key, const 
     return;
   }
   check_keys(entry, {"value", "uncertainty"}, source, key + ".");
-  if (!entry.contains("value"))
-    throw ParameterError(source, key + ".value", ParameterRule::missing_field);
+  if (!entry.contains("value")) throw ParameterError(source, key + ".value", ParameterRule::missing_field);
   std::optional<double> sigma;
   if (entry.contains("uncertainty")) sigma = number(entry["uncertainty"], source, key, "uncertainty");
   collector.add(key, number(entry["value"], source, key, "value"), sigma, std::nullopt);
@@ -65,8 +62,8 @@ void add_parameter(ParameterCollector& collector, const std::string& key, const 
 
 }  // namespace
 
-ParameterSet read_parameters_json(std::istream& in, std::string_view source,
-                                  std::string default_name, const ValidationOptions& options) {
+ParameterSet read_parameters_json(std::istream& in, std::string_view source, std::string default_name,
+                                  const ValidationOptions& options) {
   const std::string where(source);
   const std::string text = read_parameter_text(in, where);
   JsonPathWatch<json> watch;
@@ -78,8 +75,7 @@ ParameterSet read_parameters_json(std::istream& in, std::string_view source,
   } catch (const json::out_of_range& error) {  // a number beyond the range of a double (406)
     throw ParameterError(where, field_of(watch.path()), ParameterRule::out_of_range, error.what());
   }
-  if (watch.repeated())
-    throw ParameterError(where, field_of(*watch.repeated()), ParameterRule::repeated_field);
+  if (watch.repeated()) throw ParameterError(where, field_of(*watch.repeated()), ParameterRule::repeated_field);
   if (!document.is_object())
     throw ParameterError(where, "", ParameterRule::wrong_type,
                          "the document must be an object, not " + std::string(type_of(document)));
@@ -95,8 +91,7 @@ ParameterSet read_parameters_json(std::istream& in, std::string_view source,
     if (printable(name) != name)
       throw ParameterError(where, "name", ParameterRule::not_text, "control characters in the name");
   }
-  if (!document.contains("parameters"))
-    throw ParameterError(where, "parameters", ParameterRule::missing_field);
+  if (!document.contains("parameters")) throw ParameterError(where, "parameters", ParameterRule::missing_field);
   const json& parameters = document["parameters"];
   if (!parameters.is_object())
     throw ParameterError(where, "parameters", ParameterRule::wrong_type,

@@ -7,9 +7,9 @@
 #include <sstream>
 
 #include "parameter_collector.hpp"
-#include "whipple/core/parameter_file.hpp"
 #include "whipple/common/number_text.hpp"
 #include "whipple/core/parameter_error.hpp"
+#include "whipple/core/parameter_file.hpp"
 
 namespace whipple {
 
@@ -25,8 +25,8 @@ std::string_view trim(std::string_view text) {
 }
 
 // One number of a line; `what` says which ("value" or "uncertainty") in the message.
-double number(std::string_view token, std::string_view what, std::string_view name,
-              const std::string& source, std::size_t line) {
+double number(std::string_view token, std::string_view what, std::string_view name, const std::string& source,
+              std::size_t line) {
   if (const std::optional<double> value = parse_number(token)) return *value;
   throw ParameterError(source, std::string(name),
                        outside_double_range(token) ? ParameterRule::out_of_range : ParameterRule::malformed_number,
@@ -47,17 +47,14 @@ ParameterSet read_parameters_text(std::istream& in, std::string_view source, std
     if (content.empty()) continue;
     const std::size_t equals = content.find('=');
     const std::string_view key = trim(content.substr(0, equals));
-    if (equals == std::string_view::npos || key.empty() ||
-        key.find_first_of(kBlank) != std::string_view::npos)
-      throw ParameterError(where, "", ParameterRule::malformed_line,
-                           "'" + std::string(content) + "'", line);
+    if (equals == std::string_view::npos || key.empty() || key.find_first_of(kBlank) != std::string_view::npos)
+      throw ParameterError(where, "", ParameterRule::malformed_line, "'" + std::string(content) + "'", line);
     const std::string_view rest = trim(content.substr(equals + 1));
     const std::size_t split = rest.find(kPlusMinus);
     const double value = number(trim(rest.substr(0, split)), "value", key, where, line);
     std::optional<double> sigma;
     if (split != std::string_view::npos)
-      sigma = number(trim(rest.substr(split + kPlusMinus.size())), "uncertainty", key, where,
-                     line);
+      sigma = number(trim(rest.substr(split + kPlusMinus.size())), "uncertainty", key, where, line);
     collector.add(key, value, sigma, line);
   }
   return collector.finish(std::move(name));
@@ -72,8 +69,7 @@ void write_parameters_text(std::ostream& out, const ParameterSet& set) {
   out << "# " << set.name << ": Whipple bicycle parameters, SI units (whipple)\n";
   for (const ParameterField& field : kParameterFields) {
     out << field.name << " = " << format_exact(set.values.*field.member);
-    if (const std::optional<double> sigma = set.uncertainty(field.member))
-      out << kPlusMinus << format_exact(*sigma);
+    if (const std::optional<double> sigma = set.uncertainty(field.member)) out << kPlusMinus << format_exact(*sigma);
     out << '\n';
   }
 }

@@ -21,14 +21,14 @@ int main() {
   run.duration = 1.0;
   const whipple::SimulationResult result = whipple::simulate(run);
   const whipple::SimulationSummary& s = result.summary;
-  std::printf("1 s of the nonlinear model: %s after %ld steps, energy drift %.1e\n",
-              whipple::to_string(s.status), s.steps, s.energy.max_relative_drift);
+  std::printf("1 s of the nonlinear model: %s after %ld steps, energy drift %.1e\n", whipple::to_string(s.status),
+              s.steps, s.energy.max_relative_drift);
 
   // Table 2(a) prints v_w and v_c to 14 decimals (data/reference/benchmark_table2a.json);
   // 1e-11 m/s leaves room for the last printed digit's rounding and the root solve. The run
   // is conservative: its energy holds to the integrator's tolerance.
-  const bool linear_ok = std::abs(*speeds.v_w - 4.29238253634111) < 1e-11 &&
-                         std::abs(*speeds.v_c - 6.02426201538837) < 1e-11;
+  const bool linear_ok =
+      std::abs(*speeds.v_w - 4.29238253634111) < 1e-11 && std::abs(*speeds.v_c - 6.02426201538837) < 1e-11;
   const bool nonlinear_ok = s.status == whipple::SimulationStatus::completed && s.energy.max_relative_drift < 1e-8;
   return linear_ok && nonlinear_ok ? 0 : 1;
 }

@@ -82,8 +82,8 @@ AdvanceOutcome ErkIntegrator::step() {
     return AdvanceOutcome::reached;
   } catch (const std::exception& error) {
     roots_started_ = false;  // g_old_ may be of another time now
-    failure_message_ = "the right-hand side or root function threw in the step from t = " +
-                       format_exact(t_start) + " s: " + error.what();
+    failure_message_ = "the right-hand side or root function threw in the step from t = " + format_exact(t_start) +
+                       " s: " + error.what();
     return AdvanceOutcome::failed;
   }
 }
@@ -91,8 +91,8 @@ AdvanceOutcome ErkIntegrator::step() {
 void ErkIntegrator::evaluate_roots(double t, const double* y, std::vector<double>& g) {
   roots_(t, y, g.data());
   for (int i = 0; i < root_count_; ++i)
-    WHIPPLE_THROW_UNLESS(std::isfinite(g[i]), "root function " + std::to_string(i) + " is " +
-                                                  format_exact(g[i]) + " at t = " + format_exact(t) + " s");
+    WHIPPLE_THROW_UNLESS(std::isfinite(g[i]), "root function " + std::to_string(i) + " is " + format_exact(g[i]) +
+                                                  " at t = " + format_exact(t) + " s");
 }
 
 double ErkIntegrator::initial_step() {
@@ -188,8 +188,9 @@ bool ErkIntegrator::advance() {
       continue;
     }
     if (!std::isfinite(err)) {
-      failure_message_ = "the error estimate of the step from t = " + format_exact(t_) + " s with h = " +
-                         format_exact(h) + " s is " + format_exact(err) + " (a right-hand side that is not finite)";
+      failure_message_ = "the error estimate of the step from t = " + format_exact(t_) +
+                         " s with h = " + format_exact(h) + " s is " + format_exact(err) +
+                         " (a right-hand side that is not finite)";
       return false;
     }
     const double fac11 = std::pow(err, 1.0 / kOrder);
@@ -244,7 +245,8 @@ void ErkIntegrator::interpolate(double t, double* y) {
   const double x = (t - t_old_) / h_last_;
   for (std::size_t m = 0; m < n_; ++m) {
     double sum = 0.0;
-    for (int r = 6; r >= 0; --r) sum = (sum + dense_[static_cast<std::size_t>(r) * n_ + m]) * (r % 2 == 0 ? x : 1.0 - x);
+    for (int r = 6; r >= 0; --r)
+      sum = (sum + dense_[static_cast<std::size_t>(r) * n_ + m]) * (r % 2 == 0 ? x : 1.0 - x);
     y[m] = y_old_[m] + sum;
   }
 }

@@ -60,8 +60,7 @@ DenseMatrix::DenseMatrix(const SerialVector& template_vector, const SunContext& 
     : matrix_(check_allocated(SUNDenseMatrix(template_vector.size(), template_vector.size(), context.get()),
                               "SUNDenseMatrix")) {}
 
-IdaMemory::IdaMemory(const SunContext& context)
-    : memory_(check_allocated(IDACreate(context.get()), "IDACreate")) {}
+IdaMemory::IdaMemory(const SunContext& context) : memory_(check_allocated(IDACreate(context.get()), "IDACreate")) {}
 
 IdaMemory::~IdaMemory() { IDAFree(&memory_); }
 

@@ -55,7 +55,9 @@ class SerialVector {
   sunindextype size() const { return N_VGetLength(vector_.get()); }
 
  private:
-  struct Deleter { void operator()(N_Vector v) const { N_VDestroy(v); } };
+  struct Deleter {
+    void operator()(N_Vector v) const { N_VDestroy(v); }
+  };
   std::unique_ptr<std::remove_pointer_t<N_Vector>, Deleter> vector_;
 };
 
@@ -67,7 +69,9 @@ class DenseMatrix {
   SUNMatrix get() const { return matrix_.get(); }
 
  private:
-  struct MatrixDeleter { void operator()(SUNMatrix m) const { SUNMatDestroy(m); } };
+  struct MatrixDeleter {
+    void operator()(SUNMatrix m) const { SUNMatDestroy(m); }
+  };
   std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter> matrix_;
 };
 

@@ -22,8 +22,8 @@ struct IdaIntegrator::Sundials {
         ida(context) {}
 
   static int residual(sunrealtype t, N_Vector y, N_Vector yp, N_Vector r, void* self);
-  static int jacobian(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_Vector r, SUNMatrix J,
-                      void* self, N_Vector, N_Vector, N_Vector);
+  static int jacobian(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_Vector r, SUNMatrix J, void* self,
+                      N_Vector, N_Vector, N_Vector);
   static int root(sunrealtype t, N_Vector y, N_Vector yp, sunrealtype* g, void* self);
   static void error(int code, const char* module, const char* function, char* message, void* self);
 
@@ -46,9 +46,8 @@ IdaIntegrator::IdaIntegrator(ResidualFunction residual, double t0, const std::ve
   const auto n = y0.size();
   // The copies below write n entries into each vector.
   WHIPPLE_THROW_UNLESS(yp0.size() == n && settings.atol.size() == n,
-                       "IdaIntegrator: y0 (" + std::to_string(n) + " entries), yp0 (" +
-                           std::to_string(yp0.size()) + ") and atol (" +
-                           std::to_string(settings.atol.size()) + ") must have the same size");
+                       "IdaIntegrator: y0 (" + std::to_string(n) + " entries), yp0 (" + std::to_string(yp0.size()) +
+                           ") and atol (" + std::to_string(settings.atol.size()) + ") must have the same size");
   std::copy(y0.begin(), y0.end(), y_);
   std::copy(yp0.begin(), yp0.end(), yp_);
   std::copy(settings.atol.begin(), settings.atol.end(), s.atol.data());
@@ -59,17 +58,15 @@ IdaIntegrator::IdaIntegrator(ResidualFunction residual, double t0, const std::ve
   check_sundials(IDASetUserData(mem, this), "IDASetUserData");
   check_sundials(IDASVtolerances(mem, settings.rtol, s.atol.get()), "IDASVtolerances");
   check_sundials(IDASetLinearSolver(mem, s.linear_solver.get(), s.matrix.get()), "IDASetLinearSolver");
-  check_sundials(IDASetNonlinConvCoef(mem, settings.newton_convergence_coefficient),
-                 "IDASetNonlinConvCoef");
+  check_sundials(IDASetNonlinConvCoef(mem, settings.newton_convergence_coefficient), "IDASetNonlinConvCoef");
 }
 
 IdaIntegrator::~IdaIntegrator() = default;
 
 void IdaIntegrator::set_algebraic(const std::vector<bool>& algebraic) {
   WHIPPLE_THROW_UNLESS(algebraic.size() == static_cast<std::size_t>(sundials_->id.size()),
-                       "IdaIntegrator::set_algebraic: " + std::to_string(algebraic.size()) +
-                           " flags for " + std::to_string(sundials_->id.size()) +
-                           " components: one flag per component");
+                       "IdaIntegrator::set_algebraic: " + std::to_string(algebraic.size()) + " flags for " +
+                           std::to_string(sundials_->id.size()) + " components: one flag per component");
   for (std::size_t i = 0; i < algebraic.size(); ++i) sundials_->id.data()[i] = algebraic[i] ? 0.0 : 1.0;
   check_sundials(IDASetId(sundials_->ida.get(), sundials_->id.get()), "IDASetId");
   check_sundials(IDASetSuppressAlg(sundials_->ida.get(), SUNTRUE), "IDASetSuppressAlg");
@@ -94,14 +91,15 @@ void IdaIntegrator::set_stop_time(double t_stop) {
 
 AdvanceOutcome IdaIntegrator::step(double t_toward) {
   sunrealtype t_reached = t_;
-  const int flag = IDASolve(sundials_->ida.get(), t_toward, &t_reached, sundials_->y.get(), sundials_->yp.get(), IDA_ONE_STEP);
+  const int flag =
+      IDASolve(sundials_->ida.get(), t_toward, &t_reached, sundials_->y.get(), sundials_->yp.get(), IDA_ONE_STEP);
   t_ = t_reached;
   failure_flag_ = flag < 0 ? flag : 0;
   // A callback's exception first (its slot cleared for the next call), then a root, then a
   // failing flag with its name and IDA's last message.
   if (callback_error_.error) {
-    failure_message_ = "the residual or root function threw at t = " + format_exact(t_) + ": " +
-                       exception_text(callback_error_.error);
+    failure_message_ =
+        "the residual or root function threw at t = " + format_exact(t_) + ": " + exception_text(callback_error_.error);
     callback_error_.error = nullptr;
     failure_flag_ = 0;
     return AdvanceOutcome::failed;
@@ -158,8 +156,8 @@ int IdaIntegrator::Sundials::residual(sunrealtype t, N_Vector y, N_Vector yp, N_
   });
 }
 
-int IdaIntegrator::Sundials::jacobian(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_Vector,
-                                      SUNMatrix J, void* self, N_Vector, N_Vector, N_Vector) {
+int IdaIntegrator::Sundials::jacobian(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_Vector, SUNMatrix J,
+                                      void* self, N_Vector, N_Vector, N_Vector) {
   auto& integrator = *static_cast<IdaIntegrator*>(self);
   return guarded_callback(integrator.callback_error_, [&] {
     // Dense SUNMatrix storage is column-major with leading dimension = rows (= n here).
@@ -169,13 +167,11 @@ int IdaIntegrator::Sundials::jacobian(sunrealtype t, sunrealtype cj, N_Vector y,
 
 int IdaIntegrator::Sundials::root(sunrealtype t, N_Vector y, N_Vector yp, sunrealtype* g, void* self) {
   auto& integrator = *static_cast<IdaIntegrator*>(self);
-  return guarded_callback(integrator.callback_error_, [&] {
-    integrator.roots_(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), g);
-  });
+  return guarded_callback(integrator.callback_error_,
+                          [&] { integrator.roots_(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), g); });
 }
 
-void IdaIntegrator::Sundials::error(int code, const char* module, const char* function,
-                                    char* message, void* self) {
+void IdaIntegrator::Sundials::error(int code, const char* module, const char* function, char* message, void* self) {
   // Keeps IDA's message for the caller instead of printing it (warnings, code > 0, too).
   auto& integrator = *static_cast<IdaIntegrator*>(self);
   (void)code;

@@ -85,8 +85,10 @@ int LuLinearSolver::solve(SUNLinearSolver solver, SUNMatrix A, N_Vector x, N_Vec
   sunrealtype* out = N_VGetArrayPointer(x);
   const sunrealtype* in = N_VGetArrayPointer(b);
   for (sunindextype i = 0; i < n; ++i) out[i] = in[i];
-  if (n == kDaeSize) substitute(SUNDenseMatrix_Data(A), kDaeSize, self.pivots_.data(), out);
-  else substitute(SUNDenseMatrix_Data(A), n, self.pivots_.data(), out);
+  if (n == kDaeSize)
+    substitute(SUNDenseMatrix_Data(A), kDaeSize, self.pivots_.data(), out);
+  else
+    substitute(SUNDenseMatrix_Data(A), n, self.pivots_.data(), out);
   return SUNLS_SUCCESS;
 }
 

@@ -15,8 +15,8 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 int weave_count(const EigenAnalysis& e) {
-  return static_cast<int>(std::count_if(e.pairs.begin(), e.pairs.end(),
-                                        [](const Eigenpair& p) { return p.mode == Mode::weave; }));
+  return static_cast<int>(
+      std::count_if(e.pairs.begin(), e.pairs.end(), [](const Eigenpair& p) { return p.mode == Mode::weave; }));
 }
 
 double weave_real_part(const EigenAnalysis& e) {
@@ -32,8 +32,7 @@ double discriminant(const QuarticCoefficients& k) {
          144 * a * a * c * d * d * e - 27 * a * a * d * d * d * d + 144 * a * b * b * c * e * e -
          6 * a * b * b * d * d * e - 80 * a * b * c * c * d * e + 18 * a * b * c * d * d * d +
          16 * a * c * c * c * c * e - 4 * a * c * c * c * d * d - 27 * b * b * b * b * e * e +
-         18 * b * b * b * c * d * e - 4 * b * b * b * d * d * d - 4 * b * b * c * c * c * e +
-         b * b * c * c * d * d;
+         18 * b * b * b * c * d * e - 4 * b * b * b * d * d * d - 4 * b * b * c * c * c * e + b * b * c * c * d * d;
 }
 
 // Newton's method on f(s, v) = 0, df/ds(s, v) = 0 (a double real root of (6.5)).
@@ -62,8 +61,7 @@ void polish_double_root(const CharacteristicPolynomial& poly, double& s, double&
   }
 }
 
-std::optional<double> capsize_speed(const LinearModel& model, double g,
-                                    const CharacteristicPolynomial& poly,
+std::optional<double> capsize_speed(const LinearModel& model, double g, const CharacteristicPolynomial& poly,
                                     const CriticalSpeedSearch& search) {
   // a0(v) = det(g K0 + v^2 K2) = d0 + e0 u + f0 u^2 with u = v^2: a quadratic in u.
   const SpeedPolynomials& k = poly.speed_polynomials();
@@ -108,8 +106,7 @@ std::optional<std::pair<double, double>> CriticalSpeeds::self_stable_range() con
   return std::nullopt;
 }
 
-CriticalSpeeds critical_speeds(const LinearModel& model, double g,
-                               const CriticalSpeedSearch& search) {
+CriticalSpeeds critical_speeds(const LinearModel& model, double g, const CriticalSpeedSearch& search) {
   const CharacteristicPolynomial poly(model, g);
   const SpeedPolynomials& k = poly.speed_polynomials();
   CriticalSpeeds out;

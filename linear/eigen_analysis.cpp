@@ -19,8 +19,7 @@ using Roots = std::array<Complex, 4>;
 using Slots = std::array<int, 4>;  // slot k holds root slots[k]
 
 // P(s) = M s^2 + v C1 s + K, the matrix of (6.5), with K = g K0 + v^2 K2.
-Eigen::Matrix2cd characteristic_matrix(const LinearModel& m, const Eigen::Matrix2d& K,
-                                       double v, Complex s) {
+Eigen::Matrix2cd characteristic_matrix(const LinearModel& m, const Eigen::Matrix2d& K, double v, Complex s) {
   return (m.M.cast<Complex>() * s + m.C1.cast<Complex>() * v) * s + K.cast<Complex>();
 }
 
@@ -30,8 +29,7 @@ Complex polish(const LinearModel& m, const Eigen::Matrix2d& K, double v, Complex
   const Eigen::Matrix2cd P = characteristic_matrix(m, K, v, s);
   const Eigen::Matrix2cd dP = m.M.cast<Complex>() * (2.0 * s) + m.C1.cast<Complex>() * v;
   const Complex f = P(0, 0) * P(1, 1) - P(0, 1) * P(1, 0);
-  const Complex df = P(0, 0) * dP(1, 1) + dP(0, 0) * P(1, 1) - P(0, 1) * dP(1, 0) -
-                     dP(0, 1) * P(1, 0);
+  const Complex df = P(0, 0) * dP(1, 1) + dP(0, 0) * P(1, 1) - P(0, 1) * dP(1, 0) - dP(0, 1) * P(1, 0);
   if (f == 0.0 || df == 0.0) return s;
   Complex s1 = s - f / df;
   if (s.imag() == 0.0) s1.imag(0.0);  // a real root of a real polynomial stays real
@@ -47,7 +45,8 @@ Roots roots(const LinearModel& m, double v, double g) {
   // A model or speed that is not finite, which a caller can pass.
   WHIPPLE_THROW_UNLESS(values.has_value(),
                        "eigen_analysis: Eigen's EigenSolver did not converge on the state matrix "
-                       "A(v, g) at v = " + format_exact(v) + " m/s, g = " + format_exact(g) +
+                       "A(v, g) at v = " +
+                           format_exact(v) + " m/s, g = " + format_exact(g) +
                            " N/kg (is every entry of the model finite?)");
   const Eigen::Matrix2d K = g * m.K0 + v * v * m.K2;
   Roots r;
@@ -72,8 +71,7 @@ Roots roots(const LinearModel& m, double v, double g) {
 // -Warray-bounds in GCC 12's introsort).
 void sort_by_real_part_descending(const Roots& r, std::array<int, 4>& index, int n) {
   for (int i = 1; i < n; ++i)
-    for (int j = i; j > 0 && r[index[j]].real() > r[index[j - 1]].real(); --j)
-      std::swap(index[j], index[j - 1]);
+    for (int j = i; j > 0 && r[index[j]].real() > r[index[j - 1]].real(); --j) std::swap(index[j], index[j - 1]);
 }
 
 // Slot order and modes at v >= 0 (see Mode and EigenAnalysis). Real roots of a
@@ -83,8 +81,10 @@ void classify(const Roots& r, Slots& slots, std::array<Mode, 4>& modes) {
   std::array<int, 4> real{}, upper{};
   int n_real = 0, n_upper = 0;
   for (int k = 0; k < 4; ++k) {
-    if (r[k].imag() == 0.0) real[n_real++] = k;
-    else if (r[k].imag() > 0.0) upper[n_upper++] = k;
+    if (r[k].imag() == 0.0)
+      real[n_real++] = k;
+    else if (r[k].imag() > 0.0)
+      upper[n_upper++] = k;
   }
   // roots() gives real roots and exact conjugate pairs, so these are all four roots.
   WHIPPLE_THROW_UNLESS(n_real + 2 * n_upper == 4,
@@ -116,8 +116,7 @@ void classify(const Roots& r, Slots& slots, std::array<Mode, 4>& modes) {
 }
 
 // Null vector of P(lambda), stacked as (q, lambda q): the eigenvector of A for lambda.
-Eigen::Vector4cd eigenvector(const LinearModel& m, const Eigen::Matrix2d& K, double v,
-                             Complex lambda) {
+Eigen::Vector4cd eigenvector(const LinearModel& m, const Eigen::Matrix2d& K, double v, Complex lambda) {
   const Eigen::Matrix2cd P = characteristic_matrix(m, K, v, lambda);
   const int row = P.row(0).squaredNorm() >= P.row(1).squaredNorm() ? 0 : 1;
   Eigen::Vector2cd q(-P(row, 1), P(row, 0));
@@ -139,8 +138,7 @@ double squared_distance(const EigenAnalysis& a, const EigenAnalysis& b, int ka, 
 // The permutation p of b's slots that best continues a's: slot k of a goes on as slot p[k]
 // of b. Least total squared distance; the identity wins ties (conjugate pairs forming from
 // two real roots are equidistant from both).
-Slots best_assignment(const EigenAnalysis& a, const EigenAnalysis& b, double& identity_cost,
-                      double& best_cost) {
+Slots best_assignment(const EigenAnalysis& a, const EigenAnalysis& b, double& identity_cost, double& best_cost) {
   Slots p{0, 1, 2, 3}, best = p;
   identity_cost = 0.0;
   for (int k = 0; k < 4; ++k) identity_cost += squared_distance(a, b, k, k);
@@ -153,8 +151,7 @@ Slots best_assignment(const EigenAnalysis& a, const EigenAnalysis& b, double& id
   // Rounding margin: costs are sums of squared differences of roots of size `scale`.
   double scale = 0.0;
   for (const auto& e : a.pairs) scale = std::max(scale, std::abs(e.value));
-  if (identity_cost <= best_cost + 64.0 * std::numeric_limits<double>::epsilon() * scale * scale)
-    return {0, 1, 2, 3};
+  if (identity_cost <= best_cost + 64.0 * std::numeric_limits<double>::epsilon() * scale * scale) return {0, 1, 2, 3};
   return best;
 }
 
@@ -171,8 +168,7 @@ bool well_separated(const EigenAnalysis& a, const EigenAnalysis& b) {
 
 // How the slots of `a` continue into those of `b` (single-speed orders), refining the
 // interval by bisection where the coarse match is ambiguous.
-Slots track(const LinearModel& m, double g, const EigenAnalysis& a, const EigenAnalysis& b,
-            int depth) {
+Slots track(const LinearModel& m, double g, const EigenAnalysis& a, const EigenAnalysis& b, int depth) {
   double identity_cost = 0.0, best_cost = 0.0;
   const Slots coarse = best_assignment(a, b, identity_cost, best_cost);
   const bool identity = coarse == Slots{0, 1, 2, 3};
@@ -226,8 +222,7 @@ EigenAnalysis eigen_analysis(const LinearModel& model, double v, double g) {
   return result;
 }
 
-std::vector<EigenAnalysis> eigen_sweep(const LinearModel& model, std::span<const double> speeds,
-                                       double g) {
+std::vector<EigenAnalysis> eigen_sweep(const LinearModel& model, std::span<const double> speeds, double g) {
   std::vector<EigenAnalysis> out;
   out.reserve(speeds.size());
   Slots order{0, 1, 2, 3};  // tracked slot k = single-speed slot order[k]

@@ -7,8 +7,8 @@ namespace whipple {
 Eigen::Matrix4d state_matrix(const LinearModel& model, double v, double g) {
   const Eigen::Matrix2d M_inv = model.M.inverse();  // 2x2: closed-form inverse
   Eigen::Matrix4d A;
-  A << Eigen::Matrix2d::Zero(), Eigen::Matrix2d::Identity(),
-       -M_inv * (g * model.K0 + v * v * model.K2), -M_inv * (v * model.C1);  // (5.3)
+  A << Eigen::Matrix2d::Zero(), Eigen::Matrix2d::Identity(), -M_inv * (g * model.K0 + v * v * model.K2),
+      -M_inv * (v * model.C1);  // (5.3)
   return A;
 }
 

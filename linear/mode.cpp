@@ -4,9 +4,12 @@ namespace whipple {
 
 std::string_view to_string(Mode mode) {
   switch (mode) {
-    case Mode::weave: return "weave";
-    case Mode::capsize: return "capsize";
-    case Mode::castering: return "castering";
+    case Mode::weave:
+      return "weave";
+    case Mode::capsize:
+      return "capsize";
+    case Mode::castering:
+      return "castering";
   }
   return "unknown";  // unreachable for a valid enumerator
 }

@@ -7,9 +7,8 @@
 namespace whipple {
 
 template <class T>
-std::optional<Vector8<T>> rates_on_the_constraints(const WhippleModel& model, const Vector8<T>& q,
-                                                   const T& phi_dot, const T& delta_dot,
-                                                   const T& theta_R_dot) {
+std::optional<Vector8<T>> rates_on_the_constraints(const WhippleModel& model, const Vector8<T>& q, const T& phi_dot,
+                                                   const T& delta_dot, const T& theta_R_dot) {
   constexpr int kDependent[5] = {kXP, kYP, kPsi, kThetaB, kThetaF};
   Vector8<T> u = Vector8<T>::Zero();
   u[kPhi] = phi_dot;
@@ -26,8 +25,9 @@ std::optional<Vector8<T>> rates_on_the_constraints(const WhippleModel& model, co
 }
 
 template <class T>
-std::optional<ConstrainedAccelerations<T>> constrained_accelerations(
-    const WhippleModel& model, const TreeState<T>& state, const DynamicsTerms<T>& d) {
+std::optional<ConstrainedAccelerations<T>> constrained_accelerations(const WhippleModel& model,
+                                                                     const TreeState<T>& state,
+                                                                     const DynamicsTerms<T>& d) {
   Eigen::Matrix<T, 13, 13> A;
   A << d.M, d.G.transpose(), d.G, Eigen::Matrix<T, 5, 5>::Zero();
   Eigen::Matrix<T, 13, 1> b;
@@ -52,10 +52,8 @@ std::optional<Vector8<double>> kane_accelerations(const WhippleModel& model, con
 }
 
 /// G^T lambda = M u' - f read on the split's dependent rows, G_D^T lambda = r_D.
-std::optional<ConstraintVector<double>> constraint_multipliers(const WhippleModel& model,
-                                                               const StateOnConstraints& s,
-                                                               const TreeLoads& loads,
-                                                               const Vector8<double>& u_dot,
+std::optional<ConstraintVector<double>> constraint_multipliers(const WhippleModel& model, const StateOnConstraints& s,
+                                                               const TreeLoads& loads, const Vector8<double>& u_dot,
                                                                const GeneralizedInputs<double>& tau) {
   if (!s.motions.regular()) return std::nullopt;
   const Vector8<double> r = generalized_residual(model, s.tree, loads, u_dot, tau);
@@ -67,20 +65,18 @@ std::optional<ConstraintVector<double>> constraint_multipliers(const WhippleMode
 }  // namespace
 
 std::optional<Vector8<double>> kane_accelerations(const WhippleModel& model, const TreeState<double>& state,
-                                                  const AllowedMotions& motions,
-                                                  const GeneralizedInputs<double>& tau) {
+                                                  const AllowedMotions& motions, const GeneralizedInputs<double>& tau) {
   return kane_accelerations(model, state, tree_loads(model, state), motions, tau);
 }
 
-StateOnConstraints state_on_constraints(const WhippleModel& model, const Vector8<double>& q,
-                                        const Vector8<double>& u, const SpeedPartition& partition) {
+StateOnConstraints state_on_constraints(const WhippleModel& model, const Vector8<double>& q, const Vector8<double>& u,
+                                        const SpeedPartition& partition) {
   const TreeState<double> tree = tree_state(model, q, u);
   const ConstraintJacobian<double> G = constraint_jacobian(tree);
   return StateOnConstraints{q, u, tree, G, AllowedMotions(G, partition)};
 }
 
-std::optional<ConstraintVector<double>> constraint_multipliers(const WhippleModel& model,
-                                                               const StateOnConstraints& s,
+std::optional<ConstraintVector<double>> constraint_multipliers(const WhippleModel& model, const StateOnConstraints& s,
                                                                const Vector8<double>& u_dot,
                                                                const GeneralizedInputs<double>& tau) {
   return constraint_multipliers(model, s, tree_loads(model, s.tree), u_dot, tau);

@@ -5,8 +5,7 @@
 namespace whipple {
 
 template <class T>
-ConstraintJacobian<T> constraint_jacobian(const TreePose<T>& pose,
-                                          const AngularJacobians<T>& Jw,
+ConstraintJacobian<T> constraint_jacobian(const TreePose<T>& pose, const AngularJacobians<T>& Jw,
                                           const Vector3<T>& p_CF) {
   ConstraintJacobian<T> G;
   const Jacobian3x8<T> J_rear = point_jacobian(Jw.R, pose, pose.p_P);
@@ -18,8 +17,7 @@ ConstraintJacobian<T> constraint_jacobian(const TreePose<T>& pose,
 }
 
 template <class T>
-ConstraintVector<T> constraint_bias(const WhippleModel& model, const TreePose<T>& pose,
-                                    const TreeMotion<T>& motion,
+ConstraintVector<T> constraint_bias(const WhippleModel& model, const TreePose<T>& pose, const TreeMotion<T>& motion,
                                     const FrontContactDirection<T>& front) {
   const ModelGeometry& g = model.geometry();
   const Vector3<T> r_rear = T(g.rR) * pose.z_L;
@@ -30,8 +28,7 @@ ConstraintVector<T> constraint_bias(const WhippleModel& model, const TreePose<T>
   const Vector3<T> p_dot = -n_dot[2] * pose.n_F - pose.n_F[2] * n_dot;
   const Vector3<T> d_dot = (p_dot - front.d * front.d.dot(p_dot)) / front.p_norm;
   const Vector3<T> r_front = T(g.rF) * front.d;
-  const Vector3<T> a_front =
-      motion.a_Fo + motion.alpha_F.cross(r_front) + motion.w_F.cross(T(g.rF) * d_dot);
+  const Vector3<T> a_front = motion.a_Fo + motion.alpha_F.cross(r_front) + motion.w_F.cross(T(g.rF) * d_dot);
 
   ConstraintVector<T> bias;
   bias << a_front[2], a_rear[0], a_rear[1], a_front[0], a_front[1];

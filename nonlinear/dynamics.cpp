@@ -23,8 +23,7 @@ std::array<Jacobian3x8<T>, 4> mass_centre_jacobians(const TreeState<T>& s) {
 }
 
 template <class T>
-DynamicsTerms<T> dynamics_terms(const WhippleModel& model, const TreeState<T>& s,
-                                const GeneralizedInputs<T>& tau) {
+DynamicsTerms<T> dynamics_terms(const WhippleModel& model, const TreeState<T>& s, const GeneralizedInputs<T>& tau) {
   const double g = model.geometry().g;
   DynamicsTerms<T> d;
   d.M.setZero();
@@ -113,11 +112,11 @@ Energy<T> energy(const WhippleModel& model, const TreeState<T>& s, const Vector8
   int i = 0;
   for (const detail::BodyView<T>& b : detail::body_views(model, s)) {
     const Vector3<T> omega_body = b.R_N.transpose() * b.omega;  // omega . R I R^T omega, in the body's axes
-    twice_kinetic += T(b.inertia.m) * velocity.v[i++].squaredNorm() +
-                     omega_body.dot(b.inertia.I.template cast<T>() * omega_body);
+    twice_kinetic +=
+        T(b.inertia.m) * velocity.v[i++].squaredNorm() + omega_body.dot(b.inertia.I.template cast<T>() * omega_body);
   }
-  const T potential = -T(g.g) * (T(g.R.m) * s.pose.p_Ro[2] + T(g.B.m) * s.pose.p_Bo[2] +
-                                 T(g.H.m) * s.pose.p_Ho[2] + T(g.F.m) * s.pose.p_Fo[2]);
+  const T potential = -T(g.g) * (T(g.R.m) * s.pose.p_Ro[2] + T(g.B.m) * s.pose.p_Bo[2] + T(g.H.m) * s.pose.p_Ho[2] +
+                                 T(g.F.m) * s.pose.p_Fo[2]);
   return {T(0.5) * twice_kinetic, potential};
 }
 
@@ -135,8 +134,8 @@ WheelContactForce<T> in_heading_frame(const Vector3<T>& axle, const Vector3<T>& 
 }  // namespace
 
 template <class T>
-ContactForces<T> contact_forces(const WhippleModel& model, const TreeState<T>& s,
-                                const Vector8<T>& u_dot, const ConstraintVector<T>& lambda) {
+ContactForces<T> contact_forces(const WhippleModel& model, const TreeState<T>& s, const Vector8<T>& u_dot,
+                                const ConstraintVector<T>& lambda) {
   const ModelGeometry& g = model.geometry();
   const Vector3<T> F_front(lambda[3], lambda[4], lambda[0]);
   const BodyVelocities<T> acceleration = body_velocities(s.pose, u_dot);  // Jv u' of each body

@@ -11,10 +11,8 @@
 namespace whipple {
 
 template <class T>
-EquationsOfMotion<T> equations_of_motion(const WhippleModel& model,
-                                         const EomCoordinates<T>& coordinates,
-                                         const EomSpeeds<T>& speeds,
-                                         const GeneralizedInputs<T>& tau) {
+EquationsOfMotion<T> equations_of_motion(const WhippleModel& model, const EomCoordinates<T>& coordinates,
+                                         const EomSpeeds<T>& speeds, const GeneralizedInputs<T>& tau) {
   Vector8<T> q;
   for (int i = 0; i < 7; ++i) q[kFreeCoordinates[i]] = coordinates[i];
   q[kThetaB] = solve_pitch(model, coordinates[kEomPhi], coordinates[kEomDelta]);
@@ -27,13 +25,12 @@ EquationsOfMotion<T> equations_of_motion_on_constraint(const WhippleModel& model
   EquationsOfMotion<T> eom;
   eom.q = q;
   eom.theta_B = q[kThetaB];
-  const auto u = rates_on_the_constraints(model, eom.q, speeds[kEomPhiDot], speeds[kEomDeltaDot],
-                                          speeds[kEomThetaRDot]);
+  const auto u =
+      rates_on_the_constraints(model, eom.q, speeds[kEomPhiDot], speeds[kEomDeltaDot], speeds[kEomThetaRDot]);
   if (!u) {
-    throw NoConfigurationError(
-        concat({"steer delta = ", format_exact(value_of(q[kDelta])),
-                " rad: the speeds phi_dot, delta_dot, theta_R_dot do not determine the motion "
-                "here (the front wheel is crosswise to the line between the contacts)"}));
+    throw NoConfigurationError(concat({"steer delta = ", format_exact(value_of(q[kDelta])),
+                                       " rad: the speeds phi_dot, delta_dot, theta_R_dot do not determine the motion "
+                                       "here (the front wheel is crosswise to the line between the contacts)"}));
   }
   eom.u = *u;
 

@@ -6,9 +6,9 @@
 
 #include <optional>
 
+#include <ceres/jet.h>
 #include <Eigen/Core>
 #include <Eigen/LU>
-#include <ceres/jet.h>
 
 namespace whipple::detail {
 
@@ -23,8 +23,7 @@ std::optional<Eigen::Matrix<double, N, K>> solve_dense(const Eigen::Matrix<doubl
 
 template <int N, int D>
 std::optional<Eigen::Matrix<ceres::Jet<double, D>, N, 1>> solve_dense(
-    const Eigen::Matrix<ceres::Jet<double, D>, N, N>& A,
-    const Eigen::Matrix<ceres::Jet<double, D>, N, 1>& b) {
+    const Eigen::Matrix<ceres::Jet<double, D>, N, N>& A, const Eigen::Matrix<ceres::Jet<double, D>, N, 1>& b) {
   using Jet = ceres::Jet<double, D>;
   const Eigen::Matrix<double, N, N> A0 = A.unaryExpr([](const Jet& x) { return x.a; });
   const Eigen::FullPivLU<Eigen::Matrix<double, N, N>> lu(A0);

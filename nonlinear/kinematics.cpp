@@ -11,8 +11,7 @@ LeanSteerRotations<T> lean_steer_rotations(const WhippleModel& model, const T& p
   using std::cos;
   using std::sin;
   const ModelGeometry& g = model.geometry();
-  return {rotation_x<T>(cos(phi), sin(phi)),
-          rotation_about_axis<T>(cos(delta), sin(delta), g.e_eT_B, g.e_cross_B)};
+  return {rotation_x<T>(cos(phi), sin(phi)), rotation_about_axis<T>(cos(delta), sin(delta), g.e_eT_B, g.e_cross_B)};
 }
 
 template <class T>
@@ -56,8 +55,7 @@ AngularJacobians<T> angular_jacobians(const TreePose<T>& pose) {
 }
 
 template <class T>
-Jacobian3x8<T> point_jacobian(const Jacobian3x8<T>& Jw, const TreePose<T>& pose,
-                              const Vector3<T>& p) {
+Jacobian3x8<T> point_jacobian(const Jacobian3x8<T>& Jw, const TreePose<T>& pose, const Vector3<T>& p) {
   Jacobian3x8<T> Jv;
   Jv.col(kXP) << T(1.0), T(0.0), T(0.0);
   Jv.col(kYP) << T(0.0), T(1.0), T(0.0);
@@ -97,10 +95,8 @@ TreeMotion<T> tree_motion(const TreePose<T>& pose, const Vector8<T>& u) {
   const Vector3<T> r_PRo = pose.p_Ro - pose.p_P;
   m.v_Ro = v_P + m.w_L.cross(r_PRo);
   m.a_Ro = alpha_L.cross(r_PRo) + m.w_L.cross(m.w_L.cross(r_PRo));
-  const auto point_bias = [](const Vector3<T>& a_o, const Vector3<T>& alpha,
-                             const Vector3<T>& w, const Vector3<T>& r) -> Vector3<T> {
-    return a_o + alpha.cross(r) + w.cross(w.cross(r));
-  };
+  const auto point_bias = [](const Vector3<T>& a_o, const Vector3<T>& alpha, const Vector3<T>& w,
+                             const Vector3<T>& r) -> Vector3<T> { return a_o + alpha.cross(r) + w.cross(w.cross(r)); };
   m.a_Bo = point_bias(m.a_Ro, m.alpha_B, m.w_B, pose.p_Bo - pose.p_Ro);
   const Vector3<T> r_RoS = pose.p_S - pose.p_Ro;
   m.a_S = point_bias(m.a_Ro, m.alpha_B, m.w_B, r_RoS);
@@ -137,7 +133,8 @@ Vector8<T> generalized_forces(const TreePose<T>& pose, const BodyWrenches<T>& w)
   const Vector3<T> F_front = F[2] + F[3];
   const Vector3<T> M_S = (pose.p_Ho - pose.p_S).cross(F[2]) + (pose.p_Fo - pose.p_S).cross(F[3]) + M[2] + M[3];
   const Vector3<T> F_all = F[0] + F[1] + F_front;
-  const Vector3<T> M_Ro = M_S + (pose.p_S - pose.p_Ro).cross(F_front) + (pose.p_Bo - pose.p_Ro).cross(F[1]) + M[0] + M[1];
+  const Vector3<T> M_Ro =
+      M_S + (pose.p_S - pose.p_Ro).cross(F_front) + (pose.p_Bo - pose.p_Ro).cross(F[1]) + M[0] + M[1];
   const Vector3<T> M_P = M_Ro + (pose.p_Ro - pose.p_P).cross(F_all);
   Vector8<T> Q;
   Q[kXP] = F_all[0];

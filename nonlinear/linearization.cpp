@@ -21,8 +21,7 @@ VariableVector<double> variables_of(const OperatingPoint& point) {
 
 /// (phi'', delta'', theta_R'') at the variables z (T_thetaR held at the point's value).
 template <class T>
-Eigen::Matrix<T, 3, 1> accelerations(const WhippleModel& model, const VariableVector<T>& z,
-                                     double T_thetaR) {
+Eigen::Matrix<T, 3, 1> accelerations(const WhippleModel& model, const VariableVector<T>& z, double T_thetaR) {
   const EomCoordinates<T> coordinates = z.template head<7>();
   const EomSpeeds<T> speeds = z.template segment<3>(kLinPhiDot);
   const GeneralizedInputs<T> tau{z[kLinTPhi], z[kLinTDelta], T(T_thetaR)};
@@ -52,10 +51,13 @@ double variable_scale(const WhippleModel& model, const VariableVector<double>& z
   const BicycleParameters& p = model.parameters();
   switch (j) {
     case kLinXP:
-    case kLinYP: return std::max(p.w, std::abs(z[j]));
+    case kLinYP:
+      return std::max(p.w, std::abs(z[j]));
     case kLinTPhi:
-    case kLinTDelta: return std::max(model.geometry().mT * p.w * p.w, std::abs(z[j]));
-    default: return std::max(1.0, std::abs(z[j]));
+    case kLinTDelta:
+      return std::max(model.geometry().mT * p.w * p.w, std::abs(z[j]));
+    default:
+      return std::max(1.0, std::abs(z[j]));
   }
 }
 
@@ -96,8 +98,7 @@ Eigen::Matrix<double, 3, N> jacobian(const WhippleModel& model, const OperatingP
                                                     : jacobian_fd<N>(model, point, variables);
 }
 
-constexpr std::array<int, 6> kLateralVariables = {kLinPhi, kLinDelta, kLinPhiDot, kLinDeltaDot,
-                                                  kLinTPhi, kLinTDelta};
+constexpr std::array<int, 6> kLateralVariables = {kLinPhi, kLinDelta, kLinPhiDot, kLinDeltaDot, kLinTPhi, kLinTDelta};
 
 /// A and B from the lateral accelerations' derivatives with respect to kLateralVariables.
 LateralStateSpace state_space_from(const Eigen::Matrix<double, 2, 6>& lateral) {
@@ -122,8 +123,7 @@ AccelerationJacobian acceleration_jacobian(const WhippleModel& model, const Oper
   return jacobian<kLinearizationVariableCount>(model, point, all, method);
 }
 
-LateralStateSpace linearize(const WhippleModel& model, const OperatingPoint& point,
-                            DifferentiationMethod method) {
+LateralStateSpace linearize(const WhippleModel& model, const OperatingPoint& point, DifferentiationMethod method) {
   return state_space_from(jacobian<6>(model, point, kLateralVariables, method).topRows<2>());
 }
 

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <string>
 
+#include <ceres/ceres.h>
 #include <Eigen/LU>
 #include <Eigen/QR>
-#include <ceres/ceres.h>
 
 #include "whipple/common/error.hpp"
 #include "whipple/nonlinear/model.hpp"
@@ -37,8 +37,7 @@ struct SampleResidual {
 };
 
 void require_separable(std::span<const CanonicalSample> samples) {
-  const bool moving = std::any_of(samples.begin(), samples.end(),
-                                  [](const CanonicalSample& s) { return s.v != 0.0; });
+  const bool moving = std::any_of(samples.begin(), samples.end(), [](const CanonicalSample& s) { return s.v != 0.0; });
   Eigen::MatrixX2d points(static_cast<Eigen::Index>(samples.size()), 2);
   for (std::size_t i = 0; i < samples.size(); ++i) {
     points.row(static_cast<Eigen::Index>(i)) << samples[i].g, samples[i].v * samples[i].v;
@@ -70,8 +69,8 @@ FittedLinearModel fit_linear_model(std::span<const CanonicalSample> samples) {
   ceres::Problem problem;
   for (const CanonicalSample& sample : samples) {
     problem.AddResidualBlock(
-        new ceres::AutoDiffCostFunction<SampleResidual, 12, 4, 4, 4, 4>(new SampleResidual{&sample}),
-        nullptr, fit.M.data(), fit.C1.data(), fit.K0.data(), fit.K2.data());
+        new ceres::AutoDiffCostFunction<SampleResidual, 12, 4, 4, 4, 4>(new SampleResidual{&sample}), nullptr,
+        fit.M.data(), fit.C1.data(), fit.K0.data(), fit.K2.data());
   }
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
@@ -88,8 +87,7 @@ FittedLinearModel fit_linear_model(std::span<const CanonicalSample> samples) {
   // and the parameters hold its best point; FAILURE (e.g. a NaN residual) leaves them
   // meaningless (ceres::Solver::Summary, Ceres 2.1).
   if (!summary.IsSolutionUsable())
-    throw ComputationError("fit_linear_model: the least-squares fit of (5.3) failed: " +
-                           summary.BriefReport());
+    throw ComputationError("fit_linear_model: the least-squares fit of (5.3) failed: " + summary.BriefReport());
 
   double residual_squared = 0.0, data_squared = 0.0;
   for (const CanonicalSample& sample : samples) {
@@ -102,8 +100,7 @@ FittedLinearModel fit_linear_model(std::span<const CanonicalSample> samples) {
   return fit;
 }
 
-NumericalLinearization numerical_linearization(const BicycleParameters& p,
-                                               std::span<const double> speeds,
+NumericalLinearization numerical_linearization(const BicycleParameters& p, std::span<const double> speeds,
                                                DifferentiationMethod method) {
   BicycleParameters p_second = p;
   p_second.g = p.g + kGravityOffset;

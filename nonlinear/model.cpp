@@ -14,8 +14,7 @@ namespace whipple {
 namespace {
 
 [[noreturn]] void reject(std::string_view field, double value, std::string_view rule) {
-  throw NonlinearModelError(
-      concat({"the nonlinear model needs ", rule, ": ", field, " = ", format_exact(value)}));
+  throw NonlinearModelError(concat({"the nonlinear model needs ", rule, ": ", field, " = ", format_exact(value)}));
 }
 
 void check_parameters(const BicycleParameters& p) {
@@ -27,8 +26,8 @@ void check_parameters(const BicycleParameters& p) {
   if (!(p.rR > 0.0)) reject("rR", p.rR, "wheels of positive radius");
   if (!(p.rF > 0.0)) reject("rF", p.rF, "wheels of positive radius");
   using P = BicycleParameters;
-  for (double P::*member : {&P::mR, &P::mB, &P::mH, &P::mF, &P::IRxx, &P::IRyy, &P::IFxx, &P::IFyy,
-                            &P::IBxx, &P::IByy, &P::IBzz, &P::IHxx, &P::IHyy, &P::IHzz}) {
+  for (double P::*member : {&P::mR, &P::mB, &P::mH, &P::mF, &P::IRxx, &P::IRyy, &P::IFxx, &P::IFyy, &P::IBxx, &P::IByy,
+                            &P::IBzz, &P::IHxx, &P::IHyy, &P::IHzz}) {
     if (p.*member < 0.0) reject(field_of(member).name, p.*member, "non-negative masses and inertias");
   }
   const double mT = p.mR + p.mB + p.mH + p.mF;

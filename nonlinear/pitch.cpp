@@ -128,8 +128,7 @@ double solve_pitch(const WhippleModel& model, double phi, double delta) {
   if (const auto theta = find_pitch(model, phi, delta)) return *theta;
   if (find_pitch(model, phi, 0.0)) {
     throw NoConfigurationError("steer delta = " + angle_text(delta) +
-                               ": the front wheel cannot touch the ground at lean phi = " +
-                               angle_text(phi));
+                               ": the front wheel cannot touch the ground at lean phi = " + angle_text(phi));
   }
   throw NoConfigurationError("lean phi = " + angle_text(phi) +
                              ": the front wheel cannot touch the ground at any steer");
@@ -139,8 +138,8 @@ double solve_pitch_from(const WhippleModel& model, double phi, double delta, dou
   return solve_pitch_from(model, lean_steer_rotations(model, phi, delta), phi, delta, theta_guess);
 }
 
-double solve_pitch_from(const WhippleModel& model, const LeanSteerRotations<double>& joints, double phi,
-                        double delta, double theta_guess) {
+double solve_pitch_from(const WhippleModel& model, const LeanSteerRotations<double>& joints, double phi, double delta,
+                        double theta_guess) {
   double theta = theta_guess;
   const PitchResidual<double> residual(model, joints);
   for (int iteration = 0; iteration < 6 && std::isfinite(theta); ++iteration) {

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <utility>
 #include <limits>
+#include <utility>
 
 #include <Eigen/SVD>
 
@@ -43,15 +43,16 @@ std::array<int, kCoordinateCount> pivot_columns(ConstraintJacobian<double> A, in
 }  // namespace
 
 SpeedPartition best_partition(const ConstraintJacobian<double>& G, PitchRate pitch_rate) {
-  const std::array<int, kCoordinateCount> order =
-      pivot_columns(G, pitch_rate == PitchRate::dependent ? kThetaB : -1);
+  const std::array<int, kCoordinateCount> order = pivot_columns(G, pitch_rate == PitchRate::dependent ? kThetaB : -1);
   std::array<bool, kCoordinateCount> is_dependent{};
   for (int k = 0; k < kConstraintCount; ++k) is_dependent[order[k]] = true;
   SpeedPartition partition{};
   int d = 0, i = 0;
   for (int c = 0; c < kCoordinateCount; ++c) {
-    if (is_dependent[c]) partition.dependent[d++] = c;
-    else partition.independent[i++] = c;
+    if (is_dependent[c])
+      partition.dependent[d++] = c;
+    else
+      partition.independent[i++] = c;
   }
   return partition;
 }
@@ -65,8 +66,7 @@ double partition_condition(const ConstraintJacobian<double>& G, const SpeedParti
   return smallest > 0.0 ? svd.singularValues()[0] / smallest : std::numeric_limits<double>::infinity();
 }
 
-bool update_partition(const ConstraintJacobian<double>& G, SpeedPartition& partition,
-                      PitchRate pitch_rate) {
+bool update_partition(const ConstraintJacobian<double>& G, SpeedPartition& partition, PitchRate pitch_rate) {
   const SpeedPartition best = best_partition(G, pitch_rate);
   if (best.dependent == partition.dependent) return false;
   if (partition_condition(G, partition) <= kRepartitionFactor * partition_condition(G, best)) return false;

@@ -18,7 +18,10 @@ void write(const Json& value, int depth, std::string& out) {
   const std::string closing_indent(2 * depth, ' ');
   switch (value.type()) {
     case Json::value_t::object: {
-      if (value.empty()) { out += "{}"; return; }
+      if (value.empty()) {
+        out += "{}";
+        return;
+      }
       out += "{\n";
       bool first = true;
       for (const auto& [key, item] : value.items()) {
@@ -31,9 +34,13 @@ void write(const Json& value, int depth, std::string& out) {
       return;
     }
     case Json::value_t::array: {
-      if (value.empty()) { out += "[]"; return; }
+      if (value.empty()) {
+        out += "[]";
+        return;
+      }
       // Arrays of numbers (matrix rows, eigenvalue lists) stay on one line.
-      const bool flat = std::all_of(value.begin(), value.end(), [](const Json& e) { return e.is_number() || e.is_null(); });
+      const bool flat =
+          std::all_of(value.begin(), value.end(), [](const Json& e) { return e.is_number() || e.is_null(); });
       out += flat ? "[" : "[\n";
       bool first = true;
       for (const auto& item : value) {

@@ -20,7 +20,9 @@ Json matrix_json(const Eigen::MatrixXd& m) {
 }
 
 Json matrices_json(const LinearModel& model) {
-  return {{"M", matrix_json(model.M)}, {"C1", matrix_json(model.C1)}, {"K0", matrix_json(model.K0)},
+  return {{"M", matrix_json(model.M)},
+          {"C1", matrix_json(model.C1)},
+          {"K0", matrix_json(model.K0)},
           {"K2", matrix_json(model.K2)}};
 }
 
@@ -31,7 +33,8 @@ Json eigen_json(const std::string& bicycle, const std::vector<EigenAnalysis>& sw
     speeds.push_back(analysis.v);
     Json list = Json::array();
     for (const Eigenpair& pair : analysis.pairs) {
-      list.push_back({{"re", pair.value.real()}, {"im", pair.value.imag()}, {"mode", std::string(to_string(pair.mode))}});
+      list.push_back(
+          {{"re", pair.value.real()}, {"im", pair.value.imag()}, {"mode", std::string(to_string(pair.mode))}});
     }
     eigenvalues.push_back(std::move(list));
   }

@@ -18,7 +18,8 @@ Json coordinates_json(const Vector8<double>& x) {
 }
 
 Json fitted_matrices_json(const FittedLinearModel& fit) {
-  return {{"M", matrix_json(fit.M)}, {"C1", matrix_json(fit.C1)}, {"K0", matrix_json(fit.K0)}, {"K2", matrix_json(fit.K2)}};
+  return {
+      {"M", matrix_json(fit.M)}, {"C1", matrix_json(fit.C1)}, {"K0", matrix_json(fit.K0)}, {"K2", matrix_json(fit.K2)}};
 }
 
 }  // namespace
@@ -53,22 +54,24 @@ Json sample_json(const TrajectorySample& s) {
 }
 
 Json simulation_json(const std::string& bicycle, const SimulationSummary& s) {
-  return {{"bicycle", bicycle},
-          {"status", to_string(s.status)},
-          {"message", s.message},
-          {"integrator", to_string(s.integrator)},
-          {"t_end", s.t_end},
-          {"steps", s.steps},
-          {"split_changes", s.split_changes},
-          {"note", s.note},
-          {"initial", sample_json(s.initial)},
-          {"final", sample_json(s.final)},
-          {"energy", {{"initial", s.energy.initial}, {"final", s.energy.final}, {"max_relative_drift", s.energy.max_relative_drift}}},
-          {"max_holonomic_residual", s.max_holonomic_residual},
-          {"max_nonholonomic_residual", s.max_nonholonomic_residual},
-          {"max_integrator_holonomic_residual", s.max_integrator_holonomic_residual},
-          {"max_integrator_nonholonomic_residual", s.max_integrator_nonholonomic_residual},
-          {"cpu_seconds", s.cpu_seconds}};
+  return {
+      {"bicycle", bicycle},
+      {"status", to_string(s.status)},
+      {"message", s.message},
+      {"integrator", to_string(s.integrator)},
+      {"t_end", s.t_end},
+      {"steps", s.steps},
+      {"split_changes", s.split_changes},
+      {"note", s.note},
+      {"initial", sample_json(s.initial)},
+      {"final", sample_json(s.final)},
+      {"energy",
+       {{"initial", s.energy.initial}, {"final", s.energy.final}, {"max_relative_drift", s.energy.max_relative_drift}}},
+      {"max_holonomic_residual", s.max_holonomic_residual},
+      {"max_nonholonomic_residual", s.max_nonholonomic_residual},
+      {"max_integrator_holonomic_residual", s.max_integrator_holonomic_residual},
+      {"max_integrator_nonholonomic_residual", s.max_integrator_nonholonomic_residual},
+      {"cpu_seconds", s.cpu_seconds}};
 }
 
 Json linearization_json(const validation::LinearizationCheck& check) {
@@ -102,7 +105,9 @@ Json turn_json(const SteadyTurn& turn) {
           {"T_delta", turn.T_delta},
           {"contact_forces", contact_forces_json(turn.contact_forces)},
           {"accelerations",
-           {{"phi_ddot", turn.accelerations[0]}, {"delta_ddot", turn.accelerations[1]}, {"theta_R_ddot", turn.accelerations[2]}}},
+           {{"phi_ddot", turn.accelerations[0]},
+            {"delta_ddot", turn.accelerations[1]},
+            {"theta_R_ddot", turn.accelerations[2]}}},
           {"family_eigenvalue", complex_json(turn.stability.family_eigenvalue)},
           {"family_alignment", turn.stability.family_alignment},
           {"eigenvalues", std::move(eigenvalues)},

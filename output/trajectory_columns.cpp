@@ -9,7 +9,8 @@ namespace {
 
 /// Units of the coordinates and of their rates, by Coordinate.
 constexpr const char* kCoordinateUnits[kCoordinateCount] = {"m", "m", "rad", "rad", "rad", "rad", "rad", "rad"};
-constexpr const char* kRateUnits[kCoordinateCount] = {"m/s", "m/s", "rad/s", "rad/s", "rad/s", "rad/s", "rad/s", "rad/s"};
+constexpr const char* kRateUnits[kCoordinateCount] = {"m/s",   "m/s",   "rad/s", "rad/s",
+                                                      "rad/s", "rad/s", "rad/s", "rad/s"};
 
 std::vector<TrajectoryColumn> make_columns() {
   using S = const TrajectorySample&;

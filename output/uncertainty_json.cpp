@@ -21,8 +21,7 @@ Json statistics_json(double nominal, const uncertainty::SampleStatistics& s) {
 
 }  // namespace
 
-Json speed_uncertainty_json(const std::string& bicycle,
-                            const uncertainty::CriticalSpeedUncertainty& speeds) {
+Json speed_uncertainty_json(const std::string& bicycle, const uncertainty::CriticalSpeedUncertainty& speeds) {
   const bool stable_range = speeds.v_w && speeds.v_c && speeds.v_w->value < speeds.v_c->value;
   return {{"bicycle", bicycle},
           {"method", "first order"},
@@ -58,9 +57,14 @@ Json monte_carlo_json(const ParameterSet& bicycle, const uncertainty::MonteCarlo
   const CriticalSpeeds nominal = critical_speeds(model, bicycle.values.g);
   Json rejections = Json::object();
   for (const auto& [rule, count] : result.rejections) rejections[rule] = count;
-  Json out = {{"bicycle", bicycle.name},   {"method", "Monte Carlo"},    {"samples", result.samples},
-              {"seed", options.seed}, {"accepted", result.accepted},     {"rejected", result.rejected},
-              {"rejections", rejections}, {"failed", result.failed},
+  Json out = {{"bicycle", bicycle.name},
+              {"method", "Monte Carlo"},
+              {"samples", result.samples},
+              {"seed", options.seed},
+              {"accepted", result.accepted},
+              {"rejected", result.rejected},
+              {"rejections", rejections},
+              {"failed", result.failed},
               {"first_failure", result.failed > 0 ? Json(result.first_failure) : Json(nullptr)},
               {"v_d", statistics_json(nominal.v_d, result.v_d)},
               {"v_w", statistics_json(nominal.v_w, result.v_w)},

@@ -11,7 +11,6 @@ namespace {
 
 std::string type_name(py::handle value) { return py::str(value.get_type().attr("__name__")).cast<std::string>(); }
 
-
 /// `value` as numpy sees it, if it is an array of ints or floats (not bools, complex numbers,
 /// strings or objects).
 py::array real_array(py::handle value, const std::string& name) {
@@ -20,7 +19,8 @@ py::array real_array(py::handle value, const std::string& name) {
   py::array array = py::array::ensure(value);
   if (!array) {
     // numpy could not make an array of it; anything but its own refusal (Ctrl-C, memory) goes on
-    if (!PyErr_ExceptionMatches(PyExc_TypeError) && !PyErr_ExceptionMatches(PyExc_ValueError)) throw py::error_already_set();
+    if (!PyErr_ExceptionMatches(PyExc_TypeError) && !PyErr_ExceptionMatches(PyExc_ValueError))
+      throw py::error_already_set();
     PyErr_Clear();
     throw refuse();
   }
@@ -36,11 +36,13 @@ std::vector<double> numbers_argument(py::handle value, std::string_view what, st
   const auto array = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(real_array(value, name));
   if (!array) throw py::error_already_set();
   if (array.ndim() > 1 || (size && array.ndim() != 1))
-    throw py::type_error(concat({name, ": expected ", size ? std::to_string(*size) + " numbers" : "a number or a 1-D array",
-                                 ", got an array of ", std::to_string(array.ndim()), " dimensions"}));
+    throw py::type_error(
+        concat({name, ": expected ", size ? std::to_string(*size) + " numbers" : "a number or a 1-D array",
+                ", got an array of ", std::to_string(array.ndim()), " dimensions"}));
   std::vector<double> numbers(array.data(), array.data() + array.size());
   if (size && numbers.size() != *size)
-    throw py::type_error(concat({name, ": expected ", std::to_string(*size), " numbers, got ", std::to_string(numbers.size())}));
+    throw py::type_error(
+        concat({name, ": expected ", std::to_string(*size), " numbers, got ", std::to_string(numbers.size())}));
   for (double x : numbers)
     if (!std::isfinite(x)) throw py::value_error(concat({name, ": ", format_exact(x), " is not a finite number"}));
   return numbers;
@@ -48,7 +50,8 @@ std::vector<double> numbers_argument(py::handle value, std::string_view what, st
 
 double number_argument(py::handle value, std::string_view what) {
   const std::string name(what);
-  if (real_array(value, name).ndim() != 0) throw py::type_error(concat({name, ": expected a number, got ", type_name(value)}));
+  if (real_array(value, name).ndim() != 0)
+    throw py::type_error(concat({name, ": expected a number, got ", type_name(value)}));
   return numbers_argument(value, what).front();
 }
 
@@ -62,7 +65,8 @@ py::int_ integer_in(py::handle value, std::string_view what, const py::int_& min
   if (!integer) throw py::error_already_set();
   const auto text = [](const py::int_& i) { return py::str(py::handle(i)).cast<std::string>(); };
   if (integer < min || integer > max)
-    throw py::value_error(concat({name, ": ", text(integer), " is not an integer in [", text(min), ", ", text(max), "]"}));
+    throw py::value_error(
+        concat({name, ": ", text(integer), " is not an integer in [", text(min), ", ", text(max), "]"}));
   return integer;
 }
 }  // namespace

@@ -10,9 +10,9 @@
 #include <string_view>
 #include <vector>
 
-#include <Eigen/Core>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+#include <Eigen/Core>
 
 namespace whipple::python {
 

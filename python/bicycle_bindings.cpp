@@ -90,7 +90,8 @@ void check_parameter_types(const py::dict& parameters) {
       }
     }
     if (!numbers)
-      throw py::type_error("Bicycle.from_dict: " + name + ": " + py::str(value.get_type().attr("__name__")).cast<std::string>() +
+      throw py::type_error("Bicycle.from_dict: " + name + ": " +
+                           py::str(value.get_type().attr("__name__")).cast<std::string>() +
                            " is not a number or {'value': x, 'uncertainty': sigma}");
   }
 }
@@ -117,7 +118,8 @@ ParameterSet bicycle_from_dict(const py::dict& values, const std::optional<std::
 
 py::dict values_dict(const ParameterSet& set) {
   py::dict dict;
-  for (const ParameterField& field : kParameterFields) dict[py::str(std::string(field.name))] = set.values.*field.member;
+  for (const ParameterField& field : kParameterFields)
+    dict[py::str(std::string(field.name))] = set.values.*field.member;
   return dict;
 }
 
@@ -125,7 +127,8 @@ py::dict uncertainties_dict(const ParameterSet& set) {
   py::dict dict;
   for (std::size_t i = 0; i < kParameterCount; ++i) {
     const std::optional<double>& sigma = set.uncertainties[i];
-    dict[py::str(std::string(kParameterFields[i].name))] = sigma ? py::object(py::float_(*sigma)) : py::object(py::none());
+    dict[py::str(std::string(kParameterFields[i].name))] =
+        sigma ? py::object(py::float_(*sigma)) : py::object(py::none());
   }
   return dict;
 }
@@ -167,14 +170,16 @@ Yellow), as the command's --accept-measured-inertia.)doc");
   for (const ParameterField& field : kParameterFields) {
     const std::string doc = std::string(field.meaning) + " [" + std::string(field.unit) + "]";
     bicycle.def_property_readonly(
-        std::string(field.name).c_str(), [member = field.member](const ParameterSet& set) { return set.values.*member; },
-        doc.c_str());
+        std::string(field.name).c_str(),
+        [member = field.member](const ParameterSet& set) { return set.values.*member; }, doc.c_str());
   }
-  bicycle.def_property_readonly("uncertainties", &uncertainties_dict,
-                                "the standard uncertainty of each parameter (same units), None where the source gives none");
+  bicycle.def_property_readonly(
+      "uncertainties", &uncertainties_dict,
+      "the standard uncertainty of each parameter (same units), None where the source gives none");
   bicycle.def("to_dict", &values_dict,
               "the 26 parameter values by name, without their uncertainties (from_dict of it gives the same values)");
-  bicycle.def("__eq__", [](const ParameterSet& a, const ParameterSet& b) { return a == b; }, py::is_operator());
+  bicycle.def(
+      "__eq__", [](const ParameterSet& a, const ParameterSet& b) { return a == b; }, py::is_operator());
   bicycle.def("__repr__", [](const ParameterSet& set) {
     return "<whipple.Bicycle " + py::repr(py::str(set.name)).cast<std::string>() + ">";
   });

@@ -41,7 +41,8 @@ Eigen::Matrix<double, N, 1> fixed_vector(py::handle value, std::string_view what
 }
 
 py::object eom(const ParameterSet& bicycle, py::handle coordinates, py::handle speeds) {
-  const EomCoordinates<double> q = fixed_vector<7>(coordinates, "coordinates (x_P, y_P, psi, phi, delta, theta_R, theta_F)");
+  const EomCoordinates<double> q =
+      fixed_vector<7>(coordinates, "coordinates (x_P, y_P, psi, phi, delta, theta_R, theta_F)");
   const EomSpeeds<double> u = fixed_vector<3>(speeds, "speeds (phi_dot, delta_dot, theta_R_dot)");
   const WhippleModel model = nonlinear_model(bicycle);
   try {
@@ -72,11 +73,11 @@ std::optional<double> optional_number(const std::optional<py::object>& value, st
   return number_argument(*value, what);
 }
 
-py::object turn(const ParameterSet& bicycle, const std::optional<py::object>& lean, const std::optional<py::object>& steer,
-                const std::optional<py::object>& speed, const std::optional<py::object>& steer_torque,
-                const std::string& method) {
-  const TurnRequest request{optional_number(lean, "lean"), optional_number(steer, "steer"), optional_number(speed, "speed"),
-                            optional_number(steer_torque, "steer_torque")};
+py::object turn(const ParameterSet& bicycle, const std::optional<py::object>& lean,
+                const std::optional<py::object>& steer, const std::optional<py::object>& speed,
+                const std::optional<py::object>& steer_torque, const std::string& method) {
+  const TurnRequest request{optional_number(lean, "lean"), optional_number(steer, "steer"),
+                            optional_number(speed, "speed"), optional_number(steer_torque, "steer_torque")};
   const DifferentiationMethod how = method_of(method);
   const WhippleModel model = nonlinear_model(bicycle);
   TurnSearch search;

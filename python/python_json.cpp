@@ -55,12 +55,18 @@ py::object to_python(const output::Json& document) {
       for (const output::Json& item : document) list.append(to_python(item));
       return list;
     }
-    case output::Json::value_t::string: return py::str(document.get<std::string>());
-    case output::Json::value_t::boolean: return py::bool_(document.get<bool>());
-    case output::Json::value_t::number_integer: return py::int_(document.get<long long>());
-    case output::Json::value_t::number_unsigned: return py::int_(document.get<unsigned long long>());
-    case output::Json::value_t::number_float: return py::float_(document.get<double>());
-    default: return py::none();
+    case output::Json::value_t::string:
+      return py::str(document.get<std::string>());
+    case output::Json::value_t::boolean:
+      return py::bool_(document.get<bool>());
+    case output::Json::value_t::number_integer:
+      return py::int_(document.get<long long>());
+    case output::Json::value_t::number_unsigned:
+      return py::int_(document.get<unsigned long long>());
+    case output::Json::value_t::number_float:
+      return py::float_(document.get<double>());
+    default:
+      return py::none();
   }
 }
 
@@ -104,7 +110,8 @@ output::Json json_at_depth(py::handle value, std::string_view what, int depth) {
     return array;
   }
   // numpy scalars (numpy.float64 is a float; numpy.int64 is not an int)
-  if (py::hasattr(value, "dtype") && py::hasattr(value, "item")) return json_at_depth(value.attr("item")(), what, depth + 1);
+  if (py::hasattr(value, "dtype") && py::hasattr(value, "item"))
+    return json_at_depth(value.attr("item")(), what, depth + 1);
   throw py::type_error(std::string(what) + ": " + py::str(value.get_type().attr("__name__")).cast<std::string>() +
                        " is not a JSON value (dict, list, float, int, bool, str or None)");
 }

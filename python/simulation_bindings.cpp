@@ -18,11 +18,11 @@
 #include "whipple/common/concat.hpp"
 #include "whipple/common/number_text.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
-#include "whipple/simulation/input_table.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
-#include "whipple/simulation/simulation.hpp"
 #include "whipple/output/nonlinear_json.hpp"
 #include "whipple/output/trajectory_columns.hpp"
+#include "whipple/simulation/input_table.hpp"
+#include "whipple/simulation/simulation.hpp"
 
 namespace whipple::python {
 namespace {
@@ -80,8 +80,8 @@ InputTable table_of(py::handle value) {
       const std::string name = key.cast<std::string>();
       // A name the CSV text cannot carry; any other the reader judges.
       if (name.find_first_of(",\r\n") != std::string::npos)
-        throw py::value_error(concat({"inputs: ", py::repr(key).cast<std::string>(),
-                                      " is not a column (t, T_delta, T_phi, T_thetaR)"}));
+        throw py::value_error(
+            concat({"inputs: ", py::repr(key).cast<std::string>(), " is not a column (t, T_delta, T_phi, T_thetaR)"}));
       // t first, as the reader wants it: a dict's order is not a table's
       const auto at = name == "t" ? names.begin() : names.end();
       columns.insert(columns.begin() + (at - names.begin()), numbers_argument(column, concat({"inputs[", name, "]"})));
@@ -152,7 +152,8 @@ Simulation simulate_bicycle(const ParameterSet& bicycle, double speed, double le
                             const py::object& inputs) {
   SimulationOptions options;
   options.bicycle = bicycle.values;
-  options.initial = {.psi = yaw, .phi = lean, .delta = steer, .phi_dot = lean_rate, .delta_dot = steer_rate, .v = speed};
+  options.initial = {
+      .psi = yaw, .phi = lean, .delta = steer, .phi_dot = lean_rate, .delta_dot = steer_rate, .v = speed};
   options.duration = duration;
   options.output_step = output_step;
   options.fall_limit = fall_limit;
@@ -177,7 +178,8 @@ Simulation simulate_bicycle(const ParameterSet& bicycle, double speed, double le
   if (!inputs.is_none()) {
     if (PyCallable_Check(inputs.ptr())) {
       for (const auto& [name, constant] : constants)
-        if (constant) throw py::value_error(concat({name, " and a function as inputs: the function gives all three torques"}));
+        if (constant)
+          throw py::value_error(concat({name, " and a function as inputs: the function gives all three torques"}));
       const auto function = std::make_shared<PythonInputs>();
       function->function = inputs;
       function->error = error;
@@ -191,8 +193,8 @@ Simulation simulate_bicycle(const ParameterSet& bicycle, double speed, double le
         const auto column = static_cast<InputColumn>(c);
         if (!table.has(column)) continue;
         if (constants[c].second)
-          throw py::value_error(concat({constants[c].first, " and inputs both give ", kInputColumnNames[c],
-                                        ": give each torque once"}));
+          throw py::value_error(
+              concat({constants[c].first, " and inputs both give ", kInputColumnNames[c], ": give each torque once"}));
         *torques[c] = interpolated_input(table, column);
       }
     }
@@ -230,9 +232,11 @@ and final samples, energy drift, residuals).)doc")
       .def_readonly("columns", &Simulation::columns, "every column by name, in the CSV's order (numpy arrays)")
       .def_readonly("units", &Simulation::units, "the unit of each column")
       .def_readonly("summary", &Simulation::summary, "the summary, as `whipple simulate --json`")
-      .def_property_readonly("status", [](const Simulation& s) { return s.summary["status"]; },
-                             "'completed', 'fell' (fall limit or a wheel's lift-off) or 'failed' (the integrator stopped)")
-      .def_property_readonly("message", [](const Simulation& s) { return s.summary["message"]; }, "what ended the run")
+      .def_property_readonly(
+          "status", [](const Simulation& s) { return s.summary["status"]; },
+          "'completed', 'fell' (fall limit or a wheel's lift-off) or 'failed' (the integrator stopped)")
+      .def_property_readonly(
+          "message", [](const Simulation& s) { return s.summary["message"]; }, "what ended the run")
       .def("__getitem__",
            [](const Simulation& s, const std::string& name) -> py::object {
              if (!s.columns.contains(name)) throw py::key_error(name);

@@ -21,7 +21,9 @@ namespace {
 
 using namespace whipple::study;
 
-py::object optional_float(const std::optional<double>& x) { return x ? py::object(py::float_(*x)) : py::object(py::none()); }
+py::object optional_float(const std::optional<double>& x) {
+  return x ? py::object(py::float_(*x)) : py::object(py::none());
+}
 
 /// Each column as a numpy array (integers int64, numbers float64 with NaN where absent) or a
 /// list of str.
@@ -131,7 +133,8 @@ py::dict run_study_folder(const py::object& description, const py::object& outpu
       py::isinstance<py::dict>(description)
           ? parse_study_description(output::to_json_text(to_json(description, "description")), "description",
                                     std::filesystem::current_path())
-          : read_study_description(path_argument(description, "description (a dict or the path of a description file)"));
+          : read_study_description(
+                path_argument(description, "description (a dict or the path of a description file)"));
   if (jobs < 0) throw py::value_error("jobs: " + std::to_string(jobs) + " must be 0 (one per core) or more");
   // As the command warns: one UserWarning for each body the description's waiver let through.
   warn_each(waived_inertia_warnings(parsed, "\"accept_measured_inertia\""));
@@ -176,7 +179,8 @@ void bind_study(py::module_& m) {
         "current folder) or the path of one; rows committed to OUTPUT/study.sqlite as they finish, on\n"
         "`jobs` worker threads (0: one per core); resume=True continues the study OUTPUT holds. The GIL\n"
         "is released while it runs; Ctrl-C stops it after the next committed row with KeyboardInterrupt\n"
-        "once the rows in flight are done (resume=True goes on from the rows committed). Returns {'total', 'done_before', 'done_now', 'outcomes' (runs per\n"
+        "once the rows in flight are done (resume=True goes on from the rows committed). Returns {'total', "
+        "'done_before', 'done_now', 'outcomes' (runs per\n"
         "outcome), 'seconds', 'cpu_seconds'}; read the rows with read_study(OUTPUT).");
 }
 

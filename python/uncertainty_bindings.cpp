@@ -71,9 +71,8 @@ void bind_uncertainty(py::module_& m) {
         "`whipple eigen --uncertainty --json`: {'bicycle', 'method', 'speeds', 'eigenvalues'}, four\n"
         "slots per speed in the order of eigen(), each {'re': {'value', 'sigma'}, 'im': {...}, 'mode'};\n"
         "sigma inf (the command's null) at a double root, where no first-order expansion exists.");
-  m.def("monte_carlo", &monte_carlo, py::arg("bicycle"), py::arg("samples"), py::kw_only(),
-        py::arg("seed") = 1, py::arg("threads") = 1, py::arg("speeds") = py::none(),
-        py::arg("accept_measured_inertia") = false,
+  m.def("monte_carlo", &monte_carlo, py::arg("bicycle"), py::arg("samples"), py::kw_only(), py::arg("seed") = 1,
+        py::arg("threads") = 1, py::arg("speeds") = py::none(), py::arg("accept_measured_inertia") = false,
         "Monte Carlo propagation: `samples` Gaussian parameter sets drawn around the bicycle's\n"
         "values with its sigmas, the impossible ones rejected and counted, as\n"
         "`whipple speeds --samples N --seed S --json` (and `whipple eigen ... --samples` with\n"

@@ -21,8 +21,8 @@ namespace whipple {
 /// the bicycle's are: metres, radians, forces of hundreds of newtons); F is linear in y' and
 /// in the multipliers, where only rounding remains.
 template <class Residual>
-void central_difference_jacobian(const Residual& F, int n, double t, double cj, const double* y,
-                                 const double* yp, double* J) {
+void central_difference_jacobian(const Residual& F, int n, double t, double cj, const double* y, const double* yp,
+                                 double* J) {
   constexpr double kRelativeStep = 6.0555e-6;  // eps^(1/3), eps = 2^-52
   std::vector<double> y_step(y, y + n), yp_step(yp, yp + n), r_plus(n), r_minus(n);
   for (int j = 0; j < n; ++j) {

@@ -25,14 +25,12 @@ namespace whipple {
 
 /// F(y, y') with generalized inputs tau (evaluated by the caller at (t, q, u)).
 template <class T>
-dae::Vector<T> dae_residual(const WhippleModel& model, const dae::Vector<T>& y,
-                            const dae::Vector<T>& yp, const GeneralizedInputs<T>& tau,
-                            const SpeedPartition& partition);
+dae::Vector<T> dae_residual(const WhippleModel& model, const dae::Vector<T>& y, const dae::Vector<T>& yp,
+                            const GeneralizedInputs<T>& tau, const SpeedPartition& partition);
 
 // In double only: IDA integrates in double (dae_residual.cpp).
 extern template dae::Vector<double> dae_residual(const WhippleModel&, const dae::Vector<double>&,
-                                                 const dae::Vector<double>&,
-                                                 const GeneralizedInputs<double>&,
+                                                 const dae::Vector<double>&, const GeneralizedInputs<double>&,
                                                  const SpeedPartition&);
 
 }  // namespace whipple

@@ -3,11 +3,11 @@
 // partitioning), samples from the method's dense output inside each step.
 #include <vector>
 
-#include "whipple/integrators/erk_integrator.hpp"
 #include "ode_model.hpp"
 #include "simulation_run.hpp"
-#include "whipple/nonlinear/model_errors.hpp"
 #include "whipple/common/number_text.hpp"
+#include "whipple/integrators/erk_integrator.hpp"
+#include "whipple/nonlinear/model_errors.hpp"
 
 namespace whipple::detail {
 

@@ -6,9 +6,9 @@
 
 #include "dae_jacobian.hpp"
 #include "dae_residual.hpp"
-#include "whipple/integrators/ida_integrator.hpp"
 #include "simulation_run.hpp"
 #include "whipple/common/number_text.hpp"
+#include "whipple/integrators/ida_integrator.hpp"
 #include "whipple/nonlinear/constrained_accelerations.hpp"
 
 namespace whipple::detail {
@@ -28,9 +28,8 @@ std::vector<bool> algebraic_components(const SpeedPartition& partition) {
 
 /// y' of a state on the constraints: q' = u and u' by Kane's equations for the split,
 /// consistent with the residual (docs/nonlinear-model.md, "Initial conditions").
-std::vector<double> consistent_derivative(const WhippleModel& model, const Vector8<double>& q,
-                                          const Vector8<double>& u, const GeneralizedInputs<double>& tau,
-                                          const SpeedPartition& partition) {
+std::vector<double> consistent_derivative(const WhippleModel& model, const Vector8<double>& q, const Vector8<double>& u,
+                                          const GeneralizedInputs<double>& tau, const SpeedPartition& partition) {
   std::vector<double> yp(dae::kSize);
   std::copy(u.begin(), u.end(), yp.begin() + dae::kQ);
   const Vector8<double> u_dot = state_forces(model, q, u, tau, partition).u_dot;
@@ -49,8 +48,7 @@ void run_ida(const RunSetup& run, SimulationResult& result) {
   auto residual = [&](double t, const double* y, const double* yp, double* r) {
     const Eigen::Map<const dae::Vector<double>> y_map(y), yp_map(yp);
     Eigen::Map<dae::Vector<double>> r_map(r);
-    r_map = dae_residual<double>(model, y_map, yp_map, run.inputs(t, part8(y, dae::kQ), part8(y, dae::kU)),
-                                 partition);
+    r_map = dae_residual<double>(model, y_map, yp_map, run.inputs(t, part8(y, dae::kQ), part8(y, dae::kU)), partition);
   };
 
   std::vector<double> y0(dae::kSize);

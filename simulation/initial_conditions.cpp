@@ -10,14 +10,20 @@
 namespace whipple {
 
 void validate_initial_conditions(const InitialConditions& i) {
-  const std::pair<double, const char*> fields[] = {
-      {i.x_P, "x_P"}, {i.y_P, "y_P"}, {i.psi, "psi"}, {i.phi, "phi"},
-      {i.delta, "delta"}, {i.theta_R, "theta_R"}, {i.theta_F, "theta_F"},
-      {i.phi_dot, "phi_dot"}, {i.delta_dot, "delta_dot"}, {i.v, "v"}};
+  const std::pair<double, const char*> fields[] = {{i.x_P, "x_P"},
+                                                   {i.y_P, "y_P"},
+                                                   {i.psi, "psi"},
+                                                   {i.phi, "phi"},
+                                                   {i.delta, "delta"},
+                                                   {i.theta_R, "theta_R"},
+                                                   {i.theta_F, "theta_F"},
+                                                   {i.phi_dot, "phi_dot"},
+                                                   {i.delta_dot, "delta_dot"},
+                                                   {i.v, "v"}};
   for (const auto& [value, field] : fields) {
     if (!std::isfinite(value))
-      throw InitialConditionError(std::string("initial condition ") + field + " = " +
-                                  format_exact(value) + " is not a finite number");
+      throw InitialConditionError(std::string("initial condition ") + field + " = " + format_exact(value) +
+                                  " is not a finite number");
   }
 }
 
@@ -39,10 +45,9 @@ ConsistentState consistent_state(const WhippleModel& model, const InitialConditi
   const auto u = rates_on_the_constraints(model, q, initial.phi_dot, initial.delta_dot,
                                           -initial.v / model.geometry().rR);  // v = -rR dtheta_R/dt (section 3(b))
   if (!u)
-    throw InitialConditionError(
-        "initial condition delta = " + format_exact(initial.delta) +
-        ": at this steer angle lean rate, steer rate and speed do not determine the other "
-        "rates (front wheel crosswise to the line between the contacts)");
+    throw InitialConditionError("initial condition delta = " + format_exact(initial.delta) +
+                                ": at this steer angle lean rate, steer rate and speed do not determine the other "
+                                "rates (front wheel crosswise to the line between the contacts)");
   state.u = *u;
   return state;
 }

@@ -42,7 +42,8 @@ InputFunction interpolated_input(const InputTable& table, InputColumn column) {
     if (!std::isfinite(table.t[i]) || !std::isfinite(table.values[column][i]))
       throw InputTableError(concat({"input table: row ", std::to_string(i + 1), " is not finite"}));
     if (i > 0 && !(table.t[i] > table.t[i - 1]))
-      throw InputTableError(concat({"input table: the times are not strictly increasing at row ", std::to_string(i + 1)}));
+      throw InputTableError(
+          concat({"input table: the times are not strictly increasing at row ", std::to_string(i + 1)}));
   }
   auto samples = std::make_shared<const Samples>(Samples{table.t, table.values[column]});
   return [samples = std::move(samples)](double t, const Vector8<double>&, const Vector8<double>&) {

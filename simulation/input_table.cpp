@@ -7,10 +7,10 @@
 #include <optional>
 #include <string>
 
-#include "whipple/core/parameter_file.hpp"
 #include "whipple/common/concat.hpp"
 #include "whipple/common/number_text.hpp"
 #include "whipple/core/parameter_error.hpp"
+#include "whipple/core/parameter_file.hpp"
 
 namespace whipple {
 
@@ -49,8 +49,7 @@ struct Column {
 };
 
 /// The column a header field names: "NAME" or "NAME [UNIT]", UNIT the column's own.
-Column header_column(std::string_view field, std::size_t column_number, const std::string& source,
-                     std::size_t line) {
+Column header_column(std::string_view field, std::size_t column_number, const std::string& source, std::size_t line) {
   if (field.empty()) fail(source, line, concat({"column ", std::to_string(column_number), " has no name"}));
   std::string_view name = field;
   std::optional<std::string_view> unit;
@@ -103,8 +102,7 @@ std::vector<Column> header_columns(std::string_view line_text, const std::string
 
 double finite_field(std::string_view field, std::string_view name, const std::string& source, std::size_t line) {
   const std::optional<double> value = parse_number(field);
-  if (!value || !std::isfinite(*value))
-    fail(source, line, concat({name, " = '", field, "' is not a finite number"}));
+  if (!value || !std::isfinite(*value)) fail(source, line, concat({name, " = '", field, "' is not a finite number"}));
   return *value;
 }
 
@@ -113,15 +111,17 @@ void add_row(std::string_view line_text, const std::vector<Column>& columns, Inp
              const std::string& source, std::size_t line) {
   const std::vector<std::string_view> values = fields(line_text);
   if (values.size() != columns.size())
-    fail(source, line, concat({std::to_string(values.size()), " fields, but the header has ",
-                               std::to_string(columns.size())}));
+    fail(source, line,
+         concat({std::to_string(values.size()), " fields, but the header has ", std::to_string(columns.size())}));
   const double t = finite_field(values[0], kTimeName, source, line);
   if (table.t.empty() && t > 0.0)
-    fail(source, line, concat({"the first row's t = ", format_short(t),
-                               " must be 0 or less (the table covers the start of the run)"}));
+    fail(source, line,
+         concat(
+             {"the first row's t = ", format_short(t), " must be 0 or less (the table covers the start of the run)"}));
   if (!table.t.empty() && !(t > table.t.back()))
-    fail(source, line, concat({"t = ", format_short(t), " is not greater than the previous row's t = ",
-                               format_short(table.t.back())}));
+    fail(source, line,
+         concat(
+             {"t = ", format_short(t), " is not greater than the previous row's t = ", format_short(table.t.back())}));
   table.t.push_back(t);
   for (std::size_t c = 1; c < columns.size(); ++c) {
     const InputColumn input = columns[c].input;
@@ -151,7 +151,8 @@ InputTable parse_input_table(std::string_view text, const std::string& source) {
     }
   }
   if (columns.empty())
-    throw InputTableError(concat({source, ": the file is empty (a table has a header row naming t and T_delta, then rows)"}));
+    throw InputTableError(
+        concat({source, ": the file is empty (a table has a header row naming t and T_delta, then rows)"}));
   if (table.t.empty()) fail(source, header_line, "the header is followed by no row");
   return table;
 }

@@ -14,10 +14,14 @@ namespace whipple {
 
 const char* to_string(SimulationStatus status) {
   switch (status) {
-    case SimulationStatus::completed: return "completed";
-    case SimulationStatus::fell: return "fell";
-    case SimulationStatus::failed: return "failed";
-    case SimulationStatus::stopped: return "stopped";
+    case SimulationStatus::completed:
+      return "completed";
+    case SimulationStatus::fell:
+      return "fell";
+    case SimulationStatus::failed:
+      return "failed";
+    case SimulationStatus::stopped:
+      return "stopped";
   }
   return "unknown";
 }
@@ -38,8 +42,7 @@ GeneralizedInputs<double> RunSetup::inputs(double t, const Vector8<double>& q, c
   return tau;
 }
 
-void event_functions(const SimulationOptions& options, double phi, const ContactForces<double>& contact,
-                     double* g) {
+void event_functions(const SimulationOptions& options, double phi, const ContactForces<double>& contact, double* g) {
   g[kLeanRight] = options.fall_limit - phi;
   g[kLeanLeft] = options.fall_limit + phi;
   g[kRearNormal] = contact.rear.normal;
@@ -81,8 +84,8 @@ void append_sample(const RunSetup& run, double t, const StateOnConstraints& stat
 
 void record_step_budget_spent(const SimulationOptions& options, SimulationSummary& summary) {
   summary.status = SimulationStatus::failed;
-  summary.message = "took max_steps = " + std::to_string(options.max_steps) + " steps before t = " +
-                    format_exact(options.duration) + " s";
+  summary.message = "took max_steps = " + std::to_string(options.max_steps) +
+                    " steps before t = " + format_exact(options.duration) + " s";
 }
 
 void record_failure(double t, const std::exception& error, SimulationSummary& summary) {
@@ -123,12 +126,11 @@ namespace {
 /// once (for example the front wheel near crosswise, where the speed asks for an enormous yaw
 /// rate). @throws InitialConditionError naming the wheel and the force.
 void refuse_lift_off_at_start(const ContactForces<double>& contact) {
-  const std::pair<double, const char*> wheels[] = {{contact.rear.normal, "rear"},
-                                                   {contact.front.normal, "front"}};
+  const std::pair<double, const char*> wheels[] = {{contact.rear.normal, "rear"}, {contact.front.normal, "front"}};
   for (const auto& [normal, wheel] : wheels) {
     if (normal < 0.0)
-      throw InitialConditionError(std::string("initial state: the ") + wheel +
-                                  " wheel's normal force would be " + format_exact(normal) +
+      throw InitialConditionError(std::string("initial state: the ") + wheel + " wheel's normal force would be " +
+                                  format_exact(normal) +
                                   " N: the wheel leaves the ground at once, so the start cannot roll");
   }
 }

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "whipple/nonlinear/constrained_accelerations.hpp"
+#include "whipple/nonlinear/speed_partition.hpp"
 #include "whipple/simulation/initial_conditions.hpp"
 #include "whipple/simulation/simulation.hpp"
-#include "whipple/nonlinear/speed_partition.hpp"
 
 namespace whipple::detail {
 
@@ -36,8 +36,7 @@ enum Root : int { kLeanRight, kLeanLeft, kRearNormal, kFrontNormal, kRootCount }
 
 /// The kRootCount event functions at a state with lean phi and the contact forces of its
 /// own accelerations (state_forces in trajectory.hpp), not of a noisy multiplier.
-void event_functions(const SimulationOptions& options, double phi, const ContactForces<double>& contact,
-                     double* g);
+void event_functions(const SimulationOptions& options, double phi, const ContactForces<double>& contact, double* g);
 
 /// Ends a run that stopped at a root "fell" (unless it failed already): the event among the
 /// roots found and the message naming it and the time t.

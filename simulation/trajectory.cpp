@@ -13,8 +13,7 @@ NoConfigurationError degenerate_constraints() {
 }
 }  // namespace
 
-StateForces state_forces(const WhippleModel& model, const StateOnConstraints& s,
-                         const GeneralizedInputs<double>& tau) {
+StateForces state_forces(const WhippleModel& model, const StateOnConstraints& s, const GeneralizedInputs<double>& tau) {
   const auto solved = constrained_accelerations(model, s, tau);
   if (!solved) {
     // With the split's block of G regular, G has full row rank and what failed is N^T M N: an

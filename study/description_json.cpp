@@ -61,8 +61,10 @@ std::string canonical_json(const StudyDescription& description) {
   for (const ParameterSet& bicycle : description.bicycles) bicycles.push_back(bicycle_json(bicycle));
   if (description.accept_measured_inertia) document["accept_measured_inertia"] = true;
   document["start"] = start_json(description.start);
-  if (description.random) document["random"] = random_json(*description.random);
-  else if (!description.grid.empty()) document["grid"] = grid_json(description.grid);
+  if (description.random)
+    document["random"] = random_json(*description.random);
+  else if (!description.grid.empty())
+    document["grid"] = grid_json(description.grid);
   document["max_duration"] = description.max_duration;
   document["output_step"] = description.output_step;
   document["fall_limit"] = description.fall_limit;

@@ -55,8 +55,7 @@ struct Checker {
   }
   void require_inside_fall_limit(double lean, std::string_view field) const {
     require(std::abs(lean) < d.fall_limit, field,
-            concat({"|lean| must be below fall_limit = ", format_short(d.fall_limit), ", not ",
-                    format_short(lean)}));
+            concat({"|lean| must be below fall_limit = ", format_short(d.fall_limit), ", not ", format_short(lean)}));
   }
 
   void bicycles() const {
@@ -89,9 +88,9 @@ struct Checker {
   /// The options as SimulationOptions::validate sees them; its message names its field as
   /// the description does ("simulation option rtol = ...: must lie in ...").
   void simulation() const {
-    for (auto [key, value] : {std::pair{"max_duration", d.max_duration}, std::pair{"output_step", d.output_step},
-                              std::pair{"fall_limit", d.fall_limit}, std::pair{"rtol", d.rtol},
-                              std::pair{"atol", d.atol}})
+    for (auto [key, value] :
+         {std::pair{"max_duration", d.max_duration}, std::pair{"output_step", d.output_step},
+          std::pair{"fall_limit", d.fall_limit}, std::pair{"rtol", d.rtol}, std::pair{"atol", d.atol}})
       require_finite(value, key);
     for (StartQuantity quantity : kStartQuantities)
       require_finite(value_of(d.start, quantity), member_path("start", to_string(quantity)));

@@ -43,7 +43,8 @@ inline ValidationOptions bicycle_validation(const StudyDescription& description)
 
 /// `error` naming the description's waiver if it waives the error's rule.
 inline ParameterError with_waiver_hint(const ParameterError& error) {
-  return with_measured_inertia_hint(error, "\"accept_measured_inertia\": true (whipple study --accept-measured-inertia)");
+  return with_measured_inertia_hint(error,
+                                    "\"accept_measured_inertia\": true (whipple study --accept-measured-inertia)");
 }
 
 inline std::string member_path(std::string_view parent, std::string_view key) {

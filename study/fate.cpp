@@ -10,7 +10,7 @@
 namespace whipple::study {
 namespace {
 
-constexpr std::size_t kExtremaKept = 7;  // six half cycles, from three full cycles
+constexpr std::size_t kExtremaKept = 7;     // six half cycles, from three full cycles
 constexpr std::size_t kLimitsCompared = 3;  // extrapolations of three half cycles in a row
 const double kEFoldSquared = std::exp(2.0);
 /// The linear rule must hold over a whole cycle of the slowest oscillation, and at least this
@@ -20,9 +20,7 @@ constexpr double kShortestWindow = 1.0;
 /// of the studies' tolerances is far smaller, the weaves worth a name far larger.
 constexpr double kWeaveFloor = 1e-6;
 
-Eigen::Vector4d lateral_state(const TrajectorySample& s) {
-  return {s.q[kPhi], s.q[kDelta], s.u[kPhi], s.u[kDelta]};
-}
+Eigen::Vector4d lateral_state(const TrajectorySample& s) { return {s.q[kPhi], s.q[kDelta], s.u[kPhi], s.u[kDelta]}; }
 
 /// The cubic that takes the values f0, f1 and slopes d0, d1 at the ends of [0, h], at s in [0, h].
 double hermite(double f0, double d0, double f1, double d1, double h, double s) {
@@ -48,8 +46,7 @@ double lean_at_rate_zero(const TrajectorySample& a, const TrajectorySample& b) {
 
 }  // namespace
 
-FateWatch::FateWatch(const BicycleParameters& p, FateRules rules)
-    : rules_(rules), linear_(linear_model(p)), g_(p.g) {
+FateWatch::FateWatch(const BicycleParameters& p, FateRules rules) : rules_(rules), linear_(linear_model(p)), g_(p.g) {
   const WhippleModel model(p);
   const ConsistentState upright = consistent_state(model, InitialConditions{.v = 1.0});
   const Energy<double> e = energy(model, upright.q, upright.u);
@@ -112,8 +109,9 @@ std::optional<Fate> FateWatch::linear_fate(const TrajectorySample& s) {
     // d|z_u|/dt >= min_u Re lambda |z_u| - eta |z|, and as |z| grows so does eta, as |z|^2
     // (the lateral equations are odd in the lateral state: the bicycle's mirror symmetry), so
     // the margin is asked of eta at the amplitude of an e-fold growth: e^2 eta.
-    const bool decided = stable ? rules_.safety * eta <= -l.max_real
-                                : rules_.safety * kEFoldSquared * eta * l.z_norm <= l.min_unstable_real * l.z_unstable_norm;
+    const bool decided =
+        stable ? rules_.safety * eta <= -l.max_real
+               : rules_.safety * kEFoldSquared * eta * l.z_norm <= l.min_unstable_real * l.z_unstable_norm;
     if (!decided) return std::nullopt;
     if (stable) return Fate::recovered;
     return l.real_unstable ? Fate::capsizes : Fate::weave_grows;

@@ -9,11 +9,16 @@ namespace whipple::study {
 
 Outcome outcome_of(Fate fate) {
   switch (fate) {
-    case Fate::recovered: return Outcome::recovered;
-    case Fate::capsizes: return Outcome::capsizes;
-    case Fate::weave_grows: return Outcome::weave_grows;
-    case Fate::bounded_weave: return Outcome::bounded_weave;
-    case Fate::steady_turn: return Outcome::steady_turn;
+    case Fate::recovered:
+      return Outcome::recovered;
+    case Fate::capsizes:
+      return Outcome::capsizes;
+    case Fate::weave_grows:
+      return Outcome::weave_grows;
+    case Fate::bounded_weave:
+      return Outcome::bounded_weave;
+    case Fate::steady_turn:
+      return Outcome::steady_turn;
   }
   return Outcome::undecided;  // unreachable for a value of the enumeration
 }
@@ -45,7 +50,8 @@ RunRecord judge_run(const SimulationResult& result, const FateWatch& watch) {
       record.outcome = outcome_of(*watch.fate());
       record.decided_time = watch.decided_at();
       record.final_speed = watch.final_speed();
-      record.message = std::string(to_string(record.outcome)) + ": decided at t = " + format_exact(watch.decided_at()) + " s";
+      record.message =
+          std::string(to_string(record.outcome)) + ": decided at t = " + format_exact(watch.decided_at()) + " s";
       break;
     case SimulationStatus::completed:
       record.outcome = Outcome::undecided;

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <optional>
 
-#include "worker_pool.hpp"
 #include "whipple/study/study_runner.hpp"
+#include "worker_pool.hpp"
 
 namespace whipple::study {
 

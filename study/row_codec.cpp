@@ -25,9 +25,7 @@ double number(const RowJson& j) {
   return text == "inf" ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
 }
 
-RowJson optional_number(const std::optional<double>& x) {
-  return x ? RowJson::array({number(*x)}) : RowJson::array();
-}
+RowJson optional_number(const std::optional<double>& x) { return x ? RowJson::array({number(*x)}) : RowJson::array(); }
 std::optional<double> optional_number(const RowJson& j) {
   if (j.empty()) return std::nullopt;
   return number(j.at(0));
@@ -35,18 +33,19 @@ std::optional<double> optional_number(const RowJson& j) {
 
 RowJson encode(const RunRecord& r) {
   const InitialConditions& s = r.start;
-  return {{"run", r.run},
-          {"hash", r.hash},
-          {"bicycle", r.bicycle},
-          {"start", {number(s.v), number(s.phi), number(s.delta), number(s.phi_dot), number(s.delta_dot), number(s.psi)}},
-          {"outcome", static_cast<int>(r.outcome)},
-          {"message", r.message},
-          {"numbers", {number(r.end_time), number(r.final_speed), number(r.final_lean), number(r.final_steer),
-                       number(r.max_abs_lean), number(r.energy_drift), number(r.holonomic_residual),
-                       number(r.nonholonomic_residual), number(r.cpu_seconds)}},
-          {"decided_time", optional_number(r.decided_time)},
-          {"fall_time", optional_number(r.fall_time)},
-          {"steps", r.steps}};
+  return {
+      {"run", r.run},
+      {"hash", r.hash},
+      {"bicycle", r.bicycle},
+      {"start", {number(s.v), number(s.phi), number(s.delta), number(s.phi_dot), number(s.delta_dot), number(s.psi)}},
+      {"outcome", static_cast<int>(r.outcome)},
+      {"message", r.message},
+      {"numbers",
+       {number(r.end_time), number(r.final_speed), number(r.final_lean), number(r.final_steer), number(r.max_abs_lean),
+        number(r.energy_drift), number(r.holonomic_residual), number(r.nonholonomic_residual), number(r.cpu_seconds)}},
+      {"decided_time", optional_number(r.decided_time)},
+      {"fall_time", optional_number(r.fall_time)},
+      {"steps", r.steps}};
 }
 
 RunRecord decode_run(const RowJson& j) {
@@ -64,8 +63,9 @@ RunRecord decode_run(const RowJson& j) {
   r.outcome = static_cast<Outcome>(j.at("outcome").get<int>());
   r.message = j.at("message").get<std::string>();
   const RowJson& n = j.at("numbers");
-  double* fields[] = {&r.end_time,     &r.final_speed,  &r.final_lean,         &r.final_steer,          &r.max_abs_lean,
-                      &r.energy_drift, &r.holonomic_residual, &r.nonholonomic_residual, &r.cpu_seconds};
+  double* fields[] = {&r.end_time,           &r.final_speed,           &r.final_lean,
+                      &r.final_steer,        &r.max_abs_lean,          &r.energy_drift,
+                      &r.holonomic_residual, &r.nonholonomic_residual, &r.cpu_seconds};
   for (std::size_t i = 0; i < std::size(fields); ++i) *fields[i] = number(n.at(i));
   r.decided_time = optional_number(j.at("decided_time"));
   r.fall_time = optional_number(j.at("fall_time"));
@@ -98,7 +98,8 @@ BoundaryRecord decode_boundary(const RowJson& j) {
   b.push = static_cast<StartQuantity>(j.at("push").get<int>());
   b.recovers = optional_number(j.at("recovers"));
   b.does_not_recover = optional_number(j.at("does_not_recover"));
-  if (const RowJson& above = j.at("outcome_above"); !above.empty()) b.outcome_above = static_cast<Outcome>(above.at(0).get<int>());
+  if (const RowJson& above = j.at("outcome_above"); !above.empty())
+    b.outcome_above = static_cast<Outcome>(above.at(0).get<int>());
   try {
     b.edges = edges_from_json(j.at("edges").get<std::string>());
   } catch (const std::invalid_argument& error) {

@@ -8,10 +8,9 @@ namespace {
 using R = const RunRecord&;
 
 std::vector<RunColumn> make_columns() {
-  std::vector<RunColumn> columns = {
-      {"run", "", [](R r) { return RunCell(r.run); }},
-      {"hash", "", [](R r) { return RunCell(r.hash); }},
-      {"bicycle", "", [](R r) { return RunCell(r.bicycle); }}};
+  std::vector<RunColumn> columns = {{"run", "", [](R r) { return RunCell(r.run); }},
+                                    {"hash", "", [](R r) { return RunCell(r.hash); }},
+                                    {"bicycle", "", [](R r) { return RunCell(r.bicycle); }}};
   // The start, by the quantities' names and units in descriptions.
   const std::pair<StartQuantity, RunCell (*)(R)> start[] = {
       {StartQuantity::speed, [](R r) { return RunCell(r.start.v); }},

@@ -37,16 +37,16 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <limits>
 #include <functional>
+#include <limits>
 #include <map>
 #include <string_view>
 #include <system_error>
 #include <utility>
 
-#include "whipple/common/concat.hpp"
-#include "whipple/common/build_info.hpp"  // utc_now
 #include "edges_json.hpp"
+#include "whipple/common/build_info.hpp"  // utc_now
+#include "whipple/common/concat.hpp"
 
 namespace whipple::study {
 
@@ -137,8 +137,7 @@ constexpr const char* kSelectRunsInOrder = " ORDER BY run";
 constexpr const char* kInsertBoundary =
     "INSERT INTO boundary (task, hash, bicycle, speed, push, recovers, does_not_recover, "
     "outcome_above, edges, converged, linear_push, runs) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)";
-constexpr const char* kInsertBoundaryCost =
-    "INSERT INTO boundary_costs (task, cpu_seconds) VALUES (?, ?)";
+constexpr const char* kInsertBoundaryCost = "INSERT INTO boundary_costs (task, cpu_seconds) VALUES (?, ?)";
 constexpr const char* kSelectRunKeys = "SELECT run, hash, outcome FROM runs ORDER BY run";
 constexpr const char* kSelectBoundaryKeys = "SELECT task, hash FROM boundary ORDER BY task";
 
@@ -194,8 +193,8 @@ class Use {
 
   // Binding, in the statement's parameter order.
   Use& text(std::string_view value) {
-    return check(sqlite3_bind_text(statement_, ++bound_, value.data(),
-                                   static_cast<int>(value.size()), SQLITE_TRANSIENT));
+    return check(
+        sqlite3_bind_text(statement_, ++bound_, value.data(), static_cast<int>(value.size()), SQLITE_TRANSIENT));
   }
   Use& integer(long value) { return check(sqlite3_bind_int64(statement_, ++bound_, value)); }
   Use& real(double value) {
@@ -256,8 +255,7 @@ class Use {
 // halfway through the rows. Rolled back unless committed.
 class Transaction {
  public:
-  Transaction(const DatabaseHandle& connection, std::string_view what)
-      : connection_(connection), what_(what) {
+  Transaction(const DatabaseHandle& connection, std::string_view what) : connection_(connection), what_(what) {
     Use(connection_, connection_.begin).done(what_);
   }
   Transaction(const Transaction&) = delete;
@@ -332,8 +330,7 @@ void use_write_ahead_log(const DatabaseHandle& connection) {
   Use use(connection, pragma);
   const std::string mode = use.row("cannot set the journal mode") ? use.text() : std::string();
   if (mode != "wal")
-    fail(connection.file, concat({"the file system does not allow write-ahead logging (journal mode \"",
-                                  mode, "\")"}));
+    fail(connection.file, concat({"the file system does not allow write-ahead logging (journal mode \"", mode, "\")"}));
   connection.execute("PRAGMA synchronous=NORMAL", "cannot set synchronous=NORMAL");
 }
 
@@ -352,8 +349,8 @@ void write_identity(const DatabaseHandle& connection, const StudyIdentity& ident
   put("run_count", std::to_string(identity.run_count));
   put("boundary_count", std::to_string(identity.boundary_count));
 
-  const Statement bicycle = connection.prepare(
-      "INSERT INTO bicycles (position, name, v_d, v_w, v_c) VALUES (?, ?, ?, ?, ?)", what);
+  const Statement bicycle =
+      connection.prepare("INSERT INTO bicycles (position, name, v_d, v_w, v_c) VALUES (?, ?, ?, ?, ?)", what);
   long position = 0;
   for (const BicycleSpeeds& speeds : identity.bicycles)
     Use(connection, bicycle)
@@ -379,8 +376,7 @@ void check_marker(const DatabaseHandle& connection) {
          "whipple decides each run's fate as it goes (docs/studies.md, \"Outcomes\"): run the study again in a "
          "new folder");
   if (format != kFormat)
-    fail(connection.file,
-         concat({"a study database of format ", format, "; this whipple reads format ", kFormat}));
+    fail(connection.file, concat({"a study database of format ", format, "; this whipple reads format ", kFormat}));
 }
 
 long count_of(const std::filesystem::path& file, const std::string& key, const std::string& text) {
@@ -417,8 +413,7 @@ StudyIdentity read_identity(const DatabaseHandle& connection) {
   identity.boundary_count = count_of(connection.file, "boundary_count", value("boundary_count"));
 
   constexpr std::string_view what = "cannot read the bicycles' critical speeds";
-  const Statement select =
-      connection.prepare("SELECT name, v_d, v_w, v_c FROM bicycles ORDER BY position", what);
+  const Statement select = connection.prepare("SELECT name, v_d, v_w, v_c FROM bicycles ORDER BY position", what);
   Use use(connection, select);
   while (use.row(what)) {
     BicycleSpeeds& speeds = identity.bicycles.emplace_back();
@@ -625,13 +620,9 @@ void write_row(const DatabaseHandle& connection, const BoundaryRecord& record) {
 
 }  // namespace
 
-void StudyDatabase::insert(const RunRecord& record) {
-  insert(std::span<const RunRecord>(&record, 1), {});
-}
+void StudyDatabase::insert(const RunRecord& record) { insert(std::span<const RunRecord>(&record, 1), {}); }
 
-void StudyDatabase::insert(const BoundaryRecord& record) {
-  insert({}, std::span<const BoundaryRecord>(&record, 1));
-}
+void StudyDatabase::insert(const BoundaryRecord& record) { insert({}, std::span<const BoundaryRecord>(&record, 1)); }
 
 void StudyDatabase::insert(std::span<const RunRecord> runs, std::span<const BoundaryRecord> boundaries) {
   const DatabaseHandle& connection = *connection_;
@@ -660,7 +651,8 @@ void StudyDatabase::for_each_run(const std::function<void(const RunRecord&)>& vi
     filtered.reset(statement);
     if (status != SQLITE_OK) connection.fail(what);
     // One read-only statement: nothing after the expression, nothing it could change.
-    if (std::string_view(tail).find_first_not_of(" \t\n") != std::string_view::npos || !sqlite3_stmt_readonly(statement))
+    if (std::string_view(tail).find_first_not_of(" \t\n") != std::string_view::npos ||
+        !sqlite3_stmt_readonly(statement))
       fail(connection.file, what);
   }
   Use use(connection, where.empty() ? connection.select_runs : filtered);

@@ -12,16 +12,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "whipple/common/json_path_watch.hpp"
 #include "description_text.hpp"
 #include "whipple/common/concat.hpp"
+#include "whipple/common/json_path_watch.hpp"
 #include "whipple/common/number_text.hpp"
+#include "whipple/common/value_range.hpp"
 #include "whipple/core/load_bicycle.hpp"
 #include "whipple/core/parameter_error.hpp"
 #include "whipple/core/parameter_fields.hpp"
 #include "whipple/core/parameters_json.hpp"
 #include "whipple/core/validate_parameters.hpp"
-#include "whipple/common/value_range.hpp"
 
 namespace whipple::study {
 
@@ -57,9 +57,7 @@ struct Reader {
   const std::string& source;
   const std::filesystem::path& base_dir;
 
-  [[noreturn]] void fail(std::string_view field, std::string_view rule) const {
-    detail::fail(source, field, rule);
-  }
+  [[noreturn]] void fail(std::string_view field, std::string_view rule) const { detail::fail(source, field, rule); }
 
   [[noreturn]] void wrong_type(const Json& value, std::string_view field, std::string_view expected) const {
     fail(field, concat({"must be ", expected, ", not ", value.type_name()}));
@@ -70,8 +68,7 @@ struct Reader {
   }
 
   /// The keys of `object` must be among `known`.
-  void check_keys(const Json& object, std::string_view field,
-                  std::initializer_list<std::string_view> known) const {
+  void check_keys(const Json& object, std::string_view field, std::initializer_list<std::string_view> known) const {
     for (const auto& [key, value] : object.items())
       if (std::find(known.begin(), known.end(), key) == known.end())
         fail(member_path(field, key), concat({"unknown key; expected one of: ", joined(known)}));
@@ -125,8 +122,7 @@ struct Reader {
 
   StartQuantity quantity(std::string_view name, std::string_view field) const {
     const std::optional<StartQuantity> quantity = start_quantity_from_string(std::string(name));
-    if (!quantity)
-      fail(field, concat({"unknown key; expected one of: ", quantity_names(kStartQuantities)}));
+    if (!quantity) fail(field, concat({"unknown key; expected one of: ", quantity_names(kStartQuantities)}));
     return *quantity;
   }
 
@@ -149,8 +145,7 @@ struct Reader {
 
   /// `object[key]` read by `read` into `target`, if present.
   template <typename T, typename Read>
-  void optional(const Json& object, std::string_view parent, std::string_view key, T& target,
-                Read read) const {
+  void optional(const Json& object, std::string_view parent, std::string_view key, T& target, Read read) const {
     if (const Json* value = find(object, key)) target = read(*value, member_path(parent, key));
   }
   void optional_number(const Json& object, std::string_view parent, std::string_view key, double& target) const {
@@ -219,8 +214,8 @@ std::vector<ParameterSet> read_bicycles(const Reader& reader, const Json& docume
 }
 
 /// A copy of `base` with `field` set to `value`, named "<name> <field>=<value>".
-ParameterSet varied_copy(const Reader& reader, const ParameterSet& base, const ParameterField& field,
-                         double value, const std::string& path, const ValidationOptions& options) {
+ParameterSet varied_copy(const Reader& reader, const ParameterSet& base, const ParameterField& field, double value,
+                         const std::string& path, const ValidationOptions& options) {
   ParameterSet copy = base;
   copy.values.*field.member = value;
   copy.name = concat({base.name, " ", field.name, "=", format_short(value)});
@@ -284,8 +279,7 @@ std::vector<GridAxis> read_grid(const Reader& reader, const Json& document) {
   return grid;
 }
 
-SampleRange read_range(const Reader& reader, const std::string& key, const Json& value,
-                       const std::string& field) {
+SampleRange read_range(const Reader& reader, const std::string& key, const Json& value, const std::string& field) {
   const StartQuantity quantity = reader.quantity(key, field);
   if (!value.is_array() || value.size() != 2) reader.wrong_type(value, field, "an array [min, max]");
   return {quantity, reader.number(value[0], element_path(field, 0)), reader.number(value[1], element_path(field, 1))};
@@ -316,9 +310,9 @@ Integrator read_integrator(const Reader& reader, const Json& value, const std::s
 }
 
 void read_simulation(const Reader& reader, const Json& document, StudyDescription& d) {
-  for (auto [key, target] : {std::pair{"max_duration", &d.max_duration}, std::pair{"output_step", &d.output_step},
-                             std::pair{"fall_limit", &d.fall_limit}, std::pair{"rtol", &d.rtol},
-                             std::pair{"atol", &d.atol}})
+  for (auto [key, target] :
+       {std::pair{"max_duration", &d.max_duration}, std::pair{"output_step", &d.output_step},
+        std::pair{"fall_limit", &d.fall_limit}, std::pair{"rtol", &d.rtol}, std::pair{"atol", &d.atol}})
     reader.optional_number(document, "", key, *target);
   reader.optional(document, "", "integrator", d.integrator,
                   [&](const Json& v, const std::string& f) { return read_integrator(reader, v, f); });
@@ -341,8 +335,9 @@ FateRules read_outcome(const Reader& reader, const Json& document) {
   for (const char* old : {"lean", "steer", "lean_rate", "steer_rate", "hold"})
     if (object->contains(old)) reader.fail(member_path("outcome", old), kFixedDurationRules);
   reader.check_keys(*object, "outcome", {"safety", "weave_tolerance", "steady_rate", "steady_hold"});
-  for (auto [key, target] : {std::pair{"safety", &rules.safety}, std::pair{"weave_tolerance", &rules.weave_tolerance},
-                             std::pair{"steady_rate", &rules.steady_rate}, std::pair{"steady_hold", &rules.steady_hold}})
+  for (auto [key, target] :
+       {std::pair{"safety", &rules.safety}, std::pair{"weave_tolerance", &rules.weave_tolerance},
+        std::pair{"steady_rate", &rules.steady_rate}, std::pair{"steady_hold", &rules.steady_hold}})
     reader.optional_number(*object, "outcome", key, *target);
   return rules;
 }
@@ -394,10 +389,10 @@ StudyDescription parse_study_description(std::string_view text, const std::strin
   const Json document = parse_document(text, source);
   const Reader reader{source, base_dir};
   if (Reader::find(document, "duration")) reader.fail("duration", kFixedDurationRules);
-  reader.check_keys(document, "",
-                    {"bicycle", "bicycles", "accept_measured_inertia", "vary", "start", "grid", "random",
-                     "max_duration", "output_step", "fall_limit", "integrator", "rtol", "atol", "max_steps", "outcome",
-                     "boundary"});
+  reader.check_keys(
+      document, "",
+      {"bicycle", "bicycles", "accept_measured_inertia", "vary", "start", "grid", "random", "max_duration",
+       "output_step", "fall_limit", "integrator", "rtol", "atol", "max_steps", "outcome", "boundary"});
   StudyDescription description;
   reader.optional(document, "", "accept_measured_inertia", description.accept_measured_inertia,
                   [&](const Json& v, const std::string& f) { return reader.boolean(v, f); });

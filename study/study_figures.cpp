@@ -14,9 +14,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string header_of(StartQuantity quantity) {
-  return concat({to_string(quantity), " [", unit_of(quantity), "]"});
-}
+std::string header_of(StartQuantity quantity) { return concat({to_string(quantity), " [", unit_of(quantity), "]"}); }
 
 /// The quantities a map is drawn over: the first two the grid or the sample varies.
 std::vector<StartQuantity> varied_quantities(const StudyDescription& description) {
@@ -72,7 +70,8 @@ std::vector<std::string> draw_study_figures(const std::filesystem::path& dir, co
       // Streamed from the database's cursor, the bicycle's runs alone: constant memory.
       const std::string outcomes_csv = concat({"outcomes", suffix, ".csv"});
       AtomicFileWriter outcomes(dir / outcomes_csv);
-      outcomes.write(concat({header_of(varied[0]), ",", header_of(varied[1]), ",outcome,time [s],final_speed [m/s]\n"}));
+      outcomes.write(
+          concat({header_of(varied[0]), ",", header_of(varied[1]), ",outcome,time [s],final_speed [m/s]\n"}));
       database.for_each_run(
           [&](const RunRecord& run) {
             if (!on_map(description, run)) return;
@@ -89,15 +88,22 @@ std::vector<std::string> draw_study_figures(const std::filesystem::path& dir, co
           },
           concat({"bicycle = ", sql_text(name)}));
       outcomes.commit();
-      figures.push_back({"outcome_map", concat({"outcome_map", suffix}), concat({"Outcomes: ", name}),
-                         {outcomes_csv, speeds_csv}, ""});
-      figures.push_back({"time_map", concat({"time_map", suffix}), concat({"Time to the outcome: ", name}),
-                         {outcomes_csv, speeds_csv}, ""});
+      figures.push_back({"outcome_map",
+                         concat({"outcome_map", suffix}),
+                         concat({"Outcomes: ", name}),
+                         {outcomes_csv, speeds_csv},
+                         ""});
+      figures.push_back({"time_map",
+                         concat({"time_map", suffix}),
+                         concat({"Time to the outcome: ", name}),
+                         {outcomes_csv, speeds_csv},
+                         ""});
     }
     if (description.boundary) {
       const BoundarySearch& search = *description.boundary;
       const std::string unit = concat({" [", unit_of(search.push), "]"});
-      CsvTable curve{{"speed [m/s]", "recovers" + unit, "does_not_recover" + unit, "linear_push" + unit, "converged"}, {}};
+      CsvTable curve{{"speed [m/s]", "recovers" + unit, "does_not_recover" + unit, "linear_push" + unit, "converged"},
+                     {}};
       // Every interval of recovering pushes, from the edges: one row per interval.
       CsvTable intervals{{"speed [m/s]", "from" + unit, "to" + unit}, {}};
       for (const BoundaryRecord& row : boundaries) {
@@ -105,7 +111,8 @@ std::vector<std::string> draw_study_figures(const std::filesystem::path& dir, co
         curve.rows.push_back({row.speed, row.recovers.value_or(kNaN), row.does_not_recover.value_or(kNaN),
                               row.linear_push.value_or(kNaN), row.converged ? 1.0 : 0.0});
         double from = 0.0;
-        bool recovering = !row.edges.empty() ? row.edges.front().at_low == Outcome::recovered : row.recovers.has_value();
+        bool recovering =
+            !row.edges.empty() ? row.edges.front().at_low == Outcome::recovered : row.recovers.has_value();
         for (const BoundaryEdge& edge : row.edges) {
           if (recovering) intervals.rows.push_back({row.speed, from, edge.low});
           from = edge.high;
@@ -117,8 +124,11 @@ std::vector<std::string> draw_study_figures(const std::filesystem::path& dir, co
       const std::string intervals_csv = concat({"recovering", suffix, ".csv"});
       write_csv(dir / boundary_csv, curve);
       write_csv(dir / intervals_csv, intervals);
-      figures.push_back({"boundary", concat({"boundary", suffix}), concat({"Recoverable push: ", name}),
-                         {boundary_csv, speeds_csv, intervals_csv}, header_of(search.push)});
+      figures.push_back({"boundary",
+                         concat({"boundary", suffix}),
+                         concat({"Recoverable push: ", name}),
+                         {boundary_csv, speeds_csv, intervals_csv},
+                         header_of(search.push)});
     }
   }
   if (figures.empty()) return {};

@@ -64,8 +64,7 @@ class MpiWorkers : public RemoteWorkers {
       if (waiting == 0) return std::nullopt;
     }
     const std::string text = receive_text(status);
-    if (status.MPI_TAG == kError)
-      throw ComputationError("MPI rank " + std::to_string(status.MPI_SOURCE) + ": " + text);
+    if (status.MPI_TAG == kError) throw ComputationError("MPI rank " + std::to_string(status.MPI_SOURCE) + ": " + text);
     const std::optional<Task> task = pool.take();
     send_task(task, status.MPI_SOURCE);
     if (!task) --active_;

@@ -22,16 +22,26 @@ std::optional<Enum> from_name(const std::string& text) {
 
 const char* to_string(Outcome outcome) {
   switch (outcome) {
-    case Outcome::recovered: return "recovered";
-    case Outcome::capsizes: return "capsizes";
-    case Outcome::weave_grows: return "weave_grows";
-    case Outcome::bounded_weave: return "bounded_weave";
-    case Outcome::steady_turn: return "steady_turn";
-    case Outcome::undecided: return "undecided";
-    case Outcome::fell: return "fell";
-    case Outcome::lifted: return "lifted";
-    case Outcome::failed: return "failed";
-    case Outcome::refused: return "refused";
+    case Outcome::recovered:
+      return "recovered";
+    case Outcome::capsizes:
+      return "capsizes";
+    case Outcome::weave_grows:
+      return "weave_grows";
+    case Outcome::bounded_weave:
+      return "bounded_weave";
+    case Outcome::steady_turn:
+      return "steady_turn";
+    case Outcome::undecided:
+      return "undecided";
+    case Outcome::fell:
+      return "fell";
+    case Outcome::lifted:
+      return "lifted";
+    case Outcome::failed:
+      return "failed";
+    case Outcome::refused:
+      return "refused";
   }
   return kOutside;
 }
@@ -40,12 +50,18 @@ std::optional<Outcome> outcome_from_string(const std::string& text) { return fro
 
 const char* to_string(StartQuantity quantity) {
   switch (quantity) {
-    case StartQuantity::speed: return "speed";
-    case StartQuantity::lean: return "lean";
-    case StartQuantity::steer: return "steer";
-    case StartQuantity::lean_rate: return "lean_rate";
-    case StartQuantity::steer_rate: return "steer_rate";
-    case StartQuantity::yaw: return "yaw";
+    case StartQuantity::speed:
+      return "speed";
+    case StartQuantity::lean:
+      return "lean";
+    case StartQuantity::steer:
+      return "steer";
+    case StartQuantity::lean_rate:
+      return "lean_rate";
+    case StartQuantity::steer_rate:
+      return "steer_rate";
+    case StartQuantity::yaw:
+      return "yaw";
   }
   return kOutside;
 }
@@ -56,24 +72,33 @@ std::optional<StartQuantity> start_quantity_from_string(const std::string& text)
 
 const char* unit_of(StartQuantity quantity) {
   switch (quantity) {
-    case StartQuantity::speed: return "m/s";
+    case StartQuantity::speed:
+      return "m/s";
     case StartQuantity::lean:
     case StartQuantity::steer:
-    case StartQuantity::yaw: return "rad";
+    case StartQuantity::yaw:
+      return "rad";
     case StartQuantity::lean_rate:
-    case StartQuantity::steer_rate: return "rad/s";
+    case StartQuantity::steer_rate:
+      return "rad/s";
   }
   return kOutside;
 }
 
 double& value_of(InitialConditions& start, StartQuantity quantity) {
   switch (quantity) {
-    case StartQuantity::speed: return start.v;
-    case StartQuantity::lean: return start.phi;
-    case StartQuantity::steer: return start.delta;
-    case StartQuantity::lean_rate: return start.phi_dot;
-    case StartQuantity::steer_rate: return start.delta_dot;
-    case StartQuantity::yaw: return start.psi;
+    case StartQuantity::speed:
+      return start.v;
+    case StartQuantity::lean:
+      return start.phi;
+    case StartQuantity::steer:
+      return start.delta;
+    case StartQuantity::lean_rate:
+      return start.phi_dot;
+    case StartQuantity::steer_rate:
+      return start.delta_dot;
+    case StartQuantity::yaw:
+      return start.psi;
   }
   return start.v;  // unreachable for a value of the enumeration
 }

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "remote_workers.hpp"
-#include "worker_pool.hpp"
 #include "whipple/common/concat.hpp"
+#include "worker_pool.hpp"
 
 #include "whipple/common/build_info.hpp"
 #include "whipple/common/version.hpp"
@@ -26,12 +26,12 @@ StudyDatabase open_or_create(const StudyDescription& description, const std::fil
   const std::filesystem::path file = StudyDatabase::file_in(dir);
   StudyIdentity identity = study_identity(description);
   if (!std::filesystem::exists(file)) return StudyDatabase::create(dir, std::move(identity));
-  if (!options.resume)
-    throw StudyDatabaseError(file.string() + ": holds a study already; --resume continues it");
+  if (!options.resume) throw StudyDatabaseError(file.string() + ": holds a study already; --resume continues it");
   StudyDatabase database = StudyDatabase::open(dir);
   if (database.identity().version != identity.version)  // every row's hash covers the version
-    throw StudyDatabaseError(concat({file.string(), ": made by whipple ", database.identity().version, ", this is ",
-                                     identity.version, ": resume it with that version, or start it anew in another folder"}));
+    throw StudyDatabaseError(
+        concat({file.string(), ": made by whipple ", database.identity().version, ", this is ", identity.version,
+                ": resume it with that version, or start it anew in another folder"}));
   if (database.identity().description_hash != identity.description_hash ||
       database.identity().description != identity.description)
     throw StudyDatabaseError(file.string() + ": holds another study (description hash " +
@@ -47,8 +47,7 @@ std::vector<Task> missing_tasks(const StudyDescription& description, const std::
   const std::string file = StudyDatabase::file_in(dir).string();
   std::vector<bool> boundary_done(static_cast<std::size_t>(description.boundary_count()));
   for (const RowKey& row : database.boundary_keys()) {
-    if (row.index < 0 || row.index >= description.boundary_count() ||
-        row.hash != boundary_hash(description, row.index))
+    if (row.index < 0 || row.index >= description.boundary_count() || row.hash != boundary_hash(description, row.index))
       throw StudyDatabaseError(file + ": boundary row " + std::to_string(row.index) + " does not belong to this study");
     boundary_done[static_cast<std::size_t>(row.index)] = true;
   }
@@ -173,8 +172,8 @@ StudyRunReport run_study(const StudyDescription& description, const std::filesys
     ++report.done_now;
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (options.progress)
-      options.progress({report.done_before + report.done_now, report.total, report.done_now, batch.committed(),
-                        report.seconds});
+      options.progress(
+          {report.done_before + report.done_now, report.total, report.done_now, batch.committed(), report.seconds});
     if (options.interrupt && options.interrupt()) {
       report.interrupted = true;
       break;

@@ -19,10 +19,12 @@ std::filesystem::path lock_file(const std::filesystem::path& dir) { return dir /
 StudyWriterLock::StudyWriterLock(const std::filesystem::path& dir) {
   const std::filesystem::path file = lock_file(dir);
   descriptor_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (descriptor_ < 0) throw StudyDatabaseError(concat({file.string(), ": cannot make the lock file: ", std::strerror(errno)}));
+  if (descriptor_ < 0)
+    throw StudyDatabaseError(concat({file.string(), ": cannot make the lock file: ", std::strerror(errno)}));
   if (::flock(descriptor_, LOCK_EX | LOCK_NB) != 0) {
     ::close(descriptor_);
-    throw StudyDatabaseError(concat({dir.string(), ": another whipple process is writing this study; "
+    throw StudyDatabaseError(concat({dir.string(),
+                                     ": another whipple process is writing this study; "
                                      "`whipple study status` says how far it is"}));
   }
 }

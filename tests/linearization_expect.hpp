@@ -39,8 +39,8 @@ inline void expect_agreement(std::string_view bicycle, const validation::Lineari
   EXPECT_LT(check.numerical.max_coupling_to_ignorable, kCouplingLimit) << bicycle;
   std::cout << "[ digits   ] " << bicycle << " " << method_name(method) << ": M " << check.digits.M << ", C1 "
             << check.digits.C1 << ", K0 " << check.digits.K0 << ", K2 " << check.digits.K2 << ", eigenvalues "
-            << check.digits.eigenvalues << "; fit residual " << check.numerical.fit.relative_residual
-            << ", coupling " << check.numerical.max_coupling_to_ignorable << "\n";
+            << check.digits.eigenvalues << "; fit residual " << check.numerical.fit.relative_residual << ", coupling "
+            << check.numerical.max_coupling_to_ignorable << "\n";
 }
 
 }  // namespace whipple::test

@@ -30,20 +30,17 @@ inline double scaled_error(double expected, double actual) {
 /// prints both matrices and actual - expected with 17 significant digits.
 template <class DerivedE, class DerivedA>
 ::testing::AssertionResult matrices_near(const Eigen::MatrixBase<DerivedE>& expected,
-                                         const Eigen::MatrixBase<DerivedA>& actual,
-                                         double tolerance) {
+                                         const Eigen::MatrixBase<DerivedA>& actual, double tolerance) {
   if (expected.rows() != actual.rows() || expected.cols() != actual.cols())
-    return ::testing::AssertionFailure()
-           << "size mismatch: expected " << expected.rows() << "x" << expected.cols()
-           << ", actual " << actual.rows() << "x" << actual.cols();
+    return ::testing::AssertionFailure() << "size mismatch: expected " << expected.rows() << "x" << expected.cols()
+                                         << ", actual " << actual.rows() << "x" << actual.cols();
   for (Eigen::Index i = 0; i < expected.rows(); ++i)
     for (Eigen::Index j = 0; j < expected.cols(); ++j) {
       const double e = expected(i, j), a = actual(i, j);
       if (scaled_error(e, a) <= tolerance) continue;  // false for NaN: fails below
       std::ostringstream out;
-      out << std::setprecision(17) << "entry (" << i << ", " << j << "): expected " << e
-          << ", actual " << a << ", scaled error " << scaled_error(e, a) << " > tolerance "
-          << tolerance << "\nexpected =\n"
+      out << std::setprecision(17) << "entry (" << i << ", " << j << "): expected " << e << ", actual " << a
+          << ", scaled error " << scaled_error(e, a) << " > tolerance " << tolerance << "\nexpected =\n"
           << expected << "\nactual =\n"
           << actual << "\nactual - expected =\n"
           << (actual - expected);
@@ -74,8 +71,10 @@ class DigitsReport {
   /// Records and prints the summary ("exact" when every value agreed to kExactDigits).
   void report() const {
     std::ostringstream text;
-    if (fewest_ >= validation::kExactDigits) text << "exact";
-    else text << std::fixed << std::setprecision(1) << fewest_;
+    if (fewest_ >= validation::kExactDigits)
+      text << "exact";
+    else
+      text << std::fixed << std::setprecision(1) << fewest_;
     ::testing::Test::RecordProperty("digits " + label_, text.str());
     std::cout << "digits " << label_ << ": " << text.str() << " over " << count_ << " values\n";
   }

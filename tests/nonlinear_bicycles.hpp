@@ -21,8 +21,7 @@ namespace whipple::test {
 inline std::vector<ParameterSet> nonlinear_bicycles() {
   std::vector<ParameterSet> bicycles = {benchmark_bicycle(), simplified_benchmark_bicycle()};
   std::vector<std::filesystem::path> files;
-  for (const auto& entry :
-       std::filesystem::directory_iterator(whipple::data_directory() / "bicycles")) {
+  for (const auto& entry : std::filesystem::directory_iterator(whipple::data_directory() / "bicycles")) {
     const std::filesystem::path& path = entry.path();
     if (path.extension() == ".txt" && path.stem().string().rfind("LICENSE", 0) != 0) {
       files.push_back(path);
@@ -52,8 +51,7 @@ inline EomCoordinates<double> lean_steer(double phi, double delta) {
 }
 
 /// The three independent speeds with forward speed v (v = -rR dtheta_R/dt, section 3(b)).
-inline EomSpeeds<double> speeds(const BicycleParameters& p, double phi_dot, double delta_dot,
-                                double v) {
+inline EomSpeeds<double> speeds(const BicycleParameters& p, double phi_dot, double delta_dot, double v) {
   return EomSpeeds<double>(phi_dot, delta_dot, -v / p.rR);
 }
 

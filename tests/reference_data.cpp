@@ -20,8 +20,7 @@ validation::PaperMatrices reference_matrices(std::string_view file) {
   return validation::read_paper_matrices(kData / "reference" / file);
 }
 
-validation::PaperEigenvalueTable reference_eigenvalue_table(std::string_view weave_file,
-                                                            std::string_view real_file) {
+validation::PaperEigenvalueTable reference_eigenvalue_table(std::string_view weave_file, std::string_view real_file) {
   return validation::read_eigenvalue_table(kData / "reference" / weave_file, kData / "reference" / real_file);
 }
 

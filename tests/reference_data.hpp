@@ -28,8 +28,7 @@ constexpr double kPrintedTolerance = 1e-13;
 /// not have the expected layout.
 validation::PaperMatrices reference_matrices(std::string_view file);
 /// A weave table (Table 2(b) or 3) joined row by row with its real-root table (2(c) or 4).
-validation::PaperEigenvalueTable reference_eigenvalue_table(std::string_view weave_file,
-                                                            std::string_view real_file);
+validation::PaperEigenvalueTable reference_eigenvalue_table(std::string_view weave_file, std::string_view real_file);
 validation::PaperCharacteristicValues reference_characteristic_values(std::string_view file);
 
 /// The bicycles the linear tests run on: the built-in benchmark and simplified benchmark,

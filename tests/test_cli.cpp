@@ -92,7 +92,8 @@ TEST_F(CommandTest, SpeedsJsonGivesTheCriticalSpeedsAndNullWhereAbsent) {
   const auto skate_json = parse(whipple("speeds --json --bicycle " + skate.string()));
   const whipple::ParameterSet tms = whipple::load_bicycle(skate.string());
   const auto tms_speeds = whipple::critical_speeds(whipple::linear_model(tms.values), tms.values.g);
-  for (const auto& [key, value] : {std::pair{"v_d", tms_speeds.v_d}, {"v_w", tms_speeds.v_w}, {"v_c", tms_speeds.v_c}}) {
+  for (const auto& [key, value] :
+       {std::pair{"v_d", tms_speeds.v_d}, {"v_w", tms_speeds.v_w}, {"v_c", tms_speeds.v_c}}) {
     if (value) {
       EXPECT_EQ(skate_json[key].get<double>(), *value) << key;
     } else {

@@ -81,15 +81,15 @@ TEST_F(CommandTest, EomHasHelp) {
 TEST_F(CommandTest, EomBadInputExitsWithStatus2AndOneLine) {
   const std::string speeds = " --speeds 0,0,-15";
   const std::string upright = " --coordinates 0,0,0,0,0,0,0";
-  expect_bad_input("eom" + speeds);                                          // no coordinates
-  expect_bad_input("eom" + upright);                                         // no speeds
-  expect_bad_input("eom --coordinates 0,0,0,0,0,0" + speeds);                // 6 values
-  expect_bad_input("eom --coordinates 0,0,0,0,0,0,0,0" + speeds);            // 8 values
-  expect_bad_input("eom --coordinates 0,0,0,0,0,0,0, " + speeds);           // empty 8th
-  expect_bad_input("eom" + upright + " --speeds 0,0");                       // 2 speeds
-  expect_bad_input("eom --coordinates 0,0,0,nan,0,0,0" + speeds);            // non-finite
+  expect_bad_input("eom" + speeds);                                // no coordinates
+  expect_bad_input("eom" + upright);                               // no speeds
+  expect_bad_input("eom --coordinates 0,0,0,0,0,0" + speeds);      // 6 values
+  expect_bad_input("eom --coordinates 0,0,0,0,0,0,0,0" + speeds);  // 8 values
+  expect_bad_input("eom --coordinates 0,0,0,0,0,0,0, " + speeds);  // empty 8th
+  expect_bad_input("eom" + upright + " --speeds 0,0");             // 2 speeds
+  expect_bad_input("eom --coordinates 0,0,0,nan,0,0,0" + speeds);  // non-finite
   expect_bad_input("eom" + upright + " --speeds 0,inf,-15");
-  expect_bad_input("eom --coordinates 0,0,0,lean,0,0,0" + speeds);           // not a number
+  expect_bad_input("eom --coordinates 0,0,0,lean,0,0,0" + speeds);  // not a number
   expect_bad_input("eom --bicycle no-such-bicycle" + upright + speeds);
 }
 

@@ -70,7 +70,8 @@ TEST_F(CommandTest, MeasuredInertiaStudyRefusedWithoutTheWaiverAndRunWithIt) {
   EXPECT_NE(refusal.find("--accept-measured-inertia"), std::string::npos) << refusal;
 
   // The progress meter shares stderr: the warning is its first line, and the only warning.
-  const std::string warning = "whipple: warning: BrowserBenchmark: rear frame B (IBxx, IByy, IBzz, IBxz): principal moments ";
+  const std::string warning =
+      "whipple: warning: BrowserBenchmark: rear frame B (IBxx, IByy, IBzz, IBxz): principal moments ";
   const std::string folder = (dir_ / "study").string();
   const CommandRun run = whipple("study --accept-measured-inertia --bicycle " + kBrowser + runs + folder);
   ASSERT_EQ(run.status, 0) << run.err;
@@ -127,10 +128,10 @@ TEST_F(CommandTest, MassMatrixSingularOnTheAllowedMotionsIsRefusedNamingTheBicyc
   // off the line and the lean carries a little kinetic energy: the model is then regular, if
   // ill-conditioned.)
   std::string text;
-  for (const char* line : {"w = 1", "c = 0.08", "lam = 0.3", "g = 9.81", "rR = 0.3", "mR = 0", "IRxx = 0", "IRyy = 0",
-                           "xB = 0", "zB = 0", "mB = 1", "IBxx = 0", "IByy = 0", "IBzz = 0", "IBxz = 0", "xH = 0.9",
-                           "zH = -0.7", "mH = 0", "IHxx = 0", "IHyy = 0", "IHzz = 0", "IHxz = 0", "rF = 0.35", "mF = 0",
-                           "IFxx = 0", "IFyy = 0"})
+  for (const char* line :
+       {"w = 1",    "c = 0.08", "lam = 0.3", "g = 9.81", "rR = 0.3",  "mR = 0",   "IRxx = 0", "IRyy = 0",  "xB = 0",
+        "zB = 0",   "mB = 1",   "IBxx = 0",  "IByy = 0", "IBzz = 0",  "IBxz = 0", "xH = 0.9", "zH = -0.7", "mH = 0",
+        "IHxx = 0", "IHyy = 0", "IHzz = 0",  "IHxz = 0", "rF = 0.35", "mF = 0",   "IFxx = 0", "IFyy = 0"})
     text += std::string(line) + "\n";
   const std::string file = write("PointAtContact.txt", text).string();
   const std::string commands[] = {"simulate", "simulate --integrator erk",

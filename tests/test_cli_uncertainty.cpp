@@ -103,9 +103,9 @@ TEST_F(UncertaintyCommand, FigureWithBands) {
     const CommandRun run = whipple(std::string("eigen --speeds 0:10:0.1 ") + method + " --figure " + folder.string() +
                                    " --bicycle " + bicycle("FisherBenchmark.txt"));
     ASSERT_EQ(run.status, 0) << run.err;
-    for (const char* file : {"eigenvalues_uncertainty.png", "eigenvalues_uncertainty.svg",
-                             "eigenvalues_uncertainty.csv", "eigenvalues_uncertainty_speeds.csv",
-                             "eigenvalues_uncertainty_bands.csv"})
+    for (const char* file :
+         {"eigenvalues_uncertainty.png", "eigenvalues_uncertainty.svg", "eigenvalues_uncertainty.csv",
+          "eigenvalues_uncertainty_speeds.csv", "eigenvalues_uncertainty_bands.csv"})
       EXPECT_TRUE(fs::is_regular_file(folder / file)) << method << " " << file;
     EXPECT_NE(run.out.find("figure: "), std::string::npos) << run.out;
   }

@@ -65,8 +65,8 @@ OscillatorRun run_oscillator(double rtol, double t_end, int between) {
   double t_old = 0.0, y[2];
   while (erk.t() < t_end) {
     EXPECT_EQ(erk.step(), AdvanceOutcome::reached) << erk.failure_message();
-    run.step_error = std::max({run.step_error, std::abs(erk.y()[0] - std::cos(erk.t())),
-                               std::abs(erk.y()[1] + std::sin(erk.t()))});
+    run.step_error =
+        std::max({run.step_error, std::abs(erk.y()[0] - std::cos(erk.t())), std::abs(erk.y()[1] + std::sin(erk.t()))});
     for (int j = 1; j < between; ++j) {
       const double t = t_old + (erk.t() - t_old) * j / between;
       erk.interpolate(t, y);
@@ -91,8 +91,8 @@ TEST(ErkIntegrator, ErrorFallsWithTheToleranceAtStepsAndBetweenThem) {
     // Proportionality: two decades of rtol buy at least one and a half of error.
     EXPECT_LT(run.step_error, previous / 30.0) << "rtol " << rtol;
     previous = run.step_error;
-    std::printf("rtol %.0e: %ld steps, error at the steps %.2e, between them %.2e\n", rtol, run.steps,
-                run.step_error, run.dense_error);
+    std::printf("rtol %.0e: %ld steps, error at the steps %.2e, between them %.2e\n", rtol, run.steps, run.step_error,
+                run.dense_error);
   }
 }
 
@@ -169,11 +169,12 @@ TEST(ErkIntegrator, ARootFunctionThatIsNotFiniteFailsTheStep) {
 }
 
 TEST(ErkIntegrator, ARightHandSideThatThrowsFailsTheStepWithItsMessage) {
-  ErkIntegrator erk([](double t, const double* y, double* y_dot) {
-                      if (t > 0.5) throw std::runtime_error("no state here");
-                      oscillator(t, y, y_dot);
-                    },
-                    0.0, {1.0, 0.0}, settings(1e-8));
+  ErkIntegrator erk(
+      [](double t, const double* y, double* y_dot) {
+        if (t > 0.5) throw std::runtime_error("no state here");
+        oscillator(t, y, y_dot);
+      },
+      0.0, {1.0, 0.0}, settings(1e-8));
   AdvanceOutcome outcome = AdvanceOutcome::reached;
   while (outcome == AdvanceOutcome::reached) outcome = erk.step();
   EXPECT_EQ(outcome, AdvanceOutcome::failed);
@@ -190,14 +191,15 @@ TEST(ErkIntegrator, AStateTheRightHandSideRefusesIsTriedAgainWithAShorterStep) {
   // beyond the configurations it can hold: the steps there are retried shorter and the run
   // reaches its end with the accuracy of an undisturbed one (4.7 rtol measured above).
   int refusals = 3;
-  ErkIntegrator erk([&](double t, const double* y, double* y_dot) {
-                      if (t > 0.5 && refusals > 0) {
-                        --refusals;
-                        throw RecoverableCallbackError("no state here");
-                      }
-                      oscillator(t, y, y_dot);
-                    },
-                    0.0, {1.0, 0.0}, settings(1e-10));
+  ErkIntegrator erk(
+      [&](double t, const double* y, double* y_dot) {
+        if (t > 0.5 && refusals > 0) {
+          --refusals;
+          throw RecoverableCallbackError("no state here");
+        }
+        oscillator(t, y, y_dot);
+      },
+      0.0, {1.0, 0.0}, settings(1e-10));
   erk.set_stop_time(3.0);
   while (erk.t() < 3.0) ASSERT_EQ(erk.step(), AdvanceOutcome::reached) << erk.failure_message();
   EXPECT_EQ(refusals, 0);
@@ -208,11 +210,12 @@ TEST(ErkIntegrator, AStateTheRightHandSideRefusesIsTriedAgainWithAShorterStep) {
 TEST(ErkIntegrator, AStateRefusedAtEveryStepSizeEndsInAFailureNamingIt) {
   // Every state at t >= 1 is refused: the steps shrink towards t = 1 until the step size
   // underflows, and the message says what the right-hand side said.
-  ErkIntegrator erk([](double t, const double* y, double* y_dot) {
-                      if (t >= 1.0) throw RecoverableCallbackError("the wheel left the ground");
-                      oscillator(t, y, y_dot);
-                    },
-                    0.0, {1.0, 0.0}, settings(1e-10));
+  ErkIntegrator erk(
+      [](double t, const double* y, double* y_dot) {
+        if (t >= 1.0) throw RecoverableCallbackError("the wheel left the ground");
+        oscillator(t, y, y_dot);
+      },
+      0.0, {1.0, 0.0}, settings(1e-10));
   erk.set_stop_time(3.0);
   AdvanceOutcome outcome = AdvanceOutcome::reached;
   while (outcome == AdvanceOutcome::reached && erk.steps() < 100000) outcome = erk.step();

@@ -44,25 +44,22 @@ TEST_P(linearBicyclesEach, FiniteMatricesAndEigenpairs) {
     const Eigen::Matrix4d A = state_matrix(model, v, bicycle.values.g);
     const double norm_A = A.cwiseAbs().rowwise().sum().maxCoeff();  // infinity norm
     for (const Eigenpair& p : eigen_analysis(model, v, bicycle.values.g).pairs) {
-      EXPECT_TRUE(std::isfinite(p.value.real()) && std::isfinite(p.value.imag()))
-          << "v = " << v << ": " << p.value;
+      EXPECT_TRUE(std::isfinite(p.value.real()) && std::isfinite(p.value.imag())) << "v = " << v << ": " << p.value;
       EXPECT_NEAR(p.vector.norm(), 1.0, 4.0 * std::numeric_limits<double>::epsilon());
       // A true eigenvector: x = (q, lambda q) is the null vector of P(lambda) (6.5), so
       // A x - lambda x = (0, -M^-1 P(lambda) q), zero up to the rounding of P's entries
       // (a few eps of their size) amplified by M^-1: eps times cond(M) in units of |A|.
-      const double residual = (A * p.vector - p.value * p.vector).norm() /
-                              (norm_A + std::abs(p.value));
+      const double residual = (A * p.vector - p.value * p.vector).norm() / (norm_A + std::abs(p.value));
       worst = std::max(worst, residual);
-      EXPECT_LE(residual, tolerance)
-          << "v = " << v << ", lambda = " << p.value;
+      EXPECT_LE(residual, tolerance) << "v = " << v << ", lambda = " << p.value;
     }
   }
-  std::cout << "eigenpairs " << bicycle.name << ": worst |A x - lambda x| / (|A| + |lambda|) = "
-            << worst / std::numeric_limits<double>::epsilon() << " eps\n";
+  std::cout << "eigenpairs " << bicycle.name
+            << ": worst |A x - lambda x| / (|A| + |lambda|) = " << worst / std::numeric_limits<double>::epsilon()
+            << " eps\n";
 }
 
-INSTANTIATE_TEST_SUITE_P(, linearBicyclesEach, ::testing::ValuesIn(test::test_bicycles().loaded),
-                         test::bicycle_name);
+INSTANTIATE_TEST_SUITE_P(, linearBicyclesEach, ::testing::ValuesIn(test::test_bicycles().loaded), test::bicycle_name);
 
 TEST(linearBicycles, TwoMassSkateHasNoGyrostaticTerms) {
   // (A 18) with rR = rF = 0 and IRyy = IFyy = 0: no spin momentum, S = 0 (not 0/0).

@@ -31,12 +31,11 @@ using test::scaled_error;
 constexpr int kWeaveSlot = 0, kCapsizeSlot = 2;  // slots at v >= 0 (EigenAnalysis)
 
 int weave_count(const EigenAnalysis& e) {
-  return static_cast<int>(std::count_if(e.pairs.begin(), e.pairs.end(),
-                                        [](const Eigenpair& p) { return p.mode == Mode::weave; }));
+  return static_cast<int>(
+      std::count_if(e.pairs.begin(), e.pairs.end(), [](const Eigenpair& p) { return p.mode == Mode::weave; }));
 }
 
-void expect_printed(const char* name, double printed, std::optional<double> computed,
-                    test::DigitsReport& digits) {
+void expect_printed(const char* name, double printed, std::optional<double> computed, test::DigitsReport& digits) {
   ASSERT_TRUE(computed.has_value()) << name << " absent";
   EXPECT_LE(scaled_error(printed, *computed), kPrintedTolerance)
       << name << ": printed " << printed << ", computed " << *computed;
@@ -44,8 +43,7 @@ void expect_printed(const char* name, double printed, std::optional<double> comp
 }
 
 TEST(linearCriticalSpeeds, BenchmarkTable2a) {
-  const validation::PaperCharacteristicValues printed =
-      test::reference_characteristic_values("benchmark_table2a.json");
+  const validation::PaperCharacteristicValues printed = test::reference_characteristic_values("benchmark_table2a.json");
   SCOPED_TRACE(printed.source);
   const ParameterSet bicycle = benchmark_bicycle();
   const LinearModel model = linear_model(bicycle.values);
@@ -66,8 +64,7 @@ TEST(linearCriticalSpeeds, BenchmarkTable2a) {
   const EigenAnalysis at_w = eigen_analysis(model, *speeds.v_w, g);
   ASSERT_EQ(at_w.pairs[kWeaveSlot].mode, Mode::weave);
   expect_printed("Re lambda_w", printed.lambda_w_re, at_w.pairs[kWeaveSlot].value.real(), root_digits);
-  expect_printed("Im lambda_w (eigenvalue)", printed.lambda_w_im, at_w.pairs[kWeaveSlot].value.imag(),
-                 root_digits);
+  expect_printed("Im lambda_w (eigenvalue)", printed.lambda_w_im, at_w.pairs[kWeaveSlot].value.imag(), root_digits);
   const EigenAnalysis at_c = eigen_analysis(model, *speeds.v_c, g);
   ASSERT_EQ(at_c.pairs[kCapsizeSlot].mode, Mode::capsize);
   EXPECT_EQ(at_c.pairs[kCapsizeSlot].value.imag(), 0.0);
@@ -114,12 +111,14 @@ TEST_P(linearCriticalSpeedsEveryBicycle, EachSpeedFoundIsItsEvent) {
   }
   const auto text = [](std::optional<double> v) {
     std::ostringstream out;
-    if (v) out << std::setprecision(15) << *v;
-    else out << "absent";
+    if (v)
+      out << std::setprecision(15) << *v;
+    else
+      out << "absent";
     return out.str();
   };
-  std::cout << "critical speeds " << bicycle.name << ": v_d = " << text(speeds.v_d)
-            << ", v_w = " << text(speeds.v_w) << ", v_c = " << text(speeds.v_c) << "\n";
+  std::cout << "critical speeds " << bicycle.name << ": v_d = " << text(speeds.v_d) << ", v_w = " << text(speeds.v_w)
+            << ", v_c = " << text(speeds.v_c) << "\n";
 }
 
 // The two-mass skate has a weave that forms and stabilizes but no capsize speed. A root
@@ -139,8 +138,7 @@ TEST(linearCriticalSpeeds, TwoMassSkateHasNoCapsizeSpeed) {
     // The two products of the 2x2 determinant cancel their v^2 parts; each carries a
     // rounding of a few eps of its size.
     const double products = std::abs(K(0, 0) * K(1, 1)) + std::abs(K(0, 1) * K(1, 0));
-    EXPECT_NEAR(K.determinant(), a0_at_0, 8.0 * std::numeric_limits<double>::epsilon() * products)
-        << "v = " << v;
+    EXPECT_NEAR(K.determinant(), a0_at_0, 8.0 * std::numeric_limits<double>::epsilon() * products) << "v = " << v;
   }
   const CriticalSpeeds speeds = critical_speeds(model, g);
   EXPECT_FALSE(speeds.v_c.has_value()) << *speeds.v_c;
@@ -167,8 +165,8 @@ TEST(linearCriticalSpeeds, BrentRefusesAnIntervalWithoutASignChange) {
   EXPECT_NEAR(root, std::numbers::pi / 2, 4.0 * std::numeric_limits<double>::epsilon() * 2.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(, linearCriticalSpeedsEveryBicycle,
-                         ::testing::ValuesIn(test::test_bicycles().loaded), test::bicycle_name);
+INSTANTIATE_TEST_SUITE_P(, linearCriticalSpeedsEveryBicycle, ::testing::ValuesIn(test::test_bicycles().loaded),
+                         test::bicycle_name);
 
 }  // namespace
 }  // namespace whipple

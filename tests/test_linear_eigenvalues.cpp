@@ -27,11 +27,9 @@ using test::scaled_error;
 // The documented slots at v >= 0 (EigenAnalysis): 0, 1 the weave pair (Im > 0 first) or,
 // below v_d, the falling members of the capsize and castering pendulum pairs; 2 capsize;
 // 3 castering.
-constexpr int kWeave = 0, kFallingCapsize = 0, kFallingCastering = 1, kCapsize = 2,
-              kCastering = 3;
+constexpr int kWeave = 0, kFallingCapsize = 0, kFallingCastering = 1, kCapsize = 2, kCastering = 3;
 
-void expect_real_root(const EigenAnalysis& e, int slot, Mode mode, double printed,
-                      test::DigitsReport& digits) {
+void expect_real_root(const EigenAnalysis& e, int slot, Mode mode, double printed, test::DigitsReport& digits) {
   const Eigenpair& pair = e.pairs[slot];
   SCOPED_TRACE("slot " + std::to_string(slot));
   EXPECT_EQ(pair.mode, mode) << to_string(pair.mode);
@@ -44,8 +42,8 @@ void expect_real_root(const EigenAnalysis& e, int slot, Mode mode, double printe
 // Runs check(row, eigen-analysis at row.v, digits) on every row of `table`, then reports
 // the fewest digits under `label`.
 template <class Check>
-void check_rows(const ParameterSet& bicycle, const validation::PaperEigenvalueTable& table,
-                const std::string& label, Check&& check) {
+void check_rows(const ParameterSet& bicycle, const validation::PaperEigenvalueTable& table, const std::string& label,
+                Check&& check) {
   SCOPED_TRACE(table.weave_source + "; " + table.real_source);
   const LinearModel model = linear_model(bicycle.values);
   test::DigitsReport digits(label);
@@ -57,12 +55,10 @@ void check_rows(const ParameterSet& bicycle, const validation::PaperEigenvalueTa
 }
 
 // Table 2(b) or Table 3: the weave pair at each printed speed; "–" means no weave.
-void expect_weave_table(const ParameterSet& bicycle, const std::string& weave_file,
-                        const std::string& real_file) {
-  const auto check = [](const validation::PaperEigenvalueRow& row, const EigenAnalysis& e,
-                        test::DigitsReport& digits) {
-    const auto weave = std::count_if(e.pairs.begin(), e.pairs.end(),
-                                     [](const Eigenpair& p) { return p.mode == Mode::weave; });
+void expect_weave_table(const ParameterSet& bicycle, const std::string& weave_file, const std::string& real_file) {
+  const auto check = [](const validation::PaperEigenvalueRow& row, const EigenAnalysis& e, test::DigitsReport& digits) {
+    const auto weave =
+        std::count_if(e.pairs.begin(), e.pairs.end(), [](const Eigenpair& p) { return p.mode == Mode::weave; });
     if (!row.weave) {
       EXPECT_EQ(weave, 0);
       return;
@@ -84,10 +80,8 @@ void expect_weave_table(const ParameterSet& bicycle, const std::string& weave_fi
 // Table 2(c) or Table 4: capsize and castering at each printed speed. A "± x" row holds
 // pendulum pairs: each stable member in the capsize (castering) slot, the falling one in
 // the slot that later joins the weave.
-void expect_real_table(const ParameterSet& bicycle, const std::string& weave_file,
-                       const std::string& real_file) {
-  const auto check = [](const validation::PaperEigenvalueRow& row, const EigenAnalysis& e,
-                        test::DigitsReport& digits) {
+void expect_real_table(const ParameterSet& bicycle, const std::string& weave_file, const std::string& real_file) {
+  const auto check = [](const validation::PaperEigenvalueRow& row, const EigenAnalysis& e, test::DigitsReport& digits) {
     if (row.plus_minus) {
       expect_real_root(e, kCapsize, Mode::capsize, -row.capsize, digits);
       expect_real_root(e, kFallingCapsize, Mode::capsize, row.capsize, digits);
@@ -118,8 +112,7 @@ TEST(linearEigenvalues, SimplifiedCapsizeCasteringTable4) {
 }
 
 TEST(linearEigenvalues, BenchmarkPendulumPairsTable2a) {
-  const validation::PaperCharacteristicValues printed =
-      test::reference_characteristic_values("benchmark_table2a.json");
+  const validation::PaperCharacteristicValues printed = test::reference_characteristic_values("benchmark_table2a.json");
   SCOPED_TRACE(printed.source);
   const ParameterSet bicycle = benchmark_bicycle();
   const EigenAnalysis e = eigen_analysis(linear_model(bicycle.values), 0.0, bicycle.values.g);
@@ -156,13 +149,14 @@ TEST(linearEigenvalues, NegativeSpeedGivesNegatedEigenvalues) {
         const Eigenpair& b = backward.pairs[(k + 2) % 4];
         const double error = std::abs(b.value + f.value) / scale;
         worst = std::max(worst, error);
-        EXPECT_LE(error, kTolerance) << "v = " << v << ", slot " << k << ": " << f.value
-                                     << " at v, " << b.value << " at -v";
+        EXPECT_LE(error, kTolerance) << "v = " << v << ", slot " << k << ": " << f.value << " at v, " << b.value
+                                     << " at -v";
         EXPECT_EQ(b.mode, f.mode) << "v = " << v << ", slot " << k;
       }
     }
-    std::cout << "symmetry " << bicycle.name << ": worst |lambda(-v) + lambda(v)| / max|lambda| = "
-              << worst / std::numeric_limits<double>::epsilon() << " eps\n";
+    std::cout << "symmetry " << bicycle.name
+              << ": worst |lambda(-v) + lambda(v)| / max|lambda| = " << worst / std::numeric_limits<double>::epsilon()
+              << " eps\n";
   }
 }
 

@@ -61,8 +61,7 @@ TEST_P(linearModes, SlotsAndLabelsFollowEachRootAcrossASweep) {
       if (e.pairs[k].value != single.pairs[k].value) ++failures;
       EXPECT_EQ(e.pairs[k].value, single.pairs[k].value) << at << ", slot " << k;
       if (e.pairs[k].mode != modes[k]) ++failures;
-      EXPECT_EQ(e.pairs[k].mode, modes[k]) << at << ", slot " << k << ": "
-                                           << to_string(e.pairs[k].mode);
+      EXPECT_EQ(e.pairs[k].mode, modes[k]) << at << ", slot " << k << ": " << to_string(e.pairs[k].mode);
     }
     // Within each pair: two real roots keep their order (the falling capsize root below
     // the falling castering one, the capsize root above the castering one), or the pair
@@ -89,8 +88,8 @@ TEST_P(linearModes, SlotsAndLabelsFollowEachRootAcrossASweep) {
         if (j == k || j == partner(k)) continue;
         const double other = std::abs(e.pairs[k].value - previous.pairs[j].value);
         if (!(step < other)) ++failures;
-        EXPECT_LT(step, other) << at << ": slot " << k << " moved " << step
-                               << ", slot " << j << "'s root was " << other << " away";
+        EXPECT_LT(step, other) << at << ": slot " << k << " moved " << step << ", slot " << j << "'s root was " << other
+                               << " away";
       }
     }
   }
@@ -99,8 +98,7 @@ TEST_P(linearModes, SlotsAndLabelsFollowEachRootAcrossASweep) {
             << " m/s, largest step of a root " << largest_step << " 1/s\n";
 }
 
-INSTANTIATE_TEST_SUITE_P(, linearModes, ::testing::ValuesIn(test::test_bicycles().loaded),
-                         test::bicycle_name);
+INSTANTIATE_TEST_SUITE_P(, linearModes, ::testing::ValuesIn(test::test_bicycles().loaded), test::bicycle_name);
 
 }  // namespace
 }  // namespace whipple

@@ -41,13 +41,11 @@ TEST_P(linearStateSpace, AAndBAgreeWithEquation5_3) {
     Eigen::Matrix<double, 2, 4> terms;
     terms << -(g * model.K0 + v * v * model.K2), -v * model.C1;
     const double scale = terms.cwiseAbs().maxCoeff();
-    EXPECT_TRUE(test::matrices_near(terms / scale, model.M * A.bottomRows<2>() / scale,
-                                    tolerance));
+    EXPECT_TRUE(test::matrices_near(terms / scale, model.M * A.bottomRows<2>() / scale, tolerance));
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(, linearStateSpace, ::testing::ValuesIn(test::test_bicycles().loaded),
-                         test::bicycle_name);
+INSTANTIATE_TEST_SUITE_P(, linearStateSpace, ::testing::ValuesIn(test::test_bicycles().loaded), test::bicycle_name);
 
 }  // namespace
 }  // namespace whipple

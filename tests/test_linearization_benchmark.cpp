@@ -74,7 +74,8 @@ class LinearizationOfPaperBicycle : public ::testing::TestWithParam<PaperBicycle
         // The digits rule: relative, absolute where the entry is 0.
         const double scale = value.data()[k] == 0.0 ? 1.0 : std::abs(value.data()[k]);
         const double tolerance = std::pow(10.0, -digits) * scale + kPrintedRounding;
-        EXPECT_NEAR(numerical.data()[k], value.data()[k], tolerance) << name << " entry " << k << ", " << printed.source;
+        EXPECT_NEAR(numerical.data()[k], value.data()[k], tolerance)
+            << name << " entry " << k << ", " << printed.source;
       }
     };
     expect_near_printed(check.numerical.fit.M, printed.M, "M");

@@ -20,9 +20,9 @@
 namespace whipple {
 namespace {
 
-constexpr int kRandomBicycles = 24;         // at least 20 are required
-constexpr double kPerturbation = 0.3;       // each parameter within +-30 % of the benchmark's
-constexpr unsigned kSeed = 20071955;        // fixed: the same bicycles on every run
+constexpr int kRandomBicycles = 24;    // at least 20 are required
+constexpr double kPerturbation = 0.3;  // each parameter within +-30 % of the benchmark's
+constexpr unsigned kSeed = 20071955;   // fixed: the same bicycles on every run
 
 /// v = 0, 1, ..., 10 m/s, the speeds of Table 2.
 std::vector<double> speeds() {
@@ -80,8 +80,7 @@ TEST_P(LinearizationOfBicycle, FiniteDifferencesAgreeToEightDigits) {
   expect_agreement(GetParam(), DifferentiationMethod::finite_differences);
 }
 
-INSTANTIATE_TEST_SUITE_P(Bicycles, LinearizationOfBicycle, ::testing::ValuesIn(checked_bicycles()),
-                         test::bicycle_name);
+INSTANTIATE_TEST_SUITE_P(Bicycles, LinearizationOfBicycle, ::testing::ValuesIn(checked_bicycles()), test::bicycle_name);
 
 TEST(LinearizationOfBicycle, ABicycleWithoutWheelsIsRefusedByTheNonlinearModel) {
   int refused = 0;
@@ -123,19 +122,16 @@ TEST_P(LinearizationMutation, IsDetected) {
     const validation::LinearizationDigits found = validation::compare_with_analytic(numerical, analytic, original.g);
     EXPECT_LT(found.min(), test::required_digits(method)) << GetParam().name << " negated went unnoticed";
     std::cout << "[ mutation ] " << GetParam().name << " negated"
-              << " (" << test::method_name(method) << "): least digits " << found.min()
-              << "\n";
+              << " (" << test::method_name(method) << "): least digits " << found.min() << "\n";
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(SignFlips, LinearizationMutation,
-                         ::testing::Values(Mutation{"IBxz", &BicycleParameters::IBxz},
-                                           Mutation{"IHxz", &BicycleParameters::IHxz},
-                                           Mutation{"c", &BicycleParameters::c},
-                                           Mutation{"lambda", &BicycleParameters::lambda},
-                                           Mutation{"xB", &BicycleParameters::xB},
-                                           Mutation{"xH", &BicycleParameters::xH}),
-                         [](const auto& info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(
+    SignFlips, LinearizationMutation,
+    ::testing::Values(Mutation{"IBxz", &BicycleParameters::IBxz}, Mutation{"IHxz", &BicycleParameters::IHxz},
+                      Mutation{"c", &BicycleParameters::c}, Mutation{"lambda", &BicycleParameters::lambda},
+                      Mutation{"xB", &BicycleParameters::xB}, Mutation{"xH", &BicycleParameters::xH}),
+    [](const auto& info) { return info.param.name; });
 
 }  // namespace
 }  // namespace whipple

@@ -88,7 +88,7 @@ TEST_F(CommandTest, LinearizeTextNamesBothMethods) {
 }
 
 TEST_F(CommandTest, LinearizeRefusesBadInput) {
-  expect_bad_input("linearize --speeds 0");          // nothing separates C1 and K2
+  expect_bad_input("linearize --speeds 0");  // nothing separates C1 and K2
   expect_bad_input("linearize --speeds 0,0,-0");
   expect_bad_input("linearize --speeds 1,x");
   expect_bad_input("linearize --speeds 1,inf");

@@ -79,8 +79,7 @@ TEST(LinearizationPieces, FitRefusesSamplesThatCannotSeparateTheMatrices) {
   const std::vector<CanonicalSample> proportional = {sample(2.0, 9.81), sample(std::sqrt(8.0), 19.62)};
   EXPECT_THROW(fit_linear_model(proportional), InputError);
   const std::vector<double> zero_speeds = {0.0, -0.0};
-  EXPECT_THROW(numerical_linearization(kBenchmark, zero_speeds, DifferentiationMethod::automatic),
-               InputError);
+  EXPECT_THROW(numerical_linearization(kBenchmark, zero_speeds, DifferentiationMethod::automatic), InputError);
 }
 
 // A separable set of samples with one NaN entry: Ceres cannot evaluate the residuals, its
@@ -97,8 +96,7 @@ TEST(LinearizationPieces, FitReportsCeresFailure) {
     ADD_FAILURE() << "a fit with a NaN sample returned";
   } catch (const ComputationError& error) {
     EXPECT_EQ(error.kind(), ErrorKind::computation);
-    EXPECT_NE(std::string(error.what()).find("Ceres Solver Report"), std::string::npos)
-        << error.what();
+    EXPECT_NE(std::string(error.what()).find("Ceres Solver Report"), std::string::npos) << error.what();
   }
 }
 

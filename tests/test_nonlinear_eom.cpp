@@ -4,8 +4,8 @@
 // and the bicycles the model refuses.
 #include <gtest/gtest.h>
 
-#include <Eigen/Geometry>  // cross products
 #include <ceres/jet.h>
+#include <Eigen/Geometry>  // cross products
 
 #include <algorithm>
 #include <cmath>
@@ -56,8 +56,8 @@ EomCoordinates<double> coordinates_of(const GeneralState& s) {
 }
 
 EquationsOfMotion<double> eom_at(const WhippleModel& model, const GeneralState& s) {
-  return equations_of_motion(model, coordinates_of(s),
-                             test::speeds(model.parameters(), s.phi_dot, s.delta_dot, s.v), inputs());
+  return equations_of_motion(model, coordinates_of(s), test::speeds(model.parameters(), s.phi_dot, s.delta_dot, s.v),
+                             inputs());
 }
 
 /// (q, u) advanced along (u, u') by a Jet: f(q, u) evaluated on them carries df/dt in its first
@@ -88,14 +88,13 @@ TEST(NonlinearEom, UprightStaticNormalForcesAreThoseOfAppendixAAtAnySpeed) {
     const BicycleParameters& p = bicycle.values;
     const WhippleModel model(p);
     const AppendixA a = appendix_a(p);
-    const double weight = a.mT * p.g;                  // (A 1)
-    const double front = a.mT * p.g * a.xT / p.w;      // moments about P, (A 2)
+    const double weight = a.mT * p.g;              // (A 1)
+    const double front = a.mT * p.g * a.xT / p.w;  // moments about P, (A 2)
     for (const double v : {0.0, 1.0, 4.6, 10.0}) {
       for (const double psi : {0.0, 0.7}) {
         EomCoordinates<double> coordinates = test::lean_steer(0.0, 0.0);
         coordinates[kEomPsi] = psi;
-        const EquationsOfMotion<double> eom =
-            equations_of_motion(model, coordinates, test::speeds(p, 0.0, 0.0, v));
+        const EquationsOfMotion<double> eom = equations_of_motion(model, coordinates, test::speeds(p, 0.0, 0.0, v));
         const ContactForces<double>& F = eom.contact_forces;
         const std::string where = bicycle.name + " at v = " + std::to_string(v);
         EXPECT_NEAR(F.front.normal, front, kRelative * weight) << where;
@@ -116,8 +115,8 @@ TEST(NonlinearEom, ConstraintsHoldAtTheReturnedState) {
     for (const GeneralState& state : kStates) {
       const EquationsOfMotion<double> eom = eom_at(model, state);
       const DynamicsTerms<double> terms = dynamics_terms(model, eom.q, eom.u, inputs());
-      const std::string where = bicycle.name + " at phi = " + std::to_string(state.phi) +
-                                ", delta = " + std::to_string(state.delta);
+      const std::string where =
+          bicycle.name + " at phi = " + std::to_string(state.phi) + ", delta = " + std::to_string(state.delta);
       // Phi is a sum of lengths of ~1 m: round-off 1e-16 m each.
       EXPECT_LT(std::abs(terms.Phi), 1e-15) << where;
       // G u: sums of 8 products of size |G| |u| computed to round-off.
@@ -127,9 +126,8 @@ TEST(NonlinearEom, ConstraintsHoldAtTheReturnedState) {
       // than trusting the hand-written bias G_dot u of contact.hpp; and d/dt Phi = G_0 u = 0.
       const StateJets jets = along_the_motion(eom);
       const DynamicsTerms<StateJets::Jet> moving = dynamics_terms(model, jets.q, jets.u, {});
-      const double acceleration_scale =
-          terms.G.cwiseAbs().maxCoeff() * eom.u_dot.cwiseAbs().maxCoeff() +
-          velocity_scale * eom.u.cwiseAbs().maxCoeff();
+      const double acceleration_scale = terms.G.cwiseAbs().maxCoeff() * eom.u_dot.cwiseAbs().maxCoeff() +
+                                        velocity_scale * eom.u.cwiseAbs().maxCoeff();
       for (int row = 0; row < kConstraintCount; ++row) {
         EXPECT_LT(std::abs((moving.G.row(row) * jets.u)(0).v[0]), 1e-13 * acceleration_scale)
             << where << " row " << row;
@@ -155,14 +153,15 @@ TEST(NonlinearEom, KanesEquationsForAnyRateSplitAgreeWithTheFullSolve) {
       // product with the assembled M and f: rounding of terms of the size of f.
       const Vector8<double> residual = generalized_residual(model, tree, tree_loads(model, tree), eom.u_dot, inputs());
       EXPECT_LT((residual - (terms.M * eom.u_dot - terms.f)).cwiseAbs().maxCoeff(),
-                1e-12 * terms.f.cwiseAbs().maxCoeff()) << bicycle.name;
+                1e-12 * terms.f.cwiseAbs().maxCoeff())
+          << bicycle.name;
       for (const SpeedPartition& split :
            {best_partition(terms.G), best_partition(terms.G, PitchRate::dependent), fixed}) {
         const auto kane = constrained_accelerations(
             model, StateOnConstraints{eom.q, eom.u, tree, terms.G, AllowedMotions(terms.G, split)}, inputs());
         ASSERT_TRUE(kane.has_value()) << bicycle.name;
-        const std::string where = bicycle.name + " at phi = " + std::to_string(state.phi) +
-                                  ", delta = " + std::to_string(state.delta);
+        const std::string where =
+            bicycle.name + " at phi = " + std::to_string(state.phi) + ", delta = " + std::to_string(state.delta);
         // Both are backward stable solves of systems with condition numbers up to about
         // 1e4 here: rounding of 1e-16 amplified, 1e-11 of the largest entry (measured
         // 1.4e-14 for u' and 8.9e-15 for lambda at worst).
@@ -186,8 +185,7 @@ TEST(NonlinearEom, EnergyRateEqualsTheInputPower) {
       const StateJets jets = along_the_motion(eom);
       const double rate = energy(model, jets.q, jets.u).total().v[0];
       const GeneralizedInputs<double> tau = inputs();
-      const double power =
-          tau.T_phi * eom.u[kPhi] + tau.T_delta * eom.u[kDelta] + tau.T_thetaR * eom.u[kThetaR];
+      const double power = tau.T_phi * eom.u[kPhi] + tau.T_delta * eom.u[kDelta] + tau.T_thetaR * eom.u[kThetaR];
       const double scale = mTg * std::max(1.0, eom.u.cwiseAbs().maxCoeff());
       EXPECT_NEAR(rate, power, 1e-13 * scale)
           << bicycle.name << " at phi = " << state.phi << ", delta = " << state.delta;
@@ -220,8 +218,7 @@ TEST(NonlinearEom, ContactForcesBalanceTheWholeBicyclesMomentum) {
         const Vector3<double> alpha = b.Jw * eom.u_dot + b.alpha_bias;
         const Eigen::Matrix3d I = detail::inertia_in_N(b);
         momentum_rate += b.inertia.m * a;
-        angular_momentum_rate +=
-            mass_centres[i].cross(b.inertia.m * a) + I * alpha + b.omega.cross(I * b.omega);
+        angular_momentum_rate += mass_centres[i].cross(b.inertia.m * a) + I * alpha + b.omega.cross(I * b.omega);
         moment += mass_centres[i].cross(b.inertia.m * g.g * z);
         ++i;
       }
@@ -266,8 +263,8 @@ TEST(NonlinearEom, JetDerivativesAtAGeneralStateMatchCentralDifferences) {
       tau.T_phi = T(inputs().T_phi);
       tau.T_delta = T(inputs().T_delta);
       tau.T_thetaR = T(inputs().T_thetaR);
-      const EquationsOfMotion<T> eom = equations_of_motion(
-          model, EomCoordinates<T>(y.template head<7>()), EomSpeeds<T>(y.template tail<3>()), tau);
+      const EquationsOfMotion<T> eom =
+          equations_of_motion(model, EomCoordinates<T>(y.template head<7>()), EomSpeeds<T>(y.template tail<3>()), tau);
       Eigen::Matrix<T, 22, 1> out;
       out << eom.u, eom.u_dot, eom.lambda, eom.theta_B;
       return out;

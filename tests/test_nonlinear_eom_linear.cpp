@@ -50,8 +50,7 @@ Eigen::Matrix<double, 2, 6> central_differences(const WhippleModel& model, doubl
     Eigen::Matrix<double, 6, 1> plus = Eigen::Matrix<double, 6, 1>::Zero(), minus = plus;
     plus[k] = h;
     minus[k] = -h;
-    J.col(k) = (lean_steer_accelerations(model, v, plus) -
-                lean_steer_accelerations(model, v, minus)) / (2.0 * h);
+    J.col(k) = (lean_steer_accelerations(model, v, plus) - lean_steer_accelerations(model, v, minus)) / (2.0 * h);
   }
   return J;
 }
@@ -66,8 +65,7 @@ Eigen::Matrix<double, 2, 6> jet_jacobian(const WhippleModel& model, double v) {
   return J;
 }
 
-double relative_difference(const Eigen::Matrix<double, 2, 6>& J,
-                           const Eigen::Matrix<double, 2, 6>& AB) {
+double relative_difference(const Eigen::Matrix<double, 2, 6>& J, const Eigen::Matrix<double, 2, 6>& AB) {
   return (J - AB).cwiseAbs().maxCoeff() / AB.cwiseAbs().maxCoeff();
 }
 
@@ -83,8 +81,9 @@ TEST(NonlinearEomLinear, CentralDifferencesReproduceTheStateSpaceFormOfTheLinear
     for (const double v : kSpeeds) {
       const Eigen::Matrix<double, 2, 6> AB = linear_rows(bicycle.values, v);
       const Eigen::Matrix<double, 2, 6> J = central_differences(model, v, h);
-      EXPECT_LT(relative_difference(J, AB), kTolerance)
-          << bicycle.name << " at v = " << v << "\neom:\n" << J << "\nlinear:\n" << AB;
+      EXPECT_LT(relative_difference(J, AB), kTolerance) << bicycle.name << " at v = " << v << "\neom:\n"
+                                                        << J << "\nlinear:\n"
+                                                        << AB;
     }
   }
 }
@@ -100,8 +99,9 @@ TEST(NonlinearEomLinear, ExactJetDerivativesReproduceTheStateSpaceFormOfTheLinea
     for (const double v : kSpeeds) {
       const Eigen::Matrix<double, 2, 6> AB = linear_rows(bicycle.values, v);
       const Eigen::Matrix<double, 2, 6> J = jet_jacobian(model, v);
-      EXPECT_LT(relative_difference(J, AB), kTolerance)
-          << bicycle.name << " at v = " << v << "\neom:\n" << J << "\nlinear:\n" << AB;
+      EXPECT_LT(relative_difference(J, AB), kTolerance) << bicycle.name << " at v = " << v << "\neom:\n"
+                                                        << J << "\nlinear:\n"
+                                                        << AB;
     }
   }
 }

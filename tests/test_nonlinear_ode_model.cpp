@@ -11,8 +11,8 @@
 
 #include <Eigen/QR>
 
-#include "simulation/ode_model.hpp"
 #include "nonlinear_bicycles.hpp"
+#include "simulation/ode_model.hpp"
 #include "whipple/nonlinear/constrained_accelerations.hpp"
 #include "whipple/nonlinear/dynamics.hpp"
 #include "whipple/nonlinear/kinematics.hpp"
@@ -31,8 +31,8 @@ struct DrawnState {
 DrawnState draw(const WhippleModel& model, std::mt19937_64& generator) {
   std::uniform_real_distribution<double> angle(-0.6, 0.6), rate(-3.0, 3.0), position(-5.0, 5.0);
   DrawnState s;
-  s.q << position(generator), position(generator), angle(generator), angle(generator), 0.0,
-      angle(generator), 10.0 * angle(generator), 10.0 * angle(generator);
+  s.q << position(generator), position(generator), angle(generator), angle(generator), 0.0, angle(generator),
+      10.0 * angle(generator), 10.0 * angle(generator);
   s.q[kThetaB] = solve_pitch(model, s.q[kPhi], s.q[kDelta]);
   for (int i = 0; i < kCoordinateCount; ++i) s.r[i] = rate(generator);
   return s;
@@ -119,8 +119,9 @@ std::array<int, 5> eigen_pivoted_columns(const ConstraintJacobian<double>& G, Pi
   if (picked.dependent == eigen.dependent) return ::testing::AssertionSuccess();
   const double condition = partition_condition(G, picked), eigen_condition = partition_condition(G, eigen);
   if (std::abs(condition - eigen_condition) <= 1e-12 * eigen_condition) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "condition " << condition << " where Eigen's columns have "
-                                       << eigen_condition << "\n" << G;
+  return ::testing::AssertionFailure() << "condition " << condition << " where Eigen's columns have " << eigen_condition
+                                       << "\n"
+                                       << G;
 }
 
 TEST(BestPartition, PicksTheColumnsOfEigensColumnPivotedQr) {

@@ -31,8 +31,7 @@ double front_contact_height(const BicycleParameters& p, double phi, double theta
   const Eigen::Matrix3d R_BH =
       AngleAxisd(delta, Vector3d(std::sin(p.lambda), 0.0, std::cos(p.lambda))).toRotationMatrix();
   const Vector3d rear_hub = AngleAxisd(phi, Vector3d::UnitX()) * Vector3d(0.0, 0.0, -p.rR);
-  const Vector3d front_hub =
-      rear_hub + R_NB * (Vector3d(p.w + p.c, 0.0, p.rR) + R_BH * Vector3d(-p.c, 0.0, -p.rF));
+  const Vector3d front_hub = rear_hub + R_NB * (Vector3d(p.w + p.c, 0.0, p.rR) + R_BH * Vector3d(-p.c, 0.0, -p.rF));
   const double n_z = (R_NB * R_BH * Vector3d::UnitY()).z();
   return front_hub.z() + p.rF * std::sqrt(1.0 - n_z * n_z);
 }
@@ -85,8 +84,8 @@ TEST(NonlinearPitch, IsZeroUprightForEveryBicycle) {
     coordinates[kEomPsi] = 0.7;
     coordinates[kEomThetaR] = -4.0;
     coordinates[kEomThetaF] = 1.5;
-    const EquationsOfMotion<double> eom = equations_of_motion(
-        model, coordinates, test::speeds(bicycle.values, 0.0, 0.0, 4.6));
+    const EquationsOfMotion<double> eom =
+        equations_of_motion(model, coordinates, test::speeds(bicycle.values, 0.0, 0.0, 4.6));
     EXPECT_NEAR(eom.theta_B, 0.0, kTolerance) << bicycle.name;
   }
 }
@@ -138,8 +137,10 @@ TEST(NonlinearPitch, NoConfigurationNamesTheInputThatCausesIt) {
   EXPECT_NE(steer.find("steer delta"), std::string::npos) << steer;
   EXPECT_NE(steer.find("cannot touch the ground"), std::string::npos) << steer;
   // Non-finite inputs are named too.
-  EXPECT_NE(no_configuration_message(model, std::numeric_limits<double>::quiet_NaN(), 0.0).find("lean phi"), std::string::npos);
-  EXPECT_NE(no_configuration_message(model, 0.0, std::numeric_limits<double>::infinity()).find("steer delta"), std::string::npos);
+  EXPECT_NE(no_configuration_message(model, std::numeric_limits<double>::quiet_NaN(), 0.0).find("lean phi"),
+            std::string::npos);
+  EXPECT_NE(no_configuration_message(model, 0.0, std::numeric_limits<double>::infinity()).find("steer delta"),
+            std::string::npos);
   // The equations of motion pass the error on.
   EXPECT_THROW(equations_of_motion(model, test::lean_steer(kPhi, kDelta), test::speeds(p, 0.0, 0.0, 4.6)),
                NoConfigurationError);

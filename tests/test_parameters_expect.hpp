@@ -21,8 +21,7 @@ namespace whipple::test {
 /// Runs `action`, which must throw a ParameterError for `rule` about `field` from `source`
 /// (on `line`, if given), whose message names all of them.
 template <typename Action>
-void expect_parameter_error(Action&& action, ParameterRule rule, std::string_view source,
-                            std::string_view field,
+void expect_parameter_error(Action&& action, ParameterRule rule, std::string_view source, std::string_view field,
                             std::optional<std::size_t> line = std::nullopt) {
   try {
     action();

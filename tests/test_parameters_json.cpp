@@ -96,8 +96,8 @@ TEST(parametersJson, RefusesMalformedJson) {
 TEST(parametersJson, RefusesWrongTypes) {
   expect_json_error(benchmark_with("w", "\"w\": \"1.02\""), ParameterRule::wrong_type, "w");
   expect_json_error(benchmark_with("w", "\"w\": null"), ParameterRule::wrong_type, "w");
-  expect_json_error(benchmark_with("c", "\"c\": {\"value\": 0.08, \"uncertainty\": [0]}"),
-                    ParameterRule::wrong_type, "c");
+  expect_json_error(benchmark_with("c", "\"c\": {\"value\": 0.08, \"uncertainty\": [0]}"), ParameterRule::wrong_type,
+                    "c");
   expect_json_error("[1, 2]", ParameterRule::wrong_type, "");
   expect_json_error("{\"name\": 3, \"parameters\": {}}", ParameterRule::wrong_type, "name");
   expect_json_error("{\"parameters\": [1]}", ParameterRule::wrong_type, "parameters");
@@ -105,26 +105,22 @@ TEST(parametersJson, RefusesWrongTypes) {
 
 TEST(parametersJson, RefusesMissingName) {
   expect_json_error(benchmark_with("mH", ""), ParameterRule::missing_field, "mH");
-  expect_json_error(benchmark_with("c", "\"c\": {\"uncertainty\": 0.01}"),
-                    ParameterRule::missing_field, "c.value");
+  expect_json_error(benchmark_with("c", "\"c\": {\"uncertainty\": 0.01}"), ParameterRule::missing_field, "c.value");
   expect_json_error("{\"name\": \"x\"}", ParameterRule::missing_field, "parameters");
 }
 
 TEST(parametersJson, RefusesRepeatedName) {
   // nlohmann::json alone would keep the last "w"; the reader notices the repetition.
-  expect_json_error(benchmark_with("w", "\"w\": 1.02, \"w\": 1.5"),
-                    ParameterRule::repeated_field, "w");
+  expect_json_error(benchmark_with("w", "\"w\": 1.02, \"w\": 1.5"), ParameterRule::repeated_field, "w");
 }
 
 TEST(parametersJson, RefusesUnknownNameSuggestingNearest) {
-  const auto expect_suggestion = [](const std::string& text, std::string_view field,
-                                    const std::string& suggestion) {
+  const auto expect_suggestion = [](const std::string& text, std::string_view field, const std::string& suggestion) {
     expect_json_error(text, ParameterRule::unknown_field, field);
     try {
       json_read(text);
     } catch (const ParameterError& error) {
-      EXPECT_NE(std::string(error.what()).find("did you mean '" + suggestion + "'?"),
-                std::string::npos)
+      EXPECT_NE(std::string(error.what()).find("did you mean '" + suggestion + "'?"), std::string::npos)
           << error.what();
     }
   };
@@ -137,13 +133,12 @@ TEST(parametersJson, RefusesUnknownNameSuggestingNearest) {
 
 TEST(parametersJson, SymmetryKeysMustAgree) {
   const BicycleParameters benchmark = benchmark_bicycle().values;
-  const std::string agreeing = benchmark_with(
-      "w", "\"w\": 1.02, \"IRzz\": " + format_exact(benchmark.IRxx) + ", \"yH\": 0");
+  const std::string agreeing =
+      benchmark_with("w", "\"w\": 1.02, \"IRzz\": " + format_exact(benchmark.IRxx) + ", \"yH\": 0");
   EXPECT_EQ(json_read(agreeing).values, benchmark);
-  expect_json_error(benchmark_with("w", "\"w\": 1.02, \"IFzz\": {\"value\": 0.2}"),
-                    ParameterRule::symmetry_mismatch, "IFzz");
-  expect_json_error(benchmark_with("w", "\"w\": 1.02, \"yB\": 0.02"),
-                    ParameterRule::symmetry_mismatch, "yB");
+  expect_json_error(benchmark_with("w", "\"w\": 1.02, \"IFzz\": {\"value\": 0.2}"), ParameterRule::symmetry_mismatch,
+                    "IFzz");
+  expect_json_error(benchmark_with("w", "\"w\": 1.02, \"yB\": 0.02"), ParameterRule::symmetry_mismatch, "yB");
 }
 
 TEST(parametersJson, ValidatesWhatItReads) {

@@ -42,8 +42,7 @@ std::vector<std::string> measured_bicycle_files() {
 
 // The uncertainty written after `field = value+/-` in the file at `path`, read with a plain
 // string search independent of the reader under test.
-std::optional<double> uncertainty_in_file(const std::filesystem::path& path,
-                                          const std::string& field) {
+std::optional<double> uncertainty_in_file(const std::filesystem::path& path, const std::string& field) {
   std::ifstream in(path);
   std::string line;
   while (std::getline(in, line))
@@ -70,8 +69,8 @@ TEST(parametersLoad, BuiltInBenchmarkEqualsBicycleParametersFile) {
 }
 
 TEST(parametersLoad, JsonAndTextPathsNamedAfterStem) {
-  const std::filesystem::path folder = std::filesystem::temp_directory_path() /
-                                       ("whipple-load-test-" + std::to_string(::getpid()));
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / ("whipple-load-test-" + std::to_string(::getpid()));
   std::filesystem::create_directories(folder);
   ParameterSet set = simplified_benchmark_bicycle();
   write_parameters_text_file(folder / "mine.txt", set);
@@ -99,13 +98,11 @@ TEST(parametersLoad, RefusesUnknownSpecListingAccepted) {
 
 TEST(parametersLoad, RefusesUnreadableFileNamingPath) {
   const std::string missing = (kBicycles / "NoSuchBicycle.txt").string();
-  expect_parameter_error([&] { load_bicycle(missing); }, ParameterRule::unreadable_file, missing,
-                         "");
-  const std::filesystem::path folder = std::filesystem::temp_directory_path() /
-                                       ("whipple-dir-test-" + std::to_string(::getpid()) + ".json");
+  expect_parameter_error([&] { load_bicycle(missing); }, ParameterRule::unreadable_file, missing, "");
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / ("whipple-dir-test-" + std::to_string(::getpid()) + ".json");
   std::filesystem::create_directories(folder);
-  expect_parameter_error([&] { load_bicycle(folder.string()); }, ParameterRule::unreadable_file,
-                         folder.string(), "");
+  expect_parameter_error([&] { load_bicycle(folder.string()); }, ParameterRule::unreadable_file, folder.string(), "");
   std::filesystem::remove_all(folder);
 }
 
@@ -119,8 +116,7 @@ TEST(parametersLoad, TwoMassSkateIsALegalLinearModel) {
 }
 
 TEST(parametersLoad, KeepsAbsenceOfUncertainty) {
-  const ParameterSet balance =
-      load_bicycle((kBicycles / "Balanceassistv1Benchmark.txt").string());
+  const ParameterSet balance = load_bicycle((kBicycles / "Balanceassistv1Benchmark.txt").string());
   EXPECT_EQ(balance.uncertainty(&BicycleParameters::g), std::nullopt);  // given without one
   EXPECT_TRUE(balance.uncertainty(&BicycleParameters::mB).has_value());
 }
@@ -149,15 +145,14 @@ TEST_P(parametersMeasured, LoadsValidatesAndRoundTrips) {
   const std::filesystem::path path = kBicycles / GetParam();
   ValidationOptions options;
   if (const RefusedBicycle* entry = refused(GetParam())) {
-    expect_parameter_error([&] { load_bicycle(path.string()); }, ParameterRule::inertia_triangle,
-                           path.string(), entry->fields);
+    expect_parameter_error([&] { load_bicycle(path.string()); }, ParameterRule::inertia_triangle, path.string(),
+                           entry->fields);
     options.accept_measured_inertia = true;
   }
   const ParameterSet set = load_bicycle(path.string(), options);
   EXPECT_EQ(set.name, path.stem().string());
   for (const ParameterField& field : kParameterFields)  // e.g. Browser's IBxx sigma
-    EXPECT_EQ(set.uncertainty(field.member), uncertainty_in_file(path, std::string(field.name)))
-        << field.name;
+    EXPECT_EQ(set.uncertainty(field.member), uncertainty_in_file(path, std::string(field.name))) << field.name;
   // Exact: 17 significant digits and correctly rounded parsing lose nothing.
   std::stringstream text, json;
   write_parameters_text(text, set);

@@ -89,7 +89,8 @@ TEST(parametersMeasuredInertia, RefusalNamesTheWayOutOnlyWhereItHelps) {
   EXPECT_EQ(hinted.rule(), triangle.rule());
   EXPECT_EQ(hinted.field(), triangle.field());
   EXPECT_EQ(hinted.line(), triangle.line());
-  EXPECT_EQ(hinted.detail(), "moments; --accept-measured-inertia loads a measured bicycle that breaks it, with a warning");
+  EXPECT_EQ(hinted.detail(),
+            "moments; --accept-measured-inertia loads a measured bicycle that breaks it, with a warning");
   const ParameterError wheel("b.txt", "IRyy", ParameterRule::wheel_axial_inertia, "IRyy = 0.3 > 2 IRxx = 0.18");
   EXPECT_NE(std::string(with_measured_inertia_hint(wheel, "X").what()).find("; X loads"), std::string::npos);
   const ParameterError negative("b.txt", "IRxx", ParameterRule::negative_inertia, "IRxx = -1");
@@ -119,12 +120,14 @@ TEST(parametersMeasuredInertia, LoadWithTheOptionAndNameTheBody) {
 TEST(parametersMeasuredInertia, WarningText) {
   const std::string browser = measured("BrowserBenchmark.txt");
   EXPECT_EQ(inertia_violations(load_bicycle(browser, kAccept)).at(0).message(browser),
-            browser + ": rear frame B (IBxx, IByy, IBzz, IBxz): principal moments 0.48066, 0.80576, 1.3164 break "
-                      "the triangle inequality by 0.030 kg m^2 (5.2 standard deviations of the uncertainties)");
+            browser +
+                ": rear frame B (IBxx, IByy, IBzz, IBxz): principal moments 0.48066, 0.80576, 1.3164 break "
+                "the triangle inequality by 0.030 kg m^2 (5.2 standard deviations of the uncertainties)");
   const std::string yellow = measured("YellowBenchmark.txt");
   EXPECT_EQ(inertia_violations(load_bicycle(yellow, kAccept)).at(0).message(yellow),
-            yellow + ": front frame H (IHxx, IHyy, IHzz, IHxz): principal moments 0.026077, 0.12001, 0.14836 break "
-                     "the triangle inequality by 0.0023 kg m^2 (0.9 standard deviations of the uncertainties)");
+            yellow +
+                ": front frame H (IHxx, IHyy, IHzz, IHxz): principal moments 0.026077, 0.12001, 0.14836 break "
+                "the triangle inequality by 0.0023 kg m^2 (0.9 standard deviations of the uncertainties)");
 }
 
 // The standard deviation's gradient, one entry at a time: with that entry's uncertainty 1 and

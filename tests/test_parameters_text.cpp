@@ -72,8 +72,7 @@ TEST(parametersText, RoundTripsBuiltInsExactly) {
 
 TEST(parametersText, RoundTripsRandomSetsExactly) {
   std::mt19937_64 random(1955);
-  for (int trial = 0; trial < 200; ++trial)
-    expect_text_round_trip(test::random_parameter_set(random, "random"));
+  for (int trial = 0; trial < 200; ++trial) expect_text_round_trip(test::random_parameter_set(random, "random"));
 }
 
 TEST(parametersText, AcceptsCommentsBlankLinesAnyOrderAndSpacing) {
@@ -120,8 +119,7 @@ TEST(parametersText, RefusesUnknownNameSuggestingNearest) {
   try {
     text_read(text);
   } catch (const ParameterError& error) {
-    EXPECT_NE(std::string(error.what()).find("did you mean 'IRxx'?"), std::string::npos)
-        << error.what();
+    EXPECT_NE(std::string(error.what()).find("did you mean 'IRxx'?"), std::string::npos) << error.what();
   }
 }
 
@@ -129,18 +127,16 @@ TEST(parametersText, AcceptsSymmetryKeysThatAgree) {
   const BicycleParameters benchmark = benchmark_bicycle().values;
   std::size_t line = 0;
   // IRzz exactly IRxx, IFzz within the documented relative 1e-12, y offsets zero.
-  const std::string text = benchmark_plus(
-      "IRzz = " + format_exact(benchmark.IRxx) + "+/-0.001\nIFzz = " +
-          format_exact(benchmark.IFxx * (1 + 5e-13)) + "\nyB = 0.0\nyH = -0.0",
-      line);
+  const std::string text = benchmark_plus("IRzz = " + format_exact(benchmark.IRxx) + "+/-0.001\nIFzz = " +
+                                              format_exact(benchmark.IFxx * (1 + 5e-13)) + "\nyB = 0.0\nyH = -0.0",
+                                          line);
   EXPECT_EQ(text_read(text).values, benchmark);
 }
 
 TEST(parametersText, RefusesSymmetryKeysThatDisagree) {
   const BicycleParameters benchmark = benchmark_bicycle().values;
   std::size_t line = 0;
-  std::string text =
-      benchmark_plus("IFzz = " + format_exact(benchmark.IFxx * (1 + 1e-9)), line);
+  std::string text = benchmark_plus("IFzz = " + format_exact(benchmark.IFxx * (1 + 1e-9)), line);
   expect_text_error(text, ParameterRule::symmetry_mismatch, "IFzz", line);
   text = benchmark_plus("IRzz = 0.1", line);
   expect_text_error(text, ParameterRule::symmetry_mismatch, "IRzz", line);
@@ -157,8 +153,7 @@ TEST(parametersText, ValidatesWhatItReads) {
 
 TEST(parametersText, KeepsUncertaintiesAndTheirAbsence) {
   std::string text = benchmark_without("IBxx") + "IBxx = 9.2+/-0.05\n";
-  text = text.substr(0, text.find("g = ")) + "g = 9.81\n" +
-         text.substr(text.find('\n', text.find("g = ")) + 1);
+  text = text.substr(0, text.find("g = ")) + "g = 9.81\n" + text.substr(text.find('\n', text.find("g = ")) + 1);
   const ParameterSet set = text_read(text);
   EXPECT_EQ(set.uncertainty(&BicycleParameters::IBxx), parse_number("0.05"));
   EXPECT_EQ(set.uncertainty(&BicycleParameters::g), std::nullopt);

@@ -34,8 +34,7 @@ TEST(parametersValidation, BuiltInBicyclesAreValid) {
 
 TEST(parametersValidation, EveryFieldMustBeFinite) {
   for (const ParameterField& field : kParameterFields)
-    for (double bad : {std::numeric_limits<double>::quiet_NaN(),
-                       std::numeric_limits<double>::infinity(),
+    for (double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
                        -std::numeric_limits<double>::infinity()}) {
       BicycleParameters p = benchmark_values();
       p.*field.member = bad;
@@ -155,8 +154,7 @@ TEST(parametersValidation, UncertaintyMustBeFiniteAndNotNegative) {
   expect_parameter_error([&] { validate(set, kValidatedSource); }, ParameterRule::negative_uncertainty,
                          kValidatedSource, "IBxx");
   set.set_uncertainty(&BicycleParameters::IBxx, std::numeric_limits<double>::quiet_NaN());
-  expect_parameter_error([&] { validate(set, kValidatedSource); }, ParameterRule::not_finite, kValidatedSource,
-                         "IBxx");
+  expect_parameter_error([&] { validate(set, kValidatedSource); }, ParameterRule::not_finite, kValidatedSource, "IBxx");
 }
 
 TEST(parametersValidation, BoundaryCasesPassExactly) {

@@ -86,8 +86,7 @@ TEST_F(CommandTest, SimulateRefusesBadInput) {
   for (const char* arguments :
        {"simulate --duration -1", "simulate --rtol 0", "simulate --rtol -1e-9", "simulate --atol 0",
         "simulate --output-step 0", "simulate --speed nan", "simulate --lean 1.3",
-        "simulate --lean 1.5 --steer 1 --fall-limit 1.56", "simulate --fall-limit 2",
-        "simulate --max-steps 0",
+        "simulate --lean 1.5 --steer 1 --fall-limit 1.56", "simulate --fall-limit 2", "simulate --max-steps 0",
         // The front wheel crosswise: at 4.6 m/s the rear normal force would be -1.5e8 N.
         "simulate --steer 1.6"}) {
     expect_bad_input(arguments);

@@ -39,8 +39,8 @@ void expect_error_falls_with_rtol(const SimulationOptions& start, const char* na
     const SimulationResult run = run_at(start, rtol);
     ASSERT_EQ(run.summary.status, SimulationStatus::completed) << name << " rtol " << rtol;
     errors.push_back(final_state_error(run, reference));
-    std::printf("%s: rtol %.0e, %ld steps, final-state error %.2e, energy drift %.1e\n", name,
-                rtol, run.summary.steps, errors.back(), run.summary.energy.max_relative_drift);
+    std::printf("%s: rtol %.0e, %ld steps, final-state error %.2e, energy drift %.1e\n", name, rtol, run.summary.steps,
+                errors.back(), run.summary.energy.max_relative_drift);
   }
   // Monotonic within a factor of 3 from one decade to the next (measured: every decade
   // lowers it, by 2 to 20 times) ...

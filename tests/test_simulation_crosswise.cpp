@@ -12,8 +12,8 @@
 #include <numbers>
 
 #include "test_simulation_support.hpp"
-#include "whipple/simulation/initial_conditions.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
+#include "whipple/simulation/initial_conditions.hpp"
 #include "whipple/simulation/random_starts.hpp"
 #include "whipple/simulation/simulation.hpp"
 
@@ -22,15 +22,18 @@ namespace {
 
 /// The first sample whose steer is beyond crosswise, or nullptr.
 const TrajectorySample* past_crosswise(const Trajectory& trajectory) {
-  const auto past = std::find_if(trajectory.begin(), trajectory.end(),
-                                 [](const TrajectorySample& s) { return std::abs(s.q[kDelta]) > std::numbers::pi / 2; });
+  const auto past = std::find_if(trajectory.begin(), trajectory.end(), [](const TrajectorySample& s) {
+    return std::abs(s.q[kDelta]) > std::numbers::pi / 2;
+  });
   return past == trajectory.end() ? nullptr : &*past;
 }
 
 TEST(SimulationCrosswise, ASteerSwingingThroughCrosswiseEndsAtTheFrontLiftOffOfTheExplicitPath) {
   // Between 0.40 and 0.49 s the steer swings from -0.80 to -1.77 rad at up to 13.6 rad/s.
-  const InitialConditions start{.phi = -0.37909711300730636, .delta = 0.046801466234400735,
-                                .phi_dot = 0.10012285635276985, .delta_dot = -2.556935082556921,
+  const InitialConditions start{.phi = -0.37909711300730636,
+                                .delta = 0.046801466234400735,
+                                .phi_dot = 0.10012285635276985,
+                                .delta_dot = -2.556935082556921,
                                 .v = 1.693236584281291};
   const SimulationOptions defaults;
   const SimulationResult ida = simulate(test::three_second_run(start, defaults.rtol, defaults.atol, Integrator::ida));
@@ -40,8 +43,8 @@ TEST(SimulationCrosswise, ASteerSwingingThroughCrosswiseEndsAtTheFrontLiftOffOfT
   ASSERT_EQ(erk.summary.integrator, Integrator::erk) << erk.summary.note;
   EXPECT_EQ(erk.summary.fall_event, FallEvent::front_lift_off) << erk.summary.message;
   EXPECT_NE(past_crosswise(ida.trajectory), nullptr);
-  std::printf("front lift-off: ida %.10f s, erk %.10f s, %ld split changes\n", ida.summary.t_end,
-              erk.summary.t_end, ida.summary.split_changes);
+  std::printf("front lift-off: ida %.10f s, erk %.10f s, %ld split changes\n", ida.summary.t_end, erk.summary.t_end,
+              ida.summary.split_changes);
   // 1e-7 s: 50 times what the two integrators' events differ by at the default tolerances
   // over the random starts of test_simulation_erk (2e-9 s), room for a motion this fast.
   EXPECT_NEAR(ida.summary.t_end, erk.summary.t_end, 1e-7);
@@ -54,8 +57,10 @@ TEST(SimulationCrosswise, ASteerSwingingThroughCrosswiseAtTightTolerancesEndsAtT
   // A random start of benchmarks/stress_simulation.cpp whose steer reaches -1.77 rad at up to
   // 14.8 rad/s; with the split re-picked at the output times only, IDA failed at t = 0.2496 s
   // (IDA_CONV_FAIL) at these tolerances.
-  const InitialConditions start{.phi = -0.2218865233267629, .delta = -0.27875876632664498,
-                                .phi_dot = -1.0834459960100844, .delta_dot = -2.7651079049089295,
+  const InitialConditions start{.phi = -0.2218865233267629,
+                                .delta = -0.27875876632664498,
+                                .phi_dot = -1.0834459960100844,
+                                .delta_dot = -2.7651079049089295,
                                 .v = 1.5858176778000102};
   const SimulationResult ida = simulate(test::three_second_run(start, 1e-12, 1e-14, Integrator::ida));
   const SimulationResult erk = simulate(test::three_second_run(start, 1e-12, 1e-14, Integrator::erk));
@@ -108,8 +113,8 @@ TEST(SimulationCrosswise, StartsSwingingThroughCrosswiseNeverFailAndBothIntegrat
       const SimulationResult ida = simulate(test::three_second_run(start, rtol, atol, Integrator::ida));
       const SimulationResult erk = simulate(test::three_second_run(start, rtol, atol, Integrator::erk));
       char text[200];
-      std::snprintf(text, sizeof text, "v %.17g phi %.17g delta %.17g phi_dot %.17g delta_dot %.17g rtol %.0e",
-                    start.v, start.phi, start.delta, start.phi_dot, start.delta_dot, rtol);
+      std::snprintf(text, sizeof text, "v %.17g phi %.17g delta %.17g phi_dot %.17g delta_dot %.17g rtol %.0e", start.v,
+                    start.phi, start.delta, start.phi_dot, start.delta_dot, rtol);
       EXPECT_NE(ida.summary.status, SimulationStatus::failed) << text << ": " << ida.summary.message;
       EXPECT_NE(erk.summary.status, SimulationStatus::failed) << text << ": " << erk.summary.message;
       EXPECT_EQ(erk.summary.integrator, Integrator::erk) << text << ": " << erk.summary.note;
@@ -122,10 +127,11 @@ TEST(SimulationCrosswise, StartsSwingingThroughCrosswiseNeverFailAndBothIntegrat
       restarted += ida.summary.note.empty() ? 0 : 1;  // IDA started again after a failed step
     }
   }
-  std::printf("%d starts, %d refused, through crosswise at %.1f to %.1f rad/s, %d of them at 5 rad/s or faster; "
-              "%ld split changes of IDA, %d runs restarted; largest event time difference %.1e s (default), %.1e s (1e-6), "
-              "%.1e s (1e-12)\n",
-              starts, refused, slowest, fastest, crossed, split_changes, restarted, worst[0], worst[1], worst[2]);
+  std::printf(
+      "%d starts, %d refused, through crosswise at %.1f to %.1f rad/s, %d of them at 5 rad/s or faster; "
+      "%ld split changes of IDA, %d runs restarted; largest event time difference %.1e s (default), %.1e s (1e-6), "
+      "%.1e s (1e-12)\n",
+      starts, refused, slowest, fastest, crossed, split_changes, restarted, worst[0], worst[1], worst[2]);
   EXPECT_GE(crossed, 20);
 }
 

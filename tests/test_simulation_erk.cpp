@@ -80,9 +80,10 @@ TEST(ErkAgainstIda, Section8RunAgreesWithATightReference) {
   EXPECT_LT(erk.summary.max_nonholonomic_residual, 1e-13);
   EXPECT_LT(erk.summary.max_integrator_holonomic_residual, 1e-14);
   EXPECT_LT(erk.summary.max_integrator_nonholonomic_residual, 1e-13);
-  std::printf("section 8 final-state error: erk %.2e (%ld steps), ida %.2e (%ld steps); samples: erk %.2e, "
-              "ida %.2e; tight references apart by %.2e\n",
-              erk_error, erk.summary.steps, ida_error, ida.summary.steps, erk_samples, ida_samples, references_gap);
+  std::printf(
+      "section 8 final-state error: erk %.2e (%ld steps), ida %.2e (%ld steps); samples: erk %.2e, "
+      "ida %.2e; tight references apart by %.2e\n",
+      erk_error, erk.summary.steps, ida_error, ida.summary.steps, erk_samples, ida_samples, references_gap);
 }
 
 TEST(ErkAgainstIda, IdaSamplesBetweenStepsHoldTheAccuracyOfItsSteps) {
@@ -137,9 +138,8 @@ TEST(ErkAgainstIda, RandomStartsEndAlikeWithinTheTolerances) {
     ++compared;
     split_changes += erk.summary.split_changes;
     const SimulationSummary &a = erk.summary, &b = ida.summary;
-    ASSERT_EQ(a.status, b.status)
-        << "phi " << initial.phi << " delta " << initial.delta << " v " << initial.v << ": erk " << a.message
-        << " / ida " << b.message;
+    ASSERT_EQ(a.status, b.status) << "phi " << initial.phi << " delta " << initial.delta << " v " << initial.v
+                                  << ": erk " << a.message << " / ida " << b.message;
     EXPECT_NE(a.status, SimulationStatus::failed) << a.message;
     if (a.status == SimulationStatus::fell) {
       ++fell;
@@ -162,9 +162,10 @@ TEST(ErkAgainstIda, RandomStartsEndAlikeWithinTheTolerances) {
     EXPECT_LT(a.max_nonholonomic_residual, 1e-10);
   }
   EXPECT_GE(compared, 100);
-  std::printf("%d starts compared (%d fell), %d refused; worst final-state gap %.3g tolerance bounds, "
-              "worst event-time gap %.2e s; %ld split changes in the explicit runs\n",
-              compared, fell, refused, worst_gap, worst_event_gap, split_changes);
+  std::printf(
+      "%d starts compared (%d fell), %d refused; worst final-state gap %.3g tolerance bounds, "
+      "worst event-time gap %.2e s; %ld split changes in the explicit runs\n",
+      compared, fell, refused, worst_gap, worst_event_gap, split_changes);
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
 // How a simulation run refuses bad input (typed exceptions naming the field and the rule)
 // and how it ends when it does not reach its duration: "fell" at the exact event time, or
 // "failed" with the message, the trajectory so far kept in both cases.
-#include <gtest/gtest.h>
 #include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>

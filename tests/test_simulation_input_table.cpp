@@ -21,9 +21,7 @@ namespace fs = std::filesystem;
 
 constexpr const char* kTableSource = "inputs.csv";
 
-double at(const InputFunction& input, double t) {
-  return input(t, Vector8<double>::Zero(), Vector8<double>::Zero());
-}
+double at(const InputFunction& input, double t) { return input(t, Vector8<double>::Zero(), Vector8<double>::Zero()); }
 
 /// The message of the InputTableError that `read` throws, or "not refused".
 template <class Read>
@@ -47,8 +45,7 @@ TEST(InputTable, HeaderNamesMayCarryTheirUnitsAndComeInAnyOrderAfterT) {
   EXPECT_EQ(bare.values[kTDelta], std::vector<double>{2.0});
   EXPECT_EQ(bare.values[kTThetaR], std::vector<double>{1.0});
   // whipple's own CSV headers; spaces around fields, CRLF line ends and blank lines ignored.
-  const InputTable units =
-      parse_input_table("\n t [s] , T_delta [N m]\r\n-1, 0.5\r\n\r\n 0 ,+2 \r\n\n", kTableSource);
+  const InputTable units = parse_input_table("\n t [s] , T_delta [N m]\r\n-1, 0.5\r\n\r\n 0 ,+2 \r\n\n", kTableSource);
   EXPECT_EQ(units.t, (std::vector<double>{-1.0, 0.0}));
   EXPECT_EQ(units.values[kTDelta], (std::vector<double>{0.5, 2.0}));
   EXPECT_FALSE(units.has(kTPhi));
@@ -94,11 +91,13 @@ TEST(InputTable, EachRuleIsRefusedWithOneLineNamingTheFileTheLineAndTheRule) {
       {"\n \r\n\t\n", "inputs.csv: the file is empty (a table has a header row naming t and T_delta, then rows)"},
       {"t,T_delta\n", "inputs.csv: line 1: the header is followed by no row"},
       {"\nt,T_delta\n\n", "inputs.csv: line 2: the header is followed by no row"},
-      {"t,T_steer\n0,1\n", "inputs.csv: line 1: unknown column 'T_steer' (the columns are t, T_phi, T_delta, T_thetaR)"},
+      {"t,T_steer\n0,1\n",
+       "inputs.csv: line 1: unknown column 'T_steer' (the columns are t, T_phi, T_delta, T_thetaR)"},
       {"t,T_delta,T_delta [N m]\n0,1,1\n", "inputs.csv: line 1: the column T_delta appears twice"},
       {"t,T_delta,t\n0,1,0\n", "inputs.csv: line 1: the column t appears twice"},
       {"T_delta,t\n1,0\n", "inputs.csv: line 1: the first column must be t, not 'T_delta'"},
-      {"t,T_phi\n0,1\n", "inputs.csv: line 1: no T_delta column (a table has t and T_delta, and T_phi and T_thetaR if wanted)"},
+      {"t,T_phi\n0,1\n",
+       "inputs.csv: line 1: no T_delta column (a table has t and T_delta, and T_phi and T_thetaR if wanted)"},
       {"t,,T_delta\n0,1,1\n", "inputs.csv: line 1: column 2 has no name"},
       {"t [ms],T_delta\n0,1\n", "inputs.csv: line 1: column 't [ms]': the unit of t must be [s] or none"},
       {"t,T_delta [Nm]\n0,1\n", "inputs.csv: line 1: column 'T_delta [Nm]': the unit of T_delta must be [N m] or none"},
@@ -111,8 +110,10 @@ TEST(InputTable, EachRuleIsRefusedWithOneLineNamingTheFileTheLineAndTheRule) {
       {"t,T_delta,T_thetaR\n0,1,-inf\n", "inputs.csv: line 2: T_thetaR = '-inf' is not a finite number"},
       {"t,T_delta\n1e999,1\n", "inputs.csv: line 2: t = '1e999' is not a finite number"},
       {"t,T_delta\n0,1.0x\n", "inputs.csv: line 2: T_delta = '1.0x' is not a finite number"},
-      {"t,T_delta\n0.1,1\n", "inputs.csv: line 2: the first row's t = 0.1 must be 0 or less (the table covers the start of the run)"},
-      {"t,T_delta\n0,1\n0.1,1\n\n0.3,2\n0.2,2\n", "inputs.csv: line 6: t = 0.2 is not greater than the previous row's t = 0.3"},
+      {"t,T_delta\n0.1,1\n",
+       "inputs.csv: line 2: the first row's t = 0.1 must be 0 or less (the table covers the start of the run)"},
+      {"t,T_delta\n0,1\n0.1,1\n\n0.3,2\n0.2,2\n",
+       "inputs.csv: line 6: t = 0.2 is not greater than the previous row's t = 0.3"},
       {"t,T_delta\n0,0\n0.3,1\n0.3,2\n", "inputs.csv: line 4: t = 0.3 is not greater than the previous row's t = 0.3"},
       // A control character in the file is escaped in the message, which stays one line.
       {"t,T_delta\n0,1\x01\n", "inputs.csv: line 2: T_delta = '1\\x01' is not a finite number"},
@@ -141,7 +142,8 @@ TEST_F(InputTableFile, IsReadAsItsTextAndNamedInItsMessages) {
   const std::string source = path.string();
   const auto message = [](const fs::path& file) { return refusal([&] { read_input_table(file); }); };
   EXPECT_EQ(message(path), source + ": line 3: t = -1 is not greater than the previous row's t = 0");
-  EXPECT_EQ(message(dir_ / "none.csv"), (dir_ / "none.csv").string() + ": cannot read file (No such file or directory)");
+  EXPECT_EQ(message(dir_ / "none.csv"),
+            (dir_ / "none.csv").string() + ": cannot read file (No such file or directory)");
   EXPECT_EQ(message(dir_), dir_.string() + ": cannot read file (a directory)");
 }
 

@@ -44,7 +44,7 @@ TEST(SimulationLinear, SmallRollRateFollowsTheLinearResponse) {
 
 TEST(SimulationLinear, UprightStaticNormalForcesAreThoseOfAppendixA) {
   const BicycleParameters p = benchmark_bicycle().values;
-  const double mT = p.mR + p.mB + p.mH + p.mF;                  // (A 1)
+  const double mT = p.mR + p.mB + p.mH + p.mF;                      // (A 1)
   const double xT = (p.xB * p.mB + p.xH * p.mH + p.w * p.mF) / mT;  // (A 2)
   const double front = mT * p.g * xT / p.w;
   for (const double v : {0.0, 2.0, 4.6, 8.0}) {  // required: "at any speed"

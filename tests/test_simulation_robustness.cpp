@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "test_simulation_support.hpp"
-#include "whipple/simulation/initial_conditions.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
+#include "whipple/simulation/initial_conditions.hpp"
 #include "whipple/simulation/random_starts.hpp"
 #include "whipple/simulation/simulation.hpp"
 
@@ -25,8 +25,8 @@ namespace {
 std::string command_line(const InitialConditions& i, double rtol, double atol, Integrator integrator) {
   std::ostringstream text;
   text.precision(17);
-  text << "whipple simulate --speed " << i.v << " --lean " << i.phi << " --steer " << i.delta
-       << " --lean-rate " << i.phi_dot << " --steer-rate " << i.delta_dot << " --duration 3"
+  text << "whipple simulate --speed " << i.v << " --lean " << i.phi << " --steer " << i.delta << " --lean-rate "
+       << i.phi_dot << " --steer-rate " << i.delta_dot << " --duration 3"
        << " --rtol " << rtol << " --atol " << atol << " --integrator " << to_string(integrator);
   return text.str();
 }
@@ -40,7 +40,7 @@ struct GridOutcome {
 GridOutcome run_grid(unsigned seed, int count, double rtol, double atol, double max_energy_drift,
                      Integrator integrator = Integrator::ida) {
   GridOutcome outcome;
-  for (const InitialConditions& initial : random_starts(seed, count)) {  
+  for (const InitialConditions& initial : random_starts(seed, count)) {
     const SimulationOptions options = test::three_second_run(initial, rtol, atol, integrator);
     const std::string start = command_line(options.initial, rtol, atol, integrator);
     ++outcome.runs;
@@ -73,10 +73,11 @@ GridOutcome run_grid(unsigned seed, int count, double rtol, double atol, double 
   std::sort(outcome.steps.begin(), outcome.steps.end());
   const long median = outcome.steps.empty() ? 0 : outcome.steps[outcome.steps.size() / 2];
   const long most = outcome.steps.empty() ? 0 : outcome.steps.back();
-  std::printf("%s, rtol %.0e atol %.0e: %d starts, %d refused, %d completed, %d fell, %d failed; "
-              "steps per run median %ld, max %ld\n",
-              to_string(integrator), rtol, atol, outcome.runs, outcome.refused, outcome.completed, outcome.fell,
-              outcome.failed, median, most);
+  std::printf(
+      "%s, rtol %.0e atol %.0e: %d starts, %d refused, %d completed, %d fell, %d failed; "
+      "steps per run median %ld, max %ld\n",
+      to_string(integrator), rtol, atol, outcome.runs, outcome.refused, outcome.completed, outcome.fell, outcome.failed,
+      median, most);
   return outcome;
 }
 

@@ -31,8 +31,7 @@ TEST(SimulationSection8, EnergyIsConservedAndTheConstraintsHoldAtEveryOutputTime
   for (const TrajectorySample& s : run.trajectory) {
     drift = std::max(drift, std::abs(s.total - E0) / E0);
     holonomic = std::max(holonomic, s.holonomic_residual);
-    contact_velocity =
-        std::max({contact_velocity, s.nonholonomic_residual, s.vertical_velocity_residual});
+    contact_velocity = std::max({contact_velocity, s.nonholonomic_residual, s.vertical_velocity_residual});
   }
   // Required: "the total energy stays within 1e-9 of its initial value, relative, at the
   // default tolerances" (the model has no dissipation and no inputs here).
@@ -51,10 +50,11 @@ TEST(SimulationSection8, EnergyIsConservedAndTheConstraintsHoldAtEveryOutputTime
   // 1.5e-10 m/s).
   EXPECT_LT(run.summary.max_integrator_holonomic_residual, 1e-12);
   EXPECT_LT(run.summary.max_integrator_nonholonomic_residual, 1e-10 * 4.6);
-  std::printf("section 8 run: max relative energy drift %.3e, max |Phi| %.3e m, max contact "
-              "velocity %.3e m/s (IDA's states at its steps: %.3e m, %.3e m/s), %ld steps\n",
-              drift, holonomic, contact_velocity, run.summary.max_integrator_holonomic_residual,
-              run.summary.max_integrator_nonholonomic_residual, run.summary.steps);
+  std::printf(
+      "section 8 run: max relative energy drift %.3e, max |Phi| %.3e m, max contact "
+      "velocity %.3e m/s (IDA's states at its steps: %.3e m, %.3e m/s), %ld steps\n",
+      drift, holonomic, contact_velocity, run.summary.max_integrator_holonomic_residual,
+      run.summary.max_integrator_nonholonomic_residual, run.summary.steps);
 }
 
 TEST(SimulationSection8, ForwardSpeedRisesByThePapersSpeedUp) {
@@ -92,9 +92,8 @@ TEST(SimulationSection8, SmallAmplitudePeriodIsTheLinearWeavePeriod) {
 
   const BicycleParameters p = benchmark_bicycle().values;
   const EigenAnalysis linear = eigen_analysis(linear_model(p), reference.v, p.g);
-  const auto weave = std::find_if(linear.pairs.begin(), linear.pairs.end(), [](const Eigenpair& e) {
-    return e.mode == Mode::weave && e.value.imag() > 0.0;
-  });
+  const auto weave = std::find_if(linear.pairs.begin(), linear.pairs.end(),
+                                  [](const Eigenpair& e) { return e.mode == Mode::weave && e.value.imag() > 0.0; });
   ASSERT_NE(weave, linear.pairs.end());
   const double linear_period = 2.0 * std::numbers::pi / weave->value.imag();
   // The linear period is the paper's 1.622 s to its printed digits.
@@ -103,8 +102,8 @@ TEST(SimulationSection8, SmallAmplitudePeriodIsTheLinearWeavePeriod) {
   // significant digit. The finite-amplitude shift is quadratic in the amplitude: 1.622 - 1.60
   // at phi_dot = 0.5 becomes about 2e-4 s here.
   EXPECT_NEAR(period, linear_period, 5e-4);
-  std::printf("lean period at phi_dot(0) = %.3f: %.6f s, linear weave 2 pi / Im = %.6f s\n",
-              options.initial.phi_dot, period, linear_period);
+  std::printf("lean period at phi_dot(0) = %.3f: %.6f s, linear weave 2 pi / Im = %.6f s\n", options.initial.phi_dot,
+              period, linear_period);
 }
 
 }  // namespace

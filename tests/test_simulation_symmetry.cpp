@@ -78,18 +78,23 @@ TEST(SimulationSymmetry, ReversingAllVelocitiesRetracesTheMotion) {
   const TrajectorySample& end = there.trajectory.back();
 
   SimulationOptions backward = forward;
-  backward.initial = {.x_P = end.q[kXP], .y_P = end.q[kYP], .psi = end.q[kPsi],
-                      .phi = end.q[kPhi], .delta = end.q[kDelta], .theta_R = end.q[kThetaR],
-                      .theta_F = end.q[kThetaF], .phi_dot = -end.u[kPhi],
-                      .delta_dot = -end.u[kDelta], .v = -end.v};
+  backward.initial = {.x_P = end.q[kXP],
+                      .y_P = end.q[kYP],
+                      .psi = end.q[kPsi],
+                      .phi = end.q[kPhi],
+                      .delta = end.q[kDelta],
+                      .theta_R = end.q[kThetaR],
+                      .theta_F = end.q[kThetaF],
+                      .phi_dot = -end.u[kPhi],
+                      .delta_dot = -end.u[kDelta],
+                      .v = -end.v};
   const SimulationResult back = simulate(backward);
   ASSERT_EQ(back.summary.status, SimulationStatus::completed) << back.summary.message;
   const TrajectorySample& start = there.trajectory.front();
   const TrajectorySample& returned = back.trajectory.back();
   double worst = 0.0;
   for (int i = 0; i < kCoordinateCount; ++i) {
-    worst = std::max({worst, std::abs(returned.q[i] - start.q[i]),
-                      std::abs(returned.u[i] + start.u[i])});
+    worst = std::max({worst, std::abs(returned.q[i] - start.q[i]), std::abs(returned.u[i] + start.u[i])});
   }
   // Required: "return to the start within 1e-7" [m, rad, m/s, rad/s]: the forward run's
   // global error (about 1e-10 at the defaults) times the amplification above.

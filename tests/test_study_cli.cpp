@@ -101,7 +101,8 @@ TEST_F(StudyCli, KilledStudyResumesToTheRowsOfAnUninterruptedOne) {
   const CommandRun stopped = whipple("study status " + killed);
   ASSERT_EQ(stopped.status, 0) << stopped.err;
   EXPECT_NE(stopped.out.find(std::to_string(kept) + " of 190 runs"), std::string::npos) << stopped.out;
-  EXPECT_NE(stopped.out.find("writer: none; --resume would run " + std::to_string(190 - kept) + " runs and 0 boundary speeds"),
+  EXPECT_NE(stopped.out.find("writer: none; --resume would run " + std::to_string(190 - kept) +
+                             " runs and 0 boundary speeds"),
             std::string::npos)
       << stopped.out;
 
@@ -118,7 +119,8 @@ TEST_F(StudyCli, KilledStudyResumesToTheRowsOfAnUninterruptedOne) {
 }
 
 TEST_F(StudyCli, ExportWritesEveryRunWithUnitsInTheHeader) {
-  ASSERT_EQ(whipple("study --speed 4:5:0.5 --lean-rate 0,0.5 --max-duration 2 --no-plot --output " + folder("s")).status, 0);
+  ASSERT_EQ(
+      whipple("study --speed 4:5:0.5 --lean-rate 0,0.5 --max-duration 2 --no-plot --output " + folder("s")).status, 0);
   const CommandRun exported = whipple("study export " + folder("s") + " --csv " + folder("runs.csv"));
   ASSERT_EQ(exported.status, 0) << exported.err;
   const std::string csv = read_file(folder("runs.csv"));
@@ -132,12 +134,14 @@ TEST_F(StudyCli, ExportWritesEveryRunWithUnitsInTheHeader) {
 
 TEST_F(StudyCli, AFailedRunExitsWithStatusThreeAndSaysWhyOnStderr) {
   // Five steps cannot reach 1 s, nor decide the fate of a push: both runs end "failed".
-  write("budget.json", R"({"grid": {"speed": [4, 5]}, "start": {"lean_rate": 0.5}, "max_duration": 1, "max_steps": 5})");
+  write("budget.json",
+        R"({"grid": {"speed": [4, 5]}, "start": {"lean_rate": 0.5}, "max_duration": 1, "max_steps": 5})");
   const CommandRun run = whipple("study " + (dir_ / "budget.json").string() + " --no-plot --output " + folder("s"));
   EXPECT_EQ(run.status, 3) << run.err;
   EXPECT_NE(run.out.find("failed 2"), std::string::npos) << run.out;
   // The last line on stderr, after the progress lines.
-  const std::string line = "whipple: study: 2 runs ended failed; the first, run 0: took max_steps = 5 steps before t = 1 s\n";
+  const std::string line =
+      "whipple: study: 2 runs ended failed; the first, run 0: took max_steps = 5 steps before t = 1 s\n";
   ASSERT_GE(run.err.size(), line.size()) << run.err;
   EXPECT_EQ(run.err.substr(run.err.size() - line.size()), line) << run.err;
 }
@@ -170,13 +174,15 @@ void grow_study(const fs::path& file, long rows) {
   const std::string last = std::to_string(rows - 1);
   const std::string sql =
       "BEGIN; "
-      "CREATE TEMP TABLE k AS WITH RECURSIVE n(i) AS (SELECT 2 UNION ALL SELECT i + 1 FROM n WHERE i < " + last +
+      "CREATE TEMP TABLE k AS WITH RECURSIVE n(i) AS (SELECT 2 UNION ALL SELECT i + 1 FROM n WHERE i < " +
+      last +
       ") SELECT i FROM n; "
       "INSERT INTO runs SELECT i, hash, bicycle, speed + i * 1e-5, lean, steer, lean_rate, steer_rate, yaw, outcome, "
       "message, end_time, final_speed, final_lean, final_steer, max_abs_lean, decided_time, fall_time, energy_drift, "
       "holonomic_residual, nonholonomic_residual, steps FROM runs, k WHERE runs.run = k.i % 2; "
       "INSERT INTO run_costs SELECT i, 0.001 * (i % 7) FROM k; "
-      "UPDATE study SET value = '" + std::to_string(rows) + "' WHERE key = 'run_count'; COMMIT;";
+      "UPDATE study SET value = '" +
+      std::to_string(rows) + "' WHERE key = 'run_count'; COMMIT;";
   EXPECT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
   sqlite3_close(db);
 }
@@ -189,7 +195,8 @@ TEST_F(StudyCli, ExportStreamsInConstantMemoryAndFilters) {
   const long sizes[2] = {30000, 300000};
   for (int k = 0; k < 2; ++k) {
     const std::string name = "s" + std::to_string(k);
-    ASSERT_EQ(whipple("study --speed 4,5 --lean-rate 0.5 --max-duration 5 --no-plot --output " + folder(name)).status, 0);
+    ASSERT_EQ(whipple("study --speed 4,5 --lean-rate 0.5 --max-duration 5 --no-plot --output " + folder(name)).status,
+              0);
     grow_study(StudyDatabase::file_in(folder(name)), sizes[k]);
     const auto [status, kib] = run_measuring_memory(std::string("exec ") + WHIPPLE_EXECUTABLE + " study export " +
                                                     folder(name) + " --csv " + folder(name + ".csv") + " >/dev/null");
@@ -239,8 +246,8 @@ TEST_F(StudyCli, RefusalsExitWithStatusTwoAndOneLine) {
   EXPECT_NE(read_file(dir_ / "err").find("grid.speed"), std::string::npos);
   write("not_json.json", "{\"grid\": ");
   expect_bad_input("study " + (dir_ / "not_json.json").string() + " --output " + folder("c"));
-  expect_bad_input("study --speed 1:2:1");                     // no --output
-  expect_bad_input("study --output " + folder("d"));           // nothing described
+  expect_bad_input("study --speed 1:2:1");            // no --output
+  expect_bad_input("study --output " + folder("d"));  // nothing described
   expect_bad_input("study --speed 1:2:1 --rtol 1 --output " + folder("e"));
   expect_bad_input("study --boundary lean_rate --output " + folder("f"));  // no speeds
   // The fixed-duration rules' option, refused saying why.
@@ -250,7 +257,8 @@ TEST_F(StudyCli, RefusalsExitWithStatusTwoAndOneLine) {
   expect_bad_input("study export " + folder("none") + " --csv " + folder("x.csv"));
 
   // A folder that holds a study: refused without --resume, and refused when it differs.
-  ASSERT_EQ(whipple("study --speed 4.6 --lean-rate 0,0.5 --max-duration 1 --no-plot --output " + folder("s")).status, 0);
+  ASSERT_EQ(whipple("study --speed 4.6 --lean-rate 0,0.5 --max-duration 1 --no-plot --output " + folder("s")).status,
+            0);
   expect_bad_input("study --speed 4.6 --lean-rate 0,0.5 --max-duration 1 --no-plot --output " + folder("s"));
   EXPECT_NE(read_file(dir_ / "err").find("--resume"), std::string::npos);
   expect_bad_input("study --speed 4.6 --lean-rate 0,0.5 --max-duration 2 --no-plot --resume --output " + folder("s"));

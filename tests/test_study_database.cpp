@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "whipple/study/runs_csv.hpp"
 #include "study/edges_json.hpp"
+#include "whipple/study/runs_csv.hpp"
 #include "whipple/study/study_database.hpp"
 
 namespace {
@@ -44,8 +44,7 @@ std::string query_text(const fs::path& file, const char* sql) {
   EXPECT_EQ(sqlite3_open_v2(file.c_str(), &db, SQLITE_OPEN_READWRITE, nullptr), SQLITE_OK);
   sqlite3_stmt* statement = nullptr;
   std::string text = "(no row)";
-  if (sqlite3_prepare_v2(db, sql, -1, &statement, nullptr) == SQLITE_OK &&
-      sqlite3_step(statement) == SQLITE_ROW) {
+  if (sqlite3_prepare_v2(db, sql, -1, &statement, nullptr) == SQLITE_OK && sqlite3_step(statement) == SQLITE_ROW) {
     const unsigned char* value = sqlite3_column_text(statement, 0);
     text = value ? reinterpret_cast<const char*>(value) : "(null)";
   }
@@ -132,7 +131,8 @@ BoundaryRecord boundary(long task, bool bracketed) {
   if (bracketed) {
     record.does_not_recover = 1e-300;
     record.outcome_above = Outcome::fell;
-    record.edges = {{0.1, 0.2, Outcome::weave_grows, Outcome::recovered}, {0.8, 0.8000000000000002, Outcome::recovered, Outcome::fell}};
+    record.edges = {{0.1, 0.2, Outcome::weave_grows, Outcome::recovered},
+                    {0.8, 0.8000000000000002, Outcome::recovered, Outcome::fell}};
   }
   record.converged = bracketed;
   if (bracketed) record.linear_push = 0.25;
@@ -146,8 +146,8 @@ void expect_same(const RunRecord& a, const RunRecord& b) {
   EXPECT_EQ(a.run, b.run);
   EXPECT_EQ(a.hash, b.hash);
   EXPECT_EQ(a.bicycle, b.bicycle);
-  for (StartQuantity q : {StartQuantity::speed, StartQuantity::lean, StartQuantity::steer,
-                          StartQuantity::lean_rate, StartQuantity::steer_rate, StartQuantity::yaw})
+  for (StartQuantity q : {StartQuantity::speed, StartQuantity::lean, StartQuantity::steer, StartQuantity::lean_rate,
+                          StartQuantity::steer_rate, StartQuantity::yaw})
     EXPECT_TRUE(same(value_of(a.start, q), value_of(b.start, q))) << to_string(q);
   EXPECT_EQ(b.start.x_P, 0.0);
   EXPECT_EQ(b.start.y_P, 0.0);
@@ -363,7 +363,8 @@ TEST(StudyEdges, ReadBackBitForBitAndRefuseWhatIsNotTheirs) {
   EXPECT_EQ(back[0].high, 1e-300);
   EXPECT_EQ(back[0].at_low, Outcome::lifted);
   EXPECT_TRUE(edges_from_json("[]").empty());
-  EXPECT_THROW(edges_from_json(R"([{"low": 0, "high": 1, "at_low": "upright", "at_high": "fell"}])"), std::invalid_argument);
+  EXPECT_THROW(edges_from_json(R"([{"low": 0, "high": 1, "at_low": "upright", "at_high": "fell"}])"),
+               std::invalid_argument);
   EXPECT_THROW(edges_from_json("{"), std::invalid_argument);
 }
 
@@ -385,7 +386,8 @@ TEST_F(StudyDatabaseTest, DuplicateRunIsRefusedAndTheDatabaseStaysUsable) {
 // A cost row already there makes the second statement fail: the run's row goes with it.
 TEST_F(StudyDatabaseTest, RunAndCostAreOneTransaction) {
   StudyDatabase database = StudyDatabase::create(dir_, sample_identity());
-  execute(StudyDatabase::file_in(dir_), "INSERT INTO run_costs VALUES (5, 1.0); INSERT INTO boundary_costs VALUES (3, 1.0);");
+  execute(StudyDatabase::file_in(dir_),
+          "INSERT INTO run_costs VALUES (5, 1.0); INSERT INTO boundary_costs VALUES (3, 1.0);");
   EXPECT_TRUE(contains(error_of([&] { database.insert(full_run(5)); }), "run 5"));
   EXPECT_TRUE(database.runs().empty());
   EXPECT_TRUE(contains(error_of([&] { database.insert(boundary(3, true)); }), "boundary task 3"));

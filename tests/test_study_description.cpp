@@ -15,11 +15,11 @@
 #include <vector>
 
 #include "whipple/common/installation.hpp"
+#include "whipple/common/value_range.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
 #include "whipple/core/load_bicycle.hpp"
 #include "whipple/core/parameter_error.hpp"
 #include "whipple/study/study_description.hpp"
-#include "whipple/common/value_range.hpp"
 
 namespace whipple::study {
 namespace {
@@ -69,7 +69,8 @@ TEST(StudyValueRange, StepsOfEitherSign) {
   EXPECT_EQ(parse_value_range("1:10:0.5").size(), 19u);
   EXPECT_EQ(parse_value_range("10:1:-3"), (std::vector<double>{10, 7, 4, 1}));
   EXPECT_EQ(parse_value_range("2:2:1"), (std::vector<double>{2}));
-  EXPECT_EQ(parse_value_range("0:1:0.4"), (std::vector<double>{0, 0.4, 0.8})) << describe_values(parse_value_range("0:1:0.4"));
+  EXPECT_EQ(parse_value_range("0:1:0.4"), (std::vector<double>{0, 0.4, 0.8}))
+      << describe_values(parse_value_range("0:1:0.4"));
   EXPECT_EQ(parse_value_range("+1:2:1"), (std::vector<double>{1, 2}));
 }
 
@@ -192,8 +193,8 @@ TEST(StudyDescription, VaryMakesNamedCopies) {
     "vary": {"parameter": "c", "values": "0.04:0.12:0.02"},
     "grid": {"speed": [4, 5]}})");
   ASSERT_EQ(d.bicycles.size(), 5u);
-  const std::vector<std::string> names{"benchmark c=0.04", "benchmark c=0.06", "benchmark c=0.08",
-                                       "benchmark c=0.1", "benchmark c=0.12"};
+  const std::vector<std::string> names{"benchmark c=0.04", "benchmark c=0.06", "benchmark c=0.08", "benchmark c=0.1",
+                                       "benchmark c=0.12"};
   const std::vector<double> trails = parse_value_range("0.04:0.12:0.02");
   for (std::size_t i = 0; i < names.size(); ++i) {
     EXPECT_EQ(d.bicycles[i].name, names[i]);
@@ -204,8 +205,7 @@ TEST(StudyDescription, VaryMakesNamedCopies) {
 }
 
 TEST(StudyDescription, VaryRefusesAnInvalidBicycle) {
-  const std::string message =
-      refusal(R"({"vary": {"parameter": "w", "values": [1, 0, 2]}})");
+  const std::string message = refusal(R"({"vary": {"parameter": "w", "values": [1, 0, 2]}})");
   EXPECT_EQ(message.rfind("test.json: vary.values[1]: w: ", 0), 0u) << message;
   EXPECT_NE(message.find(describe(ParameterRule::wheel_base)), std::string::npos) << message;
 }
@@ -279,8 +279,8 @@ TEST(StudyDescription, CanonicalWritesEveryField) {
 
 TEST(StudyDescription, CanonicalKeepsEveryBitOfItsNumbers) {
   StudyDescription d = parse("{}");
-  std::vector<double> speeds{0.1 + 0.2, 1.0 / 3.0, std::nextafter(4.6, 5.0), 5e-324, -0.0,
-                             std::numeric_limits<double>::max()};
+  std::vector<double> speeds{0.1 + 0.2, 1.0 / 3.0, std::nextafter(4.6, 5.0),
+                             5e-324,    -0.0,      std::numeric_limits<double>::max()};
   d.grid = {GridAxis{StartQuantity::speed, speeds}};
   d.rtol = std::nextafter(1e-8, 1.0);
   d.bicycles.front().values.c = std::nextafter(0.08, 0.0);
@@ -377,8 +377,8 @@ TEST(StudyDescription, UnreadableFilesAreRefusedNamingThePath) {
   } catch (const StudyDescriptionError& error) {
     EXPECT_EQ(std::string(error.what()).rfind(kStudyData.string() + ": ", 0), 0u) << error.what();
   }
-  const std::filesystem::path large = std::filesystem::temp_directory_path() /
-                                      ("whipple_large_study_" + std::to_string(::getpid()) + ".json");
+  const std::filesystem::path large =
+      std::filesystem::temp_directory_path() / ("whipple_large_study_" + std::to_string(::getpid()) + ".json");
   {
     std::ofstream out(large);
     out << "{}" << std::string((1 << 20) - 1, ' ');
@@ -416,10 +416,13 @@ TEST_P(StudyDescriptionRefusal, NamesTheField) {
 INSTANTIATE_TEST_SUITE_P(
     studyDescription, StudyDescriptionRefusal,
     ::testing::Values(
-        Refusal{R"({"grd": {}})", "grd", "unknown key; expected one of: bicycle, bicycles, accept_measured_inertia, vary"},
+        Refusal{R"({"grd": {}})", "grd",
+                "unknown key; expected one of: bicycle, bicycles, accept_measured_inertia, vary"},
         Refusal{R"({"accept_measured_inertia": 1})", "accept_measured_inertia", "must be true or false, not number"},
-        Refusal{R"({"outcome": {"safty": 1}})", "outcome.safty", "expected one of: safety, weave_tolerance, steady_rate, steady_hold"},
-        Refusal{R"({"grid": {"sped": 1}})", "grid.sped", "expected one of: speed, lean, steer, lean_rate, steer_rate, yaw"},
+        Refusal{R"({"outcome": {"safty": 1}})", "outcome.safty",
+                "expected one of: safety, weave_tolerance, steady_rate, steady_hold"},
+        Refusal{R"({"grid": {"sped": 1}})", "grid.sped",
+                "expected one of: speed, lean, steer, lean_rate, steer_rate, yaw"},
         Refusal{R"({"start": {"v": 1}})", "start.v", "unknown key"},
         Refusal{R"({"boundary": {"speeds": 1, "push": "lean_rate", "steps": 3}})", "boundary.steps", "unknown key"},
         Refusal{R"({"max_duration": "10"})", "max_duration", "must be a number, not string"},
@@ -428,7 +431,8 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{R"({"grid": [1, 2]})", "grid", "must be an object, not array"},
         Refusal{R"({"bicycle": 3})", "bicycle", "must be a bicycle name"},
         Refusal{R"({"random": {"count": "many", "ranges": {"speed": [1, 2]}}})", "random.count", "must be a number"},
-        Refusal{R"({"random": {"count": 10, "ranges": {"speed": [1, 2, 3]}}})", "random.ranges.speed", "must be an array [min, max]"},
+        Refusal{R"({"random": {"count": 10, "ranges": {"speed": [1, 2, 3]}}})", "random.ranges.speed",
+                "must be an array [min, max]"},
         Refusal{R"({"grid": {"speed": "1:10"}})", "grid.speed", "'1:10' is not of the form START:STOP:STEP"},
         Refusal{R"({"grid": {"speed": "1:x:1"}})", "grid.speed", "STOP 'x' is not a finite number"},
         Refusal{R"({"grid": {"speed": "1:10:0"}})", "grid.speed", "the step 0 does not lead from 1 to 10"},
@@ -436,17 +440,22 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{R"({"vary": {"parameter": "c", "values": "0:1:1e-8"}})", "vary.values", "more than 10,000,001 values"},
         Refusal{R"({"grid": {"lean": [0, 1.3]}})", "grid.lean[1]", "|lean| must be below fall_limit = 1.2"},
         Refusal{R"({"fall_limit": 0.5, "grid": {"lean": "-0.6:0.6:0.1"}})", "grid.lean[0]", "below fall_limit = 0.5"},
-        Refusal{R"({"random": {"count": 5, "ranges": {"lean": [-1.3, 0]}}})", "random.ranges.lean[0]", "below fall_limit"},
+        Refusal{R"({"random": {"count": 5, "ranges": {"lean": [-1.3, 0]}}})", "random.ranges.lean[0]",
+                "below fall_limit"},
         Refusal{R"({"start": {"lean": 1.3}})", "start.lean", "fall limit"},
-        Refusal{R"({"grid": {"speed": 1}, "random": {"count": 5, "ranges": {"speed": [1, 2]}}})", "random", "a grid or a random sample, not both"},
-        Refusal{R"({"bicycle": ["benchmark", "simplified", "benchmark"]})", "bicycle[2].name", "'benchmark' is already the name of bicycle[0]"},
+        Refusal{R"({"grid": {"speed": 1}, "random": {"count": 5, "ranges": {"speed": [1, 2]}}})", "random",
+                "a grid or a random sample, not both"},
+        Refusal{R"({"bicycle": ["benchmark", "simplified", "benchmark"]})", "bicycle[2].name",
+                "'benchmark' is already the name of bicycle[0]"},
         Refusal{R"({"outcome": {"steady_hold": 0}})", "outcome.steady_hold", "must be positive"},
         Refusal{R"({"outcome": {"steady_rate": -0.01}})", "outcome.steady_rate", "must be positive"},
         Refusal{R"({"outcome": {"safety": 0.5}})", "outcome.safety", "must be at least 1, not 0.5"},
         Refusal{R"({"outcome": {"weave_tolerance": 0.5}})", "outcome.weave_tolerance", "must be in (0, 0.1], not 0.5"},
         Refusal{R"({"boundary": {"speeds": 5, "scan": 0}})", "boundary.scan", "must be 1 to 10,000, not 0"},
         // A description of the fixed-duration rules is refused, saying why.
-        Refusal{R"({"duration": 5})", "duration", "fixed-duration outcome rules, which are gone: a run now goes on until its outcome is decided, up to max_duration"},
+        Refusal{R"({"duration": 5})", "duration",
+                "fixed-duration outcome rules, which are gone: a run now goes on until its outcome is decided, up to "
+                "max_duration"},
         Refusal{R"({"outcome": {"hold": 1}})", "outcome.hold", "fixed-duration outcome rules, which are gone"},
         Refusal{R"({"outcome": {"lean": 0.01}})", "outcome.lean", "fixed-duration outcome rules, which are gone"},
         Refusal{R"({"rtol": 1})", "rtol", "must lie in [1e-14, 0.1]"},
@@ -458,39 +467,49 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{R"({"max_steps": 1.5})", "max_steps", "must be a whole number, not 1.5"},
         Refusal{R"({"max_steps": 1e30})", "max_steps", "must lie in ["},
         Refusal{R"({"integrator": "rk4"})", "integrator", "'rk4' is not 'erk' or 'ida'"},
-        Refusal{R"({"boundary": {"speeds": 5, "max": 1, "tolerance": 1}})", "boundary.tolerance", "must be in [1e-12 max, max) with max = 1"},
-        Refusal{R"({"boundary": {"speeds": 5, "max": 4, "tolerance": 1e-20}})", "boundary.tolerance", "must be in [1e-12 max"},
+        Refusal{R"({"boundary": {"speeds": 5, "max": 1, "tolerance": 1}})", "boundary.tolerance",
+                "must be in [1e-12 max, max) with max = 1"},
+        Refusal{R"({"boundary": {"speeds": 5, "max": 4, "tolerance": 1e-20}})", "boundary.tolerance",
+                "must be in [1e-12 max"},
         Refusal{R"({"boundary": {"speeds": 5, "max": 0}})", "boundary.max", "must be positive"},
         Refusal{R"({"boundary": {"push": "lean", "speeds": 5, "max": 1.5}})", "boundary.max", "below fall_limit"},
-        Refusal{R"({"boundary": {"push": "speed", "speeds": 5}})", "boundary.push", "'speed' is not one of lean, steer, lean_rate, steer_rate"},
+        Refusal{R"({"boundary": {"push": "speed", "speeds": 5}})", "boundary.push",
+                "'speed' is not one of lean, steer, lean_rate, steer_rate"},
         Refusal{R"({"boundary": {"push": "kick", "speeds": 5}})", "boundary.push", "'kick' is not one of"},
         Refusal{R"({"boundary": {"push": "lean"}})", "boundary.speeds", "missing"},
         Refusal{R"({"boundary": {"speeds": []}})", "boundary.speeds", "has no values"},
         Refusal{R"({"random": {"count": 0, "ranges": {"speed": [1, 2]}}})", "random.count", "must be at least 1"},
         Refusal{R"({"random": {"ranges": {"speed": [1, 2]}}})", "random.count", "missing"},
         Refusal{R"({"random": {"count": 3, "ranges": {}}})", "random.ranges", "has no quantities"},
-        Refusal{R"({"random": {"seed": -1, "count": 3, "ranges": {"speed": [1, 2]}}})", "random.seed", "must not be negative"},
-        Refusal{R"({"random": {"count": 3, "ranges": {"speed": [2, 1]}}})", "random.ranges.speed", "min must not exceed max"},
-        Refusal{R"({"random": {"count": 3, "ranges": {"speed": [-1e308, 1e308]}}})", "random.ranges.speed", "wider than"},
+        Refusal{R"({"random": {"seed": -1, "count": 3, "ranges": {"speed": [1, 2]}}})", "random.seed",
+                "must not be negative"},
+        Refusal{R"({"random": {"count": 3, "ranges": {"speed": [2, 1]}}})", "random.ranges.speed",
+                "min must not exceed max"},
+        Refusal{R"({"random": {"count": 3, "ranges": {"speed": [-1e308, 1e308]}}})", "random.ranges.speed",
+                "wider than"},
         Refusal{R"({"grid": {}})", "grid", "has no axes"},
         Refusal{R"({"grid": {"speed": []}})", "grid.speed", "has no values"},
         Refusal{R"({"grid": {"speed": "0:1:1e-6", "lean_rate": "0:1:0.01"}})", "grid", "more than 100,000,000 runs"},
         Refusal{R"({"bicycle": []})", "bicycle", "needs at least one bicycle"},
         Refusal{R"({"bicycle": "benchmrk"})", "bicycle", "'benchmrk' is not 'benchmark', 'simplified' or the path"},
-        Refusal{R"({"bicycle": ["benchmark", {"parameters": {}}]})", "bicycle[1].name", "an inline bicycle needs a name"},
+        Refusal{R"({"bicycle": ["benchmark", {"parameters": {}}]})", "bicycle[1].name",
+                "an inline bicycle needs a name"},
         Refusal{R"({"bicycle": "benchmark", "bicycles": ["simplified"]})", "bicycles", "not both"},
-        Refusal{R"({"bicycle": ["benchmark", "simplified"], "vary": {"parameter": "c", "values": 1}})", "vary", "varies one bicycle; the description has 2"},
-        Refusal{R"({"vary": {"parameter": "trail", "values": 1}})", "vary.parameter", "'trail' is not a parameter; expected one of: w, c, lam"},
-        Refusal{R"({"vary": {"parameter": "c", "values": [0.1, 0.2, 0.1]}})", "vary.values[2]", "repeats the value 0.1"},
+        Refusal{R"({"bicycle": ["benchmark", "simplified"], "vary": {"parameter": "c", "values": 1}})", "vary",
+                "varies one bicycle; the description has 2"},
+        Refusal{R"({"vary": {"parameter": "trail", "values": 1}})", "vary.parameter",
+                "'trail' is not a parameter; expected one of: w, c, lam"},
+        Refusal{R"({"vary": {"parameter": "c", "values": [0.1, 0.2, 0.1]}})", "vary.values[2]",
+                "repeats the value 0.1"},
         Refusal{R"({"vary": {"parameter": "c", "values": []}})", "vary.values", "has no values"},
         Refusal{R"({"vary": {"parameter": "c", "values": "0:1:1e-5"}})", "vary.values", "more than 10,000 bicycles"},
         Refusal{R"({"grid": {"speed": 1, "speed": 2}})", "grid.speed", "repeated key"},
         Refusal{R"({"max_duration": 5, "start": {}, "max_duration": 6})", "max_duration", "repeated key"},
         Refusal{R"({"grid": {"speed": [1, 1e999]}})", "grid.speed[1]", "number outside the range of a double"},
-        Refusal{R"({"bicycle": [{"name": "a", "parameters": {"w": 1e999}}]})", "bicycle[0].parameters.w", "outside the range"},
+        Refusal{R"({"bicycle": [{"name": "a", "parameters": {"w": 1e999}}]})", "bicycle[0].parameters.w",
+                "outside the range"},
         Refusal{R"({"max_duration": })", "", "not valid JSON: [json.exception.parse_error"},
-        Refusal{"{\"max_duration\": 10", "", "not valid JSON: "},
-        Refusal{"", "", "not valid JSON: "},
+        Refusal{"{\"max_duration\": 10", "", "not valid JSON: "}, Refusal{"", "", "not valid JSON: "},
         Refusal{R"([1, 2])", "", "the description must be a JSON object, not array"}));
 
 TEST(StudyDescription, InlineBicycleErrorsNameTheDescription) {
@@ -548,7 +567,8 @@ TEST(StudyDescription, RunCountsDoNotOverflow) {
   EXPECT_EQ(d.run_count(), 2'000'000'000L);
   EXPECT_EQ(validation_refusal(d), "built: grid: gives more than 100,000,000 runs (bicycles times starts)");
   d.grid.clear();
-  d.random = RandomSample{.seed = 1, .count = std::numeric_limits<long>::max(), .ranges = {{StartQuantity::speed, 1, 2}}};
+  d.random =
+      RandomSample{.seed = 1, .count = std::numeric_limits<long>::max(), .ranges = {{StartQuantity::speed, 1, 2}}};
   EXPECT_EQ(d.run_count(), std::numeric_limits<long>::max());
   EXPECT_EQ(validation_refusal(d).rfind("built: random.count: ", 0), 0u);
   d.random->count = -5;

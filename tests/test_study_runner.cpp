@@ -12,8 +12,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "whipple/core/builtin_bicycles.hpp"
 #include "study_rows_expect.hpp"
+#include "whipple/core/builtin_bicycles.hpp"
 #include "whipple/study/study_runner.hpp"
 
 namespace whipple::study {
@@ -24,8 +24,9 @@ namespace fs = std::filesystem;
 /// A folder of its own under the system's temporary folder, removed at the end.
 class ScratchFolder {
  public:
-  ScratchFolder() : path_(fs::temp_directory_path() / ("whipple-study-test-" + std::to_string(::getpid()) + "-" +
-                                                         std::to_string(std::random_device{}()))) {}
+  ScratchFolder()
+      : path_(fs::temp_directory_path() /
+              ("whipple-study-test-" + std::to_string(::getpid()) + "-" + std::to_string(std::random_device{}()))) {}
   ~ScratchFolder() { fs::remove_all(path_); }
   fs::path operator/(const std::string& name) const { return path_ / name; }
 
@@ -98,7 +99,8 @@ TEST(StudyRunner, KilledStudyResumedHasTheRowsOfAnUninterruptedOne) {
   long committed = 0;
   std::ifstream(committed_file) >> committed;
   ASSERT_GE(committed, 8);
-  const long kept = static_cast<long>(StudyDatabase::open(killed).runs().size() + StudyDatabase::open(killed).boundaries().size());
+  const long kept =
+      static_cast<long>(StudyDatabase::open(killed).runs().size() + StudyDatabase::open(killed).boundaries().size());
   EXPECT_EQ(kept, committed);
   ASSERT_LT(kept, 26);
 

@@ -114,8 +114,8 @@ TEST_F(CommandTest, TurnTextHasEveryQuantityWithItsUnit) {
   const CommandRun run = whipple("turn --lean 0.2 --steer 0.05");
   ASSERT_EQ(run.status, 0) << run.err;
   for (const char* text : {"bicycle: benchmark", "given: lean phi = 0.2 rad, steer delta = 0.05 rad",
-                           "steady turn 1 of 1:", "forward speed v", "m/s", "radius", "steer torque T_delta",
-                           "N m", "contact forces [N]", "eigenvalues [1/s]", "family eigenvalue", "stable: "}) {
+                           "steady turn 1 of 1:", "forward speed v", "m/s", "radius", "steer torque T_delta", "N m",
+                           "contact forces [N]", "eigenvalues [1/s]", "family eigenvalue", "stable: "}) {
     EXPECT_NE(run.out.find(text), std::string::npos) << text << "\n" << run.out;
   }
 }
@@ -135,12 +135,12 @@ TEST_F(CommandTest, NoTurnIsReportedWithItsReason) {
 }
 
 TEST_F(CommandTest, TurnRefusesBadInputWithOneLine) {
-  for (const char* arguments : {"turn --lean 0.2", "turn --speed 5", "turn", "turn --lean 0.2 --steer 0.05 --speed 5",
-                                "turn --speed 5 --steer-torque 0", "turn --lean nan --steer 0.1",
-                                "turn --lean 0.1 --speed inf", "turn --lean 1.6 --speed 5", "turn --steer 4 --speed 5",
-                                "turn --lean 0.2 --steer 0.05 --bicycle penny-farthing",
-                                "turn --lean 0.2 --steer 0.05 --method cd",
-                                "turn --lean 1.5 --steer 1.6"}) {  // the front wheel cannot touch the ground
+  for (const char* arguments :
+       {"turn --lean 0.2", "turn --speed 5", "turn", "turn --lean 0.2 --steer 0.05 --speed 5",
+        "turn --speed 5 --steer-torque 0", "turn --lean nan --steer 0.1", "turn --lean 0.1 --speed inf",
+        "turn --lean 1.6 --speed 5", "turn --steer 4 --speed 5",
+        "turn --lean 0.2 --steer 0.05 --bicycle penny-farthing", "turn --lean 0.2 --steer 0.05 --method cd",
+        "turn --lean 1.5 --steer 1.6"}) {  // the front wheel cannot touch the ground
     expect_bad_input(arguments);
   }
   // The library's message, with the option that gave the quantity.
@@ -187,7 +187,8 @@ void expect_family_rows(const CommandRun& run, const std::string& csv, const nlo
   std::getline(lines, header);
   EXPECT_EQ(header,
             "family,phi [rad],delta [rad],theta_B [rad],v [m/s],T_delta [N m],radius [m],psi_dot [rad/s],"
-            "re1 [1/s],im1 [1/s],re2 [1/s],im2 [1/s],re3 [1/s],im3 [1/s],re4 [1/s],im4 [1/s],family_re [1/s],stable,on_the_ground");
+            "re1 [1/s],im1 [1/s],re2 [1/s],im2 [1/s],re3 [1/s],im3 [1/s],re4 [1/s],im4 [1/s],family_re "
+            "[1/s],stable,on_the_ground");
   std::vector<std::size_t> points(summary.at("families").size(), 0);
   for (std::string line; std::getline(lines, line);) {
     const std::vector<double> row = numbers_of(line);

@@ -1,14 +1,14 @@
 // Steady turns against the model's own equations of motion, the upright linear model
 // (Table 2), the mirror symmetry, and the linearization by finite differences.
-#include <gtest/gtest.h>
 #include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "reference_data.hpp"
 #include "nonlinear_bicycles.hpp"
+#include "reference_data.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
 #include "whipple/linear/critical_speeds.hpp"
 #include "whipple/linear/eigen_analysis.hpp"
@@ -24,7 +24,7 @@ namespace {
 using ::testing::HasSubstr;
 
 TurnSearch turns_for(std::optional<double> phi, std::optional<double> delta, std::optional<double> v,
-                  std::optional<double> T_delta) {
+                     std::optional<double> T_delta) {
   return find_turns(test::benchmark_model(), TurnRequest{phi, delta, v, T_delta});
 }
 
@@ -34,8 +34,9 @@ double largest_acceleration(const SteadyTurn& turn) {
   EomCoordinates<double> coordinates = EomCoordinates<double>::Zero();
   coordinates[kEomPhi] = turn.phi;
   coordinates[kEomDelta] = turn.delta;
-  const EquationsOfMotion<double> eom = equations_of_motion(
-      test::benchmark_model(), coordinates, EomSpeeds<double>(0.0, 0.0, turn.theta_R_dot), GeneralizedInputs<double>{0.0, turn.T_delta, 0.0});
+  const EquationsOfMotion<double> eom =
+      equations_of_motion(test::benchmark_model(), coordinates, EomSpeeds<double>(0.0, 0.0, turn.theta_R_dot),
+                          GeneralizedInputs<double>{0.0, turn.T_delta, 0.0});
   double largest = 0.0;
   for (const int i : {kPhi, kDelta, kThetaB, kThetaR, kThetaF}) largest = std::max(largest, std::abs(eom.u_dot[i]));
   return largest;
@@ -100,9 +101,8 @@ TEST(SteadyTurns, HandsFreeTurnsNearUprightRunAtTheCapsizeSpeed) {
   const CriticalSpeeds speeds = critical_speeds(linear_model(benchmark_bicycle().values), benchmark_bicycle().values.g);
   ASSERT_TRUE(speeds.v_c);
   const TurnSearch found = turns_for(1e-4, std::nullopt, std::nullopt, 0.0);
-  const auto near_upright = std::min_element(found.turns.begin(), found.turns.end(), [](auto& a, auto& b) {
-    return std::abs(a.delta) < std::abs(b.delta);
-  });
+  const auto near_upright = std::min_element(found.turns.begin(), found.turns.end(),
+                                             [](auto& a, auto& b) { return std::abs(a.delta) < std::abs(b.delta); });
   ASSERT_NE(near_upright, found.turns.end());
   // v - v_c is quadratic in the lean (measured: -2.6e-8 m/s at 1e-4 rad).
   EXPECT_NEAR(near_upright->v, *speeds.v_c, 1e-7);
@@ -113,8 +113,9 @@ TEST(SteadyTurns, HandsFreeTurnsNearUprightRunAtTheCapsizeSpeed) {
 TEST(SteadyTurns, EveryTurnSatisfiesTheEquationsOfMotion) {
   int turns = 0;
   for (const double phi : {0.05, 0.2, 0.6, -0.4}) {
-    for (const TurnSearch& found : {turns_for(phi, std::nullopt, std::nullopt, 0.0), turns_for(phi, std::nullopt, 5.0, std::nullopt),
-                                    turns_for(phi, std::nullopt, std::nullopt, 0.5)}) {
+    for (const TurnSearch& found :
+         {turns_for(phi, std::nullopt, std::nullopt, 0.0), turns_for(phi, std::nullopt, 5.0, std::nullopt),
+          turns_for(phi, std::nullopt, std::nullopt, 0.5)}) {
       for (const SteadyTurn& turn : found.turns) {
         ++turns;
         // Rounding of the terms that cancel: absolute 1e-12 rad/s^2 where they are below
@@ -132,7 +133,8 @@ TEST(SteadyTurns, EveryTurnSatisfiesTheEquationsOfMotion) {
 }
 
 TEST(SteadyTurns, TheMirroredTurnHasTheSameSpeedAndEigenvalues) {
-  const TurnSearch right = turns_for(0.3, std::nullopt, std::nullopt, 0.0), left = turns_for(-0.3, std::nullopt, std::nullopt, 0.0);
+  const TurnSearch right = turns_for(0.3, std::nullopt, std::nullopt, 0.0),
+                   left = turns_for(-0.3, std::nullopt, std::nullopt, 0.0);
   ASSERT_EQ(right.turns.size(), left.turns.size());
   ASSERT_GE(right.turns.size(), 3u);
   for (std::size_t k = 0; k < right.turns.size(); ++k) {
@@ -157,8 +159,9 @@ TEST(SteadyTurns, TheMirroredTurnHasTheSameSpeedAndEigenvalues) {
 // The same linearization by automatic differentiation and by central differences with one
 // Richardson step (nonlinear/linearization.hpp), about turns of every kind.
 TEST(SteadyTurns, AutomaticAndFiniteDifferencesAgreeToEightDigits) {
-  for (const TurnSearch& found : {turns_for(0.2, 0.05, std::nullopt, std::nullopt), turns_for(0.1, std::nullopt, std::nullopt, 0.0),
-                                  turns_for(0.4, std::nullopt, 3.0, std::nullopt)}) {
+  for (const TurnSearch& found :
+       {turns_for(0.2, 0.05, std::nullopt, std::nullopt), turns_for(0.1, std::nullopt, std::nullopt, 0.0),
+        turns_for(0.4, std::nullopt, 3.0, std::nullopt)}) {
     for (const SteadyTurn& turn : found.turns) {
       if (nearly_crosswise(turn)) continue;  // the differences' error grows there: 2.7e-8 measured
       const TurnStability ad = turn_stability(test::benchmark_model(), turn, DifferentiationMethod::automatic);
@@ -196,12 +199,14 @@ std::string refusal(const TurnRequest& request) {
 }
 
 TEST(SteadyTurns, ARequestThatBreaksARuleIsRefusedNamingIt) {
-  EXPECT_THAT(refusal({0.1, std::nullopt, std::nullopt, std::nullopt}), HasSubstr("two of lean, steer, speed and steer torque: 1 given"));
+  EXPECT_THAT(refusal({0.1, std::nullopt, std::nullopt, std::nullopt}),
+              HasSubstr("two of lean, steer, speed and steer torque: 1 given"));
   EXPECT_THAT(refusal({0.1, 0.1, 5.0, std::nullopt}), HasSubstr("3 given"));
   EXPECT_THAT(refusal({std::nullopt, std::nullopt, 5.0, 0.0}), HasSubstr("its lean or its steer"));
   EXPECT_THAT(refusal({NAN, std::nullopt, 5.0, std::nullopt}), HasSubstr("lean phi is not finite"));
   EXPECT_THAT(refusal({0.1, std::nullopt, INFINITY, std::nullopt}), HasSubstr("speed v is not finite"));
-  EXPECT_THAT(refusal({1.6, std::nullopt, 5.0, std::nullopt}), HasSubstr("lean phi = 1.6000000000000001 rad: a turn's lean is below pi/2"));
+  EXPECT_THAT(refusal({1.6, std::nullopt, 5.0, std::nullopt}),
+              HasSubstr("lean phi = 1.6000000000000001 rad: a turn's lean is below pi/2"));
   EXPECT_THAT(refusal({std::nullopt, 4.0, 5.0, std::nullopt}), HasSubstr("steer delta = 4 rad"));
 }
 

@@ -56,8 +56,8 @@ void expect_gradient(const ParameterSet& set, const ParameterGradient& gradient,
     const double size = std::max(std::abs(set.values.*kParameterFields[i].member), 1e-3);
     const double error = std::abs(gradient[i] - reference) * size / scale;
     worst = std::max(worst, error);
-    EXPECT_LE(error, 1e-6) << set.name << " " << what << " d/d" << kParameterFields[i].name << ": exact "
-                           << gradient[i] << ", finite difference " << reference;
+    EXPECT_LE(error, 1e-6) << set.name << " " << what << " d/d" << kParameterFields[i].name << ": exact " << gradient[i]
+                           << ", finite difference " << reference;
   }
   if (scale == 0.0) {
     std::cout << set.name << " " << what << ": no parameter moves it, nor any finite difference\n";
@@ -80,19 +80,22 @@ TEST_P(FirstOrderBicycle, CriticalSpeedDerivativesMatchFiniteDifferences) {
   ASSERT_EQ(u.v_c.has_value(), nominal.v_c.has_value());
   if (u.v_c) {
     EXPECT_EQ(u.v_c->value, *nominal.v_c);
-    expect_gradient(set, u.v_c->gradient, [&](const BicycleParameters& p) { return *speeds(p).v_c; }, "v_c");
+    expect_gradient(
+        set, u.v_c->gradient, [&](const BicycleParameters& p) { return *speeds(p).v_c; }, "v_c");
   }
   if (u.v_w) {
     EXPECT_EQ(u.v_w->value, *nominal.v_w);
-    expect_gradient(set, u.v_w->gradient, [&](const BicycleParameters& p) { return *speeds(p).v_w; }, "v_w");
-    expect_gradient(set, u.omega_w->gradient, [&](const BicycleParameters& p) { return *speeds(p).omega_w; },
-                    "omega_w");
+    expect_gradient(
+        set, u.v_w->gradient, [&](const BicycleParameters& p) { return *speeds(p).v_w; }, "v_w");
+    expect_gradient(
+        set, u.omega_w->gradient, [&](const BicycleParameters& p) { return *speeds(p).omega_w; }, "omega_w");
   }
   if (u.v_d) {
     EXPECT_EQ(u.v_d->value, *nominal.v_d);
-    expect_gradient(set, u.v_d->gradient, [&](const BicycleParameters& p) { return *speeds(p).v_d; }, "v_d");
-    expect_gradient(set, u.lambda_d->gradient, [&](const BicycleParameters& p) { return *speeds(p).lambda_d; },
-                    "lambda_d");
+    expect_gradient(
+        set, u.v_d->gradient, [&](const BicycleParameters& p) { return *speeds(p).v_d; }, "v_d");
+    expect_gradient(
+        set, u.lambda_d->gradient, [&](const BicycleParameters& p) { return *speeds(p).lambda_d; }, "lambda_d");
   }
 }
 
@@ -110,10 +113,10 @@ TEST_P(FirstOrderBicycle, EigenvalueDerivativesMatchFiniteDifferences) {
       };
       const std::string what = "lambda" + std::to_string(slot + 1) + " at " + std::to_string(speeds[s]) + " m/s";
       EXPECT_EQ(sweep[s].pairs[slot].value, root(set.values));
-      expect_gradient(set, sweep[s].pairs[slot].d_real, [&](const BicycleParameters& p) { return root(p).real(); },
-                      "Re " + what);
-      expect_gradient(set, sweep[s].pairs[slot].d_imag, [&](const BicycleParameters& p) { return root(p).imag(); },
-                      "Im " + what);
+      expect_gradient(
+          set, sweep[s].pairs[slot].d_real, [&](const BicycleParameters& p) { return root(p).real(); }, "Re " + what);
+      expect_gradient(
+          set, sweep[s].pairs[slot].d_imag, [&](const BicycleParameters& p) { return root(p).imag(); }, "Im " + what);
     }
   }
 }

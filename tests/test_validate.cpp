@@ -55,9 +55,8 @@ TEST_F(ValidateCommand, EveryCheckPassesAndTheExitStatusSaysSo) {
   const nlohmann::json json = report();
   for (const auto& section : json.at("sections")) {
     for (const auto& check : section.at("checks")) {
-      EXPECT_TRUE(check.at("pass").get<bool>())
-          << section.at("name") << ": " << check.at("quantity") << " agrees to " << check.at("digits")
-          << " digits, needs " << check.at("threshold");
+      EXPECT_TRUE(check.at("pass").get<bool>()) << section.at("name") << ": " << check.at("quantity") << " agrees to "
+                                                << check.at("digits") << " digits, needs " << check.at("threshold");
     }
   }
   EXPECT_TRUE(json.at("pass").get<bool>());
@@ -66,21 +65,22 @@ TEST_F(ValidateCommand, EveryCheckPassesAndTheExitStatusSaysSo) {
 
 TEST_F(ValidateCommand, ReportJsonHoldsEverySection) {
   // The sections the report must have, by the start of their names.
-  const std::array<std::string, 15> required{"(6.1)-(6.4)",
-                                             "Supplementary section 5",
-                                             "Table 2 (a)",
-                                             "Table 2 (b)",
-                                             "Table 2 (c)",
-                                             "Table 3",
-                                             "Table 4",
-                                             "Symmetry of (6.5)",
-                                             "Numerical linearization by finite differences, benchmark",
-                                             "Numerical linearization by finite differences, simplified benchmark",
-                                             "Numerical linearization by automatic differentiation, benchmark",
-                                             "Numerical linearization by automatic differentiation, simplified benchmark",
-                                             "Section 8",
-                                             "Upright normal forces",
-                                             "Mirror symmetry"};
+  const std::array<std::string, 15> required{
+      "(6.1)-(6.4)",
+      "Supplementary section 5",
+      "Table 2 (a)",
+      "Table 2 (b)",
+      "Table 2 (c)",
+      "Table 3",
+      "Table 4",
+      "Symmetry of (6.5)",
+      "Numerical linearization by finite differences, benchmark",
+      "Numerical linearization by finite differences, simplified benchmark",
+      "Numerical linearization by automatic differentiation, benchmark",
+      "Numerical linearization by automatic differentiation, simplified benchmark",
+      "Section 8",
+      "Upright normal forces",
+      "Mirror symmetry"};
   const nlohmann::json json = report();
   for (const std::string& name : required) {
     bool found = false;
@@ -171,7 +171,8 @@ TEST_F(TamperedReference, OneWrongPrintedValueFailsItsCheckAndTheExitStatus) {
   nlohmann::json json = nlohmann::json::parse(read_file(file));
   json["M"][0][0] = json["M"][0][0].get<double>() + 1e-5;  // 80.81722 -> 80.81723
   std::ofstream(file) << json.dump();
-  const int status = run_validate("--reference " + (dir_ / "reference").string() + " --output " + (dir_ / "out").string(), dir_);
+  const int status =
+      run_validate("--reference " + (dir_ / "reference").string() + " --output " + (dir_ / "out").string(), dir_);
   EXPECT_EQ(status, 1) << read_file(dir_ / "stderr");
   const nlohmann::json report = nlohmann::json::parse(read_file(dir_ / "out" / "report.json"));
   EXPECT_FALSE(report.at("pass").get<bool>());
@@ -190,7 +191,8 @@ TEST_F(TamperedReference, OneWrongPrintedValueFailsItsCheckAndTheExitStatus) {
 
 TEST_F(TamperedReference, AMissingReferenceFileExitsTwoNamingIt) {
   fs::remove(dir_ / "reference" / "benchmark_table2a.json");
-  const int status = run_validate("--reference " + (dir_ / "reference").string() + " --output " + (dir_ / "out").string(), dir_);
+  const int status =
+      run_validate("--reference " + (dir_ / "reference").string() + " --output " + (dir_ / "out").string(), dir_);
   EXPECT_EQ(status, 2);
   EXPECT_TRUE(read_file(dir_ / "stdout").empty());
   const std::string err = read_file(dir_ / "stderr");

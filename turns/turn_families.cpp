@@ -84,8 +84,12 @@ class SeedGrid {
   enum class Edge { along_row, along_column };
 
   SeedGrid(const FamilyEquation& F, const FamilyOptions& options)
-      : rows_(options.lean_lines), columns_(options.steer_lines), dphi_(std::numbers::pi / rows_),
-        ddelta_(2.0 * std::numbers::pi / columns_), values_(rows_ * columns_), crossed_(2 * rows_ * columns_),
+      : rows_(options.lean_lines),
+        columns_(options.steer_lines),
+        dphi_(std::numbers::pi / rows_),
+        ddelta_(2.0 * std::numbers::pi / columns_),
+        values_(rows_ * columns_),
+        crossed_(2 * rows_ * columns_),
         segments_(rows_ * columns_) {
     for (int i = 0; i < rows_; ++i) {
       for (int j = 0; j < columns_; ++j) values_[i * columns_ + j] = F(node(i, j));
@@ -94,7 +98,9 @@ class SeedGrid {
 
   int rows() const { return rows_; }
   int columns() const { return columns_; }
-  PlanePoint node(int i, int j) const { return {-std::numbers::pi / 2.0 + (i + 0.5) * dphi_, -std::numbers::pi + (j + 0.5) * ddelta_}; }
+  PlanePoint node(int i, int j) const {
+    return {-std::numbers::pi / 2.0 + (i + 0.5) * dphi_, -std::numbers::pi + (j + 0.5) * ddelta_};
+  }
   double value(int i, int j) const { return values_[i * columns_ + column(j)]; }
 
   bool crossed(Edge edge, int i, int j) const { return crossed_[edge_index(edge, i, j)]; }
@@ -110,7 +116,8 @@ class SeedGrid {
       mark(Edge::along_row, i, static_cast<int>(std::floor((wrapped_steer(delta) + std::numbers::pi) / ddelta_ - 0.5)));
     }
     const double lo = std::min(p.delta, q.delta), hi = std::max(p.delta, q.delta);
-    for (double k = std::ceil((lo + std::numbers::pi) / ddelta_ - 0.5); -std::numbers::pi + (k + 0.5) * ddelta_ < hi; ++k) {
+    for (double k = std::ceil((lo + std::numbers::pi) / ddelta_ - 0.5); - std::numbers::pi + (k + 0.5) * ddelta_ < hi;
+         ++k) {
       const double delta_k = -std::numbers::pi + (k + 0.5) * ddelta_;  // a column of nodes, unwrapped
       const double phi = p.phi + (delta_k - p.delta) / (q.delta - p.delta) * (q.phi - p.phi);
       const int i = static_cast<int>(std::floor((phi + std::numbers::pi / 2.0) / dphi_ - 0.5));
@@ -142,7 +149,8 @@ class SeedGrid {
     int curve;
 
     bool passes_near(PlanePoint x, PlanePoint t, double r) const {
-      const double shift = std::round((x.delta - p.delta) / (2.0 * std::numbers::pi)) * 2.0 * std::numbers::pi;  // the same turn of delta
+      const double shift = std::round((x.delta - p.delta) / (2.0 * std::numbers::pi)) * 2.0 *
+                           std::numbers::pi;  // the same turn of delta
       const double dx = x.phi - p.phi, dy = x.delta - shift - p.delta;
       const double ex = q.phi - p.phi, ey = q.delta - p.delta, length2 = ex * ex + ey * ey;
       const double along = std::clamp((dx * ex + dy * ey) / length2, 0.0, 1.0);
@@ -165,13 +173,11 @@ class SeedGrid {
   int rows_, columns_;
   double dphi_, ddelta_;
   std::vector<double> values_;
-  std::vector<bool> crossed_;  ///< edges along rows, then along columns
+  std::vector<bool> crossed_;                   ///< edges along rows, then along columns
   std::vector<std::vector<Segment>> segments_;  ///< by cell
 };
 
-bool sign_change(double a, double b) {
-  return !std::isnan(a) && !std::isnan(b) && (a > 0.0) != (b > 0.0);
-}
+bool sign_change(double a, double b) { return !std::isnan(a) && !std::isnan(b) && (a > 0.0) != (b > 0.0); }
 
 /// The zero of F on the segment from p to q (a bracket), or nullopt.
 std::optional<PlanePoint> zero_on_segment(const FamilyEquation& F, PlanePoint p, PlanePoint q) {
@@ -212,8 +218,8 @@ std::optional<PlanePoint> next_point(const FamilyEquation& F, PlanePoint p, Plan
 
 /// Curve `curve` through the seed in one direction, without the seed; `closed` when it comes
 /// back to the seed. It stops where it runs onto a curve traced before.
-std::vector<PlanePoint> trace_one_way(const FamilyEquation& F, SeedGrid& grid, int curve, PlanePoint seed,
-                                      PlanePoint t, double step, bool& closed) {
+std::vector<PlanePoint> trace_one_way(const FamilyEquation& F, SeedGrid& grid, int curve, PlanePoint seed, PlanePoint t,
+                                      double step, bool& closed) {
   constexpr int kMaxPoints = 200000;  // a curve of the range's perimeter many times over
   constexpr int kHalvings = 4;        // the step shrinks to 1/16 where the curve bends sharply
   // The corrector puts points on the curve to rounding, but a chord strays from the curve by
@@ -237,7 +243,8 @@ std::vector<PlanePoint> trace_one_way(const FamilyEquation& F, SeedGrid& grid, i
     grid.record(p, *q, curve);
     p = *q;
     arc += length;
-    if (arc > 2.0 * step && std::hypot(p.phi - seed.phi, std::remainder(p.delta - seed.delta, 2.0 * std::numbers::pi)) < step) {
+    if (arc > 2.0 * step &&
+        std::hypot(p.phi - seed.phi, std::remainder(p.delta - seed.delta, 2.0 * std::numbers::pi)) < step) {
       closed = true;
       break;
     }
@@ -247,8 +254,7 @@ std::vector<PlanePoint> trace_one_way(const FamilyEquation& F, SeedGrid& grid, i
 }
 
 /// The whole curve through a seed, in order.
-std::vector<PlanePoint> trace_curve(const FamilyEquation& F, SeedGrid& grid, int curve, PlanePoint seed,
-                                    double step) {
+std::vector<PlanePoint> trace_curve(const FamilyEquation& F, SeedGrid& grid, int curve, PlanePoint seed, double step) {
   const std::optional<PlanePoint> t = tangent_at(F, seed);
   if (!t) return {seed};
   bool closed = false;
@@ -287,13 +293,15 @@ void add_families(const FamilyEquation& F, const std::vector<PlanePoint>& curve,
 }  // namespace
 
 void FamilyOptions::validate() const {
-  if (speed && !std::isfinite(*speed)) throw TurnRequestError(concat({"speed v is not finite: ", format_exact(*speed)}));
+  if (speed && !std::isfinite(*speed))
+    throw TurnRequestError(concat({"speed v is not finite: ", format_exact(*speed)}));
   // Below 1e-3 rad the families hold hundreds of thousands of points, each linearized; above
   // 0.04 rad the distance that tells a curve met again (trace_one_way) reaches a quarter step.
   if (!(step >= 1e-3 && step <= 0.04)) {
     throw TurnRequestError(concat({"step = ", format_exact(step), " rad: must lie in [0.001, 0.04]"}));
   }
-  if (!(max_speed > 0.0)) throw TurnRequestError(concat({"max_speed = ", format_exact(max_speed), " m/s: must be positive"}));
+  if (!(max_speed > 0.0))
+    throw TurnRequestError(concat({"max_speed = ", format_exact(max_speed), " m/s: must be positive"}));
   for (const auto& [lines, name] : {std::pair{lean_lines, "lean_lines"}, std::pair{steer_lines, "steer_lines"}}) {
     if (lines < 8 || lines > 10000) {
       throw TurnRequestError(concat({name, " = ", std::to_string(lines), ": must lie in [8, 10000]"}));

@@ -100,7 +100,8 @@ double value_or_nan(F&& f, double x) {
 template <class F>
 std::vector<double> scan_zeros(F&& f, bool periodic) {
   const int n = periodic ? kSteerScanSamples : kLeanScanSamples;
-  const double lower = periodic ? -std::numbers::pi : -std::numbers::pi / 2.0, h = (periodic ? 2.0 * std::numbers::pi : std::numbers::pi) / n;
+  const double lower = periodic ? -std::numbers::pi : -std::numbers::pi / 2.0,
+               h = (periodic ? 2.0 * std::numbers::pi : std::numbers::pi) / n;
   std::vector<double> x(n), y(n);
   for (int k = 0; k < n; ++k) {
     x[k] = lower + (k + 0.5) * h;
@@ -143,19 +144,21 @@ TurnSearch both_angles(const TurnEquations& equations, double phi, double delta,
   const double s = cross(c.torque, c.gravity) / det, T = cross(c.gravity, c.velocity) / det;
   const double rR = equations.model().geometry().rR;
   if (!std::isfinite(s) || !std::isfinite(T)) {
-    search.no_turn_reason = "no steady turn: this lean and steer need a speed or a steer torque beyond the range "
-                            "of doubles";
+    search.no_turn_reason =
+        "no steady turn: this lean and steer need a speed or a steer torque beyond the range "
+        "of doubles";
     return search;
   }
   if (!(s >= 0.0)) {
-    search.no_turn_reason = concat({"no steady turn: this lean and steer need v^2 = ", format_exact(rR * rR * s),
-                                    " m^2/s^2, below zero"});
+    search.no_turn_reason =
+        concat({"no steady turn: this lean and steer need v^2 = ", format_exact(rR * rR * s), " m^2/s^2, below zero"});
     return search;
   }
   SteadyTurn turn = steady_turn(equations.model(), phi, delta, rR * std::sqrt(s), T + 0.0, method);  // + 0.0: no -0
   if (!turn_holds(turn, equations)) {
-    search.no_turn_reason = "no steady turn: the equations of motion do not hold to rounding at the solution of "
-                            "this lean and steer";
+    search.no_turn_reason =
+        "no steady turn: the equations of motion do not hold to rounding at the solution of "
+        "this lean and steer";
     return search;
   }
   search.turns.push_back(std::move(turn));
@@ -179,15 +182,17 @@ TurnSearch one_angle(const TurnEquations& equations, const TurnRequest& request,
     overflow += kind == ZeroKind::overflow;
   }
   if (!search.turns.empty()) return search;
-  const auto solutions = [](int n) { return concat({std::to_string(n), n == 1 ? " solution needs" : " solutions need"}); };
+  const auto solutions = [](int n) {
+    return concat({std::to_string(n), n == 1 ? " solution needs" : " solutions need"});
+  };
   if (below_zero > 0) {
     search.no_turn_reason = concat({"no steady turn: the equations' ", solutions(below_zero), " v^2 below zero"});
   } else if (overflow > 0) {
     search.no_turn_reason = concat({"no steady turn: the equations' ", solutions(overflow), " a ",
                                     request.T_delta ? "speed" : "steer torque", " beyond the range of doubles"});
   } else {
-    search.no_turn_reason = concat({"no steady turn: no ", equation.delta_unknown() ? "steer" : "lean",
-                                    " in range satisfies the equations"});
+    search.no_turn_reason = concat(
+        {"no steady turn: no ", equation.delta_unknown() ? "steer" : "lean", " in range satisfies the equations"});
   }
   return search;
 }
@@ -205,12 +210,13 @@ void TurnRequest::validate() const {
   check_finite(T_delta, "steer torque T_delta");
   const int given = int(phi.has_value()) + int(delta.has_value()) + int(v.has_value()) + int(T_delta.has_value());
   if (given != 2) {
-    throw TurnRequestError(concat({"a turn is fixed by two of lean, steer, speed and steer torque: ",
-                                   std::to_string(given), " given"}));
+    throw TurnRequestError(
+        concat({"a turn is fixed by two of lean, steer, speed and steer torque: ", std::to_string(given), " given"}));
   }
   if (!phi && !delta) {
-    throw TurnRequestError("a turn is fixed by its lean or its steer with one other quantity: speed and steer "
-                           "torque alone leave a family of turns");
+    throw TurnRequestError(
+        "a turn is fixed by its lean or its steer with one other quantity: speed and steer "
+        "torque alone leave a family of turns");
   }
   if (phi && !(std::abs(*phi) < std::numbers::pi / 2.0)) {
     throw TurnRequestError(concat({"lean phi = ", format_exact(*phi), " rad: a turn's lean is below pi/2 in size"}));

@@ -41,8 +41,8 @@ TurnStability turn_stability(const WhippleModel& model, const SteadyTurn& turn, 
 
   TurnStability s;
   s.A.setZero();
-  s.A(0, 2) = 1.0;  // d phi / dt = phi_dot
-  s.A(1, 3) = 1.0;  // d delta / dt = delta_dot
+  s.A(0, 2) = 1.0;                        // d phi / dt = phi_dot
+  s.A(1, 3) = 1.0;                        // d delta / dt = delta_dot
   s.A.bottomRows<3>() = J.leftCols<5>();  // the state's columns, in its order
 
   const Eigen::EigenSolver<Eigen::Matrix<double, 5, 5>> eigen(s.A, true);

@@ -51,12 +51,11 @@ FirstOrderValue with_sigma(double value, const ParameterGradient& gradient, cons
 }
 
 // A simple root x of F(x, p) = 0, F's derivative by x in `slot`: dx/dp = -F_p / F_x.
-FirstOrderValue simple_root(double x, const Jet& F, int slot, const ParameterSet& set,
-                            const char* name) {
+FirstOrderValue simple_root(double x, const Jet& F, int slot, const ParameterSet& set, const char* name) {
   const double F_x = F.v[slot];
-  WHIPPLE_THROW_UNLESS(F_x != 0.0 && std::isfinite(F_x),
-                       std::string(name) + " = " + format_exact(x) +
-                           " is no simple root of its equation: no first-order uncertainty");
+  WHIPPLE_THROW_UNLESS(
+      F_x != 0.0 && std::isfinite(F_x),
+      std::string(name) + " = " + format_exact(x) + " is no simple root of its equation: no first-order uncertainty");
   ParameterGradient gradient;
   for (std::size_t i = 0; i < kParameterCount; ++i) gradient[i] = -F.v[i] / F_x;
   return with_sigma(x, gradient, set);
@@ -72,8 +71,7 @@ void double_root(const BasicSpeedPolynomials<Jet>& k, double s, double v, const 
   J << F.v[kRootSlot], F.v[kSpeedSlot], F_s.v[kRootSlot], F_s.v[kSpeedSlot];
   const double det = J.determinant();
   WHIPPLE_THROW_UNLESS(det != 0.0 && std::isfinite(det),
-                       "v_d = " + format_exact(v) +
-                           " is no regular double root of (6.5): no first-order uncertainty");
+                       "v_d = " + format_exact(v) + " is no regular double root of (6.5): no first-order uncertainty");
   const Eigen::Matrix2d J_inv = J.inverse();
   ParameterGradient ds, dv;
   for (std::size_t i = 0; i < kParameterCount; ++i) {
@@ -92,12 +90,14 @@ void require_differentiable(const ParameterSet& set) {
   const BicycleParameters& p = set.values;
   const auto sigma = [&](double BicycleParameters::*member) { return set.uncertainty(member).value_or(0.0) > 0.0; };
   if (p.mH + p.mF == 0.0 && (sigma(&BicycleParameters::mH) || sigma(&BicycleParameters::mF)))
-    throw InputError(set.name + ": mH, mF: no first-order uncertainty for a massless front assembly "
+    throw InputError(set.name +
+                     ": mH, mF: no first-order uncertainty for a massless front assembly "
                      "(mA = 0, (A 9)) with a sigma on its mass");
   for (const auto& [r, Iyy, fields] : {std::tuple{&BicycleParameters::rR, &BicycleParameters::IRyy, "rR, IRyy"},
                                        std::tuple{&BicycleParameters::rF, &BicycleParameters::IFyy, "rF, IFyy"}})
     if (p.*r == 0.0 && (sigma(r) || sigma(Iyy)))
-      throw InputError(set.name + ": " + fields + ": no first-order uncertainty for a wheel of zero radius "
+      throw InputError(set.name + ": " + fields +
+                       ": no first-order uncertainty for a wheel of zero radius "
                        "((A 18): S = 0) with a sigma on its radius or axial inertia");
 }
 
@@ -112,8 +112,7 @@ double standard_uncertainty(const ParameterGradient& gradient, const ParameterSe
   return std::sqrt(variance);
 }
 
-CriticalSpeedUncertainty critical_speed_uncertainty(const ParameterSet& set,
-                                                    const CriticalSpeedSearch& search) {
+CriticalSpeedUncertainty critical_speed_uncertainty(const ParameterSet& set, const CriticalSpeedSearch& search) {
   require_differentiable(set);
   const CriticalSpeeds speeds = critical_speeds(linear_model(set.values), set.values.g, search);
   const BasicSpeedPolynomials<Jet> k = jet_polynomials(set.values);
@@ -136,8 +135,7 @@ CriticalSpeedUncertainty critical_speed_uncertainty(const ParameterSet& set,
   return out;
 }
 
-std::vector<EigenUncertaintyAnalysis> eigen_uncertainty(const ParameterSet& set,
-                                                        std::span<const double> speeds) {
+std::vector<EigenUncertaintyAnalysis> eigen_uncertainty(const ParameterSet& set, std::span<const double> speeds) {
   require_differentiable(set);
   const BasicSpeedPolynomials<Jet> k = jet_polynomials(set.values);
   const std::vector<EigenAnalysis> sweep = eigen_sweep(linear_model(set.values), speeds, set.values.g);

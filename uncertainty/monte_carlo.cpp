@@ -4,8 +4,8 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <complex>
+#include <condition_variable>
 #include <exception>
 #include <limits>
 #include <mutex>
@@ -68,8 +68,14 @@ class NormalStream {
 // computed it.
 struct Samples {
   explicit Samples(std::size_t n, std::size_t speeds)
-      : outcome(n, Outcome::analysed), rejection(n), v_d(n, kNaN), v_w(n, kNaN), v_c(n, kNaN),
-        roots(4 * n * speeds), modes(4 * n * speeds), speeds(speeds) {}
+      : outcome(n, Outcome::analysed),
+        rejection(n),
+        v_d(n, kNaN),
+        v_w(n, kNaN),
+        v_c(n, kNaN),
+        roots(4 * n * speeds),
+        modes(4 * n * speeds),
+        speeds(speeds) {}
 
   enum class Outcome : std::uint8_t { analysed, rejected, failed };
   std::vector<Outcome> outcome;

@@ -40,7 +40,8 @@ void add_matrix(Section& section, const char* name, const char* unit, const Eige
 
 Section matrix_section(std::string name, const PaperMatrices& paper, const BicycleParameters& bicycle) {
   const LinearModel model = linear_model(bicycle);
-  Section section{std::move(name), concat({"The paper's values: ", paper.source, ". whipple's: Appendix A, linear/appendix_a.cpp."}),
+  Section section{std::move(name),
+                  concat({"The paper's values: ", paper.source, ". whipple's: Appendix A, linear/appendix_a.cpp."}),
                   {}};
   add_matrix(section, "M", "kg m^2", paper.M, model.M);
   add_matrix(section, "K0", "kg m", paper.K0, model.K0);
@@ -60,29 +61,37 @@ Section characteristic_section(const PaperCharacteristicValues& paper) {
                   {}};
   const double T = kPrintedDigitsThreshold;
   const EigenAnalysis at_rest = eigen_analysis(model, 0.0, bicycle.g);
-  section.checks.push_back(paper_check("lambda_s1 (v = 0, +) [1/s]", paper.lambda_s1, at_rest.pairs[0].value.real(), T));
-  section.checks.push_back(paper_check("lambda_s1 (v = 0, -) [1/s]", -paper.lambda_s1, at_rest.pairs[kCapsize].value.real(), T));
-  section.checks.push_back(paper_check("lambda_s2 (v = 0, +) [1/s]", paper.lambda_s2, at_rest.pairs[1].value.real(), T));
-  section.checks.push_back(paper_check("lambda_s2 (v = 0, -) [1/s]", -paper.lambda_s2, at_rest.pairs[kCastering].value.real(), T));
+  section.checks.push_back(
+      paper_check("lambda_s1 (v = 0, +) [1/s]", paper.lambda_s1, at_rest.pairs[0].value.real(), T));
+  section.checks.push_back(
+      paper_check("lambda_s1 (v = 0, -) [1/s]", -paper.lambda_s1, at_rest.pairs[kCapsize].value.real(), T));
+  section.checks.push_back(
+      paper_check("lambda_s2 (v = 0, +) [1/s]", paper.lambda_s2, at_rest.pairs[1].value.real(), T));
+  section.checks.push_back(
+      paper_check("lambda_s2 (v = 0, -) [1/s]", -paper.lambda_s2, at_rest.pairs[kCastering].value.real(), T));
   // A speed the search does not find is reported as NaN: it then fails with 0 digits.
   const double nan = std::nan("");
   section.checks.push_back(paper_check("v_d [m/s]", paper.v_d, speeds.v_d.value_or(nan), T));
   section.checks.push_back(paper_check("lambda_d [1/s]", paper.lambda_d, speeds.lambda_d.value_or(nan), T));
   section.checks.push_back(paper_check("v_w [m/s]", paper.v_w, speeds.v_w.value_or(nan), T));
   const EigenAnalysis at_vw = eigen_analysis(model, speeds.v_w.value_or(nan), bicycle.g);
-  section.checks.push_back(paper_check("Re lambda_w (weave at v_w) [1/s]", paper.lambda_w_re, at_vw.pairs[kWeave].value.real(), T));
-  section.checks.push_back(paper_check("Im lambda_w (weave at v_w) [1/s]", paper.lambda_w_im, speeds.omega_w.value_or(nan), T));
+  section.checks.push_back(
+      paper_check("Re lambda_w (weave at v_w) [1/s]", paper.lambda_w_re, at_vw.pairs[kWeave].value.real(), T));
+  section.checks.push_back(
+      paper_check("Im lambda_w (weave at v_w) [1/s]", paper.lambda_w_im, speeds.omega_w.value_or(nan), T));
   section.checks.push_back(paper_check("v_c [m/s]", paper.v_c, speeds.v_c.value_or(nan), T));
   const EigenAnalysis at_vc = eigen_analysis(model, speeds.v_c.value_or(nan), bicycle.g);
-  section.checks.push_back(paper_check("lambda_capsize at v_c [1/s]", paper.lambda_c, at_vc.pairs[kCapsize].value.real(), T));
+  section.checks.push_back(
+      paper_check("lambda_capsize at v_c [1/s]", paper.lambda_c, at_vc.pairs[kCapsize].value.real(), T));
   return section;
 }
 
 Section weave_section(std::string name, const PaperEigenvalueTable& table, const BicycleParameters& bicycle) {
   const LinearModel model = linear_model(bicycle);
-  Section section{std::move(name),
-                  concat({"The paper's values: ", table.weave_source, ". whipple's: eigen_analysis, the weave root with Im > 0."}),
-                  {}};
+  Section section{
+      std::move(name),
+      concat({"The paper's values: ", table.weave_source, ". whipple's: eigen_analysis, the weave root with Im > 0."}),
+      {}};
   for (const PaperEigenvalueRow& row : table.rows) {
     const EigenAnalysis analysis = eigen_analysis(model, row.v, bicycle.g);
     const std::string at = concat({" (v = ", format_short(row.v), " m/s) [1/s]"});
@@ -94,8 +103,10 @@ Section weave_section(std::string name, const PaperEigenvalueTable& table, const
       continue;
     }
     const std::complex<double> weave = analysis.pairs[kWeave].value;
-    section.checks.push_back(paper_check(concat({"Re lambda_weave", at}), row.weave->real(), weave.real(), kPrintedDigitsThreshold));
-    section.checks.push_back(paper_check(concat({"Im lambda_weave", at}), row.weave->imag(), weave.imag(), kPrintedDigitsThreshold));
+    section.checks.push_back(
+        paper_check(concat({"Re lambda_weave", at}), row.weave->real(), weave.real(), kPrintedDigitsThreshold));
+    section.checks.push_back(
+        paper_check(concat({"Im lambda_weave", at}), row.weave->imag(), weave.imag(), kPrintedDigitsThreshold));
   }
   return section;
 }
@@ -114,11 +125,15 @@ Section real_root_section(std::string name, const PaperEigenvalueTable& table, c
     // A "+-" row lists a pendulum pair; the falling roots are in slots 0 and 1.
     const double capsize = row.plus_minus ? -std::abs(row.capsize) : row.capsize;
     const double castering = row.plus_minus ? -std::abs(row.castering) : row.castering;
-    section.checks.push_back(paper_check(concat({"lambda_capsize", at}), capsize, analysis.pairs[kCapsize].value.real(), T));
-    section.checks.push_back(paper_check(concat({"lambda_castering", at}), castering, analysis.pairs[kCastering].value.real(), T));
+    section.checks.push_back(
+        paper_check(concat({"lambda_capsize", at}), capsize, analysis.pairs[kCapsize].value.real(), T));
+    section.checks.push_back(
+        paper_check(concat({"lambda_castering", at}), castering, analysis.pairs[kCastering].value.real(), T));
     if (row.plus_minus) {
-      section.checks.push_back(paper_check(concat({"+lambda_capsize (falling)", at}), -capsize, analysis.pairs[0].value.real(), T));
-      section.checks.push_back(paper_check(concat({"+lambda_castering (falling)", at}), -castering, analysis.pairs[1].value.real(), T));
+      section.checks.push_back(
+          paper_check(concat({"+lambda_capsize (falling)", at}), -capsize, analysis.pairs[0].value.real(), T));
+      section.checks.push_back(
+          paper_check(concat({"+lambda_castering (falling)", at}), -castering, analysis.pairs[1].value.real(), T));
     }
   }
   return section;
@@ -152,8 +167,8 @@ std::vector<Section> eigenvalue_sections(const PaperValues& paper) {
   const BicycleParameters simplified = simplified_benchmark_bicycle().values;
   return {characteristic_section(paper.characteristic),
           weave_section("Table 2 (b): weave eigenvalues, benchmark", paper.benchmark_eigenvalues, benchmark),
-          real_root_section("Table 2 (c): capsize and castering eigenvalues, benchmark",
-                            paper.benchmark_eigenvalues, benchmark),
+          real_root_section("Table 2 (c): capsize and castering eigenvalues, benchmark", paper.benchmark_eigenvalues,
+                            benchmark),
           weave_section("Table 3: weave eigenvalues, simplified benchmark", paper.simplified_eigenvalues, simplified),
           real_root_section("Table 4: capsize and castering eigenvalues, simplified benchmark",
                             paper.simplified_eigenvalues, simplified)};

@@ -16,7 +16,8 @@ CsvTable eigenvalue_table(const std::vector<EigenAnalysis>& sweep) {
   for (const char* part : {"Re", "Im"}) {
     for (int k = 1; k <= 4; ++k) roots.header.push_back(concat({part, " lambda", std::to_string(k), " [1/s]"}));
   }
-  for (int k = 1; k <= 4; ++k) roots.header.push_back(concat({"mode", std::to_string(k), " (0 weave 1 capsize 2 castering)"}));
+  for (int k = 1; k <= 4; ++k)
+    roots.header.push_back(concat({"mode", std::to_string(k), " (0 weave 1 capsize 2 castering)"}));
   for (const EigenAnalysis& analysis : sweep) {
     std::vector<double> row{analysis.v};
     for (const Eigenpair& pair : analysis.pairs) row.push_back(pair.value.real());
@@ -33,8 +34,8 @@ CsvTable critical_speed_table(const CriticalSpeeds& speeds) {
           {{speeds.v_d.value_or(nan), speeds.v_w.value_or(nan), speeds.v_c.value_or(nan)}}};
 }
 
-FigureSpec eigenvalue_figure(const std::filesystem::path& directory, const std::string& stem,
-                             const std::string& title, const BicycleParameters& bicycle) {
+FigureSpec eigenvalue_figure(const std::filesystem::path& directory, const std::string& stem, const std::string& title,
+                             const BicycleParameters& bicycle) {
   const LinearModel model = linear_model(bicycle);
   // 0 <= v <= 10 m/s as in Figure 3; 1001 speeds draw the curves smooth, also near v_d.
   std::vector<double> speeds;

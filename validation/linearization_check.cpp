@@ -21,8 +21,8 @@ double matrix_digits(const Eigen::Matrix2d& numerical, const Eigen::Matrix2d& an
   return digits;
 }
 
-std::array<std::complex<double>, 4> matched_eigenvalues(
-    const Eigen::Matrix4d& A, const std::array<std::complex<double>, 4>& reference) {
+std::array<std::complex<double>, 4> matched_eigenvalues(const Eigen::Matrix4d& A,
+                                                        const std::array<std::complex<double>, 4>& reference) {
   const std::optional<Eigen::Vector4cd> found = eigenvalues_4x4(A);
   // A numerical linearization with a NaN or infinite entry.
   WHIPPLE_THROW_UNLESS(found.has_value(),
@@ -48,15 +48,16 @@ double eigenvalue_digits(const Eigen::Matrix4d& A, const std::array<std::complex
   const std::array<std::complex<double>, 4> matched = matched_eigenvalues(A, reference);
   double digits = kExactDigits;
   for (int k = 0; k < 4; ++k) {
-    digits = std::min(digits, error_digits(std::abs(matched[k] - reference[k]) / std::max(std::abs(reference[k]), 1.0)));
+    digits =
+        std::min(digits, error_digits(std::abs(matched[k] - reference[k]) / std::max(std::abs(reference[k]), 1.0)));
   }
   return digits;
 }
 
 double LinearizationDigits::min() const { return std::min({M, C1, K0, K2, eigenvalues}); }
 
-LinearizationDigits compare_with_analytic(const NumericalLinearization& numerical,
-                                          const LinearModel& analytic, double g) {
+LinearizationDigits compare_with_analytic(const NumericalLinearization& numerical, const LinearModel& analytic,
+                                          double g) {
   LinearizationDigits digits;
   digits.M = matrix_digits(numerical.fit.M, analytic.M);
   digits.C1 = matrix_digits(numerical.fit.C1, analytic.C1);

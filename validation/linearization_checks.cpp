@@ -64,7 +64,8 @@ Section linearization_section(const std::string& bicycle_name, const BicyclePara
               "table's speeds and two values of g (whipple/nonlinear/linearization_fit.hpp), M, C1, K0, K2 fitted; "
               "each matrix's least-agreeing entry against Appendix A, then the eigenvalues of the numerical A "
               "against ",
-              table.weave_source, " and ", table.real_source, " (the least-agreeing part of the four roots). Threshold ",
+              table.weave_source, " and ", table.real_source,
+              " (the least-agreeing part of the four roots). Threshold ",
               automatic ? "12 digits: exact derivatives leave only round-off."
                         : "8 digits: central differences with Richardson extrapolation err by about eps^(4/5), "
                           "amplified by the recovery of M, C, K and the fit."}),
@@ -80,8 +81,8 @@ Section linearization_section(const std::string& bicycle_name, const BicyclePara
     section.checks.push_back(
         reference_check(concat({name, c.name, ", least-agreeing entry, against Appendix A"}), c.reference, c.value, T));
   }
-  section.checks.push_back(bound_check("relative residual of the fit of (5.3) over v and g", check.numerical.fit.relative_residual,
-                                       kFitResidualLimit));
+  section.checks.push_back(bound_check("relative residual of the fit of (5.3) over v and g",
+                                       check.numerical.fit.relative_residual, kFitResidualLimit));
   section.checks.push_back(bound_check("largest coupling to the ignorable coordinates and the speed (section 4(c))",
                                        check.numerical.max_coupling_to_ignorable, kCouplingLimit));
   for (std::size_t k = 0; k < table.rows.size(); ++k) {
@@ -92,11 +93,13 @@ Section linearization_section(const std::string& bicycle_name, const BicyclePara
     std::vector<Candidate> parts;
     for (std::size_t j = 0; j < 4; ++j) {
       parts.push_back({concat({"Re ", roots[j].first}), reference[j].real(), matched[j].real()});
-      if (reference[j].imag() != 0.0) parts.push_back({concat({"Im ", roots[j].first}), reference[j].imag(), matched[j].imag()});
+      if (reference[j].imag() != 0.0)
+        parts.push_back({concat({"Im ", roots[j].first}), reference[j].imag(), matched[j].imag()});
     }
     const Candidate& c = worst(parts);
-    section.checks.push_back(paper_check(concat({c.name, " (v = ", format_short(table.rows[k].v), " m/s), least-agreeing root [1/s]"}),
-                                         c.reference, c.value, T));
+    section.checks.push_back(
+        paper_check(concat({c.name, " (v = ", format_short(table.rows[k].v), " m/s), least-agreeing root [1/s]"}),
+                    c.reference, c.value, T));
   }
   return section;
 }
@@ -105,10 +108,12 @@ Section linearization_section(const std::string& bicycle_name, const BicyclePara
 
 std::vector<Section> linearization_sections(const PaperValues& paper) {
   std::vector<Section> sections;
-  for (const DifferentiationMethod method : {DifferentiationMethod::finite_differences, DifferentiationMethod::automatic}) {
-    sections.push_back(linearization_section("benchmark", benchmark_bicycle().values, paper.benchmark_eigenvalues, method));
+  for (const DifferentiationMethod method :
+       {DifferentiationMethod::finite_differences, DifferentiationMethod::automatic}) {
     sections.push_back(
-        linearization_section("simplified benchmark", simplified_benchmark_bicycle().values, paper.simplified_eigenvalues, method));
+        linearization_section("benchmark", benchmark_bicycle().values, paper.benchmark_eigenvalues, method));
+    sections.push_back(linearization_section("simplified benchmark", simplified_benchmark_bicycle().values,
+                                             paper.simplified_eigenvalues, method));
   }
   return sections;
 }

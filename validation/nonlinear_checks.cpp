@@ -39,8 +39,12 @@ constexpr double kTangentialForceLimit = 1e-8;
 
 SimulationOptions options_from(const PaperSection8& paper, double phi_dot, double duration) {
   SimulationOptions options;  // the benchmark bicycle at the default tolerances
-  options.initial = {.phi = paper.phi, .delta = paper.delta, .theta_R = paper.theta_R,
-                     .phi_dot = phi_dot, .delta_dot = paper.delta_dot, .v = paper.v};
+  options.initial = {.phi = paper.phi,
+                     .delta = paper.delta,
+                     .theta_R = paper.theta_R,
+                     .phi_dot = phi_dot,
+                     .delta_dot = paper.delta_dot,
+                     .v = paper.v};
   options.duration = duration;
   return options;
 }
@@ -56,33 +60,39 @@ Section section8_section(const PaperSection8& paper, const NonlinearRuns& runs) 
   const SimulationSummary& s = runs.section8.summary;
   const double linear_period = linear_weave_period(paper.v);
   const double final_v = paper.v + paper.speed_up;
-  Section section{
-      "Section 8: the energy run (nonlinear, IDA), benchmark",
-      concat({"The paper's values: ", paper.source,
-              ". whipple's: the index-1 DAE of docs/nonlinear-model.md integrated by IDA (whipple/simulation/simulation.hpp) from the "
-              "printed initial state; run status: ",
-              to_string(s.status),
-              ". Printed values qualified 'about' or 'approximately' must agree to one unit of their last "
-              "digit, the linearized period 1.622 s to half a unit; 'to 4 digits' is half a unit of the "
-              "fourth digit. The periods are the mean spacing of the lean rate's up-crossings (as read off "
-              "Figure 4); the small-amplitude run lasts 30 s and is read after 15 s, when the capsize mode "
-              "that shifts the crossings has died out."}),
-      {}};
+  Section section{"Section 8: the energy run (nonlinear, IDA), benchmark",
+                  concat({"The paper's values: ", paper.source,
+                          ". whipple's: the index-1 DAE of docs/nonlinear-model.md integrated by IDA "
+                          "(whipple/simulation/simulation.hpp) from the "
+                          "printed initial state; run status: ",
+                          to_string(s.status),
+                          ". Printed values qualified 'about' or 'approximately' must agree to one unit of their last "
+                          "digit, the linearized period 1.622 s to half a unit; 'to 4 digits' is half a unit of the "
+                          "fourth digit. The periods are the mean spacing of the lean rate's up-crossings (as read off "
+                          "Figure 4); the small-amplitude run lasts 30 s and is read after 15 s, when the capsize mode "
+                          "that shifts the crossings has died out."}),
+                  {}};
   section.checks.push_back(paper_check("v(0) [m/s]", paper.v, s.initial.v, kPrintedDigitsThreshold));
   section.checks.push_back(paper_check("end of the run [s]", paper.duration, s.t_end, kPrintedDigitsThreshold));
-  section.checks.push_back(paper_check("v(5 s) = v(0) + 'about 0.022' [m/s]", final_v, s.final.v, printed_threshold(final_v, 0.001)));
+  section.checks.push_back(
+      paper_check("v(5 s) = v(0) + 'about 0.022' [m/s]", final_v, s.final.v, printed_threshold(final_v, 0.001)));
   section.checks.push_back(paper_check("speed-up v(5 s) - v(0) [m/s]", paper.speed_up, s.final.v - s.initial.v,
                                        printed_threshold(paper.speed_up, 0.001)));
   section.checks.push_back(paper_check("lean period T_0, phi_dot(0) = 0.5 rad/s [s]", paper.period,
-                                       lean_rate_period(runs.section8.trajectory, 0.0), printed_threshold(paper.period, 0.01)));
+                                       lean_rate_period(runs.section8.trajectory, 0.0),
+                                       printed_threshold(paper.period, 0.01)));
   section.checks.push_back(paper_check("linearized period 2 pi / Im lambda_weave(4.6 m/s) [s]", paper.linearized_period,
                                        linear_period, printed_threshold(paper.linearized_period, 0.0005)));
-  section.checks.push_back(reference_check(
-      concat({"lean period, phi_dot(0) ten times smaller, against the linearized ", format_short(linear_period), " s [s]"}),
-      linear_period, lean_rate_period(runs.small.trajectory, kSmallPeriodFrom), printed_threshold(linear_period, 0.0005)));
-  section.checks.push_back(bound_check("largest relative energy error |E - E(0)| / |E(0)|", s.energy.max_relative_drift, kEnergyLimit));
-  section.checks.push_back(bound_check("largest holonomic residual |Phi| [m]", s.max_holonomic_residual, kConstraintLimit));
-  section.checks.push_back(bound_check("largest nonholonomic residual |G u| [m/s]", s.max_nonholonomic_residual, kConstraintLimit));
+  section.checks.push_back(reference_check(concat({"lean period, phi_dot(0) ten times smaller, against the linearized ",
+                                                   format_short(linear_period), " s [s]"}),
+                                           linear_period, lean_rate_period(runs.small.trajectory, kSmallPeriodFrom),
+                                           printed_threshold(linear_period, 0.0005)));
+  section.checks.push_back(
+      bound_check("largest relative energy error |E - E(0)| / |E(0)|", s.energy.max_relative_drift, kEnergyLimit));
+  section.checks.push_back(
+      bound_check("largest holonomic residual |Phi| [m]", s.max_holonomic_residual, kConstraintLimit));
+  section.checks.push_back(
+      bound_check("largest nonholonomic residual |G u| [m/s]", s.max_nonholonomic_residual, kConstraintLimit));
   // The rows above are the reported samples, which solve theta_B and the dependent rates
   // from the other unknowns (state_from_independent); IDA's own states at its steps hold
   // Phi and G u to its Newton tolerance, a tenth of rtol |y| + atol (docs/nonlinear-model.md;
@@ -92,7 +102,8 @@ Section section8_section(const PaperSection8& paper, const NonlinearRuns& runs) 
   section.checks.push_back(bound_check("IDA's own states at its steps: largest |G u| [m/s] (limit rtol v)",
                                        s.max_integrator_nonholonomic_residual, SimulationOptions{}.rtol * s.initial.v));
   const SimulationSummary& small = runs.small.summary;
-  section.checks.push_back(bound_check("small-amplitude run: largest relative energy error", small.energy.max_relative_drift, kEnergyLimit));
+  section.checks.push_back(
+      bound_check("small-amplitude run: largest relative energy error", small.energy.max_relative_drift, kEnergyLimit));
   return section;
 }
 
@@ -138,8 +149,8 @@ Section mirror_section(const NonlinearRuns& runs) {
                   "-delta(t) and the same v(t). Both runs are integrated independently; each is accurate to about "
                   "1e-9, so they must agree to 1e-8. The paper prints no value.",
                   {}};
-  section.checks.push_back(reference_check("number of samples", static_cast<double>(a.size()), static_cast<double>(b.size()),
-                                           kExactDigits));
+  section.checks.push_back(
+      reference_check("number of samples", static_cast<double>(a.size()), static_cast<double>(b.size()), kExactDigits));
   section.checks.push_back(bound_check("largest sample time difference [s]", time, kMirrorLimit));
   section.checks.push_back(bound_check("largest |phi(t) + phi_mirrored(t)| [rad]", lean, kMirrorLimit));
   section.checks.push_back(bound_check("largest |delta(t) + delta_mirrored(t)| [rad]", steer, kMirrorLimit));

@@ -8,7 +8,8 @@
 
 namespace whipple::validation {
 
-std::vector<FigureSpec> section8_figures(const std::filesystem::path& directory, const SimulationResult& run, double v0) {
+std::vector<FigureSpec> section8_figures(const std::filesystem::path& directory, const SimulationResult& run,
+                                         double v0) {
   const Trajectory& trajectory = run.trajectory;
   std::vector<double> times;
   for (const TrajectorySample& sample : trajectory) times.push_back(sample.t);

@@ -13,6 +13,7 @@ namespace whipple::validation {
 /// Writes figure4.csv (t, phi_dot, delta_dot, v), lean.csv (t, phi nonlinear, phi linear) and
 /// energy.csv (t, (E - E0) / |E0|) for the section 8 run of the benchmark bicycle at
 /// forward speed v0; returns the three figures. @throws OutputError.
-std::vector<FigureSpec> section8_figures(const std::filesystem::path& directory, const SimulationResult& run, double v0);
+std::vector<FigureSpec> section8_figures(const std::filesystem::path& directory, const SimulationResult& run,
+                                         double v0);
 
 }  // namespace whipple::validation

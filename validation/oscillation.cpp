@@ -17,8 +17,8 @@ std::vector<double> lean_rate_upcrossings(const Trajectory& trajectory, double t
     // Hermite basis on s in [0, 1]: values phi_dot, slopes phi_ddot h at both ends.
     const auto phi_dot = [&](double s) {
       const double s2 = s * s, s3 = s2 * s;
-      return (2 * s3 - 3 * s2 + 1) * a.u[kPhi] + (s3 - 2 * s2 + s) * h * a.phi_ddot +
-             (3 * s2 - 2 * s3) * b.u[kPhi] + (s3 - s2) * h * b.phi_ddot;
+      return (2 * s3 - 3 * s2 + 1) * a.u[kPhi] + (s3 - 2 * s2 + s) * h * a.phi_ddot + (3 * s2 - 2 * s3) * b.u[kPhi] +
+             (s3 - s2) * h * b.phi_ddot;
     };
     times.push_back(a.t + h * brent_root(phi_dot, 0.0, 1.0));
   }

@@ -111,7 +111,8 @@ PaperEigenvalueTable eigenvalue_table(const ReferenceFile& weave, const Referenc
   for (std::size_t k = 0; k < weave_rows.size(); ++k) {
     PaperEigenvalueRow row;
     row.v = weave.number(weave_rows[k][0], "rows[].v");
-    if (real.number(real_rows[k][0], "rows[].v") != row.v) real.fail("rows", concat({"must list the speeds of ", weave.name}));
+    if (real.number(real_rows[k][0], "rows[].v") != row.v)
+      real.fail("rows", concat({"must list the speeds of ", weave.name}));
     if (!weave_rows[k][1].is_null() || !weave_rows[k][2].is_null()) {
       row.weave.emplace(weave.number(weave_rows[k][1], "rows[].Re"), weave.number(weave_rows[k][2], "rows[].Im"));
     }
@@ -127,7 +128,9 @@ PaperEigenvalueTable eigenvalue_table(const ReferenceFile& weave, const Referenc
 
 PaperSection8 section8(const ReferenceFile& file) {
   const Json& initial = file.at(file.json, "initial");
-  const auto start = [&](const char* field) { return file.number(file.at(initial, field), concat({"initial.", field})); };
+  const auto start = [&](const char* field) {
+    return file.number(file.at(initial, field), concat({"initial.", field}));
+  };
   return {.source = file.text("source"),
           .phi = start("phi"),
           .delta = start("delta"),
@@ -164,14 +167,12 @@ PaperCharacteristicValues read_characteristic_values(std::istream& in, const std
   return characteristic(parse_file(in, source));
 }
 
-PaperEigenvalueTable read_eigenvalue_table(std::istream& weave, const std::string& weave_source,
-                                           std::istream& real, const std::string& real_source) {
+PaperEigenvalueTable read_eigenvalue_table(std::istream& weave, const std::string& weave_source, std::istream& real,
+                                           const std::string& real_source) {
   return eigenvalue_table(parse_file(weave, weave_source), parse_file(real, real_source));
 }
 
-PaperSection8 read_section8(std::istream& in, const std::string& source) {
-  return section8(parse_file(in, source));
-}
+PaperSection8 read_section8(std::istream& in, const std::string& source) { return section8(parse_file(in, source)); }
 
 PaperValues read_paper_values(const std::filesystem::path& directory) {
   return {read_paper_matrices(directory / "benchmark_matrices.json"),

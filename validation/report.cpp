@@ -7,8 +7,7 @@
 namespace whipple::validation {
 namespace {
 
-Check make_check(std::string quantity, std::optional<double> paper, double whipple, double digits,
-                 double threshold) {
+Check make_check(std::string quantity, std::optional<double> paper, double whipple, double digits, double threshold) {
   return {std::move(quantity), paper, whipple, digits, threshold, digits >= threshold};
 }
 
@@ -31,13 +30,11 @@ Check paper_check(std::string quantity, double paper, double whipple, double thr
 }
 
 Check reference_check(std::string quantity, double reference, double whipple, double threshold) {
-  return make_check(std::move(quantity), std::nullopt, whipple, agreement_digits(reference, whipple),
-                    threshold);
+  return make_check(std::move(quantity), std::nullopt, whipple, agreement_digits(reference, whipple), threshold);
 }
 
 Check bound_check(std::string quantity, double value, double limit) {
-  return make_check(std::move(quantity), std::nullopt, value, error_digits(std::abs(value)),
-                    -std::log10(limit));
+  return make_check(std::move(quantity), std::nullopt, value, error_digits(std::abs(value)), -std::log10(limit));
 }
 
 bool Section::pass() const {

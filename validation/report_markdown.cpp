@@ -32,7 +32,7 @@ std::string table_rule(std::size_t columns) {
 }
 
 std::vector<std::string> check_cells(const Check& c) {
-  return {c.quantity, value_cell(c.paper), value_cell(c.whipple), digits_cell(c.digits), digits_cell(c.threshold),
+  return {c.quantity,       value_cell(c.paper), value_cell(c.whipple), digits_cell(c.digits), digits_cell(c.threshold),
           pass_cell(c.pass)};
 }
 
@@ -67,11 +67,12 @@ std::string summary_markdown(const Report& report) {
 std::string report_markdown(const Report& report) {
   std::string out = "# whipple validate: the paper reproduced\n\n";
   out += "Meijaard, Papadopoulos, Ruina and Schwab (2007), Proc. R. Soc. A 463, 1955-1982.\n\n";
-  out += concat({"- date: ", report.date, "\n- whipple version: ", report.whipple_version, "\n- git commit: ",
-                 report.commit, "\n- result: ", overall(report), "\n\n"});
-  out += "Digits = -log10(|whipple - reference| / max(|reference|, 1)): significant digits for values of "
-         "magnitude 1 or more, decimal places for values near 0; for a quantity that should be 0 (a "
-         "residual), -log10 of its size. A check passes when its digits reach the threshold.\n\n";
+  out += concat({"- date: ", report.date, "\n- whipple version: ", report.whipple_version,
+                 "\n- git commit: ", report.commit, "\n- result: ", overall(report), "\n\n"});
+  out +=
+      "Digits = -log10(|whipple - reference| / max(|reference|, 1)): significant digits for values of "
+      "magnitude 1 or more, decimal places for values near 0; for a quantity that should be 0 (a "
+      "residual), -log10 of its size. A check passes when its digits reach the threshold.\n\n";
   out += "## Summary\n\n";
   out += summary_markdown(report);
   for (const Section& s : report.sections) {
@@ -89,7 +90,8 @@ std::string report_markdown(const Report& report) {
     out += "\n## Notes and tolerances\n\n";
     for (const std::string& note : report.notes) out += concat({"- ", note, "\n"});
   }
-  for (const NamedText& p : report.parameters) out += concat({"\n## Parameters: ", p.name, "\n\n```\n", p.text, "```\n"});
+  for (const NamedText& p : report.parameters)
+    out += concat({"\n## Parameters: ", p.name, "\n\n```\n", p.text, "```\n"});
   return out;
 }
 

@@ -4,19 +4,19 @@
 #include <utility>
 #include <vector>
 
-#include "whipple/common/build_info.hpp"
-#include "whipple/common/figures.hpp"
 #include "linear_checks.hpp"
-#include "whipple/validation/linear_figures.hpp"
 #include "linearization_checks.hpp"
 #include "nonlinear_checks.hpp"
 #include "nonlinear_figures.hpp"
 #include "whipple/common/atomic_file.hpp"
+#include "whipple/common/build_info.hpp"
 #include "whipple/common/concat.hpp"
+#include "whipple/common/figures.hpp"
 #include "whipple/common/installation.hpp"
 #include "whipple/common/number_text.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
 #include "whipple/core/parameters_text.hpp"
+#include "whipple/validation/linear_figures.hpp"
 #include "whipple/validation/paper_values.hpp"
 #include "whipple/validation/report_json.hpp"
 #include "whipple/validation/report_markdown.hpp"
@@ -42,7 +42,8 @@ Report validate(const ValidateOptions& options) {
   };
   std::error_code error;
   std::filesystem::create_directories(options.output_dir, error);
-  if (error) throw OutputError(concat({"cannot create the output folder ", options.output_dir.string(), ": ", error.message()}));
+  if (error)
+    throw OutputError(concat({"cannot create the output folder ", options.output_dir.string(), ": ", error.message()}));
   Report report;
   report.whipple_version = whipple_version();
   report.commit = source_commit();
@@ -70,9 +71,10 @@ Report validate(const ValidateOptions& options) {
   progress("nonlinear runs (IDA): section 8, phi_dot(0) ten times smaller, mirrored, upright");
   const NonlinearRuns runs = run_nonlinear(paper.section8);
   append(report.sections, nonlinear_sections(paper.section8, runs));
-  report.notes.push_back(concat({"Nonlinear runs at the simulator's defaults: IDA rtol ", format_short(SimulationOptions{}.rtol),
-                                 ", atol ", format_short(SimulationOptions{}.atol), ", output every ",
-                                 format_short(SimulationOptions{}.output_step), " s."}));
+  report.notes.push_back(
+      concat({"Nonlinear runs at the simulator's defaults: IDA rtol ", format_short(SimulationOptions{}.rtol),
+              ", atol ", format_short(SimulationOptions{}.atol), ", output every ",
+              format_short(SimulationOptions{}.output_step), " s."}));
 
   progress("Figure 3 data: eigenvalues for 0 <= v <= 10 m/s, both bicycles");
   std::vector<FigureSpec> figures{
@@ -81,7 +83,8 @@ Report validate(const ValidateOptions& options) {
       eigenvalue_figure(options.output_dir, "figure3_simplified",
                         "Figure 3 for the simplified benchmark (supplementary section 5)", simplified.values)};
 
-  for (FigureSpec& f : section8_figures(options.output_dir, runs.section8, paper.section8.v)) figures.push_back(std::move(f));
+  for (FigureSpec& f : section8_figures(options.output_dir, runs.section8, paper.section8.v))
+    figures.push_back(std::move(f));
 
   progress("drawing the figures (matplotlib)");
   report.figures = draw_figures(options.output_dir, figures, find_python(options.python));

@@ -15,7 +15,7 @@ namespace whipple::internal {
 }  // namespace whipple::internal
 
 /// Throws whipple::ComputationError with `message` unless `condition` holds.
-#define WHIPPLE_THROW_UNLESS(condition, message)                       \
-  do {                                                                 \
+#define WHIPPLE_THROW_UNLESS(condition, message)                                       \
+  do {                                                                                 \
     if (!(condition)) ::whipple::internal::throw_check_failure(#condition, (message)); \
   } while (false)

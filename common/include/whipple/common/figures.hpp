@@ -13,8 +13,8 @@ namespace whipple {
 
 /// A table of numbers with a header, written as CSV with 17 significant digits.
 struct CsvTable {
-  std::vector<std::string> header;          ///< column names with units, e.g. "v [m/s]"
-  std::vector<std::vector<double>> rows;    ///< each as long as the header
+  std::vector<std::string> header;        ///< column names with units, e.g. "v [m/s]"
+  std::vector<std::vector<double>> rows;  ///< each as long as the header
 };
 
 /// Writes `table` to `path` (atomically). @throws OutputError.
@@ -25,10 +25,10 @@ struct FigureSpec {
   /// "eigenvalues", "figure4", "lean", "energy" (the validation report's); "outcome_map",
   /// "time_map", "boundary" (a study's); "turn_plane", "turn_curve" (`whipple turns`)
   std::string kind;
-  std::string stem;               ///< output names stem.png and stem.svg
+  std::string stem;  ///< output names stem.png and stem.svg
   std::string title;
-  std::vector<std::string> csv;   ///< the data files it reads, relative to the output dir
-  std::string push;               ///< "boundary": the pushed quantity and its unit
+  std::vector<std::string> csv;  ///< the data files it reads, relative to the output dir
+  std::string push;              ///< "boundary": the pushed quantity and its unit
 };
 
 /// The Python interpreter that draws the figures: `given` when not empty, else
@@ -40,8 +40,7 @@ std::filesystem::path find_python(const std::filesystem::path& given);
 /// Runs plot_figures.py once with `python` on `figures` in `directory`; returns the figure
 /// files written (stem.png, stem.svg for each), relative to `directory`.
 /// @throws OutputError when python fails or a figure file is missing.
-std::vector<std::string> draw_figures(const std::filesystem::path& directory,
-                                      const std::vector<FigureSpec>& figures,
+std::vector<std::string> draw_figures(const std::filesystem::path& directory, const std::vector<FigureSpec>& figures,
                                       const std::filesystem::path& python);
 
 }  // namespace whipple

@@ -21,15 +21,23 @@ class JsonPathWatch {
   bool operator()(int /*depth*/, typename Json::parse_event_t event, Json& parsed) {
     using Event = typename Json::parse_event_t;
     switch (event) {
-      case Event::object_start: open_.emplace_back().array = false; break;
-      case Event::array_start: open_.emplace_back().array = true; break;
+      case Event::object_start:
+        open_.emplace_back().array = false;
+        break;
+      case Event::array_start:
+        open_.emplace_back().array = true;
+        break;
       case Event::object_end:
       case Event::array_end:
         open_.pop_back();
         count_element();
         break;
-      case Event::key: note_key(parsed.template get<std::string>()); break;
-      case Event::value: count_element(); break;
+      case Event::key:
+        note_key(parsed.template get<std::string>());
+        break;
+      case Event::value:
+        count_element();
+        break;
     }
     return true;
   }

@@ -51,13 +51,13 @@ class ParameterError : public InputError {
   /// @param rule   the rule broken
   /// @param detail the offending values, or a hint; may be empty
   /// @param line   1-based line in the source, if known
-  ParameterError(std::string source, std::string field, ParameterRule rule,
-                 std::string detail = {}, std::optional<std::size_t> line = std::nullopt);
+  ParameterError(std::string source, std::string field, ParameterRule rule, std::string detail = {},
+                 std::optional<std::size_t> line = std::nullopt);
 
-  const std::string& source() const { return source_; }  ///< where the input came from
-  const std::string& field() const { return field_; }    ///< field(s) concerned, or ""
-  ParameterRule rule() const { return rule_; }            ///< the rule broken
-  const std::string& detail() const { return detail_; }  ///< the offending values or hint, or ""
+  const std::string& source() const { return source_; }      ///< where the input came from
+  const std::string& field() const { return field_; }        ///< field(s) concerned, or ""
+  ParameterRule rule() const { return rule_; }               ///< the rule broken
+  const std::string& detail() const { return detail_; }      ///< the offending values or hint, or ""
   std::optional<std::size_t> line() const { return line_; }  ///< 1-based line, if known
 
  private:

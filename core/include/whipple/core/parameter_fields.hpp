@@ -13,10 +13,10 @@ namespace whipple {
 
 /// One field of BicycleParameters.
 struct ParameterField {
-  std::string_view name;             ///< key in parameter files (Table 1 symbol; "lam" is lambda)
-  double BicycleParameters::*member; ///< the struct member holding the value
-  std::string_view unit;             ///< SI unit, as printed in messages and files
-  std::string_view meaning;          ///< one-line description
+  std::string_view name;              ///< key in parameter files (Table 1 symbol; "lam" is lambda)
+  double BicycleParameters::*member;  ///< the struct member holding the value
+  std::string_view unit;              ///< SI unit, as printed in messages and files
+  std::string_view meaning;           ///< one-line description
 };
 
 /// Number of fields: the 25 design parameters of Table 1 plus g.
@@ -57,13 +57,12 @@ inline constexpr std::array<ParameterField, kParameterCount> kParameterFields{{
 template <class T>
 inline constexpr std::array<T BasicBicycleParameters<T>::*, kParameterCount> kParameterMembers{{
 #define WHIPPLE_MEMBER(name) &BasicBicycleParameters<T>::name
-    WHIPPLE_MEMBER(w), WHIPPLE_MEMBER(c), WHIPPLE_MEMBER(lambda), WHIPPLE_MEMBER(g),
-    WHIPPLE_MEMBER(rR), WHIPPLE_MEMBER(mR), WHIPPLE_MEMBER(IRxx), WHIPPLE_MEMBER(IRyy),
-    WHIPPLE_MEMBER(xB), WHIPPLE_MEMBER(zB), WHIPPLE_MEMBER(mB), WHIPPLE_MEMBER(IBxx),
-    WHIPPLE_MEMBER(IByy), WHIPPLE_MEMBER(IBzz), WHIPPLE_MEMBER(IBxz),
-    WHIPPLE_MEMBER(xH), WHIPPLE_MEMBER(zH), WHIPPLE_MEMBER(mH), WHIPPLE_MEMBER(IHxx),
-    WHIPPLE_MEMBER(IHyy), WHIPPLE_MEMBER(IHzz), WHIPPLE_MEMBER(IHxz),
-    WHIPPLE_MEMBER(rF), WHIPPLE_MEMBER(mF), WHIPPLE_MEMBER(IFxx), WHIPPLE_MEMBER(IFyy),
+    WHIPPLE_MEMBER(w),    WHIPPLE_MEMBER(c),    WHIPPLE_MEMBER(lambda), WHIPPLE_MEMBER(g),    WHIPPLE_MEMBER(rR),
+    WHIPPLE_MEMBER(mR),   WHIPPLE_MEMBER(IRxx), WHIPPLE_MEMBER(IRyy),   WHIPPLE_MEMBER(xB),   WHIPPLE_MEMBER(zB),
+    WHIPPLE_MEMBER(mB),   WHIPPLE_MEMBER(IBxx), WHIPPLE_MEMBER(IByy),   WHIPPLE_MEMBER(IBzz), WHIPPLE_MEMBER(IBxz),
+    WHIPPLE_MEMBER(xH),   WHIPPLE_MEMBER(zH),   WHIPPLE_MEMBER(mH),     WHIPPLE_MEMBER(IHxx), WHIPPLE_MEMBER(IHyy),
+    WHIPPLE_MEMBER(IHzz), WHIPPLE_MEMBER(IHxz), WHIPPLE_MEMBER(rF),     WHIPPLE_MEMBER(mF),   WHIPPLE_MEMBER(IFxx),
+    WHIPPLE_MEMBER(IFyy),
 #undef WHIPPLE_MEMBER
 }};
 

@@ -17,9 +17,9 @@ namespace whipple {
 using ParameterUncertainties = std::array<std::optional<double>, kParameterCount>;
 
 struct ParameterSet {
-  std::string name;                     ///< bicycle name (built-in name or file stem)
-  BicycleParameters values;             ///< the parameter values, SI units
-  ParameterUncertainties uncertainties; ///< standard uncertainty per field, same units
+  std::string name;                      ///< bicycle name (built-in name or file stem)
+  BicycleParameters values;              ///< the parameter values, SI units
+  ParameterUncertainties uncertainties;  ///< standard uncertainty per field, same units
 
   /// The standard uncertainty of `member`, or std::nullopt if none is known.
   std::optional<double> uncertainty(double BicycleParameters::*member) const {

@@ -23,8 +23,8 @@ namespace whipple {
 ///         name with control characters; a missing, repeated (also detected, though JSON
 ///         parsers usually keep the last) or unknown name; a symmetry key that disagrees; or
 ///         any rule of validate() not waived
-ParameterSet read_parameters_json(std::istream& in, std::string_view source,
-                                  std::string default_name, const ValidationOptions& options = {});
+ParameterSet read_parameters_json(std::istream& in, std::string_view source, std::string default_name,
+                                  const ValidationOptions& options = {});
 
 /// Reads the file at `path`; default name: the file's stem.
 /// @throws ParameterError as read_parameters_json, or if the file cannot be read

@@ -49,7 +49,7 @@ struct InertiaViolation {
   std::string body;    ///< "rear wheel R", "rear frame B", "front frame H" or "front wheel F"
   std::string fields;  ///< its fields as in parameter files: "IBxx, IByy, IBzz, IBxz", "IRxx, IRyy"
   std::array<double, 3> principal_moments;  ///< ascending [kg m^2]
-  double excess;       ///< the largest moment minus the sum of the other two, > 0 [kg m^2]
+  double excess;                            ///< the largest moment minus the sum of the other two, > 0 [kg m^2]
   /// The first-order standard deviation of `excess` from the standard uncertainties of the
   /// body's entries, taken as independent [kg m^2]; std::nullopt unless all are known.
   std::optional<double> sigma;

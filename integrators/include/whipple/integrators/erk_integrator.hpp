@@ -43,10 +43,10 @@ class ErkIntegrator {
 
   /// One step, cut short where a root function changes sign (then y() is the dense output's
   /// solution there, within 100 roundoffs of t of the root). A right-hand side that throws
-  /// anything but RecoverableCallbackError, a root function that throws, an error estimate that is not finite, a step size that falls below
-  /// the resolution of t or a step asked for at the stop time fails the step
-  /// (failure_message() says why); t() and y() are then the last accepted step's end, and a
-  /// step that failed before it was accepted leaves nothing to interpolate.
+  /// anything but RecoverableCallbackError, a root function that throws, an error estimate that is not finite, a step
+  /// size that falls below the resolution of t or a step asked for at the stop time fails the step (failure_message()
+  /// says why); t() and y() are then the last accepted step's end, and a step that failed before it was accepted leaves
+  /// nothing to interpolate.
   AdvanceOutcome step();
 
   /// The solution at t inside the last step, from the dense output (its three extra stages

@@ -15,8 +15,8 @@ namespace whipple {
 
 /// Tolerances and Newton settings of one IDA run.
 struct IdaSettings {
-  double rtol = 1e-10;               ///< relative tolerance (all components)
-  std::vector<double> atol;          ///< absolute tolerance per component (size = system size)
+  double rtol = 1e-10;       ///< relative tolerance (all components)
+  std::vector<double> atol;  ///< absolute tolerance per component (size = system size)
   /// IDASetNonlinConvCoef: the Newton iteration stops when its estimated error is below this
   /// fraction of the tolerances. IDA's default 0.33 leaves the algebraic unknowns, which the
   /// error test does not see, at a third of their tolerance; 0.1 holds the section 8 run's
@@ -28,20 +28,17 @@ struct IdaSettings {
 class IdaIntegrator {
  public:
   /// r = F(t, y, y'); throw RecoverableCallbackError to ask for a smaller step.
-  using ResidualFunction =
-      std::function<void(double t, const double* y, const double* yp, double* r)>;
+  using ResidualFunction = std::function<void(double t, const double* y, const double* yp, double* r)>;
   /// J = dF/dy + cj dF/dy' at (t, y, y'), written column-major (n x n).
-  using JacobianFunction =
-      std::function<void(double t, double cj, const double* y, const double* yp, double* J)>;
+  using JacobianFunction = std::function<void(double t, double cj, const double* y, const double* yp, double* J)>;
   /// g(t, y, y'): IDA locates the times where a component changes sign.
-  using RootFunction =
-      std::function<void(double t, const double* y, const double* yp, double* g)>;
+  using RootFunction = std::function<void(double t, const double* y, const double* yp, double* g)>;
 
   /// Sets up IDA at a consistent (t0, y0, yp0); every component enters the local error test
   /// until set_algebraic() says otherwise. @throws SundialsError if a setup call fails,
   /// ComputationError if the sizes of y0, yp0 and atol differ (the caller's layout is wrong).
-  IdaIntegrator(ResidualFunction residual, double t0, const std::vector<double>& y0,
-                const std::vector<double>& yp0, const IdaSettings& settings);
+  IdaIntegrator(ResidualFunction residual, double t0, const std::vector<double>& y0, const std::vector<double>& yp0,
+                const IdaSettings& settings);
   ~IdaIntegrator();
   IdaIntegrator(const IdaIntegrator&) = delete;
   IdaIntegrator& operator=(const IdaIntegrator&) = delete;
@@ -83,7 +80,7 @@ class IdaIntegrator {
   /// @throws SundialsError.
   void restart(double t, const double* y, const double* yp);
 
-  double t() const { return t_; }                ///< time of y() and yp()
+  double t() const { return t_; }           ///< time of y() and yp()
   const double* y() const { return y_; }    ///< solution at t()
   const double* yp() const { return yp_; }  ///< its derivative at t()
   /// Per root component: +1 / -1 if it crossed upward / downward at the last root stop, 0 if not.
@@ -109,7 +106,7 @@ class IdaIntegrator {
   long steps_before_restart_ = 0;
   double t_;
   std::unique_ptr<Sundials> sundials_;
-  double* y_;   // the storage of sundials_' y and yp vectors
+  double* y_;  // the storage of sundials_' y and yp vectors
   double* yp_;
 };
 

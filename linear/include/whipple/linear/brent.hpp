@@ -21,11 +21,9 @@ double brent_root(F&& f, double a, double b) {
   constexpr double eps = std::numeric_limits<double>::epsilon();
   double fa = f(a), fb = f(b);
   // Without a sign change zeroin converges to no root at all (it returns an end point).
-  WHIPPLE_THROW_UNLESS(!std::isnan(fa) && !std::isnan(fb) && !(fa > 0.0 && fb > 0.0) &&
-                           !(fa < 0.0 && fb < 0.0),
-                       "brent_root: [" + format_exact(a) + ", " + format_exact(b) +
-                           "] is no bracket: f(a) = " + format_exact(fa) +
-                           " and f(b) = " + format_exact(fb) + " must differ in sign");
+  WHIPPLE_THROW_UNLESS(!std::isnan(fa) && !std::isnan(fb) && !(fa > 0.0 && fb > 0.0) && !(fa < 0.0 && fb < 0.0),
+                       "brent_root: [" + format_exact(a) + ", " + format_exact(b) + "] is no bracket: f(a) = " +
+                           format_exact(fa) + " and f(b) = " + format_exact(fb) + " must differ in sign");
   if (fa == 0.0) return a;
   if (fb == 0.0) return b;
   double c = a, fc = fa, d = b - a, e = d;
@@ -48,7 +46,10 @@ double brent_root(F&& f, double a, double b) {
         p = s * (2.0 * m * q * (q - r) - (b - a) * (r - 1.0));
         q = (q - 1.0) * (r - 1.0) * (s - 1.0);
       }
-      if (p > 0.0) q = -q; else p = -p;
+      if (p > 0.0)
+        q = -q;
+      else
+        p = -p;
       if (2.0 * p < std::min(3.0 * m * q - std::abs(tol * q), std::abs(e * q))) {
         e = d;
         d = p / q;

@@ -56,15 +56,15 @@ BasicSpeedPolynomials<T> speed_polynomials(const BasicLinearModel<T>& model, con
   using detail::mixed;
   const Eigen::Matrix<T, 2, 2> G = g * model.K0;
   BasicSpeedPolynomials<T> k;
-  k.a4 = det2(model.M);                               // s^4
-  k.c3 = mixed(model.M, model.C1);                    // v s^3
-  k.d2 = mixed(model.M, G);                           // s^2
-  k.e2 = mixed(model.M, model.K2) + det2(model.C1);   // v^2 s^2
-  k.d1 = mixed(model.C1, G);                          // v s
-  k.e1 = mixed(model.C1, model.K2);                   // v^3 s
-  k.d0 = det2(G);                                     // 1
-  k.e0 = mixed(G, model.K2);                          // v^2
-  k.f0 = det2(model.K2);                              // v^4
+  k.a4 = det2(model.M);                              // s^4
+  k.c3 = mixed(model.M, model.C1);                   // v s^3
+  k.d2 = mixed(model.M, G);                          // s^2
+  k.e2 = mixed(model.M, model.K2) + det2(model.C1);  // v^2 s^2
+  k.d1 = mixed(model.C1, G);                         // v s
+  k.e1 = mixed(model.C1, model.K2);                  // v^3 s
+  k.d0 = det2(G);                                    // 1
+  k.e0 = mixed(G, model.K2);                         // v^2
+  k.f0 = det2(model.K2);                             // v^4
   return k;
 }
 
@@ -89,8 +89,7 @@ T hurwitz_over_v2(const BasicSpeedPolynomials<T>& k, const T& v) {
 /// The characteristic polynomial (6.5) of one model at one gravity g, at any speed.
 class CharacteristicPolynomial {
  public:
-  CharacteristicPolynomial(const LinearModel& model, double g)
-      : k_(whipple::speed_polynomials(model, g)) {}
+  CharacteristicPolynomial(const LinearModel& model, double g) : k_(whipple::speed_polynomials(model, g)) {}
 
   /// a[0..4] at speed v.
   QuarticCoefficients coefficients(double v) const { return quartic_coefficients(k_, v); }

@@ -40,7 +40,6 @@ struct CriticalSpeedSearch {
 /// - v_d: Brent's method on the discriminant of the quartic (6.5), at a bracket where the
 ///   weave appears, then Newton's method on det P(s, v) = dP/ds (s, v) = 0 for the double
 ///   root (s, v) = (lambda_d, v_d).
-CriticalSpeeds critical_speeds(const LinearModel& model, double g,
-                               const CriticalSpeedSearch& search = {});
+CriticalSpeeds critical_speeds(const LinearModel& model, double g, const CriticalSpeedSearch& search = {});
 
 }  // namespace whipple

@@ -33,8 +33,8 @@ struct Eigenpair {
 ///           first) and each slot stays continuous through v = 0.
 /// (-0.0 counts as negative: both orders agree at v = 0.)
 struct EigenAnalysis {
-  double v{};                         ///< forward speed [m/s]
-  std::array<Eigenpair, 4> pairs;     ///< the eigenpairs in slot order
+  double v{};                      ///< forward speed [m/s]
+  std::array<Eigenpair, 4> pairs;  ///< the eigenpairs in slot order
 };
 
 /// The eigenvalues of a real 4 x 4 matrix from Eigen's real Schur form (EigenSolver), a
@@ -69,7 +69,6 @@ EigenAnalysis eigen_analysis(const LinearModel& model, double v, double g);
 /// Where the tracked order and the single-speed order disagree the tracked one is kept
 /// (the tests check that for the bicycles in data/ they never disagree).
 /// @throws ComputationError as eigen_analysis.
-std::vector<EigenAnalysis> eigen_sweep(const LinearModel& model, std::span<const double> speeds,
-                                       double g);
+std::vector<EigenAnalysis> eigen_sweep(const LinearModel& model, std::span<const double> speeds, double g);
 
 }  // namespace whipple

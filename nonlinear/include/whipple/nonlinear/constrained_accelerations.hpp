@@ -22,21 +22,21 @@ namespace whipple {
 /// solved for the other five (x_P, y_P, psi, theta_B, theta_F rates); std::nullopt where the
 /// three do not determine them (the front wheel crosswise to the line between the contacts).
 template <class T>
-std::optional<Vector8<T>> rates_on_the_constraints(const WhippleModel& model, const Vector8<T>& q,
-                                                   const T& phi_dot, const T& delta_dot,
-                                                   const T& theta_R_dot);
+std::optional<Vector8<T>> rates_on_the_constraints(const WhippleModel& model, const Vector8<T>& q, const T& phi_dot,
+                                                   const T& delta_dot, const T& theta_R_dot);
 
 template <class T>
 struct ConstrainedAccelerations {
-  Vector8<T> u_dot;             ///< the eight accelerations
-  ConstraintVector<T> lambda;   ///< multipliers, ordered like G's rows [N]
+  Vector8<T> u_dot;            ///< the eight accelerations
+  ConstraintVector<T> lambda;  ///< multipliers, ordered like G's rows [N]
 };
 
 /// The solve at a tree state with its dynamics terms; std::nullopt where the matrix is
 /// singular: G rank deficient, or M singular on the constraints' null space.
 template <class T>
-std::optional<ConstrainedAccelerations<T>> constrained_accelerations(
-    const WhippleModel& model, const TreeState<T>& state, const DynamicsTerms<T>& d);
+std::optional<ConstrainedAccelerations<T>> constrained_accelerations(const WhippleModel& model,
+                                                                     const TreeState<T>& state,
+                                                                     const DynamicsTerms<T>& d);
 
 /// The accelerations u' = N u_I' + a_0 by Kane's equations for the allowed motions of a rate
 /// split, (N^T M N) u_I' = N^T (f - M a_0) with a_0 from the constraint bias G_dot u
@@ -44,22 +44,21 @@ std::optional<ConstrainedAccelerations<T>> constrained_accelerations(
 /// needs; std::nullopt where the split's block of G is singular or N^T M N is not numerically
 /// positive definite.
 std::optional<Vector8<double>> kane_accelerations(const WhippleModel& model, const TreeState<double>& state,
-                                                  const AllowedMotions& motions,
-                                                  const GeneralizedInputs<double>& tau);
+                                                  const AllowedMotions& motions, const GeneralizedInputs<double>& tau);
 
 /// A state on the constraints with what the dynamics of a rate split need of it, evaluated
 /// once for all who use it (the right-hand side, the events and the samples).
 struct StateOnConstraints {
-  Vector8<double> q;           ///< the eight coordinates, Phi(q) = 0
-  Vector8<double> u;           ///< the eight rates, G u = 0
-  TreeState<double> tree;      ///< kinematics at (q, u), the motion included
+  Vector8<double> q;       ///< the eight coordinates, Phi(q) = 0
+  Vector8<double> u;       ///< the eight rates, G u = 0
+  TreeState<double> tree;  ///< kinematics at (q, u), the motion included
   ConstraintJacobian<double> G;
-  AllowedMotions motions;      ///< of the split: u = N u_I
+  AllowedMotions motions;  ///< of the split: u = N u_I
 };
 
 /// The state (q, u) with the allowed motions of `partition`.
-StateOnConstraints state_on_constraints(const WhippleModel& model, const Vector8<double>& q,
-                                        const Vector8<double>& u, const SpeedPartition& partition);
+StateOnConstraints state_on_constraints(const WhippleModel& model, const Vector8<double>& q, const Vector8<double>& u,
+                                        const SpeedPartition& partition);
 
 /// The state on the constraints with q's coordinates but theta_B and with the independent
 /// rates u_I of `partition`: theta_B from Phi(q) = 0 by Newton's method started at q's
@@ -78,8 +77,7 @@ void state_from_independent(const WhippleModel& model, const Vector8<double>& q,
 /// as kane_accelerations' do): then the other rows hold too and lambda is exact to rounding;
 /// for any other u' it is not the least-squares fit. std::nullopt where the split's block
 /// of G is singular.
-std::optional<ConstraintVector<double>> constraint_multipliers(const WhippleModel& model,
-                                                               const StateOnConstraints& s,
+std::optional<ConstraintVector<double>> constraint_multipliers(const WhippleModel& model, const StateOnConstraints& s,
                                                                const Vector8<double>& u_dot,
                                                                const GeneralizedInputs<double>& tau);
 
@@ -93,10 +91,10 @@ std::optional<ConstrainedAccelerations<double>> constrained_accelerations(const 
                                                                           const StateOnConstraints& s,
                                                                           const GeneralizedInputs<double>& tau);
 
-#define WHIPPLE_CONSTRAINED_ACCELERATIONS_INSTANTIATIONS(prefix, T)                         \
-  prefix template std::optional<Vector8<T>> rates_on_the_constraints(                       \
-      const WhippleModel&, const Vector8<T>&, const T&, const T&, const T&);                \
-  prefix template std::optional<ConstrainedAccelerations<T>> constrained_accelerations(     \
+#define WHIPPLE_CONSTRAINED_ACCELERATIONS_INSTANTIATIONS(prefix, T)                                                    \
+  prefix template std::optional<Vector8<T>> rates_on_the_constraints(const WhippleModel&, const Vector8<T>&, const T&, \
+                                                                     const T&, const T&);                              \
+  prefix template std::optional<ConstrainedAccelerations<T>> constrained_accelerations(                                \
       const WhippleModel&, const TreeState<T>&, const DynamicsTerms<T>&);
 WHIPPLE_FOR_EACH_SCALAR(WHIPPLE_CONSTRAINED_ACCELERATIONS_INSTANTIATIONS, extern)
 

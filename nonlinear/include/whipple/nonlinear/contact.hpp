@@ -43,16 +43,14 @@ FrontContactDirection<T> front_contact_direction(const Vector3<T>& n) {
 
 /// Front geometric contact point at a pose.
 template <class T>
-Vector3<T> front_contact_point(const WhippleModel& model, const TreePose<T>& pose,
-                               const FrontContactDirection<T>& d) {
+Vector3<T> front_contact_point(const WhippleModel& model, const TreePose<T>& pose, const FrontContactDirection<T>& d) {
   return pose.p_Fo + T(model.geometry().rF) * d.d;
 }
 
 /// G(q) from the wheels' angular Jacobians: rows of the contact material points' velocity
 /// Jacobians.
 template <class T>
-ConstraintJacobian<T> constraint_jacobian(const TreePose<T>& pose,
-                                          const AngularJacobians<T>& Jw,
+ConstraintJacobian<T> constraint_jacobian(const TreePose<T>& pose, const AngularJacobians<T>& Jw,
                                           const Vector3<T>& p_CF);
 
 /// The constraint bias G_dot u: the contact material points' accelerations at u' = 0,
@@ -61,16 +59,14 @@ ConstraintJacobian<T> constraint_jacobian(const TreePose<T>& pose,
 /// n_dot = omega_H x n, p = z - (z.n) n, p_dot = -(z.n_dot) n - (z.n) n_dot,
 /// d_dot = (p_dot - d (d.p_dot)) / |p|. Rows ordered like G.
 template <class T>
-ConstraintVector<T> constraint_bias(const WhippleModel& model, const TreePose<T>& pose,
-                                    const TreeMotion<T>& motion,
+ConstraintVector<T> constraint_bias(const WhippleModel& model, const TreePose<T>& pose, const TreeMotion<T>& motion,
                                     const FrontContactDirection<T>& front);
 
-#define WHIPPLE_CONTACT_INSTANTIATIONS(prefix, T)                                          \
-  prefix template ConstraintJacobian<T> constraint_jacobian(                               \
-      const TreePose<T>&, const AngularJacobians<T>&, const Vector3<T>&);                  \
-  prefix template ConstraintVector<T> constraint_bias(                                     \
-      const WhippleModel&, const TreePose<T>&, const TreeMotion<T>&,                       \
-      const FrontContactDirection<T>&);
+#define WHIPPLE_CONTACT_INSTANTIATIONS(prefix, T)                                                                    \
+  prefix template ConstraintJacobian<T> constraint_jacobian(const TreePose<T>&, const AngularJacobians<T>&,          \
+                                                            const Vector3<T>&);                                      \
+  prefix template ConstraintVector<T> constraint_bias(const WhippleModel&, const TreePose<T>&, const TreeMotion<T>&, \
+                                                      const FrontContactDirection<T>&);
 WHIPPLE_FOR_EACH_SCALAR(WHIPPLE_CONTACT_INSTANTIATIONS, extern)
 
 }  // namespace whipple

@@ -15,14 +15,14 @@ namespace whipple {
 /// about the leaned y axis (0 upright), steer delta about the steer axis (right turn
 /// positive), wheel rotations theta_R, theta_F about the axles (forward motion: dtheta/dt < 0).
 enum Coordinate : int {
-  kXP = 0,     ///< x_P: rear contact P, N x [m]
-  kYP = 1,     ///< y_P: rear contact P, N y [m]
-  kPsi = 2,    ///< psi: yaw [rad]
-  kPhi = 3,    ///< phi: lean [rad]
-  kThetaB = 4, ///< theta_B: rear frame pitch [rad]
-  kDelta = 5,  ///< delta: steer [rad]
-  kThetaR = 6, ///< theta_R: rear wheel rotation relative to the rear frame [rad]
-  kThetaF = 7, ///< theta_F: front wheel rotation relative to the front frame [rad]
+  kXP = 0,      ///< x_P: rear contact P, N x [m]
+  kYP = 1,      ///< y_P: rear contact P, N y [m]
+  kPsi = 2,     ///< psi: yaw [rad]
+  kPhi = 3,     ///< phi: lean [rad]
+  kThetaB = 4,  ///< theta_B: rear frame pitch [rad]
+  kDelta = 5,   ///< delta: steer [rad]
+  kThetaR = 6,  ///< theta_R: rear wheel rotation relative to the rear frame [rad]
+  kThetaF = 7,  ///< theta_F: front wheel rotation relative to the front frame [rad]
 };
 
 /// Number of coordinates (and of rates).

@@ -50,11 +50,11 @@ struct DynamicsTerms {
 /// Everything the dynamics needs from the tree at one (q, u), computed once.
 template <class T>
 struct TreeState {
-  TreePose<T> pose;                  ///< poses
-  AngularJacobians<T> Jw;            ///< angular velocity Jacobians
-  TreeMotion<T> motion;              ///< angular velocities and bias accelerations
-  FrontContactDirection<T> front;    ///< front contact direction
-  Vector3<T> p_CF;                   ///< front geometric contact point
+  TreePose<T> pose;                ///< poses
+  AngularJacobians<T> Jw;          ///< angular velocity Jacobians
+  TreeMotion<T> motion;            ///< angular velocities and bias accelerations
+  FrontContactDirection<T> front;  ///< front contact direction
+  Vector3<T> p_CF;                 ///< front geometric contact point
 };
 
 /// The part of a tree state that depends on q alone; `motion` is left unset until
@@ -160,13 +160,12 @@ Vector8<double> generalized_residual(const WhippleModel& model, const TreeState<
 
 /// M, f, G and Phi from a tree state (see the header comment for the formulation).
 template <class T>
-DynamicsTerms<T> dynamics_terms(const WhippleModel& model, const TreeState<T>& s,
-                                const GeneralizedInputs<T>& tau);
+DynamicsTerms<T> dynamics_terms(const WhippleModel& model, const TreeState<T>& s, const GeneralizedInputs<T>& tau);
 
 /// M, f, G and Phi at (q, u) with generalized inputs tau.
 template <class T>
-DynamicsTerms<T> dynamics_terms(const WhippleModel& model, const Vector8<T>& q,
-                                const Vector8<T>& u, const GeneralizedInputs<T>& tau) {
+DynamicsTerms<T> dynamics_terms(const WhippleModel& model, const Vector8<T>& q, const Vector8<T>& u,
+                                const GeneralizedInputs<T>& tau) {
   return dynamics_terms(model, tree_state(model, q, u), tau);
 }
 
@@ -205,26 +204,22 @@ struct ContactForces {
 /// and, for the rear normal force, the whole bicycle's linear momentum balance
 ///   sum_i m_i a_i = m_T g z + F_rear + F_front at (q, u, u').
 template <class T>
-ContactForces<T> contact_forces(const WhippleModel& model, const TreeState<T>& s,
-                                const Vector8<T>& u_dot, const ConstraintVector<T>& lambda);
+ContactForces<T> contact_forces(const WhippleModel& model, const TreeState<T>& s, const Vector8<T>& u_dot,
+                                const ConstraintVector<T>& lambda);
 
 template <class T>
-ContactForces<T> contact_forces(const WhippleModel& model, const Vector8<T>& q,
-                                const Vector8<T>& u, const Vector8<T>& u_dot,
-                                const ConstraintVector<T>& lambda) {
+ContactForces<T> contact_forces(const WhippleModel& model, const Vector8<T>& q, const Vector8<T>& u,
+                                const Vector8<T>& u_dot, const ConstraintVector<T>& lambda) {
   return contact_forces(model, tree_state(model, q, u), u_dot, lambda);
 }
 
-#define WHIPPLE_DYNAMICS_INSTANTIATIONS(prefix, T)                                          \
-  prefix template TreeState<T> tree_geometry(const WhippleModel&, const Vector8<T>&,        \
-                                              const LeanSteerRotations<T>&);                \
-  prefix template std::array<Jacobian3x8<T>, 4> mass_centre_jacobians(const TreeState<T>&);  \
-  prefix template DynamicsTerms<T> dynamics_terms(const WhippleModel&, const TreeState<T>&, \
-                                                  const GeneralizedInputs<T>&);             \
-  prefix template Energy<T> energy(const WhippleModel&, const TreeState<T>&,                \
-                                   const Vector8<T>&);                                      \
-  prefix template ContactForces<T> contact_forces(const WhippleModel&, const TreeState<T>&, \
-                                                  const Vector8<T>&,                        \
+#define WHIPPLE_DYNAMICS_INSTANTIATIONS(prefix, T)                                                                  \
+  prefix template TreeState<T> tree_geometry(const WhippleModel&, const Vector8<T>&, const LeanSteerRotations<T>&); \
+  prefix template std::array<Jacobian3x8<T>, 4> mass_centre_jacobians(const TreeState<T>&);                         \
+  prefix template DynamicsTerms<T> dynamics_terms(const WhippleModel&, const TreeState<T>&,                         \
+                                                  const GeneralizedInputs<T>&);                                     \
+  prefix template Energy<T> energy(const WhippleModel&, const TreeState<T>&, const Vector8<T>&);                    \
+  prefix template ContactForces<T> contact_forces(const WhippleModel&, const TreeState<T>&, const Vector8<T>&,      \
                                                   const ConstraintVector<T>&);
 WHIPPLE_FOR_EACH_SCALAR(WHIPPLE_DYNAMICS_INSTANTIATIONS, extern)
 

@@ -25,12 +25,10 @@ namespace whipple {
 
 /// Index of each free coordinate in EomCoordinates (all of q but theta_B, the order of
 /// kFreeCoordinates).
-enum EomCoordinate : int {
-  kEomXP = 0, kEomYP, kEomPsi, kEomPhi, kEomDelta, kEomThetaR, kEomThetaF };
-static_assert(kFreeCoordinates[kEomXP] == kXP && kFreeCoordinates[kEomYP] == kYP &&
-              kFreeCoordinates[kEomPsi] == kPsi && kFreeCoordinates[kEomPhi] == kPhi &&
-              kFreeCoordinates[kEomDelta] == kDelta && kFreeCoordinates[kEomThetaR] == kThetaR &&
-              kFreeCoordinates[kEomThetaF] == kThetaF);
+enum EomCoordinate : int { kEomXP = 0, kEomYP, kEomPsi, kEomPhi, kEomDelta, kEomThetaR, kEomThetaF };
+static_assert(kFreeCoordinates[kEomXP] == kXP && kFreeCoordinates[kEomYP] == kYP && kFreeCoordinates[kEomPsi] == kPsi &&
+              kFreeCoordinates[kEomPhi] == kPhi && kFreeCoordinates[kEomDelta] == kDelta &&
+              kFreeCoordinates[kEomThetaR] == kThetaR && kFreeCoordinates[kEomThetaF] == kThetaF);
 /// Index of each independent speed in EomSpeeds.
 enum EomSpeed : int { kEomPhiDot = 0, kEomDeltaDot, kEomThetaRDot };
 
@@ -53,11 +51,11 @@ using EomSpeeds = Eigen::Matrix<T, 3, 1>;
 /// The state and its time derivatives.
 template <class T>
 struct EquationsOfMotion {
-  T theta_B;                      ///< rear frame pitch from Phi = 0 [rad]
-  Vector8<T> q;                   ///< all eight coordinates
-  Vector8<T> u;                   ///< all eight rates (dependent ones from G u = 0)
-  Vector8<T> u_dot;               ///< all eight accelerations
-  ConstraintVector<T> lambda;     ///< contact-force multipliers, order of G's rows [N]
+  T theta_B;                        ///< rear frame pitch from Phi = 0 [rad]
+  Vector8<T> q;                     ///< all eight coordinates
+  Vector8<T> u;                     ///< all eight rates (dependent ones from G u = 0)
+  Vector8<T> u_dot;                 ///< all eight accelerations
+  ConstraintVector<T> lambda;       ///< contact-force multipliers, order of G's rows [N]
   ContactForces<T> contact_forces;  ///< in each wheel's heading frame [N]
 };
 
@@ -65,10 +63,8 @@ struct EquationsOfMotion {
 /// @throws NoConfigurationError if no pitch puts the front wheel on the ground (pitch.hpp),
 ///   or if the three speeds do not determine the others at this configuration.
 template <class T>
-EquationsOfMotion<T> equations_of_motion(const WhippleModel& model,
-                                         const EomCoordinates<T>& coordinates,
-                                         const EomSpeeds<T>& speeds,
-                                         const GeneralizedInputs<T>& tau = {});
+EquationsOfMotion<T> equations_of_motion(const WhippleModel& model, const EomCoordinates<T>& coordinates,
+                                         const EomSpeeds<T>& speeds, const GeneralizedInputs<T>& tau = {});
 
 /// The same at a configuration q whose pitch theta_B already satisfies the holonomic
 /// constraint (a caller that solved it once for several evaluations at one configuration).
@@ -78,11 +74,10 @@ EquationsOfMotion<T> equations_of_motion_on_constraint(const WhippleModel& model
                                                        const EomSpeeds<T>& speeds,
                                                        const GeneralizedInputs<T>& tau = {});
 
-#define WHIPPLE_EOM_INSTANTIATIONS(prefix, T)                                                  \
-  prefix template EquationsOfMotion<T> equations_of_motion(                                    \
-      const WhippleModel&, const EomCoordinates<T>&, const EomSpeeds<T>&,                      \
-      const GeneralizedInputs<T>&);                                                            \
-  prefix template EquationsOfMotion<T> equations_of_motion_on_constraint(                      \
+#define WHIPPLE_EOM_INSTANTIATIONS(prefix, T)                                                                 \
+  prefix template EquationsOfMotion<T> equations_of_motion(const WhippleModel&, const EomCoordinates<T>&,     \
+                                                           const EomSpeeds<T>&, const GeneralizedInputs<T>&); \
+  prefix template EquationsOfMotion<T> equations_of_motion_on_constraint(                                     \
       const WhippleModel&, const Vector8<T>&, const EomSpeeds<T>&, const GeneralizedInputs<T>&);
 WHIPPLE_FOR_EACH_SCALAR(WHIPPLE_EOM_INSTANTIATIONS, extern)
 

@@ -84,17 +84,16 @@ AngularJacobians<T> angular_jacobians(const TreePose<T>& pose);
 /// axis_k x (p - o_k), o_k a point on joint k's axis (P for yaw and lean, Ro for pitch and
 /// rear spin, S for steer, Fo for front spin).
 template <class T>
-Jacobian3x8<T> point_jacobian(const Jacobian3x8<T>& Jw, const TreePose<T>& pose,
-                              const Vector3<T>& p);
+Jacobian3x8<T> point_jacobian(const Jacobian3x8<T>& Jw, const TreePose<T>& pose, const Vector3<T>& p);
 
 /// Angular velocities and bias accelerations (J_dot u: the accelerations at u' = 0) of the
 /// tree's frames and points, by the recursive formulas in the header comment.
 template <class T>
 struct TreeMotion {
-  Vector3<T> w_L, w_B, w_R, w_H, w_F;  ///< angular velocities of L, B, R, H, F
+  Vector3<T> w_L, w_B, w_R, w_H, w_F;             ///< angular velocities of L, B, R, H, F
   Vector3<T> alpha_B, alpha_R, alpha_H, alpha_F;  ///< bias angular accelerations
-  Vector3<T> v_Ro, v_Fo;               ///< hub velocities
-  Vector3<T> a_Ro, a_Bo, a_S, a_Ho, a_Fo;  ///< bias accelerations of the points of TreePose
+  Vector3<T> v_Ro, v_Fo;                          ///< hub velocities
+  Vector3<T> a_Ro, a_Bo, a_S, a_Ho, a_Fo;         ///< bias accelerations of the points of TreePose
 };
 
 template <class T>
@@ -126,16 +125,13 @@ struct BodyWrenches {
 template <class T>
 Vector8<T> generalized_forces(const TreePose<T>& pose, const BodyWrenches<T>& w);
 
-#define WHIPPLE_KINEMATICS_INSTANTIATIONS(prefix, T)                                        \
-  prefix template LeanSteerRotations<T> lean_steer_rotations(const WhippleModel&, const T&,   \
-                                                              const T&);                     \
-  prefix template TreePose<T> tree_pose(const WhippleModel&, const Vector8<T>&,              \
-                                        const LeanSteerRotations<T>&);                       \
-  prefix template AngularJacobians<T> angular_jacobians(const TreePose<T>&);                \
-  prefix template Jacobian3x8<T> point_jacobian(const Jacobian3x8<T>&, const TreePose<T>&,  \
-                                                const Vector3<T>&);                         \
-  prefix template TreeMotion<T> tree_motion(const TreePose<T>&, const Vector8<T>&);          \
-  prefix template BodyVelocities<T> body_velocities(const TreePose<T>&, const Vector8<T>&);    \
+#define WHIPPLE_KINEMATICS_INSTANTIATIONS(prefix, T)                                                           \
+  prefix template LeanSteerRotations<T> lean_steer_rotations(const WhippleModel&, const T&, const T&);         \
+  prefix template TreePose<T> tree_pose(const WhippleModel&, const Vector8<T>&, const LeanSteerRotations<T>&); \
+  prefix template AngularJacobians<T> angular_jacobians(const TreePose<T>&);                                   \
+  prefix template Jacobian3x8<T> point_jacobian(const Jacobian3x8<T>&, const TreePose<T>&, const Vector3<T>&); \
+  prefix template TreeMotion<T> tree_motion(const TreePose<T>&, const Vector8<T>&);                            \
+  prefix template BodyVelocities<T> body_velocities(const TreePose<T>&, const Vector8<T>&);                    \
   prefix template Vector8<T> generalized_forces(const TreePose<T>&, const BodyWrenches<T>&);
 WHIPPLE_FOR_EACH_SCALAR(WHIPPLE_KINEMATICS_INSTANTIATIONS, extern)
 

@@ -23,16 +23,27 @@ namespace whipple {
 /// Index of each variable of the linearization: EomCoordinates, then EomSpeeds, then inputs
 /// (the indices of eom.hpp, offset).
 enum LinearizationVariable : int {
-  kLinXP = kEomXP, kLinYP = kEomYP, kLinPsi = kEomPsi, kLinPhi = kEomPhi, kLinDelta = kEomDelta,
-  kLinThetaR = kEomThetaR, kLinThetaF = kEomThetaF,  // coordinates
-  kLinPhiDot = 7 + kEomPhiDot, kLinDeltaDot = 7 + kEomDeltaDot, kLinThetaRDot = 7 + kEomThetaRDot,  // speeds
-  kLinTPhi = 10, kLinTDelta = 11,  // inputs
+  kLinXP = kEomXP,
+  kLinYP = kEomYP,
+  kLinPsi = kEomPsi,
+  kLinPhi = kEomPhi,
+  kLinDelta = kEomDelta,
+  kLinThetaR = kEomThetaR,
+  kLinThetaF = kEomThetaF,  // coordinates
+  kLinPhiDot = 7 + kEomPhiDot,
+  kLinDeltaDot = 7 + kEomDeltaDot,
+  kLinThetaRDot = 7 + kEomThetaRDot,  // speeds
+  kLinTPhi = 10,
+  kLinTDelta = 11,  // inputs
 };
 inline constexpr int kLinearizationVariableCount = 12;
 
 /// Index of each output: the accelerations of the independent coordinates, as EomSpeed.
 enum LinearizationOutput : int {
-  kLinPhiDDot = kEomPhiDot, kLinDeltaDDot = kEomDeltaDot, kLinThetaRDDot = kEomThetaRDot };
+  kLinPhiDDot = kEomPhiDot,
+  kLinDeltaDDot = kEomDeltaDot,
+  kLinThetaRDDot = kEomThetaRDot
+};
 
 /// Where to linearize: coordinates, speeds and inputs (T_thetaR is held at its value).
 struct OperatingPoint {
@@ -61,15 +72,14 @@ AccelerationJacobian acceleration_jacobian(const WhippleModel& model, const Oper
 /// x' = A x + B u for x = (phi, delta, phi', delta'), u = (T_phi, T_delta), forward speed
 /// (dtheta_R/dt) and the ignorable coordinates held at the operating point's values.
 struct LateralStateSpace {
-  Eigen::Matrix4d A;             ///< state matrix [1/s, 1/s^2]
-  Eigen::Matrix<double, 4, 2> B; ///< input matrix [1/(kg m^2)]
+  Eigen::Matrix4d A;              ///< state matrix [1/s, 1/s^2]
+  Eigen::Matrix<double, 4, 2> B;  ///< input matrix [1/(kg m^2)]
 };
 
 /// A and B at `point`, differentiating with respect to the six lateral variables only (the
 /// cheap path: a 6-wide Jet, or 24 evaluations for finite differences).
 /// @throws NoConfigurationError, NonlinearModelError as equations_of_motion does
-LateralStateSpace linearize(const WhippleModel& model, const OperatingPoint& point,
-                            DifferentiationMethod method);
+LateralStateSpace linearize(const WhippleModel& model, const OperatingPoint& point, DifferentiationMethod method);
 
 /// The variables of the linearization about a steady motion (a steady turn, upright straight
 /// running), where the ignorable coordinates drop out: lean, steer, their rates, the rear

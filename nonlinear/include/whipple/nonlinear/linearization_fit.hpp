@@ -49,10 +49,10 @@ FittedLinearModel fit_linear_model(std::span<const CanonicalSample> samples);
 
 /// The numerical linearization at several speeds, with the recovered (5.3).
 struct NumericalLinearization {
-  std::vector<double> speeds;                 ///< forward speeds v [m/s]
+  std::vector<double> speeds;                   ///< forward speeds v [m/s]
   std::vector<LateralStateSpace> state_spaces;  ///< A, B at each speed, the bicycle's g
-  FittedLinearModel fit;                      ///< from these and a second value of g
-  double max_coupling_to_ignorable{};         ///< largest over the speeds, see linearization.hpp
+  FittedLinearModel fit;                        ///< from these and a second value of g
+  double max_coupling_to_ignorable{};           ///< largest over the speeds, see linearization.hpp
 };
 
 /// Linearizes the nonlinear model of `p` about upright straight running at each of
@@ -60,8 +60,7 @@ struct NumericalLinearization {
 /// v^2 K2 at any speeds, also for g = 0), and fits (5.3).
 /// @throws InputError (as fit_linear_model) if no speed is nonzero; ComputationError as
 ///   fit_linear_model; NonlinearModelError as WhippleModel does
-NumericalLinearization numerical_linearization(const BicycleParameters& p,
-                                               std::span<const double> speeds,
+NumericalLinearization numerical_linearization(const BicycleParameters& p, std::span<const double> speeds,
                                                DifferentiationMethod method);
 
 }  // namespace whipple

@@ -18,8 +18,8 @@ namespace whipple {
 /// One rigid body's mass and its inertia tensor about its mass centre, in the axes of the
 /// frame it is expressed in (B for the rear wheel and rear frame, H for the front ones).
 struct RigidBodyInertia {
-  double m{};          ///< mass [kg]
-  Eigen::Matrix3d I;   ///< inertia tensor about the mass centre [kg m^2]
+  double m{};         ///< mass [kg]
+  Eigen::Matrix3d I;  ///< inertia tensor about the mass centre [kg m^2]
 };
 
 /// The precomputed constants the kinematics and dynamics use (section 3, Table 1).
@@ -34,13 +34,13 @@ struct ModelGeometry {
   RigidBodyInertia H;  ///< front frame: I_H of (3.1), in H axes
   RigidBodyInertia F;  ///< front wheel: diag(IFxx, IFyy, IFxx), in H axes
 
-  Eigen::Vector3d p_RoBo_B;  ///< rear hub -> rear frame mass centre, B axes: (xB, 0, zB + rR)
-  Eigen::Vector3d p_RoS_B;   ///< rear hub -> steer axis point S, B axes: (w + c, 0, rR)
-  Eigen::Vector3d p_SHo_H;   ///< S -> front frame mass centre, H axes: (xH - w - c, 0, zH)
-  Eigen::Vector3d p_SFo_H;   ///< S -> front hub, H axes: (-c, 0, -rF)
-  Eigen::Vector3d e_B;       ///< steer axis unit vector, down: (sin lambda, 0, cos lambda)
-  Eigen::Matrix3d e_eT_B;    ///< e e^T, for the Rodrigues steer rotation
-  Eigen::Matrix3d e_cross_B; ///< the cross-product matrix [e]x
+  Eigen::Vector3d p_RoBo_B;   ///< rear hub -> rear frame mass centre, B axes: (xB, 0, zB + rR)
+  Eigen::Vector3d p_RoS_B;    ///< rear hub -> steer axis point S, B axes: (w + c, 0, rR)
+  Eigen::Vector3d p_SHo_H;    ///< S -> front frame mass centre, H axes: (xH - w - c, 0, zH)
+  Eigen::Vector3d p_SFo_H;    ///< S -> front hub, H axes: (-c, 0, -rF)
+  Eigen::Vector3d e_B;        ///< steer axis unit vector, down: (sin lambda, 0, cos lambda)
+  Eigen::Matrix3d e_eT_B;     ///< e e^T, for the Rodrigues steer rotation
+  Eigen::Matrix3d e_cross_B;  ///< the cross-product matrix [e]x
 };
 
 /// The nonlinear Whipple bicycle built from one parameter set.

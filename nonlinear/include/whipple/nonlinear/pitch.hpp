@@ -30,8 +30,8 @@ double solve_pitch_from(const WhippleModel& model, double phi, double delta, dou
 
 /// The same with the rotations of (phi, delta) already formed (lean_steer_rotations), which
 /// the pose at the root takes too (tree_geometry).
-double solve_pitch_from(const WhippleModel& model, const LeanSteerRotations<double>& joints, double phi,
-                        double delta, double theta_guess);
+double solve_pitch_from(const WhippleModel& model, const LeanSteerRotations<double>& joints, double phi, double delta,
+                        double theta_guess);
 
 /// theta_B for any scalar T (double or ceres::Jet): the double root, then one Newton step in
 /// T on the residual's derivative part only, theta_B = theta_0 - (Phi - value(Phi)) / Phi_theta,
@@ -41,8 +41,7 @@ double solve_pitch_from(const WhippleModel& model, const LeanSteerRotations<doub
 template <class T>
 T solve_pitch(const WhippleModel& model, const T& phi, const T& delta);
 
-#define WHIPPLE_PITCH_INSTANTIATIONS(prefix, T) \
-  prefix template T solve_pitch(const WhippleModel&, const T&, const T&);
+#define WHIPPLE_PITCH_INSTANTIATIONS(prefix, T) prefix template T solve_pitch(const WhippleModel&, const T&, const T&);
 WHIPPLE_FOR_EACH_JET(WHIPPLE_PITCH_INSTANTIATIONS, extern)
 
 }  // namespace whipple

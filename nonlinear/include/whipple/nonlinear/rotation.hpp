@@ -46,10 +46,8 @@ Matrix3<T> times_rotation_y(const Matrix3<T>& M, const T& c, const T& s) {
 /// Rotation about a fixed unit axis e (Rodrigues): cos I + sin [e]x + (1 - cos) e e^T, from
 /// the precomputed e e^T and [e]x.
 template <class T>
-Matrix3<T> rotation_about_axis(const T& c, const T& s, const Eigen::Matrix3d& e_eT,
-                               const Eigen::Matrix3d& e_cross) {
-  return c * Matrix3<T>::Identity() + s * e_cross.template cast<T>() +
-         (T(1.0) - c) * e_eT.template cast<T>();
+Matrix3<T> rotation_about_axis(const T& c, const T& s, const Eigen::Matrix3d& e_eT, const Eigen::Matrix3d& e_cross) {
+  return c * Matrix3<T>::Identity() + s * e_cross.template cast<T>() + (T(1.0) - c) * e_eT.template cast<T>();
 }
 
 }  // namespace whipple

@@ -26,8 +26,7 @@ enum class PitchRate { free, dependent };
 /// The dependent rates as the five columns column pivoting of G picks first (the picks of a
 /// column-pivoted QR), i.e. greedily the best conditioned 5 x 5 block (with theta_B's column taken first
 /// for PitchRate::dependent).
-SpeedPartition best_partition(const ConstraintJacobian<double>& G,
-                              PitchRate pitch_rate = PitchRate::free);
+SpeedPartition best_partition(const ConstraintJacobian<double>& G, PitchRate pitch_rate = PitchRate::free);
 
 /// The 2-norm condition number of G's dependent block (infinity where it is singular).
 double partition_condition(const ConstraintJacobian<double>& G, const SpeedPartition& partition);
@@ -64,7 +63,7 @@ class AllowedMotions {
 
   SpeedPartition partition_{};
   Eigen::Matrix<double, 5, 5, Eigen::RowMajor> lu_;  ///< L (unit, below the diagonal) and U of P G_D
-  std::array<int, 5> pivot_{};      ///< row swapped into row k at step k
+  std::array<int, 5> pivot_{};                       ///< row swapped into row k at step k
   bool regular_ = false;
   Eigen::Matrix<double, kCoordinateCount, 3> N_;
 };

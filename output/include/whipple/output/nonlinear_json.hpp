@@ -7,8 +7,8 @@
 
 #include "whipple/nonlinear/dynamics.hpp"
 #include "whipple/nonlinear/eom.hpp"
-#include "whipple/simulation/simulation.hpp"
 #include "whipple/output/json_text.hpp"
+#include "whipple/simulation/simulation.hpp"
 #include "whipple/turns/turn_search.hpp"
 #include "whipple/validation/linearization_check.hpp"
 

@@ -16,7 +16,7 @@ struct TrajectoryColumn {
   std::string name;  ///< "t", "phi", "phi_dot", "rear_normal", ...
   std::string unit;  ///< "s", "rad", "N", ...
   double (*value)(const TrajectorySample&, int index);
-  int index;         ///< the coordinate of a coordinate's or rate's column
+  int index;  ///< the coordinate of a coordinate's or rate's column
 
   /// The column's value in `sample`.
   double of(const TrajectorySample& sample) const { return value(sample, index); }

@@ -16,8 +16,7 @@ namespace whipple::output {
 
 /// {"bicycle", "method": "first order", "v_d", "v_w", "v_c", "lambda_d", "omega_w",
 /// "self_stable_range": [v_w, v_c]}, each {"value", "sigma"}, null where absent.
-Json speed_uncertainty_json(const std::string& bicycle,
-                            const uncertainty::CriticalSpeedUncertainty& speeds);
+Json speed_uncertainty_json(const std::string& bicycle, const uncertainty::CriticalSpeedUncertainty& speeds);
 
 /// {"bicycle", "speeds", "eigenvalues": [[{"re": {"value", "sigma"}, "im": {...}, "mode"} x 4]
 /// per speed]}, in the sweep's slot order; an infinite sigma (a double root) is null.
@@ -25,8 +24,8 @@ Json eigen_uncertainty_json(const std::string& bicycle,
                             const std::vector<uncertainty::EigenUncertaintyAnalysis>& sweep);
 
 /// {"bicycle", "method": "Monte Carlo", "samples", "seed", "accepted", "rejected",
-/// "rejections": {rule: count}, "failed", "first_failure" (its message or null), "v_d", "v_w", "v_c": {"value" (nominal), "count", "mean",
-/// "sigma", "quantiles": [2.5 %, 97.5 %]}, and with speeds "speeds", "eigenvalues":
+/// "rejections": {rule: count}, "failed", "first_failure" (its message or null), "v_d", "v_w", "v_c": {"value"
+/// (nominal), "count", "mean", "sigma", "quantiles": [2.5 %, 97.5 %]}, and with speeds "speeds", "eigenvalues":
 /// [[{"value": {"re", "im"} (nominal), "mode" (nominal), "re": {...}, "im": {...},
 /// "modes": {"weave": n, ...}} x 4] per speed]}; the nominal values are those of `bicycle`'s
 /// own values, the sample `result` was drawn around.

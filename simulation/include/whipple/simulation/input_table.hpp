@@ -35,8 +35,7 @@ enum InputColumn : int {
 inline constexpr int kInputColumnCount = 3;
 
 /// The columns' names in a table's header (and in whipple's outputs), indexed by InputColumn.
-inline constexpr std::array<std::string_view, kInputColumnCount> kInputColumnNames = {"T_phi", "T_delta",
-                                                                                      "T_thetaR"};
+inline constexpr std::array<std::string_view, kInputColumnCount> kInputColumnNames = {"T_phi", "T_delta", "T_thetaR"};
 
 /// A table that breaks a rule. what() is "<source>: line <n>: <rule>", one line; without the
 /// line for what concerns the whole file (empty, unreadable).

@@ -11,17 +11,16 @@ namespace whipple {
 
 /// Uniform ranges of the drawn initial conditions; the rest of the state is zero.
 struct StartRanges {
-  double v_min = 0.5, v_max = 10.0;               ///< forward speed [m/s]
-  double phi_max = 0.6;                           ///< |lean| [rad]
-  double delta_max = 0.8;                         ///< |steer| [rad]
-  double phi_dot_max = 2.0;                       ///< |lean rate| [rad/s]
-  double delta_dot_max = 3.0;                     ///< |steer rate| [rad/s]
+  double v_min = 0.5, v_max = 10.0;  ///< forward speed [m/s]
+  double phi_max = 0.6;              ///< |lean| [rad]
+  double delta_max = 0.8;            ///< |steer| [rad]
+  double phi_dot_max = 2.0;          ///< |lean rate| [rad/s]
+  double delta_dot_max = 3.0;        ///< |steer rate| [rad/s]
 };
 
 /// `count` starts drawn with std::mt19937_64(seed), in the order lean, steer, lean rate,
 /// steer rate, speed for each start.
-inline std::vector<InitialConditions> random_starts(unsigned long seed, int count,
-                                                    const StartRanges& r = {}) {
+inline std::vector<InitialConditions> random_starts(unsigned long seed, int count, const StartRanges& r = {}) {
   std::mt19937_64 random(seed);
   std::uniform_real_distribution<double> v(r.v_min, r.v_max), phi(-r.phi_max, r.phi_max),
       delta(-r.delta_max, r.delta_max), phi_dot(-r.phi_dot_max, r.phi_dot_max),

@@ -38,11 +38,11 @@ struct EnergySummary {
 
 struct SimulationSummary {
   SimulationStatus status = SimulationStatus::completed;  ///< how the run ended
-  std::string message;   ///< what ended it (the integrator's message on failure)
-  FallEvent fall_event = FallEvent::none;  ///< which event, for a run that fell
-  Integrator integrator = Integrator::ida;  ///< the integrator that ran
-  double t_end{};        ///< time of the last sample [s]
-  long steps{};          ///< the integrator's internal steps
+  std::string message;                                    ///< what ended it (the integrator's message on failure)
+  FallEvent fall_event = FallEvent::none;                 ///< which event, for a run that fell
+  Integrator integrator = Integrator::ida;                ///< the integrator that ran
+  double t_end{};                                         ///< time of the last sample [s]
+  long steps{};                                           ///< the integrator's internal steps
   /// How often the rate split was re-picked (speed_partition.hpp): where the starting
   /// split would turn singular, the run goes on in another.
   long split_changes{};
@@ -51,9 +51,9 @@ struct SimulationSummary {
   std::string note;
   /// The run was stopped by SimulationOptions::interrupt (its status is then failed).
   bool interrupted = false;
-  TrajectorySample initial;  ///< the consistent initial state
-  TrajectorySample final;    ///< the last sample
-  EnergySummary energy;      ///< energy conservation
+  TrajectorySample initial;            ///< the consistent initial state
+  TrajectorySample final;              ///< the last sample
+  EnergySummary energy;                ///< energy conservation
   double max_holonomic_residual{};     ///< max |Phi| over the samples [m]
   double max_nonholonomic_residual{};  ///< max contact-velocity residual over the samples [m/s]
   /// The same two maxima for the integrator's own states at its steps (IDA: the last step
@@ -61,7 +61,7 @@ struct SimulationSummary {
   /// unknowns (docs/nonlinear-model.md): what the integrator itself holds.
   double max_integrator_holonomic_residual{};     ///< [m]
   double max_integrator_nonholonomic_residual{};  ///< [m/s]
-  double cpu_seconds{};      ///< processor time of the run, in the thread that ran it [s]
+  double cpu_seconds{};                           ///< processor time of the run, in the thread that ran it [s]
 };
 
 struct SimulationResult {

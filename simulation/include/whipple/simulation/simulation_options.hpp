@@ -15,8 +15,7 @@
 namespace whipple {
 
 /// An applied input as a function of (t, q, u); an empty function means zero.
-using InputFunction =
-    std::function<double(double t, const Vector8<double>& q, const Vector8<double>& u)>;
+using InputFunction = std::function<double(double t, const Vector8<double>& q, const Vector8<double>& u)>;
 
 /// An option that breaks a rule; the message names the field and the rule.
 class SimulationOptionsError : public InputError {
@@ -39,9 +38,9 @@ struct SimulationOptions {
   BicycleParameters bicycle = benchmark_bicycle().values;
   /// Initial state (default: section 8, upright, v = 4.6 m/s, phi_dot = 0.5 rad/s).
   InitialConditions initial{.phi_dot = 0.5, .v = 4.6};
-  double duration = 5.0;     ///< length of the run [s] (section 8: 5 s)
-  double output_step = 0.01; ///< time between trajectory samples [s]
-  double fall_limit = 1.2;   ///< the run ends "fell" when |phi| exceeds this [rad]
+  double duration = 5.0;                    ///< length of the run [s] (section 8: 5 s)
+  double output_step = 0.01;                ///< time between trajectory samples [s]
+  double fall_limit = 1.2;                  ///< the run ends "fell" when |phi| exceeds this [rad]
   Integrator integrator = Integrator::ida;  ///< the integrator of the run
   /// The relative tolerance: governs the coordinates and rates of order 1 and larger.
   double rtol = 1e-10;

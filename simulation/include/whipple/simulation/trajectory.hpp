@@ -13,20 +13,20 @@ namespace whipple {
 
 /// Everything the outputs report at one time.
 struct TrajectorySample {
-  double t{};                 ///< time [s]
+  double t{};                                   ///< time [s]
   Vector8<double> q = Vector8<double>::Zero();  ///< the eight coordinates [m, rad], by Coordinate
   Vector8<double> u = Vector8<double>::Zero();  ///< their rates [m/s, rad/s]
-  double v{};                 ///< forward speed -rR dtheta_R/dt [m/s]
-  double phi_ddot{};          ///< lean acceleration [rad/s^2]
-  double delta_ddot{};        ///< steer acceleration [rad/s^2]
-  GeneralizedInputs<double> inputs;  ///< the torques applied at this time and state [N m]
-  ContactForces<double> contact;  ///< ground forces on the wheels, heading frames [N]
-  double kinetic{};           ///< kinetic energy [J]
-  double potential{};         ///< potential energy -sum m_i g z_i [J]
-  double total{};             ///< kinetic + potential [J]
-  double holonomic_residual{};     ///< |Phi(q)|: front contact height [m]
-  double nonholonomic_residual{};  ///< max of the four horizontal contact velocities |G u| [m/s]
-  double vertical_velocity_residual{};  ///< |Phi_q u|: front contact vertical velocity [m/s]
+  double v{};                                   ///< forward speed -rR dtheta_R/dt [m/s]
+  double phi_ddot{};                            ///< lean acceleration [rad/s^2]
+  double delta_ddot{};                          ///< steer acceleration [rad/s^2]
+  GeneralizedInputs<double> inputs;             ///< the torques applied at this time and state [N m]
+  ContactForces<double> contact;                ///< ground forces on the wheels, heading frames [N]
+  double kinetic{};                             ///< kinetic energy [J]
+  double potential{};                           ///< potential energy -sum m_i g z_i [J]
+  double total{};                               ///< kinetic + potential [J]
+  double holonomic_residual{};                  ///< |Phi(q)|: front contact height [m]
+  double nonholonomic_residual{};               ///< max of the four horizontal contact velocities |G u| [m/s]
+  double vertical_velocity_residual{};          ///< |Phi_q u|: front contact vertical velocity [m/s]
 };
 
 using Trajectory = std::vector<TrajectorySample>;
@@ -34,16 +34,15 @@ using Trajectory = std::vector<TrajectorySample>;
 /// The accelerations and contact forces of a state on the constraints, by Kane's equations
 /// for a rate split (constrained_accelerations.hpp), exact to rounding.
 struct StateForces {
-  Vector8<double> u_dot;           ///< the eight accelerations
-  ContactForces<double> contact;   ///< ground forces on the wheels, heading frames [N]
+  Vector8<double> u_dot;          ///< the eight accelerations
+  ContactForces<double> contact;  ///< ground forces on the wheels, heading frames [N]
 };
 
 /// At a state on the constraints, with the inputs tau.
 /// @throws NoConfigurationError where the constraints are degenerate (the front axle
 ///   vertical); NonlinearModelError (singular_mass_error) where the mass matrix is singular on
 ///   the allowed motions.
-StateForces state_forces(const WhippleModel& model, const StateOnConstraints& s,
-                         const GeneralizedInputs<double>& tau);
+StateForces state_forces(const WhippleModel& model, const StateOnConstraints& s, const GeneralizedInputs<double>& tau);
 
 /// With the state's accelerations u_dot already known (Kane's, for the same inputs: the
 /// multipliers rely on them, constraint_multipliers).

@@ -46,11 +46,11 @@ struct FateRules {
 /// and the neglected terms r = (0, 0, phi_ddot, delta_ddot) - A(v) x perturb:
 /// dz/dt = Lambda z + D z + V^-1 r with D = V^-1 (A(v) - A(v_ref)) V.
 struct LinearLook {
-  double max_real{};         ///< largest Re lambda of A(v_ref) [1/s]
-  double min_unstable_real{};///< smallest positive Re lambda [1/s]; 0 where none is positive
-  bool real_unstable{};      ///< a real root with Re lambda > 0 (the capsize)
-  double z_norm{};           ///< |z|
-  double z_unstable_norm{};  ///< |z| over the unstable modes
+  double max_real{};           ///< largest Re lambda of A(v_ref) [1/s]
+  double min_unstable_real{};  ///< smallest positive Re lambda [1/s]; 0 where none is positive
+  bool real_unstable{};        ///< a real root with Re lambda > 0 (the capsize)
+  double z_norm{};             ///< |z|
+  double z_unstable_norm{};    ///< |z| over the unstable modes
   /// eta = ||D||_F (the larger of the sample's speed and the energy's upright speed) +
   /// |V^-1 r| / |z|: what the neglected terms add to every modal rate [1/s].
   double neglected_rate{};
@@ -94,12 +94,12 @@ class FateWatch {
   double upright_potential_{}, upright_kinetic_at_1_{};  ///< P0 and T1: E(v) = P0 + T1 v^2 [J, J s^2/m^2]
   double v_ref_{};
   std::optional<EigenDecomposition4x4> modes_;
-  double window_{};                ///< how long the linear rule's verdict must hold [s]
-  std::optional<Fate> verdict_;    ///< the linear rule's verdict at every sample since verdict_since_
+  double window_{};              ///< how long the linear rule's verdict must hold [s]
+  std::optional<Fate> verdict_;  ///< the linear rule's verdict at every sample since verdict_since_
   double verdict_since_{};
   std::optional<TrajectorySample> previous_;
-  std::deque<double> extrema_;                      ///< of phi, the last seven [rad]
-  std::deque<double> weave_limits_;                 ///< the last extrapolated half amplitudes [rad]
+  std::deque<double> extrema_;       ///< of phi, the last seven [rad]
+  std::deque<double> weave_limits_;  ///< the last extrapolated half amplitudes [rad]
   /// (t, max(|phi_dot|, |delta_dot|)) over the last steady_hold while below steady_rate,
   /// since slow_since_.
   std::deque<std::pair<double, double>> slow_rates_;

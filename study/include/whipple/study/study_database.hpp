@@ -31,21 +31,21 @@ class StudyDatabaseError : public InputError {
 /// The linear model's critical speeds of one bicycle (whipple::critical_speeds), drawn on
 /// the study's figures; nullopt where the bicycle has none in the search range.
 struct BicycleSpeeds {
-  std::string bicycle;           ///< the bicycle's name in the study
-  std::optional<double> v_d;     ///< weave appears [m/s]
-  std::optional<double> v_w;     ///< weave speed [m/s]
-  std::optional<double> v_c;     ///< capsize speed [m/s]
+  std::string bicycle;        ///< the bicycle's name in the study
+  std::optional<double> v_d;  ///< weave appears [m/s]
+  std::optional<double> v_w;  ///< weave speed [m/s]
+  std::optional<double> v_c;  ///< capsize speed [m/s]
 };
 
 /// What a study is: written once when the database is created, compared on resume.
 struct StudyIdentity {
-  std::string description;       ///< the description as canonical JSON (study_description.hpp)
-  std::string description_hash;  ///< 16 hex digits of description and version
-  std::string version;           ///< whipple's version (WHIPPLE_VERSION)
-  std::string commit;            ///< the commit whipple was built from (WHIPPLE_COMMIT)
-  std::string created;           ///< UTC date and time of creation, ISO 8601 (set by create())
-  long run_count{};              ///< runs of the grid or sample
-  long boundary_count{};         ///< (bicycle, speed) pairs of the boundary search
+  std::string description;              ///< the description as canonical JSON (study_description.hpp)
+  std::string description_hash;         ///< 16 hex digits of description and version
+  std::string version;                  ///< whipple's version (WHIPPLE_VERSION)
+  std::string commit;                   ///< the commit whipple was built from (WHIPPLE_COMMIT)
+  std::string created;                  ///< UTC date and time of creation, ISO 8601 (set by create())
+  long run_count{};                     ///< runs of the grid or sample
+  long boundary_count{};                ///< (bicycle, speed) pairs of the boundary search
   std::vector<BicycleSpeeds> bicycles;  ///< in the study's order
 };
 
@@ -116,6 +116,5 @@ class StudyDatabase {
   std::unique_ptr<Connection> connection_;
   StudyIdentity identity_;
 };
-
 
 }  // namespace whipple::study

@@ -74,8 +74,8 @@ struct StudyDescription {
   std::optional<BoundarySearch> boundary;
   /// Each run goes on until its outcome is decided, up to this long [s].
   double max_duration = 60.0;
-  double output_step = 0.01; ///< between the samples the outcome rules read [s]
-  double fall_limit = 1.2;   ///< |phi| that ends a run "fell" [rad]
+  double output_step = 0.01;  ///< between the samples the outcome rules read [s]
+  double fall_limit = 1.2;    ///< |phi| that ends a run "fell" [rad]
   /// Studies integrate with the explicit path by default: several times faster than IDA
   /// at the accuracy the outcome rules need (README, work-precision table).
   Integrator integrator = Integrator::erk;

@@ -41,8 +41,8 @@ std::optional<Outcome> outcome_from_string(const std::string& text);
 enum class StartQuantity { speed, lean, steer, lean_rate, steer_rate, yaw };
 
 /// Every start quantity, in the order of the enumeration.
-inline constexpr StartQuantity kStartQuantities[] = {StartQuantity::speed,     StartQuantity::lean,
-                                                     StartQuantity::steer,     StartQuantity::lean_rate,
+inline constexpr StartQuantity kStartQuantities[] = {StartQuantity::speed,      StartQuantity::lean,
+                                                     StartQuantity::steer,      StartQuantity::lean_rate,
                                                      StartQuantity::steer_rate, StartQuantity::yaw};
 
 /// "speed", "lean", "steer", "lean_rate", "steer_rate", "yaw".
@@ -61,13 +61,13 @@ double value_of(const InitialConditions& start, StartQuantity quantity);
 /// One run of a study and what came of it. Every field but cpu_seconds is a function of the
 /// study description and the run's index alone (the same bits for any number of workers).
 struct RunRecord {
-  long run = 0;           ///< index of the run in the study, 0 ... run_count - 1
-  std::string hash;       ///< 16 hex digits of (bicycle, start, tolerances, rules, version)
-  std::string bicycle;    ///< the bicycle's name in the study
+  long run = 0;             ///< index of the run in the study, 0 ... run_count - 1
+  std::string hash;         ///< 16 hex digits of (bicycle, start, tolerances, rules, version)
+  std::string bicycle;      ///< the bicycle's name in the study
   InitialConditions start;  ///< the start (speed v, lean phi, steer delta, their rates, yaw psi)
   Outcome outcome = Outcome::failed;
-  std::string message;    ///< what ended the run (the simulator's message)
-  double end_time{};      ///< time of the last sample [s]
+  std::string message;  ///< what ended the run (the simulator's message)
+  double end_time{};    ///< time of the last sample [s]
   /// Forward speed at the last sample; for a recovered run the speed of upright straight
   /// running with the run's energy, which it tends to [m/s].
   double final_speed{};
@@ -77,28 +77,28 @@ struct RunRecord {
   /// recovered, capsizes, weave_grows, bounded_weave, steady_turn: when it was decided (the
   /// run's end) [s].
   std::optional<double> decided_time;
-  std::optional<double> fall_time;      ///< fell, lifted: the event's time [s]
-  double energy_drift{};           ///< max |E - E(0)| / |E(0)| over the samples
-  double holonomic_residual{};     ///< max |Phi| of the samples [m]
-  double nonholonomic_residual{};  ///< max contact-velocity residual of the samples [m/s]
-  long steps{};                    ///< integrator steps
-  double cpu_seconds{};            ///< processor time of the run [s]; differs between repetitions
+  std::optional<double> fall_time;  ///< fell, lifted: the event's time [s]
+  double energy_drift{};            ///< max |E - E(0)| / |E(0)| over the samples
+  double holonomic_residual{};      ///< max |Phi| of the samples [m]
+  double nonholonomic_residual{};   ///< max contact-velocity residual of the samples [m/s]
+  long steps{};                     ///< integrator steps
+  double cpu_seconds{};             ///< processor time of the run [s]; differs between repetitions
 };
 
 /// Where the outcome of a pushed run changes between recovered and not: two pushes closer
 /// than the search's tolerance.
 struct BoundaryEdge {
-  double low{}, high{};  ///< the pushes [unit of push], low < high
+  double low{}, high{};                                               ///< the pushes [unit of push], low < high
   Outcome at_low = Outcome::recovered, at_high = Outcome::recovered;  ///< one of them recovered
 };
 
 /// The recoverable push at one speed of one bicycle: the pushes in [0, max] scanned, and
 /// each change between recovered and not bisected to an edge.
 struct BoundaryRecord {
-  long task = 0;          ///< index among the (bicycle, speed) pairs, bicycle slowest
-  std::string hash;       ///< 16 hex digits of (bicycle, speed, push, search, tolerances, rules, version)
-  std::string bicycle;    ///< the bicycle's name in the study
-  double speed{};         ///< forward speed [m/s]
+  long task = 0;        ///< index among the (bicycle, speed) pairs, bicycle slowest
+  std::string hash;     ///< 16 hex digits of (bicycle, speed, push, search, tolerances, rules, version)
+  std::string bicycle;  ///< the bicycle's name in the study
+  double speed{};       ///< forward speed [m/s]
   StartQuantity push = StartQuantity::lean_rate;  ///< the quantity pushed
   /// The largest push found to recover [unit of push]; nullopt when none does.
   std::optional<double> recovers;
@@ -117,8 +117,8 @@ struct BoundaryRecord {
   /// first 5 s of the run to within 10 % of its own largest lean; nullopt: not even the
   /// smallest push tried (the tolerance).
   std::optional<double> linear_push;
-  long runs{};            ///< simulations the search took, both durations and linear_push's
-  double cpu_seconds{};   ///< processor time of the search [s]; differs between repetitions
+  long runs{};           ///< simulations the search took, both durations and linear_push's
+  double cpu_seconds{};  ///< processor time of the search [s]; differs between repetitions
 };
 
 }  // namespace whipple::study

@@ -16,19 +16,19 @@ namespace whipple::study {
 
 /// How far a study has come: rows present of rows in all, and this invocation's pace.
 struct StudyProgress {
-  long done{};            ///< rows present (runs and boundary speeds), earlier ones included
-  long total{};           ///< rows of the whole study
-  long done_now{};        ///< rows finished by this invocation
+  long done{};      ///< rows present (runs and boundary speeds), earlier ones included
+  long total{};     ///< rows of the whole study
+  long done_now{};  ///< rows finished by this invocation
   /// Of those, the rows committed: rows are committed in batches, every batch_rows rows or
   /// 100 ms after the oldest uncommitted one, whichever comes first; a study killed now keeps
   /// these.
   long committed_now{};
-  double seconds{};       ///< wall time since this invocation started [s]
+  double seconds{};  ///< wall time since this invocation started [s]
 };
 
 struct StudyRunOptions {
-  int jobs = 0;           ///< worker threads; 0: one per core (std::thread::hardware_concurrency)
-  bool resume = false;    ///< continue the study the folder holds (refused if it differs)
+  int jobs = 0;         ///< worker threads; 0: one per core (std::thread::hardware_concurrency)
+  bool resume = false;  ///< continue the study the folder holds (refused if it differs)
   /// The most rows committed together; a batch is also committed 100 ms after its oldest row
   /// arrived. 0 counts as 1.
   std::size_t batch_rows = 1000;
@@ -43,13 +43,13 @@ struct StudyRunOptions {
 
 /// What one invocation did.
 struct StudyRunReport {
-  long total{};           ///< rows of the whole study
-  long done_before{};     ///< rows present when it started
-  long done_now{};        ///< rows it added
+  long total{};                                ///< rows of the whole study
+  long done_before{};                          ///< rows present when it started
+  long done_now{};                             ///< rows it added
   std::array<long, kOutcomeCount> outcomes{};  ///< runs of the whole study per Outcome (by its value)
-  double seconds{};       ///< wall time [s]
-  double cpu_seconds{};   ///< processor time of the rows it added [s]
-  bool interrupted{};     ///< stopped by StudyRunOptions::interrupt before the last row
+  double seconds{};                            ///< wall time [s]
+  double cpu_seconds{};                        ///< processor time of the rows it added [s]
+  bool interrupted{};                          ///< stopped by StudyRunOptions::interrupt before the last row
 };
 
 /// The identity a new database of `description` records (its canonical JSON and hash,

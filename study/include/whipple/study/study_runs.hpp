@@ -12,8 +12,8 @@ namespace whipple::study {
 
 /// Where run `run` starts: which bicycle, from which initial conditions.
 struct RunStart {
-  std::size_t bicycle = 0;   ///< index into StudyDescription::bicycles
-  InitialConditions initial; ///< the study's start with the grid's or sample's values
+  std::size_t bicycle = 0;    ///< index into StudyDescription::bicycles
+  InitialConditions initial;  ///< the study's start with the grid's or sample's values
 };
 
 /// The start of run `run` (0 <= run < run_count()): the bicycle slowest, then the grid's

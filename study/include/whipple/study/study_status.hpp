@@ -28,10 +28,10 @@ class StudyWriterLock {
 
 struct StudyStatus {
   StudyIdentity identity;
-  long runs_done{};        ///< run rows committed
-  long boundaries_done{};  ///< boundary rows committed
+  long runs_done{};                            ///< run rows committed
+  long boundaries_done{};                      ///< boundary rows committed
   std::array<long, kOutcomeCount> outcomes{};  ///< committed runs per Outcome (by its value)
-  bool writer_active{};    ///< a process holds the study's writer lock
+  bool writer_active{};                        ///< a process holds the study's writer lock
 };
 
 /// The status of the study in `dir`. @throws StudyDatabaseError as StudyDatabase::open.

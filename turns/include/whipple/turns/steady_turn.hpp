@@ -30,15 +30,15 @@ struct TurnStability {
 
 /// One steady turn.
 struct SteadyTurn {
-  double phi{};          ///< lean [rad]
-  double delta{};        ///< steer [rad]
-  double theta_B{};      ///< rear frame pitch [rad]
-  double v{};            ///< forward speed -rR dtheta_R/dt [m/s]
-  double theta_R_dot{};  ///< rear wheel rate [rad/s]
-  double theta_F_dot{};  ///< front wheel rate [rad/s]
-  double psi_dot{};      ///< yaw rate [rad/s] (positive: turning right)
-  double radius{};       ///< radius of the rear contact's circle [m]; infinite when psi_dot = 0
-  double T_delta{};      ///< steer torque that holds the turn [N m]
+  double phi{};                          ///< lean [rad]
+  double delta{};                        ///< steer [rad]
+  double theta_B{};                      ///< rear frame pitch [rad]
+  double v{};                            ///< forward speed -rR dtheta_R/dt [m/s]
+  double theta_R_dot{};                  ///< rear wheel rate [rad/s]
+  double theta_F_dot{};                  ///< front wheel rate [rad/s]
+  double psi_dot{};                      ///< yaw rate [rad/s] (positive: turning right)
+  double radius{};                       ///< radius of the rear contact's circle [m]; infinite when psi_dot = 0
+  double T_delta{};                      ///< steer torque that holds the turn [N m]
   ContactForces<double> contact_forces;  ///< in each wheel's heading frame [N]
   /// Both normal forces are non-negative. The model holds both wheels on the ground (its
   /// contacts pull as well as push); a turn where one is negative would lift that wheel.

@@ -22,10 +22,10 @@ struct FamilyOptions {
   /// Turns at this forward speed [m/s] with the torque each needs; hands-free turns (steer
   /// torque 0) with the speed each needs when empty.
   std::optional<double> speed;
-  double step = 0.01;        ///< distance between the points of a curve in the (phi, delta) plane [rad]
-  double max_speed = 20.0;   ///< hands-free turns faster than this are left out [m/s]
-  int lean_lines = 90;       ///< seed grid: lines of constant lean over (-pi/2, pi/2)
-  int steer_lines = 180;     ///< seed grid: lines of constant steer over (-pi, pi]
+  double step = 0.01;       ///< distance between the points of a curve in the (phi, delta) plane [rad]
+  double max_speed = 20.0;  ///< hands-free turns faster than this are left out [m/s]
+  int lean_lines = 90;      ///< seed grid: lines of constant lean over (-pi/2, pi/2)
+  int steer_lines = 180;    ///< seed grid: lines of constant steer over (-pi, pi]
 
   /// @throws TurnRequestError (turn_search.hpp) naming the field: speed not finite, step not
   ///   in [0.001, 0.04], max_speed not positive, grid lines fewer than 8 or more than 10000.

@@ -24,9 +24,9 @@ using ParameterGradient = std::array<double, kParameterCount>;
 
 /// A quantity with its first-order standard uncertainty.
 struct FirstOrderValue {
-  double value{};               ///< the quantity at the nominal parameters
-  ParameterGradient gradient{}; ///< its exact derivatives with respect to the parameters
-  double sigma{};               ///< sqrt(sum_i (gradient_i sigma_i)^2); 0 where no sigma is known
+  double value{};                ///< the quantity at the nominal parameters
+  ParameterGradient gradient{};  ///< its exact derivatives with respect to the parameters
+  double sigma{};                ///< sqrt(sum_i (gradient_i sigma_i)^2); 0 where no sigma is known
 };
 
 /// The critical speeds (critical_speeds.hpp) with their first-order uncertainties; absent
@@ -47,8 +47,7 @@ struct CriticalSpeedUncertainty {
 ///   speed where two events coincide), as critical_speeds; InputError for a sigma on a field
 ///   where Appendix A branches (mH, mF of a massless front assembly; r, Iyy of a wheel of
 ///   zero radius), whose derivatives do not exist there.
-CriticalSpeedUncertainty critical_speed_uncertainty(const ParameterSet& set,
-                                                    const CriticalSpeedSearch& search = {});
+CriticalSpeedUncertainty critical_speed_uncertainty(const ParameterSet& set, const CriticalSpeedSearch& search = {});
 
 /// One eigenvalue with the first-order uncertainty of its real and imaginary parts.
 struct EigenvalueUncertainty {
@@ -71,8 +70,7 @@ struct EigenUncertaintyAnalysis {
 /// The eigenvalues of eigen_sweep(linear_model(set.values), speeds, set.values.g) with their
 /// first-order uncertainties. @throws ComputationError as eigen_sweep; InputError as
 /// critical_speed_uncertainty.
-std::vector<EigenUncertaintyAnalysis> eigen_uncertainty(const ParameterSet& set,
-                                                        std::span<const double> speeds);
+std::vector<EigenUncertaintyAnalysis> eigen_uncertainty(const ParameterSet& set, std::span<const double> speeds);
 
 /// sqrt(sum_i (gradient_i sigma_i)^2) with the known sigmas of `set` (0 where unknown).
 double standard_uncertainty(const ParameterGradient& gradient, const ParameterSet& set);

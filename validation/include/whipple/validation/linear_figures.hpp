@@ -23,7 +23,7 @@ CsvTable critical_speed_table(const CriticalSpeeds& speeds);
 /// Writes stem.csv (v, Re and Im of the four tracked roots, their modes) and
 /// stem_speeds.csv (v_d, v_w, v_c; NaN where absent) to `directory`; returns the figure.
 /// @throws OutputError.
-FigureSpec eigenvalue_figure(const std::filesystem::path& directory, const std::string& stem,
-                             const std::string& title, const BicycleParameters& bicycle);
+FigureSpec eigenvalue_figure(const std::filesystem::path& directory, const std::string& stem, const std::string& title,
+                             const BicycleParameters& bicycle);
 
 }  // namespace whipple::validation

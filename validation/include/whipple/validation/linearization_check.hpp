@@ -33,8 +33,8 @@ double eigenvalue_digits(const Eigen::Matrix4d& A, const std::array<std::complex
 
 /// The eigenvalues of the numerical A, in the order that best matches `reference`.
 /// @throws ComputationError where they cannot be computed (an entry of A not finite).
-std::array<std::complex<double>, 4> matched_eigenvalues(
-    const Eigen::Matrix4d& A, const std::array<std::complex<double>, 4>& reference);
+std::array<std::complex<double>, 4> matched_eigenvalues(const Eigen::Matrix4d& A,
+                                                        const std::array<std::complex<double>, 4>& reference);
 
 /// The smallest agreeing digits of each compared quantity.
 struct LinearizationDigits {
@@ -47,8 +47,8 @@ struct LinearizationDigits {
 
 /// The numerical linearization (its fit, and the eigenvalues of its A at each speed and
 /// gravity g) against `analytic`.
-LinearizationDigits compare_with_analytic(const NumericalLinearization& numerical,
-                                          const LinearModel& analytic, double g);
+LinearizationDigits compare_with_analytic(const NumericalLinearization& numerical, const LinearModel& analytic,
+                                          double g);
 
 /// Both sides from the same parameters.
 struct LinearizationCheck {

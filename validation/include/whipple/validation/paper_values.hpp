@@ -30,24 +30,24 @@ struct PaperMatrices {
 /// Table 2 (a): the characteristic speeds and eigenvalues of the benchmark bicycle.
 struct PaperCharacteristicValues {
   std::string source;
-  double lambda_s1{};  ///< v = 0: lambda = +-lambda_s1 [1/s]
-  double lambda_s2{};  ///< v = 0: lambda = +-lambda_s2 [1/s]
-  double v_d{};        ///< speed of the double root [m/s]
-  double lambda_d{};   ///< the double root [1/s]
-  double v_w{};        ///< weave speed [m/s]
+  double lambda_s1{};    ///< v = 0: lambda = +-lambda_s1 [1/s]
+  double lambda_s2{};    ///< v = 0: lambda = +-lambda_s2 [1/s]
+  double v_d{};          ///< speed of the double root [m/s]
+  double lambda_d{};     ///< the double root [1/s]
+  double v_w{};          ///< weave speed [m/s]
   double lambda_w_re{};  ///< Re of the weave root at v_w (printed 0) [1/s]
   double lambda_w_im{};  ///< Im of the weave root at v_w [1/s]
-  double v_c{};        ///< capsize speed [m/s]
-  double lambda_c{};   ///< the capsize root at v_c (printed 0) [1/s]
+  double v_c{};          ///< capsize speed [m/s]
+  double lambda_c{};     ///< the capsize root at v_c (printed 0) [1/s]
 };
 
 /// One speed of an eigenvalue table: Table 2 (b)(c), or Tables 3 and 4.
 struct PaperEigenvalueRow {
-  double v{};                                  ///< forward speed [m/s]
-  std::optional<std::complex<double>> weave;   ///< Re, Im of the weave root; none at v = 0
-  double capsize{};                            ///< the capsize root [1/s]
-  double castering{};                          ///< the castering root [1/s]
-  bool plus_minus{};  ///< printed as +-|root| (Table 4, v = 0): both signs are roots
+  double v{};                                 ///< forward speed [m/s]
+  std::optional<std::complex<double>> weave;  ///< Re, Im of the weave root; none at v = 0
+  double capsize{};                           ///< the capsize root [1/s]
+  double castering{};                         ///< the castering root [1/s]
+  bool plus_minus{};                          ///< printed as +-|root| (Table 4, v = 0): both signs are roots
 };
 
 /// The eigenvalues of one bicycle at v = 0, 1, ..., 10 m/s.
@@ -71,9 +71,9 @@ struct PaperSection8 {
 
 /// Everything the sections compare with.
 struct PaperValues {
-  PaperMatrices benchmark_matrices;           ///< (6.1)-(6.4)
-  PaperMatrices simplified_matrices;          ///< supplementary section 5
-  PaperCharacteristicValues characteristic;   ///< Table 2 (a)
+  PaperMatrices benchmark_matrices;             ///< (6.1)-(6.4)
+  PaperMatrices simplified_matrices;            ///< supplementary section 5
+  PaperCharacteristicValues characteristic;     ///< Table 2 (a)
   PaperEigenvalueTable benchmark_eigenvalues;   ///< Table 2 (b), (c)
   PaperEigenvalueTable simplified_eigenvalues;  ///< Tables 3 and 4
   PaperSection8 section8;                       ///< section 8, Figure 4
@@ -95,8 +95,8 @@ PaperSection8 read_section8(const std::filesystem::path& file);
 /// The same readers on streams that hold a file's text; `source` names it in the messages.
 PaperMatrices read_paper_matrices(std::istream& in, const std::string& source);
 PaperCharacteristicValues read_characteristic_values(std::istream& in, const std::string& source);
-PaperEigenvalueTable read_eigenvalue_table(std::istream& weave, const std::string& weave_source,
-                                           std::istream& real, const std::string& real_source);
+PaperEigenvalueTable read_eigenvalue_table(std::istream& weave, const std::string& weave_source, std::istream& real,
+                                           const std::string& real_source);
 PaperSection8 read_section8(std::istream& in, const std::string& source);
 
 }  // namespace whipple::validation

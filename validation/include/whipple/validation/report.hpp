@@ -29,12 +29,12 @@ double printed_threshold(double value, double unit);
 
 /// One compared quantity.
 struct Check {
-  std::string quantity;          ///< what is compared, with its unit and source
-  std::optional<double> paper;   ///< the value the paper prints; empty where it prints none
-  double whipple{};              ///< whipple's value
-  double digits{};               ///< digits of agreement (see the file comment)
-  double threshold{};            ///< the digits it must reach
-  bool pass{};                   ///< digits >= threshold
+  std::string quantity;         ///< what is compared, with its unit and source
+  std::optional<double> paper;  ///< the value the paper prints; empty where it prints none
+  double whipple{};             ///< whipple's value
+  double digits{};              ///< digits of agreement (see the file comment)
+  double threshold{};           ///< the digits it must reach
+  bool pass{};                  ///< digits >= threshold
 };
 
 /// whipple's value against the paper's printed value.
@@ -50,12 +50,12 @@ Check bound_check(std::string quantity, double value, double limit);
 
 /// A group of checks that reproduces one table, equation or run of the paper.
 struct Section {
-  std::string name;                ///< e.g. "Table 2 (b): weave eigenvalues, benchmark"
-  std::string note;                ///< where the values come from, why the thresholds
+  std::string name;  ///< e.g. "Table 2 (b): weave eigenvalues, benchmark"
+  std::string note;  ///< where the values come from, why the thresholds
   std::vector<Check> checks;
 
   bool pass() const;
-  double min_digits() const;       ///< the least digits of any check (kExactDigits if none)
+  double min_digits() const;  ///< the least digits of any check (kExactDigits if none)
 };
 
 /// A titled block of text (a bicycle's parameters in the text format).
@@ -67,12 +67,12 @@ struct NamedText {
 /// Every section and figure of one validation run.
 struct Report {
   std::string whipple_version;
-  std::string commit;              ///< git commit of the source tree, or "unknown"
-  std::string date;                ///< UTC, ISO 8601
+  std::string commit;  ///< git commit of the source tree, or "unknown"
+  std::string date;    ///< UTC, ISO 8601
   std::vector<Section> sections;
-  std::vector<std::string> figures;  ///< file names of the figures, relative to the output dir
-  std::vector<std::string> notes;    ///< tolerances of the runs, what is left out and why
-  std::vector<NamedText> parameters; ///< the parameters of each bicycle used
+  std::vector<std::string> figures;   ///< file names of the figures, relative to the output dir
+  std::vector<std::string> notes;     ///< tolerances of the runs, what is left out and why
+  std::vector<NamedText> parameters;  ///< the parameters of each bicycle used
 
   bool pass() const;
 };

@@ -10,8 +10,8 @@
 namespace whipple::validation {
 
 struct ValidateOptions {
-  std::filesystem::path output_dir{"validation-output"};    ///< created if missing
-  std::filesystem::path reference_dir;  ///< the paper's values; empty: data_directory() / "reference"
+  std::filesystem::path output_dir{"validation-output"};  ///< created if missing
+  std::filesystem::path reference_dir;                    ///< the paper's values; empty: data_directory() / "reference"
   std::filesystem::path python;  ///< the interpreter for the figures; empty: find_python's search
   /// Called with one line as each step starts (the command prints it on stderr).
   std::function<void(const std::string&)> progress;
