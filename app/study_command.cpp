@@ -32,7 +32,12 @@ namespace {
 
 using OrderedJson = nlohmann::ordered_json;
 
-constexpr int kMaxJobs = 1024;  // worker threads: far beyond the cores of one machine
+constexpr int kMaxJobs = 1024;         // worker threads: far beyond the cores of one machine
+constexpr long kMaxChunk = 1'000'000;  // runs handed out at a time: a chunk's rows are one MPI message
+// From this many ranks on, rank 0 computes no runs by default: its worker would add at most
+// 1/16 of the study's pace while taking processor time from the thread that hands out the
+// chunks and writes every rank's rows (docs/studies.md, "Parallel runs and resuming").
+constexpr int kRanksWithoutRank0Jobs = 16;
 using study::StudyDescription;
 
 /// START:STOP:STEP as the description writes it, V1,V2,... as an array of numbers, one
@@ -158,6 +163,10 @@ Prepared prepare(const StudyOptions& options, const study::MpiWorld& world) {
     if (options.output.empty()) throw UsageError("--output DIR is required: the study's folder");
     if (options.jobs < 0 || options.jobs > kMaxJobs)
       throw UsageError(concat({"--jobs must be 0 (one per core) to ", std::to_string(kMaxJobs)}));
+    if (options.rank0_jobs < -1 || options.rank0_jobs > kMaxJobs)
+      throw UsageError(concat({"--rank0-jobs must be 0 (rank 0 computes nothing) to ", std::to_string(kMaxJobs)}));
+    if (options.chunk < 1 || options.chunk > kMaxChunk)
+      throw UsageError(concat({"--chunk must be 1 to ", std::to_string(kMaxChunk), " runs"}));
     Prepared prepared{description_of(options), {}};
     warn_of_waived_inertias(prepared.description, options);
     if (options.plot && study::has_study_figures(prepared.description)) prepared.python = find_python(options.python);
@@ -169,25 +178,37 @@ Prepared prepare(const StudyOptions& options, const study::MpiWorld& world) {
   }
 }
 
+/// The worker threads of each rank under MPI: --jobs, one by default (the launcher places one
+/// rank per core).
+int rank_jobs(const StudyOptions& options) { return options.jobs == 0 ? 1 : options.jobs; }
+
+/// Rank 0's worker threads under MPI: --rank0-jobs, or by default those of every rank below
+/// kRanksWithoutRank0Jobs ranks and none from there on.
+int rank0_jobs_of(const StudyOptions& options, int ranks) {
+  if (options.rank0_jobs >= 0) return options.rank0_jobs;
+  return ranks < kRanksWithoutRank0Jobs ? rank_jobs(options) : 0;
+}
+
 }  // namespace
 
 StudyResult study_command(const StudyOptions& options) {
   const study::MpiWorld world;
   if (world.rank() > 0) {  // a worker of rank 0, which reports
-    if (const std::optional<std::string> canonical = world.receive_description()) study::serve_study(*canonical, world);
+    if (const std::optional<std::string> canonical = world.receive_description())
+      study::serve_study(*canonical, rank_jobs(options), world);
     return {};
   }
   const Prepared prepared = prepare(options, world);
   const StudyDescription& description = prepared.description;
   ProgressMeter meter;
   study::StudyRunOptions run_options;
-  // Under MPI one worker per rank: the launcher places one rank per core.
-  run_options.jobs = options.jobs == 0 && world.size() > 1 ? 1 : options.jobs;
+  run_options.jobs = options.jobs;
   run_options.resume = options.resume;
   run_options.progress = [&meter](const study::StudyProgress& progress) { meter.update(progress); };
   study::StudyRunReport report;
   try {
-    report = study::run_study(description, options.output, run_options, world);
+    report = study::run_study(description, options.output, run_options,
+                              {options.chunk, rank0_jobs_of(options, world.size())}, world);
   } catch (const std::exception& error) {
     if (world.size() > 1) {  // the other ranks wait for tasks: end them all
       std::fprintf(stderr, "whipple: %s\n", printable(error.what()).c_str());
@@ -283,7 +304,12 @@ void add_study_command(CLI::App& app, ChosenCommand& chosen) {
   command->add_option("description", study.description, "the study's description (JSON; --example prints one)");
   command->add_option("--output", study.output, "the study's folder: study.sqlite, figures, CSV");
   command->add_flag("--resume", study.resume, "continue the study in --output, running only what it lacks");
-  command->add_option("--jobs", study.jobs, "worker threads (default: one per core)");
+  command->add_option("--jobs", study.jobs, "worker threads (default: one per core; under MPI one per rank)");
+  command->add_option("--chunk", study.chunk,
+                      "under MPI: the most runs handed to a rank at a time (default 64); the rows do not depend on it");
+  command->add_option("--rank0-jobs", study.rank0_jobs,
+                      "under MPI: rank 0's worker threads beside its writing (default: --jobs's below 16 ranks, 0 from "
+                      "16 on)");
   command->add_flag_callback(
       "--no-plot", [&study] { study.plot = false; }, "do not draw the figures");
   command->add_option("--python", study.python, "the Python that draws the figures (as for validate)");

@@ -25,7 +25,9 @@ struct StudyOptions {
   std::string description;  ///< the description file; empty: the options below
   std::string output;       ///< the study folder
   bool resume = false;      ///< continue the study in `output`
-  int jobs = 0;             ///< worker threads, 0: one per core
+  int jobs = 0;             ///< worker threads, 0: one per core (one per rank under MPI)
+  long chunk = 64;          ///< runs handed to an MPI rank at a time (study::MpiShare)
+  int rank0_jobs = -1;      ///< rank 0's worker threads under MPI; -1: jobs below 16 ranks, 0 from 16 on
   bool plot = true;         ///< draw the figures at the end
   std::string python;       ///< the Python for the figures; empty: found at run time
 

@@ -2,8 +2,9 @@
 // return their rows, and the run of a study that uses them.
 #pragma once
 
+#include <chrono>
 #include <filesystem>
-#include <optional>
+#include <vector>
 
 #include "whipple/study/study_runner.hpp"
 #include "worker_pool.hpp"
@@ -13,15 +14,17 @@ namespace whipple::study {
 class RemoteWorkers {
  public:
   virtual ~RemoteWorkers() = default;
-  /// Serves one request of a remote worker (a finished row, a request for a task), if one
-  /// is waiting, or with `wait` the next to come; returns the row it brought, if any.
-  virtual std::optional<Row> poll(WorkerPool& pool, bool wait) = 0;
+  /// Serves every request of a remote worker that is waiting (its finished rows, a request
+  /// for more tasks), waiting at most `wait` for one when none is; returns the rows they
+  /// brought, in the order they came.
+  virtual std::vector<Row> poll(WorkerPool& pool, std::chrono::milliseconds wait) = 0;
   /// Whether every remote worker has been told that no task is left.
   virtual bool finished() const = 0;
 };
 
-/// run_study, with `remote` taking tasks beside the local threads (nullptr: none).
+/// run_study with `jobs` local worker threads (0: none) and `remote` taking tasks beside them
+/// (nullptr: none).
 StudyRunReport run_study(const StudyDescription& description, const std::filesystem::path& dir,
-                         const StudyRunOptions& options, RemoteWorkers* remote);
+                         const StudyRunOptions& options, int jobs, RemoteWorkers* remote);
 
 }  // namespace whipple::study

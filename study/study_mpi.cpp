@@ -1,7 +1,11 @@
 #include "whipple/study/study_mpi.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "remote_workers.hpp"
 #include "row_codec.hpp"
@@ -28,7 +32,8 @@ int launched_ranks() {
 
 namespace {
 
-enum Tag : int { kRequest = 1, kTask = 2, kError = 3 };  // kRequest: a row (or nothing) and a request
+// kRequest: the rows of the last chunk (none on the first request), which asks for the next.
+enum Tag : int { kRequest = 1, kTask = 2, kError = 3 };
 
 void send_text(const std::string& text, int to, int tag) {
   MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, to, tag, MPI_COMM_WORLD);
@@ -43,40 +48,100 @@ std::string receive_text(const MPI_Status& status) {
   return text;
 }
 
-/// {boundary, index}; index -1: no task left.
-void send_task(const std::optional<Task>& task, int to) {
-  const long message[2] = {task && task->boundary ? 1L : 0L, task ? task->index : -1L};
-  MPI_Send(message, 2, MPI_LONG, to, kTask, MPI_COMM_WORLD);
+/// A chunk as {boundary, index} pairs; no pair: no task left.
+void send_tasks(const std::vector<Task>& tasks, int to) {
+  std::vector<long> message;
+  for (const Task& task : tasks) message.insert(message.end(), {task.boundary ? 1L : 0L, task.index});
+  MPI_Send(message.data(), static_cast<int>(message.size()), MPI_LONG, to, kTask, MPI_COMM_WORLD);
+}
+
+std::vector<Task> receive_tasks() {
+  MPI_Status status;
+  MPI_Probe(0, kTask, MPI_COMM_WORLD, &status);
+  int count = 0;
+  MPI_Get_count(&status, MPI_LONG, &count);
+  std::vector<long> message(static_cast<std::size_t>(count));
+  MPI_Recv(message.data(), count, MPI_LONG, 0, kTask, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  std::vector<Task> tasks;
+  for (std::size_t i = 0; i + 1 < message.size(); i += 2) tasks.push_back({message[i] == 1, message[i + 1]});
+  return tasks;
+}
+
+/// The rows of one chunk text holds, one encoded row a line (encode_row writes no newline:
+/// JSON escapes it in strings).
+void decode_rows(const std::string& text, std::vector<Row>& rows) {
+  for (std::size_t begin = 0; begin < text.size();) {
+    const std::size_t end = std::min(text.find('\n', begin), text.size());
+    rows.push_back(decode_row(text.substr(begin, end - begin)));
+    begin = end + 1;
+  }
+}
+
+/// The next chunk of `pool`'s tasks: up to `runs` runs, or one boundary speed alone (the
+/// boundary speeds come first, each a search of dozens of runs); empty when none is left.
+std::vector<Task> take_chunk(WorkerPool& pool, long runs) {
+  std::vector<Task> chunk;
+  while (static_cast<long>(chunk.size()) < runs) {
+    const std::optional<Task> task = pool.take();
+    if (!task) break;
+    chunk.push_back(*task);
+    if (task->boundary) break;
+  }
+  return chunk;
 }
 
 /// The other ranks, seen from rank 0.
 class MpiWorkers : public RemoteWorkers {
  public:
-  explicit MpiWorkers(int size) : active_(size - 1) {}
+  MpiWorkers(int size, long chunk_runs) : active_(size - 1), chunk_runs_(std::max(1L, chunk_runs)) {}
 
-  std::optional<Row> poll(WorkerPool& pool, bool wait) override {
-    MPI_Status status;
-    if (wait) {
-      MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
-    } else {
+  std::vector<Row> poll(WorkerPool& pool, std::chrono::milliseconds wait) override {
+    // Probed, not received blocking: the wait is short and sleeps, leaving the core to rank
+    // 0's worker threads (and to the other ranks where they share cores).
+    constexpr std::chrono::microseconds kProbeInterval{50};
+    const auto until = std::chrono::steady_clock::now() + wait;
+    std::vector<Row> rows;
+    for (;;) {
+      MPI_Status status;
       int waiting = 0;
       MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &waiting, &status);
-      if (waiting == 0) return std::nullopt;
+      if (waiting != 0) {
+        serve(status, pool, rows);  // each rank has one request at most waiting: this ends
+        continue;
+      }
+      if (!rows.empty() || std::chrono::steady_clock::now() >= until) return rows;
+      std::this_thread::sleep_for(kProbeInterval);
     }
-    const std::string text = receive_text(status);
-    if (status.MPI_TAG == kError) throw ComputationError("MPI rank " + std::to_string(status.MPI_SOURCE) + ": " + text);
-    const std::optional<Task> task = pool.take();
-    send_task(task, status.MPI_SOURCE);
-    if (!task) --active_;
-    if (text.empty()) return std::nullopt;  // the rank's first request
-    return decode_row(text);
   }
 
   bool finished() const override { return active_ == 0; }
 
  private:
+  void serve(const MPI_Status& status, WorkerPool& pool, std::vector<Row>& rows) {
+    const std::string text = receive_text(status);
+    if (status.MPI_TAG == kError) throw ComputationError("MPI rank " + std::to_string(status.MPI_SOURCE) + ": " + text);
+    const std::vector<Task> chunk = take_chunk(pool, chunk_runs_);
+    send_tasks(chunk, status.MPI_SOURCE);
+    if (chunk.empty()) --active_;
+    decode_rows(text, rows);
+  }
+
   int active_;  // ranks not yet told that no task is left
+  long chunk_runs_;
 };
+
+/// The rows of `chunk`, computed on `jobs` threads, one encoded row a line.
+std::string compute_chunk(const StudyDescription& description, const std::vector<Task>& chunk, int jobs) {
+  WorkerPool pool(description, chunk, static_cast<int>(std::min<std::size_t>(std::max(jobs, 1), chunk.size())));
+  std::string text;
+  while (!pool.finished()) {
+    if (const std::optional<Row> row = pool.next_within(std::chrono::milliseconds(20))) {
+      if (!text.empty()) text += '\n';
+      text += encode_row(*row);
+    }
+  }
+  return text;
+}
 
 }  // namespace
 
@@ -116,22 +181,21 @@ void MpiWorld::abort(int status) const {
 }
 
 StudyRunReport run_study(const StudyDescription& description, const std::filesystem::path& dir,
-                         const StudyRunOptions& options, const MpiWorld& world) {
+                         const StudyRunOptions& options, const MpiShare& share, const MpiWorld& world) {
   if (world.size() == 1) return run_study(description, dir, options);
-  MpiWorkers workers(world.size());
-  return run_study(description, dir, options, &workers);
+  MpiWorkers workers(world.size(), share.chunk_runs);
+  return run_study(description, dir, options, share.rank0_jobs, &workers);
 }
 
-void serve_study(const std::string& canonical, const MpiWorld&) {
+void serve_study(const std::string& canonical, int jobs, const MpiWorld&) {
   try {
     const StudyDescription description = parse_study_description(canonical, "the description of MPI rank 0", {});
-    std::string row;  // empty: the first request
+    std::string rows;  // empty: the first request
     for (;;) {
-      send_text(row, 0, kRequest);
-      long message[2] = {0, -1};
-      MPI_Recv(message, 2, MPI_LONG, 0, kTask, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-      if (message[1] < 0) return;
-      row = encode_row(compute_row(description, {message[0] == 1, message[1]}));
+      send_text(rows, 0, kRequest);
+      const std::vector<Task> chunk = receive_tasks();
+      if (chunk.empty()) return;
+      rows = compute_chunk(description, chunk, jobs);
     }
   } catch (const std::exception& error) {  // rank 0 ends the study with the message
     send_text(error.what(), 0, kError);
@@ -155,11 +219,11 @@ std::optional<std::string> MpiWorld::receive_description() const { return std::n
 void MpiWorld::abort(int) const {}
 
 StudyRunReport run_study(const StudyDescription& description, const std::filesystem::path& dir,
-                         const StudyRunOptions& options, const MpiWorld&) {
+                         const StudyRunOptions& options, const MpiShare&, const MpiWorld&) {
   return run_study(description, dir, options);
 }
 
-void serve_study(const std::string&, const MpiWorld&) {}
+void serve_study(const std::string&, int, const MpiWorld&) {}
 
 #endif
 

@@ -67,20 +67,22 @@ std::vector<Task> missing_tasks(const StudyDescription& description, const std::
   return tasks;
 }
 
-/// The next row of the local workers or the remote ones, nullopt when all are done; `idle`
-/// is called whenever none is ready yet.
-std::optional<Row> next_row(WorkerPool& pool, RemoteWorkers* remote, const std::function<void()>& idle) {
+/// The next rows: one of the local workers or those the remote ones brought; empty when all
+/// are done. `idle` is called whenever none is ready yet.
+std::vector<Row> next_rows(WorkerPool& pool, RemoteWorkers* remote, const std::function<void()>& idle) {
   using std::chrono::milliseconds;
   for (;;) {
-    // Without remote workers the local ones can be waited for; with them, only briefly.
-    if (std::optional<Row> row = pool.next_within(milliseconds(remote != nullptr ? 1 : 20))) return row;
-    idle();
-    const bool local_done = pool.finished();
     if (remote == nullptr || remote->finished()) {
-      if (local_done) return std::nullopt;
-    } else if (std::optional<Row> row = remote->poll(pool, local_done)) {  // wait once only they work
-      return row;
+      if (std::optional<Row> row = pool.next_within(milliseconds(20))) return {std::move(*row)};
+      idle();
+      if (pool.finished()) return {};
+      continue;
     }
+    // The local workers go on while the remote ones are served: their rows wait in the pool.
+    if (std::optional<Row> row = pool.next_within(milliseconds(0))) return {std::move(*row)};
+    std::vector<Row> rows = remote->poll(pool, milliseconds(pool.finished() ? 20 : 1));
+    if (!rows.empty()) return rows;
+    idle();
   }
 }
 
@@ -140,11 +142,12 @@ StudyIdentity study_identity(const StudyDescription& description) {
 
 StudyRunReport run_study(const StudyDescription& description, const std::filesystem::path& dir,
                          const StudyRunOptions& options) {
-  return run_study(description, dir, options, nullptr);
+  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  return run_study(description, dir, options, options.jobs > 0 ? options.jobs : cores, nullptr);
 }
 
 StudyRunReport run_study(const StudyDescription& description, const std::filesystem::path& dir,
-                         const StudyRunOptions& options, RemoteWorkers* remote) {
+                         const StudyRunOptions& options, int jobs, RemoteWorkers* remote) {
   const auto start = std::chrono::steady_clock::now();
   std::error_code ignored;
   std::filesystem::create_directories(dir, ignored);  // for the lock; create() says what fails
@@ -155,21 +158,22 @@ StudyRunReport run_study(const StudyDescription& description, const std::filesys
   const std::vector<Task> tasks = missing_tasks(description, dir, database, report);
   report.done_before = report.total - static_cast<long>(tasks.size());
 
-  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  const int jobs = static_cast<int>(
-      std::min<std::size_t>(options.jobs > 0 ? options.jobs : cores, std::max<std::size_t>(1, tasks.size())));
-  WorkerPool pool(description, tasks, jobs);
+  WorkerPool pool(description, tasks, static_cast<int>(std::min<std::size_t>(jobs, tasks.size())));
   Batch batch(database, options.batch_rows);
-  while (std::optional<Row> row = next_row(pool, remote, [&batch] { batch.commit_if_due(); })) {
-    if (const auto* run = std::get_if<RunRecord>(&*row)) {
-      ++report.outcomes[static_cast<std::size_t>(run->outcome)];
-      report.cpu_seconds += run->cpu_seconds;
-    } else {
-      report.cpu_seconds += std::get<BoundaryRecord>(*row).cpu_seconds;
+  for (;;) {
+    std::vector<Row> rows = next_rows(pool, remote, [&batch] { batch.commit_if_due(); });
+    if (rows.empty()) break;
+    for (Row& row : rows) {
+      if (const auto* run = std::get_if<RunRecord>(&row)) {
+        ++report.outcomes[static_cast<std::size_t>(run->outcome)];
+        report.cpu_seconds += run->cpu_seconds;
+      } else {
+        report.cpu_seconds += std::get<BoundaryRecord>(row).cpu_seconds;
+      }
+      batch.add(std::move(row));
+      ++report.done_now;
     }
-    batch.add(std::move(*row));
     batch.commit_if_due();
-    ++report.done_now;
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (options.progress)
       options.progress(

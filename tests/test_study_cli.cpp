@@ -1,7 +1,7 @@
 // `whipple study` as a user runs it: options and description files, refusals with exit
 // status 2 and one line, a failed run's exit status 3 with its line on stderr, the same rows
-// with 1 and 2 threads and with 1 and 2 MPI ranks, a study killed by SIGKILL and resumed,
-// export as CSV in constant memory and filtered.
+// with 1 and 2 threads, with 1 and 2 MPI ranks and with 8 ranks handed chunks of runs, a
+// study killed by SIGKILL and resumed, export as CSV in constant memory and filtered.
 #include <sqlite3.h>
 #include <sys/resource.h>
 
@@ -11,6 +11,7 @@
 
 #include "cli_runner.hpp"
 #include "study_rows_expect.hpp"
+#include "whipple/common/concat.hpp"
 #include "whipple/study/runs_csv.hpp"
 #include "whipple/study/study_database.hpp"
 
@@ -28,6 +29,7 @@ const std::string kSmallStudy =
 class StudyCli : public CommandTest {
  protected:
   std::string folder(const std::string& name) const { return (dir_ / name).string(); }
+  int mpi_study(int ranks, const std::string& arguments, const std::string& name) const;
 };
 
 TEST_F(StudyCli, ExamplePrintsACommentedDescriptionThatRuns) {
@@ -49,22 +51,41 @@ TEST_F(StudyCli, ThreadsOneAndTwoGiveTheSameRows) {
 }
 
 #ifdef WHIPPLE_MPIEXEC
-TEST_F(StudyCli, MpiRanksOneAndTwoGiveTheRowsOfThreads) {
-  // Root needs --allow-run-as-root; two ranks on fewer cores need --oversubscribe. Open MPI
+/// `whipple study ARGUMENTS --output DIR/name` on `ranks` MPI ranks; its exit status, its
+/// output in DIR/name.out.
+int StudyCli::mpi_study(int ranks, const std::string& arguments, const std::string& name) const {
+  // Root needs --allow-run-as-root; more ranks than cores need --oversubscribe. Open MPI
   // never frees what MPI_Init allocates (its plugins among it): under AddressSanitizer the
   // leak check is off for the ranks (the same study's threads are checked above).
-  const std::string mpirun = "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 " + std::string(WHIPPLE_MPIEXEC) +
-                             " --allow-run-as-root --oversubscribe -n ";
-  auto run_ranks = [&](int ranks, const std::string& name) {
-    const std::string command = mpirun + std::to_string(ranks) + " " + WHIPPLE_EXECUTABLE + " study " + kSmallStudy +
-                                " --output " + folder(name) + " >" + folder(name + ".out") + " 2>&1";
-    return std::system(command.c_str());
-  };
-  ASSERT_EQ(run_ranks(1, "rank1"), 0) << read_file(folder("rank1.out"));
-  ASSERT_EQ(run_ranks(2, "rank2"), 0) << read_file(folder("rank2.out"));
+  const std::string command =
+      concat({"ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 ", WHIPPLE_MPIEXEC,
+              " --allow-run-as-root --oversubscribe -n ", std::to_string(ranks), " ", WHIPPLE_EXECUTABLE, " study ",
+              arguments, " --output ", folder(name), " >", folder(name + ".out"), " 2>&1"});
+  return std::system(command.c_str());
+}
+
+TEST_F(StudyCli, MpiRanksOneAndTwoGiveTheRowsOfThreads) {
+  ASSERT_EQ(mpi_study(1, kSmallStudy, "rank1"), 0) << read_file(folder("rank1.out"));
+  ASSERT_EQ(mpi_study(2, kSmallStudy, "rank2"), 0) << read_file(folder("rank2.out"));
   ASSERT_EQ(whipple("study " + kSmallStudy + " --jobs 2 --output " + folder("threads")).status, 0);
   study::expect_same_rows(StudyDatabase::open(folder("rank1")), StudyDatabase::open(folder("threads")));
   study::expect_same_rows(StudyDatabase::open(folder("rank2")), StudyDatabase::open(folder("threads")));
+}
+
+TEST_F(StudyCli, EightRanksOnTwoCoresInChunksGiveTheRowsOfOneThread) {
+  // 77 runs of at most 1 s and one boundary speed: the 8 ranks get several chunks each, of 3
+  // runs and of 6 (the chunk size doubled), and rank 0 commits their rows in batches (one
+  // every 100 ms here: the study has fewer rows than a batch holds).
+  const std::string study =
+      "--speed 1:6:0.5 --lean-rate 0:3:0.5 --max-duration 1 --boundary lean_rate --boundary-speeds 4.6 "
+      "--boundary-scan 4 --no-plot";
+  ASSERT_EQ(whipple("study " + study + " --jobs 1 --output " + folder("thread")).status, 0);
+  ASSERT_EQ(mpi_study(8, study + " --chunk 3", "chunk3"), 0) << read_file(folder("chunk3.out"));
+  // Rank 0 writing alone, two threads within each other rank.
+  ASSERT_EQ(mpi_study(8, study + " --chunk 6 --rank0-jobs 0 --jobs 2", "chunk6"), 0) << read_file(folder("chunk6.out"));
+  EXPECT_NE(read_file(folder("chunk6.out")).find("78 rows"), std::string::npos) << read_file(folder("chunk6.out"));
+  study::expect_same_rows(StudyDatabase::open(folder("chunk3")), StudyDatabase::open(folder("thread")));
+  study::expect_same_rows(StudyDatabase::open(folder("chunk6")), StudyDatabase::open(folder("thread")));
 }
 #endif
 
@@ -255,6 +276,10 @@ TEST_F(StudyCli, RefusalsExitWithStatusTwoAndOneLine) {
   EXPECT_NE(read_file(dir_ / "err").find("the command line: duration: belongs to the fixed-duration outcome rules"),
             std::string::npos);
   expect_bad_input("study export " + folder("none") + " --csv " + folder("x.csv"));
+  expect_bad_input("study --speed 1:2:1 --chunk 0 --output " + folder("h"));
+  EXPECT_NE(read_file(dir_ / "err").find("--chunk must be 1 to"), std::string::npos) << read_file(dir_ / "err");
+  expect_bad_input("study --speed 1:2:1 --rank0-jobs -2 --output " + folder("i"));
+  EXPECT_NE(read_file(dir_ / "err").find("--rank0-jobs must be 0"), std::string::npos) << read_file(dir_ / "err");
 
   // A folder that holds a study: refused without --resume, and refused when it differs.
   ASSERT_EQ(whipple("study --speed 4.6 --lean-rate 0,0.5 --max-duration 1 --no-plot --output " + folder("s")).status,

@@ -1,5 +1,5 @@
 // Runs a study into its database: the missing boundary speeds and runs, on worker threads,
-// each row committed as it finishes (study_database.hpp). Rows depend on the description and
+// the rows committed in batches as they finish (study_database.hpp). Rows depend on the description and
 // their index alone (study_runs.hpp), so the number of workers and the order in which they
 // finish change nothing but the processor times.
 #pragma once
@@ -32,9 +32,10 @@ struct StudyRunOptions {
   /// The most rows committed together; a batch is also committed 100 ms after its oldest row
   /// arrived. 0 counts as 1.
   std::size_t batch_rows = 1000;
-  /// Called on the calling thread after each row received.
+  /// Called on the calling thread after each row received (under MPI, after each chunk of
+  /// rows a rank returns: study_mpi.hpp).
   std::function<void(const StudyProgress&)> progress;
-  /// Asked on the calling thread after each row received whether to stop; true commits the
+  /// Asked on the calling thread after each row (or chunk) received whether to stop; true commits the
   /// rows received and stops the study there (the rows in flight are dropped; resume goes on
   /// from those committed). Empty: never. For a caller that lets its user stop a study
   /// (Ctrl-C in Python).
