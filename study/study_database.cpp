@@ -25,9 +25,11 @@
 // back as a quiet NaN in a field that is not optional; in an optional one NULL is "absent".
 //
 // Journal mode WAL with synchronous=NORMAL: a commit is appended to the write-ahead log, and
-// the log is synced at checkpoints. The database stays consistent whatever happens to the
-// process (a crash, SIGKILL: every committed row survives); only a power loss or an
-// operating system crash can lose the last commits, never corrupt the file.
+// the log is synced only at checkpoints, when it has grown by SQLite's default 1,000 pages
+// (https://sqlite.org/pragma.html#pragma_synchronous, #pragma_wal_autocheckpoint). The
+// database stays consistent whatever happens to the process (a crash, SIGKILL: every
+// committed row survives); a power loss or an operating system crash can lose the commits
+// since the last checkpoint (at most 1,000 pages of 64 KiB of log), never corrupt the file.
 #include "whipple/study/study_database.hpp"
 
 #include <fcntl.h>
@@ -191,10 +193,11 @@ class Use {
     sqlite3_clear_bindings(statement_);
   }
 
-  // Binding, in the statement's parameter order.
+  // Binding, in the statement's parameter order. Text is bound without a copy (SQLITE_STATIC:
+  // SQLite reads it until the statement is reset, https://sqlite.org/c3ref/bind_blob.html),
+  // so what a Use binds must outlive the Use: every caller's text does.
   Use& text(std::string_view value) {
-    return check(
-        sqlite3_bind_text(statement_, ++bound_, value.data(), static_cast<int>(value.size()), SQLITE_TRANSIENT));
+    return check(sqlite3_bind_text(statement_, ++bound_, value.data(), static_cast<int>(value.size()), SQLITE_STATIC));
   }
   Use& integer(long value) { return check(sqlite3_bind_int64(statement_, ++bound_, value)); }
   Use& real(double value) {
@@ -207,6 +210,11 @@ class Use {
   /// Steps a statement that returns no rows. @throws StudyDatabaseError saying `what` failed.
   void done(std::string_view what) {
     if (sqlite3_step(statement_) != SQLITE_DONE) connection_.fail(what);
+  }
+  /// The same, the message made by `what()` only when it fails.
+  template <class What>
+  void done_else(const What& what) {
+    if (sqlite3_step(statement_) != SQLITE_DONE) connection_.fail(what());
   }
   /// Whether the next row is there. @throws StudyDatabaseError saying `what` failed.
   bool row(std::string_view what) {
@@ -309,11 +317,14 @@ void DatabaseHandle::prepare_statements() {
   select_boundary_keys = prepare(kSelectBoundaryKeys, what);
 }
 
+// SQLITE_OPEN_NOMUTEX: SQLite's multi-thread mode, in which a connection takes no mutex of its
+// own on every call (https://sqlite.org/threadsafe.html); a StudyDatabase, the one owner of its
+// connection, is used by one thread at a time.
 DatabaseHandle connect(const std::filesystem::path& file, int flags) {
   DatabaseHandle handle;
   handle.file = file;
   sqlite3* db = nullptr;
-  const int status = sqlite3_open_v2(file.c_str(), &db, flags, nullptr);
+  const int status = sqlite3_open_v2(file.c_str(), &db, flags | SQLITE_OPEN_NOMUTEX, nullptr);
   handle.db.reset(db);  // a handle comes back even when opening fails; it holds the reason
   if (status != SQLITE_OK) {
     if (!db) fail(file, "cannot open the study database: out of memory");
@@ -530,6 +541,11 @@ StudyDatabase StudyDatabase::create(const std::filesystem::path& dir, StudyIdent
   create_empty_file(file);
   try {
     auto connection = std::make_unique<Connection>(connect(file, SQLITE_OPEN_READWRITE));
+    // The largest page SQLite allows (https://sqlite.org/pragma.html#pragma_page_size), set
+    // before the first table and before WAL mode, which fixes it: a batch's rows go to the log
+    // in a few large writes rather than many small ones (docs/performance.md, "Settings chosen
+    // by measurement").
+    connection->execute("PRAGMA page_size=65536", "cannot set the page size");
     use_write_ahead_log(*connection);
     identity.created = utc_now();
     {
@@ -568,7 +584,7 @@ namespace {
 
 // One row and its processor time, inside the caller's transaction.
 void write_row(const DatabaseHandle& connection, const RunRecord& record) {
-  const std::string what = concat({"cannot insert run ", std::to_string(record.run)});
+  const auto what = [&record] { return concat({"cannot insert run ", std::to_string(record.run)}); };
   Use(connection, connection.insert_run)
       .integer(record.run)
       .text(record.hash)
@@ -592,8 +608,8 @@ void write_row(const DatabaseHandle& connection, const RunRecord& record) {
       .real(record.holonomic_residual)
       .real(record.nonholonomic_residual)
       .integer(record.steps)
-      .done(what);
-  Use(connection, connection.insert_run_cost).integer(record.run).real(record.cpu_seconds).done(what);
+      .done_else(what);
+  Use(connection, connection.insert_run_cost).integer(record.run).real(record.cpu_seconds).done_else(what);
 }
 
 void write_row(const DatabaseHandle& connection, const BoundaryRecord& record) {
@@ -610,11 +626,8 @@ void write_row(const DatabaseHandle& connection, const BoundaryRecord& record) {
     use.text(to_string(*record.outcome_above));
   else
     use.null();
-  use.text(edges_json(record.edges))
-      .integer(record.converged ? 1 : 0)
-      .real(record.linear_push)
-      .integer(record.runs)
-      .done(what);
+  const std::string edges = edges_json(record.edges);  // bound until the Use ends
+  use.text(edges).integer(record.converged ? 1 : 0).real(record.linear_push).integer(record.runs).done(what);
   Use(connection, connection.insert_boundary_cost).integer(record.task).real(record.cpu_seconds).done(what);
 }
 

@@ -1,8 +1,8 @@
 // The SQLite database of a study, DIR/study.sqlite: the study's identity (its description,
 // the whipple version and commit, the date), the linear critical speeds of its bicycles, one
-// row per finished run and per finished boundary speed. WAL journal mode, and every row
-// committed in its own transaction as it arrives, so a study killed at any moment loses at
-// most the rows not yet handed to insert(). Schema and units: docs/studies.md, "The database".
+// row per finished run and per finished boundary speed. WAL journal mode, and the rows of each
+// insert() committed in one transaction, so a study killed at any moment loses at most the
+// rows not yet handed to insert(). Schema and units: docs/studies.md, "The database".
 #pragma once
 
 #include <array>
@@ -56,6 +56,8 @@ struct RowKey {
   Outcome outcome = Outcome::failed;  ///< runs only
 };
 
+/// One connection to a study's database, for one thread at a time (it may pass between
+/// threads, but no two may use it at once).
 class StudyDatabase {
  public:
   /// The database file of the study folder `dir`.
