@@ -1,15 +1,18 @@
 // Speed of studies: runs per second of runs that go on until their outcome is decided (at most
 // the default 60 s; the studies' default integration, ERK at rtol 1e-8), with one worker and
 // with two, written into a fresh database each time; the ratio of the two per-worker rates is
-// the parallel efficiency.
+// the parallel efficiency. And the writing alone: synthetic rows committed, and rows decoded
+// as MPI ranks send them and committed.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include <unistd.h>
 
+#include "study/row_codec.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
 #include "whipple/study/study_database.hpp"
 #include "whipple/study/study_runner.hpp"
@@ -50,6 +53,31 @@ void BM_StudyRuns(benchmark::State& state) {
 }
 BENCHMARK(BM_StudyRuns)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(4.0);
 
+/// `count` synthetic run rows from index `first` on, every field set as in a study's row.
+std::vector<RunRecord> synthetic_rows(long first, std::size_t count) {
+  std::vector<RunRecord> rows(count);
+  for (RunRecord& run : rows) {
+    run.run = first++;
+    run.hash = "0123456789abcdef";
+    run.bicycle = "benchmark";
+    run.start.v = 0.001 * static_cast<double>(run.run);
+    run.start.phi_dot = 0.5;
+    run.outcome = Outcome::recovered;
+    run.message = "recovered: decided at t = 3.46 s";
+    run.end_time = 3.46;
+    run.final_speed = 4.5712345678901234;
+    run.final_lean = 1.234567890123e-5;
+    run.max_abs_lean = 0.123456789012345;
+    run.decided_time = 3.46;
+    run.energy_drift = 1.2e-9;
+    run.holonomic_residual = 2.8e-16;
+    run.nonholonomic_residual = 5.3e-15;
+    run.steps = 123;
+    run.cpu_seconds = 0.0012345;
+  }
+  return rows;
+}
+
 /// The writer alone: synthetic run rows committed in batches of the argument's size (the
 /// runner's batches hold 1,000), without simulating anything.
 void BM_StudyWriter(benchmark::State& state) {
@@ -75,5 +103,35 @@ void BM_StudyWriter(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 BENCHMARK(BM_StudyWriter)->Arg(1)->Arg(1000)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+/// Rank 0's work for the rows of other MPI ranks: chunks of 64 rows as the ranks send them
+/// (study/row_codec.hpp) decoded and committed in batches of 1,000, without MPI itself.
+void BM_StudyReceivedRows(benchmark::State& state) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("whipple-bench-received-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  StudyDatabase database = StudyDatabase::create(dir, study_identity(study_of_400()));
+  constexpr std::size_t kChunk = 64, kBatch = 1000;
+  long next = 0;
+  std::vector<std::string> chunks;
+  for (auto _ : state) {
+    state.PauseTiming();
+    chunks.clear();
+    for (std::size_t sent = 0; sent < kBatch; sent += kChunk) {
+      std::string& bytes = chunks.emplace_back();
+      for (const RunRecord& run : synthetic_rows(next, std::min(kChunk, kBatch - sent))) append_row(run, bytes);
+      next += static_cast<long>(std::min(kChunk, kBatch - sent));
+    }
+    state.ResumeTiming();
+    std::vector<Row> rows;
+    for (const std::string& bytes : chunks) decode_rows(bytes, rows);
+    std::vector<RunRecord> batch;
+    for (Row& row : rows) batch.push_back(std::move(std::get<RunRecord>(row)));
+    database.insert(batch, {});
+  }
+  std::filesystem::remove_all(dir);
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(kBatch));
+}
+BENCHMARK(BM_StudyReceivedRows)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 }  // namespace

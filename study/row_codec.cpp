@@ -1,131 +1,179 @@
 #include "row_codec.hpp"
 
-#include <nlohmann/json.hpp>
+#include <cstdint>
+#include <cstring>
+#include <iterator>
+#include <type_traits>
 
-#include "edges_json.hpp"
-
-#include <cmath>
-#include <limits>
+#include "whipple/common/concat.hpp"
+#include "whipple/common/error.hpp"
 
 namespace whipple::study {
 namespace {
 
-// Named apart from the descriptions' ordered Json (description_text.hpp), beside it in a unity batch.
-using RowJson = nlohmann::json;
+enum RowKind : std::uint8_t { kRunRow = 1, kBoundaryRow = 2 };
 
-// JSON has no infinities or NaN: those travel as text.
-RowJson number(double x) {
-  if (std::isfinite(x)) return x;
-  return std::isnan(x) ? "nan" : (x > 0 ? "inf" : "-inf");
-}
-double number(const RowJson& j) {
-  if (!j.is_string()) return j.get<double>();
-  const std::string text = j.get<std::string>();
-  if (text == "nan") return std::numeric_limits<double>::quiet_NaN();
-  return text == "inf" ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+[[noreturn]] void malformed_row(std::string_view why) {
+  throw ComputationError(concat({"a study row received from another rank is malformed: ", why}));
 }
 
-RowJson optional_number(const std::optional<double>& x) { return x ? RowJson::array({number(*x)}) : RowJson::array(); }
-std::optional<double> optional_number(const RowJson& j) {
-  if (j.empty()) return std::nullopt;
-  return number(j.at(0));
+/// Appends values as their bytes.
+class RowWriter {
+ public:
+  explicit RowWriter(std::string& bytes) : bytes_(bytes) {}
+  template <class T>
+  void raw(const T& value) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    bytes_.append(reinterpret_cast<const char*>(&value), sizeof value);
+  }
+  void text(const std::string& value) {
+    raw(static_cast<std::uint64_t>(value.size()));
+    bytes_.append(value);
+  }
+  template <class T>
+  void optional(const std::optional<T>& value) {
+    raw(static_cast<std::uint8_t>(value.has_value()));
+    if (value) raw(*value);
+  }
+
+ private:
+  std::string& bytes_;
+};
+
+/// Reads what RowWriter wrote, refusing to read past the end or an enumerator out of range.
+class RowReader {
+ public:
+  explicit RowReader(std::string_view bytes) : bytes_(bytes) {}
+  bool done() const { return bytes_.empty(); }
+  template <class T>
+  T raw() {
+    static_assert(std::is_trivially_copyable_v<T>);
+    T value;
+    std::memcpy(&value, take(sizeof value).data(), sizeof value);
+    return value;
+  }
+  std::string text() { return std::string(take(raw<std::uint64_t>())); }
+  template <class T>
+  std::optional<T> optional() {
+    if (raw<std::uint8_t>() == 0) return std::nullopt;
+    return raw<T>();
+  }
+  Outcome outcome() { return enumerator<Outcome>(kOutcomeCount); }
+  StartQuantity quantity() { return enumerator<StartQuantity>(std::size(kStartQuantities)); }
+
+ private:
+  std::string_view take(std::uint64_t size) {
+    if (size > bytes_.size()) malformed_row("it ends in the middle of a row");
+    const std::string_view part = bytes_.substr(0, size);
+    bytes_.remove_prefix(size);
+    return part;
+  }
+  template <class E>
+  E enumerator(std::size_t count) {
+    const E value = raw<E>();
+    if (static_cast<std::size_t>(value) >= count) malformed_row("an enumerator out of range");
+    return value;
+  }
+  std::string_view bytes_;
+};
+
+void write_row(RowWriter& out, const RunRecord& r) {
+  out.raw(kRunRow);
+  out.raw(r.run);
+  out.text(r.hash);
+  out.text(r.bicycle);
+  out.raw(r.start);
+  out.raw(r.outcome);
+  out.text(r.message);
+  for (double x : {r.end_time, r.final_speed, r.final_lean, r.final_steer, r.max_abs_lean, r.energy_drift,
+                   r.holonomic_residual, r.nonholonomic_residual, r.cpu_seconds})
+    out.raw(x);
+  out.optional(r.decided_time);
+  out.optional(r.fall_time);
+  out.raw(r.steps);
 }
 
-RowJson encode(const RunRecord& r) {
-  const InitialConditions& s = r.start;
-  return {
-      {"run", r.run},
-      {"hash", r.hash},
-      {"bicycle", r.bicycle},
-      {"start", {number(s.v), number(s.phi), number(s.delta), number(s.phi_dot), number(s.delta_dot), number(s.psi)}},
-      {"outcome", static_cast<int>(r.outcome)},
-      {"message", r.message},
-      {"numbers",
-       {number(r.end_time), number(r.final_speed), number(r.final_lean), number(r.final_steer), number(r.max_abs_lean),
-        number(r.energy_drift), number(r.holonomic_residual), number(r.nonholonomic_residual), number(r.cpu_seconds)}},
-      {"decided_time", optional_number(r.decided_time)},
-      {"fall_time", optional_number(r.fall_time)},
-      {"steps", r.steps}};
-}
-
-RunRecord decode_run(const RowJson& j) {
+RunRecord read_run_row(RowReader& in) {
   RunRecord r;
-  r.run = j.at("run").get<long>();
-  r.hash = j.at("hash").get<std::string>();
-  r.bicycle = j.at("bicycle").get<std::string>();
-  const RowJson& s = j.at("start");
-  r.start.v = number(s.at(0));
-  r.start.phi = number(s.at(1));
-  r.start.delta = number(s.at(2));
-  r.start.phi_dot = number(s.at(3));
-  r.start.delta_dot = number(s.at(4));
-  r.start.psi = number(s.at(5));
-  r.outcome = static_cast<Outcome>(j.at("outcome").get<int>());
-  r.message = j.at("message").get<std::string>();
-  const RowJson& n = j.at("numbers");
-  double* fields[] = {&r.end_time,           &r.final_speed,           &r.final_lean,
-                      &r.final_steer,        &r.max_abs_lean,          &r.energy_drift,
-                      &r.holonomic_residual, &r.nonholonomic_residual, &r.cpu_seconds};
-  for (std::size_t i = 0; i < std::size(fields); ++i) *fields[i] = number(n.at(i));
-  r.decided_time = optional_number(j.at("decided_time"));
-  r.fall_time = optional_number(j.at("fall_time"));
-  r.steps = j.at("steps").get<long>();
+  r.run = in.raw<long>();
+  r.hash = in.text();
+  r.bicycle = in.text();
+  r.start = in.raw<InitialConditions>();
+  r.outcome = in.outcome();
+  r.message = in.text();
+  for (double* x : {&r.end_time, &r.final_speed, &r.final_lean, &r.final_steer, &r.max_abs_lean, &r.energy_drift,
+                    &r.holonomic_residual, &r.nonholonomic_residual, &r.cpu_seconds})
+    *x = in.raw<double>();
+  r.decided_time = in.optional<double>();
+  r.fall_time = in.optional<double>();
+  r.steps = in.raw<long>();
   return r;
 }
 
-RowJson encode(const BoundaryRecord& b) {
-  return {{"task", b.task},
-          {"hash", b.hash},
-          {"bicycle", b.bicycle},
-          {"speed", number(b.speed)},
-          {"push", static_cast<int>(b.push)},
-          {"recovers", optional_number(b.recovers)},
-          {"does_not_recover", optional_number(b.does_not_recover)},
-          {"outcome_above", b.outcome_above ? RowJson::array({static_cast<int>(*b.outcome_above)}) : RowJson::array()},
-          {"edges", edges_json(b.edges)},
-          {"converged", b.converged},
-          {"linear_push", optional_number(b.linear_push)},
-          {"runs", b.runs},
-          {"cpu_seconds", number(b.cpu_seconds)}};
+void write_row(RowWriter& out, const BoundaryRecord& b) {
+  out.raw(kBoundaryRow);
+  out.raw(b.task);
+  out.text(b.hash);
+  out.text(b.bicycle);
+  out.raw(b.speed);
+  out.raw(b.push);
+  out.optional(b.recovers);
+  out.optional(b.does_not_recover);
+  out.optional(b.outcome_above);
+  out.raw(static_cast<std::uint64_t>(b.edges.size()));
+  for (const BoundaryEdge& edge : b.edges) {
+    out.raw(edge.low);
+    out.raw(edge.high);
+    out.raw(edge.at_low);
+    out.raw(edge.at_high);
+  }
+  out.raw(static_cast<std::uint8_t>(b.converged));
+  out.optional(b.linear_push);
+  out.raw(b.runs);
+  out.raw(b.cpu_seconds);
 }
 
-BoundaryRecord decode_boundary(const RowJson& j) {
+BoundaryRecord read_boundary_row(RowReader& in) {
   BoundaryRecord b;
-  b.task = j.at("task").get<long>();
-  b.hash = j.at("hash").get<std::string>();
-  b.bicycle = j.at("bicycle").get<std::string>();
-  b.speed = number(j.at("speed"));
-  b.push = static_cast<StartQuantity>(j.at("push").get<int>());
-  b.recovers = optional_number(j.at("recovers"));
-  b.does_not_recover = optional_number(j.at("does_not_recover"));
-  if (const RowJson& above = j.at("outcome_above"); !above.empty())
-    b.outcome_above = static_cast<Outcome>(above.at(0).get<int>());
-  try {
-    b.edges = edges_from_json(j.at("edges").get<std::string>());
-  } catch (const std::invalid_argument& error) {
-    throw ComputationError(std::string("a study row received from another rank is malformed: ") + error.what());
+  b.task = in.raw<long>();
+  b.hash = in.text();
+  b.bicycle = in.text();
+  b.speed = in.raw<double>();
+  b.push = in.quantity();
+  b.recovers = in.optional<double>();
+  b.does_not_recover = in.optional<double>();
+  if (in.raw<std::uint8_t>() != 0) b.outcome_above = in.outcome();
+  for (auto edges = in.raw<std::uint64_t>(); edges > 0; --edges) {
+    BoundaryEdge& edge = b.edges.emplace_back();
+    edge.low = in.raw<double>();
+    edge.high = in.raw<double>();
+    edge.at_low = in.outcome();
+    edge.at_high = in.outcome();
   }
-  b.converged = j.at("converged").get<bool>();
-  b.linear_push = optional_number(j.at("linear_push"));
-  b.runs = j.at("runs").get<long>();
-  b.cpu_seconds = number(j.at("cpu_seconds"));
+  b.converged = in.raw<std::uint8_t>() != 0;
+  b.linear_push = in.optional<double>();
+  b.runs = in.raw<long>();
+  b.cpu_seconds = in.raw<double>();
   return b;
 }
 
 }  // namespace
 
-std::string encode_row(const Row& row) {
-  if (const auto* run = std::get_if<RunRecord>(&row)) return RowJson{{"run", encode(*run)}}.dump();
-  return RowJson{{"boundary", encode(std::get<BoundaryRecord>(row))}}.dump();
+void append_row(const Row& row, std::string& bytes) {
+  RowWriter out(bytes);
+  std::visit([&out](const auto& record) { write_row(out, record); }, row);
 }
 
-Row decode_row(const std::string& text) {
-  try {
-    const RowJson j = RowJson::parse(text);
-    if (j.contains("run")) return decode_run(j.at("run"));
-    return decode_boundary(j.at("boundary"));
-  } catch (const RowJson::exception& error) {
-    throw ComputationError(std::string("a study row received from another rank is malformed: ") + error.what());
+void decode_rows(std::string_view bytes, std::vector<Row>& rows) {
+  RowReader in(bytes);
+  while (!in.done()) {
+    const auto kind = in.raw<std::uint8_t>();
+    if (kind == kRunRow)
+      rows.emplace_back(read_run_row(in));
+    else if (kind == kBoundaryRow)
+      rows.emplace_back(read_boundary_row(in));
+    else
+      malformed_row("a row of an unknown kind");
   }
 }
 

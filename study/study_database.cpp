@@ -29,7 +29,7 @@
 // (https://sqlite.org/pragma.html#pragma_synchronous, #pragma_wal_autocheckpoint). The
 // database stays consistent whatever happens to the process (a crash, SIGKILL: every
 // committed row survives); a power loss or an operating system crash can lose the commits
-// since the last checkpoint (at most 1,000 pages of 64 KiB of log), never corrupt the file.
+// since the last checkpoint (at most 1,000 pages of 16 KiB of log), never corrupt the file.
 #include "whipple/study/study_database.hpp"
 
 #include <fcntl.h>
@@ -541,11 +541,11 @@ StudyDatabase StudyDatabase::create(const std::filesystem::path& dir, StudyIdent
   create_empty_file(file);
   try {
     auto connection = std::make_unique<Connection>(connect(file, SQLITE_OPEN_READWRITE));
-    // The largest page SQLite allows (https://sqlite.org/pragma.html#pragma_page_size), set
-    // before the first table and before WAL mode, which fixes it: a batch's rows go to the log
-    // in a few large writes rather than many small ones (docs/performance.md, "Settings chosen
-    // by measurement").
-    connection->execute("PRAGMA page_size=65536", "cannot set the page size");
+    // Pages of 16 KiB, not SQLite's 4 KiB (https://sqlite.org/pragma.html#pragma_page_size),
+    // set before the first table and before WAL mode, which fixes it: a batch's rows go to the
+    // log in fewer, larger writes, while a commit of a few rows still writes little
+    // (docs/performance.md, "Settings chosen by measurement").
+    connection->execute("PRAGMA page_size=16384", "cannot set the page size");
     use_write_ahead_log(*connection);
     identity.created = utc_now();
     {

@@ -32,19 +32,20 @@ int launched_ranks() {
 
 namespace {
 
-// kRequest: the rows of the last chunk (none on the first request), which asks for the next.
+// kRequest: the rows of the last chunk (row_codec.hpp; none on the first request), which asks
+// for the next.
 enum Tag : int { kRequest = 1, kTask = 2, kError = 3 };
 
-void send_text(const std::string& text, int to, int tag) {
-  MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, to, tag, MPI_COMM_WORLD);
+void send_bytes(const std::string& text, int to, int tag) {
+  MPI_Send(text.data(), static_cast<int>(text.size()), MPI_BYTE, to, tag, MPI_COMM_WORLD);
 }
 
 /// The message `status` announces, received.
-std::string receive_text(const MPI_Status& status) {
+std::string receive_bytes(const MPI_Status& status) {
   int count = 0;
-  MPI_Get_count(&status, MPI_CHAR, &count);
+  MPI_Get_count(&status, MPI_BYTE, &count);
   std::string text(static_cast<std::size_t>(count), '\0');
-  MPI_Recv(text.data(), count, MPI_CHAR, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  MPI_Recv(text.data(), count, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
   return text;
 }
 
@@ -65,16 +66,6 @@ std::vector<Task> receive_tasks() {
   std::vector<Task> tasks;
   for (std::size_t i = 0; i + 1 < message.size(); i += 2) tasks.push_back({message[i] == 1, message[i + 1]});
   return tasks;
-}
-
-/// The rows of one chunk text holds, one encoded row a line (encode_row writes no newline:
-/// JSON escapes it in strings).
-void decode_rows(const std::string& text, std::vector<Row>& rows) {
-  for (std::size_t begin = 0; begin < text.size();) {
-    const std::size_t end = std::min(text.find('\n', begin), text.size());
-    rows.push_back(decode_row(text.substr(begin, end - begin)));
-    begin = end + 1;
-  }
 }
 
 /// The next chunk of `pool`'s tasks: up to `runs` runs, or one boundary speed alone (the
@@ -118,7 +109,7 @@ class MpiWorkers : public RemoteWorkers {
 
  private:
   void serve(const MPI_Status& status, WorkerPool& pool, std::vector<Row>& rows) {
-    const std::string text = receive_text(status);
+    const std::string text = receive_bytes(status);
     if (status.MPI_TAG == kError) throw ComputationError("MPI rank " + std::to_string(status.MPI_SOURCE) + ": " + text);
     const std::vector<Task> chunk = take_chunk(pool, chunk_runs_);
     send_tasks(chunk, status.MPI_SOURCE);
@@ -130,14 +121,13 @@ class MpiWorkers : public RemoteWorkers {
   long chunk_runs_;
 };
 
-/// The rows of `chunk`, computed on `jobs` threads, one encoded row a line.
+/// The rows of `chunk`, computed on `jobs` threads, one after another (row_codec.hpp).
 std::string compute_chunk(const StudyDescription& description, const std::vector<Task>& chunk, int jobs) {
   WorkerPool pool(description, chunk, static_cast<int>(std::min<std::size_t>(std::max(jobs, 1), chunk.size())));
   std::string text;
   while (!pool.finished()) {
     if (const std::optional<Row> row = pool.next_within(std::chrono::milliseconds(20))) {
-      if (!text.empty()) text += '\n';
-      text += encode_row(*row);
+      append_row(*row, text);
     }
   }
   return text;
@@ -164,7 +154,7 @@ void MpiWorld::share_description(const std::optional<std::string>& canonical) co
   if (size_ == 1) return;
   long length = canonical ? static_cast<long>(canonical->size()) : -1;
   MPI_Bcast(&length, 1, MPI_LONG, 0, MPI_COMM_WORLD);
-  if (canonical) MPI_Bcast(const_cast<char*>(canonical->data()), static_cast<int>(length), MPI_CHAR, 0, MPI_COMM_WORLD);
+  if (canonical) MPI_Bcast(const_cast<char*>(canonical->data()), static_cast<int>(length), MPI_BYTE, 0, MPI_COMM_WORLD);
 }
 
 std::optional<std::string> MpiWorld::receive_description() const {
@@ -172,7 +162,7 @@ std::optional<std::string> MpiWorld::receive_description() const {
   MPI_Bcast(&length, 1, MPI_LONG, 0, MPI_COMM_WORLD);
   if (length < 0) return std::nullopt;
   std::string canonical(static_cast<std::size_t>(length), '\0');
-  MPI_Bcast(canonical.data(), static_cast<int>(length), MPI_CHAR, 0, MPI_COMM_WORLD);
+  MPI_Bcast(canonical.data(), static_cast<int>(length), MPI_BYTE, 0, MPI_COMM_WORLD);
   return canonical;
 }
 
@@ -192,15 +182,15 @@ void serve_study(const std::string& canonical, int jobs, const MpiWorld&) {
     const StudyDescription description = parse_study_description(canonical, "the description of MPI rank 0", {});
     std::string rows;  // empty: the first request
     for (;;) {
-      send_text(rows, 0, kRequest);
+      send_bytes(rows, 0, kRequest);
       const std::vector<Task> chunk = receive_tasks();
       if (chunk.empty()) return;
       rows = compute_chunk(description, chunk, jobs);
     }
   } catch (const std::exception& error) {  // rank 0 ends the study with the message
-    send_text(error.what(), 0, kError);
+    send_bytes(error.what(), 0, kError);
   } catch (...) {
-    send_text("an exception that is not a std::exception", 0, kError);
+    send_bytes("an exception that is not a std::exception", 0, kError);
   }
 }
 

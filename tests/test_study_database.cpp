@@ -1,6 +1,6 @@
 // The study database: rows come back bit for bit after reopening, files that are not a study
 // are refused with their path, a duplicate row leaves the database as it was, and the CSV
-// export's header and quoting.
+// export's header and quoting; the rows MPI ranks send come back bit for bit.
 #include <gtest/gtest.h>
 
 #include <sqlite3.h>
@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "study/edges_json.hpp"
+#include "study/row_codec.hpp"
 #include "whipple/study/runs_csv.hpp"
 #include "whipple/study/study_database.hpp"
 
@@ -366,6 +367,30 @@ TEST(StudyEdges, ReadBackBitForBitAndRefuseWhatIsNotTheirs) {
   EXPECT_THROW(edges_from_json(R"([{"low": 0, "high": 1, "at_low": "upright", "at_high": "fell"}])"),
                std::invalid_argument);
   EXPECT_THROW(edges_from_json("{"), std::invalid_argument);
+}
+
+TEST(StudyRowCodec, RowsComeBackBitForBitAndMalformedBytesAreRefused) {
+  const std::vector<Row> rows = {full_run(0), failed_run(1), boundary(2, true), boundary(3, false)};
+  std::string bytes;
+  for (const Row& row : rows) append_row(row, bytes);
+  std::vector<Row> back;
+  decode_rows(bytes, back);
+  ASSERT_EQ(back.size(), rows.size());
+  expect_same(std::get<RunRecord>(rows[0]), std::get<RunRecord>(back[0]));
+  expect_same(std::get<RunRecord>(rows[1]), std::get<RunRecord>(back[1]));
+  expect_same(std::get<BoundaryRecord>(rows[2]), std::get<BoundaryRecord>(back[2]));
+  expect_same(std::get<BoundaryRecord>(rows[3]), std::get<BoundaryRecord>(back[3]));
+  // Unlike the database, the bytes keep a NaN's sign.
+  const double sent = std::get<RunRecord>(rows[1]).holonomic_residual;
+  const double received = std::get<RunRecord>(back[1]).holonomic_residual;
+  EXPECT_EQ(std::memcmp(&sent, &received, sizeof sent), 0);
+
+  for (std::size_t cut : {std::size_t{1}, std::size_t{20}, bytes.size() - 1}) {
+    std::vector<Row> partial;
+    EXPECT_THROW(decode_rows(std::string_view(bytes).substr(0, cut), partial), whipple::ComputationError) << cut;
+  }
+  std::vector<Row> unknown;
+  EXPECT_THROW(decode_rows("\x07", unknown), whipple::ComputationError);
 }
 
 TEST_F(StudyDatabaseTest, DuplicateRunIsRefusedAndTheDatabaseStaysUsable) {
