@@ -17,6 +17,7 @@ whipple_add_library(study
   study_runner.cpp
   study_status.cpp
   study_figures.cpp
+  map_cells.cpp
   worker_pool.cpp
   row_codec.cpp
   study_mpi.cpp

@@ -3,6 +3,7 @@
 #include <limits>
 #include <optional>
 
+#include "map_cells.hpp"
 #include "whipple/common/atomic_file.hpp"
 #include "whipple/common/concat.hpp"
 #include "whipple/common/csv.hpp"
@@ -13,6 +14,12 @@ namespace whipple::study {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// The most points a map's CSV holds: beyond it, a grid's map is drawn from cells of
+// neighbouring grid points (map_cells.hpp, kMapSide groups a side) and a random sample's from
+// its first kMapPoints runs. Beyond this the figure has more points than pixels, and the
+// Python that draws it reads the whole CSV.
+constexpr std::size_t kMapSide = 500;
+constexpr std::size_t kMapPoints = kMapSide * kMapSide;
 
 std::string header_of(StartQuantity quantity) { return concat({to_string(quantity), " [", unit_of(quantity), "]"}); }
 
@@ -45,6 +52,59 @@ bool on_map(const StudyDescription& description, const RunRecord& run) {
   return true;
 }
 
+std::string csv_line(const MapPoint& point) {
+  std::string line;
+  for (double x : point) {
+    if (!line.empty()) line += ',';
+    line += csv_number(x);
+  }
+  line += '\n';
+  return line;
+}
+
+MapPoint map_point(const StudyDescription& description, const RunRecord& run) {
+  const std::vector<StartQuantity> varied = varied_quantities(description);
+  const std::optional<double> time = run.decided_time ? run.decided_time : run.fall_time;
+  return {value_of(run.start, varied[0]), value_of(run.start, varied[1]), static_cast<double>(run.outcome),
+          time.value_or(kNaN), run.final_speed};
+}
+
+/// The map's points of the runs `where` selects (one bicycle's), streamed from the database's
+/// cursor into `csv`: every run on the map, or at most kMapPoints of them (kMapPoints above).
+void write_map(AtomicFileWriter& csv, const StudyDescription& description, const StudyDatabase& database,
+               const std::string& where) {
+  const long points = description.starts_per_bicycle();
+  if (description.random ||
+      static_cast<double>(description.grid[0].values.size()) * static_cast<double>(description.grid[1].values.size()) <=
+          static_cast<double>(kMapPoints)) {
+    std::size_t written = 0;
+    database.for_each_run(
+        [&](const RunRecord& run) {
+          if (!on_map(description, run) || written == kMapPoints) return;
+          csv.write(csv_line(map_point(description, run)));
+          ++written;
+        },
+        where);
+    return;
+  }
+  const std::vector<double>& x = description.grid[0].values;
+  const std::vector<double>& y = description.grid[1].values;
+  long y_stride = 1;  // of the grid index, the last axis fastest (study_runs.hpp)
+  for (std::size_t a = 2; a < description.grid.size(); ++a)
+    y_stride *= static_cast<long>(description.grid[a].values.size());
+  const long x_stride = y_stride * static_cast<long>(y.size());
+  MapCells cells(x, y, kMapSide);
+  database.for_each_run(
+      [&](const RunRecord& run) {
+        if (!on_map(description, run)) return;
+        const long point = run.run % points;
+        cells.add(static_cast<std::size_t>(point / x_stride % static_cast<long>(x.size())),
+                  static_cast<std::size_t>(point / y_stride % static_cast<long>(y.size())), run);
+      },
+      where);
+  for (const MapPoint& point : cells.points()) csv.write(csv_line(point));
+}
+
 CsvTable critical_speeds_table(const BicycleSpeeds& speeds) {
   return {{"v_d [m/s]", "v_w [m/s]", "v_c [m/s]"},
           {{speeds.v_d.value_or(kNaN), speeds.v_w.value_or(kNaN), speeds.v_c.value_or(kNaN)}}};
@@ -72,21 +132,7 @@ std::vector<std::string> draw_study_figures(const std::filesystem::path& dir, co
       AtomicFileWriter outcomes(dir / outcomes_csv);
       outcomes.write(
           concat({header_of(varied[0]), ",", header_of(varied[1]), ",outcome,time [s],final_speed [m/s]\n"}));
-      database.for_each_run(
-          [&](const RunRecord& run) {
-            if (!on_map(description, run)) return;
-            const std::optional<double> time = run.decided_time ? run.decided_time : run.fall_time;
-            const double row[] = {value_of(run.start, varied[0]), value_of(run.start, varied[1]),
-                                  static_cast<double>(run.outcome), time.value_or(kNaN), run.final_speed};
-            std::string line;
-            for (double x : row) {
-              if (!line.empty()) line += ',';
-              line += csv_number(x);
-            }
-            line += '\n';
-            outcomes.write(line);
-          },
-          concat({"bicycle = ", sql_text(name)}));
+      write_map(outcomes, description, database, concat({"bicycle = ", sql_text(name)}));
       outcomes.commit();
       figures.push_back({"outcome_map",
                          concat({"outcome_map", suffix}),

@@ -49,7 +49,7 @@ whipple_add_test_program(whipple_tests_fast fast
     test_simulation_input.cpp test_simulation_input_table.cpp test_simulation_convergence.cpp
     # Steady turns; the report model of `whipple validate`; studies.
     test_turns.cpp test_turn_simulation.cpp test_validate_report.cpp test_validate_oscillation.cpp
-    test_study_description.cpp test_study_database.cpp
+    test_study_description.cpp test_study_database.cpp test_study_map_cells.cpp
   LIBRARIES whipple::validation whipple::uncertainty whipple::turns whipple::study whipple::integrators SQLite::SQLite3
             nlohmann_json::nlohmann_json whipple_test_reference whipple_test_simulation)
 target_compile_definitions(whipple_tests_fast PRIVATE WHIPPLE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
