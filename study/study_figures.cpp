@@ -16,9 +16,10 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // The most points a map's CSV holds: beyond it, a grid's map is drawn from cells of
 // neighbouring grid points (map_cells.hpp, kMapSide groups a side) and a random sample's from
-// its first kMapPoints runs. Beyond this the figure has more points than pixels, and the
-// Python that draws it reads the whole CSV.
-constexpr std::size_t kMapSide = 500;
+// its first kMapPoints runs. A cell is then a few pixels of the figure; the bound keeps small
+// the Python that draws it, which reads the whole CSV, and the SVG, a path a cell
+// (docs/studies.md, "Figures").
+constexpr std::size_t kMapSide = 200;
 constexpr std::size_t kMapPoints = kMapSide * kMapSide;
 
 std::string header_of(StartQuantity quantity) { return concat({to_string(quantity), " [", unit_of(quantity), "]"}); }
