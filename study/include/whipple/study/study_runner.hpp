@@ -1,7 +1,7 @@
 // Runs a study into its database: the missing boundary speeds and runs, on worker threads,
-// the rows committed in batches as they finish (study_database.hpp). Rows depend on the description and
-// their index alone (study_runs.hpp), so the number of workers and the order in which they
-// finish change nothing but the processor times.
+// the rows committed in batches as they finish (study_database.hpp). Rows depend on the
+// description and their index alone (study_runs.hpp), so the number of workers and the order
+// in which they finish change nothing but the processor times.
 #pragma once
 
 #include <array>
@@ -35,10 +35,10 @@ struct StudyRunOptions {
   /// Called on the calling thread after each row received (under MPI, after each chunk of
   /// rows a rank returns: study_mpi.hpp).
   std::function<void(const StudyProgress&)> progress;
-  /// Asked on the calling thread after each row (or chunk) received whether to stop; true commits the
-  /// rows received and stops the study there (the rows in flight are dropped; resume goes on
-  /// from those committed). Empty: never. For a caller that lets its user stop a study
-  /// (Ctrl-C in Python).
+  /// Asked on the calling thread after each row (or chunk) received whether to stop; true
+  /// commits the rows received and stops the study there (the rows in flight are dropped;
+  /// resume goes on from those committed). Empty: never. For a caller that lets its user
+  /// stop a study (Ctrl-C in Python).
   std::function<bool()> interrupt;
 };
 
