@@ -4,6 +4,7 @@
 #include <string>
 #include <system_error>
 
+#include "whipple/common/concat.hpp"
 #include "whipple/common/error.hpp"
 
 namespace whipple {
@@ -26,5 +27,16 @@ std::filesystem::path share_directory() {
 }
 
 std::filesystem::path data_directory() { return share_directory() / "data"; }
+
+std::filesystem::path three_directory() {
+  const char* given = std::getenv("WHIPPLE_THREE_DIR");
+  const bool set = given != nullptr && *given != '\0';
+  const std::filesystem::path folder(set ? given : "/usr/share/javascript/three");
+  if (!std::filesystem::is_regular_file(folder / "three.min.js"))
+    throw InputError(concat({set ? "WHIPPLE_THREE_DIR: '" : "three.js not found: '", folder.string(),
+                             "' holds no three.min.js; install Debian's libjs-three or set WHIPPLE_THREE_DIR to a "
+                             "folder with three.min.js and examples/js/controls/OrbitControls.js"}));
+  return folder;
+}
 
 }  // namespace whipple

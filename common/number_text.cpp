@@ -12,7 +12,9 @@ namespace {
 
 template <typename... Format>
 std::string to_text(double value, Format... format) {
-  std::array<char, 64> buffer{};  // ample: 17 digits, sign, point and exponent
+  // Ample: 17 digits, sign, point and exponent, or in fixed form the 309 digits of the largest
+  // double with up to 80 decimals.
+  std::array<char, 400> buffer;
   const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value, format...);
   assert(error == std::errc{});  // the buffer fits every double, so to_chars cannot fail
   return std::string(buffer.data(), end);
@@ -25,6 +27,18 @@ std::string format_exact(double value) {
 }
 
 std::string format_short(double value) { return to_text(value); }
+
+std::string format_fixed(double value, int decimals) {
+  std::string text = to_text(value, std::chars_format::fixed, decimals);
+  if (text.find('.') != std::string::npos) {
+    text.erase(text.find_last_not_of('0') + 1);
+    if (text.back() == '.') text.pop_back();
+  }
+  if (text == "-0") text = "0";
+  return text;
+}
+
+std::string format_significant(double value, int digits) { return to_text(value, std::chars_format::general, digits); }
 
 namespace {
 

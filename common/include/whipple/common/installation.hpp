@@ -18,4 +18,10 @@ std::filesystem::path share_directory();
 /// share_directory() / "data": bicycles/ and reference/.
 std::filesystem::path data_directory();
 
+/// The folder of three.js that the animation pages inline (Debian's libjs-three:
+/// three.min.js, and OrbitControls.js in examples/js/controls/): $WHIPPLE_THREE_DIR when set,
+/// else /usr/share/javascript/three.
+/// @throws InputError naming the folder and how to give another when three.min.js is not in it.
+std::filesystem::path three_directory();
+
 }  // namespace whipple
