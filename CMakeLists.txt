@@ -94,7 +94,8 @@ if(WHIPPLE_PYTHON)
       "where cmake --install puts the Python module, relative to the prefix")
 endif()
 
-# The installed data (bicycles, the paper's values) and plot script, <prefix>/share/whipple.
+# The installed data (bicycles, the paper's values), plot script and animation page template
+# (animation/viewer.html), <prefix>/share/whipple.
 # The build tree mirrors it (links to the sources), so that programs find it the same way
 # built or installed: ../share/whipple from the folder of the program (whipple/common/installation.hpp).
 set(WHIPPLE_SHARE_DESTINATION ${CMAKE_INSTALL_DATADIR}/whipple)
@@ -102,8 +103,10 @@ file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/whipple)
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/data ${PROJECT_BINARY_DIR}/share/whipple/data SYMBOLIC)
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/validation/plot_figures.py
      ${PROJECT_BINARY_DIR}/share/whipple/plot_figures.py SYMBOLIC)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/animation/viewer.html ${PROJECT_BINARY_DIR}/share/whipple/viewer.html SYMBOLIC)
 install(DIRECTORY data/ DESTINATION ${WHIPPLE_SHARE_DESTINATION}/data)
 install(PROGRAMS validation/plot_figures.py DESTINATION ${WHIPPLE_SHARE_DESTINATION})
+install(FILES animation/viewer.html DESTINATION ${WHIPPLE_SHARE_DESTINATION})
 
 add_subdirectory(common)
 add_subdirectory(core)
@@ -116,6 +119,7 @@ add_subdirectory(uncertainty)
 add_subdirectory(nonlinear)
 add_subdirectory(integrators)
 add_subdirectory(simulation)
+add_subdirectory(animation)
 add_subdirectory(validation)
 add_subdirectory(study)
 add_subdirectory(turns)
@@ -126,8 +130,8 @@ if(WHIPPLE_PYTHON)
 endif()
 
 # The CMake package: find_package(whipple) gives whipple::common, ::core, ::linear,
-# ::uncertainty, ::nonlinear, ::integrators, ::simulation, ::validation, ::study, ::turns and
-# ::output, with their dependencies found by find_dependency.
+# ::uncertainty, ::nonlinear, ::integrators, ::simulation, ::animation, ::validation, ::study,
+# ::turns and ::output, with their dependencies found by find_dependency.
 include(CMakePackageConfigHelpers)
 set(WHIPPLE_CMAKE_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/whipple)
 install(EXPORT whipple_targets NAMESPACE whipple:: FILE whipple-targets.cmake DESTINATION ${WHIPPLE_CMAKE_DESTINATION})
