@@ -24,5 +24,5 @@ add_executable(whipple
   progress_meter.cpp
 )
 target_include_directories(whipple PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(whipple PRIVATE whipple::output whipple::study nlohmann_json::nlohmann_json CLI11::CLI11 whipple_options)
+target_link_libraries(whipple PRIVATE whipple::output whipple::study whipple::animation nlohmann_json::nlohmann_json CLI11::CLI11 whipple_options)
 install(TARGETS whipple RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -12,7 +12,9 @@
 #include "simulate_inputs.hpp"
 #include "text_format.hpp"
 #include "usage_error.hpp"
+#include "whipple/animation/animation_page.hpp"
 #include "whipple/common/atomic_file.hpp"
+#include "whipple/common/concat.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
 #include "whipple/output/nonlinear_json.hpp"
 #include "whipple/output/trajectory_columns.hpp"
@@ -99,6 +101,13 @@ SimulateResult simulate_command(const SimulateOptions& options) {
     }
   }();
   if (!options.csv.empty()) write_file_atomically(options.csv, output::trajectory_csv(result.trajectory));
+  if (!options.animation.empty()) {
+    try {
+      animation::write_animation_page(options.animation, bicycle.name, bicycle.values, result);
+    } catch (const InputError& error) {
+      throw UsageError(concat({"--animation: ", error.what()}));
+    }
+  }
   const bool failed = result.summary.status == SimulationStatus::failed;
   return {options.format == OutputFormat::json
               ? output::to_json_text(output::simulation_json(bicycle.name, result.summary))
@@ -156,10 +165,14 @@ void add_simulate_command(CLI::App& app, ChosenCommand& chosen) {
                       "torques against time from FILE (CSV: t, T_delta, optional T_phi, T_thetaR; linear "
                       "between rows, the last held after)");
   command->add_option("--csv", simulate.csv, "write every output sample to FILE (CSV, header with units)");
+  command->add_option("--animation", simulate.animation,
+                      "write the run as a 3D animation to FILE.html: one self-contained page (three.js "
+                      "inlined) that a browser opens from disk");
   add_format_flags(command, simulate.format, false);
   command->footer(
       "Exit status: 0 when the run completed or fell (physical outcomes), 2 for refused "
-      "input, 3 when the integrator failed (the summary is printed and the CSV written).");
+      "input (the CSV still written when only the page cannot be), 3 when the integrator failed (the "
+      "summary is printed, the CSV and the page written).");
   command->callback([options, &chosen] {
     chosen.run = [options] {
       SimulateResult result = simulate_command(*options);

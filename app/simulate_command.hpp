@@ -1,6 +1,7 @@
 // `whipple simulate`: a run of the nonlinear Whipple bicycle integrated by IDA or ERK, with
 // the torques given as constants or by a table (simulate_inputs.hpp), its summary on stdout
-// (text or JSON) and, with --csv FILE, every output sample in FILE.
+// (text or JSON), with --csv FILE every output sample in FILE and with --animation FILE.html
+// the run as a 3D animation in one self-contained web page (whipple/animation/animation_page.hpp).
 #pragma once
 
 #include <optional>
@@ -38,6 +39,7 @@ struct SimulateOptions {
   std::string inputs;                    ///< CSV table of torques against time (input_table.hpp); none if empty
 
   std::string csv;                          ///< file for the samples; none if empty
+  std::string animation;                    ///< file for the animation page (HTML); none if empty
   OutputFormat format{OutputFormat::text};  ///< text or json summary
 };
 
@@ -55,14 +57,16 @@ struct SimulateResult {
   std::string failure;
 };
 
-/// Runs the simulation; writes the CSV (whole, through a temporary file and a rename) and
-/// returns the summary. A run that fell or failed still returns its summary and writes the
-/// samples up to its end.
+/// Runs the simulation; writes the CSV, then the animation page (each whole, through a
+/// temporary file and a rename) and returns the summary. A run that fell or failed still
+/// returns its summary and writes the samples up to its end. The CSV is written before the
+/// page, so that a page that cannot be written leaves it in place.
 /// @throws ParameterError for a bicycle that cannot be loaded; InputTableError for an inputs
 ///   file that cannot be read or breaks a rule; UsageError (naming the option) for an option
 ///   the simulation refuses, a torque given both as a constant and by the inputs file, a
 ///   bicycle the nonlinear model cannot represent or an initial state with no configuration;
-///   OutputError if the CSV cannot be written.
+///   OutputError if the CSV cannot be written; UsageError naming --animation when the page
+///   cannot be made (three.js missing) or written.
 SimulateResult simulate_command(const SimulateOptions& options);
 
 /// `whipple simulate` registered on `app`, its options read into a SimulateOptions (their
