@@ -7,7 +7,7 @@ include(GoogleTest)
 # the sources.
 #
 # The programs are unity builds as every target is (CMakeLists.txt), in batches of 12 sources
-# (the fast program's 34 in three even batches): GoogleTest's headers and templates are common
+# (the fast program's 35 in three batches): GoogleTest's headers and templates are common
 # to all of them, and a batch compiles them once (docs/performance.md, "Build times").
 function(whipple_add_test_program name label)
   cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "SOURCES;LIBRARIES")
@@ -50,7 +50,10 @@ whipple_add_test_program(whipple_tests_fast fast
     # Steady turns; the report model of `whipple validate`; studies.
     test_turns.cpp test_turn_simulation.cpp test_validate_report.cpp test_validate_oscillation.cpp
     test_study_description.cpp test_study_database.cpp
-  LIBRARIES whipple::validation whipple::uncertainty whipple::turns whipple::study whipple::integrators SQLite::SQLite3
+    # The animation page's drawn bodies against the model's kinematics.
+    test_animation_scene.cpp
+  LIBRARIES whipple::validation whipple::uncertainty whipple::turns whipple::study whipple::integrators
+            whipple::animation SQLite::SQLite3
             nlohmann_json::nlohmann_json whipple_test_reference whipple_test_simulation)
 target_compile_definitions(whipple_tests_fast PRIVATE WHIPPLE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
@@ -58,7 +61,7 @@ target_compile_definitions(whipple_tests_fast PRIVATE WHIPPLE_TEST_DATA_DIR="${C
 whipple_add_test_program(whipple_tests_cli cli
   SOURCES test_cli.cpp test_cli_eom.cpp test_cli_uncertainty.cpp test_cli_measured_inertia.cpp
           test_linearization_cli.cpp test_simulation_cli.cpp test_simulation_torques_cli.cpp
-          test_turn_cli.cpp test_study_cli.cpp
+          test_turn_cli.cpp test_study_cli.cpp test_animation_cli.cpp
   LIBRARIES whipple::validation whipple::uncertainty whipple::turns whipple::study
             nlohmann_json::nlohmann_json SQLite::SQLite3)
 target_compile_definitions(whipple_tests_cli PRIVATE WHIPPLE_EXECUTABLE="$<TARGET_FILE:whipple>"
@@ -102,3 +105,17 @@ if(WHIPPLE_PYTHON)
     endforeach()
   endif()
 endif()
+
+# The animation page in headless Chromium (pytest and selenium, tests/browser), label browser:
+# Debian's chromium, chromium-driver and python3-selenium (.ci/install-dependencies). Where they
+# are missing the tests fail rather than skip (docs/animation.md, "Tests").
+if(DEFINED Python3_EXECUTABLE)
+  set(whipple_browser_python ${Python3_EXECUTABLE})
+else()
+  set(whipple_browser_python python3)
+endif()
+add_test(NAME browser_animation_page
+         COMMAND ${whipple_browser_python} -m pytest -p no:cacheprovider -q
+                 ${CMAKE_CURRENT_SOURCE_DIR}/browser/test_animation_page.py)
+set_tests_properties(browser_animation_page PROPERTIES LABELS browser TIMEOUT 600
+                     ENVIRONMENT "WHIPPLE_EXECUTABLE=$<TARGET_FILE:whipple>")
