@@ -13,6 +13,7 @@ whipple_add_benchmark(bench_linearization whipple::nonlinear)
 whipple_add_benchmark(bench_study whipple::study)
 whipple_add_benchmark(bench_turns whipple::turns)
 whipple_add_benchmark(bench_uncertainty whipple::uncertainty)
+whipple_add_benchmark(bench_animation whipple::animation)
 
 # Not a Google Benchmark: the count of failed runs and event differences over random starts
 # (stress_simulation.cpp), run by hand.
