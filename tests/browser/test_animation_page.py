@@ -99,8 +99,8 @@ def pages(tmp_path_factory):
     return made
 
 
-@pytest.fixture(scope="module")
-def browser():
+def start_browser():
+    """Headless Chromium with the network off: every connection goes to a proxy on a closed port."""
     # Fail, not skip, where the browser is missing: these tests are the page's only check.
     assert os.path.exists(CHROMIUM), f"{CHROMIUM} is missing (Debian: chromium)"
     assert os.path.exists(CHROMEDRIVER), f"{CHROMEDRIVER} is missing (Debian: chromium-driver)"
@@ -112,12 +112,18 @@ def browser():
     options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
     driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
     driver.set_script_timeout(60)
+    return driver
+
+
+@pytest.fixture(scope="module")
+def browser():
+    driver = start_browser()
     yield driver
     driver.quit()
 
 
 def load(browser, page):
-    browser.get(pathlib.Path(page).as_uri())
+    browser.get(pathlib.Path(page).resolve().as_uri())
     browser.execute_async_script(
         "const done = arguments[arguments.length - 1];"
         "window.whippleViewer.ready.then(() => done(true), (e) => done(String(e)));")
@@ -190,3 +196,16 @@ def test_play_advances_and_pause_stops_the_shown_time(browser, pages):
     t_paused = browser.execute_script("return window.whippleViewer.pose().t;")
     time.sleep(0.3)
     assert browser.execute_script("return window.whippleViewer.pose().t;") == t_paused
+
+
+if __name__ == "__main__":
+    # The README's picture, taken by this file's browser (docs/README.md, "Regenerating them"):
+    # /usr/bin/python3 tests/browser/test_animation_page.py PAGE.html SHOT.png
+    import sys
+    driver = start_browser()
+    try:
+        assert load(driver, sys.argv[1]) == []
+        driver.execute_script("document.querySelector('[data-view=behind]').click(); window.whippleViewer.seek(2.5);")
+        driver.save_screenshot(sys.argv[2])
+    finally:
+        driver.quit()
