@@ -17,8 +17,8 @@ std::string format_short(double value);
 /// "-3", "0" for a value that rounds to zero of either sign): for data written to a resolution.
 std::string format_fixed(double value, int decimals);
 
-/// `value` rounded to `digits` significant digits in the shortest of the fixed and
-/// scientific forms ("1.5e-10", "4.6"): for readouts.
+/// `value` rounded to `digits` significant digits, fixed or scientific as printf's %g chooses,
+/// without trailing zeros ("1.5e-10", "4.6"): for readouts.
 std::string format_significant(double value, int digits);
 
 /// The double spelled by all of `token` (an optional leading '+' is allowed), correctly
