@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The installed package as a user gets it: `cmake --install` into a temporary prefix; no
 # installed file holds the path of the source or build tree; examples/ configured, built and
-# run against the prefix alone; the installed `whipple validate` run from another folder; a
+# run against the prefix alone; the installed `whipple validate` and `whipple simulate
+# --animation` (its page template from share/whipple) run from another folder; a
 # copy of the program without its data refused with a clear message; with a Python, the
 # installed module imported from the prefix alone.
 # Usage: install_test.sh <build dir> <source dir> <CMake generator> <C++ compiler>
@@ -16,7 +17,8 @@ unset WHIPPLE_SHARE_DIR
 
 cmake --install "$build" --prefix "$prefix" >"$work/install.log"
 for layout in bin/whipple include/whipple/simulation/simulation.hpp lib/cmake/whipple/whipple-config.cmake \
-              share/whipple/plot_figures.py share/whipple/data/reference share/whipple/data/bicycles; do
+              share/whipple/plot_figures.py share/whipple/viewer.html share/whipple/data/reference \
+              share/whipple/data/bicycles; do
   [ -e "$prefix/$layout" ] || { echo "install_test: $layout is not installed" >&2; exit 1; }
 done
 if found=$(grep -rlF -e "$source" -e "$build" "$prefix"); then
@@ -50,6 +52,9 @@ cd "$work/elsewhere"
 "$prefix/bin/whipple" validate --output report 2>"$work/validate.log" | tail -n 3
 [ -s report/report.md ] && [ -s report/report.json ] || { echo "install_test: no report written" >&2; exit 1; }
 echo "installed whipple validate: every check passed, report written in another folder"
+"$prefix/bin/whipple" simulate --duration 0.5 --animation page.html >/dev/null
+grep -q 'id="whipple-run"' page.html || { echo "install_test: the installed whipple wrote no animation page" >&2; exit 1; }
+echo "installed whipple simulate --animation: the page written in another folder"
 
 # A copy of the program away from its share/whipple is refused with a message naming the
 # variable that points it to the data (exit status 2, bad input), not a crash.
