@@ -1,9 +1,10 @@
 """The animation page of `whipple simulate --animation` in headless Chromium with the network
 off (a proxy that refuses every connection): the page of the section 8 run and of a run that
 falls loads without a console error; after seek(t) at 10 sample times, the pose read back from
-the drawn objects (window.whippleViewer.pose()) is the CSV's sample at t; a screenshot holds the
-colours of the wheels and frames; play advances the shown time. Chromium, chromedriver and
-selenium are required: where they are missing these tests fail (docs/animation.md, "Tests")."""
+the drawn objects (window.whippleViewer.pose()) is the CSV's sample at t, and between two
+samples the rear contact lies between theirs; a screenshot holds the colours of the wheels and
+frames; play advances the shown time. Chromium, chromedriver and selenium are required: where
+they are missing these tests fail (docs/animation.md, "Tests")."""
 import csv
 import json
 import math
@@ -160,6 +161,23 @@ def test_drawn_pose_is_the_csv_sample_after_seek(browser, pages, run):
         for i in range(3):
             assert abs(pose["front_contact"][i] - front[i]) < POSITION_TOLERANCE, f"{where}: front contact"
             assert abs(pose["rear_wheel_centre"][i] - rear_centre[i]) < POSITION_TOLERANCE, f"{where}: rear hub"
+
+
+@pytest.mark.parametrize("run", RUNS)
+def test_seek_between_samples_shows_a_state_between_them(browser, pages, run):
+    page, samples = pages[run]
+    assert load(browser, page) == []
+    for k in (0, len(samples) // 2, len(samples) - 2):
+        a, b = samples[k], samples[k + 1]
+        pose = browser.execute_script("window.whippleViewer.seek(arguments[0]); return window.whippleViewer.pose();",
+                                      0.5 * (a["t"] + b["t"]))
+        where = f"{run}, between t = {a['t']} and {b['t']}"
+        assert pose["t"] == 0.5 * (a["t"] + b["t"]), where
+        # Positions are interpolated linearly: each lies between the two samples' (to the
+        # rounding of the page's data).
+        for value, name in ((pose["rear_contact"][0], "x_P"), (pose["rear_contact"][1], "y_P")):
+            low, high = sorted((a[name], b[name]))
+            assert low - POSITION_TOLERANCE <= value <= high + POSITION_TOLERANCE, f"{where}: {name} = {value}"
 
 
 def test_screenshot_shows_the_wheels_and_frames(browser, pages, tmp_path):
