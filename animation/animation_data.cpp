@@ -60,20 +60,6 @@ const char* wheel_of(FallEvent event) {
   return "";
 }
 
-const char* name_of(FallEvent event) {
-  switch (event) {
-    case FallEvent::lean_limit:
-      return "lean_limit";
-    case FallEvent::rear_lift_off:
-      return "rear_lift_off";
-    case FallEvent::front_lift_off:
-      return "front_lift_off";
-    case FallEvent::none:
-      break;
-  }
-  return "none";
-}
-
 nlohmann::json vector_json(const Eigen::Vector3d& p) { return {p[0], p[1], p[2]}; }
 
 nlohmann::json tubes_json(const std::vector<Tube>& tubes) {
@@ -97,7 +83,7 @@ std::string animation_data(const std::string& bicycle, const BicycleParameters& 
       {"bicycle", bicycle},
       {"status",
        {{"status", to_string(summary.status)},
-        {"fall_event", name_of(summary.fall_event)},
+        {"fall_event", to_string(summary.fall_event)},
         {"wheel", wheel_of(summary.fall_event)},
         {"message", summary.message},
         {"t_end", samples.back().t}}},

@@ -26,6 +26,20 @@ const char* to_string(SimulationStatus status) {
   return "unknown";
 }
 
+const char* to_string(FallEvent event) {
+  switch (event) {
+    case FallEvent::none:
+      return "none";
+    case FallEvent::lean_limit:
+      return "lean_limit";
+    case FallEvent::rear_lift_off:
+      return "rear_lift_off";
+    case FallEvent::front_lift_off:
+      return "front_lift_off";
+  }
+  return "unknown";
+}
+
 namespace detail {
 
 namespace {

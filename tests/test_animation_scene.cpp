@@ -95,6 +95,8 @@ TEST(AnimationScene, DrawnPointsAreTheModelsInARunThatFalls) {
   const nlohmann::json data =
       nlohmann::json::parse(animation::animation_data("benchmark", benchmark_bicycle().values, run));
   EXPECT_EQ(data.at("status").at("status"), "fell");
+  EXPECT_EQ(data.at("status").at("fall_event"), "front_lift_off");
+  EXPECT_EQ(data.at("status").at("wheel"), "front");
   EXPECT_EQ(data.at("status").at("t_end").get<double>(), run.trajectory.back().t);
 }
 

@@ -29,6 +29,9 @@ enum class FallEvent {
   front_lift_off,  ///< the front wheel's normal force turned negative
 };
 
+/// "none", "lean_limit", "rear_lift_off", "front_lift_off".
+const char* to_string(FallEvent event);
+
 /// Energy over the run (with zero inputs the model is conservative).
 struct EnergySummary {
   double initial{};             ///< total energy at t = 0 [J]
