@@ -12,6 +12,7 @@ add_executable(whipple
   validate_command.cpp
   simulate_command.cpp
   simulate_inputs.cpp
+  animation_output.cpp
   eom_command.cpp
   study_command.cpp
   contact_forces_output.cpp

@@ -7,14 +7,13 @@
 #include <memory>
 #include <utility>
 
+#include "animation_output.hpp"
 #include "bicycle_loading.hpp"
 #include "cli_options.hpp"
 #include "simulate_inputs.hpp"
 #include "text_format.hpp"
 #include "usage_error.hpp"
-#include "whipple/animation/animation_page.hpp"
 #include "whipple/common/atomic_file.hpp"
-#include "whipple/common/concat.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
 #include "whipple/output/nonlinear_json.hpp"
 #include "whipple/output/trajectory_columns.hpp"
@@ -101,13 +100,7 @@ SimulateResult simulate_command(const SimulateOptions& options) {
     }
   }();
   if (!options.csv.empty()) write_file_atomically(options.csv, output::trajectory_csv(result.trajectory));
-  if (!options.animation.empty()) {
-    try {
-      animation::write_animation_page(options.animation, bicycle.name, bicycle.values, result);
-    } catch (const InputError& error) {
-      throw UsageError(concat({"--animation: ", error.what()}));
-    }
-  }
+  if (!options.animation.empty()) write_command_animation(options.animation, bicycle, result);
   const bool failed = result.summary.status == SimulationStatus::failed;
   return {options.format == OutputFormat::json
               ? output::to_json_text(output::simulation_json(bicycle.name, result.summary))
