@@ -22,6 +22,10 @@ ValidateResult validate_command(const ValidateCommandOptions& options) {
     std::cerr << "whipple validate [" << ++step << "] " << line << std::endl;
   };
   const validation::Report report = validation::validate(run);
+  // An optional output: validate still succeeds, and says so once on stderr (and in report.md).
+  if (!report.animation_page_missing.empty())
+    std::cerr << "whipple validate: the animation page figure4.html was not written: " << report.animation_page_missing
+              << std::endl;
   std::string out = validation::report_text(report);
   out += "report: " + (run.output_dir / "report.md").string() + ", " + (run.output_dir / "report.json").string() + "\n";
   return {out, report.pass() ? 0 : 1};

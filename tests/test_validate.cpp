@@ -134,6 +134,14 @@ TEST_F(ValidateCommand, WritesTheReportsWholeAndReportsProgress) {
   EXPECT_NE(read_file(dir_ / "stdout").find("checks in"), std::string::npos);
 }
 
+TEST_F(ValidateCommand, WritesTheSection8PageBesideFigure4AndLinksIt) {
+  const std::string page = read_file(dir_ / "out" / "figure4.html");
+  EXPECT_NE(page.find("id=\"whipple-run\""), std::string::npos) << "the run's data in the page";
+  EXPECT_NE(page.find("REVISION=\"111\""), std::string::npos) << "three.js r111 inlined";
+  EXPECT_EQ(report().at("animation_page"), "figure4.html");
+  EXPECT_NE(read_file(dir_ / "out" / "report.md").find("](figure4.html)"), std::string::npos);
+}
+
 }  // namespace
 
 namespace {
@@ -198,6 +206,33 @@ TEST_F(TamperedReference, AMissingReferenceFileExitsTwoNamingIt) {
   const std::string err = read_file(dir_ / "stderr");
   EXPECT_NE(err.find("benchmark_table2a.json"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(dir_ / "out" / "report.json"));
+}
+
+/// The page is optional: without three.js validate still passes, writes no page (none of an
+/// earlier run left either) and says why once, on stderr and in report.md.
+TEST(ValidateWithoutThreeJs, SucceedsAndSaysThePageWasNotWritten) {
+  const fs::path dir = fs::temp_directory_path() / ("whipple_validate_no_three_" + std::to_string(::getpid()));
+  fs::create_directories(dir / "no-three");
+  fs::create_directories(dir / "out");
+  std::ofstream(dir / "out" / "figure4.html") << "an earlier run's page";
+  ::setenv("WHIPPLE_THREE_DIR", (dir / "no-three").c_str(), 1);
+  const int status = run_validate("--output " + (dir / "out").string(), dir);
+  ::unsetenv("WHIPPLE_THREE_DIR");
+  const std::string err = read_file(dir / "stderr");
+  EXPECT_EQ(status, 0) << err;
+  EXPECT_FALSE(fs::exists(dir / "out" / "figure4.html"));
+  std::size_t lines = 0;
+  std::istringstream in(err);
+  for (std::string line; std::getline(in, line);) {
+    if (line.find("figure4.html was not written") == std::string::npos) continue;
+    ++lines;
+    EXPECT_NE(line.find("three.min.js"), std::string::npos) << line;
+  }
+  EXPECT_EQ(lines, 1u) << err;
+  const std::string markdown = read_file(dir / "out" / "report.md");
+  EXPECT_NE(markdown.find("animation page was not written: "), std::string::npos);
+  EXPECT_EQ(markdown.find("](figure4.html)"), std::string::npos);
+  fs::remove_all(dir);
 }
 
 }  // namespace

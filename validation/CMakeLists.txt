@@ -18,4 +18,4 @@ whipple_add_library(validation
 )
 target_link_libraries(whipple_validation
   PUBLIC whipple::linear whipple::simulation
-  PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+  PRIVATE whipple::animation $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)

@@ -26,6 +26,8 @@ std::string report_json(const Report& report) {
                       {"pass", report.pass()},
                       {"sections", sections},
                       {"figures", report.figures},
+                      {"animation_page", report.animation_page},
+                      {"animation_page_missing", report.animation_page_missing},
                       {"notes", report.notes}};
   return document.dump(2) + "\n";
 }

@@ -53,6 +53,16 @@ std::string overall(const Report& report) {
   return out;
 }
 
+/// The line on the section 8 run's animation page: its link, or why it was not written.
+std::string animation_page_markdown(const Report& report) {
+  if (!report.animation_page.empty())
+    return concat({"The section 8 run as a 3D animation: [", report.animation_page, "](", report.animation_page,
+                   ") (a self-contained page: open it in a browser).\n\n"});
+  if (!report.animation_page_missing.empty())
+    return concat({"The section 8 run's animation page was not written: ", report.animation_page_missing, "\n\n"});
+  return "";
+}
+
 }  // namespace
 
 std::string summary_markdown(const Report& report) {
@@ -80,11 +90,13 @@ std::string report_markdown(const Report& report) {
     out += table_row({"quantity", "paper", "whipple", "digits", "threshold", "result"}) + table_rule(6);
     for (const Check& c : s.checks) out += table_row(check_cells(c));
   }
-  if (!report.figures.empty()) {
+  const std::string page = animation_page_markdown(report);
+  if (!report.figures.empty() || !page.empty()) {
     out += "\n## Figures\n\n";
     for (const std::string& figure : report.figures) {
       if (figure.ends_with(".png")) out += concat({"![", figure, "](", figure, ")\n\n"});
     }
+    out += page;
   }
   if (!report.notes.empty()) {
     out += "\n## Notes and tolerances\n\n";

@@ -8,6 +8,7 @@
 #include "linearization_checks.hpp"
 #include "nonlinear_checks.hpp"
 #include "nonlinear_figures.hpp"
+#include "whipple/animation/animation_page.hpp"
 #include "whipple/common/atomic_file.hpp"
 #include "whipple/common/build_info.hpp"
 #include "whipple/common/concat.hpp"
@@ -24,6 +25,8 @@
 namespace whipple::validation {
 namespace {
 
+constexpr const char* kAnimationPage = "figure4.html";
+
 void append(std::vector<Section>& to, std::vector<Section> sections) {
   for (Section& s : sections) to.push_back(std::move(s));
 }
@@ -32,6 +35,25 @@ std::string parameters_text(const ParameterSet& bicycle) {
   std::ostringstream out;
   write_parameters_text(out, bicycle);
   return out.str();
+}
+
+/// The section 8 run's page (docs/animation.md), an optional output: where three.js or the
+/// viewer cannot be read (an InputError of animation_page) the report says why and validate
+/// goes on, with no page of an earlier run left beside the new report. A page that cannot be
+/// written (OutputError) is an error, as for every other file of the report.
+void write_section8_page(const std::filesystem::path& directory, const ParameterSet& bicycle,
+                         const SimulationResult& run, Report& report) {
+  const std::filesystem::path path = directory / kAnimationPage;
+  try {
+    animation::write_animation_page(path, bicycle.name, bicycle.values, run);
+    report.animation_page = kAnimationPage;
+  } catch (const OutputError&) {
+    throw;
+  } catch (const InputError& error) {
+    report.animation_page_missing = error.what();
+    std::error_code ignored;
+    std::filesystem::remove(path, ignored);
+  }
 }
 
 }  // namespace
@@ -88,6 +110,9 @@ Report validate(const ValidateOptions& options) {
 
   progress("drawing the figures (matplotlib)");
   report.figures = draw_figures(options.output_dir, figures, find_python(options.python));
+
+  progress(concat({"the section 8 run's animation page: ", kAnimationPage}));
+  write_section8_page(options.output_dir, benchmark, runs.section8, report);
 
   progress("writing report.md and report.json");
   write_file_atomically(options.output_dir / "report.json", report_json(report));

@@ -70,7 +70,12 @@ struct Report {
   std::string commit;  ///< git commit of the source tree, or "unknown"
   std::string date;    ///< UTC, ISO 8601
   std::vector<Section> sections;
-  std::vector<std::string> figures;   ///< file names of the figures, relative to the output dir
+  std::vector<std::string> figures;  ///< file names of the figures, relative to the output dir
+  /// The section 8 run's animation page (docs/animation.md), relative to the output dir; empty
+  /// when it was not written.
+  std::string animation_page;
+  /// Why the animation page was not written (one line: three.js missing); empty when it was.
+  std::string animation_page_missing;
   std::vector<std::string> notes;     ///< tolerances of the runs, what is left out and why
   std::vector<NamedText> parameters;  ///< the parameters of each bicycle used
 
