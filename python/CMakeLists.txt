@@ -16,5 +16,5 @@ pybind11_add_module(whipple_python NO_EXTRAS  # no LTO: the libraries linked in 
 )
 set_target_properties(whipple_python PROPERTIES OUTPUT_NAME whipple)
 target_include_directories(whipple_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(whipple_python PRIVATE whipple::output whipple::study whipple_options)
+target_link_libraries(whipple_python PRIVATE whipple::animation whipple::output whipple::study whipple_options)
 install(TARGETS whipple_python LIBRARY DESTINATION ${WHIPPLE_PYTHON_INSTALL_DIR})

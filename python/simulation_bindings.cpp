@@ -1,20 +1,25 @@
 // whipple.simulate: a run of the nonlinear bicycle (whipple/simulation/simulation.hpp) with the
 // GIL released, Ctrl-C honoured at every output sample, torques given as constants, by a
 // table (the rules of `whipple simulate --inputs`) or by a Python function of (t, q, u); the
-// result's columns those of `simulate --csv`, its summary that of `simulate --json`.
+// result's columns those of `simulate --csv`, its summary that of `simulate --json`, its
+// animation page that of `simulate --animation` (to_html, and _repr_html_ for Jupyter).
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include "arrays.hpp"
 #include "bindings.hpp"
 #include "python_error.hpp"
 #include "python_json.hpp"
+#include "whipple/animation/animation_page.hpp"
 #include "whipple/common/concat.hpp"
 #include "whipple/common/number_text.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
@@ -125,10 +130,40 @@ struct Simulation {
   py::dict units;
   py::dict summary;
   std::size_t samples{};
+  /// The run itself and its bicycle, for its animation page (whipple/animation/animation_page.hpp).
+  std::shared_ptr<const SimulationResult> run;
+  std::string bicycle;
+  BicycleParameters parameters;
 };
 
-Simulation make_simulation(const std::string& bicycle, const SimulationResult& result) {
+/// `text` inside a double-quoted HTML attribute: & and " spelt as character references
+/// (HTML Living Standard, "Attributes": the value holds no ambiguous ampersand and no ").
+std::string attribute_text(const std::string& text) {
+  std::string out;
+  out.reserve(text.size() + text.size() / 16);
+  for (const char c : text) {
+    if (c == '&')
+      out += "&amp;";
+    else if (c == '"')
+      out += "&quot;";
+    else
+      out += c;
+  }
+  return out;
+}
+
+/// The run's page for Jupyter: an iframe whose srcdoc is the whole page, so that its document,
+/// styles and window.whippleViewer stay its own beside the notebook's and other runs' pages
+/// (docs/python.md, "The animation page").
+std::string page_iframe(const Simulation& s) {
+  return concat({"<iframe style=\"width: 100%; height: 600px; border: 0\" srcdoc=\"",
+                 attribute_text(animation::animation_page(s.bicycle, s.parameters, *s.run)), "\"></iframe>"});
+}
+
+Simulation make_simulation(const ParameterSet& bicycle, SimulationResult result) {
   Simulation simulation;
+  simulation.bicycle = bicycle.name;
+  simulation.parameters = bicycle.values;
   simulation.samples = result.trajectory.size();
   for (const output::TrajectoryColumn& column : output::trajectory_columns()) {
     py::array_t<double> values(static_cast<py::ssize_t>(result.trajectory.size()));
@@ -137,7 +172,8 @@ Simulation make_simulation(const std::string& bicycle, const SimulationResult& r
     simulation.columns[py::str(column.name)] = values;
     simulation.units[py::str(column.name)] = column.unit;
   }
-  simulation.summary = to_python(output::simulation_json(bicycle, result.summary));
+  simulation.summary = to_python(output::simulation_json(bicycle.name, result.summary));
+  simulation.run = std::make_shared<const SimulationResult>(std::move(result));
   return simulation;
 }
 
@@ -214,7 +250,7 @@ Simulation simulate_bicycle(const ParameterSet& bicycle, double speed, double le
     throw;
   }
   error->raise();
-  return make_simulation(bicycle.name, result);
+  return make_simulation(bicycle, std::move(result));
 }
 
 }  // namespace
@@ -249,6 +285,16 @@ and final samples, energy drift, residuals).)doc")
            })
       .def("__contains__", [](const Simulation& s, const std::string& name) { return s.columns.contains(name); })
       .def("__len__", [](const Simulation& s) { return s.samples; })
+      .def(
+          "to_html",
+          [](const Simulation& s, const std::filesystem::path& path) {
+            animation::write_animation_page(path, s.bicycle, s.parameters, *s.run);
+          },
+          py::arg("path"),
+          "writes the run's animation page to path: the page of `whipple simulate --animation` for the same "
+          "input, byte for byte (docs/animation.md)")
+      .def("_repr_html_", &page_iframe,
+           "the animation page in an iframe (srcdoc): how Jupyter shows a Simulation (docs/python.md)")
       .def("__repr__", [](const Simulation& s) {
         return concat({"<whipple.Simulation ", py::str(s.summary["status"]).cast<std::string>(), ", ",
                        std::to_string(s.samples), " samples>"});
