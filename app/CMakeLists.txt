@@ -20,6 +20,7 @@ add_executable(whipple
   bicycle_loading.cpp
   turn_output.cpp
   turn_command.cpp
+  turn_animation.cpp
   turns_command.cpp
   turn_figures.cpp
   progress_meter.cpp

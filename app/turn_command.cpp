@@ -14,6 +14,7 @@
 #include "cli_options.hpp"
 #include "contact_forces_output.hpp"
 #include "text_format.hpp"
+#include "turn_animation.hpp"
 #include "turn_output.hpp"
 #include "usage_error.hpp"
 #include "whipple/common/concat.hpp"
@@ -100,7 +101,7 @@ DifferentiationMethod parse_turn_method(const std::string& text) {
   throw UsageError("turn --method: '" + text + "' is not one of ad, fd");
 }
 
-std::string turn_command(const TurnOptions& options) {
+CommandOutput turn_command(const TurnOptions& options) {
   const ParameterSet bicycle = load_command_bicycle(options.bicycle, options.accept_measured_inertia);
   const WhippleModel model = nonlinear_model(bicycle);
   const std::vector<Given> given = given_quantities(options);
@@ -118,9 +119,12 @@ std::string turn_command(const TurnOptions& options) {
       throw NonlinearModelError(concat({bicycle.name, ": ", error.what()}));
     }
   }();
-  return options.format == OutputFormat::json
-             ? output::to_json_text(output::turn_search_json(bicycle.name, options.method, request, search))
-             : search_text(bicycle.name, given, search);
+  std::string out = options.format == OutputFormat::json
+                        ? output::to_json_text(output::turn_search_json(bicycle.name, options.method, request, search))
+                        : search_text(bicycle.name, given, search);
+  if (options.animation.empty()) return CommandOutput(std::move(out));
+  SimulateResult run = animate_turn(options, search);
+  return CommandOutput(std::move(out), run.status, std::move(run.failure));
 }
 
 void add_turn_command(CLI::App& app, ChosenCommand& chosen) {
@@ -145,10 +149,24 @@ void add_turn_command(CLI::App& app, ChosenCommand& chosen) {
       "--method", [&turn](const std::string& text) { turn.method = parse_turn_method(text); },
       "the linearization about each turn: ad (automatic differentiation, default) or fd (central differences)");
   add_format_flags(command, turn.format, false);
+  auto* animation = command->add_option(
+      "--animation", turn.animation,
+      "run `simulate` from a turn found (its lean, steer, speed and steer torque) and write the run as a 3D "
+      "animation to FILE.html");
+  command->add_option("--duration", turn.duration, "length of the --animation run [s]")
+      ->check(kFinite)
+      ->capture_default_str()
+      ->needs(animation);
+  command
+      ->add_option_function<long>(
+          "--turn", [&turn](long n) { turn.turn = n; },
+          "the turn the --animation run starts from, 1-based as listed (needed when several are found)")
+      ->needs(animation);
   command->footer(
       "Give two of --lean, --steer, --speed, --steer-torque, --lean or --steer among them. "
-      "No turn is not an error: exit status 0 with the reason.");
-  command->callback([options, &chosen] { chosen.run = [options] { return CommandOutput(turn_command(*options)); }; });
+      "No turn is not an error: exit status 0 with the reason (with --animation: status 2, no turn to start "
+      "from). With --animation, exit status 3 when the run's integrator failed.");
+  command->callback([options, &chosen] { chosen.run = [options] { return turn_command(*options); }; });
 }
 
 }  // namespace whipple::app

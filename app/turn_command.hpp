@@ -1,12 +1,16 @@
 // `whipple turn`: the steady turns of the nonlinear Whipple bicycle that match two given
 // quantities among lean, steer, speed and steer torque (whipple/turns/turn_search.hpp), each
-// with its rates, radius, contact forces and the eigenvalues of the linearization about it.
+// with its rates, radius, contact forces and the eigenvalues of the linearization about it;
+// with --animation FILE.html, the run of `simulate` started on one of them as its animation
+// page (turn_animation.hpp).
 #pragma once
 
 #include <optional>
 #include <string>
 
+#include "cli_options.hpp"      // CommandOutput
 #include "linear_commands.hpp"  // OutputFormat
+#include "simulate_command.hpp"
 #include "whipple/nonlinear/linearization.hpp"
 
 namespace CLI {
@@ -14,8 +18,6 @@ class App;
 }  // namespace CLI
 
 namespace whipple::app {
-
-struct ChosenCommand;  // app/cli_options.hpp
 
 struct TurnOptions {
   std::string bicycle{"benchmark"};      ///< built-in name or parameter file path
@@ -27,17 +29,23 @@ struct TurnOptions {
   /// How the linearization about each turn is differentiated (its eigenvalues, "stable").
   DifferentiationMethod method{DifferentiationMethod::automatic};
   OutputFormat format{OutputFormat::text};
+  /// --animation FILE.html: the page of `simulate` started on a turn found (turn_animation.hpp);
+  /// none if empty.
+  std::string animation;
+  double duration = SimulateOptions{}.duration;  ///< --duration: the run's length [s]
+  std::optional<long> turn;                      ///< --turn N (1-based): the turn it starts on
 };
 
 /// "ad" or "fd". @throws UsageError naming the option otherwise.
 DifferentiationMethod parse_turn_method(const std::string& text);
 
-/// The turns, or the reason there is none (not an error: exit status 0).
+/// The turns, or the reason there is none (not an error: exit status 0); with --animation the
+/// page written and the run's status (kSimulationFailedStatus when the integrator failed).
 /// @throws ParameterError for a bicycle that cannot be loaded; NonlinearModelError naming a
 ///   bicycle the nonlinear model cannot represent; UsageError "turn --OPTION: ..." for a
 ///   request the search refuses (not two given, neither angle, lean or steer out of range)
-///   and for given angles that put the front wheel off the ground.
-std::string turn_command(const TurnOptions& options);
+///   and for given angles that put the front wheel off the ground; as animate_turn.
+CommandOutput turn_command(const TurnOptions& options);
 
 /// `whipple turn` registered on `app`, its options read into a TurnOptions; its callback
 /// leaves turn_command's run in `chosen`.
