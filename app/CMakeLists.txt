@@ -15,6 +15,7 @@ add_executable(whipple
   animation_output.cpp
   eom_command.cpp
   study_command.cpp
+  study_show.cpp
   contact_forces_output.cpp
   bicycle_model.cpp
   bicycle_loading.cpp

@@ -13,6 +13,7 @@
 #include "progress_meter.hpp"
 #include "simulate_command.hpp"  // kSimulationFailedStatus
 #include "speed_list.hpp"
+#include "study_show.hpp"
 #include "usage_error.hpp"
 #include "whipple/common/atomic_file.hpp"
 #include "whipple/common/concat.hpp"
@@ -292,6 +293,7 @@ struct StudyCommandLine {
   std::string export_dir;    ///< study export DIR
   std::string export_csv;    ///< study export --csv FILE
   std::string export_where;  ///< study export --where EXPR
+  StudyShowOptions show;     ///< study show DIR --run K [--animation FILE]
 };
 
 }  // namespace
@@ -358,7 +360,7 @@ void add_study_command(CLI::App& app, ChosenCommand& chosen) {
       "Exit status: 0 when the study ran (whatever its outcomes), 2 for refused input or a "
       "folder that holds another study, 3 when a run ended failed.");
   command->callback([line, &chosen] {
-    if (chosen.run) return;  // --example, or study status or export (their callbacks run first)
+    if (chosen.run) return;  // --example, or study status, show or export (their callbacks run first)
     chosen.run = [line] {
       StudyResult result = study_command(line->study);
       return CommandOutput(std::move(result.output), result.status, std::move(result.failure));
@@ -370,6 +372,21 @@ void add_study_command(CLI::App& app, ChosenCommand& chosen) {
   status_command->add_option("dir", line->status_dir, "the study's folder")->required();
   status_command->callback(
       [line, &chosen] { chosen.run = [line] { return CommandOutput(study_status_command(line->status_dir)); }; });
+  auto* show_command = command->add_subcommand(
+      "show", "run one run of a study again from its description, checked bit for bit against its row");
+  show_command->add_option("dir", line->show.dir, "the study's folder")->required();
+  show_command->add_option("--run", line->show.run, "the run's index (as in the runs' CSV), from 0")->required();
+  show_command->add_option("--animation", line->show.animation,
+                           "write the run as a 3D animation to FILE.html (docs/animation.md)");
+  show_command->footer(
+      "Exit status: 0 when the rerun's row is the database's, 3 when it differs (no page written), 2 for a run "
+      "the study does not have.");
+  show_command->callback([line, &chosen] {
+    chosen.run = [line] {
+      StudyResult result = study_show_command(line->show);
+      return CommandOutput(std::move(result.output), result.status, std::move(result.failure));
+    };
+  });
   auto* export_command = command->add_subcommand("export", "write a study's runs as CSV, units in the header");
   export_command->add_option("dir", line->export_dir, "the study's folder")->required();
   export_command->add_option("--csv", line->export_csv, "the CSV file to write")->required();

@@ -1,7 +1,8 @@
 // `whipple study`: runs a nonlinear initial-condition study into its folder (the SQLite
-// database, the figures), resumes one, exports its rows as CSV, prints an example
-// description. The work is whipple::study's; this file turns options into a description,
-// reports, and registers the subcommand and its own subcommands on the command line.
+// database, the figures), resumes one, exports its rows as CSV, runs one of its runs again
+// (study_show.hpp), prints an example description. The work is whipple::study's; this file
+// turns options into a description, reports, and registers the subcommand and its own
+// subcommands on the command line.
 #pragma once
 
 #include <optional>
@@ -63,9 +64,9 @@ std::string study_status_command(const std::string& dir);
 /// in constant memory through a temporary file and a rename; returns a one-line report.
 std::string study_export_command(const std::string& dir, const std::string& file, const std::string& where = {});
 
-/// `whipple study` registered on `app` with its subcommands `status` and `export`, their
-/// options read into a StudyOptions and the subcommands' arguments; the callback of the one
-/// given (or --example) leaves its work in `chosen`.
+/// `whipple study` registered on `app` with its subcommands `status`, `show` (study_show.hpp)
+/// and `export`, their options read into a StudyOptions and the subcommands' arguments; the
+/// callback of the one given (or --example) leaves its work in `chosen`.
 void add_study_command(CLI::App& app, ChosenCommand& chosen);
 
 }  // namespace whipple::app

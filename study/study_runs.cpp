@@ -52,21 +52,27 @@ std::string text_hash(const std::string& text) {
 
 namespace {
 
-/// The judged run from `start`, stopped once its fate is decided; a start the model cannot
-/// hold (the options are valid) is "refused" with the reason.
-RunRecord judged_run(const StudyDescription& description, const RunStart& start, double max_duration) {
+/// The judged run from `start`, stopped once its fate is decided, with its simulation; a start
+/// the model cannot hold (the options are valid) is "refused" with the reason, and no samples.
+ShownRun judged_simulation(const StudyDescription& description, const RunStart& start, double max_duration) {
+  ShownRun shown;
   try {
     SimulationOptions options = simulation_options(description, start);
     options.duration = max_duration;
     FateWatch watch(options.bicycle, description.rules);
     options.stop_when = [&watch](const TrajectorySample& s) { return watch.observe(s); };
-    return judge_run(simulate(options), watch);
+    shown.simulation = simulate(options);
+    shown.record = judge_run(shown.simulation, watch);
   } catch (const InputError& refused) {
-    RunRecord record;
-    record.outcome = Outcome::refused;
-    record.message = refused.what();
-    return record;
+    shown.record = RunRecord{};
+    shown.record.outcome = Outcome::refused;
+    shown.record.message = refused.what();
   }
+  return shown;
+}
+
+RunRecord judged_run(const StudyDescription& description, const RunStart& start, double max_duration) {
+  return judged_simulation(description, start, max_duration).record;
 }
 
 }  // namespace
@@ -104,14 +110,19 @@ std::string run_hash(const StudyDescription& description, const RunStart& start,
   return text_hash(text + ' ' + what);
 }
 
-RunRecord simulate_run(const StudyDescription& description, long run) {
+ShownRun simulate_run_shown(const StudyDescription& description, long run) {
   const RunStart start = run_start(description, run);
-  RunRecord record = judged_run(description, start, description.max_duration);
+  ShownRun shown = judged_simulation(description, start, description.max_duration);
+  RunRecord& record = shown.record;
   record.run = run;
   record.hash = run_hash(description, start);
   record.bicycle = description.bicycles[start.bicycle].name;
   record.start = start.initial;
-  return record;
+  return shown;
+}
+
+RunRecord simulate_run(const StudyDescription& description, long run) {
+  return simulate_run_shown(description, run).record;
 }
 
 namespace {

@@ -62,7 +62,7 @@ whipple_add_test_program(whipple_tests_cli cli
   SOURCES test_cli.cpp test_cli_eom.cpp test_cli_uncertainty.cpp test_cli_measured_inertia.cpp
           test_linearization_cli.cpp test_simulation_cli.cpp test_simulation_torques_cli.cpp
           test_turn_cli.cpp test_study_cli.cpp test_animation_cli.cpp
-          test_turn_animation_cli.cpp
+          test_turn_animation_cli.cpp test_study_show_cli.cpp
   LIBRARIES whipple::validation whipple::uncertainty whipple::turns whipple::study
             nlohmann_json::nlohmann_json SQLite::SQLite3)
 target_compile_definitions(whipple_tests_cli PRIVATE WHIPPLE_EXECUTABLE="$<TARGET_FILE:whipple>"

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "whipple/simulation/simulation.hpp"
 #include "whipple/simulation/simulation_options.hpp"
 #include "whipple/study/study_description.hpp"
 #include "whipple/study/study_records.hpp"
@@ -41,6 +42,15 @@ std::string boundary_hash(const StudyDescription& description, long task);
 /// it (outcome.hpp). A start the model cannot hold is recorded "refused" with the reason,
 /// never thrown.
 RunRecord simulate_run(const StudyDescription& description, long run);
+
+/// A run of the study with the simulation it was judged on (`whipple study show`).
+struct ShownRun {
+  RunRecord record;             ///< simulate_run's record, bit for bit
+  SimulationResult simulation;  ///< its samples; none for a refused start
+};
+
+/// simulate_run with the simulation kept.
+ShownRun simulate_run_shown(const StudyDescription& description, long run);
 
 /// The boundary at task `task` (0 <= task < boundary_count(): the bicycle slowest, then the
 /// speeds): the start of the study at that speed, pushed by p in [0, max]. The pushes
