@@ -10,15 +10,19 @@ const SteadyTurn& chosen_turn(const TurnSearch& search, const std::optional<long
   const std::size_t count = search.turns.size();
   if (count == 0) throw UsageError(concat({"turn --animation: no steady turn to start from: ", search.no_turn_reason}));
   const std::string range = concat({"1..", std::to_string(count)});
-  if (!turn) {
-    if (count == 1) return search.turns.front();
+  if (!turn && count > 1)
     throw UsageError(concat({"turn --animation: ", std::to_string(count),
                              " steady turns found: choose the one to start from with --turn ", range}));
-  }
-  if (*turn < 1 || static_cast<std::size_t>(*turn) > count)
+  const long n = turn.value_or(1);
+  if (n < 1 || static_cast<std::size_t>(n) > count)
     throw UsageError(
-        concat({"turn --turn: ", std::to_string(*turn), " is not one of the steady turns found (", range, ")"}));
-  return search.turns[static_cast<std::size_t>(*turn) - 1];
+        concat({"turn --turn: ", std::to_string(n), " is not one of the steady turns found (", range, ")"}));
+  const SteadyTurn& chosen = search.turns[static_cast<std::size_t>(n) - 1];
+  // A wheel's normal force negative at the start: simulate refuses it (steady_turn.hpp).
+  if (!chosen.on_the_ground)
+    throw UsageError(concat({"turn --animation: steady turn ", std::to_string(n),
+                             " is not on the ground (a wheel's normal force is negative): no run starts from it"}));
+  return chosen;
 }
 
 }  // namespace

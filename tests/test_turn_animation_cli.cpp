@@ -75,6 +75,10 @@ TEST_F(TurnAnimation, AChoiceThatCannotBeMadeIsRefusedWithOneLine) {
     expect_bad_input(arguments);
     EXPECT_EQ(whipple(arguments).err.rfind("whipple: turn --turn: " + n + " is not one of", 0), 0u);
   }
+  // A turn that would lift a wheel at once (the second at this lean and speed).
+  ASSERT_FALSE(find_turns(test::benchmark_model(), {0.1, std::nullopt, 5.0, std::nullopt}).turns.at(1).on_the_ground);
+  expect_bad_input(several + " --turn 2");
+  EXPECT_NE(whipple(several + " --turn 2").err.find("not on the ground"), std::string::npos);
   // No turn to start from: lean and steer of opposite signs (turn_search.hpp).
   expect_bad_input("turn --lean 0.2 --steer -0.05 --animation " + page);
   // --turn and --duration belong to --animation.
