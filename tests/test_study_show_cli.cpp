@@ -1,7 +1,8 @@
 // `whipple study show DIR --run K --animation FILE.html`: run K of a study run again from the
 // description in its database, its row the database's bit for bit, and its page written from
 // that very run; a row that the rerun does not reproduce exits with status 3 and one line, with
-// no page; a run the study does not have is refused with status 2 and one line.
+// no page; a run the study does not have, or --animation of a start the study refused (no
+// samples), is refused with status 2 and one line.
 #include <sqlite3.h>
 
 #include <filesystem>
@@ -77,6 +78,20 @@ TEST_F(StudyShow, ARunTheStudyDoesNotHaveIsRefusedWithOneLine) {
         "study show " + study_ + " --run 0 --animation " + (dir_ / "no-such-folder" / "p.html").string()}) {
     expect_bad_input(arguments);
   }
+  EXPECT_FALSE(fs::exists(page));
+}
+
+TEST_F(StudyShow, ARefusedStartIsReproducedButHasNoPage) {
+  // A steer of 1.6 rad lifts the rear wheel at t = 0: the study records the run "refused".
+  const std::string refused = (dir_ / "refused").string();
+  ASSERT_EQ(whipple("study --speed 4.6 --steer 0,1.6 --max-duration 1 --no-plot --output " + refused).status, 0);
+  const CommandRun check = whipple("study show " + refused + " --run 1");
+  EXPECT_EQ(check.status, 0) << check.err;
+  EXPECT_NE(check.out.find("refused"), std::string::npos) << check.out;
+  const fs::path page = dir_ / "page.html";
+  expect_bad_input("study show " + refused + " --run 1 --animation " + page.string());
+  EXPECT_NE(whipple("study show " + refused + " --run 1 --animation " + page.string()).err.find("no samples"),
+            std::string::npos);
   EXPECT_FALSE(fs::exists(page));
 }
 
