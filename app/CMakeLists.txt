@@ -12,13 +12,16 @@ add_executable(whipple
   validate_command.cpp
   simulate_command.cpp
   simulate_inputs.cpp
+  animation_output.cpp
   eom_command.cpp
   study_command.cpp
+  study_show.cpp
   contact_forces_output.cpp
   bicycle_model.cpp
   bicycle_loading.cpp
   turn_output.cpp
   turn_command.cpp
+  turn_animation.cpp
   turns_command.cpp
   turn_figures.cpp
   progress_meter.cpp

@@ -62,6 +62,7 @@ whipple_add_test_program(whipple_tests_cli cli
   SOURCES test_cli.cpp test_cli_eom.cpp test_cli_uncertainty.cpp test_cli_measured_inertia.cpp
           test_linearization_cli.cpp test_simulation_cli.cpp test_simulation_torques_cli.cpp
           test_turn_cli.cpp test_study_cli.cpp test_animation_cli.cpp
+          test_turn_animation_cli.cpp test_study_show_cli.cpp
   LIBRARIES whipple::validation whipple::uncertainty whipple::turns whipple::study
             nlohmann_json::nlohmann_json SQLite::SQLite3)
 target_compile_definitions(whipple_tests_cli PRIVATE WHIPPLE_EXECUTABLE="$<TARGET_FILE:whipple>"
@@ -97,7 +98,7 @@ if(WHIPPLE_PYTHON)
     message(WARNING "${Python3_EXECUTABLE} lacks pytest or numpy (Debian: python3-pytest python3-numpy): "
                     "the Python module's tests are not registered")
   else()
-    foreach(file test_bicycle test_linear test_uncertainty test_nonlinear test_simulate test_study)
+    foreach(file test_bicycle test_linear test_uncertainty test_nonlinear test_simulate test_study test_animation)
       add_test(NAME python_${file}
                COMMAND ${Python3_EXECUTABLE} -m pytest -p no:cacheprovider -q ${PROJECT_SOURCE_DIR}/python/tests/${file}.py)
       set_tests_properties(python_${file} PROPERTIES LABELS python TIMEOUT 300
