@@ -12,6 +12,8 @@ ScenePose scene_pose(const WhippleModel& model, const Vector8<double>& q) {
   const TreePose<double> tree = tree_pose(model, q);
   ScenePose scene;
   scene.B = {tree.p_Ro, tree.R_NB};
+  // theta_R, theta_F: the wheels' rotations relative to B and H about their axles (y), section
+  // 3(b)(i).
   scene.R = {tree.p_Ro, times_rotation_y(tree.R_NB, std::cos(q[kThetaR]), std::sin(q[kThetaR]))};
   scene.H = {tree.p_S, tree.R_NH};
   scene.F = {tree.p_Fo, times_rotation_y(tree.R_NH, std::cos(q[kThetaF]), std::sin(q[kThetaF]))};
