@@ -7,6 +7,10 @@ add_executable(whipple
   speed_list.cpp
   text_format.cpp
   linear_commands.cpp
+  bode_command.cpp
+  modes_command.cpp
+  eigen_comparison.cpp
+  figure_output.cpp
   uncertainty_commands.cpp
   linearize_command.cpp
   validate_command.cpp

@@ -54,12 +54,27 @@ void add_uncertainty_options(CLI::App* command, UncertaintyOptions& options, boo
       ->needs(samples)
       ->check(CLI::Range(1, 1024));
   if (!with_figure) return;
-  auto* figure =
-      command
-          ->add_option("--figure", options.figure,
-                       "draw Figure 3 with the uncertainty bands into DIR (PNG and SVG, with the CSV behind them)")
-          ->check([](const std::string& text) { return text.empty() ? "DIR is empty" : ""; });
-  command->add_option("--python", options.python, "the Python that draws the figure (as for validate)")->needs(figure);
+  add_figure_option(command, options.figure, options.python,
+                    "draw Figure 3 with the uncertainty bands into DIR (PNG and SVG, with the CSV behind them)");
+}
+
+CLI::Option* add_speed_options(CLI::App* command, std::vector<double>& speeds) {
+  auto* speed = command
+                    ->add_option_function<double>(
+                        "--speed", [&speeds](double v) { speeds = {v}; }, "forward speed v [m/s]")
+                    ->check(kFinite);
+  auto* range = command->add_option_function<std::string>(
+      "--speeds", [&speeds](const std::string& text) { speeds = parse_speed_range(text); }, "START:STOP:STEP [m/s]");
+  speed->excludes(range);
+  return speed;
+}
+
+CLI::Option* add_figure_option(CLI::App* command, std::string& figure, std::string& python, const std::string& help) {
+  auto* option = command->add_option("--figure", figure, help)->check([](const std::string& text) {
+    return text.empty() ? "DIR is empty" : "";
+  });
+  command->add_option("--python", python, "the Python that draws the figure (as for validate)")->needs(option);
+  return option;
 }
 
 void add_format_flags(CLI::App* command, OutputFormat& format, bool with_csv) {

@@ -9,6 +9,7 @@
 #include <functional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "linear_commands.hpp"  // OutputFormat
 #include "uncertainty_options.hpp"
@@ -42,6 +43,13 @@ void add_bicycle_option(CLI::App* command, std::string& bicycle, bool& accept_me
 
 /// --uncertainty, --samples, --seed, --threads (and for eigen --figure, --python).
 void add_uncertainty_options(CLI::App* command, UncertaintyOptions& options, bool with_figure);
+
+/// --speed V and --speeds START:STOP:STEP, which exclude each other, each setting `speeds`;
+/// returns --speed.
+CLI::Option* add_speed_options(CLI::App* command, std::vector<double>& speeds);
+
+/// --figure DIR (described by `help`) and --python PY, which needs it; returns --figure.
+CLI::Option* add_figure_option(CLI::App* command, std::string& figure, std::string& python, const std::string& help);
 
 /// --json, and with `with_csv` --csv (one row per speed), which excludes it.
 void add_format_flags(CLI::App* command, OutputFormat& format, bool with_csv);

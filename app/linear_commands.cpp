@@ -7,11 +7,14 @@
 
 #include "bicycle_loading.hpp"
 #include "cli_options.hpp"
-#include "speed_list.hpp"
+#include "eigen_comparison.hpp"
+#include "figure_output.hpp"
 #include "text_format.hpp"
 #include "uncertainty_commands.hpp"
+#include "usage_error.hpp"
 #include "whipple/common/concat.hpp"
 #include "whipple/common/csv.hpp"
+#include "whipple/common/figures.hpp"
 #include "whipple/core/parameters_json.hpp"
 #include "whipple/core/parameters_text.hpp"
 #include "whipple/linear/critical_speeds.hpp"
@@ -70,6 +73,37 @@ std::string eigen_text(const ParameterSet& bicycle, const std::vector<EigenAnaly
   return out;
 }
 
+// The bicycles of --bicycle B1,B2,...: Figure 3 of each in one figure with --figure, and
+// each one's eigenvalues as text, or as JSON {"bicycles": [eigen's document...]} (one
+// bicycle: its document).
+std::string eigen_comparison_command(const EigenOptions& options, const std::vector<std::string>& specs) {
+  std::vector<ParameterSet> bicycles;
+  std::vector<std::vector<EigenAnalysis>> sweeps;
+  for (const std::string& spec : specs) {
+    bicycles.push_back(load_command_bicycle(spec, options.accept_measured_inertia));
+    sweeps.push_back(eigen_sweep(linear_model(bicycles.back().values), options.speeds, bicycles.back().values.g));
+  }
+  std::vector<std::string> figures;
+  if (!options.uncertainty.figure.empty())
+    figures =
+        draw_eigen_comparison(options.uncertainty.figure, bicycles, sweeps, find_python(options.uncertainty.python));
+  if (options.format == OutputFormat::json) {
+    output::Json document;
+    if (bicycles.size() == 1) {
+      document = output::eigen_json(bicycles.front().name, sweeps.front());
+    } else {
+      document = {{"bicycles", output::Json::array()}};
+      for (std::size_t b = 0; b < bicycles.size(); ++b)
+        document["bicycles"].push_back(output::eigen_json(bicycles[b].name, sweeps[b]));
+    }
+    if (!figures.empty()) document["figures"] = figures;
+    return output::to_json_text(document);
+  }
+  std::string out;
+  for (std::size_t b = 0; b < bicycles.size(); ++b) out += eigen_text(bicycles[b], sweeps[b]);
+  return out + figures_text(figures);
+}
+
 }  // namespace
 
 std::string params_command(const ParamsOptions& options) {
@@ -96,7 +130,22 @@ std::string matrices_command(const MatricesOptions& options) {
          text_matrix("K2 [kg]", model.K2);
 }
 
+std::vector<std::string> bicycle_list(const std::string& text) {
+  std::vector<std::string> specs;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    specs.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (specs.back().empty()) throw UsageError(concat({"--bicycle: '", text, "' has an empty entry"}));
+    if (comma == std::string::npos) return specs;
+    start = comma + 1;
+  }
+}
+
 std::string eigen_command(const EigenOptions& options) {
+  const std::vector<std::string> specs = bicycle_list(options.bicycle);
+  if (specs.size() > 1 || (!options.uncertainty.figure.empty() && !options.uncertainty.requested()))
+    return eigen_comparison_command(options, specs);
   const ParameterSet bicycle = load_command_bicycle(options.bicycle, options.accept_measured_inertia);
   if (options.uncertainty.requested())
     return eigen_uncertainty_text(bicycle, options.speeds, options.uncertainty, options.format,
@@ -161,20 +210,19 @@ void add_eigen_command(CLI::App& app, ChosenCommand& chosen) {
   EigenOptions& eigen = *options;
   auto* command = app.add_subcommand("eigen", "eigenvalues and their modes at one speed or over a range of speeds");
   add_bicycle_option(command, eigen.bicycle, eigen.accept_measured_inertia);
-  auto* speed = command
-                    ->add_option_function<double>(
-                        "--speed", [&eigen](double v) { eigen.speeds = {v}; }, "forward speed v [m/s]")
-                    ->check(kFinite);
-  auto* speeds = command->add_option_function<std::string>(
-      "--speeds", [&eigen](const std::string& text) { eigen.speeds = parse_speed_range(text); },
-      "START:STOP:STEP [m/s]");
-  speed->excludes(speeds);
+  add_speed_options(command, eigen.speeds);
   add_format_flags(command, eigen.format, true);
   add_uncertainty_options(command, eigen.uncertainty, true);
   command->callback([options, &chosen] {
     if (options->speeds.empty()) throw CLI::ValidationError("eigen", "give --speed V or --speeds START:STOP:STEP");
-    if (!options->uncertainty.figure.empty() && !options->uncertainty.requested())
-      throw CLI::ValidationError("eigen", "--figure draws the uncertainty bands: give --uncertainty or --samples N");
+    const std::size_t bicycles = bicycle_list(options->bicycle).size();
+    if (bicycles > 1 && options->uncertainty.requested())
+      throw CLI::ValidationError("eigen", "--uncertainty and --samples take one bicycle, not a list");
+    if (bicycles > 1 && options->format == OutputFormat::csv)
+      throw CLI::ValidationError("eigen", "--csv takes one bicycle, not a list");
+    if (!options->uncertainty.figure.empty() && options->speeds.size() < 2)
+      throw CLI::ValidationError("eigen",
+                                 "--figure draws the eigenvalues against speed: give --speeds START:STOP:STEP");
     chosen.run = [options] { return CommandOutput(eigen_command(*options)); };
   });
 }

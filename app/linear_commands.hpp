@@ -32,7 +32,7 @@ struct MatricesOptions {
 };
 
 struct EigenOptions {
-  std::string bicycle{"benchmark"};     ///< built-in name or parameter file path
+  std::string bicycle{"benchmark"};     ///< built-in name or parameter file path, or B1,B2,...
   bool accept_measured_inertia{false};  ///< ValidationOptions::accept_measured_inertia
   std::vector<double> speeds;           ///< forward speeds v [m/s], in order
   OutputFormat format{OutputFormat::text};
@@ -50,7 +50,13 @@ struct SpeedsOptions {
 std::string params_command(const ParamsOptions& options);
 /// @throws ParameterError for a bicycle that cannot be loaded.
 std::string matrices_command(const MatricesOptions& options);
-/// @throws ParameterError for a bicycle that cannot be loaded; as eigen_uncertainty_text.
+/// "B1,B2,..." of --bicycle -> the bicycles (one without a comma).
+/// @throws UsageError for an empty entry.
+std::vector<std::string> bicycle_list(const std::string& text);
+
+/// Several bicycles (or --figure without uncertainties): Figure 3 of each in one figure.
+/// @throws ParameterError for a bicycle that cannot be loaded; as eigen_uncertainty_text;
+///   OutputError when a figure cannot be drawn.
 std::string eigen_command(const EigenOptions& options);
 /// @throws ParameterError for a bicycle that cannot be loaded; as speeds_uncertainty_text.
 std::string speeds_command(const SpeedsOptions& options);

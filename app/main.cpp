@@ -7,10 +7,12 @@
 #include <exception>
 #include <iostream>
 
+#include "bode_command.hpp"
 #include "cli_options.hpp"
 #include "eom_command.hpp"
 #include "linear_commands.hpp"
 #include "linearize_command.hpp"
+#include "modes_command.hpp"
 #include "simulate_command.hpp"
 #include "study_command.hpp"
 #include "turn_command.hpp"
@@ -31,6 +33,8 @@ int main(int argc, char** argv) {
   add_matrices_command(app, chosen);
   add_eigen_command(app, chosen);
   add_speeds_command(app, chosen);
+  add_bode_command(app, chosen);
+  add_modes_command(app, chosen);
   add_simulate_command(app, chosen);
   add_study_command(app, chosen);
   add_validate_command(app, chosen);

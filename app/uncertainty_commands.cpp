@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <system_error>
 #include <thread>
 
+#include "figure_output.hpp"
 #include "text_format.hpp"
 #include "whipple/common/atomic_file.hpp"
 #include "whipple/common/concat.hpp"
@@ -188,9 +188,7 @@ std::vector<std::string> draw_band_figure(const UncertaintyOptions& options, con
                                           const std::array<Band, 3>& speed_bands) {
   const std::filesystem::path python = find_python(options.python);
   const std::filesystem::path directory(options.figure);
-  std::error_code error;
-  std::filesystem::create_directories(directory, error);
-  if (error) throw OutputError(concat({"eigen --figure: cannot create ", options.figure, ": ", error.message()}));
+  create_figure_directory(directory, "eigen --figure");
   const std::string stem = "eigenvalues_uncertainty";
   write_csv(directory / (stem + ".csv"), validation::eigenvalue_table(nominal));
   CsvTable marks = validation::critical_speed_table(speeds);
@@ -213,17 +211,7 @@ std::vector<std::string> draw_band_figure(const UncertaintyOptions& options, con
   }
   write_csv(directory / (stem + "_bands.csv"), band_table);
   const FigureSpec figure{"eigenvalues", stem, title, {stem + ".csv", stem + "_speeds.csv", stem + "_bands.csv"}, ""};
-  std::vector<std::string> files;
-  for (const std::string& file : draw_figures(directory, {figure}, python))
-    files.push_back((directory / file).string());
-  return files;
-}
-
-std::string figures_text(const std::vector<std::string>& files) {
-  if (files.empty()) return "";
-  std::string out = "figure:";
-  for (const std::string& file : files) out += concat({" ", file});
-  return out + "\n";
+  return draw_figures_into(directory, {figure}, python);
 }
 
 }  // namespace

@@ -63,7 +63,7 @@ std::filesystem::path find_python(const std::filesystem::path& given) {
       "give --python or set WHIPPLE_PYTHON");
 }
 
-void write_csv(const std::filesystem::path& path, const CsvTable& table) {
+std::string csv_text(const CsvTable& table) {
   std::string text;
   for (std::size_t j = 0; j < table.header.size(); ++j) {
     if (j > 0) text += ',';
@@ -77,7 +77,11 @@ void write_csv(const std::filesystem::path& path, const CsvTable& table) {
     }
     text += '\n';
   }
-  write_file_atomically(path, text);
+  return text;
+}
+
+void write_csv(const std::filesystem::path& path, const CsvTable& table) {
+  write_file_atomically(path, csv_text(table));
 }
 
 std::vector<std::string> draw_figures(const std::filesystem::path& directory, const std::vector<FigureSpec>& figures,
@@ -86,6 +90,7 @@ std::vector<std::string> draw_figures(const std::filesystem::path& directory, co
   for (const FigureSpec& f : figures) {
     jobs.push_back({{"kind", f.kind}, {"stem", f.stem}, {"title", f.title}, {"csv", f.csv}});
     if (!f.push.empty()) jobs.back()["push"] = f.push;
+    if (!f.labels.empty()) jobs.back()["labels"] = f.labels;
   }
   const std::filesystem::path job_file = directory / "figures.jobs.json";
   write_file_atomically(job_file, jobs.dump(2));

@@ -3,6 +3,8 @@
 whipple_add_library(output
   json_text.cpp
   linear_json.cpp
+  bode_json.cpp
+  modes_json.cpp
   uncertainty_json.cpp
   nonlinear_json.cpp
   trajectory_columns.cpp

@@ -7,7 +7,7 @@ include(GoogleTest)
 # the sources.
 #
 # The programs are unity builds as every target is (CMakeLists.txt), in batches of 12 sources
-# (the fast program's 35 in three batches): GoogleTest's headers and templates are common
+# (the fast program's 37 in four batches): GoogleTest's headers and templates are common
 # to all of them, and a batch compiles them once (docs/performance.md, "Build times").
 function(whipple_add_test_program name label)
   cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "SOURCES;LIBRARIES")
@@ -36,7 +36,8 @@ whipple_add_test_program(whipple_tests_fast fast
     test_parameters_load.cpp test_parameters_damaged.cpp test_parameters_measured_inertia.cpp
     # The linear model against the paper's printed values.
     test_linear_matrices.cpp test_linear_eigenvalues.cpp test_linear_critical_speeds.cpp
-    test_linear_modes.cpp test_linear_state_space.cpp test_linear_bicycles.cpp
+    test_linear_modes.cpp test_linear_state_space.cpp test_linear_bicycles.cpp test_linear_transfer_function.cpp
+    test_linear_mode_shape.cpp
     # The parameters' uncertainties propagated: first order against finite differences, Monte
     # Carlo against first order.
     test_uncertainty_first_order.cpp test_uncertainty_monte_carlo.cpp
@@ -59,7 +60,8 @@ target_compile_definitions(whipple_tests_fast PRIVATE WHIPPLE_TEST_DATA_DIR="${C
 
 # The `whipple` program run as a user runs it, against the libraries.
 whipple_add_test_program(whipple_tests_cli cli
-  SOURCES test_cli.cpp test_cli_eom.cpp test_cli_uncertainty.cpp test_cli_measured_inertia.cpp
+  SOURCES test_cli.cpp test_cli_eom.cpp test_cli_uncertainty.cpp test_cli_measured_inertia.cpp test_cli_bode.cpp
+          test_cli_modes.cpp test_cli_eigen_compare.cpp
           test_linearization_cli.cpp test_simulation_cli.cpp test_simulation_torques_cli.cpp
           test_turn_cli.cpp test_study_cli.cpp test_animation_cli.cpp
           test_turn_animation_cli.cpp test_study_show_cli.cpp

@@ -3,7 +3,8 @@
 
 Usage: plot_figures.py JOBS.json   (written by common/figures.cpp)
 Each job names its kind, the CSV files (relative to the job file's folder), the output stem
-and a title (a "boundary" job may also name its "push", e.g. "lean_rate [rad/s]"); every
+and a title (a "boundary" job may also name its "push", e.g. "lean_rate [rad/s]", and an
+"eigenvalues_compare" job its bicycles' "labels"); every
 figure is saved as stem.png and stem.svg, each written to a temporary file first and
 renamed, so that no half-written figure is ever left. An unknown kind exits with status 2
 before any figure is drawn.
@@ -112,6 +113,41 @@ def eigenvalues(ax, folder, csv, title):
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
 
 
+def eigenvalues_compare(ax, folder, csv, title, labels=None):
+    """Figure 3 of several bicycles in one figure (`whipple eigen --bicycle B1,B2,...
+    --figure`): one colour per bicycle, real parts solid, imaginary parts (> 0) dashed, and
+    each bicycle's v_w and v_c as vertical lines of its colour. `csv` pairs each bicycle's
+    eigenvalue table with its speeds file; `labels` names the bicycles in that order."""
+    colours = matplotlib.colormaps["tab10"].colors
+    v_low, v_high = math.inf, -math.inf
+    for b in range(len(csv) // 2):
+        colour = colours[b % len(colours)]
+        _, data = read_csv(os.path.join(folder, csv[2 * b]))
+        _, marks = read_csv(os.path.join(folder, csv[2 * b + 1]))
+        v = data[:, 0]
+        v_low, v_high = min(v_low, v[0]), max(v_high, v[-1])
+        for k in range(4):
+            ax.plot(v, data[:, 1 + k], "-", color=colour, lw=1.4, label=labels[b] if k == 0 else None)
+            for start, stop in runs(data[:, 5 + k] > 1e-9):  # Im > 0 only, as Figure 3
+                if stop - start >= 2:
+                    ax.plot(v[start:stop], data[start:stop, 5 + k], "--", color=colour, lw=1.1)
+        for letter, value in (("w", marks[0][1]), ("c", marks[0][2])):
+            if not math.isnan(value):
+                ax.axvline(value, color=colour, ls=":", lw=1.2)
+                ax.annotate(f"$v_{letter}$ = {value:.3f}", (value, 9.6), rotation=90, va="top", ha="right",
+                            fontsize=8, color=colour)
+    ax.plot([], [], "-", color="0.3", label="Re $\\lambda$")
+    ax.plot([], [], "--", color="0.3", label="Im $\\lambda$ > 0")
+    ax.plot([], [], ":", color="0.3", label="$v_w$, $v_c$")
+    ax.axhline(0, color="k", lw=0.6)
+    ax.set_xlim(v_low, v_high)
+    ax.set_ylim(-10, 10)
+    ax.set_xlabel("forward speed v [m/s]")
+    ax.set_ylabel("eigenvalue $\\lambda$ [1/s]")
+    ax.set_title(title)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+
+
 def figure4(fig, folder, csv, title):
     """Figure 4: lean and steer rates, and the forward speed, against time."""
     header, data = read_csv(os.path.join(folder, csv[0]))
@@ -128,6 +164,53 @@ def figure4(fig, folder, csv, title):
     bottom.set_xlabel("time t [s]")
     bottom.legend(loc="upper right")
     bottom.ticklabel_format(axis="y", useOffset=False)
+
+
+def bode(fig, folder, csv, title):
+    """`whipple bode`: the magnitude [dB] and the unwrapped phase [deg] of a transfer function
+    of (5.3) against the frequency on a log axis, one colour per speed (the CSV holds omega,
+    the magnitude at each speed, then the phase at each speed)."""
+    header, data = read_csv(os.path.join(folder, csv[0]))
+    omega = data[:, 0]
+    count = (len(header) - 1) // 2
+    top, bottom = fig.subplots(2, 1, sharex=True)
+    for k in range(count):
+        label = header[1 + k].split(" at ", 1)[1].rsplit(" [", 1)[0]  # "v = 5 m/s"
+        top.semilogx(omega, data[:, 1 + k], lw=1.4, label=label)
+        bottom.semilogx(omega, data[:, 1 + count + k], lw=1.4, label=label)
+    top.set_ylabel("magnitude [dB]")
+    top.set_title(title)
+    top.grid(True, which="both", lw=0.3)
+    top.legend(loc="best", fontsize=8)
+    bottom.set_ylabel("phase [deg]")
+    bottom.set_xlabel("frequency $\\omega$ [rad/s]")
+    bottom.grid(True, which="both", lw=0.3)
+    bottom.set_xlim(omega[0], omega[-1])
+
+
+def phasors(fig, folder, csv, title):
+    """`whipple modes --figure`: each eigenvector as phasors in the complex plane, one panel
+    per eigenvalue: the lean phi = 1 (black) and the steer delta / phi (the mode's colour),
+    whose angle from the lean is the steer's phase lead (the CSV: slot, mode code, Re and Im
+    of the eigenvalue, Re and Im of delta / phi)."""
+    _, data = read_csv(os.path.join(folder, csv[0]))
+    axes = fig.subplots(1, len(data))
+    for ax, (slot, mode, re, im, d_re, d_im) in zip(np.atleast_1d(axes), data):
+        reach = 1.15 * max(1.0, math.hypot(d_re, d_im))
+        ax.annotate("", (1.0, 0.0), (0.0, 0.0), arrowprops={"arrowstyle": "-|>", "color": "k", "lw": 1.4})
+        ax.annotate("", (d_re, d_im), (0.0, 0.0),
+                    arrowprops={"arrowstyle": "-|>", "color": MODE_COLOURS[int(mode)], "lw": 1.8})
+        ax.text(1.0, 0.0, " $\\phi$", va="bottom", fontsize=9)
+        ax.text(d_re, d_im, " $\\delta$", va="bottom", fontsize=9, color=MODE_COLOURS[int(mode)])
+        ax.axhline(0, color="0.7", lw=0.5)
+        ax.axvline(0, color="0.7", lw=0.5)
+        ax.set_xlim(-reach, reach)
+        ax.set_ylim(-reach, reach)
+        ax.set_aspect("equal")
+        ax.set_title(f"{int(slot)}: {MODE_NAMES[int(mode)]}\n$\\lambda$ = {re:.3f} {im:+.3f}i", fontsize=9)
+        ax.set_xlabel("Re", fontsize=8)
+        ax.tick_params(labelsize=7)
+    fig.suptitle(title)
 
 
 def lean(ax, folder, csv, title):
@@ -390,10 +473,13 @@ def save(fig, folder, stem):
 
 
 # kind -> (figure size in inches, drawing function taking (ax, folder, csv, title));
-# figure4 draws its own axes and is called with the figure instead.
+# figure4, bode and phasors draw their own axes and are called with the figure instead.
 KINDS = {
     "eigenvalues": ((8.5, 5), eigenvalues),
+    "eigenvalues_compare": ((9, 5), eigenvalues_compare),
     "figure4": ((7, 5), figure4),
+    "bode": ((7, 6), bode),
+    "phasors": ((11, 3.6), phasors),
     "lean": ((7, 5), lean),
     "energy": ((7, 5), energy),
     "outcome_map": ((8.5, 5), outcome_map),
@@ -402,6 +488,8 @@ KINDS = {
     "turn_plane": ((8.5, 5), turn_plane),
     "turn_curve": ((8.5, 5), turn_curve),
 }
+
+FIGURE_KINDS = {"figure4", "bode", "phasors"}
 
 
 def main():
@@ -419,12 +507,14 @@ def main():
     for job in jobs:
         kind = job["kind"]
         size, draw = KINDS[kind]
-        if kind == "figure4":
+        if kind in FIGURE_KINDS:
             fig = plt.figure(figsize=size, layout="constrained")
             draw(fig, folder, job["csv"], job["title"])
         else:
             fig, ax = plt.subplots(figsize=size, layout="constrained")
             extra = {"push": job.get("push")} if kind == "boundary" else {}
+            if kind == "eigenvalues_compare":
+                extra = {"labels": job.get("labels") or [f"bicycle {b + 1}" for b in range(len(job["csv"]) // 2)]}
             draw(ax, folder, job["csv"], job["title"], **extra)
         save(fig, folder, job["stem"])
 

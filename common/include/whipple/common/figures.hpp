@@ -17,18 +17,24 @@ struct CsvTable {
   std::vector<std::vector<double>> rows;  ///< each as long as the header
 };
 
+/// `table` as CSV text: the header, then each row, numbers with 17 significant digits.
+std::string csv_text(const CsvTable& table);
+
 /// Writes `table` to `path` (atomically). @throws OutputError.
 void write_csv(const std::filesystem::path& path, const CsvTable& table);
 
 /// One figure for plot_figures.py: its kind selects the drawing function there.
 struct FigureSpec {
   /// "eigenvalues", "figure4", "lean", "energy" (the validation report's); "outcome_map",
-  /// "time_map", "boundary" (a study's); "turn_plane", "turn_curve" (`whipple turns`)
+  /// "time_map", "boundary" (a study's); "turn_plane", "turn_curve" (`whipple turns`);
+  /// "bode" (`whipple bode`); "phasors" (`whipple modes`); "eigenvalues_compare" (`whipple
+  /// eigen --bicycle B1,B2,... --figure`)
   std::string kind;
   std::string stem;  ///< output names stem.png and stem.svg
   std::string title;
-  std::vector<std::string> csv;  ///< the data files it reads, relative to the output dir
-  std::string push;              ///< "boundary": the pushed quantity and its unit
+  std::vector<std::string> csv;       ///< the data files it reads, relative to the output dir
+  std::string push;                   ///< "boundary": the pushed quantity and its unit
+  std::vector<std::string> labels{};  ///< "eigenvalues_compare": each bicycle's name, in csv's order
 };
 
 /// The Python interpreter that draws the figures: `given` when not empty, else
