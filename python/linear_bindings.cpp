@@ -1,7 +1,8 @@
 // The linearized model (5.3) of a Bicycle: matrices, state space, eigenvalues with modes and
-// the critical speeds, as numpy arrays and dicts (the documents of `whipple matrices`,
-// `eigen`, `speeds` with --json).
+// the critical speeds, transfer functions and mode shapes, as numpy arrays and dicts (the
+// documents of `whipple matrices`, `eigen`, `speeds`, `bode`, `modes` with --json).
 #include <complex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -9,7 +10,9 @@
 #include "bindings.hpp"
 #include "python_json.hpp"
 #include "whipple/core/parameter_set.hpp"
+#include "whipple/output/bode_json.hpp"
 #include "whipple/output/linear_json.hpp"
+#include "whipple/output/modes_json.hpp"
 
 namespace whipple::python {
 namespace {
@@ -46,6 +49,32 @@ py::tuple eigen(const ParameterSet& bicycle, py::handle speeds) {
   return py::make_tuple(values, modes);
 }
 
+py::object bode(const ParameterSet& bicycle, py::handle speeds, const std::string& input, const std::string& output,
+                py::handle frequencies) {
+  const std::vector<double> v = numbers_argument(speeds, "speeds");
+  const std::vector<double> omega =
+      frequencies.is_none() ? default_bode_frequencies() : numbers_argument(frequencies, "frequencies");
+  check_frequencies(omega, "frequencies");
+  const std::optional<TorqueInput> from = torque_input_from(input);
+  if (!from) throw py::value_error("input: '" + input + "' is not T_phi or T_delta");
+  const std::optional<ResponseOutput> to = response_output_from(output);
+  if (!to) throw py::value_error("output: '" + output + "' is not phi, delta, phi_dot or delta_dot");
+  const LinearModel model = linear_model(bicycle.values);
+  std::vector<BodeAnalysis> analyses;
+  for (double speed : v) analyses.push_back(bode_analysis(model, speed, bicycle.values.g, *from, *to, omega));
+  return to_python(output::bode_json(bicycle.name, *from, *to, omega, analyses));
+}
+
+py::object modes(const ParameterSet& bicycle, py::handle speeds) {
+  const std::vector<double> v = numbers_argument(speeds, "speeds");
+  std::vector<EigenAnalysis> sweep;
+  {
+    py::gil_scoped_release release;
+    sweep = eigen_sweep(linear_model(bicycle.values), v, bicycle.values.g);
+  }
+  return to_python(output::modes_json(bicycle.name, sweep));
+}
+
 py::object critical_speeds_of(const ParameterSet& bicycle) {
   return to_python(output::speeds_json(bicycle.name, critical_speeds(linear_model(bicycle.values), bicycle.values.g)));
 }
@@ -63,6 +92,17 @@ void bind_linear(py::module_& m) {
         "(values, modes) at each forward speed of `speeds` [m/s] (a number or a 1-D array): values a\n"
         "complex array of shape (n, 4) [1/s] whose columns follow each root continuously in v (the\n"
         "order of `whipple eigen`), modes the n lists of their names ('weave', 'capsize', 'castering').");
+  m.def("bode", &bode, py::arg("bicycle"), py::arg("speeds"), py::arg("input") = "T_delta", py::arg("output") = "phi",
+        py::arg("frequencies") = py::none(),
+        "The transfer function of (5.3) from `input` ('T_phi', 'T_delta') to `output` ('phi', 'delta',\n"
+        "'phi_dot', 'delta_dot') at each of `speeds` [m/s], as `whipple bode --json`: {'bicycle', 'input',\n"
+        "'output', 'speeds', 'frequencies', 'magnitude_db', 'phase_deg', 'numerator', 'denominator',\n"
+        "'zeros', 'poles'}; coefficients from the highest power of s; `frequencies` [rad/s] positive and\n"
+        "increasing (default: 200 log-spaced from 0.1 to 100, the command's).");
+  m.def("modes", &modes, py::arg("bicycle"), py::arg("speeds"),
+        "The mode shapes at each of `speeds` [m/s], as `whipple modes --json`: {'bicycle', 'speeds',\n"
+        "'modes'}, per speed four {'mode', 'eigenvalue', 'phi', 'delta', 'steer_magnitude',\n"
+        "'steer_phase_deg'} in `eigen`'s slot order, the eigenvector scaled to phi = 1.");
   m.def("critical_speeds", &critical_speeds_of, py::arg("bicycle"),
         "{'bicycle', 'v_d', 'v_w', 'v_c', 'self_stable_range'} [m/s], as `whipple speeds --json`: v_d where\n"
         "the weave appears, v_w where it turns stable, v_c where the capsize root crosses 0; None where\n"
