@@ -158,6 +158,30 @@ TEST_P(linearTransferFunction, DegreesAndLeadingCoefficientsComeFromMAndTheInput
   }
 }
 
+TEST_P(linearTransferFunction, UnwrappedPhaseDoesNotDependOnTheGrid) {
+  // The unwrapped phase is the only result that depends on the frequency grid: the default
+  // grid's 200 frequencies and a grid of 399 that holds each of them (every other point)
+  // give the same phase at those frequencies, so the default grid resolves every turn.
+  const ParameterSet& bicycle = GetParam();
+  const LinearModel model = linear_model(bicycle.values);
+  const std::vector<double> coarse = default_bode_frequencies();
+  const std::vector<double> fine = log_spaced(coarse.front(), coarse.back(), 2 * coarse.size() - 1);
+  for (double v : kResponseSpeeds) {
+    for (TorqueInput input : kInputs) {
+      for (ResponseOutput output : kOutputs) {
+        const TransferFunction h = transfer_function(model, v, bicycle.values.g, input, output);
+        const FrequencyResponse a = frequency_response(h, coarse);
+        const FrequencyResponse b = frequency_response(h, fine);
+        for (std::size_t k = 0; k < coarse.size(); ++k) {
+          ASSERT_EQ(fine[2 * k], coarse[k]);  // k / 199 and 2k / 398: the same rounded quotient
+          EXPECT_EQ(b.phase_deg[2 * k], a.phase_deg[k])
+              << "v = " << v << ", " << to_string(input) << " -> " << to_string(output) << ", omega = " << coarse[k];
+        }
+      }
+    }
+  }
+}
+
 TEST(linearPolynomialRoots, DegreesAndZeroRoots) {
   // (s - 2)(s + 3) = s^2 + s - 6; s (s^2 + 2 s + 5) has roots 0, -1 +- 2i; all exact in binary.
   const std::vector<Complex> real = polynomial_roots(std::vector<double>{1.0, 1.0, -6.0});
