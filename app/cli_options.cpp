@@ -54,8 +54,9 @@ void add_uncertainty_options(CLI::App* command, UncertaintyOptions& options, boo
       ->needs(samples)
       ->check(CLI::Range(1, 1024));
   if (!with_figure) return;
-  add_figure_option(command, options.figure, options.python,
-                    "draw Figure 3 with the uncertainty bands into DIR (PNG and SVG, with the CSV behind them)");
+  add_figure_option(
+      command, options.figure, options.python,
+      "draw Figure 3 into DIR, with the uncertainty bands or of each bicycle of B1,B2,... (PNG, SVG, CSV)");
 }
 
 CLI::Option* add_speed_options(CLI::App* command, std::vector<double>& speeds) {
