@@ -9,6 +9,9 @@ whipple_add_library(animation
   page_samples.cpp
   animation_data.cpp
   animation_page.cpp
+  inertia_ellipsoid.cpp
+  rest_drawing.cpp
+  rest_run.cpp
 )
 target_link_libraries(whipple_animation PUBLIC whipple::simulation
   PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)

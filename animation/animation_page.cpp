@@ -52,9 +52,9 @@ constexpr std::string_view kPlaces[] = {"@@THREE_JS@@", "@@ORBIT_CONTROLS_JS@@",
 
 }  // namespace
 
-std::string animation_page(const std::string& bicycle, const BicycleParameters& parameters,
-                           const SimulationResult& run) {
-  const std::string data = script_safe_json(animation_data(bicycle, parameters, run));
+std::string animation_page(const std::string& bicycle, const BicycleParameters& parameters, const SimulationResult& run,
+                           const PageOptions& options) {
+  const std::string data = script_safe_json(animation_data(bicycle, parameters, run, options));
   const std::filesystem::path viewer = share_directory() / "viewer.html";
   const std::string page = read_whole_file(viewer);
   const std::filesystem::path three = three_directory();
@@ -77,8 +77,9 @@ std::string animation_page(const std::string& bicycle, const BicycleParameters& 
 }
 
 void write_animation_page(const std::filesystem::path& path, const std::string& bicycle,
-                          const BicycleParameters& parameters, const SimulationResult& run) {
-  write_file_atomically(path, animation_page(bicycle, parameters, run));
+                          const BicycleParameters& parameters, const SimulationResult& run,
+                          const PageOptions& options) {
+  write_file_atomically(path, animation_page(bicycle, parameters, run, options));
 }
 
 }  // namespace whipple::animation

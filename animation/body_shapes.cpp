@@ -23,6 +23,11 @@ BodyShapes body_shapes(const WhippleModel& model) {
   const Eigen::Vector3d top_B = g.p_RoS_B + top;
   shapes.B_mass_centre = g.p_RoBo_B;
   shapes.B_tubes = {{Eigen::Vector3d::Zero(), A_B}, {Eigen::Vector3d::Zero(), g.p_RoBo_B}, {g.p_RoBo_B, top_B}};
+  const Eigen::Vector3d hub = Eigen::Vector3d::Zero();
+  shapes.R_ellipsoid = inertia_ellipsoid(g.R.I, g.R.m, hub);
+  shapes.B_ellipsoid = inertia_ellipsoid(g.B.I, g.B.m, g.p_RoBo_B);
+  shapes.H_ellipsoid = inertia_ellipsoid(g.H.I, g.H.m, g.p_SHo_H);
+  shapes.F_ellipsoid = inertia_ellipsoid(g.F.I, g.F.m, hub);
   return shapes;
 }
 

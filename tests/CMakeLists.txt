@@ -51,7 +51,7 @@ whipple_add_test_program(whipple_tests_fast fast
     test_turns.cpp test_turn_simulation.cpp test_validate_report.cpp test_validate_oscillation.cpp
     test_study_description.cpp test_study_database.cpp test_study_map_cells.cpp
     # The animation page's drawn bodies against the model's kinematics.
-    test_animation_scene.cpp
+    test_animation_scene.cpp test_rest_drawing.cpp
   LIBRARIES whipple::validation whipple::uncertainty whipple::turns whipple::study whipple::integrators
             whipple::animation SQLite::SQLite3
             nlohmann_json::nlohmann_json whipple_test_reference whipple_test_simulation)

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <string>
 
+#include "whipple/animation/animation_data.hpp"  // PageOptions
 #include "whipple/core/parameters.hpp"
 #include "whipple/simulation/simulation.hpp"
 
@@ -17,13 +18,14 @@ namespace whipple::animation {
 /// @throws InputError (one line naming the file or folder) when viewer.html, three.min.js or
 ///   OrbitControls.js cannot be read or break the page (a script holding "</script", a
 ///   template without its places for them); as animation_data otherwise.
-std::string animation_page(const std::string& bicycle, const BicycleParameters& parameters,
-                           const SimulationResult& run);
+std::string animation_page(const std::string& bicycle, const BicycleParameters& parameters, const SimulationResult& run,
+                           const PageOptions& options = {});
 
 /// animation_page written to `path` whole (through a temporary file and a rename: never a
 /// half-written page).
 /// @throws OutputError naming the path when it cannot be written; as animation_page.
 void write_animation_page(const std::filesystem::path& path, const std::string& bicycle,
-                          const BicycleParameters& parameters, const SimulationResult& run);
+                          const BicycleParameters& parameters, const SimulationResult& run,
+                          const PageOptions& options = {});
 
 }  // namespace whipple::animation

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "whipple/animation/inertia_ellipsoid.hpp"
 #include "whipple/nonlinear/model.hpp"
 
 namespace whipple::animation {
@@ -30,6 +31,10 @@ struct BodyShapes {
   std::vector<Tube> H_tubes;      ///< front frame, from S: fork Fo-A, steer tube A-handlebar point, the bar
   Eigen::Vector3d B_mass_centre;  ///< Bo from Ro, B axes: (xB, 0, zB + rR)
   Eigen::Vector3d H_mass_centre;  ///< Ho from S, H axes: (xH - w - c, 0, zH)
+  /// Each body's inertia ellipsoid (inertia_ellipsoid.hpp) in its own frame: the wheels' at
+  /// their hubs (their inertia diag(Ixx, Iyy, Ixx) is the same in the turned wheel axes), B's
+  /// and H's at their mass centres.
+  Ellipsoid R_ellipsoid, B_ellipsoid, H_ellipsoid, F_ellipsoid;
 };
 
 /// Length of the drawn steer tube above the fork crown [m] (a drawing choice: no parameter of
