@@ -104,9 +104,13 @@ file(CREATE_LINK ${PROJECT_SOURCE_DIR}/data ${PROJECT_BINARY_DIR}/share/whipple/
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/validation/plot_figures.py
      ${PROJECT_BINARY_DIR}/share/whipple/plot_figures.py SYMBOLIC)
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/animation/viewer.html ${PROJECT_BINARY_DIR}/share/whipple/viewer.html SYMBOLIC)
+# The side view of `whipple draw` and the videos of `simulate --video`, which plot_figures.py imports.
+foreach(script side_view.py run_video.py)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/animation/${script} ${PROJECT_BINARY_DIR}/share/whipple/${script} SYMBOLIC)
+endforeach()
 install(DIRECTORY data/ DESTINATION ${WHIPPLE_SHARE_DESTINATION}/data)
 install(PROGRAMS validation/plot_figures.py DESTINATION ${WHIPPLE_SHARE_DESTINATION})
-install(FILES animation/viewer.html DESTINATION ${WHIPPLE_SHARE_DESTINATION})
+install(FILES animation/viewer.html animation/side_view.py animation/run_video.py DESTINATION ${WHIPPLE_SHARE_DESTINATION})
 
 add_subdirectory(common)
 add_subdirectory(core)

@@ -25,6 +25,9 @@ add_executable(whipple
   turns_command.cpp
   turn_figures.cpp
   progress_meter.cpp
+  draw_command.cpp
+  scratch_directory.cpp
+  video_output.cpp
 )
 target_include_directories(whipple PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(whipple PRIVATE whipple::output whipple::study whipple::animation nlohmann_json::nlohmann_json CLI11::CLI11 whipple_options)

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "cli_options.hpp"
+#include "draw_command.hpp"
 #include "eom_command.hpp"
 #include "linear_commands.hpp"
 #include "linearize_command.hpp"
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   add_study_command(app, chosen);
   add_validate_command(app, chosen);
   add_eom_command(app, chosen);
+  add_draw_command(app, chosen);
   add_linearize_command(app, chosen);
   add_turn_command(app, chosen);
   add_turns_command(app, chosen);

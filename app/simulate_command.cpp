@@ -102,10 +102,19 @@ SimulateResult simulate_command(const SimulateOptions& options) {
   if (!options.csv.empty()) write_file_atomically(options.csv, output::trajectory_csv(result.trajectory));
   if (!options.animation.empty()) write_command_animation(options.animation, bicycle, result);
   const bool failed = result.summary.status == SimulationStatus::failed;
-  return {options.format == OutputFormat::json
-              ? output::to_json_text(output::simulation_json(bicycle.name, result.summary))
-              : summary_text(bicycle.name, inputs.summary, result.summary),
-          failed ? kSimulationFailedStatus : 0, failed ? "simulate: the run failed: " + result.summary.message : ""};
+  SimulateResult out{
+      options.format == OutputFormat::json ? output::to_json_text(output::simulation_json(bicycle.name, result.summary))
+                                           : summary_text(bicycle.name, inputs.summary, result.summary),
+      failed ? kSimulationFailedStatus : 0, failed ? "simulate: the run failed: " + result.summary.message : ""};
+  if (!options.video.path.empty()) {
+    try {
+      write_command_video(options.video, bicycle, result);
+    } catch (const UsageError& error) {  // the run's summary still printed, its files still written
+      out.status = 2;
+      out.failure = error.what();
+    }
+  }
+  return out;
 }
 
 void add_simulate_command(CLI::App& app, ChosenCommand& chosen) {
@@ -158,6 +167,20 @@ void add_simulate_command(CLI::App& app, ChosenCommand& chosen) {
                       "torques against time from FILE (CSV: t, T_delta, optional T_phi, T_thetaR; linear "
                       "between rows, the last held after)");
   command->add_option("--csv", simulate.csv, "write every output sample to FILE (CSV, header with units)");
+  auto* video = command->add_option("--video", simulate.video.path,
+                                    "draw the run as a video, FILE.mp4 (needs ffmpeg) or FILE.gif, by matplotlib "
+                                    "(docs/animation.md, \"Videos\")");
+  command->add_option("--fps", simulate.video.fps, "the video's frames per second")
+      ->check(CLI::Range(1, 120))
+      ->capture_default_str()
+      ->needs(video);
+  command->add_option("--size", simulate.video.size, "the video's WIDTHxHEIGHT [pixels]")
+      ->check([](const std::string& size) {
+        video_size(size);
+        return std::string();
+      })
+      ->capture_default_str()
+      ->needs(video);
   command->add_option("--animation", simulate.animation,
                       "write the run as a 3D animation to FILE.html: one self-contained page (three.js "
                       "inlined) that a browser opens from disk");

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "linear_commands.hpp"  // OutputFormat
+#include "video_output.hpp"
 
 namespace CLI {
 class App;
@@ -40,6 +41,7 @@ struct SimulateOptions {
 
   std::string csv;                          ///< file for the samples; none if empty
   std::string animation;                    ///< file for the animation page (HTML); none if empty
+  VideoOptions video;                       ///< --video, --fps, --size (video_output.hpp)
   OutputFormat format{OutputFormat::text};  ///< text or json summary
 };
 
@@ -57,8 +59,10 @@ struct SimulateResult {
   std::string failure;
 };
 
-/// Runs the simulation; writes the CSV, then the animation page (each whole, through a
-/// temporary file and a rename) and returns the summary. A run that fell or failed still
+/// Runs the simulation; writes the CSV, then the animation page, then the video (each whole,
+/// through a temporary file and a rename) and returns the summary. A video that cannot be
+/// made (an unknown extension, no ffmpeg for MP4) leaves the CSV and the page written and
+/// returns the summary with status 2 and the one line saying why. A run that fell or failed still
 /// returns its summary and writes the samples up to its end. The CSV is written before the
 /// page, so that a page that cannot be written leaves it in place.
 /// @throws ParameterError for a bicycle that cannot be loaded; InputTableError for an inputs

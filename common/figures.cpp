@@ -84,8 +84,13 @@ std::vector<std::string> draw_figures(const std::filesystem::path& directory, co
                                       const std::filesystem::path& python) {
   nlohmann::json jobs = nlohmann::json::array();
   for (const FigureSpec& f : figures) {
-    jobs.push_back({{"kind", f.kind}, {"stem", f.stem}, {"title", f.title}, {"csv", f.csv}});
+    jobs.push_back(
+        {{"kind", f.kind}, {"stem", f.stem}, {"title", f.title}, {"csv", f.csv}, {"extensions", f.extensions}});
     if (!f.push.empty()) jobs.back()["push"] = f.push;
+    if (f.kind == "video") {
+      jobs.back()["fps"] = f.fps;
+      jobs.back()["size"] = {f.width, f.height};
+    }
   }
   const std::filesystem::path job_file = directory / "figures.jobs.json";
   write_file_atomically(job_file, jobs.dump(2));
@@ -95,7 +100,7 @@ std::vector<std::string> draw_figures(const std::filesystem::path& directory, co
   if (status != 0) throw OutputError(concat({"plot_figures.py failed (exit status ", std::to_string(status), ")"}));
   std::vector<std::string> written;
   for (const FigureSpec& f : figures) {
-    for (const char* extension : {".png", ".svg"}) {
+    for (const std::string& extension : f.extensions) {
       const std::string name = concat({f.stem, extension});
       if (!std::filesystem::exists(directory / name))
         throw OutputError(concat({"plot_figures.py did not write ", name}));

@@ -63,8 +63,15 @@ whipple_add_test_program(whipple_tests_cli cli
           test_linearization_cli.cpp test_simulation_cli.cpp test_simulation_torques_cli.cpp
           test_turn_cli.cpp test_study_cli.cpp test_animation_cli.cpp
           test_turn_animation_cli.cpp test_study_show_cli.cpp
+          test_draw_cli.cpp test_video_cli.cpp
   LIBRARIES whipple::validation whipple::uncertainty whipple::turns whipple::study
             nlohmann_json::nlohmann_json SQLite::SQLite3)
+# The Python that draws the figures and videos (`draw`, `simulate --video`): the configured one.
+if(DEFINED Python3_EXECUTABLE)
+  target_compile_definitions(whipple_tests_cli PRIVATE WHIPPLE_TEST_PYTHON="${Python3_EXECUTABLE}")
+else()
+  target_compile_definitions(whipple_tests_cli PRIVATE WHIPPLE_TEST_PYTHON="python3")
+endif()
 target_compile_definitions(whipple_tests_cli PRIVATE WHIPPLE_EXECUTABLE="$<TARGET_FILE:whipple>"
                            $<$<BOOL:${WHIPPLE_MPI}>:WHIPPLE_MPIEXEC="${MPIEXEC_EXECUTABLE}">)
 add_dependencies(whipple_tests_cli whipple)
@@ -115,8 +122,11 @@ if(DEFINED Python3_EXECUTABLE)
 else()
   set(whipple_browser_python python3)
 endif()
-add_test(NAME browser_animation_page
-         COMMAND ${whipple_browser_python} -m pytest -p no:cacheprovider -q
-                 ${CMAKE_CURRENT_SOURCE_DIR}/browser/test_animation_page.py)
-set_tests_properties(browser_animation_page PROPERTIES LABELS browser TIMEOUT 600
-                     ENVIRONMENT "WHIPPLE_EXECUTABLE=$<TARGET_FILE:whipple>")
+# The pages of `simulate --animation` and of `draw` (the bicycle at rest).
+foreach(page animation_page draw_page)
+  add_test(NAME browser_${page}
+           COMMAND ${whipple_browser_python} -m pytest -p no:cacheprovider -q
+                   ${CMAKE_CURRENT_SOURCE_DIR}/browser/test_${page}.py)
+  set_tests_properties(browser_${page} PROPERTIES LABELS browser TIMEOUT 600
+                       ENVIRONMENT "WHIPPLE_EXECUTABLE=$<TARGET_FILE:whipple>")
+endforeach()

@@ -5,7 +5,10 @@ Usage: plot_figures.py JOBS.json   (written by common/figures.cpp)
 Each job names its kind, the CSV files (relative to the job file's folder), the output stem
 and a title (a "boundary" job may also name its "push", e.g. "lean_rate [rad/s]"); every
 figure is saved as stem.png and stem.svg, each written to a temporary file first and
-renamed, so that no half-written figure is ever left. An unknown kind exits with status 2
+renamed, so that no half-written figure is ever left. Two kinds read the animation page's
+data (a JSON file) instead: "bicycle_side", the side view of `whipple draw` (side_view.py),
+and "video", the video of `simulate --video` (run_video.py: the job's "extension", ".mp4"
+or ".gif", "fps" and "size", written as stem + extension). An unknown kind exits with status 2
 before any figure is drawn.
 """
 import json
@@ -19,6 +22,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (after the backend is chosen)
 from matplotlib import colors, lines, patches, patheffects  # noqa: E402
 import numpy as np  # noqa: E402
+
+# side_view.py and run_video.py lie beside this script (installed or linked into the build tree).
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import run_video  # noqa: E402
+import side_view  # noqa: E402
 
 MODE_NAMES = ["weave", "capsize", "castering"]
 MODE_COLOURS = ["tab:blue", "tab:red", "tab:green"]
@@ -380,8 +388,8 @@ def turn_curve(ax, folder, csv, title):
     ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
 
 
-def save(fig, folder, stem):
-    for extension in ("png", "svg"):
+def save(fig, folder, stem, extensions=(".png", ".svg")):
+    for extension in (e.lstrip(".") for e in extensions):
         final = os.path.join(folder, f"{stem}.{extension}")
         temporary = f"{final}.tmp-{os.getpid()}"
         fig.savefig(temporary, format=extension, dpi=150)
@@ -401,6 +409,7 @@ KINDS = {
     "boundary": ((8.5, 5), boundary),
     "turn_plane": ((8.5, 5), turn_plane),
     "turn_curve": ((8.5, 5), turn_curve),
+    "bicycle_side": ((8, 7.5), side_view.side_view),
 }
 
 
@@ -412,12 +421,15 @@ def main():
     with open(job_file, encoding="utf-8") as f:
         jobs = json.load(f)
     for job in jobs:  # all kinds checked before any figure is drawn
-        if job.get("kind") not in KINDS:
+        if job.get("kind") not in KINDS and job.get("kind") != "video":
             print(f"plot_figures.py: unknown figure kind {job.get('kind')!r} (stem {job.get('stem')!r})",
                   file=sys.stderr)
             sys.exit(2)
     for job in jobs:
         kind = job["kind"]
+        if kind == "video":
+            run_video.write_video(folder, job)
+            continue
         size, draw = KINDS[kind]
         if kind == "figure4":
             fig = plt.figure(figsize=size, layout="constrained")
@@ -426,7 +438,7 @@ def main():
             fig, ax = plt.subplots(figsize=size, layout="constrained")
             extra = {"push": job.get("push")} if kind == "boundary" else {}
             draw(ax, folder, job["csv"], job["title"], **extra)
-        save(fig, folder, job["stem"])
+        save(fig, folder, job["stem"], job.get("extensions", (".png", ".svg")))
 
 
 if __name__ == "__main__":

@@ -23,12 +23,20 @@ void write_csv(const std::filesystem::path& path, const CsvTable& table);
 /// One figure for plot_figures.py: its kind selects the drawing function there.
 struct FigureSpec {
   /// "eigenvalues", "figure4", "lean", "energy" (the validation report's); "outcome_map",
-  /// "time_map", "boundary" (a study's); "turn_plane", "turn_curve" (`whipple turns`)
+  /// "time_map", "boundary" (a study's); "turn_plane", "turn_curve" (`whipple turns`);
+  /// "bicycle_side" (`whipple draw`), "video" (`simulate --video`), both reading the
+  /// animation page's data (whipple/animation/animation_data.hpp) as their one data file
   std::string kind;
   std::string stem;  ///< output names stem.png and stem.svg
   std::string title;
   std::vector<std::string> csv;  ///< the data files it reads, relative to the output dir
   std::string push;              ///< "boundary": the pushed quantity and its unit
+  /// The files it writes, stem + each: a figure's PNG and SVG; a "video" (`simulate --video`)
+  /// one of ".mp4", ".gif".
+  std::vector<std::string> extensions{".png", ".svg"};
+  int fps{};     ///< "video": frames per second
+  int width{};   ///< "video": frame width [pixels]
+  int height{};  ///< "video": frame height [pixels]
 };
 
 /// The Python interpreter that draws the figures: `given` when not empty, else
@@ -38,7 +46,7 @@ struct FigureSpec {
 std::filesystem::path find_python(const std::filesystem::path& given);
 
 /// Runs plot_figures.py once with `python` on `figures` in `directory`; returns the figure
-/// files written (stem.png, stem.svg for each), relative to `directory`.
+/// files written (stem + each of its extensions), relative to `directory`.
 /// @throws OutputError when python fails or a figure file is missing.
 std::vector<std::string> draw_figures(const std::filesystem::path& directory, const std::vector<FigureSpec>& figures,
                                       const std::filesystem::path& python);

@@ -1,0 +1,83 @@
+#include "video_output.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <string_view>
+
+#include <unistd.h>
+
+#include "scratch_directory.hpp"
+#include "usage_error.hpp"
+#include "whipple/animation/animation_data.hpp"
+#include "whipple/common/atomic_file.hpp"
+#include "whipple/common/concat.hpp"
+#include "whipple/common/figures.hpp"
+#include "whipple/common/number_text.hpp"
+
+namespace whipple::app {
+namespace {
+
+/// Whether an executable `name` is in a folder of PATH (where matplotlib's FFMpegWriter looks).
+bool on_path(std::string_view name) {
+  const char* path = std::getenv("PATH");
+  std::string_view folders = path != nullptr ? path : "";
+  while (!folders.empty()) {
+    const std::size_t colon = folders.find(':');
+    const std::filesystem::path candidate = std::filesystem::path(folders.substr(0, colon)) / name;
+    folders.remove_prefix(colon == std::string_view::npos ? folders.size() : colon + 1);
+    if (::access(candidate.c_str(), X_OK) == 0) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::pair<int, int> video_size(const std::string& size) {
+  const std::size_t x = size.find('x');
+  const auto side = [&](std::string_view text) {
+    const std::optional<double> value = x == std::string::npos ? std::nullopt : parse_number(text);
+    // Even sides: the MP4's H.264 frames are 4:2:0 (FFMpegWriter's yuv420p), halved both ways.
+    if (!value || !(*value >= 16 && *value <= 7680) || std::fmod(*value, 2.0) != 0.0)
+      throw UsageError(
+          concat({"--size: ", size, ": expected WIDTHxHEIGHT, each an even whole number of pixels from 16 to 7680"}));
+    return static_cast<int>(*value);
+  };
+  const std::string_view text(size);
+  return {side(text.substr(0, x)), side(x == std::string::npos ? text : text.substr(x + 1))};
+}
+
+void write_command_video(const VideoOptions& options, const ParameterSet& bicycle, const SimulationResult& run) {
+  std::string extension = std::filesystem::path(options.path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (extension != ".mp4" && extension != ".gif")
+    throw UsageError(concat({"--video: ", options.path, ": a video is FILE.mp4 or FILE.gif"}));
+  if (extension == ".mp4" && !on_path("ffmpeg"))
+    throw UsageError(concat({"--video: ", options.path,
+                             ": no ffmpeg on PATH to write MP4 (Debian: ffmpeg); "
+                             "a GIF needs none"}));
+  const auto [width, height] = video_size(options.size);
+  try {
+    const ScratchDirectory scratch;
+    write_file_atomically(scratch.path() / "run.json", animation::animation_data(bicycle.name, bicycle.values, run));
+    FigureSpec video;
+    video.kind = "video";
+    video.stem = "video";
+    video.title = bicycle.name;
+    video.csv = {"run.json"};
+    video.extensions = {extension};
+    video.fps = options.fps;
+    video.width = width;
+    video.height = height;
+    draw_figures(scratch.path(), {video}, find_python(options.python));
+    copy_file_atomically(scratch.path() / concat({"video", extension}), options.path);
+  } catch (const InputError& error) {
+    throw UsageError(concat({"--video: ", error.what()}));
+  }
+}
+
+}  // namespace whipple::app
