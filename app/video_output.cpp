@@ -3,12 +3,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <string_view>
-
-#include <unistd.h>
 
 #include "scratch_directory.hpp"
 #include "usage_error.hpp"
@@ -19,22 +16,6 @@
 #include "whipple/common/number_text.hpp"
 
 namespace whipple::app {
-namespace {
-
-/// Whether an executable `name` is in a folder of PATH (where matplotlib's FFMpegWriter looks).
-bool on_path(std::string_view name) {
-  const char* path = std::getenv("PATH");
-  std::string_view folders = path != nullptr ? path : "";
-  while (!folders.empty()) {
-    const std::size_t colon = folders.find(':');
-    const std::filesystem::path candidate = std::filesystem::path(folders.substr(0, colon)) / name;
-    folders.remove_prefix(colon == std::string_view::npos ? folders.size() : colon + 1);
-    if (::access(candidate.c_str(), X_OK) == 0) return true;
-  }
-  return false;
-}
-
-}  // namespace
 
 std::pair<int, int> video_size(const std::string& size) {
   const std::size_t x = size.find('x');
@@ -56,7 +37,7 @@ void write_command_video(const VideoOptions& options, const ParameterSet& bicycl
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (extension != ".mp4" && extension != ".gif")
     throw UsageError(concat({"--video: ", options.path, ": a video is FILE.mp4 or FILE.gif"}));
-  if (extension == ".mp4" && !on_path("ffmpeg"))
+  if (extension == ".mp4" && programs_on_path("ffmpeg").empty())
     throw UsageError(concat({"--video: ", options.path,
                              ": no ffmpeg on PATH to write MP4 (Debian: ffmpeg); "
                              "a GIF needs none"}));

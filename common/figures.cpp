@@ -45,19 +45,24 @@ int run_program(std::vector<std::string> argv, bool quiet = false) {
 
 }  // namespace
 
-std::filesystem::path find_python(const std::filesystem::path& given) {
-  if (!given.empty()) return given;
-  if (const char* chosen = std::getenv("WHIPPLE_PYTHON"); chosen != nullptr && *chosen != '\0') return chosen;
+std::vector<std::filesystem::path> programs_on_path(std::string_view name) {
+  std::vector<std::filesystem::path> found;
   const char* path = std::getenv("PATH");
   std::string_view folders = path != nullptr ? path : "";
   while (!folders.empty()) {
     const std::size_t colon = folders.find(':');
-    const std::filesystem::path candidate = std::filesystem::path(folders.substr(0, colon)) / "python3";
+    const std::filesystem::path candidate = std::filesystem::path(folders.substr(0, colon)) / name;
     folders.remove_prefix(colon == std::string_view::npos ? folders.size() : colon + 1);
-    if (::access(candidate.c_str(), X_OK) == 0 &&
-        run_program({candidate.string(), "-c", "import matplotlib, numpy"}, true) == 0)
-      return candidate;
+    if (::access(candidate.c_str(), X_OK) == 0) found.push_back(candidate);
   }
+  return found;
+}
+
+std::filesystem::path find_python(const std::filesystem::path& given) {
+  if (!given.empty()) return given;
+  if (const char* chosen = std::getenv("WHIPPLE_PYTHON"); chosen != nullptr && *chosen != '\0') return chosen;
+  for (const std::filesystem::path& candidate : programs_on_path("python3"))
+    if (run_program({candidate.string(), "-c", "import matplotlib, numpy"}, true) == 0) return candidate;
   throw OutputError(
       "no Python to draw the figures: no python3 on PATH imports matplotlib and numpy; "
       "give --python or set WHIPPLE_PYTHON");

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "whipple/common/atomic_file.hpp"  // OutputError
@@ -38,6 +39,10 @@ struct FigureSpec {
   int width{};   ///< "video": frame width [pixels]
   int height{};  ///< "video": frame height [pixels]
 };
+
+/// The executables called `name` in the folders of PATH, in PATH's order (where a program
+/// started by name is looked up: python3 for find_python, ffmpeg for matplotlib's FFMpegWriter).
+std::vector<std::filesystem::path> programs_on_path(std::string_view name);
 
 /// The Python interpreter that draws the figures: `given` when not empty, else
 /// $WHIPPLE_PYTHON when set, else the first python3 on PATH that imports matplotlib and numpy
