@@ -3,8 +3,8 @@ matplotlib's animation writers (FFMpegWriter for MP4, PillowWriter for GIF) in a
 (mplot3d) that follows the bicycle from behind, as the animation page's default camera does.
 Everything drawn comes from the page's data (whipple/animation/animation_data.hpp): each
 body's shape in its own frame and its world transform at every kept sample; this script only
-places the shapes by those transforms. Frame k shows the sample nearest t = k / fps
-(docs/animation.md, "Videos"). A progress bar goes to stderr."""
+places the shapes by those transforms. Frame k shows the sample nearest t = k / fps, and a
+run that ends between frames has one more at its end (docs/animation.md, "Videos"). A progress bar goes to stderr."""
 import json
 import math
 import os
@@ -124,14 +124,17 @@ class Scene:
 
 
 def frame_samples(t, fps):
-    """The sample shown in each frame: the one nearest k / fps, k = 0 .. floor(t_end fps)."""
+    """The sample shown in each frame: the one nearest k / fps, k = 0 .. floor(t_end fps), and
+    the last sample where it is not the last frame's."""
     count = math.floor(t[-1] * fps + 1e-9) + 1
     times = np.arange(count) / fps
     right = np.clip(np.searchsorted(t, times), 1, len(t) - 1) if len(t) > 1 else np.zeros(count, dtype=int)
     if len(t) == 1:
         return right
     left = right - 1
-    return np.where(np.abs(t[left] - times) <= np.abs(t[right] - times), left, right)
+    nearest = np.where(np.abs(t[left] - times) <= np.abs(t[right] - times), left, right)
+    # A run that ends between two frame times (a fall's exact event) gets a last frame at its end.
+    return nearest if nearest[-1] == len(t) - 1 else np.append(nearest, len(t) - 1)
 
 
 def progress(done, total, stream=sys.stderr):

@@ -33,6 +33,7 @@ std::string lower_extension(const std::string& path) {
 /// then the figure asked for moved to `output`.
 void write_side_view(const std::string& output, const std::string& extension, const ParameterSet& bicycle,
                      const std::string& data, const std::filesystem::path& python) {
+  check_output_folder(output);
   const ScratchDirectory scratch;
   write_file_atomically(scratch.path() / "bicycle.json", data);
   FigureSpec figure;

@@ -22,6 +22,11 @@ class ScratchDirectory {
   std::filesystem::path path_;
 };
 
+/// Refuses, before anything is drawn, an output whose folder does not exist or cannot be
+/// written: the figure or video would be drawn in vain.
+/// @throws OutputError "cannot write PATH: ..." naming the folder.
+void check_output_folder(const std::filesystem::path& output);
+
 /// The file `from` (a drawn figure or video) copied whole to `to` (through a temporary file
 /// and a rename, as write_file_atomically: never half-written).
 /// @throws OutputError naming the path that cannot be read or written.

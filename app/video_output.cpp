@@ -43,6 +43,7 @@ void write_command_video(const VideoOptions& options, const ParameterSet& bicycl
                              "a GIF needs none"}));
   const auto [width, height] = video_size(options.size);
   try {
+    check_output_folder(options.path);
     const ScratchDirectory scratch;
     write_file_atomically(scratch.path() / "run.json", animation::animation_data(bicycle.name, bicycle.values, run));
     FigureSpec video;

@@ -1,8 +1,9 @@
 // `whipple simulate --video FILE.mp4|.gif`: a 0.5 s run at 10 frames per second and 160 x 120
 // pixels (small, so that the test takes a second or two) gives a GIF and an MP4 of
-// floor(0.5 * 10) + 1 = 6 frames of that size (Pillow and ffprobe count them); an unknown
-// extension, an MP4 without ffmpeg on PATH and a bad --size are refused in one line with
-// status 2, the run's CSV, page and summary still written for the first two.
+// floor(0.5 * 10) + 1 = 6 frames of that size (Pillow and ffprobe count them), and a run that
+// falls between two frame times one more, at its event; an unknown
+// extension, an unwritable path, an MP4 without ffmpeg on PATH and a bad --size are refused
+// in one line with status 2, the run's CSV, page and summary still written for all but the last.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -64,6 +65,24 @@ TEST_F(VideoTest, GifHasTheFramesAndSize) {
   EXPECT_EQ(probe, "6 160 120\n");
 }
 
+TEST_F(VideoTest, ARunThatFallsEndsOnItsEvent) {
+  // The section 8 push at 1 m/s: the front wheel lifts off at t_end = 0.8165 s, between the
+  // frame times 0.8 and 0.9: frames k / 10 for k = 0 .. 8, and one more at the event.
+  const fs::path gif = dir_ / "fall.gif", csv = dir_ / "fall.csv";
+  const CommandRun run = whipple("simulate --speed 1 --duration 3 --fps 10 --size 160x120 --csv " + csv.string() +
+                                 " --video " + gif.string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  const std::string table = test::read_file(csv);
+  const std::size_t last = table.rfind('\n', table.size() - 2) + 1;
+  const double t_end = std::stod(table.substr(last, table.find(',', last) - last));
+  ASSERT_GT(t_end * 10, 8.0);
+  ASSERT_LT(t_end * 10, 9.0);
+  const std::string probe =
+      output_of(std::string(WHIPPLE_TEST_PYTHON) + " -c \"from PIL import Image; print(Image.open('" + gif.string() +
+                "').n_frames)\"");
+  EXPECT_EQ(probe, "10\n");
+}
+
 TEST_F(VideoTest, Mp4HasTheFramesAndSize) {
   const fs::path mp4 = dir_ / "run.mp4";
   const CommandRun run = whipple(std::string(kShortRun) + " --video " + mp4.string());
@@ -77,6 +96,11 @@ TEST_F(VideoTest, Mp4HasTheFramesAndSize) {
 
 TEST_F(VideoTest, UnknownExtensionIsRefusedAndTheRestWritten) {
   expect_refused_after_the_run(kShortRun, "FILE.mp4 or FILE.gif", dir_ / "run.avi");
+}
+
+TEST_F(VideoTest, UnwritablePathIsRefusedAndTheRestWritten) {
+  const fs::path gif = dir_ / "no-such-folder" / "run.gif";
+  expect_refused_after_the_run(kShortRun, gif.string(), gif);
 }
 
 TEST_F(VideoTest, Mp4WithoutFfmpegIsRefusedAndTheRestWritten) {
