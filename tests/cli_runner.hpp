@@ -69,4 +69,20 @@ inline nlohmann::json parse(const CommandRun& run) {
   return nlohmann::json::parse(run.out);
 }
 
+#ifdef WHIPPLE_TEST_PYTHON
+/// A CommandTest whose `whipple` draws its figures and videos with the configured Python
+/// (WHIPPLE_PYTHON: the first python3 on PATH may lack matplotlib).
+class PythonCommandTest : public CommandTest {
+ protected:
+  void SetUp() override {
+    CommandTest::SetUp();
+    ::setenv("WHIPPLE_PYTHON", WHIPPLE_TEST_PYTHON, 1);
+  }
+  void TearDown() override {
+    ::unsetenv("WHIPPLE_PYTHON");
+    CommandTest::TearDown();
+  }
+};
+#endif
+
 }  // namespace whipple::test

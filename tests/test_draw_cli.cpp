@@ -16,17 +16,8 @@ namespace {
 using test::CommandRun;
 namespace fs = std::filesystem;
 
-class DrawTest : public test::CommandTest {
+class DrawTest : public test::PythonCommandTest {
  protected:
-  void SetUp() override {
-    CommandTest::SetUp();
-    ::setenv("WHIPPLE_PYTHON", WHIPPLE_TEST_PYTHON, 1);
-  }
-  void TearDown() override {
-    ::unsetenv("WHIPPLE_PYTHON");
-    CommandTest::TearDown();
-  }
-
   void expect_refused(const std::string& arguments, const std::string& named, const fs::path& output) const {
     const CommandRun run = whipple(arguments);
     EXPECT_EQ(run.status, 2) << run.err;

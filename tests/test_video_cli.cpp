@@ -20,17 +20,8 @@ namespace fs = std::filesystem;
 
 constexpr const char* kShortRun = "simulate --duration 0.5 --fps 10 --size 160x120";
 
-class VideoTest : public test::CommandTest {
+class VideoTest : public test::PythonCommandTest {
  protected:
-  void SetUp() override {
-    CommandTest::SetUp();
-    ::setenv("WHIPPLE_PYTHON", WHIPPLE_TEST_PYTHON, 1);
-  }
-  void TearDown() override {
-    ::unsetenv("WHIPPLE_PYTHON");
-    CommandTest::TearDown();
-  }
-
   /// The output of a shell command, run in the test's folder.
   std::string output_of(const std::string& command) const {
     const fs::path out = dir_ / "probe";

@@ -9,7 +9,7 @@ import subprocess
 import pytest
 from PIL import Image
 
-from test_animation_page import WHIPPLE, bicycle_parameters, load, start_browser
+from test_animation_page import WHIPPLE, bicycle_parameters, browser, load  # noqa: F401 (browser: a fixture)
 
 # The page at rest writes positions to 1e-17 m (whipple/animation/animation_data.hpp,
 # kRestPositionDecimals) and every rotation of the rest pose is the identity, so that each
@@ -22,13 +22,6 @@ def page(tmp_path_factory):
     path = tmp_path_factory.mktemp("draw") / "benchmark.html"
     subprocess.run([WHIPPLE, "draw", "--output", str(path)], check=True, capture_output=True)
     return path
-
-
-@pytest.fixture(scope="module")
-def browser():
-    driver = start_browser()
-    yield driver
-    driver.quit()
 
 
 def test_draw_page_loads_without_console_error(browser, page):
