@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "whipple/common/atomic_file.hpp"  // OutputError
@@ -28,14 +29,26 @@ struct FigureSpec {
   /// "eigenvalues", "figure4", "lean", "energy" (the validation report's); "outcome_map",
   /// "time_map", "boundary" (a study's); "turn_plane", "turn_curve" (`whipple turns`);
   /// "bode" (`whipple bode`); "phasors" (`whipple modes`); "eigenvalues_compare" (`whipple
-  /// eigen --bicycle B1,B2,... --figure`)
+  /// eigen --bicycle B1,B2,... --figure`); "bicycle_side" (`whipple draw`), "video"
+  /// (`simulate --video`), both reading the animation page's data
+  /// (whipple/animation/animation_data.hpp) as their one data file
   std::string kind;
   std::string stem;  ///< output names stem.png and stem.svg
   std::string title;
   std::vector<std::string> csv;       ///< the data files it reads, relative to the output dir
   std::string push;                   ///< "boundary": the pushed quantity and its unit
   std::vector<std::string> labels{};  ///< "eigenvalues_compare": each bicycle's name, in csv's order
+  /// The files it writes, stem + each: a figure's PNG and SVG; a "video" (`simulate --video`)
+  /// one of ".mp4", ".gif".
+  std::vector<std::string> extensions{".png", ".svg"};
+  int fps{};     ///< "video": frames per second
+  int width{};   ///< "video": frame width [pixels]
+  int height{};  ///< "video": frame height [pixels]
 };
+
+/// The executables called `name` in the folders of PATH, in PATH's order (where a program
+/// started by name is looked up: python3 for find_python, ffmpeg for matplotlib's FFMpegWriter).
+std::vector<std::filesystem::path> programs_on_path(std::string_view name);
 
 /// The Python interpreter that draws the figures: `given` when not empty, else
 /// $WHIPPLE_PYTHON when set, else the first python3 on PATH that imports matplotlib and numpy
@@ -44,7 +57,7 @@ struct FigureSpec {
 std::filesystem::path find_python(const std::filesystem::path& given);
 
 /// Runs plot_figures.py once with `python` on `figures` in `directory`; returns the figure
-/// files written (stem.png, stem.svg for each), relative to `directory`.
+/// files written (stem + each of its extensions), relative to `directory`.
 /// @throws OutputError when python fails or a figure file is missing.
 std::vector<std::string> draw_figures(const std::filesystem::path& directory, const std::vector<FigureSpec>& figures,
                                       const std::filesystem::path& python);
