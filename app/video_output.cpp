@@ -20,7 +20,7 @@ namespace whipple::app {
 std::pair<int, int> video_size(const std::string& size) {
   const std::size_t x = size.find('x');
   const auto side = [&](std::string_view text) {
-    const std::optional<double> value = x == std::string::npos ? std::nullopt : parse_number(text);
+    const std::optional<double> value = x == std::string::npos ? std::nullopt : whipple::parse_number(text);
     // Even sides: the MP4's H.264 frames are 4:2:0 (FFMpegWriter's yuv420p), halved both ways.
     if (!value || !(*value >= 16 && *value <= 7680) || std::fmod(*value, 2.0) != 0.0)
       throw UsageError(
