@@ -52,7 +52,9 @@ void ErkIntegrator::set_roots(int count, RootFunction roots) {
   g_old_.assign(static_cast<std::size_t>(count), 0.0);
   g_lo_ = g_hi_ = g_mid_ = g_old_;
   roots_found_.assign(static_cast<std::size_t>(count), 0);
+  g_previous_ = slope_old_ = slope_new_ = g_old_;
   roots_started_ = false;
+  has_previous_ = false;
 }
 
 void ErkIntegrator::set_stop_time(double t_stop) {
@@ -82,6 +84,7 @@ AdvanceOutcome ErkIntegrator::step() {
     return AdvanceOutcome::reached;
   } catch (const std::exception& error) {
     roots_started_ = false;  // g_old_ may be of another time now
+    has_previous_ = false;
     failure_message_ = "the right-hand side or root function threw in the step from t = " + format_exact(t_start) +
                        " s: " + error.what();
     return AdvanceOutcome::failed;
@@ -270,7 +273,12 @@ bool ErkIntegrator::stop_at_root() {
   }
   bool any = false;
   for (int i = 0; i < root_count_; ++i) any = any || crosses(g_lo[i], g_hi[i]);
+  // A component may also change sign and back before another's crossing at the step's end.
+  if (dip_inside_step(t_hi, g_hi)) any = true;
   if (!any) {
+    g_previous_ = g_old_;
+    t_previous_ = t_old_;
+    has_previous_ = true;
     g_old_.swap(g_hi_);
     return false;
   }
@@ -331,10 +339,87 @@ bool ErkIntegrator::stop_at_root() {
   return true;
 }
 
+bool ErkIntegrator::may_dip(double h) const {
+  if (!has_previous_) return true;  // the first step after a start or reset has no curvature to go by
+  const double h_previous = t_old_ - t_previous_;
+  for (int i = 0; i < root_count_; ++i) {
+    if (g_old_[i] == 0.0) continue;  // watched from just after the start instead
+    // The second divided difference of the last three ends: a parabola of this curvature
+    // through both ends of the step lies up to |g''| h^2 / 8 beyond their chord. Ten times
+    // that, for a curvature that grows within the step.
+    const double slope = (g_hi_[i] - g_old_[i]) / h, slope_previous = (g_old_[i] - g_previous_[i]) / h_previous;
+    const double curvature = 2.0 * (slope - slope_previous) / (h + h_previous);
+    if (std::min(std::abs(g_old_[i]), std::abs(g_hi_[i])) < 10.0 * std::abs(curvature) * h * h / 8.0) return true;
+  }
+  return false;
+}
+
+void ErkIntegrator::root_slopes(double t, const double* y, const double* f, const std::vector<double>& g,
+                                std::vector<double>& slope) {
+  // A forward difference along the flow, y + eps f at t + eps: its error eps g'' / 2 is far
+  // below the slope a dip needs.
+  const double eps = 1e-6 * h_last_;
+  for (std::size_t m = 0; m < n_; ++m) work_[m] = y[m] + eps * f[m];
+  evaluate_roots(t + eps, work_.data(), g_mid_);
+  for (int i = 0; i < root_count_; ++i) slope[i] = (g_mid_[i] - g[i]) / eps;
+}
+
+bool ErkIntegrator::dip_inside_step(double& t_hi, std::vector<double>& g_hi) {
+  const double h = h_last_;
+  if (!may_dip(h)) return false;
+  root_slopes(t_old_, y_old_.data(), stage(0), g_old_, slope_old_);
+  root_slopes(t_, y_.data(), f_.data(), g_hi_, slope_new_);
+  // Per component, the cubic Hermite interpolant of its values and slopes at the step's ends;
+  // where it has an extremum inside the step that crosses zero or comes nearer to zero than
+  // half the nearer end, the dense output is looked at there.
+  std::vector<double>& candidates = dip_times_;
+  candidates.clear();
+  for (int i = 0; i < root_count_; ++i) {
+    const double g0 = g_old_[i], g1 = g_hi_[i], d0 = h * slope_old_[i], d1 = h * slope_new_[i];
+    if (g0 == 0.0 || crosses(g0, g1)) continue;  // a crossing at the ends is bracketed already
+    const auto hermite = [&](double x) {
+      return g0 * (2 * x * x * x - 3 * x * x + 1) + d0 * (x * x * x - 2 * x * x + x) +
+             g1 * (3 * x * x - 2 * x * x * x) + d1 * (x * x * x - x * x);
+    };
+    // H'(x) = a x^2 + b x + c.
+    const double a = 6 * g0 + 3 * d0 - 6 * g1 + 3 * d1, b = -6 * g0 - 4 * d0 + 6 * g1 - 2 * d1, c = d0;
+    double extrema[2];
+    int count = 0;
+    if (a == 0.0) {
+      if (b != 0.0) extrema[count++] = -c / b;
+    } else if (const double discriminant = b * b - 4 * a * c; discriminant >= 0.0) {
+      const double root = std::sqrt(discriminant);
+      extrema[count++] = (-b - root) / (2 * a);
+      extrema[count++] = (-b + root) / (2 * a);
+    }
+    for (int j = 0; j < count; ++j) {
+      const double x = extrema[j];
+      if (!(x > 0.0 && x < 1.0)) continue;
+      const double value = hermite(x);
+      if (changes_sign(g0, value) || value == 0.0 || std::abs(value) < 0.5 * std::min(std::abs(g0), std::abs(g1)))
+        candidates.push_back(t_old_ + x * h);
+    }
+  }
+  std::sort(candidates.begin(), candidates.end());
+  for (const double t_probe : candidates) {
+    interpolate(t_probe, work_.data());
+    evaluate_roots(t_probe, work_.data(), g_mid_);
+    bool changes = false;
+    for (int i = 0; i < root_count_; ++i) changes = changes || (g_old_[i] != 0.0 && crosses(g_old_[i], g_mid_[i]));
+    if (changes) {
+      t_hi = t_probe;
+      g_hi = g_mid_;
+      return true;
+    }
+  }
+  return false;
+}
+
 void ErkIntegrator::reset(const double* y) {
   std::copy(y, y + n_, y_.begin());
   f_current_ = false;
   roots_started_ = false;
+  has_previous_ = false;
   has_step_ = false;
 }
 

@@ -158,6 +158,53 @@ TEST(ErkIntegrator, AComponentThatStartsAtZeroIsWatchedFromJustAfterTheStart) {
   EXPECT_EQ(erk.roots_found(), std::vector<int>{1});
 }
 
+/// The ends of the steps of `erk` to `t_stop` (no roots set).
+std::vector<double> step_ends(ErkIntegrator erk, double t_stop) {
+  erk.set_stop_time(t_stop);
+  std::vector<double> ends;
+  while (erk.t() < t_stop && erk.step() == AdvanceOutcome::reached) ends.push_back(erk.t());
+  return ends;
+}
+
+/// Whether no time in `times` lies in [lo, hi].
+bool none_in(const std::vector<double>& times, double lo, double hi) {
+  return std::none_of(times.begin(), times.end(), [&](double t) { return t >= lo && t <= hi; });
+}
+
+TEST(ErkIntegrator, ARootFunctionThatDipsBelowZeroInsideTheFirstStepIsFound) {
+  // y' = 1 from 0, g = (y - 0.5)^2 - 1e-4: negative on (0.49, 0.51) only, inside one step
+  // (the steps of the exact solution grow six-fold); the first step has no curvature of g to
+  // go by, so it is always looked inside.
+  const auto one = [](double, const double*, double* y_dot) { y_dot[0] = 1.0; };
+  const ErkSettings tolerances{.rtol = 1e-10, .atol = {1e-12}};
+  ASSERT_TRUE(none_in(step_ends(ErkIntegrator(one, 0.0, {0.0}, tolerances), 10.0), 0.49, 0.51));
+  ErkIntegrator erk(one, 0.0, {0.0}, tolerances);
+  erk.set_stop_time(10.0);
+  erk.set_roots(1, [](double, const double* y, double* g) { g[0] = (y[0] - 0.5) * (y[0] - 0.5) - 1e-4; });
+  AdvanceOutcome outcome = AdvanceOutcome::reached;
+  while (outcome == AdvanceOutcome::reached) outcome = erk.step();
+  ASSERT_EQ(outcome, AdvanceOutcome::root) << erk.failure_message();
+  EXPECT_NEAR(erk.t(), 0.49, 1e-14);  // a linear solution: the dense output is exact
+  EXPECT_EQ(erk.roots_found(), std::vector<int>{-1});
+}
+
+TEST(ErkIntegrator, ARootFunctionThatDipsBelowZeroBetweenTwoLaterStepEndsIsFound) {
+  // The oscillator's y_0 = cos t and g = y_0 + 0.9999: negative for 0.028 s about t = pi, a
+  // dip between two step ends (steps of 0.1 s and longer at rtol 1e-10), found by the
+  // curvature of g over the steps before it. The root pi - acos(0.9999) is on the dense
+  // output, whose error (near rtol) over g's slope there (0.014) is about 1e-8 s.
+  ASSERT_TRUE(none_in(step_ends(ErkIntegrator(&oscillator, 0.0, {1.0, 0.0}, settings(1e-10)), 10.0),
+                      std::numbers::pi - 0.0142, std::numbers::pi + 0.0142));
+  ErkIntegrator erk(&oscillator, 0.0, {1.0, 0.0}, settings(1e-10));
+  erk.set_stop_time(10.0);
+  erk.set_roots(1, [](double, const double* y, double* g) { g[0] = y[0] + 0.9999; });
+  AdvanceOutcome outcome = AdvanceOutcome::reached;
+  while (outcome == AdvanceOutcome::reached) outcome = erk.step();
+  ASSERT_EQ(outcome, AdvanceOutcome::root) << erk.failure_message();
+  EXPECT_NEAR(erk.t(), std::numbers::pi - std::acos(0.9999), 1e-7);
+  EXPECT_EQ(erk.roots_found(), std::vector<int>{-1});
+}
+
 TEST(ErkIntegrator, ARootFunctionThatIsNotFiniteFailsTheStep) {
   ErkIntegrator erk(&oscillator, 0.0, {1.0, 0.0}, settings(1e-8));
   erk.set_stop_time(3.0);

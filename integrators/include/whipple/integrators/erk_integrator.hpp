@@ -33,9 +33,10 @@ class ErkIntegrator {
   /// @throws ComputationError if y0 and atol differ in size.
   ErkIntegrator(RhsFunction rhs, double t0, const std::vector<double>& y0, const ErkSettings& settings);
 
-  /// Root functions, `count` components, checked at the end of every step. A component that is
-  /// exactly 0 where a step starts is read just after the start for that step's check; one
-  /// that is not finite fails the step.
+  /// Root functions, `count` components, checked at the end of every step, and inside a step
+  /// where their values and slopes at its ends say that one may change sign and back within
+  /// it (dip_inside_step). A component that is exactly 0 where a step starts is read just
+  /// after the start for that step's check; one that is not finite fails the step.
   void set_roots(int count, RootFunction roots);
 
   /// Steps end at `t_stop` at the latest (the step that reaches it ends exactly there).
@@ -82,6 +83,18 @@ class ErkIntegrator {
   /// Looks for a sign change of the root functions over the last step; if found, moves t_ and
   /// y_ to it and returns true.
   bool stop_at_root();
+  /// Whether a component whose ends have one sign may change sign and back inside the last
+  /// step of size h, as the curvature of the last three ends says (always on the first step).
+  bool may_dip(double h) const;
+  /// The root functions' slopes at (t, y) with y' = f and values g there, into slope.
+  void root_slopes(double t, const double* y, const double* f, const std::vector<double>& g,
+                   std::vector<double>& slope);
+  /// Looks inside the last step for a sign change that goes out and back between its ends (a
+  /// normal force dipping below zero for less than a step): the dense output is evaluated
+  /// where the cubic Hermite interpolant of a component's values and slopes at the ends comes
+  /// near zero. If one changes sign there, the bracket's end moves there (t_hi, g_hi) and
+  /// returns true.
+  bool dip_inside_step(double& t_hi, std::vector<double>& g_hi);
   /// The root functions at (t, y) into g. @throws ComputationError if one is not finite.
   void evaluate_roots(double t, const double* y, std::vector<double>& g);
 
@@ -110,6 +123,11 @@ class ErkIntegrator {
   bool roots_started_ = false;  // g_old_ holds the root functions at t_
   // g_old_: at t_; g_lo_, g_hi_: a step's bracket; g_mid_: a point inside it (kept sized).
   std::vector<double> g_old_, g_lo_, g_hi_, g_mid_;
+  // The root functions at the start of the step before (has_previous_), for their curvature;
+  // their slopes at the last step's ends and where a dip is looked for (kept sized).
+  bool has_previous_ = false;
+  double t_previous_ = 0;
+  std::vector<double> g_previous_, slope_old_, slope_new_, dip_times_;
   std::vector<int> roots_found_;
   std::string failure_message_;
 };
