@@ -84,9 +84,9 @@ TEST(SimulationCrosswise, StartsSwingingThroughCrosswiseNeverFailAndBothIntegrat
   // rtol 1e-6 IDA's against the explicit path's at the default tolerances, within 1e-4 s:
   // IDA's global error there is 2.3e-5 in the section 8 run's final state (README, work
   // precision), and an event moves by the state's error over the event function's rate. The
-  // explicit path's own steps at rtol 1e-6 are long enough (0.02 s) to step over a normal
-  // force that dips below zero for 2 ms (docs/nonlinear-model.md), so at that tolerance it
-  // is held to finishing without a failure.
+  // explicit path's own steps at rtol 1e-6 (0.02 s) are longer than a normal force's dip below
+  // zero of 2 ms, which it finds only where its states at that tolerance put the dip
+  // (docs/nonlinear-model.md), so at that tolerance it is held to finishing without a failure.
   const Tolerances pairs[] = {{1e-10, 1e-12, 1e-7, false}, {1e-6, 1e-8, 1e-4, true}, {1e-12, 1e-14, 1e-7, false}};
   const SimulationOptions defaults;
   int starts = 0, refused = 0, crossed = 0;
