@@ -6,6 +6,7 @@ pybind11_add_module(whipple_python NO_EXTRAS  # no LTO: the libraries linked in 
   arrays.cpp
   python_json.cpp
   python_error.cpp
+  html.cpp
   error_bindings.cpp
   bicycle_bindings.cpp
   linear_bindings.cpp

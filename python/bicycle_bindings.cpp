@@ -1,16 +1,21 @@
 // whipple.Bicycle: a validated parameter set (whipple/core/parameter_set.hpp), from a built-in
-// name, a parameter file or a dict, with the paper's symbols as read-only attributes.
+// name, a parameter file or a dict, with the paper's symbols as read-only attributes; hashable,
+// picklable, and shown in Jupyter as its parameters and critical speeds.
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include "arrays.hpp"
 #include "bindings.hpp"
+#include "html.hpp"
 #include "python_error.hpp"
 #include "python_json.hpp"
+#include "whipple/common/concat.hpp"
 #include "whipple/common/number_text.hpp"
 #include "whipple/core/load_bicycle.hpp"
 #include "whipple/core/parameter_error.hpp"
@@ -18,6 +23,8 @@
 #include "whipple/core/parameters_json.hpp"
 #include "whipple/core/parameters_text.hpp"
 #include "whipple/core/validate_parameters.hpp"
+#include "whipple/linear/critical_speeds.hpp"
+#include "whipple/linear/linear_model.hpp"
 
 namespace whipple::python {
 namespace {
@@ -133,6 +140,72 @@ py::dict uncertainties_dict(const ParameterSet& set) {
   return dict;
 }
 
+/// The bicycle's state for pickle: (name, the 26 values, the 26 uncertainties or None), in the
+/// order of kParameterFields: everything operator== compares.
+py::tuple bicycle_state(const ParameterSet& set) {
+  py::tuple values(kParameterCount);
+  py::tuple sigmas(kParameterCount);
+  for (std::size_t i = 0; i < kParameterCount; ++i) {
+    values[i] = py::float_(set.values.*kParameterFields[i].member);
+    const std::optional<double>& sigma = set.uncertainties[i];
+    sigmas[i] = sigma ? py::object(py::float_(*sigma)) : py::object(py::none());
+  }
+  return py::make_tuple(py::str(set.name), values, sigmas);
+}
+
+/// The bicycle of a state bicycle_state gave, validated again (a waived inertia stays waived:
+/// the pickled bicycle passed the rules once, maybe with accept_measured_inertia).
+/// @throws py::type_error for a state of another form; ParameterError for values that break a rule.
+ParameterSet bicycle_of_state(const py::tuple& state) {
+  const auto sized = [](py::handle part) {
+    return py::isinstance<py::tuple>(part) && py::len(part) == kParameterCount;
+  };
+  if (state.size() != 3 || !py::isinstance<py::str>(state[0]) || !sized(state[1]) || !sized(state[2]))
+    throw py::type_error("Bicycle.__setstate__: expected (name, 26 values, 26 uncertainties or None)");
+  ParameterSet set;
+  set.name = state[0].cast<std::string>();
+  const py::tuple values = state[1];
+  const py::tuple sigmas = state[2];
+  for (std::size_t i = 0; i < kParameterCount; ++i) {
+    set.values.*kParameterFields[i].member = values[i].cast<double>();
+    if (!sigmas[i].is_none()) set.uncertainties[i] = sigmas[i].cast<double>();
+  }
+  validate(set, "pickle", ValidationOptions{.accept_measured_inertia = true});
+  return set;
+}
+
+/// `x` for a table cell: the shortest text that reads back as the same double.
+std::string cell(const std::optional<double>& x) { return x ? format_short(*x) : "none"; }
+
+/// The bicycle for Jupyter: a table of its parameters (with their uncertainties where it has
+/// any) and one of its critical speeds (whipple/linear/critical_speeds.hpp).
+std::string bicycle_html(const ParameterSet& set) {
+  const bool sigmas = std::any_of(set.uncertainties.begin(), set.uncertainties.end(),
+                                  [](const std::optional<double>& sigma) { return sigma.has_value(); });
+  std::vector<std::string> head = {"parameter", "value"};
+  if (sigmas) head.emplace_back("uncertainty");
+  head.insert(head.end(), {"unit", "meaning"});
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t i = 0; i < kParameterCount; ++i) {
+    const ParameterField& field = kParameterFields[i];
+    rows.push_back({std::string(field.name), cell(set.values.*field.member)});
+    if (sigmas) rows.back().push_back(cell(set.uncertainties[i]));
+    rows.back().insert(rows.back().end(), {std::string(field.unit), std::string(field.meaning)});
+  }
+  const CriticalSpeeds speeds = critical_speeds(linear_model(set.values), set.values.g);
+  const auto range = speeds.self_stable_range();
+  const std::vector<std::vector<std::string>> speed_rows = {
+      {"v_d", cell(speeds.v_d), "m/s", "weave: two real roots merge"},
+      {"v_w", cell(speeds.v_w), "m/s", "weave turns stable"},
+      {"v_c", cell(speeds.v_c), "m/s", "capsize turns unstable"},
+      {"self-stable from", cell(range ? std::optional(range->first) : std::nullopt), "m/s", "v_w"},
+      {"self-stable to", cell(range ? std::optional(range->second) : std::nullopt), "m/s", "v_c"}};
+  return concat({"<div class=\"whipple-bicycle\">",
+                 html_table(concat({"Bicycle ", set.name, ": critical speeds"}), {"speed", "value", "unit", "meaning"},
+                            speed_rows),
+                 html_table(concat({"Bicycle ", set.name, ": parameters"}), head, rows), "</div>"});
+}
+
 }  // namespace
 
 void bind_bicycle(py::module_& m) {
@@ -180,6 +253,13 @@ Yellow), as the command's --accept-measured-inertia.)doc");
               "the 26 parameter values by name, without their uncertainties (from_dict of it gives the same values)");
   bicycle.def(
       "__eq__", [](const ParameterSet& a, const ParameterSet& b) { return a == b; }, py::is_operator());
+  bicycle.def(
+      "__hash__", [](const ParameterSet& set) { return py::hash(bicycle_state(set)); },
+      "the hash of the name, values and uncertainties: equal bicycles hash equal");
+  bicycle.def(py::pickle(&bicycle_state, &bicycle_of_state));
+  bicycle.def("_repr_html_", &bicycle_html,
+              "the critical speeds and the parameters (with their uncertainties) as HTML tables: how Jupyter "
+              "shows a Bicycle (docs/python.md)");
   bicycle.def("__repr__", [](const ParameterSet& set) {
     return "<whipple.Bicycle " + py::repr(py::str(set.name)).cast<std::string>() + ">";
   });

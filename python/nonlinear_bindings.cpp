@@ -1,6 +1,8 @@
 // The nonlinear model of a Bicycle at one state: the equations of motion, the numerical
 // linearization about upright straight running, and the steady turns, as dicts (the
-// documents of `whipple eom`, `linearize` and `turn` with --json), matrices as numpy arrays.
+// documents of `whipple eom`, `linearize` and `turn` with --json), matrices as numpy arrays;
+// the turns' dict a whipple.TurnSearch, which Jupyter shows as a table of the turns.
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -9,8 +11,10 @@
 
 #include "arrays.hpp"
 #include "bindings.hpp"
+#include "html.hpp"
 #include "python_json.hpp"
 #include "whipple/common/concat.hpp"
+#include "whipple/common/number_text.hpp"
 #include "whipple/core/parameter_set.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
 #include "whipple/output/nonlinear_json.hpp"
@@ -73,6 +77,73 @@ std::optional<double> optional_number(const std::optional<py::object>& value, st
   return number_argument(*value, what);
 }
 
+/// A number of a turn's document for a table cell: its shortest exact text ("none" for null).
+std::string number_text(py::handle value) {
+  return value.is_none() ? std::string("none") : format_short(value.cast<double>());
+}
+
+/// The eigenvalues of a turn's document, {"re", "im"} each, as "re+imi" joined by ", ".
+std::string eigenvalues_text(py::handle eigenvalues) {
+  std::string text;
+  for (const py::handle z : eigenvalues) {
+    const double im = z["im"].cast<double>();
+    text +=
+        concat({text.empty() ? "" : ", ", number_text(z["re"]), im < 0 ? "-" : "+", format_short(std::abs(im)), "i"});
+  }
+  return text;
+}
+
+/// How Jupyter shows the turns of `whipple.turn` (its document, `search`): what was given,
+/// then one row per turn with its state, steer torque, eigenvalues and stability, or the
+/// reason none was found.
+std::string turns_html(const py::dict& search) {
+  const std::string bicycle = py::str(search["bicycle"]).cast<std::string>();
+  std::string given;
+  for (const auto& [key, value] : search["given"].cast<py::dict>())
+    given += concat({given.empty() ? "" : ", ", py::str(key).cast<std::string>(), " = ", number_text(value)});
+  std::vector<std::vector<std::string>> rows;
+  for (const py::handle t : search["turns"]) {
+    rows.push_back({number_text(t["phi"]), number_text(t["delta"]), number_text(t["theta_B"]), number_text(t["v"]),
+                    number_text(t["psi_dot"]), number_text(t["radius"]), number_text(t["T_delta"]),
+                    eigenvalues_text(t["eigenvalues"]), t["stable"].cast<bool>() ? "stable" : "unstable"});
+  }
+  std::string out = concat({"<div class=\"whipple-turns\">",
+                            html_table(concat({"Steady turns of ", bicycle, " (", given, ")"}),
+                                       {"phi [rad]", "delta [rad]", "theta_B [rad]", "v [m/s]", "psi_dot [rad/s]",
+                                        "radius [m]", "T_delta [N m]", "eigenvalues [1/s]", "stability"},
+                                       rows)});
+  const std::string reason = py::str(search["no_turn_reason"]).cast<std::string>();  // "" where turns were found
+  if (!reason.empty()) out += concat({"<p>", html_text(reason), "</p>"});
+  return out + "</div>";
+}
+
+std::string turns_repr(const py::dict& search) {
+  std::size_t stable = 0;
+  for (const py::handle t : search["turns"]) stable += t["stable"].cast<bool>() ? 1 : 0;
+  return concat({"<whipple.TurnSearch ", py::repr(search["bicycle"]).cast<std::string>(), ": ",
+                 std::to_string(py::len(search["turns"])), " turns, ", std::to_string(stable), " stable>"});
+}
+
+/// whipple.TurnSearch: a dict (the document of `whipple turn --json`, so every use of a dict
+/// works) with _repr_html_ and a one-line repr.
+/// The class, kept for the module's life (a reference owned by the module's dict too).
+py::handle turn_search_class;
+
+py::object turn_search_type(py::module_& m) {
+  const py::module_ builtins = py::module_::import("builtins");
+  py::dict namespace_;
+  namespace_["__module__"] = m.attr("__name__");
+  namespace_["__doc__"] =
+      "The steady turns of whipple.turn: the dict of `whipple turn --json`, shown in Jupyter as a table of "
+      "the turns (state, steer torque, eigenvalues, stability).";
+  py::object search = builtins.attr("type")("TurnSearch", py::make_tuple(builtins.attr("dict")), namespace_);
+  search.attr("_repr_html_") = py::cpp_function(&turns_html, py::name("_repr_html_"), py::is_method(search),
+                                                "the turns as an HTML table: how Jupyter shows them");
+  search.attr("__repr__") = py::cpp_function(&turns_repr, py::name("__repr__"), py::is_method(search));
+  m.attr("TurnSearch") = search;
+  return search;
+}
+
 py::object turn(const ParameterSet& bicycle, const std::optional<py::object>& lean,
                 const std::optional<py::object>& steer, const std::optional<py::object>& speed,
                 const std::optional<py::object>& steer_torque, const std::string& method) {
@@ -85,12 +156,13 @@ py::object turn(const ParameterSet& bicycle, const std::optional<py::object>& le
     py::gil_scoped_release release;
     search = find_turns(model, request, how);
   }
-  return to_python(output::turn_search_json(bicycle.name, how, request, search));
+  return turn_search_class(to_python(output::turn_search_json(bicycle.name, how, request, search)));
 }
 
 }  // namespace
 
 void bind_nonlinear(py::module_& m) {
+  turn_search_class = turn_search_type(m).release();
   m.def("eom", &eom, py::arg("bicycle"), py::arg("coordinates"), py::arg("speeds"),
         "The nonlinear equations of motion at one state, as `whipple eom --json`: from the seven\n"
         "coordinates (x_P [m], y_P [m], psi, phi, delta, theta_R, theta_F [rad]) and the three\n"
@@ -109,7 +181,7 @@ void bind_nonlinear(py::module_& m) {
         "(lean or steer among them), as `whipple turn --json`: every turn found, each with its pitch,\n"
         "rates, radius [m] (inf for straight running), steer torque, contact forces, the eigenvalues\n"
         "of the linearization about it (by method 'ad' or 'fd') and whether it is stable; or none and\n"
-        "'no_turn_reason'.");
+        "'no_turn_reason'; a whipple.TurnSearch, a dict that Jupyter shows as a table of the turns.");
 }
 
 }  // namespace whipple::python

@@ -2,7 +2,8 @@
 // GIL released, Ctrl-C honoured at every output sample, torques given as constants, by a
 // table (the rules of `whipple simulate --inputs`) or by a Python function of (t, q, u); the
 // result's columns those of `simulate --csv`, its summary that of `simulate --json`, its
-// animation page that of `simulate --animation` (to_html, and _repr_html_ for Jupyter).
+// animation page that of `simulate --animation` (to_html, and with the summary _repr_html_ for
+// Jupyter).
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -17,6 +18,7 @@
 
 #include "arrays.hpp"
 #include "bindings.hpp"
+#include "html.hpp"
 #include "python_error.hpp"
 #include "python_json.hpp"
 #include "whipple/animation/animation_page.hpp"
@@ -136,28 +138,48 @@ struct Simulation {
   BicycleParameters parameters;
 };
 
-/// `text` inside a double-quoted HTML attribute: & and " spelt as character references
-/// (HTML Living Standard, "Attributes": the value holds no ambiguous ampersand and no ").
-std::string attribute_text(const std::string& text) {
-  std::string out;
-  out.reserve(text.size() + text.size() / 16);
-  for (const char c : text) {
-    if (c == '&')
-      out += "&amp;";
-    else if (c == '"')
-      out += "&quot;";
-    else
-      out += c;
-  }
-  return out;
-}
-
 /// The run's page for Jupyter: an iframe whose srcdoc is the whole page, so that its document,
 /// styles and window.whippleViewer stay its own beside the notebook's and other runs' pages
 /// (docs/python.md, "The animation page").
 std::string page_iframe(const Simulation& s) {
   return concat({"<iframe style=\"width: 100%; height: 600px; border: 0\" srcdoc=\"",
-                 attribute_text(animation::animation_page(s.bicycle, s.parameters, *s.run)), "\"></iframe>"});
+                 html_text(animation::animation_page(s.bicycle, s.parameters, *s.run)), "\"></iframe>"});
+}
+
+/// An entry of the summary for a table cell: a float in its shortest exact text.
+std::string entry_text(py::handle value) {
+  if (value.is_none()) return "none";
+  if (py::isinstance<py::float_>(value)) return format_short(value.cast<double>());
+  return py::str(value).cast<std::string>();
+}
+
+/// The run's summary (`simulate --json`) as two HTML tables: its entries (a dict's entries as
+/// "name entry"), then the initial and final samples side by side with their units.
+std::string summary_html(const Simulation& s) {
+  std::vector<std::vector<std::string>> entries;
+  for (const auto& [key, value] : s.summary) {
+    const std::string name = py::str(key).cast<std::string>();
+    if (name == "initial" || name == "final") continue;
+    if (!py::isinstance<py::dict>(value)) {
+      entries.push_back({name, entry_text(value)});
+      continue;
+    }
+    for (const auto& [part, x] : value.cast<py::dict>())
+      entries.push_back({concat({name, " ", py::str(part).cast<std::string>()}), entry_text(x)});
+  }
+  std::vector<std::vector<std::string>> samples;
+  const py::dict initial = s.summary["initial"];
+  const py::dict final = s.summary["final"];
+  for (const auto& [key, x] : initial)
+    samples.push_back({py::str(key).cast<std::string>(), entry_text(x), entry_text(final[key]),
+                       s.units.contains(key) ? py::str(s.units[key]).cast<std::string>() : ""});
+  return concat({html_table(concat({"Simulation of ", s.bicycle, ": summary"}), {"entry", "value"}, entries),
+                 html_table("initial and final samples", {"quantity", "initial", "final", "unit"}, samples)});
+}
+
+/// How Jupyter shows a run: its summary above its animation page (page_iframe).
+std::string simulation_html(const Simulation& s) {
+  return concat({"<div class=\"whipple-simulation\">", summary_html(s), page_iframe(s), "</div>"});
 }
 
 Simulation make_simulation(const ParameterSet& bicycle, SimulationResult result) {
@@ -293,11 +315,13 @@ and final samples, energy drift, residuals).)doc")
           py::arg("path"),
           "writes the run's animation page to path: the page of `whipple simulate --animation` for the same "
           "input, byte for byte (docs/animation.md)")
-      .def("_repr_html_", &page_iframe,
-           "the animation page in an iframe (srcdoc): how Jupyter shows a Simulation (docs/python.md)")
+      .def("_repr_html_", &simulation_html,
+           "the summary's tables and the animation page in an iframe (srcdoc): how Jupyter shows a Simulation "
+           "(docs/python.md)")
       .def("__repr__", [](const Simulation& s) {
-        return concat({"<whipple.Simulation ", py::str(s.summary["status"]).cast<std::string>(), ", ",
-                       std::to_string(s.samples), " samples>"});
+        return concat({"<whipple.Simulation ", py::repr(py::str(s.bicycle)).cast<std::string>(), " ",
+                       py::str(s.summary["status"]).cast<std::string>(), " at t = ", entry_text(s.summary["t_end"]),
+                       " s, ", std::to_string(s.samples), " samples>"});
       });
 
   const SimulationOptions defaults;

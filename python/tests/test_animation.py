@@ -52,7 +52,9 @@ def test_repr_html_is_the_page_in_an_iframe(tmp_path):
     run = whipple.simulate(duration=0.5)
     run.to_html(tmp_path / "python.html")
     shown = run._repr_html_()
-    match = re.fullmatch(r'<iframe style="[^"]*" srcdoc="([^"]*)"></iframe>', shown, re.DOTALL)
+    # The summary's tables (python/tests/test_jupyter.py) come first, then the page's iframe.
+    match = re.fullmatch(r'<div class="whipple-simulation">(?:<table>.*?</table>)+'
+                         r'<iframe style="[^"]*" srcdoc="([^"]*)"></iframe></div>', shown, re.DOTALL)
     assert match, shown[:200]
     page = html.unescape(match.group(1))
     assert page == (tmp_path / "python.html").read_text(encoding="utf-8")
