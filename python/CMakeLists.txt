@@ -1,4 +1,4 @@
-# The Python module `whipple` (pybind11, docs/python.md): the libraries with numpy arrays,
+# The Python package `whipple` (pybind11, docs/python.md): the libraries with numpy arrays,
 # built by this build (importable from this folder of the build tree) and installed into the
 # packages of the Python it was built for.
 pybind11_add_module(whipple_python NO_EXTRAS  # no LTO: the libraries linked in are not LTO objects
@@ -15,7 +15,23 @@ pybind11_add_module(whipple_python NO_EXTRAS  # no LTO: the libraries linked in 
   simulation_bindings.cpp
   study_bindings.cpp
 )
-set_target_properties(whipple_python PROPERTIES OUTPUT_NAME whipple)
+# The package `whipple` (python/whipple: __init__.py takes every name of the extension
+# whipple._whipple; __main__.py runs the `whipple` program, whose path _program.py gives),
+# importable from this folder of the build tree and installed as a folder of the packages.
+set(package ${CMAKE_CURRENT_BINARY_DIR}/whipple)
+set_target_properties(whipple_python PROPERTIES OUTPUT_NAME _whipple LIBRARY_OUTPUT_DIRECTORY ${package})
 target_include_directories(whipple_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(whipple_python PRIVATE whipple::animation whipple::output whipple::study whipple_options)
-install(TARGETS whipple_python LIBRARY DESTINATION ${WHIPPLE_PYTHON_INSTALL_DIR})
+set(package_files whipple/__init__.py whipple/__main__.py)
+foreach(file IN LISTS package_files)
+  configure_file(${file} ${CMAKE_CURRENT_BINARY_DIR}/${file} COPYONLY)
+endforeach()
+set(program_comment "# The `whipple` program that `python3 -m whipple` runs: relative to this folder, or absolute.")
+# In the build tree the program of this build; installed, the program installed beside it
+# (its path relative to the package's folder, so that the installed files name no build path).
+file(GENERATE OUTPUT ${package}/_program.py CONTENT "${program_comment}\nPROGRAM = \"$<TARGET_FILE:whipple>\"\n")
+file(RELATIVE_PATH installed_program /prefix/${WHIPPLE_PYTHON_INSTALL_DIR}/whipple /prefix/${CMAKE_INSTALL_BINDIR}/whipple)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/install/_program.py "${program_comment}\nPROGRAM = \"${installed_program}\"\n")
+install(TARGETS whipple_python LIBRARY DESTINATION ${WHIPPLE_PYTHON_INSTALL_DIR}/whipple)
+install(FILES ${package_files} ${CMAKE_CURRENT_BINARY_DIR}/install/_program.py
+        DESTINATION ${WHIPPLE_PYTHON_INSTALL_DIR}/whipple)

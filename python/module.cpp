@@ -1,8 +1,9 @@
-// The Python module `whipple`: the library with numpy arrays (docs/python.md).
+// The extension whipple._whipple, all of whose names the package `whipple` gives (python/whipple):
+// the library with numpy arrays (docs/python.md).
 #include "bindings.hpp"
 #include "whipple/common/version.hpp"
 
-PYBIND11_MODULE(whipple, m) {
+PYBIND11_MODULE(_whipple, m) {
   using namespace whipple::python;
   m.doc() =
       "The Whipple bicycle model of Meijaard, Papadopoulos, Ruina and Schwab (2007): the linearized\n"
