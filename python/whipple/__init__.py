@@ -1,5 +1,16 @@
 """The Whipple bicycle model (docs/python.md): the C++ library's bindings, whipple._whipple,
-whose names are all here; `python3 -m whipple ARGS` runs the whipple command."""
+whose names are all here; `python3 -m whipple ARGS` runs the whipple command.
 
-from whipple._whipple import *  # noqa: F401,F403 (the module's functions and classes)
-from whipple._whipple import __doc__, __version__  # noqa: F401
+Installed from a wheel, the package holds whipple's data (share/whipple: the measured
+bicycles, the reference values, the animation viewer); found through importlib.resources, it
+is what WHIPPLE_SHARE_DIR names unless that is set already (docs/python.md, "With pip")."""
+
+import importlib.resources as _resources
+import os as _os
+
+_share = _resources.files(__name__) / "share" / "whipple"
+if _share.is_dir() and not _os.environ.get("WHIPPLE_SHARE_DIR"):
+    _os.environ["WHIPPLE_SHARE_DIR"] = str(_share)
+
+from whipple._whipple import *  # noqa: E402,F401,F403 (the module's functions and classes)
+from whipple._whipple import __doc__, __version__  # noqa: E402,F401
