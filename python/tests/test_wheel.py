@@ -12,6 +12,7 @@ import sys
 import pytest
 
 from conftest import executable
+from test_simulate import without_cpu_seconds
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent.parent
 
@@ -83,3 +84,13 @@ def test_the_installed_module_finds_the_viewer(venv):
                          text=True)
     assert done.returncode == 0, done.stderr
     assert int(done.stdout) > 100000  # the page inlines three.js (docs/python.md, "The animation page")
+
+
+def test_the_installed_module_runs_section_8_as_the_program(venv):
+    """The paper's section 8 run (simulate's defaults) from the installed module: its summary
+    is the build's `whipple simulate --json` to every digit (17-digit JSON both ways)."""
+    done = run_installed(venv, "-c", "import json, whipple; print(json.dumps(whipple.simulate().summary))",
+                         text=True)
+    assert done.returncode == 0, done.stderr
+    command = subprocess.run([executable(), "simulate", "--json"], capture_output=True, text=True, check=True)
+    assert without_cpu_seconds(json.loads(done.stdout)) == without_cpu_seconds(json.loads(command.stdout))
