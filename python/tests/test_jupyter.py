@@ -216,16 +216,12 @@ def test_equal_bicycles_hash_equal():
     assert table[b] == "a" and len(table) == 3
 
 
-def critical_speeds_of(bicycle):
-    """whipple.critical_speeds by a function pickle can name (a bound C++ function it cannot)."""
-    return whipple.critical_speeds(bicycle)
-
-
 def test_a_pool_maps_over_bicycles():
     bicycles = [whipple.Bicycle(), whipple.Bicycle("simplified"), whipple.Bicycle(BICYCLES_DIR / "FisherBenchmark.txt")]
     # spawn: each worker a fresh interpreter, so the bicycles cross only by pickle
     with multiprocessing.get_context("spawn").Pool(2) as pool:
-        speeds = pool.map(critical_speeds_of, bicycles)
+        # whipple's functions pickle by name (whipple/__init__.py), as Pool.map sends them
+        speeds = pool.map(whipple.critical_speeds, bicycles)
         back = pool.map(pickle.loads, [pickle.dumps(b) for b in bicycles])
     for got, bicycle in zip(speeds, bicycles):
         expected = whipple.critical_speeds(bicycle)
