@@ -12,6 +12,7 @@
 #include "simulation/dae_jacobian.hpp"
 #include "simulation/dae_residual.hpp"
 #include "simulation/ode_model.hpp"
+#include "whipple/common/concat.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
 #include "whipple/simulation/initial_conditions.hpp"
 #include "whipple/simulation/random_starts.hpp"
@@ -26,10 +27,18 @@ Integrator integrator_of(const benchmark::State& state) {
   return state.range(0) == 0 ? Integrator::ida : Integrator::erk;
 }
 
+/// Argument 1: the samples' content, 0 state ... 3 everything (SampleContent).
+SampleContent content_of(const benchmark::State& state, int argument) {
+  return static_cast<SampleContent>(state.range(argument));
+}
+
+/// Arguments: integrator, content. `simulate` printing its summary asks for energy (1), with
+/// its files for everything (3).
 void BM_Section8Run(benchmark::State& state) {
   SimulationOptions options;  // the defaults are the section 8 run
   options.integrator = integrator_of(state);
-  state.SetLabel(to_string(options.integrator));
+  options.sample_content = content_of(state, 1);
+  state.SetLabel(concat({to_string(options.integrator), " ", to_string(options.sample_content)}));
   long steps = 0;
   for (auto _ : state) {
     const SimulationResult result = simulate(options);
@@ -38,11 +47,13 @@ void BM_Section8Run(benchmark::State& state) {
   }
   state.counters["steps"] = static_cast<double>(steps);
 }
-BENCHMARK(BM_Section8Run)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Section8Run)->ArgsProduct({{0, 1}, {1, 3}})->Unit(benchmark::kMillisecond);
 
-/// The section 8 run at rtol m 10^-k (atol rtol / 100; arguments: integrator, k, m), k = 4 ...
+/// The section 8 run at rtol m 10^-k (atol rtol / 100; arguments: integrator, k, m, content), k = 4 ...
 /// 12 with m = 1, and 2e-9, the explicit path's loosest tolerance of the 1-2-5 sequence with
-/// a final state to 3e-10: steps, the largest error
+/// a final state to 3e-10, each with samples of everything; the explicit path at 2e-9 and
+/// 1e-10 as `simulate` printing its summary asks for it (energy), and at 1e-8, a study's
+/// tolerance, as a study's run asks for it (accelerations): steps, the largest error
 /// of the final coordinates and rates against the explicit run at rtol 1e-13 (which agrees
 /// with IDA's at 1e-12 to 5.9e-11, test_simulation_erk), and the energy drift.
 void BM_WorkPrecision(benchmark::State& state) {
@@ -57,7 +68,8 @@ void BM_WorkPrecision(benchmark::State& state) {
   options.integrator = integrator_of(state);
   options.rtol = static_cast<double>(state.range(2)) * std::pow(10.0, -static_cast<double>(state.range(1)));
   options.atol = 1e-2 * options.rtol;
-  state.SetLabel(to_string(options.integrator));
+  options.sample_content = content_of(state, 3);
+  state.SetLabel(concat({to_string(options.integrator), " ", to_string(options.sample_content)}));
   SimulationSummary summary;
   for (auto _ : state) {
     summary = simulate(options).summary;
@@ -69,9 +81,12 @@ void BM_WorkPrecision(benchmark::State& state) {
   state.counters["energy_drift"] = summary.energy.max_relative_drift;
 }
 BENCHMARK(BM_WorkPrecision)
-    ->ArgsProduct({{0, 1}, {4, 6, 8, 9, 10, 12}, {1}})
-    ->Args({0, 9, 2})
-    ->Args({1, 9, 2})
+    ->ArgsProduct({{0, 1}, {4, 6, 8, 9, 10, 12}, {1}, {3}})
+    ->Args({0, 9, 2, 3})
+    ->Args({1, 9, 2, 3})
+    ->Args({1, 9, 2, 1})
+    ->Args({1, 10, 1, 1})
+    ->Args({1, 8, 1, 2})
     ->Unit(benchmark::kMillisecond);
 
 /// A leaned, steering state of the section 8 bicycle as IDA's y and y'.

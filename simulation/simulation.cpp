@@ -81,7 +81,8 @@ void record_fall(const std::vector<int>& found, double fall_limit, double t, Sim
 
 void append_sample(const RunSetup& run, double t, const StateOnConstraints& state, SimulationResult& result) {
   try {
-    result.trajectory.push_back(make_sample(run.model, t, state, run.inputs(t, state.q, state.u)));
+    result.trajectory.push_back(
+        make_sample(run.model, t, state, run.inputs(t, state.q, state.u), run.options.sample_content));
     if (run.options.interrupt && run.options.interrupt() && result.summary.status == SimulationStatus::completed) {
       result.summary.status = SimulationStatus::failed;
       result.summary.interrupted = true;
@@ -184,25 +185,34 @@ SimulationResult simulate(const SimulationOptions& options) {
     }
   }
   if (summary.integrator == Integrator::ida) detail::run_ida(run, result);
+  const Trajectory& trajectory = result.trajectory;
+  if (!trajectory.empty()) {
+    summary.t_end = trajectory.back().t;
+    try {
+      summary.initial = complete_sample(model, trajectory.front());
+      summary.final = complete_sample(model, trajectory.back());
+    } catch (const std::exception& error) {  // what the run would have failed at, had it computed it
+      detail::record_failure(trajectory.back().t, error, summary);
+    }
+    summary.energy.initial = summary.initial.total;
+    summary.energy.final = summary.final.total;
+    if (options.sample_content == SampleContent::state) {
+      summary.energy.max_relative_drift = NAN;  // not measured: the samples hold no energy
+      summary.max_holonomic_residual = summary.max_nonholonomic_residual = NAN;
+    } else {
+      for (const TrajectorySample& s : trajectory) {
+        summary.energy.max_relative_drift =
+            std::max(summary.energy.max_relative_drift,
+                     std::abs(s.total - summary.energy.initial) / std::abs(summary.energy.initial));
+        summary.max_holonomic_residual = std::max(summary.max_holonomic_residual, s.holonomic_residual);
+        summary.max_nonholonomic_residual =
+            std::max({summary.max_nonholonomic_residual, s.nonholonomic_residual, s.vertical_velocity_residual});
+      }
+    }
+  }
   if (summary.status == SimulationStatus::completed)
     summary.message = "reached the duration " + format_exact(options.duration) + " s";
-
-  summary.cpu_seconds = thread_cpu_seconds() - cpu_start;
-  const Trajectory& trajectory = result.trajectory;
-  if (trajectory.empty()) return result;
-  summary.t_end = trajectory.back().t;
-  summary.initial = trajectory.front();
-  summary.final = trajectory.back();
-  summary.energy.initial = summary.initial.total;
-  summary.energy.final = summary.final.total;
-  for (const TrajectorySample& s : trajectory) {
-    summary.energy.max_relative_drift =
-        std::max(summary.energy.max_relative_drift,
-                 std::abs(s.total - summary.energy.initial) / std::abs(summary.energy.initial));
-    summary.max_holonomic_residual = std::max(summary.max_holonomic_residual, s.holonomic_residual);
-    summary.max_nonholonomic_residual =
-        std::max({summary.max_nonholonomic_residual, s.nonholonomic_residual, s.vertical_velocity_residual});
-  }
+  summary.cpu_seconds = thread_cpu_seconds() - cpu_start;  // the summary's samples included
   return result;
 }
 

@@ -59,6 +59,8 @@ ShownRun judged_simulation(const StudyDescription& description, const RunStart& 
   try {
     SimulationOptions options = simulation_options(description, start);
     options.duration = max_duration;
+    // The outcome rules read the accelerations and energy, the records the residuals too.
+    options.sample_content = SampleContent::accelerations;
     FateWatch watch(options.bicycle, description.rules);
     options.stop_when = [&watch](const TrajectorySample& s) { return watch.observe(s); };
     shown.simulation = simulate(options);
@@ -206,6 +208,7 @@ Edges find_edges(const StudyDescription& description, const RunStart& start, dou
 double linear_error(const StudyDescription& description, const RunStart& start) {
   SimulationOptions options = simulation_options(description, start);
   options.duration = kLinearHorizon;
+  options.sample_content = SampleContent::state;  // the lean alone is compared
   const SimulationResult run = simulate(options);
   const BicycleParameters& p = options.bicycle;
   const auto modes = eigen_decomposition_4x4(state_matrix(linear_model(p), start.initial.v, p.g));

@@ -48,7 +48,7 @@ whipple_add_test_program(whipple_tests_fast fast
     # Simulations: section 8, the mirror image, the linear limit, input, convergence, events.
     test_simulation_section8.cpp test_simulation_symmetry.cpp test_simulation_linear.cpp
     test_simulation_input.cpp test_simulation_input_table.cpp test_simulation_convergence.cpp
-    test_simulation_events.cpp
+    test_simulation_events.cpp test_simulation_sample_content.cpp
     # Steady turns; the report model of `whipple validate`; studies.
     test_turns.cpp test_turn_simulation.cpp test_validate_report.cpp test_validate_oscillation.cpp
     test_study_description.cpp test_study_database.cpp test_study_map_cells.cpp

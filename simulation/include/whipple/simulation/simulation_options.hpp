@@ -53,6 +53,11 @@ struct SimulationOptions {
   /// the cost of any one run in a study), far above what the random starts over the admissible
   /// range take (test_simulation_robustness counts their steps).
   long max_steps = 1000000;
+  /// What each sample of the trajectory holds (trajectory.hpp): a caller that reads less asks
+  /// for less, and the run is faster. The summary's initial and final samples hold everything
+  /// (complete_sample); its energy drift and largest residuals are the samples' and are NaN
+  /// for SampleContent::state, which does not compute them.
+  SampleContent sample_content = SampleContent::everything;
   InputFunction T_phi;     ///< lean torque [N m] (generalized force on phi), zero if empty
   InputFunction T_delta;   ///< steer torque between H and B [N m], zero if empty
   InputFunction T_thetaR;  ///< rear drive torque between R and B [N m], zero if empty

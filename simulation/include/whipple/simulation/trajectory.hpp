@@ -11,22 +11,40 @@
 
 namespace whipple {
 
-/// Everything the outputs report at one time.
+/// What a run's samples hold (SimulationOptions::sample_content), each level what the one
+/// before it holds and more; the caller asks for what it reads. complete_sample gives the rest
+/// afterwards, to the bit what the run would have computed.
+enum class SampleContent {
+  state,          ///< t, q, u, v, the inputs and the rate split
+  energy,         ///< and the energies and the constraint residuals
+  accelerations,  ///< and phi_ddot, delta_ddot
+  everything,     ///< and the contact forces
+};
+
+/// "state", "energy", "accelerations", "everything".
+const char* to_string(SampleContent content);
+
+/// Everything the outputs report at one time (what `content` says the run computed; the
+/// other fields are zero).
 struct TrajectorySample {
-  double t{};                                   ///< time [s]
-  Vector8<double> q = Vector8<double>::Zero();  ///< the eight coordinates [m, rad], by Coordinate
-  Vector8<double> u = Vector8<double>::Zero();  ///< their rates [m/s, rad/s]
-  double v{};                                   ///< forward speed -rR dtheta_R/dt [m/s]
-  double phi_ddot{};                            ///< lean acceleration [rad/s^2]
-  double delta_ddot{};                          ///< steer acceleration [rad/s^2]
-  GeneralizedInputs<double> inputs;             ///< the torques applied at this time and state [N m]
-  ContactForces<double> contact;                ///< ground forces on the wheels, heading frames [N]
-  double kinetic{};                             ///< kinetic energy [J]
-  double potential{};                           ///< potential energy -sum m_i g z_i [J]
-  double total{};                               ///< kinetic + potential [J]
-  double holonomic_residual{};                  ///< |Phi(q)|: front contact height [m]
-  double nonholonomic_residual{};               ///< max of the four horizontal contact velocities |G u| [m/s]
-  double vertical_velocity_residual{};          ///< |Phi_q u|: front contact vertical velocity [m/s]
+  double t{};                                         ///< time [s]
+  Vector8<double> q = Vector8<double>::Zero();        ///< the eight coordinates [m, rad], by Coordinate
+  Vector8<double> u = Vector8<double>::Zero();        ///< their rates [m/s, rad/s]
+  double v{};                                         ///< forward speed -rR dtheta_R/dt [m/s]
+  double phi_ddot{};                                  ///< lean acceleration [rad/s^2]
+  double delta_ddot{};                                ///< steer acceleration [rad/s^2]
+  GeneralizedInputs<double> inputs;                   ///< the torques applied at this time and state [N m]
+  ContactForces<double> contact{};                    ///< ground forces on the wheels, heading frames [N]
+  double kinetic{};                                   ///< kinetic energy [J]
+  double potential{};                                 ///< potential energy -sum m_i g z_i [J]
+  double total{};                                     ///< kinetic + potential [J]
+  double holonomic_residual{};                        ///< |Phi(q)|: front contact height [m]
+  double nonholonomic_residual{};                     ///< max of the four horizontal contact velocities |G u| [m/s]
+  double vertical_velocity_residual{};                ///< |Phi_q u|: front contact vertical velocity [m/s]
+  SampleContent content = SampleContent::everything;  ///< which of the fields above were computed
+  /// The rate split the accelerations and contact forces are (or would be) computed in:
+  /// another split gives them to rounding only.
+  SpeedPartition split{{kPhi, kDelta, kThetaR}, {kXP, kYP, kPsi, kThetaB, kThetaF}};
 };
 
 using Trajectory = std::vector<TrajectorySample>;
@@ -54,9 +72,15 @@ StateForces state_forces(const WhippleModel& model, const StateOnConstraints& s,
 StateForces state_forces(const WhippleModel& model, const Vector8<double>& q, const Vector8<double>& u,
                          const GeneralizedInputs<double>& tau, const SpeedPartition& partition);
 
-/// The sample at time t of a state on the constraints with inputs tau. The accelerations and
-/// contact forces are those of the state itself (state_forces). @throws as state_forces.
+/// The sample at time t of a state on the constraints with inputs tau, holding `content`. The
+/// accelerations and contact forces are those of the state itself in its rate split
+/// (kane_accelerations, state_forces). @throws as state_forces (from the accelerations on).
 TrajectorySample make_sample(const WhippleModel& model, double t, const StateOnConstraints& s,
-                             const GeneralizedInputs<double>& tau);
+                             const GeneralizedInputs<double>& tau, SampleContent content = SampleContent::everything);
+
+/// The sample `s` of a run of `model` with everything: what it omits computed from its state
+/// (q, u, its split and inputs) by make_sample, bit for bit what the run would have computed.
+/// @throws as make_sample.
+TrajectorySample complete_sample(const WhippleModel& model, const TrajectorySample& s);
 
 }  // namespace whipple
