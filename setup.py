@@ -48,7 +48,8 @@ class CMakeBuildPy(build_py):
     def run(self):
         if not GIVEN:
             subprocess.run(["cmake", "-S", str(ROOT), "-B", str(BUILD), "-DCMAKE_BUILD_TYPE=Release"], check=True)
-            subprocess.run(["cmake", "--build", str(BUILD), "--target", "whipple_python", "whipple"], check=True)
+            subprocess.run(["cmake", "--build", str(BUILD), "--parallel", str(os.cpu_count() or 1),
+                            "--target", "whipple_python", "whipple"], check=True)
         package = BUILD / "python" / "whipple"
         program = BUILD / "app" / "whipple"
         for needed in (package / "__init__.py", program, BUILD / "share" / "whipple" / "viewer.html"):
@@ -56,7 +57,7 @@ class CMakeBuildPy(build_py):
                 raise SystemExit(f"setup.py: {needed} is missing: build the CMake project in {BUILD} first")
         target = pathlib.Path(self.build_lib) / "whipple"
         shutil.rmtree(target, ignore_errors=True)
-        shutil.copytree(package, target, ignore=shutil.ignore_patterns("__pycache__", "_program.py"))
+        shutil.copytree(package, target, ignore=shutil.ignore_patterns("__pycache__", "_program.py", "share"))
         shutil.copytree(BUILD / "share" / "whipple", target / "share" / "whipple")  # data: a link followed
         (target / "bin").mkdir()
         shutil.copy2(program, target / "bin" / "whipple")

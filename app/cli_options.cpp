@@ -20,8 +20,10 @@ const CLI::Validator kFinite(
 
 void add_bicycle_option(CLI::App* command, std::string& bicycle, bool& accept_measured_inertia) {
   command
-      ->add_option("--bicycle", bicycle,
-                   "'benchmark' (Table 1), 'simplified' (supplementary section 5), or a .json or .txt parameter file")
+      ->add_option(
+          "--bicycle", bicycle,
+          "'benchmark' (Table 1), 'simplified' (supplementary section 5), a measured bicycle of whipple's data "
+          "by name (Fisher, Browser, ...: case as in data/bicycles), or a .json or .txt parameter file")
       ->default_val("benchmark");
   command->add_flag("--accept-measured-inertia", accept_measured_inertia,
                     "load a measured bicycle whose inertias break the triangle inequality, with a warning");

@@ -26,6 +26,9 @@ set(package_files whipple/__init__.py whipple/__main__.py)
 foreach(file IN LISTS package_files)
   configure_file(${file} ${CMAKE_CURRENT_BINARY_DIR}/${file} COPYONLY)
 endforeach()
+# In the build tree the package's share folder is the build's (share/whipple: the data, the
+# viewer), found as an installed wheel's is (whipple/__init__.py); setup.py copies the real one.
+file(CREATE_LINK ${PROJECT_BINARY_DIR}/share ${package}/share SYMBOLIC)
 set(program_comment "# The `whipple` program that `python3 -m whipple` runs: relative to this folder, or absolute.")
 # In the build tree the program of this build; installed, the program installed beside it
 # (its path relative to the package's folder, so that the installed files name no build path).

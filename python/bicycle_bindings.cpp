@@ -48,7 +48,7 @@ ParameterSet measured(Read&& read, const std::string& source, bool accept_measur
   return bicycle;
 }
 
-/// The built-in bicycle `name` or the parameter file it names, as for --bicycle.
+/// The built-in or data bicycle `name` or the parameter file it names, as for --bicycle.
 ParameterSet bicycle_by_name(const py::object& name, bool accept_measured_inertia) {
   const std::string spec = path_argument(name, "name");
   return measured([&](const ValidationOptions& options) { return load_bicycle(spec, options); }, spec,
@@ -213,8 +213,10 @@ void bind_bicycle(py::module_& m) {
 A bicycle: the 25 parameters of Table 1 of the paper and g, validated (SI units).
 
 Bicycle("benchmark") is Table 1, Bicycle("simplified") the simplified benchmark of the
-supplementary material; any other argument is the path of a .json or .txt parameter file, as
-for the whipple command's --bicycle. Attributes are the paper's symbols as in parameter files
+supplementary material, Bicycle("Fisher") (or "FisherBenchmark") the measured bicycle of
+whipple's data data/bicycles/FisherBenchmark.txt (names case-sensitive, as the files'); an
+argument ending in .json or .txt is the path of a parameter file; all as for the whipple
+command's --bicycle. Attributes are the paper's symbols as in parameter files
 (w, c, lam, g, rR, mR, IRxx, IRyy, xB, zB, mB, IBxx, ..., IFyy), read-only; to change one,
 Bicycle.from_dict({**b.to_dict(), "w": 1.1}).
 
@@ -225,7 +227,8 @@ triangle inequality, with a UserWarning for each such body (data/bicycles/README
 Yellow), as the command's --accept-measured-inertia.)doc");
   bicycle.def(py::init(&bicycle_by_name), py::arg("name") = "benchmark", py::kw_only(),
               py::arg("accept_measured_inertia") = false,
-              "A built-in bicycle by name ('benchmark', 'simplified') or a .json or .txt parameter file; "
+              "A built-in bicycle by name ('benchmark', 'simplified'), a measured one of whipple's data by name "
+              "('Fisher', 'Browser', ...), or a .json or .txt parameter file; "
               "accept_measured_inertia: load one whose principal moments of inertia break the triangle "
               "inequality, with a UserWarning for each such body.");
   bicycle.def_static("from_file", &bicycle_from_file, py::arg("path"), py::kw_only(),

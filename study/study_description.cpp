@@ -162,19 +162,17 @@ struct Reader {
 // ---------------------------------------------------------------------------------------
 // Parsing: the sections
 
-/// "benchmark", "simplified", or a parameter file (relative to the description's folder).
+/// A bicycle as load_bicycle takes it (a built-in name, a measured bicycle of whipple's data by
+/// name, or a parameter file), a relative path relative to the description's folder.
 ParameterSet load_named_bicycle(const Reader& reader, const std::string& spec, const std::string& field,
                                 const ValidationOptions& options) {
-  if (spec == "benchmark" || spec == "simplified") return load_bicycle(spec);
   std::filesystem::path path(spec);
-  if (path.extension() != ".json" && path.extension() != ".txt")
-    reader.fail(field, concat({"'", spec,
-                               "' is not 'benchmark', 'simplified' or the path of a .json or .txt "
-                               "parameter file"}));
-  if (path.is_relative()) path = reader.base_dir / path;
+  if ((path.extension() == ".json" || path.extension() == ".txt") && path.is_relative()) path = reader.base_dir / path;
   try {
     return load_bicycle(path.string(), options);
   } catch (const ParameterError& error) {
+    if (error.rule() == ParameterRule::unknown_bicycle)
+      reader.fail(field, concat({"'", spec, "' is not a bicycle: ", error.detail()}));
     throw with_waiver_hint(error);
   }
 }

@@ -62,7 +62,7 @@ target_compile_definitions(whipple_tests_fast PRIVATE WHIPPLE_TEST_DATA_DIR="${C
 # The `whipple` program run as a user runs it, against the libraries.
 whipple_add_test_program(whipple_tests_cli cli
   SOURCES test_cli.cpp test_cli_eom.cpp test_cli_uncertainty.cpp test_cli_measured_inertia.cpp test_cli_bode.cpp
-          test_cli_modes.cpp test_cli_eigen_compare.cpp
+          test_cli_modes.cpp test_cli_eigen_compare.cpp test_cli_bicycle_names.cpp
           test_linearization_cli.cpp test_simulation_cli.cpp test_simulation_torques_cli.cpp
           test_turn_cli.cpp test_study_cli.cpp test_animation_cli.cpp
           test_turn_animation_cli.cpp test_study_show_cli.cpp

@@ -1,5 +1,5 @@
 // load_bicycle (whipple/core/load_bicycle.hpp) and the shipped data: built-in names, file paths,
-// bad specs, and every measured bicycle in data/bicycles.
+// the data's bicycles by name, bad specs, and every measured bicycle in data/bicycles.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -17,6 +17,7 @@
 #include "whipple/core/builtin_bicycles.hpp"
 #include "whipple/core/load_bicycle.hpp"
 #include "whipple/core/parameter_error.hpp"
+#include "whipple/core/parameter_fields.hpp"
 #include "whipple/core/parameters_json.hpp"
 #include "whipple/core/parameters_text.hpp"
 
@@ -54,6 +55,19 @@ std::optional<double> uncertainty_in_file(const std::filesystem::path& path, con
   return std::nullopt;
 }
 
+// The value written after `field = ` in the file at `path` (before any "+/-"), read with a plain
+// string search independent of the reader under test.
+std::optional<double> value_in_file(const std::filesystem::path& path, const std::string& field) {
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(field + " = ", 0) == 0) {
+      const std::string rest = line.substr(field.size() + 3);
+      return parse_number(rest.substr(0, rest.find("+/-")));
+    }
+  return std::nullopt;
+}
+
 TEST(parametersLoad, BuiltInNames) {
   EXPECT_EQ(load_bicycle("benchmark"), benchmark_bicycle());
   EXPECT_EQ(load_bicycle("simplified"), simplified_benchmark_bicycle());
@@ -83,8 +97,52 @@ TEST(parametersLoad, JsonAndTextPathsNamedAfterStem) {
   std::filesystem::remove_all(folder);
 }
 
+TEST(parametersLoad, DataBicycleByNameIsItsFileFieldByField) {
+  const std::filesystem::path file = kBicycles / "FisherBenchmark.txt";
+  for (const char* name : {"Fisher", "FisherBenchmark"}) {
+    const ParameterSet set = load_bicycle(name);
+    EXPECT_EQ(set.name, "FisherBenchmark") << name;
+    // Exact: the file's 12 digits parse to the nearest double, as parse_number parses them here.
+    for (const ParameterField& field : kParameterFields) {
+      EXPECT_EQ(std::optional(set.values.*field.member), value_in_file(file, std::string(field.name))) << field.name;
+      EXPECT_EQ(set.uncertainty(field.member), uncertainty_in_file(file, std::string(field.name))) << field.name;
+    }
+    EXPECT_EQ(set, load_bicycle(file.string())) << name;
+  }
+}
+
+TEST(parametersLoad, EveryDataFileHasItsNameAndNoneIsABuiltInName) {
+  std::vector<std::string> expected;
+  for (const std::string& file : measured_bicycle_files()) {
+    ASSERT_TRUE(file.ends_with("Benchmark.txt")) << file;  // BicycleParameters' naming
+    expected.push_back(file.substr(0, file.size() - std::string_view("Benchmark.txt").size()));
+  }
+  EXPECT_EQ(data_bicycle_names(), expected);
+  for (const std::string& name : expected) {
+    EXPECT_NE(name, "benchmark");
+    EXPECT_NE(name, "simplified");
+    const ValidationOptions options{.accept_measured_inertia = true};  // Browser, Yellow
+    EXPECT_EQ(load_bicycle(name, options), load_bicycle((kBicycles / (name + "Benchmark.txt")).string(), options));
+  }
+  // The built-in name wins over the data file of the same bicycle: Table 1 as typed, its name.
+  EXPECT_EQ(load_bicycle("benchmark").name, "benchmark");
+  EXPECT_EQ(load_bicycle("Benchmark").name, "BenchmarkBenchmark");
+}
+
+TEST(parametersLoad, RefusesNameInOtherCaseSuggestingTheData) {
+  for (const char* spec : {"fisher", "FISHERBENCHMARK"}) {
+    expect_parameter_error([&] { load_bicycle(spec); }, ParameterRule::unknown_bicycle, spec, "");
+    try {
+      load_bicycle(spec);
+    } catch (const ParameterError& error) {
+      EXPECT_NE(std::string(error.what()).find("did you mean 'Fisher'? names are case-sensitive"), std::string::npos)
+          << error.what();
+    }
+  }
+}
+
 TEST(parametersLoad, RefusesUnknownSpecListingAccepted) {
-  for (const char* spec : {"benchmrk", "bicycle.yaml", ""}) {
+  for (const char* spec : {"benchmrk", "bicycle.yaml", "", "bicycles/Fisher", "Fisher.json.gz"}) {
     expect_parameter_error([&] { load_bicycle(spec); }, ParameterRule::unknown_bicycle, spec, "");
     try {
       load_bicycle(spec);
@@ -92,6 +150,8 @@ TEST(parametersLoad, RefusesUnknownSpecListingAccepted) {
       const std::string message = error.what();
       for (const char* accepted : {"'benchmark'", "'simplified'", ".json", ".txt"})
         EXPECT_NE(message.find(accepted), std::string::npos) << message;
+      for (const std::string& name : data_bicycle_names()) EXPECT_NE(message.find(name), std::string::npos) << message;
+      EXPECT_EQ(message.find('\n'), std::string::npos) << message;
     }
   }
 }

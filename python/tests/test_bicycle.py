@@ -51,6 +51,28 @@ def test_default_bicycle_is_the_benchmark():
     assert repr(whipple.Bicycle()) == "<whipple.Bicycle 'benchmark'>"
 
 
+@pytest.mark.parametrize("name", ["Fisher", "FisherBenchmark"])
+def test_data_bicycle_by_name_is_its_file(cli, name):
+    """A measured bicycle of whipple's data by name (docs/python.md, "Bicycles"): the file's
+    bicycle, as the command's --bicycle NAME gives it (17-digit JSON: exact)."""
+    bicycle = whipple.Bicycle(name)
+    assert bicycle == whipple.Bicycle.from_file(BICYCLES_DIR / "FisherBenchmark.txt")
+    assert bicycle.name == "FisherBenchmark"
+    check_against_params(bicycle, cli("params", "--json", "--bicycle", name))
+
+
+@pytest.mark.parametrize("spec", ["fisher", "Fischer"])
+def test_unknown_bicycle_name_lists_the_data_as_the_command_does(cli_error, spec):
+    status, stderr = cli_error("params", "--bicycle", spec)
+    assert status == 2
+    with pytest.raises(ValueError) as raised:
+        whipple.Bicycle(spec)
+    assert str(raised.value) == cli_message(stderr)
+    for file in BICYCLES_DIR.glob("*Benchmark.txt"):
+        assert file.name.removesuffix("Benchmark.txt") in str(raised.value)
+    assert ("did you mean 'Fisher'?" in str(raised.value)) == (spec == "fisher")
+
+
 @pytest.mark.parametrize(
     "file",
     [

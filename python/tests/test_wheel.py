@@ -59,10 +59,12 @@ def test_python_m_whipple_is_the_program(venv):
 
 
 def test_the_installed_module_reads_the_wheels_data(venv):
-    """A measured bicycle from the wheel's data, and its critical speeds, as the build's
-    program gives them from the repository's data: the same code, 17-digit JSON, exact."""
-    code = ("import json, whipple, whipple._program, importlib.resources as r\n"
-            "b = whipple.Bicycle(r.files('whipple') / 'share/whipple/data/bicycles/FisherBenchmark.txt')\n"
+    """A measured bicycle of the wheel's data by name (the file of the wheel's data, as the
+    installed module checks), and its critical speeds, as the build's program gives them from
+    the repository's data: the same code, 17-digit JSON, exact."""
+    code = ("import json, whipple, importlib.resources as r\n"
+            "b = whipple.Bicycle('Fisher')\n"
+            "assert b == whipple.Bicycle(r.files('whipple') / 'share/whipple/data/bicycles/FisherBenchmark.txt')\n"
             "s = whipple.critical_speeds(b)\n"
             "print(json.dumps({'name': b.name, 'values': b.to_dict(), 'v_w': s['v_w'], 'v_c': s['v_c']}))\n")
     done = run_installed(venv, "-c", code, text=True)
@@ -77,6 +79,17 @@ def test_the_installed_module_reads_the_wheels_data(venv):
     for key, value in params["parameters"].items():
         assert got["values"][key] == (value["value"] if isinstance(value, dict) else value), key
     assert got["v_w"] == speeds["v_w"] and got["v_c"] == speeds["v_c"]
+
+
+def test_the_installed_program_loads_a_data_bicycle_by_name(venv):
+    """`python3 -m whipple speeds --bicycle Fisher` from the wheel's data: what the build's program
+    prints for the repository's file, byte for byte."""
+    done = run_installed(venv, "-m", "whipple", "speeds", "--bicycle", "Fisher", "--json")
+    assert done.returncode == 0, done.stderr
+    fisher = ROOT / "data" / "bicycles" / "FisherBenchmark.txt"
+    direct = subprocess.run([executable(), "speeds", "--bicycle", str(fisher), "--json"], capture_output=True,
+                            check=True)
+    assert done.stdout == direct.stdout
 
 
 def test_the_installed_module_finds_the_viewer(venv):

@@ -2,8 +2,9 @@
 whose names are all here; `python3 -m whipple ARGS` runs the whipple command.
 
 Installed from a wheel, the package holds whipple's data (share/whipple: the measured
-bicycles, the reference values, the animation viewer); found through importlib.resources, it
-is what WHIPPLE_SHARE_DIR names unless that is set already (docs/python.md, "With pip")."""
+bicycles, the reference values, the animation viewer; in the build tree, share links to the
+build's); found through importlib.resources, it is what WHIPPLE_SHARE_DIR names unless that is
+set already (docs/python.md, "With pip")."""
 
 import importlib.resources as _resources
 import os as _os
