@@ -108,7 +108,7 @@ if(WHIPPLE_PYTHON)
     message(WARNING "${Python3_EXECUTABLE} lacks pytest or numpy (Debian: python3-pytest python3-numpy): "
                     "the Python module's tests are not registered")
   else()
-    foreach(file test_bicycle test_linear test_response test_uncertainty test_nonlinear test_simulate test_study test_animation test_jupyter test_main test_wheel)
+    foreach(file test_bicycle test_linear test_response test_uncertainty test_nonlinear test_simulate test_study test_animation test_jupyter test_main test_wheel test_docs)
       add_test(NAME python_${file}
                COMMAND ${Python3_EXECUTABLE} -m pytest -p no:cacheprovider -q ${PROJECT_SOURCE_DIR}/python/tests/${file}.py)
       set_tests_properties(python_${file} PROPERTIES LABELS python TIMEOUT 300
