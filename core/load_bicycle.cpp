@@ -4,6 +4,7 @@
 #include <cctype>
 #include <filesystem>
 #include <string>
+#include <system_error>
 
 #include "whipple/common/concat.hpp"
 #include "whipple/common/error.hpp"
@@ -49,8 +50,12 @@ std::string accepted_specs(std::string_view spec) {
 }  // namespace
 
 std::vector<std::string> data_bicycle_names() {
+  const std::filesystem::path folder = data_bicycles_folder();
+  std::error_code error;
+  std::filesystem::directory_iterator entries(folder, error);
+  if (error) throw InputError(concat({"whipple's measured bicycles: cannot read the folder '", folder.string(), "'"}));
   std::vector<std::string> names;
-  for (const auto& entry : std::filesystem::directory_iterator(data_bicycles_folder())) {
+  for (const auto& entry : entries) {
     const std::string file = entry.path().filename().string();
     if (file.size() > kDataSuffix.size() && file.ends_with(kDataSuffix))
       names.push_back(file.substr(0, file.size() - kDataSuffix.size()));
