@@ -14,6 +14,7 @@ option(WHIPPLE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(WHIPPLE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(WHIPPLE_MPI "Spread studies over MPI ranks (needs an MPI implementation: Open MPI)" ON)
 option(WHIPPLE_FUZZERS "Build only the libFuzzer targets of the file readers (fuzz/), with clang" OFF)
+option(WHIPPLE_WASM "Build only the WebAssembly module of `whipple explore` (wasm/), with emscripten (emcmake cmake)" OFF)
 
 # Warnings and sanitizers apply to our targets only, through this interface target.
 add_library(whipple_options INTERFACE)
@@ -32,6 +33,13 @@ endif()
 if(WHIPPLE_SANITIZE)
   target_compile_options(whipple_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(whipple_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+# The WebAssembly build (wasm/, docs/explore.md): a build of its own with em++, of the libraries
+# the explicit run needs and nothing that needs SUNDIALS, SQLite or the Ceres solver.
+if(WHIPPLE_WASM)
+  include(cmake/WhippleWasm.cmake)
+  return()
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -13,10 +13,13 @@ whipple_add_library(nonlinear
   constrained_accelerations.cpp
   eom.cpp
   linearization.cpp
-  linearization_fit.cpp
   speed_partition.cpp
   state_from_independent.cpp
 )
+# The fit of (5.3) needs the Ceres solver, which the WebAssembly build (WHIPPLE_WASM) lacks.
+if(NOT WHIPPLE_WASM)
+  target_sources(whipple_nonlinear PRIVATE linearization_fit.cpp)
+endif()
 target_link_libraries(whipple_nonlinear PUBLIC whipple::core Eigen3::Eigen Ceres::ceres)
 # The sources that compile the model's templates for the scalars of scalar.hpp (double and the
 # Jets; pitch.cpp the Jets only) are the slowest of the build; they compile side by side,

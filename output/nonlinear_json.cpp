@@ -7,10 +7,6 @@
 namespace whipple::output {
 namespace {
 
-Json force_json(const WheelContactForce<double>& F) {
-  return {{"longitudinal", F.longitudinal}, {"lateral", F.lateral}, {"normal", F.normal}};
-}
-
 Json coordinates_json(const Vector8<double>& x) {
   Json object = Json::object();
   for (int i = 0; i < kCoordinateCount; ++i) object[std::string(kCoordinateNames[i])] = x[i];
@@ -24,54 +20,11 @@ Json fitted_matrices_json(const FittedLinearModel& fit) {
 
 }  // namespace
 
-Json complex_json(std::complex<double> z) { return {{"re", z.real()}, {"im", z.imag()}}; }
-
-Json contact_forces_json(const ContactForces<double>& forces) {
-  return {{"rear", force_json(forces.rear)}, {"front", force_json(forces.front)}};
-}
-
 Json eom_json(const EquationsOfMotion<double>& eom) {
   return {{"theta_B", eom.theta_B},
           {"rates", coordinates_json(eom.u)},
           {"accelerations", coordinates_json(eom.u_dot)},
           {"contact_forces", contact_forces_json(eom.contact_forces)}};
-}
-
-Json sample_json(const TrajectorySample& s) {
-  Json json = {{"t", s.t}};
-  for (int i = 0; i < kCoordinateCount; ++i) json[std::string(kCoordinateNames[i])] = s.q[i];
-  for (int i = 0; i < kCoordinateCount; ++i) json[std::string(kCoordinateNames[i]) + "_dot"] = s.u[i];
-  json["v"] = s.v;
-  json["phi_ddot"] = s.phi_ddot;
-  json["delta_ddot"] = s.delta_ddot;
-  json["inputs"] = {{"T_phi", s.inputs.T_phi}, {"T_delta", s.inputs.T_delta}, {"T_thetaR", s.inputs.T_thetaR}};
-  json["contact_forces"] = contact_forces_json(s.contact);
-  json["energy"] = {{"kinetic", s.kinetic}, {"potential", s.potential}, {"total", s.total}};
-  json["residuals"] = {{"holonomic", s.holonomic_residual},
-                       {"nonholonomic", s.nonholonomic_residual},
-                       {"vertical_velocity", s.vertical_velocity_residual}};
-  return json;
-}
-
-Json simulation_json(const std::string& bicycle, const SimulationSummary& s) {
-  return {
-      {"bicycle", bicycle},
-      {"status", to_string(s.status)},
-      {"message", s.message},
-      {"integrator", to_string(s.integrator)},
-      {"t_end", s.t_end},
-      {"steps", s.steps},
-      {"split_changes", s.split_changes},
-      {"note", s.note},
-      {"initial", sample_json(s.initial)},
-      {"final", sample_json(s.final)},
-      {"energy",
-       {{"initial", s.energy.initial}, {"final", s.energy.final}, {"max_relative_drift", s.energy.max_relative_drift}}},
-      {"max_holonomic_residual", s.max_holonomic_residual},
-      {"max_nonholonomic_residual", s.max_nonholonomic_residual},
-      {"max_integrator_holonomic_residual", s.max_integrator_holonomic_residual},
-      {"max_integrator_nonholonomic_residual", s.max_integrator_nonholonomic_residual},
-      {"cpu_seconds", s.cpu_seconds}};
 }
 
 Json linearization_json(const validation::LinearizationCheck& check) {

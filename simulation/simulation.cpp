@@ -173,17 +173,7 @@ SimulationResult simulate(const SimulationOptions& options) {
   }
   detail::refuse_lift_off_at_start(state_forces(model, q0, u0, *tau0, run.start_partition).contact);
 
-  if (options.integrator == Integrator::erk) {
-    detail::run_erk(run, result);
-    // Never a hole where IDA can go on; a run that used up its step budget stays failed.
-    if (summary.status == SimulationStatus::failed && !summary.interrupted && summary.steps < options.max_steps) {
-      const std::string why = summary.message;
-      result = SimulationResult{};
-      summary.integrator = Integrator::ida;
-      summary.note = "the explicit integrator failed (" + why + "); the run was repeated by IDA";
-    }
-  }
-  if (summary.integrator == Integrator::ida) detail::run_ida(run, result);
+  detail::run_integrators(run, result);
   if (summary.status == SimulationStatus::completed)
     summary.message = "reached the duration " + format_exact(options.duration) + " s";
 

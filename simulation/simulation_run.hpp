@@ -64,6 +64,11 @@ void record_integrator_residuals(const TreeState<double>& tree, const Constraint
 long output_count(const SimulationOptions& options);
 double output_time(const SimulationOptions& options, long k);
 
+/// The run by the options' integrator, which sets summary.integrator to the one that ran:
+/// both_integrators.cpp (IDA, or DOP853 with IDA where DOP853 fails) or, in the WebAssembly
+/// build, explicit_integrator_only.cpp (DOP853 alone).
+void run_integrators(const RunSetup& run, SimulationResult& result);
+
 /// The run by IDA on the index-1 DAE.
 void run_ida(const RunSetup& run, SimulationResult& result);
 /// The run by the explicit Runge-Kutta method (DOP853) on the ODE in independent coordinates.

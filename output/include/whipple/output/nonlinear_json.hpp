@@ -1,5 +1,5 @@
-// The nonlinear model's results as JSON documents (`whipple eom`, `simulate`, `linearize`,
-// `turn` with --json; the Python module's dictionaries).
+// The nonlinear model's results as JSON documents (`whipple eom`, `linearize`, `turn` with
+// --json; the Python module's dictionaries); those of a run are simulation_json.hpp's.
 #pragma once
 
 #include <complex>
@@ -8,28 +8,14 @@
 #include "whipple/nonlinear/dynamics.hpp"
 #include "whipple/nonlinear/eom.hpp"
 #include "whipple/output/json_text.hpp"
-#include "whipple/simulation/simulation.hpp"
+#include "whipple/output/simulation_json.hpp"
 #include "whipple/turns/turn_search.hpp"
 #include "whipple/validation/linearization_check.hpp"
 
 namespace whipple::output {
 
-/// {"re": ..., "im": ...}
-Json complex_json(std::complex<double> z);
-
-/// {"rear": {"longitudinal", "lateral", "normal"}, "front": {...}} [N]
-Json contact_forces_json(const ContactForces<double>& forces);
-
 /// {"theta_B", "rates": {x_P ... theta_F}, "accelerations": {...}, "contact_forces"}
 Json eom_json(const EquationsOfMotion<double>& eom);
-
-/// One sample: t, the coordinates and their rates by name (x_P_dot, ...), v, phi_ddot,
-/// delta_ddot, "inputs", "contact_forces", "energy", "residuals".
-Json sample_json(const TrajectorySample& sample);
-
-/// The summary of a run of `bicycle`: status, message, integrator, t_end, steps, the initial
-/// and final samples, energy, the residuals' maxima, cpu_seconds.
-Json simulation_json(const std::string& bicycle, const SimulationSummary& summary);
 
 /// One numerical linearization against Appendix A: its fitted M, C1, K0, K2, "A" and "B" at
 /// each speed, the digits agreeing, the fit's residual and the largest coupling to the
