@@ -112,13 +112,20 @@ file(CREATE_LINK ${PROJECT_SOURCE_DIR}/data ${PROJECT_BINARY_DIR}/share/whipple/
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/validation/plot_figures.py
      ${PROJECT_BINARY_DIR}/share/whipple/plot_figures.py SYMBOLIC)
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/animation/viewer.html ${PROJECT_BINARY_DIR}/share/whipple/viewer.html SYMBOLIC)
+# The explorer page (`whipple explore`, docs/explore.md): its template, and the WebAssembly
+# module the WHIPPLE_WASM build makes (a link that dangles until that build has run).
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/animation/explorer.html ${PROJECT_BINARY_DIR}/share/whipple/explorer.html SYMBOLIC)
+set(WHIPPLE_EXPLORER_MODULE ${PROJECT_SOURCE_DIR}/build-wasm/wasm/whipple_explorer.js CACHE FILEPATH
+    "the WebAssembly module of the explorer page, from the WHIPPLE_WASM build (docs/explore.md)")
+file(CREATE_LINK ${WHIPPLE_EXPLORER_MODULE} ${PROJECT_BINARY_DIR}/share/whipple/whipple_explorer.js SYMBOLIC)
 # The side view of `whipple draw` and the videos of `simulate --video`, which plot_figures.py imports.
 foreach(script side_view.py run_video.py)
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/animation/${script} ${PROJECT_BINARY_DIR}/share/whipple/${script} SYMBOLIC)
 endforeach()
 install(DIRECTORY data/ DESTINATION ${WHIPPLE_SHARE_DESTINATION}/data)
 install(PROGRAMS validation/plot_figures.py DESTINATION ${WHIPPLE_SHARE_DESTINATION})
-install(FILES animation/viewer.html animation/side_view.py animation/run_video.py DESTINATION ${WHIPPLE_SHARE_DESTINATION})
+install(FILES ${WHIPPLE_EXPLORER_MODULE} DESTINATION ${WHIPPLE_SHARE_DESTINATION} OPTIONAL)
+install(FILES animation/viewer.html animation/explorer.html animation/side_view.py animation/run_video.py DESTINATION ${WHIPPLE_SHARE_DESTINATION})
 
 add_subdirectory(common)
 add_subdirectory(core)

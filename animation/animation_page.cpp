@@ -6,6 +6,7 @@
 #include <iterator>
 #include <string_view>
 
+#include "page_files.hpp"
 #include "whipple/animation/animation_data.hpp"
 #include "whipple/common/atomic_file.hpp"
 #include "whipple/common/concat.hpp"
@@ -15,65 +16,43 @@
 namespace whipple::animation {
 namespace {
 
-std::string read_whole_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(concat({"animation page: cannot read ", path.string()}));
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw InputError(concat({"animation page: cannot read ", path.string()}));
-  return text;
-}
-
-/// A script to inline in a <script> element, which would end at a "</script" inside it.
-std::string read_script(const std::filesystem::path& path) {
-  std::string text = read_whole_file(path);
-  std::string lower(text.size(), ' ');
-  std::transform(text.begin(), text.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (lower.find("</script") != std::string::npos)
-    throw InputError(concat({"animation page: ", path.string(), " holds \"</script\" and cannot be inlined"}));
-  return text;
-}
-
-/// JSON inside a <script> element: '<' only occurs in its strings, where \u003c spells it, so
-/// that no "</script" or "<!--" of a bicycle's name ends or changes the element.
-std::string script_safe_json(const std::string& json) {
-  std::string out;
-  out.reserve(json.size());
-  for (const char c : json) {
-    if (c == '<')
-      out += "\\u003c";
-    else
-      out += c;
-  }
-  return out;
-}
-
-/// The places in viewer.html where the scripts and the data go, in the order they occur.
-constexpr std::string_view kPlaces[] = {"@@THREE_JS@@", "@@ORBIT_CONTROLS_JS@@", "@@RUN_DATA@@"};
+/// The places in viewer.html where the scripts go, in the order they occur; kRunDataPlace
+/// follows them.
+constexpr std::string_view kScriptPlaces[] = {"@@THREE_JS@@", "@@ORBIT_CONTROLS_JS@@"};
 
 }  // namespace
 
-std::string animation_page(const std::string& bicycle, const BicycleParameters& parameters, const SimulationResult& run,
-                           const PageOptions& options) {
-  const std::string data = script_safe_json(animation_data(bicycle, parameters, run, options));
+std::string viewer_template() {
   const std::filesystem::path viewer = share_directory() / "viewer.html";
   const std::string page = read_whole_file(viewer);
   const std::filesystem::path three = three_directory();
   const std::string fills[] = {read_script(three / "three.min.js"),
-                               read_script(three / "examples" / "js" / "controls" / "OrbitControls.js"), data};
+                               read_script(three / "examples" / "js" / "controls" / "OrbitControls.js")};
   std::string out;
-  out.reserve(page.size() + fills[0].size() + fills[1].size() + fills[2].size());
+  out.reserve(page.size() + fills[0].size() + fills[1].size());
   std::size_t at = 0;
-  for (std::size_t i = 0; i < std::size(kPlaces); ++i) {
-    const std::size_t place = page.find(kPlaces[i], at);
+  for (std::size_t i = 0; i < std::size(kScriptPlaces); ++i) {
+    const std::size_t place = page.find(kScriptPlaces[i], at);
     if (place == std::string::npos)
-      throw InputError(concat({"animation page: ", viewer.string(), " has no place ", kPlaces[i], " (after the ",
-                               i == 0 ? "start" : kPlaces[i - 1], ")"}));
+      throw InputError(concat({"animation page: ", viewer.string(), " has no place ", kScriptPlaces[i], " (after the ",
+                               i == 0 ? "start" : kScriptPlaces[i - 1], ")"}));
     out.append(page, at, place - at);
     out += fills[i];
-    at = place + kPlaces[i].size();
+    at = place + kScriptPlaces[i].size();
   }
+  if (page.find(kRunDataPlace, at) == std::string::npos)
+    throw InputError(concat({"animation page: ", viewer.string(), " has no place ", kRunDataPlace, " (after the ",
+                             kScriptPlaces[std::size(kScriptPlaces) - 1], ")"}));
   out.append(page, at, std::string::npos);
   return out;
+}
+
+std::string animation_page(const std::string& bicycle, const BicycleParameters& parameters, const SimulationResult& run,
+                           const PageOptions& options) {
+  std::string page = viewer_template();
+  page.replace(page.rfind(kRunDataPlace), kRunDataPlace.size(),
+               script_safe_json(animation_data(bicycle, parameters, run, options)));
+  return page;
 }
 
 void write_animation_page(const std::filesystem::path& path, const std::string& bicycle,

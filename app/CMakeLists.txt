@@ -30,6 +30,7 @@ add_executable(whipple
   turn_figures.cpp
   progress_meter.cpp
   draw_command.cpp
+  explore_command.cpp
   scratch_directory.cpp
   video_output.cpp
 )

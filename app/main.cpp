@@ -10,6 +10,7 @@
 #include "bode_command.hpp"
 #include "cli_options.hpp"
 #include "draw_command.hpp"
+#include "explore_command.hpp"
 #include "eom_command.hpp"
 #include "linear_commands.hpp"
 #include "linearize_command.hpp"
@@ -41,6 +42,7 @@ int main(int argc, char** argv) {
   add_validate_command(app, chosen);
   add_eom_command(app, chosen);
   add_draw_command(app, chosen);
+  add_explore_command(app, chosen);
   add_linearize_command(app, chosen);
   add_turn_command(app, chosen);
   add_turns_command(app, chosen);

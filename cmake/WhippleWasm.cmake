@@ -2,7 +2,8 @@
 # wrapper, `emcmake cmake -S . -B build-wasm -DWHIPPLE_WASM=ON`. It compiles the libraries of
 # the explicit run only: common, core, linear, nonlinear (without the fit of (5.3), which needs
 # the Ceres solver), integrators (DOP853 only) and simulation (without the IDA driver), and the
-# JSON documents of output/ that do not need validation/, turns/ or uncertainty/; then the
+# animation pages' data and the JSON documents of output/ that do not need validation/, turns/
+# or uncertainty/; then the
 # module of the explorer page (wasm/) and its tests under node.
 if(NOT EMSCRIPTEN)
   message(FATAL_ERROR "WHIPPLE_WASM needs emscripten's em++: configure with emcmake cmake -DWHIPPLE_WASM=ON")
@@ -10,8 +11,8 @@ endif()
 
 # C++ exceptions carry whipple's errors (whipple::Error): emscripten ignores them unless every
 # object and the link ask for them.
-target_compile_options(whipple_options INTERFACE -fexceptions)
-target_link_options(whipple_options INTERFACE -fexceptions)
+target_compile_options(whipple_options INTERFACE -fwasm-exceptions)
+target_link_options(whipple_options INTERFACE -fwasm-exceptions)
 
 # Header-only dependencies from the host's Debian packages (libeigen3-dev, nlohmann-json3-dev
 # and ceres::Jet of libceres-dev), seen through a folder of links: the host's /usr/include
@@ -33,6 +34,6 @@ endforeach()
 enable_testing()
 include(GNUInstallDirs)
 include(cmake/WhippleLibrary.cmake)
-foreach(folder common core linear nonlinear integrators simulation output wasm)
+foreach(folder common core linear nonlinear integrators simulation animation output wasm)
   add_subdirectory(${folder})
 endforeach()

@@ -1,6 +1,7 @@
 // The functions of the explorer page's WebAssembly module (embind; docs/explore.md): the
 // bicycle as the JSON document of core/parameters_json.hpp, every answer a JSON document of
-// output/ as the `whipple` command prints it with --json. Nothing throws into JavaScript: a
+// output/ as the `whipple` command prints it with --json (a run's with its animation page's
+// data, animation/animation_data.hpp). Nothing throws into JavaScript: a
 // refused input is {"status": "refused", "message": ...} with the message the command names.
 #include <emscripten/bind.h>
 
@@ -9,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "whipple/animation/animation_data.hpp"
+#include "whipple/common/concat.hpp"
 #include "whipple/common/error.hpp"
 #include "whipple/core/load_bicycle.hpp"
 #include "whipple/core/parameters_json.hpp"
@@ -80,13 +83,16 @@ std::string bicycle_refusal(const std::string& bicycle_json, const std::string& 
   }
 }
 
-/// `whipple simulate --integrator erk --json`'s summary of the run from `start_json`.
-std::string simulate_json(const std::string& bicycle_json, const std::string& source, const std::string& start_json) {
+/// The run from `start_json`: {"summary": `whipple simulate --integrator erk --json`'s summary,
+/// "animation": the data of its `--animation` page}.
+std::string run_json(const std::string& bicycle_json, const std::string& source, const std::string& start_json) {
   try {
     const ParameterSet bicycle = read_bicycle(bicycle_json, source);
     const SimulationOptions options = run_options(bicycle, nlohmann::json::parse(start_json));
     try {
-      return output::to_json_text(output::simulation_json(bicycle.name, simulate(options).summary));
+      const SimulationResult run = simulate(options);
+      return concat({"{\"summary\": ", output::to_json_text(output::simulation_json(bicycle.name, run.summary)),
+                     ",\n\"animation\": ", animation::animation_data(bicycle.name, bicycle.values, run), "}"});
     } catch (const NoConfigurationError& error) {  // the context `whipple simulate` adds
       return refused(std::string("initial state: ") + error.what());
     } catch (const NonlinearModelError& error) {
@@ -125,7 +131,7 @@ std::string eigenvalues_json(const std::string& bicycle_json, const std::string&
 EMSCRIPTEN_BINDINGS(whipple_explorer) {
   emscripten::function("builtinBicycleJson", &whipple::explorer::builtin_bicycle_json);
   emscripten::function("bicycleRefusal", &whipple::explorer::bicycle_refusal);
-  emscripten::function("simulateJson", &whipple::explorer::simulate_json);
+  emscripten::function("runJson", &whipple::explorer::run_json);
   emscripten::function("criticalSpeedsJson", &whipple::explorer::critical_speeds_json);
   emscripten::function("eigenvaluesJson", &whipple::explorer::eigenvalues_json);
 }

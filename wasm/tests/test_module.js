@@ -77,7 +77,7 @@ test('the section 8 run against the native simulate --integrator erk', async () 
   const start = { speed: section8.initial.v, lean: section8.initial.phi, steer: section8.initial.delta,
                   lean_rate: section8.initial.phi_dot, steer_rate: section8.initial.delta_dot,
                   duration: section8.duration };
-  const page = JSON.parse(m.simulateJson(bicycle, 'benchmark', JSON.stringify(start)));
+  const page = JSON.parse(m.runJson(bicycle, 'benchmark', JSON.stringify(start))).summary;
   const native = JSON.parse(execFileSync(process.env.WHIPPLE_EXECUTABLE, [
     'simulate', '--integrator', 'erk', '--json', '--speed', `${start.speed}`, '--lean', `${start.lean}`,
     '--steer', `${start.steer}`, '--lean-rate', `${start.lean_rate}`, '--steer-rate', `${start.steer_rate}`,

@@ -7,12 +7,22 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 #include "whipple/animation/animation_data.hpp"  // PageOptions
 #include "whipple/core/parameters.hpp"
 #include "whipple/simulation/simulation.hpp"
 
 namespace whipple::animation {
+
+/// Where viewer.html takes the run's data (animation_data.hpp, '<' spelled \u003c), after its
+/// scripts.
+inline constexpr std::string_view kRunDataPlace = "@@RUN_DATA@@";
+
+/// viewer.html with three.js and OrbitControls inlined and kRunDataPlace left in it: the page
+/// of any run, whose data the explorer page (explorer_page.hpp) puts in place in the browser.
+/// @throws InputError as animation_page for the files and the places.
+std::string viewer_template();
 
 /// The page of `run` of the bicycle `parameters` named `bicycle`.
 /// @throws InputError (one line naming the file or folder) when viewer.html, three.min.js or
