@@ -1,9 +1,5 @@
 #include "whipple/animation/animation_page.hpp"
 
-#include <algorithm>
-#include <cctype>
-#include <fstream>
-#include <iterator>
 #include <string_view>
 
 #include "page_files.hpp"

@@ -16,9 +16,9 @@
 namespace whipple::animation {
 namespace {
 
-/// The places in explorer.html, in the order they occur: the module, the animation page's
-/// template (a JSON string) and the bicycle (its JSON document, core/parameters_json.hpp).
-constexpr std::string_view kExplorerPlaces[] = {"@@EXPLORER_MODULE_JS@@", "@@VIEWER_TEMPLATE@@", "@@BICYCLE@@"};
+/// The places in explorer.html, in the order they occur: the module, the bicycle (its JSON
+/// document, core/parameters_json.hpp) and the animation page's template (a JSON string).
+constexpr std::string_view kExplorerPlaces[] = {"@@EXPLORER_MODULE_JS@@", "@@BICYCLE@@", "@@VIEWER_TEMPLATE@@"};
 
 }  // namespace
 
@@ -28,8 +28,8 @@ std::string explorer_page(const ParameterSet& bicycle) {
   std::ostringstream bicycle_json;
   write_parameters_json(bicycle_json, bicycle);
   const std::string fills[] = {read_script(share_directory() / "whipple_explorer.js"),
-                               script_safe_json(nlohmann::json(viewer_template()).dump()),
-                               script_safe_json(bicycle_json.str())};
+                               script_safe_json(bicycle_json.str()),
+                               script_safe_json(nlohmann::json(viewer_template()).dump())};
   std::string out;
   std::size_t at = 0;
   for (std::size_t i = 0; i < std::size(kExplorerPlaces); ++i) {

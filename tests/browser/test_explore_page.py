@@ -7,15 +7,14 @@ in the page (the same change in a file for the program); a set the rules refuse 
 with the program's message. The browser set-up is test_animation_page.py's (docs/explore.md,
 "Tests")."""
 import json
-import os
+import pathlib
 import random
+import re
 import subprocess
 
 import pytest
 
 from test_animation_page import WHIPPLE, start_browser
-
-import pathlib
 
 BICYCLES = ["benchmark", "simplified"]
 
@@ -53,21 +52,35 @@ def native_run(start, bicycle="benchmark"):
         if key in start:
             arguments += [option, repr(float(start[key]))]
     run = native(*arguments)
+    if run.returncode == 2:  # refused: the page answers {status: "refused"} with the same message
+        return {"status": "refused", "message": run.stderr.strip().removeprefix("whipple: ")}
     assert run.returncode in (0, 3), run.stderr
     return json.loads(run.stdout)
+
+
+NUMBER = re.compile(r"-?\d+(?:\.\d+)?(?:e[-+]?\d+)?")
+
+
+def expect_same_message(actual, expected, tolerance, where):
+    """The same words; the numbers in them (an event's time, a force) within tolerance."""
+    assert NUMBER.split(actual) == NUMBER.split(expected), f"{where}: {actual!r} against {expected!r}"
+    for a, b in zip(NUMBER.findall(actual), NUMBER.findall(expected), strict=True):
+        assert close(float(a), float(b), tolerance), f"{where}: {actual!r} against {expected!r}"
 
 
 def close(a, b, tolerance):
     return abs(a - b) <= tolerance * max(1.0, abs(b))
 
 
-def expect_close(actual, expected, tolerance, where):
+def expect_close(actual, expected, tolerance, where, scale=1.0):
+    """Numbers within tolerance * max(scale, |expected|), the rest equal."""
     if isinstance(expected, (int, float)) and not isinstance(expected, bool):
-        assert close(actual, expected, tolerance), f"{where}: {actual} against the native {expected}"
+        assert abs(actual - expected) <= tolerance * max(scale, abs(expected)), \
+            f"{where}: {actual} against the native {expected}"
     elif isinstance(expected, dict):
-        assert list(actual) == list(expected), where
+        assert sorted(actual) == sorted(expected), where  # selenium hands objects back in its own key order
         for key in expected:
-            expect_close(actual[key], expected[key], tolerance, f"{where}.{key}")
+            expect_close(actual[key], expected[key], tolerance, f"{where}.{key}", scale)
     else:
         assert actual == expected, where
 
@@ -113,6 +126,10 @@ def test_page_loads_without_console_error(browser, pages, bicycle):
 def expect_native_run(browser, start):
     page, program = page_run(browser, start), native_run(start)
     where = json.dumps(start)
+    if program["status"] == "refused":
+        assert page["status"] == "refused", where
+        expect_same_message(page["message"], program["message"], RUN_TOLERANCE, where)
+        return page["status"]
     if program["integrator"] == "ida":  # the program repeated by IDA a run DOP853 could not finish
         assert page["status"] == "failed", where
         assert program["note"] == f"the explicit integrator failed ({page['message']}); the run was repeated by IDA"
@@ -120,8 +137,15 @@ def expect_native_run(browser, start):
     assert page["status"] == program["status"], where
     assert page["steps"] > 0
     assert close(page["t_end"], program["t_end"], RUN_TOLERANCE), f"{where}: event time"
-    assert page["message"].split(" at t = ")[0] == program["message"].split(" at t = ")[0], where
-    expect_close(page["final"], program["final"], RUN_TOLERANCE, f"{where}: final")
+    expect_same_message(page["message"], program["message"], RUN_TOLERANCE, where)
+    final, program_final = dict(page["final"]), dict(program["final"])
+    # A contact force is known to RUN_TOLERANCE of the forces it balances, the weight (the
+    # normal forces at the start): at a lift-off the normal force is the root found, zero to
+    # the event time's tolerance times its rate, and no smaller relative to itself.
+    weight = sum(program["initial"]["contact_forces"][wheel]["normal"] for wheel in ("rear", "front"))
+    expect_close(final.pop("contact_forces"), program_final.pop("contact_forces"), RUN_TOLERANCE,
+                 f"{where}: final contact forces", weight)
+    expect_close(final, program_final, RUN_TOLERANCE, f"{where}: final")
     expect_close(page["energy"], program["energy"], RUN_TOLERANCE, f"{where}: energy")
     return page["status"]
 
