@@ -213,3 +213,18 @@ def test_an_impossible_parameter_set_is_refused_with_the_programs_message(browse
     program = native("speeds", "--bicycle", str(refused))
     assert program.returncode == 2
     assert program.stderr.strip() == "whipple: " + message.replace("benchmark", str(refused), 1)
+
+
+if __name__ == "__main__":
+    # The README's picture, taken by this file's browser (docs/README.md, "Regenerating them"):
+    # /usr/bin/python3 tests/browser/test_explore_page.py PAGE.html SHOT.png
+    import sys
+    import time
+    driver = start_browser()
+    try:
+        driver.set_window_size(1200, 720)
+        assert load(driver, sys.argv[1]) == []
+        time.sleep(4)  # the scene's frame loads its own page after the first run
+        driver.save_screenshot(sys.argv[2])
+    finally:
+        driver.quit()
