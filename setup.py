@@ -57,7 +57,9 @@ class CMakeBuildPy(build_py):
         target = pathlib.Path(self.build_lib) / "whipple"
         shutil.rmtree(target, ignore_errors=True)
         shutil.copytree(package, target, ignore=shutil.ignore_patterns("__pycache__", "_program.py"))
-        shutil.copytree(BUILD / "share" / "whipple", target / "share" / "whipple")  # data: a link followed
+        # data: a link followed; the explorer's WebAssembly module is a link that dangles until
+        # the WHIPPLE_WASM build has made it (docs/explore.md), and is left out then.
+        shutil.copytree(BUILD / "share" / "whipple", target / "share" / "whipple", ignore_dangling_symlinks=True)
         (target / "bin").mkdir()
         shutil.copy2(program, target / "bin" / "whipple")
         (target / "_program.py").write_text(
