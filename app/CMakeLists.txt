@@ -27,6 +27,7 @@ add_executable(whipple
   turn_command.cpp
   turn_animation.cpp
   turns_command.cpp
+  stability_map_command.cpp
   turn_figures.cpp
   progress_meter.cpp
   draw_command.cpp

@@ -6,6 +6,7 @@
 #include <iterator>
 #include <memory>
 #include <optional>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -20,6 +21,7 @@
 #include "whipple/common/concat.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
 #include "whipple/output/nonlinear_json.hpp"
+#include "whipple/turns/speed_held_stability.hpp"
 #include "whipple/turns/turn_search.hpp"
 
 namespace whipple::app {
@@ -49,7 +51,7 @@ std::vector<Given> given_quantities(const TurnOptions& options) {
   return given;
 }
 
-std::string turn_text(const SteadyTurn& turn) {
+std::string turn_text(const SteadyTurn& turn, const SpeedHeldStability* speed_held) {
   std::string out;
   char line[160];
   const auto row = [&](const char* name, double value, const char* unit) {
@@ -69,19 +71,28 @@ std::string turn_text(const SteadyTurn& turn) {
   row("delta_ddot", turn.accelerations[1], "rad/s^2");
   row("theta_R_ddot", turn.accelerations[2], "rad/s^2");
   out += contact_forces_text(turn.contact_forces, "  ");
-  out += "  eigenvalues [1/s] of the linearization about the turn:\n";
-  for (const std::complex<double>& lambda : turn.stability.eigenvalues)
+  if (speed_held) {
+    row("drive torque T_thetaR", speed_held->T_thetaR, "N m (holds the speed)");
+    out += "  eigenvalues [1/s] of the linearization about the turn, the speed held:\n";
+  } else {
+    out += "  eigenvalues [1/s] of the linearization about the turn:\n";
+  }
+  for (const std::complex<double>& lambda : speed_held ? speed_held->eigenvalues : turn.stability.eigenvalues)
     out += concat({"    ", complex_text(lambda), "\n"});
-  out += concat({"  family eigenvalue [1/s]: ", complex_text(turn.stability.family_eigenvalue), " (alignment ",
-                 text_number(turn.stability.family_alignment), ")\n"});
-  out += turn.stability.stable ? "  stable: yes (every eigenvalue has a negative real part)\n" : "  stable: no\n";
+  if (!speed_held) {
+    out += concat({"  family eigenvalue [1/s]: ", complex_text(turn.stability.family_eigenvalue), " (alignment ",
+                   text_number(turn.stability.family_alignment), ")\n"});
+  }
+  const bool stable = speed_held ? speed_held->stable : turn.stability.stable;
+  out += stable ? "  stable: yes (every eigenvalue has a negative real part)\n" : "  stable: no\n";
   if (!turn.on_the_ground) {
     out += "  on the ground: no (a normal force is negative: that wheel would lift; the model's contacts also pull)\n";
   }
   return out;
 }
 
-std::string search_text(const std::string& bicycle, const std::vector<Given>& given, const TurnSearch& search) {
+std::string search_text(const std::string& bicycle, const std::vector<Given>& given, const TurnSearch& search,
+                        std::span<const SpeedHeldStability> speed_held) {
   std::string out = concat({"bicycle: ", bicycle, "\ngiven:"});
   for (std::size_t i = 0; i < given.size(); ++i)
     out += concat({i == 0 ? " " : ", ", given[i].name, " = ", text_number(*given[i].value), " ", given[i].unit});
@@ -89,11 +100,18 @@ std::string search_text(const std::string& bicycle, const std::vector<Given>& gi
   if (search.turns.empty()) return concat({out, search.no_turn_reason, "\n"});
   const std::string count = std::to_string(search.turns.size());
   for (std::size_t i = 0; i < search.turns.size(); ++i)
-    out += concat({"steady turn ", std::to_string(i + 1), " of ", count, ":\n", turn_text(search.turns[i])});
+    out += concat({"steady turn ", std::to_string(i + 1), " of ", count, ":\n",
+                   turn_text(search.turns[i], speed_held.empty() ? nullptr : &speed_held[i])});
   return out;
 }
 
 }  // namespace
+
+HeldQuantity parse_held_quantity(const std::string& command, const std::string& text) {
+  if (text == "torque") return HeldQuantity::steer_torque;
+  if (text == "speed") return HeldQuantity::speed;
+  throw UsageError(concat({command, " --held: '", text, "' is not one of torque, speed"}));
+}
 
 DifferentiationMethod parse_turn_method(const std::string& text) {
   if (text == "ad") return DifferentiationMethod::automatic;
@@ -119,9 +137,14 @@ CommandOutput turn_command(const TurnOptions& options) {
       throw NonlinearModelError(concat({bicycle.name, ": ", error.what()}));
     }
   }();
-  std::string out = options.format == OutputFormat::json
-                        ? output::to_json_text(output::turn_search_json(bicycle.name, options.method, request, search))
-                        : search_text(bicycle.name, given, search);
+  std::vector<SpeedHeldStability> speed_held;
+  if (options.held == HeldQuantity::speed) {
+    for (const SteadyTurn& turn : search.turns) speed_held.push_back(speed_held_stability(model, turn, options.method));
+  }
+  std::string out =
+      options.format == OutputFormat::json
+          ? output::to_json_text(output::turn_search_json(bicycle.name, options.method, request, search, speed_held))
+          : search_text(bicycle.name, given, search, speed_held);
   if (options.animation.empty()) return CommandOutput(std::move(out));
   SimulateResult run = animate_turn(options, search);
   return CommandOutput(std::move(out), run.status, std::move(run.failure));
@@ -148,6 +171,10 @@ void add_turn_command(CLI::App& app, ChosenCommand& chosen) {
   command->add_option_function<std::string>(
       "--method", [&turn](const std::string& text) { turn.method = parse_turn_method(text); },
       "the linearization about each turn: ad (automatic differentiation, default) or fd (central differences)");
+  command->add_option_function<std::string>(
+      "--held", [&turn](const std::string& text) { turn.held = parse_held_quantity("turn", text); },
+      "what the rider holds while the stability is judged: torque (the steer torque, the speed free; default) or "
+      "speed (the rear-wheel rate, by the drive torque T_thetaR the turn needs; four eigenvalues)");
   add_format_flags(command, turn.format, false);
   auto* animation = command->add_option(
       "--animation", turn.animation,

@@ -12,6 +12,7 @@
 #include "linear_commands.hpp"  // OutputFormat
 #include "simulate_command.hpp"
 #include "whipple/nonlinear/linearization.hpp"
+#include "whipple/turns/speed_held_stability.hpp"
 
 namespace CLI {
 class App;
@@ -28,6 +29,8 @@ struct TurnOptions {
   std::optional<double> steer_torque;    ///< T_delta [N m]
   /// How the linearization about each turn is differentiated (its eigenvalues, "stable").
   DifferentiationMethod method{DifferentiationMethod::automatic};
+  /// --held: the quantity the rider holds while each turn's stability is judged.
+  HeldQuantity held{HeldQuantity::steer_torque};
   OutputFormat format{OutputFormat::text};
   /// --animation FILE.html: the page of `simulate` started on a turn found (turn_animation.hpp);
   /// none if empty.
@@ -38,6 +41,9 @@ struct TurnOptions {
 
 /// "ad" or "fd". @throws UsageError naming the option otherwise.
 DifferentiationMethod parse_turn_method(const std::string& text);
+
+/// --held of `command`: "torque" or "speed". @throws UsageError for anything else.
+HeldQuantity parse_held_quantity(const std::string& command, const std::string& text);
 
 /// The turns, or the reason there is none (not an error: exit status 0); with --animation the
 /// page written and the run's status (kSimulationFailedStatus when the integrator failed).

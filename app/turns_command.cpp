@@ -12,7 +12,10 @@
 #include "bicycle_loading.hpp"
 #include "bicycle_model.hpp"
 #include "cli_options.hpp"
+#include "speed_list.hpp"
+#include "stability_map_command.hpp"
 #include "text_format.hpp"
+#include "turn_command.hpp"
 #include "turn_figures.hpp"
 #include "turn_output.hpp"
 #include "usage_error.hpp"
@@ -182,8 +185,10 @@ FamilyOptions family_options(const TurnsOptions& options) {
     throw UsageError("turns: give exactly one of --hands-free and --speed V");
   if (options.speed && options.max_speed)
     throw UsageError("turns --max-speed: limits the speed of hands-free turns; at --speed V every turn has speed V");
+  if (options.lean || options.held != HeldQuantity::steer_torque)
+    throw UsageError(concat({"turns ", options.lean ? "--lean" : "--held", ": belongs to --stability-map"}));
   FamilyOptions family;
-  family.speed = options.speed;
+  if (options.speed) family.speed = app::parse_number(*options.speed, "turns --speed");
   if (options.step) family.step = *options.step;
   if (options.max_speed) family.max_speed = *options.max_speed;
   try {
@@ -197,6 +202,7 @@ FamilyOptions family_options(const TurnsOptions& options) {
 }  // namespace
 
 std::string turns_command(const TurnsOptions& options) {
+  if (options.stability_map) return stability_map_command(options);
   const FamilyOptions family = family_options(options);
   const ParameterSet bicycle = load_command_bicycle(options.bicycle, options.accept_measured_inertia);
   const WhippleModel model = nonlinear_model(bicycle);
@@ -229,11 +235,20 @@ void add_turns_command(CLI::App& app, ChosenCommand& chosen) {
       app.add_subcommand("turns", "the families of steady turns, hands-free or at one speed, and their stable parts");
   add_bicycle_option(command, turns.bicycle, turns.accept_measured_inertia);
   command->add_flag("--hands-free", turns.hands_free, "the turns without steer torque, each at the speed it needs");
-  command
-      ->add_option_function<double>(
-          "--speed", [&turns](double v) { turns.speed = v; },
-          "the turns at forward speed v [m/s], each with the torque it needs")
-      ->check(kFinite);
+  command->add_option_function<std::string>(
+      "--speed", [&turns](const std::string& v) { turns.speed = v; },
+      "V: the turns at forward speed v [m/s], each with the torque it needs; with --stability-map A:B:S, the "
+      "map's speeds [m/s] (default 1:10:0.25)");
+  command->add_flag("--stability-map", turns.stability_map,
+                    "where the turns continuing upright straight running are stable, over speed and lean, with the "
+                    "boundaries traced, where they meet, and the largest stable lean");
+  command->add_option_function<std::string>(
+      "--held", [&turns](const std::string& text) { turns.held = parse_held_quantity("turns", text); },
+      "with --stability-map: torque (the steer torque held, the speed free; default) or speed (the rear-wheel rate "
+      "held by the drive torque)");
+  command->add_option_function<std::string>(
+      "--lean", [&turns](const std::string& text) { turns.lean = text; },
+      "with --stability-map, A:B:S: the map's leans [rad] (default 0:0.6:0.02)");
   command
       ->add_option_function<double>(
           "--step", [&turns](double h) { turns.step = h; },
@@ -245,10 +260,11 @@ void add_turns_command(CLI::App& app, ChosenCommand& chosen) {
           "hands-free turns faster than this are left out [m/s] (default 20)")
       ->check(kFinite);
   command->add_option("--csv", turns.csv, "write every point to FILE (CSV, header with units)");
-  command->add_option("--figures", turns.figures, "draw the families into DIR (PNG and SVG, with the CSV behind them)");
+  command->add_option("--figures,--figure", turns.figures,
+                      "draw the families or the map into DIR (PNG and SVG, with the CSV behind them)");
   command->add_option("--python", turns.python, "the Python that draws the figures (as for validate)");
   add_format_flags(command, turns.format, false);
-  command->footer("Give exactly one of --hands-free and --speed V.");
+  command->footer("Give exactly one of --hands-free, --speed V and --stability-map.");
   command->callback([options, &chosen] { chosen.run = [options] { return CommandOutput(turns_command(*options)); }; });
 }
 

@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 
+#include "whipple/turns/speed_held_stability.hpp"
+
 #include "linear_commands.hpp"  // OutputFormat
 
 namespace CLI {
@@ -21,12 +23,17 @@ struct TurnsOptions {
   std::string bicycle{"benchmark"};      ///< built-in name or parameter file path
   bool accept_measured_inertia = false;  ///< --accept-measured-inertia (bicycle_loading.hpp)
   bool hands_free = false;               ///< the turns without steer torque, each at the speed it needs
-  std::optional<double> speed;           ///< or the turns at this speed [m/s], each with the torque it needs
-  std::optional<double> step;            ///< between a family's points [rad] (library default if unset)
-  std::optional<double> max_speed;       ///< hands-free turns above it left out [m/s] (library default if unset)
-  std::string csv;                       ///< file for every point; none if empty
-  std::string figures;                   ///< folder for the two figures and their data; none if empty
-  std::string python;                    ///< the Python that draws them (find_python when empty)
+  /// --speed: V, the turns at this speed [m/s], each with the torque it needs; with
+  /// --stability-map, A:B:S, the map's speeds.
+  std::optional<std::string> speed;
+  bool stability_map = false;                     ///< --stability-map: where the turns continuing upright are stable
+  HeldQuantity held{HeldQuantity::steer_torque};  ///< --held, of the map
+  std::optional<std::string> lean;                ///< --lean A:B:S, the map's leans [rad]
+  std::optional<double> step;                     ///< between a family's points [rad] (library default if unset)
+  std::optional<double> max_speed;  ///< hands-free turns above it left out [m/s] (library default if unset)
+  std::string csv;                  ///< file for every point; none if empty
+  std::string figures;              ///< folder for the figures and their data; none if empty
+  std::string python;               ///< the Python that draws them (find_python when empty)
   OutputFormat format{OutputFormat::text};
 };
 

@@ -7,6 +7,7 @@ whipple_add_library(output
   modes_json.cpp
   uncertainty_json.cpp
   nonlinear_json.cpp
+  stability_map_json.cpp
   trajectory_columns.cpp
 )
 target_link_libraries(whipple_output PUBLIC whipple::validation whipple::turns whipple::uncertainty nlohmann_json::nlohmann_json)

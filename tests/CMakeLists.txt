@@ -50,7 +50,7 @@ whipple_add_test_program(whipple_tests_fast fast
     test_simulation_input.cpp test_simulation_input_table.cpp test_simulation_convergence.cpp
     test_simulation_events.cpp
     # Steady turns; the report model of `whipple validate`; studies.
-    test_turns.cpp test_turn_simulation.cpp test_validate_report.cpp test_validate_oscillation.cpp
+    test_turns.cpp test_turn_simulation.cpp test_turn_speed_held.cpp test_turn_stability_map.cpp test_validate_report.cpp test_validate_oscillation.cpp
     test_study_description.cpp test_study_database.cpp test_study_map_cells.cpp
     # The animation page's drawn bodies against the model's kinematics.
     test_animation_scene.cpp test_rest_drawing.cpp

@@ -8,5 +8,9 @@ whipple_add_library(turns
   turn_stability.cpp
   turn_search.cpp
   turn_families.cpp
+  speed_held_stability.cpp
+  upright_branch.cpp
+  boundary_tracing.cpp
+  stability_map.cpp
 )
 target_link_libraries(whipple_turns PUBLIC whipple::nonlinear whipple::linear)

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include "sign_change.hpp"
 #include "whipple/common/concat.hpp"
 #include "whipple/common/number_text.hpp"
 #include "whipple/linear/brent.hpp"
@@ -176,8 +177,6 @@ class SeedGrid {
   std::vector<bool> crossed_;                   ///< edges along rows, then along columns
   std::vector<std::vector<Segment>> segments_;  ///< by cell
 };
-
-bool sign_change(double a, double b) { return !std::isnan(a) && !std::isnan(b) && (a > 0.0) != (b > 0.0); }
 
 /// The zero of F on the segment from p to q (a bracket), or nullopt.
 std::optional<PlanePoint> zero_on_segment(const FamilyEquation& F, PlanePoint p, PlanePoint q) {

@@ -5,6 +5,8 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
+#include "eigenvalue_order.hpp"
+#include "turn_jacobian.hpp"
 #include "whipple/common/check.hpp"
 #include "whipple/turns/steady_turn.hpp"
 
@@ -31,13 +33,18 @@ Eigen::Matrix<double, 5, 1> family_tangent(const Eigen::Matrix<double, 3, 6>& J)
 
 }  // namespace
 
-TurnStability turn_stability(const WhippleModel& model, const SteadyTurn& turn, DifferentiationMethod method) {
+Eigen::Matrix<double, 3, 6> turn_jacobian(const WhippleModel& model, const SteadyTurn& turn,
+                                          DifferentiationMethod method) {
   OperatingPoint point;
   point.coordinates[kEomPhi] = turn.phi;
   point.coordinates[kEomDelta] = turn.delta;
   point.speeds = EomSpeeds<double>(0.0, 0.0, turn.theta_R_dot);
   point.inputs.T_delta = turn.T_delta;
-  const Eigen::Matrix<double, 3, 6> J = steady_motion_jacobian(model, point, method);
+  return steady_motion_jacobian(model, point, method);
+}
+
+TurnStability turn_stability(const WhippleModel& model, const SteadyTurn& turn, DifferentiationMethod method) {
+  const Eigen::Matrix<double, 3, 6> J = turn_jacobian(model, turn, method);
 
   TurnStability s;
   s.A.setZero();
@@ -61,11 +68,8 @@ TurnStability turn_stability(const WhippleModel& model, const SteadyTurn& turn, 
   for (int i = 0; i < 5; ++i) {
     if (i != family) s.eigenvalues[k++] = eigen.eigenvalues()[i];
   }
-  std::sort(s.eigenvalues.begin(), s.eigenvalues.end(), [](std::complex<double> a, std::complex<double> b) {
-    return a.real() != b.real() ? a.real() > b.real() : a.imag() > b.imag();
-  });
-  s.stable = std::all_of(s.eigenvalues.begin(), s.eigenvalues.end(),
-                         [](std::complex<double> lambda) { return lambda.real() < 0.0; });
+  sort_eigenvalues(s.eigenvalues);
+  s.stable = all_decay(s.eigenvalues);
   return s;
 }
 

@@ -471,6 +471,43 @@ def turn_curve(ax, folder, csv, title):
     ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
 
 
+def turn_stability_map(ax, folder, csv, title):
+    """`whipple turns --stability-map`: the (speed, lean) plane of the turns through upright,
+    the stable grid cells shaded, each boundary drawn by kind (a complex pair crossing, "hopf";
+    a real eigenvalue crossing 0, "real"), the meeting points and the largest stable lean
+    marked, and the linear model's v_w and v_c on lean 0, where the boundaries end."""
+    header, grid = read_csv(os.path.join(folder, csv[0]))
+    _, curves = read_csv(os.path.join(folder, csv[1]))
+    _, speeds = read_csv(os.path.join(folder, csv[2]))
+    v, phi, turn, stable = grid[:, 0], grid[:, 1], grid[:, 2], grid[:, 7]
+    cells = np.where(turn > 0.5, stable, np.nan)
+    point_layer(ax, v, phi, cells, full_grid(v, phi), colors.ListedColormap(["white", "#b9dcb0"]),
+                colors.Normalize(0.0, 1.0))
+    styles = {0: ("tab:red", "-", "hopf: a complex pair crosses"), 1: ("tab:blue", "--", "real: an eigenvalue crosses 0")}
+    handles = [patches.Patch(facecolor="#b9dcb0", edgecolor="0.5", label="stable grid point")]
+    for kind, (colour, style, label) in styles.items():
+        handles.append(lines.Line2D([], [], color=colour, ls=style, lw=1.8, label=label))
+    for curve in np.unique(curves[curves[:, 0] >= 0, 0]):
+        rows = curves[curves[:, 0] == curve]
+        colour, style, _ = styles[int(rows[0, 1])]
+        ax.plot(rows[:, 2], rows[:, 3], ls=style, color=colour, lw=1.8)
+    meetings = curves[curves[:, 1] == 2]
+    if len(meetings):
+        handles.append(ax.plot(meetings[:, 2], meetings[:, 3], "o", color="k", ms=6, label="boundaries meet")[0])
+    top = curves[curves[:, 1] == 3]
+    if len(top):
+        handles.append(ax.plot(top[:, 2], top[:, 3], "*", color="gold", mec="k", ms=13,
+                               label=f"largest stable lean {top[0, 3]:.4f} rad at {top[0, 2]:.3f} m/s")[0])
+    for value, name, marker in zip(speeds[0], ("w", "c"), ("v", "^")):
+        if math.isfinite(value):
+            handles.append(ax.plot([value], [phi.min()], marker, color="k", ms=8, clip_on=False,
+                                   label=f"$v_{name}$ (linear) = {value:.4f} m/s")[0])
+    ax.set_xlabel(f"forward speed v [{unit(header[0])}]")
+    ax.set_ylabel(f"lean $\\phi$ [{unit(header[1])}]")
+    ax.set_title(title)
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+
+
 def save(fig, folder, stem, extensions=(".png", ".svg")):
     for extension in (e.lstrip(".") for e in extensions):
         final = os.path.join(folder, f"{stem}.{extension}")
@@ -495,6 +532,7 @@ KINDS = {
     "boundary": ((8.5, 5), boundary),
     "turn_plane": ((8.5, 5), turn_plane),
     "turn_curve": ((8.5, 5), turn_curve),
+    "turn_stability_map": ((9.5, 5), turn_stability_map),
     "bicycle_side": ((8, 7.5), side_view.side_view),
 }
 

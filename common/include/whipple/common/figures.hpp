@@ -27,7 +27,7 @@ void write_csv(const std::filesystem::path& path, const CsvTable& table);
 /// One figure for plot_figures.py: its kind selects the drawing function there.
 struct FigureSpec {
   /// "eigenvalues", "figure4", "lean", "energy" (the validation report's); "outcome_map",
-  /// "time_map", "boundary" (a study's); "turn_plane", "turn_curve" (`whipple turns`);
+  /// "time_map", "boundary" (a study's); "turn_plane", "turn_curve", "turn_stability_map" (`whipple turns`);
   /// "bode" (`whipple bode`); "phasors" (`whipple modes`); "eigenvalues_compare" (`whipple
   /// eigen --bicycle B1,B2,... --figure`); "bicycle_side" (`whipple draw`), "video"
   /// (`simulate --video`), both reading the animation page's data

@@ -3,12 +3,14 @@
 #pragma once
 
 #include <complex>
+#include <span>
 #include <string>
 
 #include "whipple/nonlinear/dynamics.hpp"
 #include "whipple/nonlinear/eom.hpp"
 #include "whipple/output/json_text.hpp"
 #include "whipple/simulation/simulation.hpp"
+#include "whipple/turns/speed_held_stability.hpp"
 #include "whipple/turns/turn_search.hpp"
 #include "whipple/validation/linearization_check.hpp"
 
@@ -37,12 +39,15 @@ Json simulation_json(const std::string& bicycle, const SimulationSummary& summar
 Json linearization_json(const validation::LinearizationCheck& check);
 
 /// One turn: its angles and rates, radius (null for straight running), T_delta, contact
-/// forces, residual accelerations, family eigenvalue, eigenvalues, stable, on_the_ground.
-Json turn_json(const SteadyTurn& turn);
+/// forces, residual accelerations, family eigenvalue, eigenvalues, stable, on_the_ground; with
+/// `speed_held`, the eigenvalues and stability with the speed held, its T_thetaR, and no family
+/// eigenvalue (speed_held_stability.hpp).
+Json turn_json(const SteadyTurn& turn, const SpeedHeldStability* speed_held = nullptr);
 
-/// A search's answer: {"bicycle", "method": "ad" | "fd", "given", "turns", "no_turn_reason"},
-/// `given` the request's quantities by their keys in a turn (phi, delta, v, T_delta).
+/// A search's answer: {"bicycle", "method": "ad" | "fd", "held": "torque" | "speed", "given",
+/// "turns", "no_turn_reason"}, `given` the request's quantities by their keys in a turn (phi,
+/// delta, v, T_delta); the speed held when `speed_held` has one entry per turn.
 Json turn_search_json(const std::string& bicycle, DifferentiationMethod method, const TurnRequest& request,
-                      const TurnSearch& search);
+                      const TurnSearch& search, std::span<const SpeedHeldStability> speed_held = {});
 
 }  // namespace whipple::output

@@ -1,0 +1,149 @@
+// The stability map of the turns that continue upright (stability_map.hpp): its boundaries
+// end on lean 0 at Table 2's v_w and v_c, are zeros of an eigenvalue's real part, separate
+// stable from unstable grid points, and bound the largest stable lean; the same with the
+// torque and with the speed held.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "nonlinear_bicycles.hpp"
+#include "reference_data.hpp"
+#include "whipple/turns/stability_map.hpp"
+
+namespace whipple {
+namespace {
+
+class StabilityMapTest : public ::testing::TestWithParam<HeldQuantity> {
+ protected:
+  /// One map for each held quantity, shared by the tests.
+  static const StabilityMap& map(HeldQuantity held) {
+    static const StabilityMap torque = make(HeldQuantity::steer_torque), speed = make(HeldQuantity::speed);
+    return held == HeldQuantity::speed ? speed : torque;
+  }
+  static StabilityMap make(HeldQuantity held) {
+    StabilityMapOptions options;
+    options.held = held;
+    options.speed = {2.0, 8.0, 0.5};
+    options.lean = {0.0, 0.6, 0.05};
+    return stability_map(test::benchmark_model(), options);
+  }
+};
+
+/// The smallest |Re lambda| of a point's eigenvalues over their scale.
+double closest_to_axis(const HeldEigenvalues& h) {
+  double closest = INFINITY;
+  for (const std::complex<double>& lambda : h.eigenvalues) closest = std::min(closest, std::abs(lambda.real()));
+  return closest / h.scale();
+}
+
+TEST_P(StabilityMapTest, BoundariesEndOnUprightAtTable2sWeaveAndCapsizeSpeeds) {
+  const validation::PaperCharacteristicValues table = test::reference_characteristic_values("benchmark_table2a.json");
+  const StabilityMap& m = map(GetParam());
+  bool hopf = false, real = false;
+  for (const Boundary& b : m.boundaries) {
+    for (const BoundaryPoint* end : {&b.points.front(), &b.points.back()}) {
+      if (end->phi != 0.0) continue;
+      // 1e-6 m/s: the bar; the upright linearization of the nonlinear model equals
+      // the linear one to rounding and v_w, v_c are printed to 10 digits.
+      if (b.kind == BoundaryKind::hopf) {
+        hopf = true;
+        EXPECT_NEAR(end->v, table.v_w, 1e-6);
+      } else {
+        real = true;
+        EXPECT_NEAR(end->v, table.v_c, 1e-6);
+      }
+    }
+  }
+  EXPECT_TRUE(hopf);
+  EXPECT_TRUE(real);
+}
+
+TEST_P(StabilityMapTest, EveryBoundaryPointHasAnEigenvalueOnTheImaginaryAxis) {
+  int points = 0;
+  for (const Boundary& b : map(GetParam()).boundaries) {
+    for (const BoundaryPoint& p : b.points) {
+      // 1e-9 of the eigenvalues' scale: each point a zero of p4 or of the Hurwitz determinant
+      // to rounding (measured: below 1e-13)
+      EXPECT_LT(closest_to_axis(p.held), 1e-9) << "v " << p.v << " phi " << p.phi;
+      if (b.kind == BoundaryKind::hopf) {
+        EXPECT_GT(p.omega, 0.0);
+      }
+      ++points;
+    }
+  }
+  EXPECT_GT(points, 20);
+}
+
+TEST_P(StabilityMapTest, GridPointsOnEitherSideOfABoundaryHaveOppositeStability) {
+  const StabilityMap& m = map(GetParam());
+  const int nx = m.options.speed.count(), ny = m.options.lean.count();
+  // Crossings of the grid edge a -> b (in speed and lean) by the boundaries' segments.
+  const auto crossings = [&](double va, double pa, double vb, double pb) {
+    int n = 0;
+    const auto side = [](double ox, double oy, double ex, double ey, double qx, double qy) {
+      return (ex - ox) * (qy - oy) - (ey - oy) * (qx - ox);
+    };
+    for (const Boundary& b : m.boundaries) {
+      for (std::size_t k = 1; k < b.points.size(); ++k) {
+        const BoundaryPoint &c = b.points[k - 1], &d = b.points[k];
+        if (side(va, pa, vb, pb, c.v, c.phi) * side(va, pa, vb, pb, d.v, d.phi) <= 0.0 &&
+            side(c.v, c.phi, d.v, d.phi, va, pa) * side(c.v, c.phi, d.v, d.phi, vb, pb) <= 0.0)
+          ++n;
+      }
+    }
+    return n;
+  };
+  int checked = 0;
+  for (int i = 0; i < nx; ++i) {
+    for (int j = 0; j < ny; ++j) {
+      for (const auto& [di, dj] : {std::pair{1, 0}, std::pair{0, 1}}) {
+        if (i + di >= nx || j + dj >= ny) continue;
+        const MapNode &a = m.grid[i * ny + j], &b = m.grid[(i + di) * ny + j + dj];
+        if (!a.turn || !b.turn) continue;
+        const int n = crossings(a.v, a.phi, b.v, b.phi);
+        // an eigenvalue changes the sign of its real part only on a boundary
+        if (a.held.stable != b.held.stable) {
+          EXPECT_GT(n, 0) << "v " << a.v << " phi " << a.phi;
+        }
+        // one crossing of a stable point's edge: the other side unstable
+        if (n == 1 && (a.held.stable || b.held.stable)) {
+          EXPECT_NE(a.held.stable, b.held.stable) << "v " << a.v << " phi " << a.phi;
+          ++checked;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 4);
+}
+
+TEST_P(StabilityMapTest, TheLargestStableLeanLiesOnABoundary) {
+  const StabilityMap& m = map(GetParam());
+  ASSERT_TRUE(m.largest_stable_lean);
+  const BoundaryPoint& top = *m.largest_stable_lean;
+  // as the boundary points (above)
+  EXPECT_LT(closest_to_axis(top.held), 1e-9);
+  for (const MapNode& node : m.grid) {
+    if (node.turn && node.held.stable) {
+      EXPECT_LE(node.phi, top.phi) << "v " << node.v;
+    }
+  }
+  // on a traced boundary: within a chord's sag (1e-3 rad at 0.25 cells) of its polyline
+  double nearest = INFINITY;
+  for (const Boundary& b : m.boundaries) {
+    for (std::size_t k = 1; k < b.points.size(); ++k) {
+      const BoundaryPoint &c = b.points[k - 1], &d = b.points[k];
+      const double ex = d.v - c.v, ey = d.phi - c.phi;
+      const double t = std::clamp(((top.v - c.v) * ex + (top.phi - c.phi) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+      nearest = std::min(nearest, std::hypot((top.v - c.v - t * ex) / m.options.speed.step,
+                                             (top.phi - c.phi - t * ey) / m.options.lean.step));
+    }
+  }
+  EXPECT_LT(nearest, 0.02);  // cells
+}
+
+INSTANTIATE_TEST_SUITE_P(Held, StabilityMapTest, ::testing::Values(HeldQuantity::steer_torque, HeldQuantity::speed),
+                         [](const auto& info) { return info.param == HeldQuantity::speed ? "speed" : "torque"; });
+
+}  // namespace
+}  // namespace whipple

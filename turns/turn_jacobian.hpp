@@ -1,0 +1,17 @@
+// The steady-motion Jacobian at a turn's state, which both held quantities' linearizations
+// start from (turn_stability.cpp, speed_held_stability.cpp).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "whipple/nonlinear/linearization.hpp"
+#include "whipple/turns/steady_turn.hpp"
+
+namespace whipple {
+
+/// d(phi'', delta'', theta_R'') / d(kSteadyMotionVariables) at the turn's lean, steer, rear
+/// wheel rate and steer torque (phi_dot = delta_dot = 0), by `method`.
+Eigen::Matrix<double, 3, 6> turn_jacobian(const WhippleModel& model, const SteadyTurn& turn,
+                                          DifferentiationMethod method);
+
+}  // namespace whipple

@@ -1,0 +1,116 @@
+#include "upright_branch.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
+#include <Eigen/SVD>
+
+#include "eigenvalue_order.hpp"
+#include "whipple/common/check.hpp"
+#include "whipple/linear/brent.hpp"
+#include "whipple/nonlinear/model_errors.hpp"
+
+namespace whipple {
+namespace {
+
+/// The characteristic polynomial lambda^n + c[0] lambda^(n-1) + ... + c[n-1] of A by the
+/// Faddeev-LeVerrier recursion M_k = A M_(k-1) + c_(k-1) I, c_k = -tr(A M_k) / k.
+template <int N>
+std::array<double, N> characteristic_polynomial(const Eigen::Matrix<double, N, N>& A) {
+  std::array<double, N> c{};
+  Eigen::Matrix<double, N, N> M = Eigen::Matrix<double, N, N>::Identity();
+  for (int k = 1; k <= N; ++k) {
+    const Eigen::Matrix<double, N, N> AM = A * M;
+    c[k - 1] = -AM.trace() / k;
+    M = AM + c[k - 1] * Eigen::Matrix<double, N, N>::Identity();
+  }
+  return c;
+}
+
+}  // namespace
+
+std::array<double, 4> quartic_of(const Eigen::Matrix4d& A) { return characteristic_polynomial<4>(A); }
+
+Eigen::Matrix4d deflated(const Eigen::Matrix<double, 5, 5>& A) {
+  const Eigen::JacobiSVD<Eigen::Matrix<double, 5, 5>> svd(A, Eigen::ComputeFullV);
+  const Eigen::Matrix<double, 5, 1> n = svd.matrixV().col(4);
+  const Eigen::Matrix<double, 5, 5> Q = Eigen::HouseholderQR<Eigen::Matrix<double, 5, 1>>(n).householderQ();
+  const Eigen::Matrix<double, 5, 5> T = Q.transpose() * A * Q;
+  return T.bottomRightCorner<4, 4>();
+}
+
+double hurwitz_determinant(const std::array<double, 4>& p) {
+  return p[0] * p[1] * p[2] - p[2] * p[2] - p[0] * p[0] * p[3];
+}
+
+double HeldEigenvalues::scale() const {
+  double s = 0.0;
+  for (const std::complex<double>& lambda : eigenvalues) s = std::max(s, std::abs(lambda));
+  return s;
+}
+
+UprightBranch::UprightBranch(const WhippleModel& model, HeldQuantity held, DifferentiationMethod method)
+    : equations_(model), held_(held), method_(method) {}
+
+HeldEigenvalues UprightBranch::held_eigenvalues(const SteadyTurn& turn) const {
+  HeldEigenvalues h;
+  Eigen::Matrix4d A;
+  if (held_ == HeldQuantity::steer_torque) {
+    A = deflated(turn.stability.A);
+  } else {
+    const SpeedHeldStability s = speed_held_stability(model(), turn, method_);
+    A = s.A;
+    h.T_thetaR = s.T_thetaR;
+  }
+  const Eigen::EigenSolver<Eigen::Matrix4d> eigen(A, false);
+  WHIPPLE_THROW_UNLESS(eigen.info() == Eigen::Success, "the eigenvalues of the turn's linearization did not converge");
+  for (int i = 0; i < 4; ++i) h.eigenvalues[i] = eigen.eigenvalues()[i];
+  sort_eigenvalues(h.eigenvalues);
+  h.stable = all_decay(h.eigenvalues);
+  h.p = quartic_of(A);
+  return h;
+}
+
+std::optional<BranchTurn> UprightBranch::at(double v, double phi, double delta_guess) const {
+  const double theta_R_dot = v / model().geometry().rR;
+  const double s = theta_R_dot * theta_R_dot;
+  const auto residual = [&](double delta) {
+    try {
+      return speed_turn_residual(equations_.at(phi, delta, true), s);
+    } catch (const NoConfigurationError&) {
+      return std::nan("");
+    }
+  };
+  const double f0 = residual(delta_guess);
+  if (std::isnan(f0)) return std::nullopt;
+  double delta = delta_guess;
+  if (f0 != 0.0) {
+    std::optional<std::pair<double, double>> bracket;
+    double lo = delta_guess, hi = delta_guess, f_lo = f0, f_hi = f0;
+    for (double w = 1e-4; w <= 0.2 && !bracket; w *= 2.0) {
+      const double a = delta_guess - w, b = delta_guess + w;
+      const double fa = residual(a), fb = residual(b);
+      if (std::isnan(fa) || std::isnan(fb)) break;
+      if ((fb > 0.0) != (f_hi > 0.0)) {
+        bracket = {hi, b};
+      } else if ((fa > 0.0) != (f_lo > 0.0)) {
+        bracket = {a, lo};
+      }
+      lo = a, hi = b, f_lo = fa, f_hi = fb;
+    }
+    if (!bracket) return std::nullopt;
+    delta = brent_root(residual, bracket->first, bracket->second);
+  }
+  try {
+    const TurnCoefficients c = equations_.at(phi, delta, true);
+    BranchTurn b{steady_turn(model(), phi, delta, v, turn_steer_torque(c, s), method_), {}};
+    b.held = held_eigenvalues(b.turn);
+    return b;
+  } catch (const NoConfigurationError&) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace whipple
