@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string_view>
 #include <system_error>
 
 #include "bicycle_loading.hpp"
@@ -11,6 +12,7 @@
 #include "usage_error.hpp"
 #include "whipple/common/concat.hpp"
 #include "whipple/common/figures.hpp"
+#include "whipple/common/number_text.hpp"
 #include "whipple/common/value_range.hpp"
 #include "whipple/linear/critical_speeds.hpp"
 #include "whipple/linear/linear_model.hpp"
@@ -23,14 +25,19 @@ namespace {
 /// The options by the library's names of the fields they set (StabilityMapOptions::validate).
 constexpr OptionName kMapOptionNames[] = {{"speed", "--speed"}, {"lean", "--lean"}};
 
+/// A:B:S as the axis {A, B, S}, the numbers as given (so that whipple.stability_map's
+/// (A, B, S) gives the same grid), after parse_value_range's checks of the text.
 MapAxis axis_of(const std::string& text, const char* option) {
   try {
-    const std::vector<double> values = parse_value_range(text);
-    if (values.size() < 2) throw UsageError(concat({"turns ", option, ": ", text, " gives fewer than 2 values"}));
-    return {values.front(), values.back(), (values.back() - values.front()) / double(values.size() - 1)};
+    parse_value_range(text);
   } catch (const ValueRangeError& error) {
     throw UsageError(concat({"turns ", option, ": ", error.what()}));
   }
+  const std::size_t first = text.find(':'), second = text.find(':', first + 1);
+  const std::string_view view(text);
+  return {*whipple::parse_number(view.substr(0, first)),
+          *whipple::parse_number(view.substr(first + 1, second - first - 1)),
+          *whipple::parse_number(view.substr(second + 1))};
 }
 
 StabilityMapOptions map_options(const TurnsOptions& options) {

@@ -1,9 +1,11 @@
 // Speed of the steady-turn solves (whipple/turns) for the benchmark bicycle. The aims: one
 // `whipple turn` solve with its eigenvalues under 1 ms; the hands-free families at the
-// README's resolution (FamilyOptions' defaults) under 1 s.
+// README's resolution (FamilyOptions' defaults) under 1 s; the stability map of the turns
+// through upright on a 50 x 50 grid with its boundaries traced under 1 s.
 #include <benchmark/benchmark.h>
 
 #include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/turns/stability_map.hpp"
 #include "whipple/turns/turn_families.hpp"
 #include "whipple/turns/turn_search.hpp"
 
@@ -41,6 +43,18 @@ void BM_HandsFreeFamilies(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(trace_turn_families(benchmark_model(), FamilyOptions{}));
 }
 BENCHMARK(BM_HandsFreeFamilies)->Unit(benchmark::kMillisecond);
+
+// The stability map on 50 speeds (1 to 10 m/s) by 50 leans (0 to 0.6 rad), with its
+// boundaries, meeting points and largest stable lean; argument 0: the steer torque held,
+// 1: the speed held.
+void BM_StabilityMap50x50(benchmark::State& state) {
+  StabilityMapOptions options;
+  options.held = state.range(0) == 0 ? HeldQuantity::steer_torque : HeldQuantity::speed;
+  options.speed = {1.0, 10.0, 9.0 / 49.0};
+  options.lean = {0.0, 0.6, 0.6 / 49.0};
+  for (auto _ : state) benchmark::DoNotOptimize(stability_map(benchmark_model(), options));
+}
+BENCHMARK(BM_StabilityMap50x50)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace whipple

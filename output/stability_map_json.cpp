@@ -7,8 +7,8 @@ namespace {
 
 Json axis_json(const MapAxis& axis) { return {{"min", axis.min}, {"max", axis.max}, {"step", axis.step}}; }
 
-/// A radius, null for straight running (infinite).
-Json radius_json(double radius) { return std::isfinite(radius) ? Json(radius) : Json(nullptr); }
+/// A radius: infinite for straight running (null in the text, inf in Python, as a turn's).
+Json radius_json(double radius) { return Json(radius); }
 
 Json eigenvalues_json(const HeldEigenvalues& held) {
   Json list = Json::array();

@@ -18,6 +18,9 @@
 #include "whipple/core/parameter_set.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
 #include "whipple/output/nonlinear_json.hpp"
+#include "whipple/output/stability_map_json.hpp"
+#include "whipple/turns/speed_held_stability.hpp"
+#include "whipple/turns/stability_map.hpp"
 #include "whipple/turns/turn_search.hpp"
 
 namespace whipple::python {
@@ -36,6 +39,12 @@ DifferentiationMethod method_of(const std::string& method) {
   if (method == "ad") return DifferentiationMethod::automatic;
   if (method == "fd") return DifferentiationMethod::finite_differences;
   throw py::value_error("method: '" + method + "' is not one of ad, fd");
+}
+
+HeldQuantity held_of(const std::string& held) {
+  if (held == "torque") return HeldQuantity::steer_torque;
+  if (held == "speed") return HeldQuantity::speed;
+  throw py::value_error("held: '" + held + "' is not one of torque, speed");
 }
 
 template <int N>
@@ -146,17 +155,44 @@ py::object turn_search_type(py::module_& m) {
 
 py::object turn(const ParameterSet& bicycle, const std::optional<py::object>& lean,
                 const std::optional<py::object>& steer, const std::optional<py::object>& speed,
-                const std::optional<py::object>& steer_torque, const std::string& method) {
+                const std::optional<py::object>& steer_torque, const std::string& method, const std::string& held) {
   const TurnRequest request{optional_number(lean, "lean"), optional_number(steer, "steer"),
                             optional_number(speed, "speed"), optional_number(steer_torque, "steer_torque")};
   const DifferentiationMethod how = method_of(method);
+  const HeldQuantity holding = held_of(held);
   const WhippleModel model = nonlinear_model(bicycle);
   TurnSearch search;
+  std::vector<SpeedHeldStability> speed_held;
   {
     py::gil_scoped_release release;
     search = find_turns(model, request, how);
+    if (holding == HeldQuantity::speed) {
+      for (const SteadyTurn& t : search.turns) speed_held.push_back(speed_held_stability(model, t, how));
+    }
   }
-  return turn_search_class(to_python(output::turn_search_json(bicycle.name, how, request, search)));
+  return turn_search_class(to_python(output::turn_search_json(bicycle.name, how, request, search, speed_held)));
+}
+
+/// A (min, max, step) triple of numbers as a map's axis.
+MapAxis axis_of(const py::object& range, const char* what) {
+  const std::vector<double> values = numbers_argument(range, concat({what, " (min, max, step)"}), 3);
+  return {values[0], values[1], values[2]};
+}
+
+py::dict stability_map_of(const ParameterSet& bicycle, const std::string& held, const std::optional<py::object>& speed,
+                          const std::optional<py::object>& lean, const std::string& method) {
+  StabilityMapOptions options;
+  options.held = held_of(held);
+  options.method = method_of(method);
+  if (speed) options.speed = axis_of(*speed, "speed");
+  if (lean) options.lean = axis_of(*lean, "lean");
+  const WhippleModel model = nonlinear_model(bicycle);
+  StabilityMap map;
+  {
+    py::gil_scoped_release release;
+    map = stability_map(model, options);
+  }
+  return to_python(output::stability_map_json(bicycle.name, map, {}));
 }
 
 }  // namespace
@@ -177,11 +213,21 @@ void bind_nonlinear(py::module_& m) {
         "with Appendix A, the fit's residual and the largest coupling to the ignorable coordinates.");
   m.def("turn", &turn, py::arg("bicycle"), py::kw_only(), py::arg("lean") = py::none(), py::arg("steer") = py::none(),
         py::arg("speed") = py::none(), py::arg("steer_torque") = py::none(), py::arg("method") = "ad",
+        py::arg("held") = "torque",
         "The steady turns fixed by two of lean [rad], steer [rad], speed [m/s] and steer_torque [N m]\n"
         "(lean or steer among them), as `whipple turn --json`: every turn found, each with its pitch,\n"
         "rates, radius [m] (inf for straight running), steer torque, contact forces, the eigenvalues\n"
         "of the linearization about it (by method 'ad' or 'fd') and whether it is stable; or none and\n"
-        "'no_turn_reason'; a whipple.TurnSearch, a dict that Jupyter shows as a table of the turns.");
+        "'no_turn_reason'; a whipple.TurnSearch, a dict that Jupyter shows as a table of the turns.\n"
+        "held='speed': the eigenvalues with the rear-wheel rate held by the drive torque T_thetaR\n"
+        "(four states, no family eigenvalue), as `whipple turn --held speed --json`.");
+  m.def("stability_map", &stability_map_of, py::arg("bicycle"), py::kw_only(), py::arg("held") = "torque",
+        py::arg("speed") = py::none(), py::arg("lean") = py::none(), py::arg("method") = "ad",
+        "Where the steady turns continuing upright straight running are stable over speed [m/s] and\n"
+        "lean [rad], each a (min, max, step) triple (defaults those of the command), with the steer\n"
+        "torque (held='torque') or the speed ('speed') held, as `whipple turns --stability-map --json`:\n"
+        "'grid', 'boundaries' ({'kind': 'hopf' | 'real', 'points'}), 'meeting_points',\n"
+        "'largest_stable_lean'.");
 }
 
 }  // namespace whipple::python

@@ -142,6 +142,29 @@ TEST_P(StabilityMapTest, TheLargestStableLeanLiesOnABoundary) {
   EXPECT_LT(nearest, 0.02);  // cells
 }
 
+// The settings of ours: the grid's steps (which seed the boundaries) and the boundary's step
+// (between its points). Halving all three moves no result: the largest stable lean and the
+// meeting points are Newton's zeros, the boundaries' ends on lean 0 likewise.
+TEST_P(StabilityMapTest, ResultsDoNotMoveWhenTheStepsAreHalved) {
+  const StabilityMap& coarse = map(GetParam());
+  StabilityMapOptions options = coarse.options;
+  options.speed.step /= 2.0;
+  options.lean.step /= 2.0;
+  options.boundary_step /= 2.0;
+  const StabilityMap fine = stability_map(test::benchmark_model(), options);
+  ASSERT_EQ(fine.boundaries.size(), coarse.boundaries.size());
+  ASSERT_EQ(fine.meeting_points.size(), coarse.meeting_points.size());
+  ASSERT_TRUE(fine.largest_stable_lean && coarse.largest_stable_lean);
+  // Each a zero of conditions converged to 1e-11 cells (boundary_tracing.cpp) and a
+  // golden-section maximum to 1e-9 cells: 1e-8 rad and m/s (measured: below 1e-9).
+  EXPECT_NEAR(fine.largest_stable_lean->phi, coarse.largest_stable_lean->phi, 1e-8);
+  EXPECT_NEAR(fine.largest_stable_lean->v, coarse.largest_stable_lean->v, 1e-6);
+  for (std::size_t k = 0; k < fine.meeting_points.size(); ++k) {
+    EXPECT_NEAR(fine.meeting_points[k].point.v, coarse.meeting_points[k].point.v, 1e-8);
+    EXPECT_NEAR(fine.meeting_points[k].point.phi, coarse.meeting_points[k].point.phi, 1e-8);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Held, StabilityMapTest, ::testing::Values(HeldQuantity::steer_torque, HeldQuantity::speed),
                          [](const auto& info) { return info.param == HeldQuantity::speed ? "speed" : "torque"; });
 

@@ -164,6 +164,24 @@ def test_turn_equals_the_command(cli, same, options, keywords):
         assert result["no_turn_reason"] != ""
 
 
+@pytest.mark.parametrize("options, keywords", TURNS[:3])
+def test_turn_with_the_speed_held_equals_the_command(cli, same, options, keywords):
+    args = [str(x) for pair in options.items() for x in (pair[0], repr(pair[1]))]
+    document = cli("turn", *args, "--held", "speed", "--json")
+    result = whipple.turn(whipple.Bicycle(), held="speed", **keywords)
+    same(result, document)
+    assert result["held"] == "speed"
+    assert all("T_thetaR" in turn and "family_eigenvalue" not in turn for turn in result["turns"])
+
+
+@pytest.mark.parametrize("held", ["torque", "speed"])
+def test_stability_map_equals_the_command(cli, same, held):
+    document = cli("turns", "--stability-map", "--held", held, "--speed", "3:7:0.5", "--lean", "0:0.3:0.05", "--json")
+    result = whipple.stability_map(whipple.Bicycle(), held=held, speed=(3, 7, 0.5), lean=(0, 0.3, 0.05))
+    same(result, document)
+    assert {b["kind"] for b in result["boundaries"]} == {"hopf", "real"}
+
+
 def test_turn_straight_running_has_an_infinite_radius():
     result = whipple.turn(whipple.Bicycle(), steer=0.0, speed=5.0)
     assert result["turns"]
