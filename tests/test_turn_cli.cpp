@@ -15,6 +15,7 @@
 #include "cli_runner.hpp"
 #include "nonlinear_bicycles.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/turns/speed_held_stability.hpp"
 #include "whipple/turns/turn_equations.hpp"
 #include "whipple/turns/turn_search.hpp"
 
@@ -155,6 +156,38 @@ TEST_F(CommandTest, TurnsNeedsExactlyOneOfHandsFreeAndSpeed) {
   expect_bad_input("turns --hands-free --speed 5");
   expect_bad_input("turns --speed 5 --max-speed 10");
   expect_bad_input("turns --hands-free --step 0");
+}
+
+// With the speed held: every turn's eigenvalues and stability the library's
+// speed_held_stability to the last digit, its T_thetaR, no family eigenvalue.
+TEST_F(CommandTest, TurnWithTheSpeedHeldIsTheLibrarysSpeedHeldLinearization) {
+  const nlohmann::json json = parse(whipple("turn --lean 0.1 --speed 5 --held speed --json"));
+  EXPECT_EQ(json.at("held"), "speed");
+  const TurnSearch search = find_turns(test::benchmark_model(), {0.1, std::nullopt, 5.0, std::nullopt});
+  ASSERT_EQ(json.at("turns").size(), search.turns.size());
+  for (std::size_t k = 0; k < search.turns.size(); ++k) {
+    const SpeedHeldStability held =
+        speed_held_stability(test::benchmark_model(), search.turns[k], DifferentiationMethod::automatic);
+    const nlohmann::json& turn = json.at("turns")[k];
+    EXPECT_FALSE(turn.contains("family_eigenvalue"));
+    EXPECT_EQ(turn.at("T_thetaR").get<double>(), held.T_thetaR);
+    for (int i = 0; i < 4; ++i) expect_complex(turn.at("eigenvalues")[i], held.eigenvalues[i]);
+    EXPECT_EQ(turn.at("stable").get<bool>(), held.stable);
+  }
+  EXPECT_EQ(parse(whipple("turn --lean 0.1 --speed 5 --json")).at("held"), "torque");
+}
+
+TEST_F(CommandTest, StabilityMapRefusesBadInputWithOneLine) {
+  for (const char* arguments :
+       {"turns --stability-map --hands-free", "turns --stability-map --step 0.01",
+        "turns --stability-map --lean 0:2:0.1", "turns --stability-map --lean -0.1:0.3:0.1",
+        "turns --stability-map --speed 0.2:3:0.5", "turns --stability-map --speed 1:3",
+        "turns --stability-map --lean 0:0.1:1", "turns --stability-map --held wind", "turns --hands-free --held speed",
+        "turns --hands-free --lean 0:0.3:0.1", "turn --lean 0.1 --speed 5 --held wind"}) {
+    expect_bad_input(arguments);
+  }
+  const CommandRun lean = whipple("turns --stability-map --lean 0:2:0.1");
+  EXPECT_EQ(lean.err.rfind("whipple: turns --lean: lean: must lie in [0, pi/2)", 0), 0u) << lean.err;
 }
 
 std::vector<double> numbers_of(const std::string& line) {
