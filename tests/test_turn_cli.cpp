@@ -264,6 +264,32 @@ TEST_F(CommandTest, TurnsCsvRowsAreSteadyTurnsOfTheModel) {
   expect_family_rows(whipple("turns --speed 5 --step 0.04 --json --csv " + csv), csv, {{"v", 5.0}});
 }
 
+// The map's figure for either held quantity, with its grid's CSV: a row per grid point, the
+// stability of each the JSON's.
+TEST_F(CommandTest, StabilityMapFigureIsDrawnWithItsData) {
+  for (const std::string held : {"torque", "speed"}) {
+    const fs::path figures = dir_ / ("map_" + held);
+    const CommandRun run = whipple("turns --stability-map --held " + held +
+                                   " --speed 3:7:1 --lean 0:0.3:0.1 --json --figures " + figures.string());
+    if (run.status == 2 && run.err.find("no Python") != std::string::npos) GTEST_SKIP() << run.err;
+    const nlohmann::json summary = parse(run);
+    const std::string stem = "turn_stability_" + held;
+    EXPECT_EQ(summary.at("figures"), (nlohmann::json{stem + ".png", stem + ".svg"}));
+    static const std::string kPngSignature("\x89PNG\r\n\x1a\n", 8);
+    EXPECT_EQ(test::read_file(figures / (stem + ".png")).substr(0, 8), kPngSignature) << held;
+    std::stringstream data(test::read_file(figures / (stem + "_grid.csv")));
+    std::string header;
+    std::getline(data, header);
+    std::size_t row = 0;
+    for (std::string line; std::getline(data, line); ++row) {
+      ASSERT_LT(row, summary.at("grid").size());
+      const nlohmann::json& node = summary.at("grid")[row];
+      EXPECT_EQ(numbers_of(line)[7] == 1.0, node.value("stable", false)) << line;
+    }
+    EXPECT_EQ(row, summary.at("grid").size());
+  }
+}
+
 TEST_F(CommandTest, TurnsFiguresAreDrawnWithTheirData) {
   const fs::path figures = dir_ / "figures";
   const CommandRun run = whipple("turns --hands-free --step 0.04 --json --figures " + figures.string());
