@@ -61,7 +61,7 @@ TEST(SpeedHeldTurns, LinearizationEqualsFiniteDifferencesWithTheRearRateHeld) {
         fd.col(k) = (4.0 * d(h / 2.0) - d(h)) / 3.0;
       }
       const double scale = held.A.bottomRows<2>().cwiseAbs().maxCoeff();
-      // 1e-9 of the largest entry: the extrapolated differences' error (measured below 1e-10).
+      // 1e-9 of the largest entry: the extrapolated differences' error, estimated above.
       EXPECT_LT((fd - held.A.bottomRows<2>()).cwiseAbs().maxCoeff(), 1e-9 * scale) << "phi " << phi << " v " << v;
       Eigen::Matrix4d A_fd = held.A;
       A_fd.bottomRows<2>() = fd;

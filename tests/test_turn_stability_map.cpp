@@ -64,7 +64,8 @@ TEST_P(StabilityMapTest, EveryBoundaryPointHasAnEigenvalueOnTheImaginaryAxis) {
   for (const Boundary& b : map(GetParam()).boundaries) {
     for (const BoundaryPoint& p : b.points) {
       // 1e-9 of the eigenvalues' scale: each point a zero of p4 or of the Hurwitz determinant
-      // to rounding (measured: below 1e-13)
+      // to rounding, far below this bound (a 5 x 5 A's double zero eigenvalue, undeflated, gave
+      // 5e-9: upright_branch.hpp)
       EXPECT_LT(closest_to_axis(p.held), 1e-9) << "v " << p.v << " phi " << p.phi;
       if (b.kind == BoundaryKind::hopf) {
         EXPECT_GT(p.omega, 0.0);
@@ -156,7 +157,8 @@ TEST_P(StabilityMapTest, ResultsDoNotMoveWhenTheStepsAreHalved) {
   ASSERT_EQ(fine.meeting_points.size(), coarse.meeting_points.size());
   ASSERT_TRUE(fine.largest_stable_lean && coarse.largest_stable_lean);
   // Each a zero of conditions converged to 1e-11 cells (boundary_tracing.cpp) and a
-  // golden-section maximum to 1e-9 cells: 1e-8 rad and m/s (measured: below 1e-9).
+  // golden-section maximum to 1e-9 cells: 1e-8 rad and m/s, 1e-6 m/s for the maximum's speed
+  // (a maximum fixes its abscissa only to the square root of the rounding of its lean).
   EXPECT_NEAR(fine.largest_stable_lean->phi, coarse.largest_stable_lean->phi, 1e-8);
   EXPECT_NEAR(fine.largest_stable_lean->v, coarse.largest_stable_lean->v, 1e-6);
   for (std::size_t k = 0; k < fine.meeting_points.size(); ++k) {
