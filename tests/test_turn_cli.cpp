@@ -15,6 +15,7 @@
 #include "cli_runner.hpp"
 #include "nonlinear_bicycles.hpp"
 #include "whipple/core/builtin_bicycles.hpp"
+#include "whipple/turns/speed_held_stability.hpp"
 #include "whipple/turns/turn_equations.hpp"
 #include "whipple/turns/turn_search.hpp"
 
@@ -157,6 +158,38 @@ TEST_F(CommandTest, TurnsNeedsExactlyOneOfHandsFreeAndSpeed) {
   expect_bad_input("turns --hands-free --step 0");
 }
 
+// With the speed held: every turn's eigenvalues and stability the library's
+// speed_held_stability to the last digit, its T_thetaR, no family eigenvalue.
+TEST_F(CommandTest, TurnWithTheSpeedHeldIsTheLibrarysSpeedHeldLinearization) {
+  const nlohmann::json json = parse(whipple("turn --lean 0.1 --speed 5 --held speed --json"));
+  EXPECT_EQ(json.at("held"), "speed");
+  const TurnSearch search = find_turns(test::benchmark_model(), {0.1, std::nullopt, 5.0, std::nullopt});
+  ASSERT_EQ(json.at("turns").size(), search.turns.size());
+  for (std::size_t k = 0; k < search.turns.size(); ++k) {
+    const SpeedHeldStability held =
+        speed_held_stability(test::benchmark_model(), search.turns[k], DifferentiationMethod::automatic);
+    const nlohmann::json& turn = json.at("turns")[k];
+    EXPECT_FALSE(turn.contains("family_eigenvalue"));
+    EXPECT_EQ(turn.at("T_thetaR").get<double>(), held.T_thetaR);
+    for (int i = 0; i < 4; ++i) expect_complex(turn.at("eigenvalues")[i], held.eigenvalues[i]);
+    EXPECT_EQ(turn.at("stable").get<bool>(), held.stable);
+  }
+  EXPECT_EQ(parse(whipple("turn --lean 0.1 --speed 5 --json")).at("held"), "torque");
+}
+
+TEST_F(CommandTest, StabilityMapRefusesBadInputWithOneLine) {
+  for (const char* arguments :
+       {"turns --stability-map --hands-free", "turns --stability-map --step 0.01",
+        "turns --stability-map --lean 0:2:0.1", "turns --stability-map --lean -0.1:0.3:0.1",
+        "turns --stability-map --speed 0.2:3:0.5", "turns --stability-map --speed 1:3",
+        "turns --stability-map --lean 0:0.1:1", "turns --stability-map --held wind", "turns --hands-free --held speed",
+        "turns --hands-free --lean 0:0.3:0.1", "turn --lean 0.1 --speed 5 --held wind"}) {
+    expect_bad_input(arguments);
+  }
+  const CommandRun lean = whipple("turns --stability-map --lean 0:2:0.1");
+  EXPECT_EQ(lean.err.rfind("whipple: turns --lean: lean: must lie in [0, pi/2)", 0), 0u) << lean.err;
+}
+
 std::vector<double> numbers_of(const std::string& line) {
   std::vector<double> row;
   std::stringstream cells(line);
@@ -229,6 +262,32 @@ TEST_F(CommandTest, TurnsCsvRowsAreSteadyTurnsOfTheModel) {
   const std::string csv = (dir_ / "turns.csv").string();
   expect_family_rows(whipple("turns --hands-free --step 0.04 --json --csv " + csv), csv, {{"T_delta", 0.0}});
   expect_family_rows(whipple("turns --speed 5 --step 0.04 --json --csv " + csv), csv, {{"v", 5.0}});
+}
+
+// The map's figure for either held quantity, with its grid's CSV: a row per grid point, the
+// stability of each the JSON's.
+TEST_F(CommandTest, StabilityMapFigureIsDrawnWithItsData) {
+  for (const std::string held : {"torque", "speed"}) {
+    const fs::path figures = dir_ / ("map_" + held);
+    const CommandRun run = whipple("turns --stability-map --held " + held +
+                                   " --speed 3:7:1 --lean 0:0.3:0.1 --json --figures " + figures.string());
+    if (run.status == 2 && run.err.find("no Python") != std::string::npos) GTEST_SKIP() << run.err;
+    const nlohmann::json summary = parse(run);
+    const std::string stem = "turn_stability_" + held;
+    EXPECT_EQ(summary.at("figures"), (nlohmann::json{stem + ".png", stem + ".svg"}));
+    static const std::string kPngSignature("\x89PNG\r\n\x1a\n", 8);
+    EXPECT_EQ(test::read_file(figures / (stem + ".png")).substr(0, 8), kPngSignature) << held;
+    std::stringstream data(test::read_file(figures / (stem + "_grid.csv")));
+    std::string header;
+    std::getline(data, header);
+    std::size_t row = 0;
+    for (std::string line; std::getline(data, line); ++row) {
+      ASSERT_LT(row, summary.at("grid").size());
+      const nlohmann::json& node = summary.at("grid")[row];
+      EXPECT_EQ(numbers_of(line)[7] == 1.0, node.value("stable", false)) << line;
+    }
+    EXPECT_EQ(row, summary.at("grid").size());
+  }
 }
 
 TEST_F(CommandTest, TurnsFiguresAreDrawnWithTheirData) {
