@@ -2,7 +2,6 @@
 
 #include <CLI/CLI.hpp>
 
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -23,6 +22,7 @@
 #include "whipple/common/figures.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
 #include "whipple/output/json_text.hpp"
+#include "whipple/output/turn_families_json.hpp"
 #include "whipple/turns/turn_families.hpp"
 
 namespace whipple::app {
@@ -33,89 +33,28 @@ using output::Json;
 /// The options by the library's names of the fields they set (FamilyOptions::validate).
 constexpr OptionName kFamilyOptionNames[] = {{"speed", "--speed"}, {"step", "--step"}, {"max_speed", "--max-speed"}};
 
-/// What varies along a family besides the angles: the speed of hands-free turns, the steer
-/// torque of turns at one speed.
+/// What varies along a family besides the angles, for people: the speed of hands-free turns,
+/// the steer torque of turns at one speed (its key in the document: output::varying_key).
 struct Varying {
-  const char* key;   ///< its key in the JSON, and its name in a stable part's line
-  const char* name;  ///< for people
+  const char* name;
   const char* unit;
-  double SteadyTurn::*member;
 };
 
-Varying varying_of(bool hands_free) {
-  return hands_free ? Varying{"v", "speed v", "m/s", &SteadyTurn::v}
-                    : Varying{"T_delta", "steer torque T_delta", "N m", &SteadyTurn::T_delta};
+Varying varying_of(const FamilyOptions& options) {
+  return options.speed ? Varying{"steer torque T_delta", "N m"} : Varying{"speed v", "m/s"};
 }
 
-struct Range {
-  double min, max;
-};
-
-/// The range of `member` over turns [begin, end).
-Range range_of(const std::vector<SteadyTurn>& turns, std::size_t begin, std::size_t end, double SteadyTurn::*member) {
-  Range range{turns[begin].*member, turns[begin].*member};
-  for (std::size_t i = begin + 1; i < end; ++i) {
-    range.min = std::min(range.min, turns[i].*member);
-    range.max = std::max(range.max, turns[i].*member);
-  }
-  return range;
+/// A {min, max} range of the document (output/turn_families_json.hpp) as text.
+std::string range_text(const Json& range, const char* unit) {
+  return concat({text_number(range["min"].get<double>()), " to ", text_number(range["max"].get<double>()), " ", unit});
 }
 
-/// [begin, end) of each run of consecutive stable turns, in order.
-std::vector<std::pair<std::size_t, std::size_t>> stable_parts(const std::vector<SteadyTurn>& turns) {
-  std::vector<std::pair<std::size_t, std::size_t>> parts;
-  for (std::size_t i = 0; i < turns.size(); ++i) {
-    if (!turns[i].stability.stable) continue;
-    if (!parts.empty() && parts.back().second == i) {
-      parts.back().second = i + 1;
-    } else {
-      parts.emplace_back(i, i + 1);
-    }
-  }
-  return parts;
-}
-
-Json range_json(const Range& range) { return {{"min", range.min}, {"max", range.max}}; }
-
-/// The points, and the lean, steer and varying ranges, of turns [begin, end).
-Json part_json(const std::vector<SteadyTurn>& turns, std::size_t begin, std::size_t end, const Varying& varying) {
-  return {{"points", end - begin},
-          {"phi", range_json(range_of(turns, begin, end, &SteadyTurn::phi))},
-          {"delta", range_json(range_of(turns, begin, end, &SteadyTurn::delta))},
-          {varying.key, range_json(range_of(turns, begin, end, varying.member))}};
-}
-
-std::string range_text(const Range& range, const char* unit) {
-  return concat({text_number(range.min), " to ", text_number(range.max), " ", unit});
-}
-
-std::string families_json(const std::string& bicycle, const FamilyOptions& family_options,
-                          const std::vector<TurnFamily>& families, const std::vector<std::string>& figures) {
-  const Varying varying = varying_of(!family_options.speed);
-  Json list = Json::array();
-  for (std::size_t k = 0; k < families.size(); ++k) {
-    const std::vector<SteadyTurn>& turns = families[k].turns;
-    Json family = {{"family", k + 1}};
-    family.update(part_json(turns, 0, turns.size(), varying));
-    Json parts = Json::array();
-    for (const auto& [begin, end] : stable_parts(turns)) parts.push_back(part_json(turns, begin, end, varying));
-    family["stable_parts"] = std::move(parts);
-    list.push_back(std::move(family));
-  }
-  const Json given = family_options.speed ? Json{{"v", *family_options.speed}} : Json{{"T_delta", 0.0}};
-  Json options = {{"step", family_options.step}};
-  if (!family_options.speed) options["max_speed"] = family_options.max_speed;
-  return output::to_json_text({{"bicycle", bicycle},
-                               {"given", given},
-                               {"options", std::move(options)},
-                               {"families", std::move(list)},
-                               {"figures", figures}});
-}
-
-std::string families_text(const std::string& bicycle, const FamilyOptions& family_options,
-                          const std::vector<TurnFamily>& families, const std::vector<std::string>& figures) {
-  const Varying varying = varying_of(!family_options.speed);
-  std::string out = concat({"bicycle: ", bicycle, "\n"});
+/// The document of the families (output::turn_families_json) for people.
+std::string families_text(const FamilyOptions& family_options, const Json& document) {
+  const Varying varying = varying_of(family_options);
+  const char* key = output::varying_key(family_options);
+  const Json& families = document["families"];
+  std::string out = concat({"bicycle: ", document["bicycle"].get<std::string>(), "\n"});
   out += family_options.speed
              ? concat({"steady turns at forward speed v = ", text_number(*family_options.speed), " m/s"})
              : concat({"hands-free steady turns (steer torque 0) up to v = ", text_number(family_options.max_speed),
@@ -124,28 +63,28 @@ std::string families_text(const std::string& bicycle, const FamilyOptions& famil
   out += families.empty()       ? std::string("no family of turns found\n")
          : families.size() == 1 ? std::string("1 family\n")
                                 : concat({std::to_string(families.size()), " families\n"});
-  for (std::size_t k = 0; k < families.size(); ++k) {
-    const std::vector<SteadyTurn>& turns = families[k].turns;
-    out += concat({"family ", std::to_string(k + 1), ": ", std::to_string(turns.size()), " points\n"});
-    const auto row = [&](const char* name, double SteadyTurn::*member, const char* unit) {
+  for (const Json& family : families) {
+    out += concat({"family ", std::to_string(family["family"].get<std::size_t>()), ": ",
+                   std::to_string(family["points"].get<std::size_t>()), " points\n"});
+    const auto row = [&](const char* name, const char* field, const char* unit) {
       char label[32];
       std::snprintf(label, sizeof label, "  %-22s", name);
-      out += concat({label, range_text(range_of(turns, 0, turns.size(), member), unit), "\n"});
+      out += concat({label, range_text(family[field], unit), "\n"});
     };
-    row("lean phi", &SteadyTurn::phi, "rad");
-    row("steer delta", &SteadyTurn::delta, "rad");
-    row(varying.name, varying.member, varying.unit);
-    const auto parts = stable_parts(turns);
+    row("lean phi", "phi", "rad");
+    row("steer delta", "delta", "rad");
+    row(varying.name, key, varying.unit);
+    const Json& parts = family["stable_parts"];
     out += concat({"  stable parts: ", parts.empty() ? "none" : std::to_string(parts.size()), "\n"});
-    for (const auto& [begin, end] : parts) {
-      out += concat({"    lean ", range_text(range_of(turns, begin, end, &SteadyTurn::phi), "rad"), ", ", varying.key,
-                     " ", range_text(range_of(turns, begin, end, varying.member), varying.unit), " (",
-                     std::to_string(end - begin), " points)\n"});
+    for (const Json& part : parts) {
+      out += concat({"    lean ", range_text(part["phi"], "rad"), ", ", key, " ", range_text(part[key], varying.unit),
+                     " (", std::to_string(part["points"].get<std::size_t>()), " points)\n"});
     }
   }
+  const Json& figures = document["figures"];
   if (!figures.empty()) {
     out += "figures:";
-    for (const std::string& figure : figures) out += concat({" ", figure});
+    for (const Json& figure : figures) out += concat({" ", figure.get<std::string>()});
     out += "\n";
   }
   return out;
@@ -208,14 +147,13 @@ std::string turns_command(const TurnsOptions& options) {
   const WhippleModel model = nonlinear_model(bicycle);
   // Found before the tracing, so that a missing Python fails at once.
   const std::filesystem::path python = options.figures.empty() ? std::filesystem::path() : find_python(options.python);
-  std::vector<TurnFamily> families = [&] {
+  const std::vector<TurnFamily> families = [&] {
     try {
       return trace_turn_families(model, family);
     } catch (const NonlinearModelError& error) {  // a mass matrix singular on the allowed motions
       throw NonlinearModelError(concat({bicycle.name, ": ", error.what()}));
     }
   }();
-  std::erase_if(families, [](const TurnFamily& f) { return f.turns.empty(); });  // nothing to summarize
   if (!options.csv.empty()) write_csv(options.csv, families_csv(families));
   std::vector<std::string> figures;
   if (!options.figures.empty()) {
@@ -224,8 +162,8 @@ std::string turns_command(const TurnsOptions& options) {
     if (error) throw OutputError(concat({"turns --figures: cannot create ", options.figures, ": ", error.message()}));
     figures = draw_turn_figures(options.figures, families, family.speed, bicycle.name, python);
   }
-  return options.format == OutputFormat::json ? families_json(bicycle.name, family, families, figures)
-                                              : families_text(bicycle.name, family, families, figures);
+  const Json document = output::turn_families_json(bicycle.name, family, families, figures);
+  return options.format == OutputFormat::json ? output::to_json_text(document) : families_text(family, document);
 }
 
 void add_turns_command(CLI::App& app, ChosenCommand& chosen) {

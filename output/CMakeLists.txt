@@ -14,6 +14,7 @@ whipple_add_library(output
   uncertainty_json.cpp
   nonlinear_json.cpp
   stability_map_json.cpp
+  turn_families_json.cpp
   trajectory_columns.cpp
 )
 target_link_libraries(whipple_output PUBLIC whipple::validation whipple::turns whipple::uncertainty nlohmann_json::nlohmann_json)

@@ -19,8 +19,10 @@
 #include "whipple/nonlinear/model_errors.hpp"
 #include "whipple/output/nonlinear_json.hpp"
 #include "whipple/output/stability_map_json.hpp"
+#include "whipple/output/turn_families_json.hpp"
 #include "whipple/turns/speed_held_stability.hpp"
 #include "whipple/turns/stability_map.hpp"
+#include "whipple/turns/turn_families.hpp"
 #include "whipple/turns/turn_search.hpp"
 
 namespace whipple::python {
@@ -195,6 +197,25 @@ py::dict stability_map_of(const ParameterSet& bicycle, const std::string& held, 
   return to_python(output::stability_map_json(bicycle.name, map, {}));
 }
 
+/// The families of `whipple turns --hands-free` (no speed) or `--speed V`, as its document.
+py::dict turns_of(const ParameterSet& bicycle, const std::optional<py::object>& speed,
+                  const std::optional<py::object>& step, const std::optional<py::object>& max_speed) {
+  FamilyOptions options;
+  options.speed = optional_number(speed, "speed");
+  if (options.speed && max_speed) {
+    throw py::value_error("turns: max_speed limits the speed of hands-free turns; at a speed every turn has it");
+  }
+  if (step) options.step = number_argument(*step, "step");
+  if (max_speed) options.max_speed = number_argument(*max_speed, "max_speed");
+  const WhippleModel model = nonlinear_model(bicycle);
+  std::vector<TurnFamily> families;
+  {
+    py::gil_scoped_release release;
+    families = trace_turn_families(model, options);
+  }
+  return to_python(output::turn_families_json(bicycle.name, options, families, {}));
+}
+
 }  // namespace
 
 void bind_nonlinear(py::module_& m) {
@@ -228,6 +249,13 @@ void bind_nonlinear(py::module_& m) {
         "torque (held='torque') or the speed ('speed') held, as `whipple turns --stability-map --json`:\n"
         "'grid', 'boundaries' ({'kind': 'hopf' | 'real', 'points'}), 'meeting_points',\n"
         "'largest_stable_lean'.");
+  m.def("turns", &turns_of, py::arg("bicycle"), py::kw_only(), py::arg("speed") = py::none(),
+        py::arg("step") = py::none(), py::arg("max_speed") = py::none(),
+        "The families of steady turns traced by continuation, as `whipple turns --json`: hands-free\n"
+        "(steer torque 0, each turn at the speed it needs, up to max_speed [m/s], default 20) without\n"
+        "`speed`, or at forward speed `speed` [m/s] (each turn with the steer torque it needs); `step`\n"
+        "[rad] between a family's points (default 0.01). 'families': each with its points, the ranges\n"
+        "{'min', 'max'} of phi, delta and the varying quantity (v or T_delta), and its 'stable_parts'.");
 }
 
 }  // namespace whipple::python

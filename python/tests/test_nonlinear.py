@@ -182,6 +182,37 @@ def test_stability_map_equals_the_command(cli, same, held):
     assert {b["kind"] for b in result["boundaries"]} == {"hopf", "real"}
 
 
+@pytest.mark.parametrize(
+    "options, keywords",
+    [(["--hands-free", "--step", "0.04", "--max-speed", "12"], {"step": 0.04, "max_speed": 12}),
+     (["--speed", "5", "--step", "0.04"], {"speed": 5, "step": 0.04})],
+    ids=["hands-free", "at one speed"],
+)
+def test_turns_equal_the_command(cli, same, options, keywords):
+    document = cli("turns", *options, "--json")
+    result = whipple.turns(whipple.Bicycle(), **keywords)
+    same(result, document)
+    assert result["families"]
+    assert any(family["stable_parts"] for family in result["families"])
+
+
+def test_turns_refuse_a_step_with_the_command_message(cli_error):
+    status, stderr = cli_error("turns", "--hands-free", "--step", "0.5", "--json")
+    assert status == 2
+    message = cli_message(stderr)
+    # The command puts its context, "turns" and the option, before the library's message.
+    context = "turns --step: "
+    assert message.startswith(context)
+    with pytest.raises(ValueError) as raised:
+        whipple.turns(whipple.Bicycle(), step=0.5)
+    assert str(raised.value) == message[len(context):]
+
+
+def test_turns_refuse_a_max_speed_at_one_speed():
+    with pytest.raises(ValueError, match="max_speed limits the speed of hands-free turns"):
+        whipple.turns(whipple.Bicycle(), speed=5, max_speed=10)
+
+
 def test_turn_straight_running_has_an_infinite_radius():
     result = whipple.turn(whipple.Bicycle(), steer=0.0, speed=5.0)
     assert result["turns"]
