@@ -7,7 +7,7 @@ browser's WebAssembly.
 Without a page it writes the benchmark bicycle's (build/app/whipple explore). It opens the page
 5 times and prints, for each, window.whippleExplorer.readyMilliseconds (from opening the page
 to its first run shown) and the median of 20 section 8 runs' lastRunMilliseconds() (the
-module's run and its page data, docs/explore.md).
+module's run and its summary, docs/explore.md).
 """
 import os
 import pathlib

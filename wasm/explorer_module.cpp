@@ -1,12 +1,15 @@
 // The functions of the explorer page's WebAssembly module (embind; docs/explore.md): the
 // bicycle as the JSON document of core/parameters_json.hpp, every answer a JSON document of
-// output/ as the `whipple` command prints it with --json (a run's with its animation page's
-// data, animation/animation_data.hpp). Nothing throws into JavaScript: a
+// output/ as the `whipple` command prints it with --json. A run answers its summary and keeps
+// itself, so that its animation page's data (animation/animation_data.hpp) are built only when
+// the page shows it. Nothing throws into JavaScript: a
 // refused input is {"status": "refused", "message": ...} with the message the command names.
 #include <emscripten/bind.h>
 
+#include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -60,6 +63,16 @@ SimulationOptions run_options(const ParameterSet& bicycle, const nlohmann::json&
   return options;
 }
 
+/// The last run that ran (a refused one is not kept), for the page's scene.
+struct KeptRun {
+  ParameterSet bicycle;
+  SimulationResult run;
+};
+std::optional<KeptRun>& kept_run() {
+  static std::optional<KeptRun> kept;
+  return kept;
+}
+
 }  // namespace
 
 /// The built-in bicycle `name` ("benchmark", "simplified") as the page's JSON document.
@@ -83,16 +96,17 @@ std::string bicycle_refusal(const std::string& bicycle_json, const std::string& 
   }
 }
 
-/// The run from `start_json`: {"summary": `whipple simulate --integrator erk --json`'s summary,
-/// "animation": the data of its `--animation` page}.
+/// The run from `start_json`: `whipple simulate --integrator erk --json`'s summary. The run is
+/// kept for last_run_animation_json().
 std::string run_json(const std::string& bicycle_json, const std::string& source, const std::string& start_json) {
   try {
     const ParameterSet bicycle = read_bicycle(bicycle_json, source);
     const SimulationOptions options = run_options(bicycle, nlohmann::json::parse(start_json));
     try {
-      const SimulationResult run = simulate(options);
-      return concat({"{\"summary\": ", output::to_json_text(output::simulation_json(bicycle.name, run.summary)),
-                     ",\n\"animation\": ", animation::animation_data(bicycle.name, bicycle.values, run), "}"});
+      SimulationResult run = simulate(options);
+      std::string summary = output::to_json_text(output::simulation_json(bicycle.name, run.summary));
+      kept_run() = KeptRun{bicycle, std::move(run)};
+      return summary;
     } catch (const NoConfigurationError& error) {  // the context `whipple simulate` adds
       return refused(std::string("initial state: ") + error.what());
     } catch (const NonlinearModelError& error) {
@@ -100,6 +114,18 @@ std::string run_json(const std::string& bicycle_json, const std::string& source,
     }
   } catch (const std::exception& error) {
     return refused(error.what());
+  }
+}
+
+/// The data of the last run's `--animation` page; "" before any run and for a run without a
+/// sample (an input threw at t = 0), which has nothing to show.
+std::string last_run_animation_json() {
+  const std::optional<KeptRun>& kept = kept_run();
+  if (!kept) return "";
+  try {
+    return animation::animation_data(kept->bicycle.name, kept->bicycle.values, kept->run);
+  } catch (const std::exception&) {
+    return "";
   }
 }
 
@@ -114,11 +140,12 @@ std::string critical_speeds_json(const std::string& bicycle_json, const std::str
   }
 }
 
-/// `whipple eigen --speeds v --json`.
-std::string eigenvalues_json(const std::string& bicycle_json, const std::string& source, double v) {
+/// `whipple eigen --speeds v1,v2,... --json` for the speeds of `speeds_json`, a JSON array.
+std::string eigenvalues_json(const std::string& bicycle_json, const std::string& source,
+                             const std::string& speeds_json) {
   try {
     const ParameterSet bicycle = read_bicycle(bicycle_json, source);
-    const double speeds[] = {v};
+    const std::vector<double> speeds = nlohmann::json::parse(speeds_json).get<std::vector<double>>();
     return output::to_json_text(
         output::eigen_json(bicycle.name, eigen_sweep(linear_model(bicycle.values), speeds, bicycle.values.g)));
   } catch (const std::exception& error) {
@@ -132,6 +159,7 @@ EMSCRIPTEN_BINDINGS(whipple_explorer) {
   emscripten::function("builtinBicycleJson", &whipple::explorer::builtin_bicycle_json);
   emscripten::function("bicycleRefusal", &whipple::explorer::bicycle_refusal);
   emscripten::function("runJson", &whipple::explorer::run_json);
+  emscripten::function("lastRunAnimationJson", &whipple::explorer::last_run_animation_json);
   emscripten::function("criticalSpeedsJson", &whipple::explorer::critical_speeds_json);
   emscripten::function("eigenvaluesJson", &whipple::explorer::eigenvalues_json);
 }

@@ -46,7 +46,7 @@ test('eigenvalues of the benchmark bicycle against Table 2(b) and 2(c)', async (
     const [v2, lambdaCapsize, lambdaCastering] = capsize[row];
     if (re === null || typeof lambdaCapsize !== 'number' || typeof lambdaCastering !== 'number') continue;
     assert.strictEqual(v2, v);
-    const four = JSON.parse(m.eigenvaluesJson(bicycle, 'benchmark', v)).eigenvalues[0];
+    const four = JSON.parse(m.eigenvaluesJson(bicycle, 'benchmark', JSON.stringify([v]))).eigenvalues[0];
     // Slots at v >= 0 (linear/eigen_analysis.hpp): 0, 1 the weave pair (Im > 0 first), 2 capsize, 3 castering.
     expectPrinted(four[0].re, re, `Re weave at v = ${v}`);
     expectPrinted(four[0].im, im, `Im weave at v = ${v}`);
@@ -77,7 +77,7 @@ test('the section 8 run against the native simulate --integrator erk', async () 
   const start = { speed: section8.initial.v, lean: section8.initial.phi, steer: section8.initial.delta,
                   lean_rate: section8.initial.phi_dot, steer_rate: section8.initial.delta_dot,
                   duration: section8.duration };
-  const page = JSON.parse(m.runJson(bicycle, 'benchmark', JSON.stringify(start))).summary;
+  const page = JSON.parse(m.runJson(bicycle, 'benchmark', JSON.stringify(start)));
   const native = JSON.parse(execFileSync(process.env.WHIPPLE_EXECUTABLE, [
     'simulate', '--integrator', 'erk', '--json', '--speed', `${start.speed}`, '--lean', `${start.lean}`,
     '--steer', `${start.steer}`, '--lean-rate', `${start.lean_rate}`, '--steer-rate', `${start.steer_rate}`,
@@ -90,6 +90,12 @@ test('the section 8 run against the native simulate --integrator erk', async () 
   expectClose(page.final, native.final, 1e-9, 'final');
   expectClose(page.energy, native.energy, 1e-9, 'energy');
   assert.ok(Math.abs(page.steps - native.steps) <= 2, `steps ${page.steps} against the native ${native.steps}`);
+  // The kept run's page data: the same run, its last sample at the run's end (the data's
+  // times are written to 7 significant digits, docs/animation.md).
+  const animation = JSON.parse(m.lastRunAnimationJson());
+  assert.strictEqual(animation.status.status, page.status);
+  const times = animation.samples.t;
+  assert.ok(Math.abs(times[times.length - 1] - page.t_end) <= 5e-7 * page.t_end, `last sample ${times[times.length - 1]}`);
 });
 
 test('a bicycle the rules refuse is refused with the native message', async () => {
