@@ -66,7 +66,7 @@ whipple_add_test_program(whipple_tests_cli cli
           test_linearization_cli.cpp test_simulation_cli.cpp test_simulation_torques_cli.cpp
           test_turn_cli.cpp test_study_cli.cpp test_animation_cli.cpp
           test_turn_animation_cli.cpp test_study_show_cli.cpp
-          test_draw_cli.cpp test_video_cli.cpp
+          test_draw_cli.cpp test_video_cli.cpp test_explore_cli.cpp
   LIBRARIES whipple::validation whipple::uncertainty whipple::turns whipple::study
             nlohmann_json::nlohmann_json SQLite::SQLite3)
 # The Python that draws the figures and videos (`draw`, `simulate --video`): the configured one.

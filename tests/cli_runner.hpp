@@ -61,6 +61,17 @@ class CommandTest : public ::testing::Test {
     EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << arguments << "\nstderr is not one line: " << run.err;
   }
 
+  /// `arguments` refused with status 2 and one line naming `named`, `output` not written.
+  void expect_refused(const std::string& arguments, const std::string& named, const fs::path& output) const {
+    const CommandRun run = whipple(arguments);
+    EXPECT_EQ(run.status, 2) << run.err;
+    EXPECT_TRUE(run.out.empty()) << run.out;
+    ASSERT_FALSE(run.err.empty());
+    EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << "stderr is not one line: " << run.err;
+    EXPECT_NE(run.err.find(named), std::string::npos) << run.err;
+    EXPECT_FALSE(fs::exists(output));
+  }
+
   fs::path dir_;
 };
 

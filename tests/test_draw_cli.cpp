@@ -16,18 +16,7 @@ namespace {
 using test::CommandRun;
 namespace fs = std::filesystem;
 
-class DrawTest : public test::PythonCommandTest {
- protected:
-  void expect_refused(const std::string& arguments, const std::string& named, const fs::path& output) const {
-    const CommandRun run = whipple(arguments);
-    EXPECT_EQ(run.status, 2) << run.err;
-    EXPECT_TRUE(run.out.empty()) << run.out;
-    ASSERT_FALSE(run.err.empty());
-    EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << "stderr is not one line: " << run.err;
-    EXPECT_NE(run.err.find(named), std::string::npos) << run.err;
-    EXPECT_FALSE(fs::exists(output));
-  }
-};
+using DrawTest = test::PythonCommandTest;
 
 TEST_F(DrawTest, PageIsOneFileAtRestWithTheDrawing) {
   const fs::path page = dir_ / "benchmark.html";
