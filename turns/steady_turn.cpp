@@ -7,8 +7,7 @@
 
 namespace whipple {
 
-SteadyTurn steady_turn(const WhippleModel& model, double phi, double delta, double v, double T_delta,
-                       DifferentiationMethod method) {
+SteadyTurn steady_turn_state(const WhippleModel& model, double phi, double delta, double v, double T_delta) {
   SteadyTurn turn;
   turn.phi = phi;
   turn.delta = delta;
@@ -29,6 +28,12 @@ SteadyTurn steady_turn(const WhippleModel& model, double phi, double delta, doub
   turn.contact_forces = eom.contact_forces;
   turn.on_the_ground = eom.contact_forces.rear.normal >= 0.0 && eom.contact_forces.front.normal >= 0.0;
   turn.accelerations = {eom.u_dot[kPhi], eom.u_dot[kDelta], eom.u_dot[kThetaR]};
+  return turn;
+}
+
+SteadyTurn steady_turn(const WhippleModel& model, double phi, double delta, double v, double T_delta,
+                       DifferentiationMethod method) {
+  SteadyTurn turn = steady_turn_state(model, phi, delta, v, T_delta);
   turn.stability = turn_stability(model, turn, method);
   return turn;
 }

@@ -14,4 +14,8 @@ namespace whipple {
 Eigen::Matrix<double, 3, 6> turn_jacobian(const WhippleModel& model, const SteadyTurn& turn,
                                           DifferentiationMethod method);
 
+/// The torque-held A of TurnStability (steady_turn.hpp) from the turn's Jacobian J: the
+/// rates of the coordinates, then J's columns of the state, in its order.
+Eigen::Matrix<double, 5, 5> torque_held_matrix(const Eigen::Matrix<double, 3, 6>& J);
+
 }  // namespace whipple

@@ -43,14 +43,19 @@ Eigen::Matrix<double, 3, 6> turn_jacobian(const WhippleModel& model, const Stead
   return steady_motion_jacobian(model, point, method);
 }
 
+Eigen::Matrix<double, 5, 5> torque_held_matrix(const Eigen::Matrix<double, 3, 6>& J) {
+  Eigen::Matrix<double, 5, 5> A = Eigen::Matrix<double, 5, 5>::Zero();
+  A(0, 2) = 1.0;                        // d phi / dt = phi_dot
+  A(1, 3) = 1.0;                        // d delta / dt = delta_dot
+  A.bottomRows<3>() = J.leftCols<5>();  // the state's columns, in its order
+  return A;
+}
+
 TurnStability turn_stability(const WhippleModel& model, const SteadyTurn& turn, DifferentiationMethod method) {
   const Eigen::Matrix<double, 3, 6> J = turn_jacobian(model, turn, method);
 
   TurnStability s;
-  s.A.setZero();
-  s.A(0, 2) = 1.0;                        // d phi / dt = phi_dot
-  s.A(1, 3) = 1.0;                        // d delta / dt = delta_dot
-  s.A.bottomRows<3>() = J.leftCols<5>();  // the state's columns, in its order
+  s.A = torque_held_matrix(J);
 
   const Eigen::EigenSolver<Eigen::Matrix<double, 5, 5>> eigen(s.A, true);
   WHIPPLE_THROW_UNLESS(eigen.info() == Eigen::Success,

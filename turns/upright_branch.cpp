@@ -8,6 +8,7 @@
 #include <Eigen/SVD>
 
 #include "eigenvalue_order.hpp"
+#include "turn_jacobian.hpp"
 #include "whipple/common/check.hpp"
 #include "whipple/linear/brent.hpp"
 #include "whipple/nonlinear/model_errors.hpp"
@@ -56,20 +57,22 @@ UprightBranch::UprightBranch(const WhippleModel& model, HeldQuantity held, Diffe
 
 HeldEigenvalues UprightBranch::held_eigenvalues(const SteadyTurn& turn) const {
   HeldEigenvalues h;
-  Eigen::Matrix4d A;
   if (held_ == HeldQuantity::steer_torque) {
-    A = deflated(turn.stability.A);
+    const Eigen::Matrix4d A = deflated(torque_held_matrix(turn_jacobian(model(), turn, method_)));
+    const Eigen::EigenSolver<Eigen::Matrix4d> eigen(A, false);
+    WHIPPLE_THROW_UNLESS(eigen.info() == Eigen::Success,
+                         "the eigenvalues of the turn's linearization did not converge");
+    for (int i = 0; i < 4; ++i) h.eigenvalues[i] = eigen.eigenvalues()[i];
+    sort_eigenvalues(h.eigenvalues);
+    h.stable = all_decay(h.eigenvalues);
+    h.p = quartic_of(A);
   } else {
     const SpeedHeldStability s = speed_held_stability(model(), turn, method_);
-    A = s.A;
     h.T_thetaR = s.T_thetaR;
+    h.eigenvalues = s.eigenvalues;  // sorted by decreasing real part as the map's
+    h.stable = s.stable;
+    h.p = quartic_of(s.A);
   }
-  const Eigen::EigenSolver<Eigen::Matrix4d> eigen(A, false);
-  WHIPPLE_THROW_UNLESS(eigen.info() == Eigen::Success, "the eigenvalues of the turn's linearization did not converge");
-  for (int i = 0; i < 4; ++i) h.eigenvalues[i] = eigen.eigenvalues()[i];
-  sort_eigenvalues(h.eigenvalues);
-  h.stable = all_decay(h.eigenvalues);
-  h.p = quartic_of(A);
   return h;
 }
 
@@ -105,7 +108,7 @@ std::optional<BranchTurn> UprightBranch::at(double v, double phi, double delta_g
   }
   try {
     const TurnCoefficients c = equations_.at(phi, delta, true);
-    BranchTurn b{steady_turn(model(), phi, delta, v, turn_steer_torque(c, s), method_), {}};
+    BranchTurn b{steady_turn_state(model(), phi, delta, v, turn_steer_torque(c, s)), {}};
     b.held = held_eigenvalues(b.turn);
     return b;
   } catch (const NoConfigurationError&) {

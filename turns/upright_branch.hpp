@@ -12,7 +12,7 @@ namespace whipple {
 
 /// A turn of the branch and its eigenvalues with the held quantity.
 struct BranchTurn {
-  SteadyTurn turn;
+  SteadyTurn turn;  ///< by steady_turn_state: its torque-held `stability` is not computed
   HeldEigenvalues held;
 };
 

@@ -59,7 +59,7 @@ struct HeldEigenvalues {
 /// A grid point: the turn there on the branch through upright, if the branch reaches it.
 struct MapNode {
   double v{}, phi{};
-  std::optional<SteadyTurn> turn;
+  std::optional<SteadyTurn> turn;  ///< its `stability` left empty (steady_turn_state): `held` judges it
   HeldEigenvalues held;
   double largest_real{};    ///< the largest real part of the four [1/s]
   bool deciding_complex{};  ///< the eigenvalue of that real part is one of a complex pair

@@ -17,7 +17,7 @@ namespace whipple {
 /// The linearization about a steady turn in the state (phi, delta, phi_dot, delta_dot,
 /// dtheta_R/dt), the ignorable coordinates x_P, y_P, psi, theta_R, theta_F dropped.
 struct TurnStability {
-  Eigen::Matrix<double, 5, 5> A;  ///< x' = A x [1/s, 1/s^2]
+  Eigen::Matrix<double, 5, 5> A = Eigen::Matrix<double, 5, 5>::Zero();  ///< x' = A x [1/s, 1/s^2]
   /// The eigenvalue whose eigenvector is the tangent of the family of neighbouring turns at
   /// the same steer torque: zero in exact arithmetic (its size is the linearization's error).
   std::complex<double> family_eigenvalue;
@@ -53,6 +53,11 @@ struct SteadyTurn {
 /// @throws NoConfigurationError as equations_of_motion does.
 SteadyTurn steady_turn(const WhippleModel& model, double phi, double delta, double v, double T_delta,
                        DifferentiationMethod method = DifferentiationMethod::automatic);
+
+/// The same turn without its linearization (`stability` left empty), for a caller that judges
+/// its stability otherwise (stability_map.hpp's held quantities).
+/// @throws NoConfigurationError as equations_of_motion does.
+SteadyTurn steady_turn_state(const WhippleModel& model, double phi, double delta, double v, double T_delta);
 
 /// The linearization about the state of a turn, by `method`.
 TurnStability turn_stability(const WhippleModel& model, const SteadyTurn& turn, DifferentiationMethod method);
