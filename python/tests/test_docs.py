@@ -1,5 +1,5 @@
 """The tour of docs/python.md run as written: its ```pycon blocks, taken in order as one
-session, are doctests run against the module under test in a temporary working folder, each
+interpreter run, are doctests run against the module under test in a temporary working folder, each
 printed output compared with what the module prints. The tour rounds its outputs where a last
 digit could depend on the platform's libm."""
 
