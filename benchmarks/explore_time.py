@@ -17,7 +17,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "tests" / "browser"))
-from test_animation_page import start_browser  # noqa: E402
+from browser_page import start_browser  # noqa: E402
 
 WHIPPLE = os.environ.get("WHIPPLE_EXECUTABLE", str(pathlib.Path("build/app/whipple").resolve()))
 

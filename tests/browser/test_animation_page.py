@@ -3,24 +3,18 @@ off (a proxy that refuses every connection): the page of the section 8 run and o
 falls loads without a console error; after seek(t) at 10 sample times, the pose read back from
 the drawn objects (window.whippleViewer.pose()) is the CSV's sample at t, and between two
 samples the rear contact lies between theirs; a screenshot holds the colours of the wheels and
-frames; play advances the shown time. Chromium, chromedriver and selenium are required: where
-they are missing these tests fail (docs/animation.md, "Tests")."""
+frames; play advances the shown time. The browser set-up is browser_page.py's (docs/animation.md,
+"Tests")."""
 import csv
 import json
 import math
-import os
-import pathlib
 import subprocess
 import time
 
 import pytest
 from PIL import Image
-from selenium import webdriver
-from selenium.webdriver.chrome.service import Service
 
-WHIPPLE = os.environ.get("WHIPPLE_EXECUTABLE", "whipple")
-CHROMIUM = "/usr/bin/chromium"
-CHROMEDRIVER = "/usr/bin/chromedriver"
+from browser_page import WHIPPLE, browser, load, start_browser  # noqa: F401 (browser: a fixture)
 
 # The runs: the paper's section 8 run (the defaults) and its push at 1 m/s, whose front wheel
 # lifts off within 3 s.
@@ -98,37 +92,6 @@ def pages(tmp_path_factory):
                        check=True, capture_output=True)
         made[name] = (page, read_csv(table))
     return made
-
-
-def start_browser():
-    """Headless Chromium with the network off: every connection goes to a proxy on a closed port."""
-    # Fail, not skip, where the browser is missing: these tests are the page's only check.
-    assert os.path.exists(CHROMIUM), f"{CHROMIUM} is missing (Debian: chromium)"
-    assert os.path.exists(CHROMEDRIVER), f"{CHROMEDRIVER} is missing (Debian: chromium-driver)"
-    options = webdriver.ChromeOptions()
-    for argument in ("--headless=new", "--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
-                     "--proxy-server=127.0.0.1:9", "--proxy-bypass-list=<-loopback>", "--window-size=1000,700"):
-        options.add_argument(argument)
-    options.binary_location = CHROMIUM
-    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-    driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
-    driver.set_script_timeout(60)
-    return driver
-
-
-@pytest.fixture(scope="module")
-def browser():
-    driver = start_browser()
-    yield driver
-    driver.quit()
-
-
-def load(browser, page):
-    browser.get(pathlib.Path(page).resolve().as_uri())
-    browser.execute_async_script(
-        "const done = arguments[arguments.length - 1];"
-        "window.whippleViewer.ready.then(() => done(true), (e) => done(String(e)));")
-    return [entry for entry in browser.get_log("browser") if entry["level"] == "SEVERE"]
 
 
 @pytest.mark.parametrize("run", RUNS)

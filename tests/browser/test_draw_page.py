@@ -9,7 +9,8 @@ import subprocess
 import pytest
 from PIL import Image
 
-from test_animation_page import WHIPPLE, bicycle_parameters, browser, load  # noqa: F401 (browser: a fixture)
+from browser_page import WHIPPLE, browser, load  # noqa: F401 (browser: a fixture)
+from test_animation_page import bicycle_parameters
 
 # The page at rest writes positions to 1e-17 m (whipple/animation/animation_data.hpp,
 # kRestPositionDecimals) and every rotation of the rest pose is the identity, so that each

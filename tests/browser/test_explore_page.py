@@ -4,7 +4,7 @@ error; run() for the section 8 run and 20 seeded random starts gives `whipple si
 --integrator erk`'s status, final state and event time; criticalSpeeds() and eigenvalues(v)
 give `whipple speeds` and `whipple eigen`, for the built-in bicycles and for a parameter changed
 in the page (the same change in a file for the program); a set the rules refuse is refused
-with the program's message. The browser set-up is test_animation_page.py's (docs/explore.md,
+with the program's message. The browser set-up is browser_page.py's (docs/explore.md,
 "Tests")."""
 import json
 import pathlib
@@ -14,7 +14,7 @@ import subprocess
 
 import pytest
 
-from test_animation_page import WHIPPLE, start_browser
+from browser_page import WHIPPLE, browser, load, start_browser  # noqa: F401 (browser: a fixture)
 
 BICYCLES = ["benchmark", "simplified"]
 
@@ -97,22 +97,6 @@ def pages(tmp_path_factory):
     return made
 
 
-@pytest.fixture(scope="module")
-def browser():
-    driver = start_browser()
-    yield driver
-    driver.quit()
-
-
-def load(browser, page):
-    browser.get(pathlib.Path(page).resolve().as_uri())
-    answer = browser.execute_async_script(
-        "const done = arguments[arguments.length - 1];"
-        "window.whippleExplorer.ready.then(() => done(true), (e) => done(String(e)));")
-    assert answer is True, answer
-    return [entry for entry in browser.get_log("browser") if entry["level"] == "SEVERE"]
-
-
 def page_run(browser, start):
     return browser.execute_script("window.whippleExplorer.setStart(arguments[0]); return window.whippleExplorer.run();",
                                   start)
@@ -120,7 +104,7 @@ def page_run(browser, start):
 
 @pytest.mark.parametrize("bicycle", BICYCLES)
 def test_page_loads_without_console_error(browser, pages, bicycle):
-    assert load(browser, pages[bicycle]) == []
+    assert load(browser, pages[bicycle], "whippleExplorer") == []
 
 
 def expect_native_run(browser, start):
@@ -151,12 +135,12 @@ def expect_native_run(browser, start):
 
 
 def test_section8_run_is_the_programs(browser, pages):
-    assert load(browser, pages["benchmark"]) == []
+    assert load(browser, pages["benchmark"], "whippleExplorer") == []
     assert expect_native_run(browser, {"speed": 4.6, "lean_rate": 0.5, "duration": 5.0}) == "completed"
 
 
 def test_random_starts_are_the_programs(browser, pages):
-    assert load(browser, pages["benchmark"]) == []
+    assert load(browser, pages["benchmark"], "whippleExplorer") == []
     statuses = [expect_native_run(browser, start) for start in random_starts(20)]
     # The starts reach both outcomes (the seed was chosen for it).
     assert "completed" in statuses and "fell" in statuses, statuses
@@ -188,12 +172,12 @@ def expect_linear(browser, bicycle):
 
 @pytest.mark.parametrize("bicycle", BICYCLES)
 def test_linear_model_is_the_programs(browser, pages, bicycle):
-    assert load(browser, pages[bicycle]) == []
+    assert load(browser, pages[bicycle], "whippleExplorer") == []
     expect_linear(browser, bicycle)
 
 
 def test_a_parameter_changed_in_the_page_is_the_same_change_in_a_file(browser, pages, tmp_path):
-    assert load(browser, pages["benchmark"]) == []
+    assert load(browser, pages["benchmark"], "whippleExplorer") == []
     assert browser.execute_script("return window.whippleExplorer.setParameters({c: 0.1});") is None
     document = json.loads(native("params", "--json").stdout)
     document["parameters"]["c"]["value"] = 0.1
@@ -203,7 +187,7 @@ def test_a_parameter_changed_in_the_page_is_the_same_change_in_a_file(browser, p
 
 
 def test_an_impossible_parameter_set_is_refused_with_the_programs_message(browser, pages, tmp_path):
-    assert load(browser, pages["benchmark"]) == []
+    assert load(browser, pages["benchmark"], "whippleExplorer") == []
     message = browser.execute_script("return window.whippleExplorer.setParameters({mB: -85});")
     assert browser.execute_script("return window.whippleExplorer.run();") == {"status": "refused", "message": message}
     document = json.loads(native("params", "--json").stdout)
@@ -223,7 +207,7 @@ if __name__ == "__main__":
     driver = start_browser()
     try:
         driver.set_window_size(1200, 720)
-        assert load(driver, sys.argv[1]) == []
+        assert load(driver, sys.argv[1], "whippleExplorer") == []
         time.sleep(4)  # the scene's frame loads its own page after the first run
         driver.save_screenshot(sys.argv[2])
     finally:
