@@ -1,5 +1,6 @@
 #include "whipple/common/atomic_file.hpp"
 
+#include <cerrno>
 #include <system_error>
 
 #include <unistd.h>
@@ -11,8 +12,9 @@ namespace whipple {
 AtomicFileWriter::AtomicFileWriter(const std::filesystem::path& path) : path_(path), temporary_(path) {
   temporary_ += ".tmp-";
   temporary_ += std::to_string(::getpid());
+  errno = 0;
   out_.open(temporary_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw OutputError(concat({"cannot write ", temporary_.string()}));
+  if (!out_) fail(errno);
 }
 
 AtomicFileWriter::~AtomicFileWriter() {
@@ -27,12 +29,22 @@ void AtomicFileWriter::write(std::string_view text) {
 }
 
 void AtomicFileWriter::commit() {
+  errno = 0;
   out_.close();
-  if (!out_) throw OutputError(concat({"cannot write ", temporary_.string()}));
+  if (!out_) fail(errno);
   std::error_code error;
   std::filesystem::rename(temporary_, path_, error);
-  if (error) throw OutputError(concat({"cannot rename ", temporary_.string(), " to ", path_.string()}));
+  if (error)
+    throw OutputError(concat({"cannot write ", path_.string(), ": renaming ", temporary_.filename().string(),
+                              " over it failed (", error.message(), ")"}));
   committed_ = true;
+}
+
+void AtomicFileWriter::fail(int error_number) const {
+  // The user named path_, not the temporary file beside it: the reason is the system's (errno
+  // as the file stream's open or close left it, where the library sets it).
+  const std::string reason = error_number != 0 ? std::generic_category().message(error_number) : "write failed";
+  throw OutputError(concat({"cannot write ", path_.string(), ": ", reason}));
 }
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view text) {

@@ -80,7 +80,14 @@ TEST(ValidationAtomicFile, WritesWholeAndLeavesNoTemporary) {
   text << in.rdbuf();
   EXPECT_EQ(text.str(), "second");
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 1);
-  EXPECT_THROW(whipple::write_file_atomically(dir / "missing" / "b.txt", "x"), whipple::OutputError);
+  // The message names the path the caller gave and the system's reason, not the temporary file.
+  try {
+    whipple::write_file_atomically(dir / "missing" / "b.txt", "x");
+    ADD_FAILURE() << "a file in a missing folder was written";
+  } catch (const whipple::OutputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "cannot write " + (dir / "missing" / "b.txt").string() + ": No such file or directory");
+  }
   std::filesystem::remove_all(dir);
 }
 

@@ -21,7 +21,7 @@ class OutputError : public InputError {
 /// (an exception on the way) removes its temporary file.
 class AtomicFileWriter {
  public:
-  /// @throws OutputError naming the temporary file when it cannot be opened.
+  /// @throws OutputError naming the path and the system's reason when its temporary file cannot be opened.
   explicit AtomicFileWriter(const std::filesystem::path& path);
   AtomicFileWriter(const AtomicFileWriter&) = delete;
   AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
@@ -32,6 +32,8 @@ class AtomicFileWriter {
   void commit();
 
  private:
+  [[noreturn]] void fail(int error_number) const;
+
   std::filesystem::path path_, temporary_;
   std::ofstream out_;
   bool committed_ = false;
