@@ -46,11 +46,13 @@ std::array<double, 2> two_pairs(const HeldEigenvalues& h) {
   return {pairs[0].real(), pairs[1].real()};
 }
 
-/// The step of the central differences of the gradient, in cells: the functions are smooth
-/// on the scale of a cell and evaluated to rounding, so the gradient has about 8 digits,
-/// plenty for Newton's method, whose residual is evaluated exactly.
+/// The step of the central differences of the gradient and of the secant method's first
+/// secant, in cells: the functions are smooth on the scale of a cell and evaluated to
+/// rounding, so the gradient has about 8 digits, plenty for a tangent, and the first secant's
+/// slope is the derivative's to 1e-6, plenty for a first step (the residual is evaluated
+/// exactly).
 constexpr double kGradientStep = 1e-6;
-/// Newton's method has converged when a step is below this, in cells.
+/// Newton's method and the secant method have converged when a step is below this, in cells.
 constexpr double kConverged = 1e-11;
 
 }  // namespace
@@ -64,30 +66,43 @@ std::optional<BranchTurn> BoundaryTracer::turn_at(Plane p, double delta_guess) c
 
 bool BoundaryTracer::inside(Plane p) const { return p.x >= 0.0 && p.x <= nx_ - 1.0 && p.y >= 0.0 && p.y <= ny_ - 1.0; }
 
+BoundaryTracer::Plane BoundaryTracer::gradient(BoundaryKind kind, Plane p, double delta_guess) const {
+  const auto F = [&](Plane q) {
+    const std::optional<BranchTurn> b = turn_at(q, delta_guess);
+    return b ? crossing(kind, b->held) : std::nan("");
+  };
+  const double h = kGradientStep;
+  return {(F({p.x + h, p.y}) - F({p.x - h, p.y})) / (2.0 * h), (F({p.x, p.y + h}) - F({p.x, p.y - h})) / (2.0 * h)};
+}
+
 std::optional<BoundaryTracer::Solved> BoundaryTracer::on_line(BoundaryKind kind, Plane start, Plane n, double c,
                                                               double delta_guess) const {
-  Plane p = start;
+  // The points of the line n.p = c (n a unit vector) are p0 + sigma d, with p0 the start's
+  // projection and d along the line: the crossing's zero in sigma by the secant method, its
+  // first secant over kGradientStep (Newton's step to 1e-6 of the slope).
+  const Plane d{-n.y, n.x};
+  const double r = c - (n.x * start.x + n.y * start.y);
+  const Plane p0{start.x + r * n.x, start.y + r * n.y};
+  const auto point = [&](double sigma) { return Plane{p0.x + sigma * d.x, p0.y + sigma * d.y}; };
   double delta = delta_guess;
-  for (int iteration = 0; iteration < 12; ++iteration) {
-    const std::optional<BranchTurn> b = turn_at(p, delta);
-    if (!b) return std::nullopt;
+  const auto F = [&](double sigma) {
+    const std::optional<BranchTurn> b = turn_at(point(sigma), delta);
+    if (!b) return std::nan("");
     delta = b->turn.delta;
-    const auto F = [&](Plane q) {
-      const std::optional<BranchTurn> bq = turn_at(q, delta);
-      return bq ? crossing(kind, bq->held) : std::nan("");
-    };
-    const double h = kGradientStep;
-    const Plane g{(F({p.x + h, p.y}) - F({p.x - h, p.y})) / (2.0 * h),
-                  (F({p.x, p.y + h}) - F({p.x, p.y - h})) / (2.0 * h)};
-    const double f = crossing(kind, b->held), r = c - (n.x * p.x + n.y * p.y);
-    const double det = g.x * n.y - g.y * n.x;
-    if (!std::isfinite(det) || det == 0.0) return std::nullopt;
-    const Plane dp{(-f * n.y - r * g.y) / det, (g.x * r + n.x * f) / det};  // [g; n] dp = [-f; r]
-    p = {p.x + dp.x, p.y + dp.y};
-    if (std::hypot(dp.x, dp.y) < kConverged) {
+    return crossing(kind, b->held);
+  };
+  double sigma_prev = 0.0, f_prev = F(0.0), sigma = kGradientStep;
+  if (std::isnan(f_prev)) return std::nullopt;
+  for (int iteration = 0; iteration < 12; ++iteration) {
+    const double f = F(sigma);
+    if (std::isnan(f) || (f == f_prev && f != 0.0)) return std::nullopt;
+    const double step = f == 0.0 ? 0.0 : -f * (sigma - sigma_prev) / (f - f_prev);
+    sigma_prev = sigma, f_prev = f, sigma += step;
+    if (std::abs(step) < kConverged) {
+      const Plane p = point(sigma);
       const std::optional<BranchTurn> last = turn_at(p, delta);
       if (!last) return std::nullopt;
-      return Solved{p, *last, g};
+      return Solved{p, *last, gradient(kind, p, last->turn.delta)};
     }
   }
   return std::nullopt;

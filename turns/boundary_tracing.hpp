@@ -1,9 +1,10 @@
 // The boundaries of a stability map (stability_map.hpp) traced by continuation in the plane of
 // the grid's indices (x, y) = ((v - v_min) / v_step, (phi - phi_min) / phi_step), so that a
 // step is a fraction of a cell on both axes: from a seed, a predictor along the tangent and
-// Newton's method on the line normal to it (the gradient by central differences) give the
-// next point, each a zero of the crossing's function to rounding; the curve ends on the
-// map's edges (its last point solved on the edge) or where it closes on itself.
+// the secant method on the line normal to it give the next point, each a zero of the
+// crossing's function to rounding, whose gradient (by central differences) gives the next
+// tangent; the curve ends on the map's edges (its last point solved on the edge) or where it
+// closes on itself.
 #pragma once
 
 #include <optional>
@@ -39,6 +40,10 @@ class BoundaryTracer {
   using Conditions = std::array<double, 2> (*)(const HeldEigenvalues&);
 
   std::optional<BranchTurn> turn_at(Plane p, double delta_guess) const;
+  /// The gradient of the crossing's function at p by central differences.
+  Plane gradient(BoundaryKind kind, Plane p, double delta_guess) const;
+  /// The crossing's zero on the line n.p = c (n a unit vector) next to `start`, with the
+  /// gradient there.
   std::optional<Solved> on_line(BoundaryKind kind, Plane start, Plane n, double c, double delta_guess) const;
   std::optional<Solved> where_both(Conditions g, Plane start, double delta_guess) const;
   std::vector<Solved> trace(BoundaryKind kind, const Solved& seed, double direction, bool& closed) const;

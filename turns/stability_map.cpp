@@ -14,7 +14,7 @@ namespace whipple {
 namespace {
 
 /// The largest step between two turns of a branch followed in lean from upright [rad]: the
-/// guess of the next steer then lies within the bracket's first steps.
+/// guess of the next steer then lies within a few secant steps of it (upright_branch.hpp).
 constexpr double kLeanSubstep = 0.01;
 
 MapNode node_of(double v, double phi, const std::optional<BranchTurn>& b) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
@@ -28,6 +30,54 @@ std::array<double, N> characteristic_polynomial(const Eigen::Matrix<double, N, N
     M = AM + c[k - 1] * Eigen::Matrix<double, N, N>::Identity();
   }
   return c;
+}
+
+/// The zero of f next to x0 (f0 = f(x0)) by the secant method, the first secant over
+/// kFirstSecant (its slope's rounding, eps |f| / kFirstSecant, far below what the secants
+/// need): converged when a step falls within the rounding of x (2 eps |x|, as Brent's
+/// method's bracket, linear/brent.hpp), f evaluated last at the root returned. nullopt where
+/// it does not converge within kSecantIterations or leaves kSecantReach of x0: the bracket
+/// decides then.
+constexpr double kFirstSecant = 1e-7;  // rad
+constexpr double kSecantReach = 0.05;  // rad, a quarter of the bracket's reach
+constexpr int kSecantIterations = 12;
+template <class F>
+std::optional<double> secant_root(F&& f, double x0, double f0) {
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  double x_prev = x0, f_prev = f0, x = x0 + kFirstSecant;
+  double fx = f(x);
+  for (int iteration = 0; iteration < kSecantIterations; ++iteration) {
+    if (std::isnan(fx) || fx == f_prev) return std::nullopt;
+    if (fx == 0.0) return x;
+    const double step = fx * (x - x_prev) / (fx - f_prev);
+    x_prev = x, f_prev = fx, x -= step;
+    if (!(std::abs(x - x0) <= kSecantReach)) return std::nullopt;
+    fx = f(x);
+    if (std::abs(step) <= 2.0 * eps * std::abs(x) + std::numeric_limits<double>::min())
+      return std::isnan(fx) ? std::nullopt : std::optional<double>(x);
+  }
+  return std::nullopt;
+}
+
+/// The zero of f nearest x0 (f0 = f(x0) != 0): bracketed by steps growing from 1e-4 to 0.2,
+/// then Brent's method; nullopt where no sign change lies within 0.2 of x0.
+template <class F>
+std::optional<double> bracketed_root(F&& f, double x0, double f0) {
+  std::optional<std::pair<double, double>> bracket;
+  double lo = x0, hi = x0, f_lo = f0, f_hi = f0;
+  for (double w = 1e-4; w <= 0.2 && !bracket; w *= 2.0) {
+    const double a = x0 - w, b = x0 + w;
+    const double fa = f(a), fb = f(b);
+    if (std::isnan(fa) || std::isnan(fb)) break;
+    if ((fb > 0.0) != (f_hi > 0.0)) {
+      bracket = {hi, b};
+    } else if ((fa > 0.0) != (f_lo > 0.0)) {
+      bracket = {a, lo};
+    }
+    lo = a, hi = b, f_lo = fa, f_hi = fb;
+  }
+  if (!bracket) return std::nullopt;
+  return brent_root(f, bracket->first, bracket->second);
 }
 
 }  // namespace
@@ -79,36 +129,27 @@ HeldEigenvalues UprightBranch::held_eigenvalues(const SteadyTurn& turn) const {
 std::optional<BranchTurn> UprightBranch::at(double v, double phi, double delta_guess) const {
   const double theta_R_dot = v / model().geometry().rR;
   const double s = theta_R_dot * theta_R_dot;
+  TurnCoefficientsAlongPath path(equations_);  // each pitch solved from the last one's
+  std::optional<TurnCoefficients> last;        // at the steer last evaluated, last_delta
+  double last_delta = std::nan("");
   const auto residual = [&](double delta) {
+    last.reset();
     try {
-      return speed_turn_residual(equations_.at(phi, delta, true), s);
+      last = path.at(phi, delta, true);
+      last_delta = delta;
+      return speed_turn_residual(*last, s);
     } catch (const NoConfigurationError&) {
       return std::nan("");
     }
   };
   const double f0 = residual(delta_guess);
   if (std::isnan(f0)) return std::nullopt;
-  double delta = delta_guess;
-  if (f0 != 0.0) {
-    std::optional<std::pair<double, double>> bracket;
-    double lo = delta_guess, hi = delta_guess, f_lo = f0, f_hi = f0;
-    for (double w = 1e-4; w <= 0.2 && !bracket; w *= 2.0) {
-      const double a = delta_guess - w, b = delta_guess + w;
-      const double fa = residual(a), fb = residual(b);
-      if (std::isnan(fa) || std::isnan(fb)) break;
-      if ((fb > 0.0) != (f_hi > 0.0)) {
-        bracket = {hi, b};
-      } else if ((fa > 0.0) != (f_lo > 0.0)) {
-        bracket = {a, lo};
-      }
-      lo = a, hi = b, f_lo = fa, f_hi = fb;
-    }
-    if (!bracket) return std::nullopt;
-    delta = brent_root(residual, bracket->first, bracket->second);
-  }
+  std::optional<double> delta = f0 == 0.0 ? delta_guess : secant_root(residual, delta_guess, f0);
+  if (!delta) delta = bracketed_root(residual, delta_guess, f0);
+  if (!delta) return std::nullopt;
   try {
-    const TurnCoefficients c = equations_.at(phi, delta, true);
-    BranchTurn b{steady_turn_state(model(), phi, delta, v, turn_steer_torque(c, s)), {}};
+    const TurnCoefficients c = last && last_delta == *delta ? *last : equations_.at(phi, *delta, true);
+    BranchTurn b{steady_turn_state(model(), phi, *delta, v, turn_steer_torque(c, s)), {}};
     b.held = held_eigenvalues(b.turn);
     return b;
   } catch (const NoConfigurationError&) {

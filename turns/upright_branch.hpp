@@ -35,8 +35,10 @@ class UprightBranch {
   UprightBranch(const WhippleModel& model, HeldQuantity held, DifferentiationMethod method);
 
   /// The turn of the branch at speed v and lean phi whose steer is the zero of the turn's
-  /// scalar nearest delta_guess (bracketed by steps growing from 1e-4 rad to 0.2 rad, then
-  /// Brent's method), or nullopt where none is within 0.2 rad or no configuration exists.
+  /// scalar next to delta_guess: by the secant method from it, or where that does not
+  /// converge within 0.05 rad, the zero nearest it (bracketed by steps growing from 1e-4 rad
+  /// to 0.2 rad, then Brent's method); nullopt where none is within 0.2 rad or no
+  /// configuration exists.
   std::optional<BranchTurn> at(double v, double phi, double delta_guess) const;
 
   /// The eigenvalues of `turn` with the held quantity.
