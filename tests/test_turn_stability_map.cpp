@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <vector>
 
 #include "nonlinear_bicycles.hpp"
 #include "reference_data.hpp"
@@ -35,6 +37,22 @@ double closest_to_axis(const HeldEigenvalues& h) {
   double closest = INFINITY;
   for (const std::complex<double>& lambda : h.eigenvalues) closest = std::min(closest, std::abs(lambda.real()));
   return closest / h.scale();
+}
+
+/// The distance [cells] from (v, phi) to the nearest polyline of a boundary of `kind`.
+double cells_from_boundary(const StabilityMap& m, BoundaryKind kind, double v, double phi) {
+  double nearest = INFINITY;
+  for (const Boundary& b : m.boundaries) {
+    if (b.kind != kind) continue;
+    for (std::size_t k = 1; k < b.points.size(); ++k) {
+      const BoundaryPoint &c = b.points[k - 1], &d = b.points[k];
+      const double ex = d.v - c.v, ey = d.phi - c.phi;
+      const double t = std::clamp(((v - c.v) * ex + (phi - c.phi) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+      nearest = std::min(
+          nearest, std::hypot((v - c.v - t * ex) / m.options.speed.step, (phi - c.phi - t * ey) / m.options.lean.step));
+    }
+  }
+  return nearest;
 }
 
 TEST_P(StabilityMapTest, BoundariesEndOnUprightAtTable2sWeaveAndCapsizeSpeeds) {
@@ -130,17 +148,48 @@ TEST_P(StabilityMapTest, TheLargestStableLeanLiesOnABoundary) {
     }
   }
   // on a traced boundary: within a chord's sag (1e-3 rad at 0.25 cells) of its polyline
-  double nearest = INFINITY;
+  EXPECT_LT(std::min(cells_from_boundary(m, BoundaryKind::hopf, top.v, top.phi),
+                     cells_from_boundary(m, BoundaryKind::real, top.v, top.phi)),
+            0.02);  // cells
+}
+
+// The weave's Hopf boundary ends on the capsize boundary where its pair's imaginary part
+// falls to 0: a double zero eigenvalue, listed as a meeting point of its own kind.
+TEST_P(StabilityMapTest, TheWeavesHopfBoundaryEndsAtADoubleZero) {
+  const StabilityMap& m = map(GetParam());
+  std::vector<const BoundaryPoint*> double_zeros;
+  for (const MeetingPoint& meeting : m.meeting_points)
+    if (meeting.kind == "double-zero") double_zeros.push_back(&meeting.point);
+  // the map's one place where a pair's imaginary part reaches 0 on a Hopf boundary
+  ASSERT_EQ(double_zeros.size(), 1u);
+  const BoundaryPoint& p = *double_zeros.front();
+  const HeldEigenvalues& h = p.held;
+  const double scale = h.scale();
+  // p3 = p4 = 0 relative to their size, scale^3 and scale^4: Newton's zero (converged to
+  // 1e-11 cells) of both, evaluated by Faddeev-LeVerrier to rounding (1e-14 or so), far below
+  // 1e-9, the boundary points' bound.
+  EXPECT_LT(std::abs(h.p[2]) / std::pow(scale, 3), 1e-9);
+  EXPECT_LT(std::abs(h.p[3]) / std::pow(scale, 4), 1e-9);
+  // so two eigenvalues are 0, each found only to the square root of the rounding (a double
+  // root): 1e-6 of the scale bounds them, as it does a pair's real part on a Hopf boundary
+  // (boundary_tracing.cpp)
+  std::array<double, 4> moduli{};
+  for (std::size_t k = 0; k < 4; ++k) moduli[k] = std::abs(h.eigenvalues[k]);
+  std::sort(moduli.begin(), moduli.end());
+  EXPECT_LT(moduli[1] / scale, 1e-6);
+  EXPECT_GT(moduli[2] / scale, 1e-3);  // and only two
+  // On the capsize boundary: within a chord's sag of its polyline (as the largest stable lean).
+  EXPECT_LT(cells_from_boundary(m, BoundaryKind::real, p.v, p.phi), 0.02);  // cells
+  // At a Hopf boundary's end: the Hurwitz curve's first point past the double zero has two
+  // real roots summing to 0 and ends the boundary, so its last point lies within a step of it.
+  double nearest_end = INFINITY;
   for (const Boundary& b : m.boundaries) {
-    for (std::size_t k = 1; k < b.points.size(); ++k) {
-      const BoundaryPoint &c = b.points[k - 1], &d = b.points[k];
-      const double ex = d.v - c.v, ey = d.phi - c.phi;
-      const double t = std::clamp(((top.v - c.v) * ex + (top.phi - c.phi) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
-      nearest = std::min(nearest, std::hypot((top.v - c.v - t * ex) / m.options.speed.step,
-                                             (top.phi - c.phi - t * ey) / m.options.lean.step));
-    }
+    if (b.kind != BoundaryKind::hopf) continue;
+    for (const BoundaryPoint* end : {&b.points.front(), &b.points.back()})
+      nearest_end = std::min(
+          nearest_end, std::hypot((end->v - p.v) / m.options.speed.step, (end->phi - p.phi) / m.options.lean.step));
   }
-  EXPECT_LT(nearest, 0.02);  // cells
+  EXPECT_LE(nearest_end, m.options.boundary_step);  // cells
 }
 
 // The settings of ours: the grid's steps (which seed the boundaries) and the boundary's step
@@ -162,6 +211,7 @@ TEST_P(StabilityMapTest, ResultsDoNotMoveWhenTheStepsAreHalved) {
   EXPECT_NEAR(fine.largest_stable_lean->phi, coarse.largest_stable_lean->phi, 1e-8);
   EXPECT_NEAR(fine.largest_stable_lean->v, coarse.largest_stable_lean->v, 1e-6);
   for (std::size_t k = 0; k < fine.meeting_points.size(); ++k) {
+    EXPECT_EQ(fine.meeting_points[k].kind, coarse.meeting_points[k].kind);
     EXPECT_NEAR(fine.meeting_points[k].point.v, coarse.meeting_points[k].point.v, 1e-8);
     EXPECT_NEAR(fine.meeting_points[k].point.phi, coarse.meeting_points[k].point.phi, 1e-8);
   }

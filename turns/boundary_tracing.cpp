@@ -36,6 +36,14 @@ bool is_hopf_point(const HeldEigenvalues& h) {
 
 std::array<double, 2> hopf_and_real(const HeldEigenvalues& h) { return {hurwitz_determinant(h.p), h.p[3]}; }
 
+/// A double zero eigenvalue (a Bogdanov-Takens point): with p4 = 0 the quartic is lambda
+/// (lambda^3 + p1 lambda^2 + p2 lambda + p3), so p3 = 0 as well puts a second root at 0. The
+/// Hurwitz determinant, p3 (p1 p2 - p3) there, vanishes with it: a Hopf boundary ends there on
+/// a real one, its pair's imaginary part falling to 0, and the Hurwitz curve goes on as two
+/// real roots of opposite signs. p3 and p4 cross 0 transversally there, a regular pair for
+/// Newton's method.
+std::array<double, 2> double_zero(const HeldEigenvalues& h) { return {h.p[2], h.p[3]}; }
+
 /// The real parts of two complex pairs, ordered by their imaginary parts (NaN with fewer pairs).
 std::array<double, 2> two_pairs(const HeldEigenvalues& h) {
   std::vector<std::complex<double>> pairs;
@@ -282,7 +290,7 @@ std::vector<MeetingPoint> BoundaryTracer::meeting_points(const std::vector<Bound
       const Plane q = plane_of(m.point);
       if (std::hypot(q.x - s->p.x, q.y - s->p.y) < 1e-6) return;  // met from the other boundary
     }
-    found.push_back({kind, point_of(s->b, BoundaryKind::hopf)});
+    found.push_back({kind, point_of(s->b, conditions == double_zero ? BoundaryKind::real : BoundaryKind::hopf)});
   };
   for (const Boundary& boundary : boundaries) {
     for (std::size_t k = 1; k < boundary.points.size(); ++k) {
@@ -295,6 +303,8 @@ std::vector<MeetingPoint> BoundaryTracer::meeting_points(const std::vector<Bound
       } else {
         const double ha = hurwitz_determinant(a.held.p), hb = hurwitz_determinant(b.held.p);
         if (sign_change(ha, hb) && is_hopf_point(b.held)) add("hopf-real", hopf_and_real, a, b, ha, hb);
+        // on a real boundary p4 = 0: a sign change of p3 is a second root crossing 0
+        if (sign_change(a.held.p[2], b.held.p[2])) add("double-zero", double_zero, a, b, a.held.p[2], b.held.p[2]);
       }
     }
   }

@@ -79,9 +79,10 @@ struct Boundary {
   std::vector<BoundaryPoint> points;
 };
 
-/// Where two boundaries meet: a real and a complex crossing together ("hopf-real") or two
-/// complex pairs on the imaginary axis together ("hopf-hopf"), by Newton's method on the
-/// two conditions.
+/// Where two boundaries meet: a real and a complex crossing together ("hopf-real"), two
+/// complex pairs on the imaginary axis together ("hopf-hopf"), or a double zero eigenvalue
+/// ("double-zero": p3 = p4 = 0, where a Hopf boundary ends on a real one, its pair's
+/// imaginary part falling to 0), by Newton's method on the two conditions.
 struct MeetingPoint {
   std::string kind;
   BoundaryPoint point;
