@@ -176,10 +176,12 @@ def test_turn_with_the_speed_held_equals_the_command(cli, same, options, keyword
 
 @pytest.mark.parametrize("held", ["torque", "speed"])
 def test_stability_map_equals_the_command(cli, same, held):
-    document = cli("turns", "--stability-map", "--held", held, "--speed", "3:7:0.5", "--lean", "0:0.3:0.05", "--json")
-    result = whipple.stability_map(whipple.Bicycle(), held=held, speed=(3, 7, 0.5), lean=(0, 0.3, 0.05))
+    # from 2.5 m/s: the weave's Hopf boundary ends at a double zero near 2.7 to 2.8 m/s (turns.md)
+    document = cli("turns", "--stability-map", "--held", held, "--speed", "2.5:7:0.5", "--lean", "0:0.3:0.05", "--json")
+    result = whipple.stability_map(whipple.Bicycle(), held=held, speed=(2.5, 7, 0.5), lean=(0, 0.3, 0.05))
     same(result, document)
     assert {b["kind"] for b in result["boundaries"]} == {"hopf", "real"}
+    assert [m["kind"] for m in result["meeting_points"]] == ["double-zero"]
 
 
 @pytest.mark.parametrize(
