@@ -694,29 +694,25 @@ long StudyDatabase::row_counts(std::array<long, kOutcomeCount>& outcomes, long& 
   return total;
 }
 
-std::vector<RowKey> StudyDatabase::run_keys() const {
-  std::vector<RowKey> keys;
+void StudyDatabase::for_each_run_key(const std::function<void(const RowKey&)>& visit) const {
   Use use(*connection_, connection_->select_run_keys);
+  RowKey key;
   while (use.row("cannot read the runs")) {
-    RowKey key;
     key.index = use.integer();
     key.hash = use.text();
     key.outcome = *outcome_named(*connection_, concat({"run ", std::to_string(key.index)}), use.text());
-    keys.push_back(std::move(key));
+    visit(key);
   }
-  return keys;
 }
 
-std::vector<RowKey> StudyDatabase::boundary_keys() const {
-  std::vector<RowKey> keys;
+void StudyDatabase::for_each_boundary_key(const std::function<void(const RowKey&)>& visit) const {
   Use use(*connection_, connection_->select_boundary_keys);
+  RowKey key;
   while (use.row("cannot read the boundary")) {
-    RowKey key;
     key.index = use.integer();
     key.hash = use.text();
-    keys.push_back(std::move(key));
+    visit(key);
   }
-  return keys;
 }
 
 std::vector<BoundaryRecord> StudyDatabase::boundaries() const {

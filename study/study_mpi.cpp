@@ -123,7 +123,8 @@ class MpiWorkers : public RemoteWorkers {
 
 /// The rows of `chunk`, computed on `jobs` threads, one after another (row_codec.hpp).
 std::string compute_chunk(const StudyDescription& description, const std::vector<Task>& chunk, int jobs) {
-  WorkerPool pool(description, chunk, static_cast<int>(std::min<std::size_t>(std::max(jobs, 1), chunk.size())));
+  const TaskList tasks(chunk);
+  WorkerPool pool(description, tasks, static_cast<int>(std::min<std::size_t>(std::max(jobs, 1), chunk.size())));
   std::string text;
   while (!pool.finished()) {
     if (const std::optional<Row> row = pool.next_within(std::chrono::milliseconds(20))) {

@@ -41,25 +41,26 @@ StudyDatabase open_or_create(const StudyDescription& description, const std::fil
 }
 
 /// The rows `database` lacks, boundary speeds first (the longest tasks, so that the workers
-/// finish together); refuses a present row whose hash is not its task's.
-std::vector<Task> missing_tasks(const StudyDescription& description, const std::filesystem::path& dir,
-                                const StudyDatabase& database, StudyRunReport& report) {
+/// finish together); refuses a present row whose hash is not its task's. The rows present are
+/// read one at a time and marked in a bit a row, so that memory stays small for any study.
+TaskList missing_tasks(const StudyDescription& description, const std::filesystem::path& dir,
+                       const StudyDatabase& database, StudyRunReport& report) {
   const std::string file = StudyDatabase::file_in(dir).string();
   std::vector<bool> boundary_done(static_cast<std::size_t>(description.boundary_count()));
-  for (const RowKey& row : database.boundary_keys()) {
+  database.for_each_boundary_key([&](const RowKey& row) {
     if (row.index < 0 || row.index >= description.boundary_count() || row.hash != boundary_hash(description, row.index))
       throw StudyDatabaseError(file + ": boundary row " + std::to_string(row.index) + " does not belong to this study");
     boundary_done[static_cast<std::size_t>(row.index)] = true;
-  }
+  });
   std::vector<bool> run_done(static_cast<std::size_t>(description.run_count()));
-  for (const RowKey& row : database.run_keys()) {
+  database.for_each_run_key([&](const RowKey& row) {
     if (row.index < 0 || row.index >= description.run_count() ||
         row.hash != run_hash(description, run_start(description, row.index)))
       throw StudyDatabaseError(file + ": run " + std::to_string(row.index) + " does not belong to this study");
     run_done[static_cast<std::size_t>(row.index)] = true;
     ++report.outcomes[static_cast<std::size_t>(row.outcome)];
-  }
-  std::vector<Task> tasks;
+  });
+  TaskList tasks;
   for (std::size_t b = 0; b < boundary_done.size(); ++b)
     if (!boundary_done[b]) tasks.push_back({true, static_cast<long>(b)});
   for (std::size_t r = 0; r < run_done.size(); ++r)
@@ -155,7 +156,7 @@ StudyRunReport run_study(const StudyDescription& description, const std::filesys
   StudyDatabase database = open_or_create(description, dir, options);
   StudyRunReport report;
   report.total = description.run_count() + description.boundary_count();
-  const std::vector<Task> tasks = missing_tasks(description, dir, database, report);
+  const TaskList tasks = missing_tasks(description, dir, database, report);
   report.done_before = report.total - static_cast<long>(tasks.size());
 
   WorkerPool pool(description, tasks, static_cast<int>(std::min<std::size_t>(jobs, tasks.size())));

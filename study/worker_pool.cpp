@@ -1,5 +1,7 @@
 #include "worker_pool.hpp"
 
+#include <algorithm>
+
 #include "whipple/study/study_runs.hpp"
 
 namespace whipple::study {
@@ -8,7 +10,25 @@ Row compute_row(const StudyDescription& description, const Task& task) {
   return task.boundary ? Row(search_boundary(description, task.index)) : Row(simulate_run(description, task.index));
 }
 
-WorkerPool::WorkerPool(const StudyDescription& description, const std::vector<Task>& tasks, int jobs)
+TaskList::TaskList(const std::vector<Task>& tasks) {
+  for (const Task& task : tasks) push_back(task);
+}
+
+void TaskList::push_back(const Task& task) {
+  const bool follows = !ranges_.empty() && ranges_.back().boundary == task.boundary &&
+                       ranges_.back().first + static_cast<long>(size_ - ranges_.back().before) == task.index;
+  if (!follows) ranges_.push_back({size_, task.boundary, task.index});
+  ++size_;
+}
+
+Task TaskList::operator[](std::size_t i) const {
+  const auto after = std::upper_bound(ranges_.begin(), ranges_.end(), i,
+                                      [](std::size_t j, const Range& range) { return j < range.before; });
+  const Range& range = *(after - 1);  // ranges_[0].before is 0 <= i
+  return {range.boundary, range.first + static_cast<long>(i - range.before)};
+}
+
+WorkerPool::WorkerPool(const StudyDescription& description, const TaskList& tasks, int jobs)
     : description_(description), tasks_(tasks) {
   try {
     for (int j = 0; j < jobs; ++j) workers_.emplace_back([this] { work(); });

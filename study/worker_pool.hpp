@@ -24,6 +24,29 @@ struct Task {
   long index = 0;
 };
 
+/// Tasks in order, kept as ranges of consecutive indices of one kind: a study's missing rows
+/// take a few ranges (one for a new study, one more for each gap a killed study left), not a
+/// Task each, so that 10^8 runs to do take no more memory than 10 of them.
+class TaskList {
+ public:
+  TaskList() = default;
+  explicit TaskList(const std::vector<Task>& tasks);
+  /// Appends `task` (joined to the last range when it follows it).
+  void push_back(const Task& task);
+  std::size_t size() const { return size_; }
+  /// The i-th task, i < size(); in O(log ranges).
+  Task operator[](std::size_t i) const;
+
+ private:
+  struct Range {
+    std::size_t before;  // tasks in the ranges before this one
+    bool boundary;
+    long first;
+  };
+  std::vector<Range> ranges_;
+  std::size_t size_ = 0;
+};
+
 using Row = std::variant<BoundaryRecord, RunRecord>;
 
 /// The row of `task` (search_boundary or simulate_run).
@@ -32,7 +55,7 @@ Row compute_row(const StudyDescription& description, const Task& task);
 class WorkerPool {
  public:
   /// Starts `jobs` threads (0 is allowed: then take() alone hands out the tasks).
-  WorkerPool(const StudyDescription& description, const std::vector<Task>& tasks, int jobs);
+  WorkerPool(const StudyDescription& description, const TaskList& tasks, int jobs);
   ~WorkerPool();  // stops taking tasks, waits for the rows in flight
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
@@ -52,7 +75,7 @@ class WorkerPool {
   void work();
 
   const StudyDescription& description_;
-  const std::vector<Task>& tasks_;
+  const TaskList& tasks_;
   std::atomic<std::size_t> next_task_{0};
   std::atomic<bool> stop_{false};
   std::mutex mutex_;

@@ -14,6 +14,8 @@
 #include "whipple/common/concat.hpp"
 #include "whipple/study/runs_csv.hpp"
 #include "whipple/study/study_database.hpp"
+#include "whipple/study/study_runner.hpp"
+#include "whipple/study/study_runs.hpp"
 
 namespace whipple::test {
 namespace {
@@ -255,7 +257,54 @@ TEST_F(StudyCli, ExportStreamsInConstantMemoryAndFilters) {
         << read_file(dir_ / "err");
     EXPECT_FALSE(fs::exists(folder("bad.csv")));
   }
-  EXPECT_EQ(StudyDatabase::open(folder("s1")).run_keys().size(), 300000u);
+  long keys = 0;
+  StudyDatabase::open(folder("s1")).for_each_run_key([&keys](const study::RowKey&) { ++keys; });
+  EXPECT_EQ(keys, 300000);
+}
+
+TEST_F(StudyCli, ResumeReadsThePresentRowsInSmallMemory) {
+  // Two complete studies of 30,000 and 300,000 runs, their rows written here (the first run
+  // copied with each run's own index, start and hash) rather than simulated: resuming them
+  // runs nothing, and reads the key of every row present to mark it in a bit. The peaks
+  // differ by no more than the allocator's noise (1 MiB for 270,000 more rows; keeping every
+  // key and task in memory, as resume once did, took about 100 bytes a row: 25 MiB more).
+  long peak[2] = {};
+  // 300 speeds and 100 or 1,000 pushes: axes this short take no memory to speak of.
+  const char* pushes[2] = {"0:0.099:0.001", "0:0.999:0.001"};
+  for (int k = 0; k < 2; ++k) {
+    const std::string name = "r" + std::to_string(k);
+    const std::string text = concat({R"({"bicycle": "benchmark", "grid": {"speed": "0.5:3.49:0.01", "lean_rate": ")",
+                                     pushes[k], R"("}, "max_duration": 0.05})"});
+    write(name + ".json", text);
+    const study::StudyDescription description = study::parse_study_description(text, name + ".json", dir_);
+    ASSERT_EQ(description.run_count(), k == 0 ? 30000 : 300000);
+    {
+      StudyDatabase database = StudyDatabase::create(folder(name), study::study_identity(description));
+      const study::RunRecord first = study::simulate_run(description, 0);
+      std::vector<study::RunRecord> batch;
+      for (long run = 0; run < description.run_count(); ++run) {
+        study::RunRecord& record = batch.emplace_back(first);
+        const study::RunStart start = study::run_start(description, run);
+        record.run = run;
+        record.start = start.initial;
+        record.hash = study::run_hash(description, start);
+        if (batch.size() == 10000 || run + 1 == description.run_count()) {
+          database.insert(batch, {});
+          batch.clear();
+        }
+      }
+    }
+    const auto [status, kib] =
+        run_measuring_memory(concat({"exec ", WHIPPLE_EXECUTABLE, " study ", (dir_ / (name + ".json")).string(),
+                                     " --resume --no-plot --output ", folder(name), " >", folder(name + ".out")}));
+    ASSERT_EQ(status, 0) << read_file(folder(name + ".out"));
+    EXPECT_NE(read_file(folder(name + ".out")).find("0 rows in"), std::string::npos)
+        << read_file(folder(name + ".out"));
+    peak[k] = kib;
+  }
+  if (kPeakMemoryMeasures) {
+    EXPECT_LT(peak[1] - peak[0], 1024) << peak[0] << " KiB, " << peak[1] << " KiB";
+  }
 }
 
 TEST_F(StudyCli, RefusalsExitWithStatusTwoAndOneLine) {

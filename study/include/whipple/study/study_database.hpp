@@ -107,10 +107,12 @@ class StudyDatabase {
   /// @throws StudyDatabaseError as runs().
   long row_counts(std::array<long, kOutcomeCount>& outcomes, long& boundaries) const;
 
-  /// The keys of the run rows present, ordered by run index (without reading whole rows).
-  std::vector<RowKey> run_keys() const;
-  /// The keys of the boundary rows present, ordered by task index.
-  std::vector<RowKey> boundary_keys() const;
+  /// The key of each run row present, ordered by run index, read one at a time from a cursor
+  /// (without reading whole rows; constant memory whatever the study's size).
+  /// @throws StudyDatabaseError as runs().
+  void for_each_run_key(const std::function<void(const RowKey&)>& visit) const;
+  /// The key of each boundary row present, ordered by task index, as for_each_run_key.
+  void for_each_boundary_key(const std::function<void(const RowKey&)>& visit) const;
 
  private:
   struct Connection;  // the sqlite3 handle, closed by its destructor
