@@ -89,7 +89,10 @@ std::from_chars_result parse_double(const char* first, const char* last, double&
   const double parsed = std::strtod(token.c_str(), &stop);
   if (stop == token.c_str()) return {first, std::errc::invalid_argument};
   const char* const end = first + (stop - token.c_str());
-  if (errno == ERANGE) return {end, std::errc::result_out_of_range};
+  // Out of range only if no double holds it (zero or infinity): strtod also sets ERANGE for a
+  // result that is subnormal (musl, emscripten's C library, does), which from_chars reads as
+  // any other double.
+  if (errno == ERANGE && (parsed == 0.0 || std::isinf(parsed))) return {end, std::errc::result_out_of_range};
   value = parsed;
   return {end, std::errc{}};
 }
