@@ -4,7 +4,8 @@
 # the Ceres solver), integrators (DOP853 only) and simulation (without the IDA driver), and the
 # animation pages' data and the JSON documents of output/ that do not need validation/, turns/
 # or uncertainty/; then the
-# module of the explorer page (wasm/) and its tests under node.
+# module of the explorer page (wasm/) and its tests under node, and the fast label's GoogleTest
+# programs that need nothing else (tests/wasm), also under node.
 if(NOT EMSCRIPTEN)
   message(FATAL_ERROR "WHIPPLE_WASM needs emscripten's em++: configure with emcmake cmake -DWHIPPLE_WASM=ON")
 endif()
@@ -34,6 +35,6 @@ endforeach()
 enable_testing()
 include(GNUInstallDirs)
 include(cmake/WhippleLibrary.cmake)
-foreach(folder common core linear nonlinear integrators simulation animation output wasm)
+foreach(folder common core linear nonlinear integrators simulation animation output wasm tests/wasm)
   add_subdirectory(${folder})
 endforeach()
