@@ -63,7 +63,9 @@ std::string shortest_text(double value) {
   if (exponent < 0) {
     fixed = "0." + std::string(static_cast<std::size_t>(-exponent - 1), '0') + digits;
   } else if (static_cast<std::size_t>(exponent) + 1 >= digits.size()) {
-    fixed = digits + std::string(static_cast<std::size_t>(exponent) + 1 - digits.size(), '0');
+    // An integer: of its texts with the fewest characters, the exact one (to_chars takes the one
+    // nearest the value), "123456789012345683968" rather than the digits padded with zeros.
+    fixed = printf_text("%.*f", 0, std::abs(value));
   } else {
     fixed = digits.substr(0, static_cast<std::size_t>(exponent) + 1) + "." +
             digits.substr(static_cast<std::size_t>(exponent) + 1);

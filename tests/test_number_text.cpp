@@ -40,8 +40,10 @@ TEST(NumberText, ShortestFormChoosesTheShorterOfFixedAndScientific) {
   EXPECT_EQ(format_short(9007199254740992.0), "9007199254740992");  // 2^53: 16 digits, fixed shorter
   EXPECT_EQ(format_short(1e16), "1e+16");
   EXPECT_EQ(format_short(1e22), "1e+22");
-  // 21 digits fixed against 22 scientific: fixed, with zeros past the 17 significant digits.
-  EXPECT_EQ(format_short(123456789012345680000.0), "123456789012345680000");
+  // 21 digits fixed against 22 scientific: fixed, and of the fixed texts of 21 digits that read
+  // back as the value, the one nearest it, the exact integer (not the 17 digits padded with zeros).
+  EXPECT_EQ(format_short(123456789012345680000.0), "123456789012345683968");
+  EXPECT_EQ(format_short(1e17 + 16), "100000000000000016");
   EXPECT_EQ(format_short(0.001), "0.001");  // a tie (5 characters each): fixed
   EXPECT_EQ(format_short(0.0001), "1e-04");
   EXPECT_EQ(format_short(1e-7), "1e-07");
