@@ -63,7 +63,9 @@ std::string shortest_text(double value) {
   if (exponent < 0) {
     fixed = "0." + std::string(static_cast<std::size_t>(-exponent - 1), '0') + digits;
   } else if (static_cast<std::size_t>(exponent) + 1 >= digits.size()) {
-    fixed = digits + std::string(static_cast<std::size_t>(exponent) + 1 - digits.size(), '0');
+    // An integer: of its texts with the fewest characters, the exact one (to_chars takes the one
+    // nearest the value), "123456789012345683968" rather than the digits padded with zeros.
+    fixed = printf_text("%.*f", 0, std::abs(value));
   } else {
     fixed = digits.substr(0, static_cast<std::size_t>(exponent) + 1) + "." +
             digits.substr(static_cast<std::size_t>(exponent) + 1);
@@ -89,7 +91,10 @@ std::from_chars_result parse_double(const char* first, const char* last, double&
   const double parsed = std::strtod(token.c_str(), &stop);
   if (stop == token.c_str()) return {first, std::errc::invalid_argument};
   const char* const end = first + (stop - token.c_str());
-  if (errno == ERANGE) return {end, std::errc::result_out_of_range};
+  // Out of range only if no double holds it (zero or infinity): strtod also sets ERANGE for a
+  // result that is subnormal (musl, emscripten's C library, does), which from_chars reads as
+  // any other double.
+  if (errno == ERANGE && (parsed == 0.0 || std::isinf(parsed))) return {end, std::errc::result_out_of_range};
   value = parsed;
   return {end, std::errc{}};
 }
