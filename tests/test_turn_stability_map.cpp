@@ -1,12 +1,15 @@
 // The stability map of the turns that continue upright (stability_map.hpp): its boundaries
 // end on lean 0 at Table 2's v_w and v_c, are zeros of an eigenvalue's real part, separate
 // stable from unstable grid points, and bound the largest stable lean; the same with the
-// torque and with the speed held.
+// torque and with the speed held. On a bicycle with two oscillatory modes, the hopf-hopf
+// meeting point.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <complex>
+#include <filesystem>
 #include <vector>
 
 #include "nonlinear_bicycles.hpp"
@@ -216,6 +219,75 @@ TEST_P(StabilityMapTest, ResultsDoNotMoveWhenTheStepsAreHalved) {
     EXPECT_NEAR(fine.meeting_points[k].point.phi, coarse.meeting_points[k].point.phi, 1e-8);
   }
 }
+
+// A benchmark bicycle changed so that two oscillatory modes cross the imaginary axis together
+// (tests/data/hopf_hopf_bicycle.txt): its map has a hopf-hopf meeting point, which the
+// benchmark bicycle's maps have not (docs/turns.md). A small grid around it, for both held
+// quantities (at 3.376 m/s, 0.0764 rad with the torque held, 3.604 m/s, 0.1254 rad with the
+// speed held).
+class HopfHopfStabilityMapTest : public ::testing::TestWithParam<HeldQuantity> {
+ protected:
+  static const WhippleModel& model() {
+    static const WhippleModel two_pairs_model(
+        load_bicycle((std::filesystem::path(WHIPPLE_TEST_DATA_DIR) / "hopf_hopf_bicycle.txt").string()).values);
+    return two_pairs_model;
+  }
+  static StabilityMapOptions grid(HeldQuantity held) {
+    StabilityMapOptions options;
+    options.held = held;
+    options.speed = {3.0, 4.0, 0.25};
+    options.lean = {0.0, 0.15, 0.05};
+    return options;
+  }
+  /// The map's hopf-hopf meeting point (none: nullptr), and that it is the only one.
+  static const MeetingPoint* hopf_hopf(const StabilityMap& m) {
+    const MeetingPoint* found = nullptr;
+    for (const MeetingPoint& meeting : m.meeting_points) {
+      if (meeting.kind != "hopf-hopf") continue;
+      EXPECT_EQ(found, nullptr) << "a second hopf-hopf meeting point";
+      found = &meeting;
+    }
+    return found;
+  }
+};
+
+TEST_P(HopfHopfStabilityMapTest, BothComplexPairsLieOnTheImaginaryAxis) {
+  const StabilityMap m = stability_map(model(), grid(GetParam()));
+  const MeetingPoint* meeting = hopf_hopf(m);
+  ASSERT_NE(meeting, nullptr);
+  const HeldEigenvalues& h = meeting->point.held;
+  const double scale = h.scale();
+  for (const std::complex<double>& lambda : h.eigenvalues) {
+    // Two complex pairs, none near a real root: every imaginary part is a sizeable part of
+    // the scale (the two pairs' frequencies are 0.93 and 3.81 1/s with the torque held, 0.67 and
+    // 4.20 1/s with the speed held).
+    EXPECT_GT(std::abs(lambda.imag()) / scale, 0.1);
+    // Newton's zero of both pairs' real parts (converged to 1e-11 cells, boundary_tracing.cpp),
+    // simple eigenvalues evaluated to rounding (1e-14 of the scale or so): far below 1e-9, the
+    // bound of every boundary point.
+    EXPECT_LT(std::abs(lambda.real()) / scale, 1e-9);
+  }
+}
+
+// As for the benchmark bicycle's meeting points: halving the grid's steps and the boundary's
+// step moves the hopf-hopf point, a Newton's zero converged to 1e-11 cells, by less than 1e-8
+// rad and m/s.
+TEST_P(HopfHopfStabilityMapTest, ThePointDoesNotMoveWhenTheStepsAreHalved) {
+  StabilityMapOptions options = grid(GetParam());
+  const StabilityMap coarse = stability_map(model(), options);
+  options.speed.step /= 2.0;
+  options.lean.step /= 2.0;
+  options.boundary_step /= 2.0;
+  const StabilityMap fine = stability_map(model(), options);
+  const MeetingPoint *a = hopf_hopf(coarse), *b = hopf_hopf(fine);
+  ASSERT_TRUE(a != nullptr && b != nullptr);
+  EXPECT_NEAR(b->point.v, a->point.v, 1e-8);
+  EXPECT_NEAR(b->point.phi, a->point.phi, 1e-8);
+}
+
+INSTANTIATE_TEST_SUITE_P(Held, HopfHopfStabilityMapTest,
+                         ::testing::Values(HeldQuantity::steer_torque, HeldQuantity::speed),
+                         [](const auto& info) { return info.param == HeldQuantity::speed ? "speed" : "torque"; });
 
 INSTANTIATE_TEST_SUITE_P(Held, StabilityMapTest, ::testing::Values(HeldQuantity::steer_torque, HeldQuantity::speed),
                          [](const auto& info) { return info.param == HeldQuantity::speed ? "speed" : "torque"; });
