@@ -17,8 +17,8 @@ def pycon_blocks(text):
 
 def test_the_tour_of_docs_python_md_prints_what_it_shows(monkeypatch, tmp_path, capsys):
     monkeypatch.chdir(tmp_path)  # the tour writes an animation page into the working folder
-    session = "\n".join(pycon_blocks(DOCS.read_text()))
-    test = doctest.DocTestParser().get_doctest(session, {}, "docs/python.md", str(DOCS), 0)
+    tour = "\n".join(pycon_blocks(DOCS.read_text()))
+    test = doctest.DocTestParser().get_doctest(tour, {}, "docs/python.md", str(DOCS), 0)
     report = []
     runner = doctest.DocTestRunner(optionflags=doctest.NORMALIZE_WHITESPACE)
     failed, tried = runner.run(test, out=report.append)
