@@ -7,13 +7,12 @@
 namespace whipple {
 
 template <class T>
-TreeState<T> tree_geometry(const WhippleModel& model, const Vector8<T>& q, const LeanSteerRotations<T>& joints) {
-  TreeState<T> s;
+void tree_geometry(const WhippleModel& model, const Vector8<T>& q, const LeanSteerRotations<T>& joints,
+                   TreeState<T>& s) {
   s.pose = tree_pose(model, q, joints);
   s.Jw = angular_jacobians(s.pose);
   s.front = front_contact_direction(s.pose.n_F);
   s.p_CF = front_contact_point(model, s.pose, s.front);
-  return s;
 }
 
 template <class T>

@@ -74,8 +74,9 @@ bool update_partition(const ConstraintJacobian<double>& G, SpeedPartition& parti
   return true;
 }
 
-AllowedMotions::AllowedMotions(const ConstraintJacobian<double>& G, const SpeedPartition& partition)
-    : partition_(partition), regular_(true) {
+void AllowedMotions::factor(const ConstraintJacobian<double>& G, const SpeedPartition& partition) {
+  partition_ = partition;
+  regular_ = true;
   // Gaussian elimination with partial pivoting, written out for the fixed 5 x 5 block and
   // carried along the three columns -G_I of the independent rates, so that N's dependent
   // rows need only the back substitution: the explicit integrator factors it at every

@@ -9,9 +9,9 @@ void state_from_independent(const WhippleModel& model, const Vector8<double>& q,
   s.q = q;
   const LeanSteerRotations<double> joints = lean_steer_rotations(model, q[kPhi], q[kDelta]);
   s.q[kThetaB] = solve_pitch_from(model, joints, q[kPhi], q[kDelta], q[kThetaB]);  // Phi(q) = 0
-  s.tree = tree_geometry(model, s.q, joints);
+  tree_geometry(model, s.q, joints, s.tree);  // in place: no copy of the tree state
   s.G = constraint_jacobian(s.tree);
-  s.motions = AllowedMotions(s.G, partition);
+  s.motions.factor(s.G, partition);
   if (!s.motions.regular()) throw NoConfigurationError("the rate split's dependent block of G is singular");
   s.u = s.motions.N() * u_I;  // G u = 0
   s.tree.motion = tree_motion(s.tree.pose, s.u);

@@ -57,12 +57,23 @@ struct TreeState {
   Vector3<T> p_CF;                 ///< front geometric contact point
 };
 
-/// The part of a tree state that depends on q alone; `motion` is left unset until
-/// tree_motion(s.pose, u) sets it. The bodies' velocities come from the tree's recursion
-/// (body_velocities), so no sum but the assembled M and f needs the 3 x 8 mass-centre
-/// Jacobians (mass_centre_jacobians below).
+/// The part of a tree state that depends on q alone, into `s` in place (its `motion` left as
+/// it was until tree_motion(s.pose, u) sets it): a tree state is some 1,600 bytes, and the
+/// explicit path's right-hand side builds one where it keeps it at every evaluation
+/// (docs/performance.md, "What the right-hand side costs"). The bodies' velocities come from
+/// the tree's recursion (body_velocities), so no sum but the assembled M and f needs the 3 x 8
+/// mass-centre Jacobians (mass_centre_jacobians below).
 template <class T>
-TreeState<T> tree_geometry(const WhippleModel& model, const Vector8<T>& q, const LeanSteerRotations<T>& joints);
+void tree_geometry(const WhippleModel& model, const Vector8<T>& q, const LeanSteerRotations<T>& joints,
+                   TreeState<T>& s);
+
+/// The same as a new tree state, `motion` unset.
+template <class T>
+TreeState<T> tree_geometry(const WhippleModel& model, const Vector8<T>& q, const LeanSteerRotations<T>& joints) {
+  TreeState<T> s;
+  tree_geometry(model, q, joints, s);
+  return s;
+}
 
 template <class T>
 TreeState<T> tree_geometry(const WhippleModel& model, const Vector8<T>& q) {
@@ -213,13 +224,14 @@ ContactForces<T> contact_forces(const WhippleModel& model, const Vector8<T>& q, 
   return contact_forces(model, tree_state(model, q, u), u_dot, lambda);
 }
 
-#define WHIPPLE_DYNAMICS_INSTANTIATIONS(prefix, T)                                                                  \
-  prefix template TreeState<T> tree_geometry(const WhippleModel&, const Vector8<T>&, const LeanSteerRotations<T>&); \
-  prefix template std::array<Jacobian3x8<T>, 4> mass_centre_jacobians(const TreeState<T>&);                         \
-  prefix template DynamicsTerms<T> dynamics_terms(const WhippleModel&, const TreeState<T>&,                         \
-                                                  const GeneralizedInputs<T>&);                                     \
-  prefix template Energy<T> energy(const WhippleModel&, const TreeState<T>&, const Vector8<T>&);                    \
-  prefix template ContactForces<T> contact_forces(const WhippleModel&, const TreeState<T>&, const Vector8<T>&,      \
+#define WHIPPLE_DYNAMICS_INSTANTIATIONS(prefix, T)                                                             \
+  prefix template void tree_geometry(const WhippleModel&, const Vector8<T>&, const LeanSteerRotations<T>&,     \
+                                     TreeState<T>&);                                                           \
+  prefix template std::array<Jacobian3x8<T>, 4> mass_centre_jacobians(const TreeState<T>&);                    \
+  prefix template DynamicsTerms<T> dynamics_terms(const WhippleModel&, const TreeState<T>&,                    \
+                                                  const GeneralizedInputs<T>&);                                \
+  prefix template Energy<T> energy(const WhippleModel&, const TreeState<T>&, const Vector8<T>&);               \
+  prefix template ContactForces<T> contact_forces(const WhippleModel&, const TreeState<T>&, const Vector8<T>&, \
                                                   const ConstraintVector<T>&);
 WHIPPLE_FOR_EACH_SCALAR(WHIPPLE_DYNAMICS_INSTANTIATIONS, extern)
 

@@ -47,7 +47,10 @@ class AllowedMotions {
  public:
   /// None: regular() is false until one is assigned.
   AllowedMotions() = default;
-  AllowedMotions(const ConstraintJacobian<double>& G, const SpeedPartition& partition);
+  AllowedMotions(const ConstraintJacobian<double>& G, const SpeedPartition& partition) { factor(G, partition); }
+  /// The motions of G and `partition` in place of these (no copy of the factors: the explicit
+  /// path's right-hand side factors at every evaluation into the state it keeps).
+  void factor(const ConstraintJacobian<double>& G, const SpeedPartition& partition);
   /// Whether G_D is regular (no zero pivot); N and a_0 are NaN otherwise.
   bool regular() const { return regular_; }
   const SpeedPartition& partition() const { return partition_; }
