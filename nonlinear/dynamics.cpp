@@ -9,8 +9,8 @@ namespace whipple {
 template <class T>
 void tree_geometry(const WhippleModel& model, const Vector8<T>& q, const LeanSteerRotations<T>& joints,
                    TreeState<T>& s) {
-  s.pose = tree_pose(model, q, joints);
-  s.Jw = angular_jacobians(s.pose);
+  tree_pose(model, q, joints, s.pose);
+  angular_jacobians(s.pose, s.Jw);
   s.front = front_contact_direction(s.pose.n_F);
   s.p_CF = front_contact_point(model, s.pose, s.front);
 }
@@ -49,19 +49,19 @@ DynamicsTerms<T> dynamics_terms(const WhippleModel& model, const TreeState<T>& s
 
 TreeLoads tree_loads(const WhippleModel& model, const TreeState<double>& s) {
   const std::array<detail::BodyView<double>, 4> bodies = detail::body_views(model, s);
-  TreeLoads loads;
-  for (std::size_t b = 0; b < bodies.size(); ++b) loads[b] = detail::body_loads(bodies[b], model.geometry().g);
-  return loads;
+  const double g = model.geometry().g;
+  return {detail::body_loads(bodies[0], g), detail::body_loads(bodies[1], g), detail::body_loads(bodies[2], g),
+          detail::body_loads(bodies[3], g)};  // each built in its place, not copied
 }
 
 KaneTerms kane_terms(const WhippleModel& model, const TreeState<double>& s, const TreeLoads& loads,
                      const Eigen::Matrix<double, kCoordinateCount, 3>& N, const Vector8<double>& a_0,
                      const GeneralizedInputs<double>& tau) {
   // The bodies' velocities for each allowed motion N e_j (Jv N, Jw N column by column) and
-  // for a_0 (Jv a_0, Jw a_0), by the tree's recursion.
-  std::array<BodyVelocities<double>, 4> motion;
-  for (int j = 0; j < 3; ++j) motion[j] = body_velocities(s.pose, Vector8<double>(N.col(j)));
-  motion[3] = body_velocities(s.pose, a_0);
+  // for a_0 (Jv a_0, Jw a_0), by the tree's recursion; each built in its place in the array.
+  const std::array<BodyVelocities<double>, 4> motion{
+      body_velocities(s.pose, Vector8<double>(N.col(0))), body_velocities(s.pose, Vector8<double>(N.col(1))),
+      body_velocities(s.pose, Vector8<double>(N.col(2))), body_velocities(s.pose, a_0)};
   KaneTerms k{Eigen::Matrix3d::Zero(), Eigen::Vector3d::Zero()};
   const std::array<detail::BodyView<double>, 4> bodies = detail::body_views(model, s);
   for (std::size_t b = 0; b < bodies.size(); ++b) {

@@ -15,11 +15,10 @@ LeanSteerRotations<T> lean_steer_rotations(const WhippleModel& model, const T& p
 }
 
 template <class T>
-TreePose<T> tree_pose(const WhippleModel& model, const Vector8<T>& q, const LeanSteerRotations<T>& joints) {
+void tree_pose(const WhippleModel& model, const Vector8<T>& q, const LeanSteerRotations<T>& joints, TreePose<T>& pose) {
   using std::cos;
   using std::sin;
   const ModelGeometry& g = model.geometry();
-  TreePose<T> pose;
   const T c_psi = cos(q[kPsi]), s_psi = sin(q[kPsi]);
   const Matrix3<T> R_NL = rotation_z_times(c_psi, s_psi, joints.R_YL);
   pose.R_NB = times_rotation_y(R_NL, T(cos(q[kThetaB])), T(sin(q[kThetaB])));
@@ -35,12 +34,10 @@ TreePose<T> tree_pose(const WhippleModel& model, const Vector8<T>& q, const Lean
   pose.p_S = pose.p_Ro + pose.R_NB * g.p_RoS_B.template cast<T>();
   pose.p_Ho = pose.p_S + pose.R_NH * g.p_SHo_H.template cast<T>();
   pose.p_Fo = pose.p_S + pose.R_NH * g.p_SFo_H.template cast<T>();
-  return pose;
 }
 
 template <class T>
-AngularJacobians<T> angular_jacobians(const TreePose<T>& pose) {
-  AngularJacobians<T> J;
+void angular_jacobians(const TreePose<T>& pose, AngularJacobians<T>& J) {
   J.B.setZero();
   J.B.col(kPsi) << T(0.0), T(0.0), T(1.0);
   J.B.col(kPhi) = pose.x_Y;
@@ -51,7 +48,6 @@ AngularJacobians<T> angular_jacobians(const TreePose<T>& pose) {
   J.H.col(kDelta) = pose.e_N;
   J.F = J.H;
   J.F.col(kThetaF) = pose.n_F;
-  return J;
 }
 
 template <class T>

@@ -56,9 +56,18 @@ struct LeanSteerRotations {
 template <class T>
 LeanSteerRotations<T> lean_steer_rotations(const WhippleModel& model, const T& phi, const T& delta);
 
-/// The tree's poses at q (section 3(b)), with the rotations of q's lean and steer.
+/// The tree's poses at q (section 3(b)), with the rotations of q's lean and steer, into `pose`
+/// in place (a tree state built where it is kept: tree_geometry in dynamics.hpp).
 template <class T>
-TreePose<T> tree_pose(const WhippleModel& model, const Vector8<T>& q, const LeanSteerRotations<T>& joints);
+void tree_pose(const WhippleModel& model, const Vector8<T>& q, const LeanSteerRotations<T>& joints, TreePose<T>& pose);
+
+/// The same as new poses.
+template <class T>
+TreePose<T> tree_pose(const WhippleModel& model, const Vector8<T>& q, const LeanSteerRotations<T>& joints) {
+  TreePose<T> pose;
+  tree_pose(model, q, joints, pose);
+  return pose;
+}
 
 /// The tree's poses at q.
 template <class T>
@@ -77,7 +86,15 @@ struct AngularJacobians {
 };
 
 template <class T>
-AngularJacobians<T> angular_jacobians(const TreePose<T>& pose);
+void angular_jacobians(const TreePose<T>& pose, AngularJacobians<T>& J);
+
+/// The same as new Jacobians.
+template <class T>
+AngularJacobians<T> angular_jacobians(const TreePose<T>& pose) {
+  AngularJacobians<T> J;
+  angular_jacobians(pose, J);
+  return J;
+}
 
 /// Velocity Jacobian of the material point at p of a body with angular Jacobian Jw: the
 /// translations x_P, y_P move it along N x, N y; each rotation k moves it by
@@ -125,13 +142,13 @@ struct BodyWrenches {
 template <class T>
 Vector8<T> generalized_forces(const TreePose<T>& pose, const BodyWrenches<T>& w);
 
-#define WHIPPLE_KINEMATICS_INSTANTIATIONS(prefix, T)                                                           \
-  prefix template LeanSteerRotations<T> lean_steer_rotations(const WhippleModel&, const T&, const T&);         \
-  prefix template TreePose<T> tree_pose(const WhippleModel&, const Vector8<T>&, const LeanSteerRotations<T>&); \
-  prefix template AngularJacobians<T> angular_jacobians(const TreePose<T>&);                                   \
-  prefix template Jacobian3x8<T> point_jacobian(const Jacobian3x8<T>&, const TreePose<T>&, const Vector3<T>&); \
-  prefix template TreeMotion<T> tree_motion(const TreePose<T>&, const Vector8<T>&);                            \
-  prefix template BodyVelocities<T> body_velocities(const TreePose<T>&, const Vector8<T>&);                    \
+#define WHIPPLE_KINEMATICS_INSTANTIATIONS(prefix, T)                                                                  \
+  prefix template LeanSteerRotations<T> lean_steer_rotations(const WhippleModel&, const T&, const T&);                \
+  prefix template void tree_pose(const WhippleModel&, const Vector8<T>&, const LeanSteerRotations<T>&, TreePose<T>&); \
+  prefix template void angular_jacobians(const TreePose<T>&, AngularJacobians<T>&);                                   \
+  prefix template Jacobian3x8<T> point_jacobian(const Jacobian3x8<T>&, const TreePose<T>&, const Vector3<T>&);        \
+  prefix template TreeMotion<T> tree_motion(const TreePose<T>&, const Vector8<T>&);                                   \
+  prefix template BodyVelocities<T> body_velocities(const TreePose<T>&, const Vector8<T>&);                           \
   prefix template Vector8<T> generalized_forces(const TreePose<T>&, const BodyWrenches<T>&);
 WHIPPLE_FOR_EACH_SCALAR(WHIPPLE_KINEMATICS_INSTANTIATIONS, extern)
 
