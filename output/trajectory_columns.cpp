@@ -19,26 +19,28 @@ std::vector<TrajectoryColumn> make_columns() {
     columns.push_back({std::string(kCoordinateNames[i]), kCoordinateUnits[i], [](S s, int k) { return s.q[k]; }, i});
   for (int i = 0; i < kCoordinateCount; ++i)
     columns.push_back({std::string(kCoordinateNames[i]) + "_dot", kRateUnits[i], [](S s, int k) { return s.u[k]; }, i});
-  const std::tuple<const char*, const char*, double (*)(S, int)> scalars[] = {
-      {"v", "m/s", [](S s, int) { return s.v; }},
-      {"phi_ddot", "rad/s^2", [](S s, int) { return s.phi_ddot; }},
-      {"delta_ddot", "rad/s^2", [](S s, int) { return s.delta_ddot; }},
-      {"rear_longitudinal", "N", [](S s, int) { return s.contact.rear.longitudinal; }},
-      {"rear_lateral", "N", [](S s, int) { return s.contact.rear.lateral; }},
-      {"rear_normal", "N", [](S s, int) { return s.contact.rear.normal; }},
-      {"front_longitudinal", "N", [](S s, int) { return s.contact.front.longitudinal; }},
-      {"front_lateral", "N", [](S s, int) { return s.contact.front.lateral; }},
-      {"front_normal", "N", [](S s, int) { return s.contact.front.normal; }},
-      {"kinetic_energy", "J", [](S s, int) { return s.kinetic; }},
-      {"potential_energy", "J", [](S s, int) { return s.potential; }},
-      {"total_energy", "J", [](S s, int) { return s.total; }},
-      {"holonomic_residual", "m", [](S s, int) { return s.holonomic_residual; }},
-      {"nonholonomic_residual", "m/s", [](S s, int) { return s.nonholonomic_residual; }},
-      {"vertical_velocity_residual", "m/s", [](S s, int) { return s.vertical_velocity_residual; }},
-      {"T_phi", "N m", [](S s, int) { return s.inputs.T_phi; }},
-      {"T_delta", "N m", [](S s, int) { return s.inputs.T_delta; }},
-      {"T_thetaR", "N m", [](S s, int) { return s.inputs.T_thetaR; }}};
-  for (const auto& [name, unit, value] : scalars) columns.push_back({name, unit, value, 0});
+  constexpr SampleContent state = SampleContent::state, energy = SampleContent::energy,
+                          accelerations = SampleContent::accelerations, everything = SampleContent::everything;
+  const std::tuple<const char*, const char*, double (*)(S, int), SampleContent> scalars[] = {
+      {"v", "m/s", [](S s, int) { return s.v; }, state},
+      {"phi_ddot", "rad/s^2", [](S s, int) { return s.phi_ddot; }, accelerations},
+      {"delta_ddot", "rad/s^2", [](S s, int) { return s.delta_ddot; }, accelerations},
+      {"rear_longitudinal", "N", [](S s, int) { return s.contact.rear.longitudinal; }, everything},
+      {"rear_lateral", "N", [](S s, int) { return s.contact.rear.lateral; }, everything},
+      {"rear_normal", "N", [](S s, int) { return s.contact.rear.normal; }, everything},
+      {"front_longitudinal", "N", [](S s, int) { return s.contact.front.longitudinal; }, everything},
+      {"front_lateral", "N", [](S s, int) { return s.contact.front.lateral; }, everything},
+      {"front_normal", "N", [](S s, int) { return s.contact.front.normal; }, everything},
+      {"kinetic_energy", "J", [](S s, int) { return s.kinetic; }, energy},
+      {"potential_energy", "J", [](S s, int) { return s.potential; }, energy},
+      {"total_energy", "J", [](S s, int) { return s.total; }, energy},
+      {"holonomic_residual", "m", [](S s, int) { return s.holonomic_residual; }, energy},
+      {"nonholonomic_residual", "m/s", [](S s, int) { return s.nonholonomic_residual; }, energy},
+      {"vertical_velocity_residual", "m/s", [](S s, int) { return s.vertical_velocity_residual; }, energy},
+      {"T_phi", "N m", [](S s, int) { return s.inputs.T_phi; }, state},
+      {"T_delta", "N m", [](S s, int) { return s.inputs.T_delta; }, state},
+      {"T_thetaR", "N m", [](S s, int) { return s.inputs.T_thetaR; }, state}};
+  for (const auto& [name, unit, value, content] : scalars) columns.push_back({name, unit, value, 0, content});
   return columns;
 }
 
@@ -47,6 +49,13 @@ std::vector<TrajectoryColumn> make_columns() {
 const std::vector<TrajectoryColumn>& trajectory_columns() {
   static const std::vector<TrajectoryColumn> columns = make_columns();
   return columns;
+}
+
+std::vector<TrajectoryColumn> trajectory_columns(SampleContent content) {
+  std::vector<TrajectoryColumn> held;
+  for (const TrajectoryColumn& column : trajectory_columns())
+    if (column.content <= content) held.push_back(column);
+  return held;
 }
 
 std::string trajectory_csv(const Trajectory& trajectory) {

@@ -132,18 +132,60 @@ struct Simulation {
   py::dict units;
   py::dict summary;
   std::size_t samples{};
+  SampleContent content = SampleContent::everything;  ///< what the samples hold (the columns' set)
   /// The run itself and its bicycle, for its animation page (whipple/animation/animation_page.hpp).
   std::shared_ptr<const SimulationResult> run;
   std::string bicycle;
   BicycleParameters parameters;
 };
 
+Simulation make_simulation(const std::string& bicycle, const BicycleParameters& parameters, SampleContent content,
+                           SimulationResult result) {
+  Simulation simulation;
+  simulation.bicycle = bicycle;
+  simulation.parameters = parameters;
+  simulation.samples = result.trajectory.size();
+  simulation.content = content;
+  for (const output::TrajectoryColumn& column : output::trajectory_columns(content)) {
+    py::array_t<double> values(static_cast<py::ssize_t>(result.trajectory.size()));
+    double* out = values.mutable_data();
+    for (const TrajectorySample& sample : result.trajectory) *out++ = column.of(sample);
+    simulation.columns[py::str(column.name)] = values;
+    simulation.units[py::str(column.name)] = column.unit;
+  }
+  simulation.summary = to_python(output::simulation_json(bicycle, result.summary));
+  simulation.run = std::make_shared<const SimulationResult>(std::move(result));
+  return simulation;
+}
+
+/// The run with samples of everything: what its samples omit computed from their states
+/// (complete_sample), bit for bit what a run asking for everything computes. The summary is
+/// the run's own (its drift and residuals measured on the samples it had).
+/// @throws as complete_sample, for a sample whose accelerations or forces do not exist.
+Simulation completed(const Simulation& s) {
+  if (s.content == SampleContent::everything) return s;
+  SimulationResult result = *s.run;
+  const WhippleModel model(s.parameters);
+  for (TrajectorySample& sample : result.trajectory) sample = complete_sample(model, sample);
+  Simulation simulation = make_simulation(s.bicycle, s.parameters, SampleContent::everything, std::move(result));
+  simulation.summary = s.summary;
+  return simulation;
+}
+
+/// The samples' content named `name` (to_string(SampleContent)).
+SampleContent sample_content_named(const std::string& name) {
+  for (SampleContent content :
+       {SampleContent::state, SampleContent::energy, SampleContent::accelerations, SampleContent::everything})
+    if (name == to_string(content)) return content;
+  throw py::value_error("sample_content: '" + name + "' is not one of state, energy, accelerations, everything");
+}
+
 /// The run's page for Jupyter: an iframe whose srcdoc is the whole page, so that its document,
 /// styles and window.whippleViewer stay its own beside the notebook's and other runs' pages
 /// (docs/python.md, "The animation page").
 std::string page_iframe(const Simulation& s) {
   return concat({"<iframe style=\"width: 100%; height: 600px; border: 0\" srcdoc=\"",
-                 html_text(animation::animation_page(s.bicycle, s.parameters, *s.run)), "\"></iframe>"});
+                 html_text(animation::animation_page(s.bicycle, s.parameters, *completed(s).run)), "\"></iframe>"});
 }
 
 /// An entry of the summary for a table cell: a float in its shortest exact text.
@@ -182,23 +224,6 @@ std::string simulation_html(const Simulation& s) {
   return concat({"<div class=\"whipple-simulation\">", summary_html(s), page_iframe(s), "</div>"});
 }
 
-Simulation make_simulation(const ParameterSet& bicycle, SimulationResult result) {
-  Simulation simulation;
-  simulation.bicycle = bicycle.name;
-  simulation.parameters = bicycle.values;
-  simulation.samples = result.trajectory.size();
-  for (const output::TrajectoryColumn& column : output::trajectory_columns()) {
-    py::array_t<double> values(static_cast<py::ssize_t>(result.trajectory.size()));
-    double* out = values.mutable_data();
-    for (const TrajectorySample& sample : result.trajectory) *out++ = column.of(sample);
-    simulation.columns[py::str(column.name)] = values;
-    simulation.units[py::str(column.name)] = column.unit;
-  }
-  simulation.summary = to_python(output::simulation_json(bicycle.name, result.summary));
-  simulation.run = std::make_shared<const SimulationResult>(std::move(result));
-  return simulation;
-}
-
 InputFunction constant_input(double value) {
   return [value](double, const Vector8<double>&, const Vector8<double>&) { return value; };
 }
@@ -207,8 +232,9 @@ Simulation simulate_bicycle(const ParameterSet& bicycle, double speed, double le
                             double steer_rate, double yaw, double duration, double output_step, double fall_limit,
                             const std::string& integrator, double rtol, double atol, long max_steps,
                             std::optional<double> lean_torque, std::optional<double> steer_torque,
-                            const py::object& inputs) {
+                            const py::object& inputs, const std::string& sample_content) {
   SimulationOptions options;
+  options.sample_content = sample_content_named(sample_content);
   options.bicycle = bicycle.values;
   options.initial = {
       .psi = yaw, .phi = lean, .delta = steer, .phi_dot = lean_rate, .delta_dot = steer_rate, .v = speed};
@@ -272,7 +298,7 @@ Simulation simulate_bicycle(const ParameterSet& bicycle, double speed, double le
     throw;
   }
   error->raise();
-  return make_simulation(bicycle, std::move(result));
+  return make_simulation(bicycle.name, bicycle.values, options.sample_content, std::move(result));
 }
 
 }  // namespace
@@ -286,7 +312,9 @@ forces rear_longitudinal ... front_normal, kinetic_energy, potential_energy, tot
 holonomic_residual, nonholonomic_residual, vertical_velocity_residual, T_phi, T_delta,
 T_thetaR. Read one as result["phi"] or result.phi; result.units["phi"] is its unit.
 result.summary is the dict of `whipple simulate --json` (status, message, steps, the initial
-and final samples, energy drift, residuals).)doc")
+and final samples, energy drift, residuals). A run asked for less than everything
+(simulate(sample_content=...)) holds the columns of what it computed; result.complete() gives the
+rest.)doc")
       .def_readonly("columns", &Simulation::columns, "every column by name, in the CSV's order (numpy arrays)")
       .def_readonly("units", &Simulation::units, "the unit of each column")
       .def_readonly("summary", &Simulation::summary, "the summary, as `whipple simulate --json`")
@@ -307,10 +335,17 @@ and final samples, energy drift, residuals).)doc")
            })
       .def("__contains__", [](const Simulation& s, const std::string& name) { return s.columns.contains(name); })
       .def("__len__", [](const Simulation& s) { return s.samples; })
+      .def_property_readonly(
+          "sample_content", [](const Simulation& s) { return to_string(s.content); },
+          "what the samples hold: 'state', 'energy', 'accelerations' or 'everything' (simulate's sample_content)")
+      .def("complete", &completed,
+           "the run with samples of everything: the columns its samples omit computed from their states, bit for "
+           "bit what simulate(sample_content='everything') gives; the summary unchanged. Raises NonlinearModelError or "
+           "NoConfigurationError for a sample whose accelerations or forces do not exist")
       .def(
           "to_html",
           [](const Simulation& s, const std::filesystem::path& path) {
-            animation::write_animation_page(path, s.bicycle, s.parameters, *s.run);
+            animation::write_animation_page(path, s.bicycle, s.parameters, *completed(s).run);
           },
           py::arg("path"),
           "writes the run's animation page to path: the page of `whipple simulate --animation` for the same "
@@ -331,7 +366,7 @@ and final samples, energy drift, residuals).)doc")
         py::arg("duration") = defaults.duration, py::arg("output_step") = defaults.output_step,
         py::arg("fall_limit") = defaults.fall_limit, py::arg("integrator") = "ida", py::arg("rtol") = defaults.rtol,
         py::arg("atol") = defaults.atol, py::arg("max_steps") = defaults.max_steps, py::arg("lean_torque") = py::none(),
-        py::arg("steer_torque") = py::none(), py::arg("inputs") = py::none(),
+        py::arg("steer_torque") = py::none(), py::arg("inputs") = py::none(), py::arg("sample_content") = "everything",
         R"doc(
 A run of the nonlinear bicycle, as `whipple simulate` (defaults: the paper's section 8 run).
 
@@ -356,6 +391,12 @@ inputs       torques against time: a function inputs(t, q, u) -> (T_phi, T_delta
              the rules of `whipple simulate --inputs` (t strictly increasing, the first 0 or less).
              A torque comes from one source: a constant beside a table column of the same
              torque, or beside a function, raises ValueError.
+sample_content  what each output sample computes, each what the one before holds and more:
+             'state' (t, coordinates, rates, v, torques), 'energy' (and the energies and
+             constraint residuals), 'accelerations' (and phi_ddot, delta_ddot), 'everything'
+             (and the contact forces). The columns are those computed; less is faster, and
+             Simulation.complete() gives the rest, bit for bit. With 'state' the summary's
+             energy drift and residuals are NaN (not measured).
 
 Returns a Simulation. A run that fell or failed is a result, not an error (see its status).
 The GIL is released while it runs; Ctrl-C stops it at the next output sample with

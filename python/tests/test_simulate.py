@@ -112,6 +112,55 @@ def test_simulate_defaults_are_the_paper_run():
     assert result.summary["integrator"] == "ida"
 
 
+# The columns each sample content computes beyond the one before it (trajectory.hpp's
+# SampleContent, output/trajectory_columns.cpp).
+ADDED_COLUMNS = {
+    "energy": ["kinetic_energy", "potential_energy", "total_energy", "holonomic_residual",
+               "nonholonomic_residual", "vertical_velocity_residual"],
+    "accelerations": ["phi_ddot", "delta_ddot"],
+    "everything": ["rear_longitudinal", "rear_lateral", "rear_normal", "front_longitudinal",
+                   "front_lateral", "front_normal"],
+}
+
+
+@pytest.mark.parametrize("integrator", ["ida", "erk"])
+@pytest.mark.parametrize("content", ["state", "energy", "accelerations"])
+def test_less_sample_content_holds_its_columns_and_completes_bit_for_bit(integrator, content):
+    # A run that asks for less integrates the same steps (the samples are read from it, never
+    # fed back), so its columns and its completed columns equal everything's bit for bit.
+    full = whipple.simulate(integrator=integrator, duration=2.0)
+    part = whipple.simulate(integrator=integrator, duration=2.0, sample_content=content)
+    assert part.sample_content == content and full.sample_content == "everything"
+    levels = ["state", *ADDED_COLUMNS]
+    omitted = [name for level in levels[levels.index(content) + 1:] for name in ADDED_COLUMNS[level]]
+    assert list(part.columns) == [name for name in full.columns if name not in omitted]
+    for name in part.columns:
+        assert same_bits(part[name], full[name]), name
+    for name in omitted:
+        assert name not in part
+    completed = part.complete()
+    assert completed.sample_content == "everything"
+    assert list(completed.columns) == list(full.columns)
+    for name in full.columns:
+        assert same_bits(completed[name], full[name]), name
+    if content == "state":  # the samples hold no energy: drift and residuals not measured
+        assert math.isnan(part.summary["energy"]["max_relative_drift"])
+    else:
+        assert part.summary["energy"] == full.summary["energy"]
+
+
+def test_a_page_of_less_sample_content_is_the_page_of_everything(tmp_path):
+    # The animation page draws the energy drift: it is made from the completed samples.
+    whipple.simulate(duration=1.0, sample_content="state").to_html(tmp_path / "state.html")
+    whipple.simulate(duration=1.0).to_html(tmp_path / "everything.html")
+    assert (tmp_path / "state.html").read_bytes() == (tmp_path / "everything.html").read_bytes()
+
+
+def test_unknown_sample_content_is_a_value_error():
+    with pytest.raises(ValueError, match="sample_content: 'forces' is not one of state, energy, accelerations, everything"):
+        whipple.simulate(sample_content="forces")
+
+
 def test_simulation_refuses_unknown_columns():
     result = whipple.simulate(duration=0.1)
     with pytest.raises(KeyError):

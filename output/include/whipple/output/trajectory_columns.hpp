@@ -17,6 +17,8 @@ struct TrajectoryColumn {
   std::string unit;  ///< "s", "rad", "N", ...
   double (*value)(const TrajectorySample&, int index);
   int index;  ///< the coordinate of a coordinate's or rate's column
+  /// The least sample content that computes it (a sample of less holds 0 there).
+  SampleContent content = SampleContent::state;
 
   /// The column's value in `sample`.
   double of(const TrajectorySample& sample) const { return value(sample, index); }
@@ -26,6 +28,9 @@ struct TrajectoryColumn {
 
 /// Every column, in order.
 const std::vector<TrajectoryColumn>& trajectory_columns();
+
+/// The columns that samples of `content` hold, in order.
+std::vector<TrajectoryColumn> trajectory_columns(SampleContent content);
 
 /// The trajectory as CSV: the headers, then a row per sample, 17 significant digits.
 std::string trajectory_csv(const Trajectory& trajectory);
