@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "secant_root.hpp"
 #include "sign_change.hpp"
 
 namespace whipple {
@@ -93,27 +94,20 @@ std::optional<BoundaryTracer::Solved> BoundaryTracer::on_line(BoundaryKind kind,
   const Plane p0{start.x + r * n.x, start.y + r * n.y};
   const auto point = [&](double sigma) { return Plane{p0.x + sigma * d.x, p0.y + sigma * d.y}; };
   double delta = delta_guess;
+  std::optional<BranchTurn> last;  // at the sigma last evaluated
   const auto F = [&](double sigma) {
-    const std::optional<BranchTurn> b = turn_at(point(sigma), delta);
-    if (!b) return std::nan("");
-    delta = b->turn.delta;
-    return crossing(kind, b->held);
+    last = turn_at(point(sigma), delta);
+    if (!last) return std::nan("");
+    delta = last->turn.delta;
+    return crossing(kind, last->held);
   };
-  double sigma_prev = 0.0, f_prev = F(0.0), sigma = kGradientStep;
-  if (std::isnan(f_prev)) return std::nullopt;
-  for (int iteration = 0; iteration < 12; ++iteration) {
-    const double f = F(sigma);
-    if (std::isnan(f) || (f == f_prev && f != 0.0)) return std::nullopt;
-    const double step = f == 0.0 ? 0.0 : -f * (sigma - sigma_prev) / (f - f_prev);
-    sigma_prev = sigma, f_prev = f, sigma += step;
-    if (std::abs(step) < kConverged) {
-      const Plane p = point(sigma);
-      const std::optional<BranchTurn> last = turn_at(p, delta);
-      if (!last) return std::nullopt;
-      return Solved{p, *last, gradient(kind, p, last->turn.delta)};
-    }
-  }
-  return std::nullopt;
+  const double f0 = F(0.0);
+  if (std::isnan(f0)) return std::nullopt;
+  const std::optional<double> sigma = detail::secant_root(
+      F, 0.0, f0, {.first_step = kGradientStep}, [](double step, double) { return std::abs(step) < kConverged; });
+  if (!sigma) return std::nullopt;
+  const Plane p = point(*sigma);
+  return Solved{p, *last, gradient(kind, p, last->turn.delta)};
 }
 
 std::optional<BoundaryTracer::Solved> BoundaryTracer::where_both(Conditions conditions, Plane start,

@@ -10,6 +10,7 @@
 #include <Eigen/SVD>
 
 #include "eigenvalue_order.hpp"
+#include "secant_root.hpp"
 #include "turn_jacobian.hpp"
 #include "whipple/common/check.hpp"
 #include "whipple/linear/brent.hpp"
@@ -32,31 +33,14 @@ std::array<double, N> characteristic_polynomial(const Eigen::Matrix<double, N, N
   return c;
 }
 
-/// The zero of f next to x0 (f0 = f(x0)) by the secant method, the first secant over
-/// kFirstSecant (its slope's rounding, eps |f| / kFirstSecant, far below what the secants
-/// need): converged when a step falls within the rounding of x (2 eps |x|, as Brent's
-/// method's bracket, linear/brent.hpp), f evaluated last at the root returned. nullopt where
-/// it does not converge within kSecantIterations or leaves kSecantReach of x0: the bracket
-/// decides then.
-constexpr double kFirstSecant = 1e-7;  // rad
-constexpr double kSecantReach = 0.05;  // rad, a quarter of the bracket's reach
-constexpr int kSecantIterations = 12;
-template <class F>
-std::optional<double> secant_root(F&& f, double x0, double f0) {
-  constexpr double eps = std::numeric_limits<double>::epsilon();
-  double x_prev = x0, f_prev = f0, x = x0 + kFirstSecant;
-  double fx = f(x);
-  for (int iteration = 0; iteration < kSecantIterations; ++iteration) {
-    if (std::isnan(fx) || fx == f_prev) return std::nullopt;
-    if (fx == 0.0) return x;
-    const double step = fx * (x - x_prev) / (fx - f_prev);
-    x_prev = x, f_prev = fx, x -= step;
-    if (!(std::abs(x - x0) <= kSecantReach)) return std::nullopt;
-    fx = f(x);
-    if (std::abs(step) <= 2.0 * eps * std::abs(x) + std::numeric_limits<double>::min())
-      return std::isnan(fx) ? std::nullopt : std::optional<double>(x);
-  }
-  return std::nullopt;
+/// The steer's secant method (secant_root.hpp): the first secant over 1e-7 rad (its slope's
+/// rounding, eps |f| / 1e-7, far below what the secants need), converged when a step falls
+/// within the rounding of x (2 eps |x|, as Brent's method's bracket, linear/brent.hpp), within
+/// 0.05 rad of the guess (a quarter of the bracket's reach): beyond, the bracket decides.
+constexpr detail::SecantOptions kSteerSecant{.first_step = 1e-7, .reach = 0.05};
+bool steer_converged(double step, double delta) {
+  return std::abs(step) <=
+         2.0 * std::numeric_limits<double>::epsilon() * std::abs(delta) + std::numeric_limits<double>::min();
 }
 
 /// The zero of f nearest x0 (f0 = f(x0) != 0): bracketed by steps growing from 1e-4 to 0.2,
@@ -144,7 +128,8 @@ std::optional<BranchTurn> UprightBranch::at(double v, double phi, double delta_g
   };
   const double f0 = residual(delta_guess);
   if (std::isnan(f0)) return std::nullopt;
-  std::optional<double> delta = f0 == 0.0 ? delta_guess : secant_root(residual, delta_guess, f0);
+  std::optional<double> delta =
+      f0 == 0.0 ? delta_guess : detail::secant_root(residual, delta_guess, f0, kSteerSecant, steer_converged);
   if (!delta) delta = bracketed_root(residual, delta_guess, f0);
   if (!delta) return std::nullopt;
   try {
