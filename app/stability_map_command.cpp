@@ -70,15 +70,23 @@ CsvTable grid_csv(const StabilityMap& map) {
   return table;
 }
 
-/// Every boundary's points (kind 0: hopf, 1: real), the meeting points (kind 2) and the
-/// largest stable lean (kind 3), for the figure.
+/// The figure's code of a meeting point's kind (boundaries_csv).
+double meeting_code(const MeetingPoint& m) {
+  if (m.kind == "hopf-hopf") return 4.0;
+  if (m.kind == "double-zero") return 5.0;
+  return 2.0;  // hopf-real
+}
+
+/// Every boundary's points (kind 0: hopf, 1: real), the meeting points (kind 2: hopf-real,
+/// 4: hopf-hopf, 5: double-zero) and the largest stable lean (kind 3), for the figure.
 CsvTable boundaries_csv(const StabilityMap& map) {
   CsvTable table{{"curve", "kind", "v [m/s]", "phi [rad]"}, {}};
   for (std::size_t k = 0; k < map.boundaries.size(); ++k) {
     const double kind = map.boundaries[k].kind == BoundaryKind::hopf ? 0.0 : 1.0;
     for (const BoundaryPoint& p : map.boundaries[k].points) table.rows.push_back({double(k), kind, p.v, p.phi});
   }
-  for (const MeetingPoint& m : map.meeting_points) table.rows.push_back({-1.0, 2.0, m.point.v, m.point.phi});
+  for (const MeetingPoint& m : map.meeting_points)
+    table.rows.push_back({-1.0, meeting_code(m), m.point.v, m.point.phi});
   if (map.largest_stable_lean)
     table.rows.push_back({-1.0, 3.0, map.largest_stable_lean->v, map.largest_stable_lean->phi});
   return table;

@@ -491,9 +491,14 @@ def turn_stability_map(ax, folder, csv, title):
         rows = curves[curves[:, 0] == curve]
         colour, style, _ = styles[int(rows[0, 1])]
         ax.plot(rows[:, 2], rows[:, 3], ls=style, color=colour, lw=1.8)
-    meetings = curves[curves[:, 1] == 2]
-    if len(meetings):
-        handles.append(ax.plot(meetings[:, 2], meetings[:, 3], "o", color="k", ms=6, label="boundaries meet")[0])
+    meeting_styles = {2: ("o", "k", "hopf-real: a real and a complex crossing meet"),
+                      4: ("D", "tab:purple", "hopf-hopf: two complex pairs cross together"),
+                      5: ("s", "white", "double-zero: a Hopf boundary ends on a real one")}
+    for code, (marker, colour, label) in meeting_styles.items():
+        meetings = curves[curves[:, 1] == code]
+        if len(meetings):
+            handles.append(ax.plot(meetings[:, 2], meetings[:, 3], marker, color=colour, mec="k", ms=6,
+                                   label=label)[0])
     top = curves[curves[:, 1] == 3]
     if len(top):
         handles.append(ax.plot(top[:, 2], top[:, 3], "*", color="gold", mec="k", ms=13,
