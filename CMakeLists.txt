@@ -35,6 +35,18 @@ if(WHIPPLE_SANITIZE)
   target_link_options(whipple_options INTERFACE -fsanitize=address,undefined)
 endif()
 
+# Unity builds, batches of 16 sources, unless the configure sets CMAKE_UNITY_BUILD or
+# CMAKE_UNITY_BUILD_BATCH_SIZE: most sources spend their compile time in the same headers
+# (Eigen, nlohmann-json, GoogleTest, pybind11) and their templates, which a batch parses and
+# instantiates once. So names local to a source (its anonymous namespace) must differ from
+# those of the other sources of its target.
+if(NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+endif()
+if(NOT DEFINED CMAKE_UNITY_BUILD_BATCH_SIZE)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 16)
+endif()
+
 # The WebAssembly build (wasm/, docs/explore.md): a build of its own with em++, of the libraries
 # the explicit run needs and nothing that needs SUNDIALS, SQLite or the Ceres solver.
 if(WHIPPLE_WASM)
@@ -51,18 +63,6 @@ find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
 if(WHIPPLE_MPI)
   find_package(MPI COMPONENTS CXX REQUIRED)
-endif()
-
-# Unity builds, batches of 16 sources, unless the configure sets CMAKE_UNITY_BUILD or
-# CMAKE_UNITY_BUILD_BATCH_SIZE: most sources spend their compile time in the same headers
-# (Eigen, nlohmann-json, GoogleTest, pybind11) and their templates, which a batch parses and
-# instantiates once. So names local to a source (its anonymous namespace) must differ from
-# those of the other sources of its target.
-if(NOT DEFINED CMAKE_UNITY_BUILD)
-  set(CMAKE_UNITY_BUILD ON)
-endif()
-if(NOT DEFINED CMAKE_UNITY_BUILD_BATCH_SIZE)
-  set(CMAKE_UNITY_BUILD_BATCH_SIZE 16)
 endif()
 
 include(GNUInstallDirs)
