@@ -77,9 +77,11 @@ SimulationOptions simulation_options(const SimulateOptions& options, const Bicyc
   if (options.atol) simulation.atol = *options.atol;
   if (options.max_steps) simulation.max_steps = *options.max_steps;
   simulation.integrator = options.integrator == "erk" ? Integrator::erk : Integrator::ida;
-  // The summary needs the samples' energies and residuals; the files print everything.
+  // The summary needs the samples' energies and residuals; the files print every sample and
+  // everything in it.
   const bool files = !options.csv.empty() || !options.animation.empty() || !options.video.path.empty();
   simulation.sample_content = files ? SampleContent::everything : SampleContent::energy;
+  simulation.keep_trajectory = files;
   simulation.T_phi = inputs.T_phi;
   simulation.T_delta = inputs.T_delta;
   simulation.T_thetaR = inputs.T_thetaR;

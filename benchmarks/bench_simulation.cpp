@@ -32,12 +32,19 @@ SampleContent content_of(const benchmark::State& state, int argument) {
   return static_cast<SampleContent>(state.range(argument));
 }
 
+/// The content and trajectory a caller asks for: `simulate` printing its summary alone asks
+/// for energy and keeps the trajectory's ends (app/simulate_command.cpp); the others keep it.
+void ask_as_its_caller(SimulationOptions& options, SampleContent content) {
+  options.sample_content = content;
+  options.keep_trajectory = content != SampleContent::energy;
+}
+
 /// Arguments: integrator, content. `simulate` printing its summary asks for energy (1), with
 /// its files for everything (3).
 void BM_Section8Run(benchmark::State& state) {
   SimulationOptions options;  // the defaults are the section 8 run
   options.integrator = integrator_of(state);
-  options.sample_content = content_of(state, 1);
+  ask_as_its_caller(options, content_of(state, 1));
   state.SetLabel(concat({to_string(options.integrator), " ", to_string(options.sample_content)}));
   long steps = 0;
   for (auto _ : state) {
@@ -68,7 +75,7 @@ void BM_WorkPrecision(benchmark::State& state) {
   options.integrator = integrator_of(state);
   options.rtol = static_cast<double>(state.range(2)) * std::pow(10.0, -static_cast<double>(state.range(1)));
   options.atol = 1e-2 * options.rtol;
-  options.sample_content = content_of(state, 3);
+  ask_as_its_caller(options, content_of(state, 3));
   state.SetLabel(concat({to_string(options.integrator), " ", to_string(options.sample_content)}));
   SimulationSummary summary;
   for (auto _ : state) {

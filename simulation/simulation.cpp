@@ -79,10 +79,29 @@ void record_fall(const std::vector<int>& found, double fall_limit, double t, Sim
   }
 }
 
+namespace {
+/// The summary's energy drift and largest residuals with sample s (not for SampleContent::state,
+/// which computes neither): E(0) is the first sample's energy.
+void add_to_figures(const TrajectorySample& s, double E0, SimulationSummary& summary) {
+  summary.energy.max_relative_drift =
+      std::max(summary.energy.max_relative_drift, std::abs(s.total - E0) / std::abs(E0));
+  summary.max_holonomic_residual = std::max(summary.max_holonomic_residual, s.holonomic_residual);
+  summary.max_nonholonomic_residual =
+      std::max({summary.max_nonholonomic_residual, s.nonholonomic_residual, s.vertical_velocity_residual});
+}
+}  // namespace
+
 void append_sample(const RunSetup& run, double t, const StateOnConstraints& state, SimulationResult& result) {
   try {
-    result.trajectory.push_back(
-        make_sample(run.model, t, state, run.inputs(t, state.q, state.u), run.options.sample_content));
+    Trajectory& trajectory = result.trajectory;
+    TrajectorySample sample =
+        make_sample(run.model, t, state, run.inputs(t, state.q, state.u), run.options.sample_content);
+    if (run.options.sample_content != SampleContent::state)
+      add_to_figures(sample, trajectory.empty() ? sample.total : trajectory.front().total, result.summary);
+    if (!run.options.keep_trajectory && trajectory.size() == 2)
+      trajectory.back() = sample;  // the first and the latest only
+    else
+      trajectory.push_back(sample);
     if (run.options.interrupt && run.options.interrupt() && result.summary.status == SimulationStatus::completed) {
       result.summary.status = SimulationStatus::failed;
       result.summary.interrupted = true;
@@ -189,15 +208,6 @@ SimulationResult simulate(const SimulationOptions& options) {
     if (options.sample_content == SampleContent::state) {
       summary.energy.max_relative_drift = NAN;  // not measured: the samples hold no energy
       summary.max_holonomic_residual = summary.max_nonholonomic_residual = NAN;
-    } else {
-      for (const TrajectorySample& s : trajectory) {
-        summary.energy.max_relative_drift =
-            std::max(summary.energy.max_relative_drift,
-                     std::abs(s.total - summary.energy.initial) / std::abs(summary.energy.initial));
-        summary.max_holonomic_residual = std::max(summary.max_holonomic_residual, s.holonomic_residual);
-        summary.max_nonholonomic_residual =
-            std::max({summary.max_nonholonomic_residual, s.nonholonomic_residual, s.vertical_velocity_residual});
-      }
     }
   }
   if (summary.status == SimulationStatus::completed)

@@ -3,6 +3,7 @@
 // state, bit for bit what a run asking for everything computes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <string>
@@ -91,6 +92,40 @@ TEST_P(SampleContentTest, ASampleLeavesOutWhatItsLevelDoesNotCompute) {
   EXPECT_NE(s.total, 0.0);
   EXPECT_EQ(s.phi_ddot, 0.0);  // the accelerations and contact forces are left zero
   EXPECT_EQ(s.contact.rear.normal, 0.0);
+}
+
+TEST_P(SampleContentTest, ARunKeepingItsEndsOnlyHasTheSummaryOfEverySample) {
+  // The figures are taken as the samples are made: exact equality with the run that keeps
+  // every sample, and with the maxima over its trajectory computed here.
+  for (double speed : {4.6, 1.0}) {  // completes; falls by the front wheel's lift-off
+    SCOPED_TRACE(speed);
+    SimulationOptions options = run_options(GetParam(), SampleContent::energy);
+    options.initial.v = speed;
+    const SimulationResult all = simulate(options);
+    options.keep_trajectory = false;
+    const SimulationResult ends = simulate(options);
+    ASSERT_EQ(ends.trajectory.size(), 2u);
+    expect_same_sample(ends.trajectory.front(), all.trajectory.front());
+    expect_same_sample(ends.trajectory.back(), all.trajectory.back());
+    EXPECT_EQ(ends.summary.status, all.summary.status);
+    EXPECT_EQ(ends.summary.message, all.summary.message);
+    EXPECT_EQ(ends.summary.steps, all.summary.steps);
+    EXPECT_EQ(ends.summary.t_end, all.summary.t_end);
+    expect_same_sample(ends.summary.final, all.summary.final);
+    double drift = 0.0, holonomic = 0.0, nonholonomic = 0.0;
+    const double E0 = all.trajectory.front().total;
+    for (const TrajectorySample& s : all.trajectory) {
+      drift = std::max(drift, std::abs(s.total - E0) / std::abs(E0));
+      holonomic = std::max(holonomic, s.holonomic_residual);
+      nonholonomic = std::max({nonholonomic, s.nonholonomic_residual, s.vertical_velocity_residual});
+    }
+    for (const SimulationResult* run : {&all, &ends}) {
+      EXPECT_EQ(run->summary.energy.max_relative_drift, drift);
+      EXPECT_EQ(run->summary.max_holonomic_residual, holonomic);
+      EXPECT_EQ(run->summary.max_nonholonomic_residual, nonholonomic);
+    }
+    EXPECT_GT(drift, 0.0);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(BothIntegrators, SampleContentTest, ::testing::Values(Integrator::ida, Integrator::erk),
