@@ -107,7 +107,8 @@ void BM_DaeResidual(benchmark::State& state) {
   DaeState s;
   for (auto _ : state) {
     benchmark::DoNotOptimize(s.y);
-    benchmark::DoNotOptimize(dae_residual<double>(s.model, s.y, s.yp, GeneralizedInputs<double>{}, s.partition));
+    DaeResidual residual(s.model);  // afresh: nothing kept from the last evaluation
+    benchmark::DoNotOptimize(residual(s.y, s.yp, GeneralizedInputs<double>{}, s.partition));
   }
 }
 BENCHMARK(BM_DaeResidual);
@@ -117,11 +118,12 @@ void BM_DaeJacobian(benchmark::State& state) {
   Eigen::Matrix<double, dae::kSize, dae::kSize> J;
   for (auto _ : state) {
     benchmark::DoNotOptimize(s.y);
+    DaeResidual residual(s.model);  // afresh, as after a step; kept within the Jacobian as in a run
     central_difference_jacobian(
         [&](double, const double* y, const double* yp, double* r) {
           Eigen::Map<dae::Vector<double>> r_map(r);
-          r_map = dae_residual<double>(s.model, Eigen::Map<const dae::Vector<double>>(y),
-                                       Eigen::Map<const dae::Vector<double>>(yp), {}, s.partition);
+          r_map = residual(Eigen::Map<const dae::Vector<double>>(y), Eigen::Map<const dae::Vector<double>>(yp), {},
+                           s.partition);
         },
         dae::kSize, 0.0, 100.0, s.y.data(), s.yp.data(), J.data());
     benchmark::DoNotOptimize(J);

@@ -22,26 +22,45 @@ std::array<Jacobian3x8<T>, 4> mass_centre_jacobians(const TreeState<T>& s) {
 }
 
 template <class T>
-DynamicsTerms<T> dynamics_terms(const WhippleModel& model, const TreeState<T>& s, const GeneralizedInputs<T>& tau) {
-  const double g = model.geometry().g;
-  DynamicsTerms<T> d;
-  d.M.setZero();
-  d.f.setZero();
-  const std::array<Jacobian3x8<T>, 4> Jv_all = mass_centre_jacobians(s);
+void mass_terms(const WhippleModel& model, const TreeState<T>& s, MassTerms<T>& m) {
+  m.M.setZero();
+  m.Jv = mass_centre_jacobians(s);
   const std::array<detail::BodyView<T>, 4> bodies = detail::body_views(model, s);
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     const detail::BodyView<T>& b = bodies[i];
-    const Jacobian3x8<T>& Jv = Jv_all[i];
-    const detail::BodyLoads<T> loads = detail::body_loads(b, g);
-    const Eigen::Matrix<T, 3, kCoordinateCount> IJw = loads.I_N * b.Jw;
-    d.M.noalias() += T(b.inertia.m) * (Jv.transpose() * Jv);
-    d.M.noalias() += b.Jw.transpose() * IJw;
-    d.f.noalias() += Jv.transpose() * loads.force;
-    d.f.noalias() += b.Jw.transpose() * loads.torque;
+    const Jacobian3x8<T>& Jv = m.Jv[i];
+    m.I_N[i] = detail::inertia_in_N(b);
+    const Eigen::Matrix<T, 3, kCoordinateCount> IJw = m.I_N[i] * b.Jw;
+    m.M.noalias() += T(b.inertia.m) * (Jv.transpose() * Jv);
+    m.M.noalias() += b.Jw.transpose() * IJw;
   }
-  d.f[kPhi] += tau.T_phi;
-  d.f[kDelta] += tau.T_delta;
-  d.f[kThetaR] += tau.T_thetaR;
+}
+
+template <class T>
+Vector8<T> applied_forces(const WhippleModel& model, const TreeState<T>& s, const MassTerms<T>& m,
+                          const GeneralizedInputs<T>& tau) {
+  const double g = model.geometry().g;
+  Vector8<T> f = Vector8<T>::Zero();
+  const std::array<detail::BodyView<T>, 4> bodies = detail::body_views(model, s);
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    const detail::BodyView<T>& b = bodies[i];
+    const detail::BodyLoads<T> loads = detail::body_loads(b, m.I_N[i], g);
+    f.noalias() += m.Jv[i].transpose() * loads.force;
+    f.noalias() += b.Jw.transpose() * loads.torque;
+  }
+  f[kPhi] += tau.T_phi;
+  f[kDelta] += tau.T_delta;
+  f[kThetaR] += tau.T_thetaR;
+  return f;
+}
+
+template <class T>
+DynamicsTerms<T> dynamics_terms(const WhippleModel& model, const TreeState<T>& s, const GeneralizedInputs<T>& tau) {
+  MassTerms<T> m;
+  mass_terms(model, s, m);
+  DynamicsTerms<T> d;
+  d.M = m.M;
+  d.f = applied_forces(model, s, m, tau);
   d.G = constraint_jacobian(s);
   d.Phi = s.p_CF[2];
   return d;

@@ -1,5 +1,5 @@
 // The residual F(y, y') = 0 that IDA integrates, built on the model's Newton-Euler terms
-// M u' = f + G^T lambda (whipple/nonlinear/dynamics.hpp). Templated on the scalar, defined in dae_residual.cpp.
+// M u' = f + G^T lambda (whipple/nonlinear/dynamics.hpp). Defined in dae_residual.cpp.
 //
 // A semi-explicit index-1 DAE in the full coordinates q and rates u
 // (docs/nonlinear-model.md), with the rates split into independent ones u_I and dependent
@@ -17,20 +17,37 @@
 // index-1 solve of constrained_accelerations.hpp.
 #pragma once
 
+#include <array>
+
 #include "dae_layout.hpp"
 #include "whipple/nonlinear/dynamics.hpp"
 #include "whipple/nonlinear/speed_partition.hpp"
 
 namespace whipple {
 
-/// F(y, y') with generalized inputs tau (evaluated by the caller at (t, q, u)).
-template <class T>
-dae::Vector<T> dae_residual(const WhippleModel& model, const dae::Vector<T>& y, const dae::Vector<T>& yp,
-                            const GeneralizedInputs<T>& tau, const SpeedPartition& partition);
+/// F(y, y') with generalized inputs tau (evaluated by the caller at (t, q, u)), keeping what
+/// depends on q and the split alone (the tree's geometry, G and its factors, M) from its last
+/// evaluation: an evaluation at the same q, to the bit, and the same split reuses it, as the
+/// Jacobian's differences in the rates do (half its columns, dae_jacobian.hpp). The reused
+/// terms are those the evaluation would compute, so F is the same to the bit either way.
+class DaeResidual {
+ public:
+  explicit DaeResidual(const WhippleModel& model) : model_(model) {}
+  dae::Vector<double> operator()(const dae::Vector<double>& y, const dae::Vector<double>& yp,
+                                 const GeneralizedInputs<double>& tau, const SpeedPartition& partition);
 
-// In double only: IDA integrates in double (dae_residual.cpp).
-extern template dae::Vector<double> dae_residual(const WhippleModel&, const dae::Vector<double>&,
-                                                 const dae::Vector<double>&, const GeneralizedInputs<double>&,
-                                                 const SpeedPartition&);
+ private:
+  /// The terms of q and the split into the kept ones, in place (a tree state is some 1,600 bytes).
+  void configure(const Vector8<double>& q, const SpeedPartition& partition);
+
+  const WhippleModel& model_;
+  bool configured_ = false;  ///< whether the terms below are those of q_ and dependent_
+  Vector8<double> q_;
+  std::array<int, 5> dependent_{};
+  TreeState<double> state_;  ///< its motion set at every evaluation
+  ConstraintJacobian<double> G_;
+  AllowedMotions motions_;
+  MassTerms<double> mass_;
+};
 
 }  // namespace whipple

@@ -45,10 +45,11 @@ void run_ida(const RunSetup& run, SimulationResult& result) {
   SimulationSummary& summary = result.summary;
   // The rate split of the residual, re-picked after every step (speed_partition.hpp).
   SpeedPartition partition = run.start_partition;
+  DaeResidual dae_residual(model);
   auto residual = [&](double t, const double* y, const double* yp, double* r) {
     const Eigen::Map<const dae::Vector<double>> y_map(y), yp_map(yp);
     Eigen::Map<dae::Vector<double>> r_map(r);
-    r_map = dae_residual<double>(model, y_map, yp_map, run.inputs(t, part8(y, dae::kQ), part8(y, dae::kU)), partition);
+    r_map = dae_residual(y_map, yp_map, run.inputs(t, part8(y, dae::kQ), part8(y, dae::kU)), partition);
   };
 
   std::vector<double> y0(dae::kSize);

@@ -135,12 +135,18 @@ struct BodyLoads {
   Vector3<T> torque;
 };
 
+/// The same with the body's inertia in N already computed (inertia_in_N).
 template <class T>
-BodyLoads<T> body_loads(const BodyView<T>& b, double g) {
-  BodyLoads<T> loads{inertia_in_N(b), -T(b.inertia.m) * b.a_bias, Vector3<T>::Zero()};
+BodyLoads<T> body_loads(const BodyView<T>& b, const Matrix3<T>& I_N, double g) {
+  BodyLoads<T> loads{I_N, -T(b.inertia.m) * b.a_bias, Vector3<T>::Zero()};
   loads.force[2] += T(b.inertia.m) * T(g);
   loads.torque = -(loads.I_N * b.alpha_bias + b.omega.cross(loads.I_N * b.omega));
   return loads;
+}
+
+template <class T>
+BodyLoads<T> body_loads(const BodyView<T>& b, double g) {
+  return body_loads(b, inertia_in_N(b), g);
 }
 
 }  // namespace detail
@@ -168,6 +174,25 @@ KaneTerms kane_terms(const WhippleModel& model, const TreeState<double>& s, cons
 /// (generalized_forces in kinematics.hpp), without forming M or the mass-centre Jacobians.
 Vector8<double> generalized_residual(const WhippleModel& model, const TreeState<double>& s, const TreeLoads& loads,
                                      const Vector8<double>& u_dot, const GeneralizedInputs<double>& tau);
+
+/// The terms of M u' = f + G^T lambda that depend on q alone: M, with the mass-centre
+/// Jacobians and the inertias in N that f is summed with too.
+template <class T>
+struct MassTerms {
+  Eigen::Matrix<T, kCoordinateCount, kCoordinateCount> M;  ///< mass matrix (symmetric)
+  std::array<Jacobian3x8<T>, 4> Jv;                        ///< mass_centre_jacobians, R, B, H, F
+  std::array<Matrix3<T>, 4> I_N;                           ///< each body's inertia in N, R, B, H, F
+};
+
+/// M and its parts from the tree state's pose and angular Jacobians (its motion unused), into
+/// `m` in place: the DAE's residual keeps them while q stays (simulation/dae_residual.hpp).
+template <class T>
+void mass_terms(const WhippleModel& model, const TreeState<T>& s, MassTerms<T>& m);
+
+/// f at the tree state (its motion set) with inputs tau, from the mass terms of its q.
+template <class T>
+Vector8<T> applied_forces(const WhippleModel& model, const TreeState<T>& s, const MassTerms<T>& m,
+                          const GeneralizedInputs<T>& tau);
 
 /// M, f, G and Phi from a tree state (see the header comment for the formulation).
 template <class T>
@@ -228,6 +253,9 @@ ContactForces<T> contact_forces(const WhippleModel& model, const Vector8<T>& q, 
   prefix template void tree_geometry(const WhippleModel&, const Vector8<T>&, const LeanSteerRotations<T>&,     \
                                      TreeState<T>&);                                                           \
   prefix template std::array<Jacobian3x8<T>, 4> mass_centre_jacobians(const TreeState<T>&);                    \
+  prefix template void mass_terms(const WhippleModel&, const TreeState<T>&, MassTerms<T>&);                    \
+  prefix template Vector8<T> applied_forces(const WhippleModel&, const TreeState<T>&, const MassTerms<T>&,     \
+                                            const GeneralizedInputs<T>&);                                      \
   prefix template DynamicsTerms<T> dynamics_terms(const WhippleModel&, const TreeState<T>&,                    \
                                                   const GeneralizedInputs<T>&);                                \
   prefix template Energy<T> energy(const WhippleModel&, const TreeState<T>&, const Vector8<T>&);               \
