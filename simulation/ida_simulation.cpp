@@ -1,6 +1,7 @@
 // The run by IDA: the index-1 DAE (dae_residual.hpp) in all sixteen unknowns, taken step by
 // step (IDA_ONE_STEP) with the outputs interpolated and the rate split re-picked between steps.
 #include <algorithm>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -70,9 +71,16 @@ void run_ida(const RunSetup& run, SimulationResult& result) {
   });
   ida.set_algebraic(algebraic_components(partition));
   ida.set_stop_time(options.duration);
+  // The state of the last root functions: IDA evaluates them at every step it takes, at the
+  // y it returns, whose tree geometry and G the accepted step below reads again.
+  StateOnConstraints at_roots;
+  bool at_roots_valid = false;
   ida.set_roots(kRootCount, [&](double t, const double* y, const double*, double* g) {
     const Vector8<double> q = part8(y, dae::kQ), u = part8(y, dae::kU);
-    event_functions(options, q[kPhi], state_forces(model, q, u, run.inputs(t, q, u), partition).contact, g);
+    at_roots_valid = false;  // until the state is that of q (a throw leaves it unusable)
+    at_roots = state_on_constraints(model, q, u, partition);
+    at_roots_valid = true;
+    event_functions(options, q[kPhi], state_forces(model, at_roots, run.inputs(t, q, u)).contact, g);
   });
 
   // Appends the output at t: the interpolant's differential unknowns, with theta_B and the
@@ -94,8 +102,15 @@ void run_ida(const RunSetup& run, SimulationResult& result) {
 
   // IDA's state at an accepted step, where its Newton iteration converged: its constraint
   // residuals, and G there for the split of the steps to come.
+  // Where the root functions were last evaluated at the same q, to the bit, their tree
+  // geometry and G are those computed here (the same operations).
   auto accepted_step = [&](const double* y_step) {
-    const TreeState<double> tree = tree_geometry(model, part8(y_step, dae::kQ));
+    const Vector8<double> q = part8(y_step, dae::kQ);
+    if (at_roots_valid && std::memcmp(at_roots.q.data(), q.data(), sizeof(double) * kCoordinateCount) == 0) {
+      record_integrator_residuals(at_roots.tree, at_roots.G, part8(y_step, dae::kU), summary);
+      return at_roots.G;
+    }
+    const TreeState<double> tree = tree_geometry(model, q);
     const ConstraintJacobian<double> G = constraint_jacobian(tree);
     record_integrator_residuals(tree, G, part8(y_step, dae::kU), summary);
     return G;
