@@ -25,7 +25,10 @@ void central_difference_jacobian(const Residual& F, int n, double t, double cj, 
                                  double* J) {
   constexpr double kRelativeStep = 6.0555e-6;  // eps^(1/3), eps = 2^-52
   std::vector<double> y_step(y, y + n), yp_step(yp, yp + n), r_plus(n), r_minus(n);
-  for (int j = 0; j < n; ++j) {
+  // The last columns first: the DAE's rates (dae_layout.hpp), whose differences leave q as the
+  // residual IDA evaluated last at (y, y') left it, so DaeResidual keeps its terms of q for
+  // them (each column is its own, so the order does not change J).
+  for (int j = n - 1; j >= 0; --j) {
     const double h = kRelativeStep * std::max(1.0, std::abs(y[j]));
     y_step[j] = y[j] + h;
     yp_step[j] = yp[j] + cj * h;
