@@ -31,8 +31,13 @@ void mass_terms(const WhippleModel& model, const TreeState<T>& s, MassTerms<T>& 
     const Jacobian3x8<T>& Jv = m.Jv[i];
     m.I_N[i] = detail::inertia_in_N(b);
     const Eigen::Matrix<T, 3, kCoordinateCount> IJw = m.I_N[i] * b.Jw;
-    m.M.noalias() += T(b.inertia.m) * (Jv.transpose() * Jv);
-    m.M.noalias() += b.Jw.transpose() * IJw;
+    // The transposes stored column by column: Eigen's lazy product then reads the left factor
+    // two rows at a time. Each entry is summed in the same order as from Jv.transpose(), so M
+    // is the same to the bit, in about 60 % of the instructions (docs/nonlinear-model.md, "What
+    // a run by IDA costs").
+    const Eigen::Matrix<T, kCoordinateCount, 3> Jv_T = Jv.transpose(), Jw_T = b.Jw.transpose();
+    m.M.noalias() += T(b.inertia.m) * (Jv_T * Jv);
+    m.M.noalias() += Jw_T * IJw;
   }
 }
 
