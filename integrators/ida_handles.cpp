@@ -1,5 +1,6 @@
 #include "ida_handles.hpp"
 
+#include <cmath>
 #include <cstdlib>
 
 namespace whipple {
@@ -42,6 +43,32 @@ int linear_combination(int nvec, sunrealtype* c, N_Vector* X, N_Vector z) {
   }
   return 0;
 }
+
+/// sqrt(sum_i (x_i w_i)^2 / n) over the entries with id_i > 0 (all of them without id): IDA's
+/// weighted root-mean-square norms of its error and convergence tests (N_VWrmsNorm and
+/// N_VWrmsNormMask in the SUNDIALS user guide), entry by entry. Summed in the order of the
+/// serial version, with its square root of a sum that is not positive taken as 0, so the
+/// norms are the same to the bit, for fewer instructions on the bicycle's 16 entries
+/// (docs/nonlinear-model.md, "What a run by IDA costs").
+sunrealtype wrms_norm(N_Vector x, N_Vector w, const sunrealtype* id) {
+  const sunrealtype* xd = N_VGetArrayPointer_Serial(x);
+  const sunrealtype* wd = N_VGetArrayPointer_Serial(w);
+  const sunindextype n = N_VGetLength_Serial(x);
+  sunrealtype sum = 0.0;
+  for (sunindextype j = 0; j < n; ++j) {
+    if (id != nullptr && !(id[j] > 0.0)) continue;
+    const sunrealtype weighted = xd[j] * wd[j];
+    sum += weighted * weighted;
+  }
+  const sunrealtype mean = sum / static_cast<sunrealtype>(n);
+  return mean <= 0.0 ? 0.0 : std::sqrt(mean);
+}
+
+sunrealtype wrms_norm_all(N_Vector x, N_Vector w) { return wrms_norm(x, w, nullptr); }
+
+sunrealtype wrms_norm_mask(N_Vector x, N_Vector w, N_Vector id) {
+  return wrms_norm(x, w, N_VGetArrayPointer_Serial(id));
+}
 }  // namespace
 
 SunContext::SunContext() { check_sundials(SUNContext_Create(nullptr, &context_), "SUNContext_Create"); }
@@ -54,6 +81,8 @@ SerialVector::SerialVector(sunindextype length, const SunContext& context)
   // N_VLinearSum calls; clones (the integrator's work vectors) inherit the operations.
   check_sundials(N_VEnableFusedOps_Serial(vector_.get(), SUNTRUE), "N_VEnableFusedOps_Serial");
   vector_->ops->nvlinearcombination = &linear_combination;
+  vector_->ops->nvwrmsnorm = &wrms_norm_all;
+  vector_->ops->nvwrmsnormmask = &wrms_norm_mask;
 }
 
 DenseMatrix::DenseMatrix(const SerialVector& template_vector, const SunContext& context)
