@@ -69,6 +69,52 @@ sunrealtype wrms_norm_all(N_Vector x, N_Vector w) { return wrms_norm(x, w, nullp
 sunrealtype wrms_norm_mask(N_Vector x, N_Vector w, N_Vector id) {
   return wrms_norm(x, w, N_VGetArrayPointer_Serial(id));
 }
+
+/// z_j = op(x_j, y_j) for every entry; z may be x or y, as each entry is read before it is written.
+template <class Op>
+void each_entry(N_Vector x, N_Vector y, N_Vector z, Op op) {
+  const sunrealtype* xd = N_VGetArrayPointer_Serial(x);
+  const sunrealtype* yd = N_VGetArrayPointer_Serial(y);
+  sunrealtype* zd = N_VGetArrayPointer_Serial(z);
+  const sunindextype n = N_VGetLength_Serial(z);
+  for (sunindextype j = 0; j < n; ++j) zd[j] = op(xd[j], yd[j]);
+}
+
+/// z = a x + b y (N_VLinearSum), IDA's most frequent vector operation, entry by entry. Each of
+/// the serial version's special cases (a or b one or minus one, a = +-b) takes its operation
+/// (x + y, b y - x, a (x + y), ...), so the result is the same to the bit.
+void linear_sum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z) {
+  using R = sunrealtype;
+  if (b == 1.0 && z == y) {  // y += a x
+    if (a == 1.0) return each_entry(x, y, z, [](R u, R v) { return v + u; });
+    if (a == -1.0) return each_entry(x, y, z, [](R u, R v) { return v - u; });
+    return each_entry(x, y, z, [a](R u, R v) { return v + a * u; });
+  }
+  if (a == 1.0 && z == x) {  // x += b y
+    if (b == 1.0) return each_entry(x, y, z, [](R u, R v) { return u + v; });
+    if (b == -1.0) return each_entry(x, y, z, [](R u, R v) { return u - v; });
+    return each_entry(x, y, z, [b](R u, R v) { return u + b * v; });
+  }
+  if (a == 1.0 && b == 1.0) return each_entry(x, y, z, [](R u, R v) { return u + v; });
+  if (a == 1.0 && b == -1.0) return each_entry(x, y, z, [](R u, R v) { return u - v; });
+  if (a == -1.0 && b == 1.0) return each_entry(x, y, z, [](R u, R v) { return v - u; });
+  if (a == 1.0) return each_entry(x, y, z, [b](R u, R v) { return b * v + u; });
+  if (b == 1.0) return each_entry(x, y, z, [a](R u, R v) { return a * u + v; });
+  if (a == -1.0) return each_entry(x, y, z, [b](R u, R v) { return b * v - u; });
+  if (b == -1.0) return each_entry(x, y, z, [a](R u, R v) { return a * u - v; });
+  if (a == b) return each_entry(x, y, z, [a](R u, R v) { return a * (u + v); });
+  if (a == -b) return each_entry(x, y, z, [a](R u, R v) { return a * (u - v); });
+  each_entry(x, y, z, [a, b](R u, R v) { return a * u + b * v; });
+}
+
+/// z = c x (N_VScale) entry by entry, as the serial version computes it (x itself for c = 1,
+/// -x for c = -1).
+void scale(sunrealtype c, N_Vector x, N_Vector z) {
+  using R = sunrealtype;
+  if (z != x && c == 1.0) return each_entry(x, x, z, [](R u, R) { return u; });
+  if (z != x && c == -1.0) return each_entry(x, x, z, [](R u, R) { return -u; });
+  each_entry(x, x, z, [c](R u, R) { return c * u; });
+}
 }  // namespace
 
 SunContext::SunContext() { check_sundials(SUNContext_Create(nullptr, &context_), "SUNContext_Create"); }
@@ -81,6 +127,8 @@ SerialVector::SerialVector(sunindextype length, const SunContext& context)
   // N_VLinearSum calls; clones (the integrator's work vectors) inherit the operations.
   check_sundials(N_VEnableFusedOps_Serial(vector_.get(), SUNTRUE), "N_VEnableFusedOps_Serial");
   vector_->ops->nvlinearcombination = &linear_combination;
+  vector_->ops->nvlinearsum = &linear_sum;
+  vector_->ops->nvscale = &scale;
   vector_->ops->nvwrmsnorm = &wrms_norm_all;
   vector_->ops->nvwrmsnormmask = &wrms_norm_mask;
 }
