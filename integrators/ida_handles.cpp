@@ -51,9 +51,9 @@ int linear_combination(int nvec, sunrealtype* c, N_Vector* X, N_Vector z) {
 /// norms are the same to the bit, for fewer instructions on the bicycle's 16 entries
 /// (docs/nonlinear-model.md, "What a run by IDA costs").
 sunrealtype wrms_norm(N_Vector x, N_Vector w, const sunrealtype* id) {
-  const sunrealtype* xd = N_VGetArrayPointer_Serial(x);
-  const sunrealtype* wd = N_VGetArrayPointer_Serial(w);
-  const sunindextype n = N_VGetLength_Serial(x);
+  const sunrealtype* xd = NV_DATA_S(x);
+  const sunrealtype* wd = NV_DATA_S(w);
+  const sunindextype n = NV_LENGTH_S(x);
   sunrealtype sum = 0.0;
   for (sunindextype j = 0; j < n; ++j) {
     if (id != nullptr && !(id[j] > 0.0)) continue;
@@ -66,17 +66,15 @@ sunrealtype wrms_norm(N_Vector x, N_Vector w, const sunrealtype* id) {
 
 sunrealtype wrms_norm_all(N_Vector x, N_Vector w) { return wrms_norm(x, w, nullptr); }
 
-sunrealtype wrms_norm_mask(N_Vector x, N_Vector w, N_Vector id) {
-  return wrms_norm(x, w, N_VGetArrayPointer_Serial(id));
-}
+sunrealtype wrms_norm_mask(N_Vector x, N_Vector w, N_Vector id) { return wrms_norm(x, w, NV_DATA_S(id)); }
 
 /// z_j = op(x_j, y_j) for every entry; z may be x or y, as each entry is read before it is written.
 template <class Op>
 void each_entry(N_Vector x, N_Vector y, N_Vector z, Op op) {
-  const sunrealtype* xd = N_VGetArrayPointer_Serial(x);
-  const sunrealtype* yd = N_VGetArrayPointer_Serial(y);
-  sunrealtype* zd = N_VGetArrayPointer_Serial(z);
-  const sunindextype n = N_VGetLength_Serial(z);
+  const sunrealtype* xd = NV_DATA_S(x);  // the serial vector's own fields, not a call each
+  const sunrealtype* yd = NV_DATA_S(y);
+  sunrealtype* zd = NV_DATA_S(z);
+  const sunindextype n = NV_LENGTH_S(z);
   for (sunindextype j = 0; j < n; ++j) zd[j] = op(xd[j], yd[j]);
 }
 
@@ -115,6 +113,15 @@ void scale(sunrealtype c, N_Vector x, N_Vector z) {
   if (z != x && c == -1.0) return each_entry(x, x, z, [](R u, R) { return -u; });
   each_entry(x, x, z, [c](R u, R) { return c * u; });
 }
+
+/// Z_i = a X_i + b Y_i (N_VLinearSumVectorArray) by linear_sum. The serial version takes its
+/// special cases once for the arrays, testing Z == Y for the arrays where linear_sum tests z_i
+/// == y_i; where the two differ, both cases take the same operation (y + a x and a x + y), so
+/// the result is the same to the bit.
+int linear_sum_arrays(int nvec, sunrealtype a, N_Vector* X, sunrealtype b, N_Vector* Y, N_Vector* Z) {
+  for (int i = 0; i < nvec; ++i) linear_sum(a, X[i], b, Y[i], Z[i]);
+  return 0;
+}
 }  // namespace
 
 SunContext::SunContext() { check_sundials(SUNContext_Create(nullptr, &context_), "SUNContext_Create"); }
@@ -129,6 +136,7 @@ SerialVector::SerialVector(sunindextype length, const SunContext& context)
   vector_->ops->nvlinearcombination = &linear_combination;
   vector_->ops->nvlinearsum = &linear_sum;
   vector_->ops->nvscale = &scale;
+  vector_->ops->nvlinearsumvectorarray = &linear_sum_arrays;
   vector_->ops->nvwrmsnorm = &wrms_norm_all;
   vector_->ops->nvwrmsnormmask = &wrms_norm_mask;
 }
