@@ -33,9 +33,9 @@ int linear_combination(int nvec, sunrealtype* c, N_Vector* X, N_Vector z) {
   constexpr int kMaxVectors = 32;
   if (nvec < 3 || nvec > kMaxVectors) return N_VLinearCombination_Serial(nvec, c, X, z);
   const sunrealtype* x[kMaxVectors];
-  for (int i = 0; i < nvec; ++i) x[i] = N_VGetArrayPointer_Serial(X[i]);
-  sunrealtype* out = N_VGetArrayPointer_Serial(z);
-  const sunindextype n = N_VGetLength_Serial(z);
+  for (int i = 0; i < nvec; ++i) x[i] = NV_DATA_S(X[i]);
+  sunrealtype* out = NV_DATA_S(z);
+  const sunindextype n = NV_LENGTH_S(z);
   for (sunindextype j = 0; j < n; ++j) {
     sunrealtype sum = c[0] * x[0][j];
     for (int i = 1; i < nvec; ++i) sum += c[i] * x[i][j];
@@ -114,6 +114,17 @@ void scale(sunrealtype c, N_Vector x, N_Vector z) {
   each_entry(x, x, z, [c](R u, R) { return c * u; });
 }
 
+/// z = c (N_VConst), |x| (N_VAbs) and 1 / x (N_VInv) entry by entry: IDA's error weights.
+void constant(sunrealtype c, N_Vector z) {
+  each_entry(z, z, z, [c](sunrealtype, sunrealtype) { return c; });
+}
+void absolute(N_Vector x, N_Vector z) {
+  each_entry(x, x, z, [](sunrealtype u, sunrealtype) { return std::abs(u); });
+}
+void inverse(N_Vector x, N_Vector z) {
+  each_entry(x, x, z, [](sunrealtype u, sunrealtype) { return 1.0 / u; });
+}
+
 /// Z_i = a X_i + b Y_i (N_VLinearSumVectorArray) by linear_sum. The serial version takes its
 /// special cases once for the arrays, testing Z == Y for the arrays where linear_sum tests z_i
 /// == y_i; where the two differ, both cases take the same operation (y + a x and a x + y), so
@@ -136,6 +147,9 @@ SerialVector::SerialVector(sunindextype length, const SunContext& context)
   vector_->ops->nvlinearcombination = &linear_combination;
   vector_->ops->nvlinearsum = &linear_sum;
   vector_->ops->nvscale = &scale;
+  vector_->ops->nvconst = &constant;
+  vector_->ops->nvabs = &absolute;
+  vector_->ops->nvinv = &inverse;
   vector_->ops->nvlinearsumvectorarray = &linear_sum_arrays;
   vector_->ops->nvwrmsnorm = &wrms_norm_all;
   vector_->ops->nvwrmsnormmask = &wrms_norm_mask;
