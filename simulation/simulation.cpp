@@ -193,6 +193,16 @@ SimulationResult simulate(const SimulationOptions& options) {
   }
   detail::refuse_lift_off_at_start(state_forces(model, q0, u0, *tau0, run.start_partition).contact);
 
+  // The samples' storage in one allocation, not one per doubling: memory freed between runs
+  // is then reused by the next run as it is, where a trajectory grown by doubling left the
+  // allocator returning it to the system and each run touching fresh pages, each a page fault
+  // (docs/performance.md, "Page faults"). At most kReservedSamples (some 20 MB); a longer
+  // trajectory grows from there.
+  constexpr double kReservedSamples = 65536.0;
+  result.trajectory.reserve(
+      options.keep_trajectory
+          ? static_cast<std::size_t>(std::min(options.duration / options.output_step + 2.0, kReservedSamples))
+          : 2);
   detail::run_integrators(run, result);
   const Trajectory& trajectory = result.trajectory;
   if (!trajectory.empty()) {
