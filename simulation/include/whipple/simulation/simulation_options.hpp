@@ -61,7 +61,7 @@ struct SimulationOptions {
   /// Whether the trajectory keeps every sample; false: its first and last only, for a caller
   /// that reads the summary alone (its figures are those of every sample either way, taken as
   /// the samples are made). A run then writes no memory per sample: in a new process each page
-  /// a trajectory first touches is a page fault (docs/performance.md, "A run in a new process").
+  /// a trajectory first touches is a page fault (docs/performance.md, "Page faults").
   bool keep_trajectory = true;
   InputFunction T_phi;     ///< lean torque [N m] (generalized force on phi), zero if empty
   InputFunction T_delta;   ///< steer torque between H and B [N m], zero if empty
