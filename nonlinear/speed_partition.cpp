@@ -74,6 +74,49 @@ bool update_partition(const ConstraintJacobian<double>& G, SpeedPartition& parti
   return true;
 }
 
+namespace {
+
+/// Whether the split's first two dependent rates are x_P' and y_P' with G's columns of them
+/// as contact.hpp builds them: (0, 1, 0, 1, 0) and (0, 0, 1, 0, 1), the translations moving
+/// both contact points alike and neither's height. Then the rear contact's rows 1 and 2 give
+/// x_P' and y_P' from the other rates (section 3(c)), and the elimination's first two steps
+/// are known.
+bool rear_rows_explicit(const ConstraintJacobian<double>& G, const SpeedPartition& partition) {
+  if (partition.dependent[0] != kXP || partition.dependent[1] != kYP) return false;
+  for (int i = 0; i < kConstraintCount; ++i) {
+    if (G(i, kXP) != (i == 1 || i == 3 ? 1.0 : 0.0)) return false;
+    if (G(i, kYP) != (i == 2 || i == 4 ? 1.0 : 0.0)) return false;
+  }
+  return true;
+}
+
+using EliminationRows = Eigen::Matrix<double, 5, 8, Eigen::RowMajor>;
+
+/// Steps First to 4 of the elimination with partial pivoting of A's left 5 x 5 block,
+/// carried along its other columns; pivot[k] is the row swapped into row k at step k.
+/// @return false at a zero pivot (A then half eliminated).
+template <int First>
+bool eliminate_pivoted(EliminationRows& A, std::array<int, 5>& pivot) {
+#pragma GCC unroll 5
+  for (int k = First; k < 5; ++k) {
+    int p = k;
+    for (int i = k + 1; i < 5; ++i)
+      if (std::abs(A(i, k)) > std::abs(A(p, k))) p = i;
+    pivot[k] = p;
+    if (A(p, k) == 0.0) return false;
+    if (p != k) A.row(k).swap(A.row(p));
+#pragma GCC unroll 4
+    for (int i = k + 1; i < 5; ++i) {
+      A(i, k) /= A(k, k);
+#pragma GCC unroll 7
+      for (int j = k + 1; j < 8; ++j) A(i, j) -= A(i, k) * A(k, j);
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 void AllowedMotions::factor(const ConstraintJacobian<double>& G, const SpeedPartition& partition) {
   partition_ = partition;
   regular_ = true;
@@ -82,28 +125,34 @@ void AllowedMotions::factor(const ConstraintJacobian<double>& G, const SpeedPart
   // rows need only the back substitution: the explicit integrator factors it at every
   // evaluation, and Eigen's PartialPivLU takes the general blocked path at this size, several
   // times the work. Rows are contiguous for the swaps.
-  Eigen::Matrix<double, 5, 8, Eigen::RowMajor> A;  // [G_D | -G_I]
+  EliminationRows A;  // [G_D | -G_I]
   for (int j = 0; j < 5; ++j) A.col(j) = G.col(partition.dependent[j]);
   for (int j = 0; j < 3; ++j) A.col(5 + j) = -G.col(partition.independent[j]);
-#pragma GCC unroll 5
-  for (int k = 0; k < 5; ++k) {
-    int p = k;
-    for (int i = k + 1; i < 5; ++i)
-      if (std::abs(A(i, k)) > std::abs(A(p, k))) p = i;
-    pivot_[k] = p;
-    if (A(p, k) == 0.0) {  // N and a_0 NaN, never a plausible number
-      regular_ = false;
-      lu_.setConstant(std::numeric_limits<double>::quiet_NaN());
-      N_.setConstant(std::numeric_limits<double>::quiet_NaN());
-      return;
+  bool pivots_nonzero = false;
+  if (rear_rows_explicit(G, partition)) {
+    // The first two steps in closed form, as partial pivoting takes them: x_P's column pivots
+    // on row 1 (rear x) and y_P's on row 2 (rear y), the first of the largest entries; their
+    // multipliers are 1 on the front contact's rows 3 and 4 and 0 on the others, which the
+    // swaps leave in place. Only the front rows change, front x less rear x and front y less
+    // rear y, and the pivoted steps are left the front contact's 3 x 3 block.
+    A.row(0).swap(A.row(1));
+    A.row(1).swap(A.row(2));  // rear x, rear y, front z, front x, front y
+    pivot_[0] = 1;
+    pivot_[1] = 2;
+#pragma GCC unroll 6
+    for (int j = 2; j < 8; ++j) {
+      A(3, j) -= A(0, j);
+      A(4, j) -= A(1, j);
     }
-    if (p != k) A.row(k).swap(A.row(p));
-#pragma GCC unroll 4
-    for (int i = k + 1; i < 5; ++i) {
-      A(i, k) /= A(k, k);
-#pragma GCC unroll 7
-      for (int j = k + 1; j < 8; ++j) A(i, j) -= A(i, k) * A(k, j);
-    }
+    pivots_nonzero = eliminate_pivoted<2>(A, pivot_);
+  } else {
+    pivots_nonzero = eliminate_pivoted<0>(A, pivot_);
+  }
+  if (!pivots_nonzero) {  // N and a_0 NaN, never a plausible number
+    regular_ = false;
+    lu_.setConstant(std::numeric_limits<double>::quiet_NaN());
+    N_.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return;
   }
   lu_ = A.leftCols<5>();
   // U X = (L^-1 P)(-G_I): the dependent rows of N.
@@ -125,10 +174,16 @@ void AllowedMotions::factor(const ConstraintJacobian<double>& G, const SpeedPart
 
 Eigen::Matrix<double, 5, 1> AllowedMotions::solve(Eigen::Matrix<double, 5, 1> b) const {
   // The row swaps first (L's rows were swapped with them), then L y = P b and U x = y.
+  // Unrolled: a_0 solves it at every evaluation of the explicit path's right-hand side.
+#pragma GCC unroll 5
   for (int k = 0; k < 5; ++k) std::swap(b[k], b[pivot_[k]]);
+#pragma GCC unroll 5
   for (int k = 0; k < 5; ++k)
+#pragma GCC unroll 4
     for (int i = k + 1; i < 5; ++i) b[i] -= lu_(i, k) * b[k];
+#pragma GCC unroll 5
   for (int k = 4; k >= 0; --k) {
+#pragma GCC unroll 4
     for (int j = k + 1; j < 5; ++j) b[k] -= lu_(k, j) * b[j];
     b[k] /= lu_(k, k);
   }
