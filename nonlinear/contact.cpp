@@ -7,11 +7,18 @@ namespace whipple {
 template <class T>
 ConstraintJacobian<T> constraint_jacobian(const TreePose<T>& pose, const AngularJacobians<T>& Jw,
                                           const Vector3<T>& p_CF) {
-  ConstraintJacobian<T> G;
-  const Jacobian3x8<T> J_rear = point_jacobian(Jw.R, pose, pose.p_P);
+  ConstraintJacobian<T> G = ConstraintJacobian<T>::Zero();
+  // Rear: the velocity of the rear wheel's material point at P (point_jacobian's columns
+  // written out, section 4): the translations move it along N x and N y; yaw and lean turn
+  // about axes through P and move it not; pitch and the rear spin both turn it about the
+  // rear axle y_L through Ro; the steer and the front spin turn no part of the rear wheel.
+  const Vector3<T> about_rear_axle = Jw.R.col(kThetaR).cross(pose.p_P - pose.p_Ro);
+  G(1, kXP) = T(1.0);
+  G(2, kYP) = T(1.0);
+  G.template block<2, 1>(1, kThetaB) = about_rear_axle.template head<2>();  // Jw.R's theta_B column is y_L too
+  G.template block<2, 1>(1, kThetaR) = about_rear_axle.template head<2>();
   const Jacobian3x8<T> J_front = point_jacobian(Jw.F, pose, p_CF);
   G.row(0) = J_front.row(2);
-  G.template middleRows<2>(1) = J_rear.template topRows<2>();
   G.template middleRows<2>(3) = J_front.template topRows<2>();
   return G;
 }

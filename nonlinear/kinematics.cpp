@@ -86,21 +86,16 @@ TreeMotion<T> tree_motion(const TreePose<T>& pose, const Vector8<T>& u) {
   m.w_F = m.w_H + spin_F;
   m.alpha_F = m.alpha_H + m.w_H.cross(spin_F);
 
-  // Points: P moves with (x_P', y_P', 0) and has no bias acceleration; Ro is fixed in L.
-  const Vector3<T> v_P(u[kXP], u[kYP], T(0.0));
+  // Points: P has no bias acceleration (its velocity (x_P', y_P', 0) is u's); Ro is fixed in L.
   const Vector3<T> r_PRo = pose.p_Ro - pose.p_P;
-  m.v_Ro = v_P + m.w_L.cross(r_PRo);
   m.a_Ro = alpha_L.cross(r_PRo) + m.w_L.cross(m.w_L.cross(r_PRo));
   const auto point_bias = [](const Vector3<T>& a_o, const Vector3<T>& alpha, const Vector3<T>& w,
                              const Vector3<T>& r) -> Vector3<T> { return a_o + alpha.cross(r) + w.cross(w.cross(r)); };
   m.a_Bo = point_bias(m.a_Ro, m.alpha_B, m.w_B, pose.p_Bo - pose.p_Ro);
   const Vector3<T> r_RoS = pose.p_S - pose.p_Ro;
   m.a_S = point_bias(m.a_Ro, m.alpha_B, m.w_B, r_RoS);
-  const Vector3<T> v_S = m.v_Ro + m.w_B.cross(r_RoS);
   m.a_Ho = point_bias(m.a_S, m.alpha_H, m.w_H, pose.p_Ho - pose.p_S);
-  const Vector3<T> r_SFo = pose.p_Fo - pose.p_S;
-  m.a_Fo = point_bias(m.a_S, m.alpha_H, m.w_H, r_SFo);
-  m.v_Fo = v_S + m.w_H.cross(r_SFo);
+  m.a_Fo = point_bias(m.a_S, m.alpha_H, m.w_H, pose.p_Fo - pose.p_S);
   return m;
 }
 

@@ -109,7 +109,6 @@ template <class T>
 struct TreeMotion {
   Vector3<T> w_L, w_B, w_R, w_H, w_F;             ///< angular velocities of L, B, R, H, F
   Vector3<T> alpha_B, alpha_R, alpha_H, alpha_F;  ///< bias angular accelerations
-  Vector3<T> v_Ro, v_Fo;                          ///< hub velocities
   Vector3<T> a_Ro, a_Bo, a_S, a_Ho, a_Fo;         ///< bias accelerations of the points of TreePose
 };
 
