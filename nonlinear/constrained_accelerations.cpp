@@ -1,6 +1,6 @@
 #include "whipple/nonlinear/constrained_accelerations.hpp"
 
-#include <Eigen/Cholesky>
+#include <cmath>
 
 #include "eom_linear_solve.hpp"
 
@@ -39,6 +39,31 @@ std::optional<ConstrainedAccelerations<T>> constrained_accelerations(const Whipp
 
 namespace {
 
+/// x with A x = b for a symmetric 3 x 3 A by its Cholesky factor A = L L^T, written out in
+/// the order of Eigen's LLT (its unblocked factorization, the triangular solves by rows),
+/// whose factorization takes its general loops at this size; std::nullopt where A is not
+/// numerically positive definite (a pivot not above zero: Eigen's test, a NaN passed on).
+std::optional<Eigen::Vector3d> cholesky_solve(const Eigen::Matrix3d& A, const Eigen::Vector3d& b) {
+  const double d0 = A(0, 0);
+  if (d0 <= 0.0) return std::nullopt;
+  const double l00 = std::sqrt(d0);
+  const double l10 = A(1, 0) / l00, l20 = A(2, 0) / l00;
+  const double d1 = A(1, 1) - l10 * l10;
+  if (d1 <= 0.0) return std::nullopt;
+  const double l11 = std::sqrt(d1);
+  const double l21 = (A(2, 1) - l20 * l10) / l11;
+  const double d2 = A(2, 2) - (l20 * l20 + l21 * l21);
+  if (d2 <= 0.0) return std::nullopt;
+  const double l22 = std::sqrt(d2);
+  const double y0 = b[0] / l00;
+  const double y1 = (b[1] - y0 * l10) / l11;
+  const double y2 = (b[2] - (l20 * y0 + l21 * y1)) / l22;
+  const double x2 = y2 / l22;
+  const double x1 = (y1 - l21 * x2) / l11;
+  const double x0 = (y0 - (l10 * x1 + l20 * x2)) / l00;
+  return Eigen::Vector3d(x0, x1, x2);
+}
+
 std::optional<Vector8<double>> kane_accelerations(const WhippleModel& model, const TreeState<double>& state,
                                                   const TreeLoads& loads, const AllowedMotions& motions,
                                                   const GeneralizedInputs<double>& tau) {
@@ -46,9 +71,9 @@ std::optional<Vector8<double>> kane_accelerations(const WhippleModel& model, con
   const Eigen::Matrix<double, kCoordinateCount, 3>& N = motions.N();
   const Vector8<double> a_0 = motions.a_0(constraint_bias(model, state.pose, state.motion, state.front));
   const KaneTerms kane = kane_terms(model, state, loads, N, a_0, tau);
-  const Eigen::LLT<Eigen::Matrix3d> reduced_mass(kane.mass);
-  if (reduced_mass.info() != Eigen::Success) return std::nullopt;
-  return Vector8<double>(N * reduced_mass.solve(kane.force) + a_0);
+  const std::optional<Eigen::Vector3d> u_I_dot = cholesky_solve(kane.mass, kane.force);  // N^T M N positive definite
+  if (!u_I_dot) return std::nullopt;
+  return Vector8<double>(N * *u_I_dot + a_0);
 }
 
 /// G^T lambda = M u' - f read on the split's dependent rows, G_D^T lambda = r_D.

@@ -140,8 +140,10 @@ TEST(NonlinearEom, ConstraintsHoldAtTheReturnedState) {
 TEST(NonlinearEom, KanesEquationsForAnyRateSplitAgreeWithTheFullSolve) {
   // Two algorithms for the same accelerations and contact forces: the 13 x 13 index-1 solve
   // and Kane's equations, summed body by body (kane_terms), for the best split (what the
-  // simulation's events use), the best with theta_B dependent (the explicit integrator's) and
-  // the fixed split (phi, delta, theta_R) of the equations of motion.
+  // simulation's events use), the best with theta_B dependent (the explicit integrator's), the
+  // fixed split (phi, delta, theta_R) of the equations of motion, and one with x_P' independent,
+  // whose G_D takes the pivoted elimination throughout (AllowedMotions::factor: the others
+  // eliminate the rear contact's rows in closed form).
   for (const ParameterSet& bicycle : test::nonlinear_bicycles()) {
     const WhippleModel model(bicycle.values);
     for (const GeneralState& state : kStates) {
@@ -149,6 +151,7 @@ TEST(NonlinearEom, KanesEquationsForAnyRateSplitAgreeWithTheFullSolve) {
       const TreeState<double> tree = tree_state(model, eom.q, eom.u);
       const DynamicsTerms<double> terms = dynamics_terms(model, tree, inputs());
       const SpeedPartition fixed{{kPhi, kDelta, kThetaR}, {kXP, kYP, kPsi, kThetaB, kThetaF}};
+      const SpeedPartition x_P_independent{{kXP, kPhi, kDelta}, {kYP, kPsi, kThetaB, kThetaR, kThetaF}};
       // M u' - f by the tree's backward recursion, as the multipliers use it, against the
       // product with the assembled M and f: rounding of terms of the size of f.
       const Vector8<double> residual = generalized_residual(model, tree, tree_loads(model, tree), eom.u_dot, inputs());
@@ -156,7 +159,7 @@ TEST(NonlinearEom, KanesEquationsForAnyRateSplitAgreeWithTheFullSolve) {
                 1e-12 * terms.f.cwiseAbs().maxCoeff())
           << bicycle.name;
       for (const SpeedPartition& split :
-           {best_partition(terms.G), best_partition(terms.G, PitchRate::dependent), fixed}) {
+           {best_partition(terms.G), best_partition(terms.G, PitchRate::dependent), fixed, x_P_independent}) {
         const auto kane = constrained_accelerations(
             model, StateOnConstraints{eom.q, eom.u, tree, terms.G, AllowedMotions(terms.G, split)}, inputs());
         ASSERT_TRUE(kane.has_value()) << bicycle.name;
