@@ -64,16 +64,21 @@ KaneTerms kane_terms(const WhippleModel& model, const TreeState<double>& s, cons
       body_velocities(s.pose, Vector8<double>(N.col(2))), body_velocities(s.pose, a_0)};
   KaneTerms k{Eigen::Matrix3d::Zero(), Eigen::Vector3d::Zero()};
   const std::array<detail::BodyView<double>, 4> bodies = detail::body_views(model, s);
+  // Unrolled: the explicit path's right-hand side sums them at every evaluation.
+#pragma GCC unroll 4
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const double m = bodies[b].inertia.m;
     std::array<Eigen::Vector3d, 4> Iw;
+#pragma GCC unroll 4
     for (int j = 0; j < 4; ++j) Iw[j] = loads[b].I_N * motion[j].omega[b];
     // f - M a_0, body by body: the loads less the inertia of the accelerations a_0.
     const Eigen::Vector3d force = loads[b].force - m * motion[3].v[b];
     const Eigen::Vector3d torque = loads[b].torque - Iw[3];
+#pragma GCC unroll 3
     for (int i = 0; i < 3; ++i) {
       const Eigen::Vector3d& v_i = motion[i].v[b];
       const Eigen::Vector3d& w_i = motion[i].omega[b];
+#pragma GCC unroll 3
       for (int j = i; j < 3; ++j) k.mass(i, j) += m * v_i.dot(motion[j].v[b]) + w_i.dot(Iw[j]);
       k.force[i] += v_i.dot(force) + w_i.dot(torque);
     }
