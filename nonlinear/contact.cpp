@@ -17,9 +17,23 @@ ConstraintJacobian<T> constraint_jacobian(const TreePose<T>& pose, const Angular
   G(2, kYP) = T(1.0);
   G.template block<2, 1>(1, kThetaB) = about_rear_axle.template head<2>();  // Jw.R's theta_B column is y_L too
   G.template block<2, 1>(1, kThetaR) = about_rear_axle.template head<2>();
-  const Jacobian3x8<T> J_front = point_jacobian(Jw.F, pose, p_CF);
-  G.row(0) = J_front.row(2);
-  G.template middleRows<2>(3) = J_front.template topRows<2>();
+  // Front: the velocity of the front wheel's material point at its contact, rows z (Phi_q), x
+  // and y, of point_jacobian's columns but the rear spin's, which turns no part of the front
+  // wheel: the translations, yaw and lean about P, pitch about Ro, steer about S, the front
+  // spin about Fo.
+  const auto front = [&G](int c, const Vector3<T>& v) {
+    G(0, c) = v[2];
+    G(3, c) = v[0];
+    G(4, c) = v[1];
+  };
+  G(3, kXP) = T(1.0);
+  G(4, kYP) = T(1.0);
+  const Vector3<T> r_P = p_CF - pose.p_P;
+  front(kPsi, Jw.F.col(kPsi).cross(r_P));
+  front(kPhi, Jw.F.col(kPhi).cross(r_P));
+  front(kThetaB, Jw.F.col(kThetaB).cross(p_CF - pose.p_Ro));
+  front(kDelta, Jw.F.col(kDelta).cross(p_CF - pose.p_S));
+  front(kThetaF, Jw.F.col(kThetaF).cross(p_CF - pose.p_Fo));
   return G;
 }
 
