@@ -120,10 +120,20 @@ std::array<BodyView<T>, 4> body_views(const WhippleModel& model, const TreeState
           BodyView<T>{g.F, s.pose.R_NH, s.Jw.F, m.a_Fo, m.alpha_F, m.w_F}};
 }
 
-/// I in N components: R I R^T.
+/// I in N components: R I R^T, with R I formed without the products by I's zero entries (the
+/// products of inertia I_xy = I_yz = 0 of every body, by the lateral symmetry of (3.1):
+/// model.cpp), which add nothing but zeros.
 template <class T>
 Matrix3<T> inertia_in_N(const BodyView<T>& b) {
-  return b.R_N * b.inertia.I.template cast<T>() * b.R_N.transpose();
+  const Eigen::Matrix3d& I = b.inertia.I;
+  const Matrix3<T>& R = b.R_N;
+  Matrix3<T> RI;
+  for (int i = 0; i < 3; ++i) {
+    RI(i, 0) = R(i, 0) * T(I(0, 0)) + R(i, 2) * T(I(2, 0));
+    RI(i, 1) = R(i, 1) * T(I(1, 1));
+    RI(i, 2) = R(i, 0) * T(I(0, 2)) + R(i, 2) * T(I(2, 2));
+  }
+  return RI * R.transpose();
 }
 
 /// A body's applied and bias terms of its momentum balance at u' = 0: the force
