@@ -21,6 +21,7 @@
 #include <array>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "whipple/nonlinear/contact.hpp"
 #include "whipple/nonlinear/coordinates.hpp"
